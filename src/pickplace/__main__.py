@@ -1,0 +1,5 @@
+import sys
+
+from pickplace.cli import main
+
+sys.exit(main())

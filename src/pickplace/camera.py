@@ -1,0 +1,240 @@
+"""Camera and stereo rig models, projection, and the ``stereo.yaml`` file (OpenCV FileStorage).
+
+A :class:`Camera` is OpenCV's pinhole model with the 5-coefficient distortion ``[k1, k2, p1, p2, k3]``.
+A :class:`StereoRig` holds two cameras and the pose of the right camera relative to the left,
+``x_right = R @ x_left + T`` (OpenCV's ``stereoCalibrate`` convention); the rig's reference frame
+``cam`` is the left camera's unrectified optical frame (x right, y down, z forward).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pickplace.errors import InputError
+from pickplace.geometry import make_T
+
+__all__ = ["Camera", "StereoRig", "Rectification", "read_stereo_yaml", "write_stereo_yaml"]
+
+
+@dataclass(frozen=True)
+class Camera:
+    """Pinhole camera with OpenCV distortion.
+
+    Attributes
+    ----------
+    K : ndarray, shape (3, 3)
+    D : ndarray, shape (5,)
+        ``[k1, k2, p1, p2, k3]``.
+    image_size : tuple of int
+        ``(width, height)`` in pixels.
+    """
+
+    K: NDArray[np.float64]
+    D: NDArray[np.float64]
+    image_size: tuple[int, int]
+
+    @staticmethod
+    def from_intrinsics(fx: float, fy: float, cx: float, cy: float, dist: ArrayLike = (0, 0, 0, 0, 0),
+                        image_size: tuple[int, int] = (1280, 720)) -> Camera:
+        K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
+        D = np.zeros(5)
+        d = np.asarray(dist, dtype=float).reshape(-1)
+        D[: min(5, d.size)] = d[:5]
+        return Camera(K, D, (int(image_size[0]), int(image_size[1])))
+
+    def scaled(self, factor: float) -> Camera:
+        """The same camera for images resized by ``factor`` (pixel-centre convention of OpenCV)."""
+        K = self.K.copy()
+        K[0, 0] *= factor
+        K[1, 1] *= factor
+        K[0, 2] = (K[0, 2] + 0.5) * factor - 0.5
+        K[1, 2] = (K[1, 2] + 0.5) * factor - 0.5
+        w, h = self.image_size
+        return Camera(K, self.D.copy(), (round(w * factor), round(h * factor)))
+
+    def project(self, p_cam: ArrayLike) -> NDArray[np.float64]:
+        """Project points in this camera's optical frame (N, 3) to distorted pixels (N, 2)."""
+        p = np.asarray(p_cam, dtype=float).reshape(-1, 3)
+        uv, _ = cv2.projectPoints(p, np.zeros(3), np.zeros(3), self.K, self.D)
+        return uv.reshape(-1, 2)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"K": self.K.tolist(), "D": self.D.tolist(), "image_size": list(self.image_size)}
+
+
+@dataclass(frozen=True)
+class Rectification:
+    """Output of ``cv2.stereoRectify`` for a rig."""
+
+    R1: NDArray[np.float64]
+    R2: NDArray[np.float64]
+    P1: NDArray[np.float64]
+    P2: NDArray[np.float64]
+    Q: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class StereoRig:
+    """Two cameras and the right camera's pose relative to the left (``x_r = R x_l + T``)."""
+
+    left: Camera
+    right: Camera
+    R: NDArray[np.float64]
+    T: NDArray[np.float64]
+    extra: dict[str, Any] = field(default_factory=dict, compare=False)
+
+    @property
+    def T_right_left(self) -> NDArray[np.float64]:
+        """Pose of the left camera frame in the right camera frame (4, 4)."""
+        return make_T(self.R, self.T)
+
+    @property
+    def baseline(self) -> float:
+        """Distance between the two optical centres (m)."""
+        return float(np.linalg.norm(self.T))
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return self.left.image_size
+
+    def rectification(self, alpha: float = 0.0) -> Rectification:
+        """Rectifying rotations and projections (``cv2.stereoRectify``, zero-disparity)."""
+        R1, R2, P1, P2, Q, _, _ = cv2.stereoRectify(
+            self.left.K, self.left.D, self.right.K, self.right.D, self.left.image_size,
+            self.R, self.T.reshape(3, 1), flags=cv2.CALIB_ZERO_DISPARITY, alpha=alpha,
+        )
+        return Rectification(R1, R2, P1, P2, Q)
+
+    def essential(self) -> NDArray[np.float64]:
+        t = self.T.reshape(3)
+        tx = np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
+        return tx @ self.R
+
+    def fundamental(self) -> NDArray[np.float64]:
+        F = np.linalg.inv(self.right.K).T @ self.essential() @ np.linalg.inv(self.left.K)
+        return F / F[2, 2] if abs(F[2, 2]) > 1e-15 else F
+
+    def project(self, p_cam: ArrayLike) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Project points in the left camera frame (N, 3) to left and right pixels (N, 2) each."""
+        p = np.asarray(p_cam, dtype=float).reshape(-1, 3)
+        return self.left.project(p), self.right.project(p @ self.R.T + self.T.reshape(3))
+
+
+def write_stereo_yaml(path: str | Path, rig: StereoRig, extra: dict[str, Any] | None = None) -> Path:
+    """Write a rig as OpenCV FileStorage YAML (readable by ``cv2.FileStorage`` in any language).
+
+    Nodes: ``image_size, K1, D1, K2, D2, R, T, E, F, R1, R2, P1, P2, Q``, then every entry of
+    ``extra`` (numbers, strings, arrays, or lists/dicts of those). Written atomically.
+    """
+    from pickplace.io import atomic_write_bytes
+
+    path = Path(path)
+    rect = rig.rectification()
+    tmp = path.parent / f".{path.name}.fs.tmp.yaml"
+    path.parent.mkdir(parents=True, exist_ok=True)
+    fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
+    try:
+        fs.write("image_size", np.array(rig.image_size, dtype=np.int32).reshape(1, 2))
+        for name, val in (("K1", rig.left.K), ("D1", rig.left.D.reshape(1, -1)), ("K2", rig.right.K),
+                          ("D2", rig.right.D.reshape(1, -1)), ("R", rig.R), ("T", rig.T.reshape(3, 1)),
+                          ("E", rig.essential()), ("F", rig.fundamental()), ("R1", rect.R1),
+                          ("R2", rect.R2), ("P1", rect.P1), ("P2", rect.P2), ("Q", rect.Q)):
+            fs.write(name, np.asarray(val, dtype=np.float64))
+        for k, v in (extra or {}).items():
+            _fs_write(fs, k, v)
+    finally:
+        fs.release()
+    data = tmp.read_bytes()
+    tmp.unlink()
+    return atomic_write_bytes(path, data)
+
+
+def _fs_write(fs: cv2.FileStorage, key: str, v: Any) -> None:
+    if isinstance(v, np.ndarray):
+        fs.write(key, v.astype(np.float64) if v.dtype.kind == "f" else v)
+    elif isinstance(v, bool):
+        fs.write(key, int(v))
+    elif isinstance(v, int | float | str):
+        fs.write(key, v)
+    elif isinstance(v, dict):
+        fs.startWriteStruct(key, cv2.FILE_NODE_MAP)
+        for k2, v2 in v.items():
+            _fs_write(fs, str(k2), v2)
+        fs.endWriteStruct()
+    elif isinstance(v, list | tuple):
+        if v and all(isinstance(x, int | float) and not isinstance(x, bool) for x in v):
+            fs.write(key, np.asarray(v, dtype=np.float64).reshape(1, -1))
+        else:
+            fs.startWriteStruct(key, cv2.FILE_NODE_SEQ)
+            for x in v:
+                _fs_write(fs, "", x)
+            fs.endWriteStruct()
+    elif v is None:
+        fs.write(key, "null")
+    else:
+        fs.write(key, str(v))
+
+
+def _fs_read(node: cv2.FileNode) -> Any:
+    if node.isMap():
+        return {k: _fs_read(node.getNode(k)) for k in node.keys()}
+    if node.isSeq():
+        return [_fs_read(node.at(i)) for i in range(node.size())]
+    if node.isString():
+        return node.string()
+    if node.isInt():
+        return int(node.real())
+    if node.isReal():
+        return node.real()
+    m = node.mat()
+    return m
+
+
+def read_stereo_yaml(path: str | Path) -> StereoRig:
+    """Read ``stereo.yaml`` written by :func:`write_stereo_yaml` (or any FileStorage file with
+    ``image_size, K1, D1, K2, D2, R, T``). Other nodes are returned in ``rig.extra``.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: stereo file not found (run 'pickplace calibrate stereo' first)")
+    try:
+        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
+    except cv2.error as e:
+        raise InputError(f"{path}: not an OpenCV FileStorage file: {e.err}") from None
+    try:
+        if not fs.isOpened():
+            raise InputError(f"{path}: cannot open as OpenCV FileStorage YAML")
+        need = ["image_size", "K1", "D1", "K2", "D2", "R", "T"]
+        vals = {}
+        for n in need:
+            node = fs.getNode(n)
+            if node.empty():
+                raise InputError(f"{path}: missing node '{n}' (a stereo file needs {', '.join(need)})")
+            vals[n] = node.mat()
+            if vals[n] is None:
+                raise InputError(f"{path}: node '{n}' is not a matrix")
+        extra = {}
+        root = fs.root()
+        for k in root.keys():
+            if k not in need:
+                extra[k] = _fs_read(root.getNode(k))
+    finally:
+        fs.release()
+    size = tuple(int(x) for x in np.asarray(vals["image_size"]).reshape(-1)[:2])
+    left = Camera(vals["K1"].astype(float).reshape(3, 3), _d5(vals["D1"]), size)
+    right = Camera(vals["K2"].astype(float).reshape(3, 3), _d5(vals["D2"]), size)
+    return StereoRig(left, right, vals["R"].astype(float).reshape(3, 3),
+                     vals["T"].astype(float).reshape(3), extra)
+
+
+def _d5(d: NDArray) -> NDArray[np.float64]:
+    d = np.asarray(d, dtype=float).reshape(-1)
+    out = np.zeros(max(5, d.size))
+    out[: d.size] = d
+    return out[:5] if d.size <= 5 else out

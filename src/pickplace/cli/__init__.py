@@ -1,0 +1,73 @@
+"""The ``pickplace`` command line: a thin shell over the library.
+
+Each module in this package named ``cmd_*.py`` defines ``register(sub)`` that adds its verbs to the
+top-level subparsers (shared groups such as ``calibrate`` through :func:`group`). A verb's handler
+reads files, calls library functions and writes files; algorithm code lives in the library.
+
+Exit status: 0 success, 1 a check ran and failed, 2 bad input (one line on stderr, no traceback).
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import pkgutil
+import sys
+from collections.abc import Sequence
+
+from pickplace import __version__
+from pickplace.errors import CheckFailed, InputError, PickplaceError
+
+__all__ = ["main", "build_parser"]
+
+
+def build_parser() -> argparse.ArgumentParser:
+    parser = argparse.ArgumentParser(
+        prog="pickplace",
+        description="Stereo camera + robot arm cell toolkit: calibrate, detect, plan, benchmark.",
+    )
+    parser.add_argument("--version", action="version", version=f"pickplace {__version__}")
+    sub = parser.add_subparsers(dest="command", metavar="<command>")
+    mods = []
+    for info in pkgutil.iter_modules(__path__):
+        if info.name.startswith("cmd_"):
+            mods.append(importlib.import_module(f"{__name__}.{info.name}"))
+    for m in sorted(mods, key=lambda m: getattr(m, "ORDER", 50)):
+        m.register(sub)
+    return parser
+
+
+class _ArgumentParserError(Exception):
+    pass
+
+
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``pickplace`` console script."""
+    parser = build_parser()
+    args = parser.parse_args(argv)
+    func = getattr(args, "func", None)
+    if func is None:
+        # a group without its verb: show that group's help
+        (getattr(args, "_group_parser", None) or parser).print_help()
+        return 2
+    try:
+        rc = func(args)
+    except CheckFailed as e:
+        print(f"pickplace: check failed: {e}", file=sys.stderr)
+        return 1
+    except InputError as e:
+        print(f"pickplace: error: {e}", file=sys.stderr)
+        return 2
+    except PickplaceError as e:
+        print(f"pickplace: error: {e}", file=sys.stderr)
+        return 2
+    except BrokenPipeError:  # output piped into head & co.
+        return 0
+    except KeyboardInterrupt:
+        print("pickplace: interrupted", file=sys.stderr)
+        return 130
+    return int(rc or 0)
+
+
+if __name__ == "__main__":  # pragma: no cover
+    sys.exit(main())

@@ -1,0 +1,57 @@
+"""Shared pieces of the CLI: verb groups, common options, parsing helpers for flags."""
+
+from __future__ import annotations
+
+import argparse
+
+import numpy as np
+
+from pickplace.errors import InputError
+
+__all__ = ["group", "add_workcell_arg", "parse_floats", "parse_board"]
+
+_GROUPS: dict[tuple[int, str], argparse._SubParsersAction] = {}
+
+
+def group(sub: argparse._SubParsersAction, name: str, help: str) -> argparse._SubParsersAction:
+    """The subparsers of a verb group (``calibrate``, ``simulate`` ...), created on first use.
+
+    Several ``cmd_*`` modules add verbs to the same group through this.
+    """
+    key = (id(sub), name)
+    if key not in _GROUPS:
+        p = sub.add_parser(name, help=help, description=help)
+        p.set_defaults(_group_parser=p)
+        _GROUPS[key] = p.add_subparsers(dest=f"{name}_command", metavar="<verb>")
+    return _GROUPS[key]
+
+
+def add_workcell_arg(p: argparse.ArgumentParser, required: bool = False) -> None:
+    p.add_argument("--workcell", "-w", default=None, required=required,
+                   help="workcell YAML path or shipped name (default: ur5_table)")
+
+
+def parse_floats(text: str, what: str, n: int | None = None) -> np.ndarray:
+    """Parse ``"1 2 3"`` or ``"1,2,3"`` into floats, with a one-line error naming the flag."""
+    try:
+        vals = np.array([float(t) for t in text.replace(",", " ").split()], dtype=float)
+    except ValueError:
+        raise InputError(f"{what}: expected numbers, got '{text}'") from None
+    if n is not None and vals.size != n:
+        raise InputError(f"{what}: expected {n} numbers, got {vals.size} in '{text}'")
+    return vals
+
+
+def parse_board(text: str) -> tuple[int, int] | None:
+    """``9x6`` -> (9, 6) inner corners (cols, rows); ``auto`` -> None."""
+    if text.strip().lower() == "auto":
+        return None
+    try:
+        c, r = (int(v) for v in text.lower().split("x"))
+    except ValueError:
+        raise InputError(
+            f"--board: expected COLSxROWS of inner corners (e.g. 9x6) or 'auto', got '{text}'"
+        ) from None
+    if c < 3 or r < 3:
+        raise InputError(f"--board {text}: a chessboard needs at least 3x3 inner corners")
+    return c, r
