@@ -1,0 +1,1 @@
+"""Calibration: chessboard detection, stereo calibration, triangulation, capture sessions, hand-eye."""

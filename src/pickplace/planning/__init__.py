@@ -1,0 +1,1 @@
+"""Motion planning: OMPL setup, collision and motion validation, PRM roadmaps, pick-and-place tasks."""

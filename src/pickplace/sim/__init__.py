@@ -1,0 +1,1 @@
+"""Simulator: synthetic stereo images of a workcell with exact ground truth."""

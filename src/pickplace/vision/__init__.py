@@ -1,0 +1,1 @@
+"""Vision: colour segmentation, ORB + FLANN-LSH features, object pose detection from a stereo pair."""
