@@ -1,0 +1,26 @@
+"""Inverse kinematics: a numerical solver for any serial arm and the analytical one of lab6r.
+
+``numerical``: damped least squares / Levenberg–Marquardt on the Pinocchio model (:func:`solve_ik`,
+:func:`solve_ik_all`). ``lab6r``: closed-form solution branches of the 6R arm of ``robots/lab6r``
+(:func:`ik_lab6r`), the cross-check of the numerical solver.
+"""
+
+from pickplace.ik.numerical import (
+    IK_REASONS,
+    IKOptions,
+    IKResult,
+    pose_errors,
+    reach_bound,
+    solve_ik,
+    solve_ik_all,
+)
+
+__all__ = [
+    "IKOptions",
+    "IKResult",
+    "IK_REASONS",
+    "solve_ik",
+    "solve_ik_all",
+    "reach_bound",
+    "pose_errors",
+]
