@@ -1,0 +1,86 @@
+"""Running benchmark tasks in parallel processes, with seeds that do not depend on the job count.
+
+Each task carries its own seed, derived from ``(seed, task index)`` by :func:`task_seed`, and each
+worker process builds its own planning context once (:func:`map_tasks`'s ``init``), so a run gives
+the same task results with ``--jobs 1`` and ``--jobs N`` wherever the planner itself is deterministic
+for a fixed seed (timing-limited planners are not: a PRM built for a fixed time gets more milestones on
+an idle machine).
+"""
+
+from __future__ import annotations
+
+import multiprocessing as mp
+import sys
+from collections.abc import Callable, Sequence
+from typing import Any
+
+import numpy as np
+
+__all__ = ["task_seed", "map_tasks", "worker_state"]
+
+_STATE: dict[str, Any] = {}
+
+
+def task_seed(seed: int, *index: int) -> int:
+    """A 31-bit, non-zero seed for task ``index`` of a benchmark seeded with ``seed``.
+
+    OMPL's seed must be a non-zero unsigned 32-bit value; numpy's ``SeedSequence`` mixes the entropy
+    so that neighbouring indices give unrelated streams.
+    """
+    s = int(np.random.SeedSequence([int(seed), *map(int, index)]).generate_state(1, np.uint32)[0])
+    return (s & 0x7FFFFFFF) or 1
+
+
+def worker_state() -> dict[str, Any]:
+    """The per-process state that ``init`` filled (e.g. a loaded workcell)."""
+    return _STATE
+
+
+def _init(init: Callable[..., dict[str, Any]] | None, args: tuple) -> None:
+    _STATE.clear()
+    if init is not None:
+        _STATE.update(init(*args))
+
+
+def _call(payload: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:
+    fn, i, task = payload
+    return i, fn(task)
+
+
+def map_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], jobs: int = 1,
+              init: Callable[..., dict[str, Any]] | None = None, init_args: tuple = (),
+              desc: str = "bench", progress: bool | None = None) -> list[Any]:
+    """``[fn(t) for t in tasks]``, in ``jobs`` processes, results in task order.
+
+    Parameters
+    ----------
+    fn : callable
+        A module-level function (it is pickled by reference); it reads what ``init`` built through
+        :func:`worker_state`.
+    init : callable, optional
+        Builds the per-process state (returns a dict); run once per worker (once in-process for
+        ``jobs == 1``), so heavy objects (Pinocchio models, OMPL spaces) are never pickled.
+    progress : bool or None
+        A tqdm progress bar on stderr; ``None`` shows it only on a terminal, after 2 s.
+    """
+    from tqdm import tqdm
+
+    bar = tqdm(total=len(tasks), desc=desc, file=sys.stderr, delay=2.0, unit="task",
+               disable=(None if progress is None else not progress), leave=False)
+    out: list[Any] = [None] * len(tasks)
+    try:
+        if jobs <= 1 or len(tasks) <= 1:
+            _init(init, init_args)
+            for i, t in enumerate(tasks):
+                out[i] = fn(t)
+                bar.update(1)
+        else:
+            # spawn, not fork: OMPL and Pinocchio hold threads and native state that fork may not copy
+            ctx = mp.get_context("spawn")
+            with ctx.Pool(min(jobs, len(tasks)), initializer=_init, initargs=(init, init_args)) as pool:
+                for i, r in pool.imap_unordered(_call, [(fn, i, t) for i, t in enumerate(tasks)]):
+                    out[i] = r
+                    bar.update(1)
+    finally:
+        bar.close()
+    return out
