@@ -1,0 +1,360 @@
+"""Chessboard detection: ``findChessboardCornersSB`` first, the classic detector + ``cornerSubPix`` second.
+
+Corners come back as ``(N, 2)`` float64 pixel arrays in OpenCV's row-major order (``N = cols * rows``,
+corner ``k = r * cols + c``), matching :func:`board_points` (board frame: origin at the first inner
+corner, x along the columns, y along the rows, z into the board).
+
+Two traps handled here:
+
+- ``findChessboardCornersSB`` given a pattern *smaller* than the printed board "succeeds" on a sub-grid.
+  With ``DetectOptions(check_larger=True)`` the detection also runs the detector with
+  ``CALIB_CB_LARGER`` and records the bigger grid it sees in ``BoardDetection.larger_pattern``.
+- A board whose inner-corner counts have the same parity (e.g. 8x6 or 9x7) looks the same after a
+  180-degree turn, so the left and right detection of one pair can start at opposite corners.
+  :func:`consistent_pair_order` re-orders the right detection to agree with the left one.
+"""
+
+from __future__ import annotations
+
+from collections import Counter
+from collections.abc import Iterable
+from dataclasses import dataclass, replace
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pickplace.errors import InputError
+
+__all__ = [
+    "BoardDetection",
+    "DetectOptions",
+    "detect_board",
+    "board_points",
+    "board_symmetric",
+    "grid_orders",
+    "consistent_pair_order",
+    "find_board_pattern",
+    "load_gray",
+    "draw_detection",
+]
+
+_SB_FLAGS = cv2.CALIB_CB_NORMALIZE_IMAGE | cv2.CALIB_CB_EXHAUSTIVE | cv2.CALIB_CB_ACCURACY
+_CLASSIC_FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
+
+
+@dataclass(frozen=True)
+class DetectOptions:
+    """Options of :func:`detect_board`.
+
+    Attributes
+    ----------
+    use_sb, use_classic : bool
+        Which detectors to try (SB first).
+    sb_flags, classic_flags : int
+        OpenCV flags of each detector.
+    subpix_criteria : tuple
+        Termination criterion of ``cornerSubPix`` after the classic detector.
+    subpix_window : int or None
+        Half-size of the ``cornerSubPix`` window; None picks 0.4 x the smallest corner spacing,
+        clipped to [2, 11]. OpenCV's C++ sample uses 11, which on the 640x480 sample images (squares
+        of 20-30 px) reaches the neighbouring corners: mono RMS 0.41 / 0.46 px against 0.18 / 0.25 px
+        with the adaptive window (measured, both with calibrateCamera on the 13 pairs).
+    check_larger : bool
+        Also look for a grid larger than ``pattern`` (costs one more SB run) and record it in
+        ``BoardDetection.larger_pattern``: the sign of a wrong, too small ``--board``.
+    canonical : bool
+        For boards without the 180-degree symmetry, turn the corner order so that the first inner
+        square (between corners 0, 1, cols, cols+1) is the *white* one: SB's order on OpenCV's boards.
+        The classic detector gives the opposite order (measured on all 26 OpenCV sample images), so
+        without this a pair where only one image falls back to it would be 180 degrees inconsistent.
+    """
+
+    use_sb: bool = True
+    use_classic: bool = True
+    sb_flags: int = _SB_FLAGS
+    classic_flags: int = _CLASSIC_FLAGS
+    subpix_criteria: tuple[int, int, float] = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 40, 1e-3)
+    subpix_window: int | None = None
+    check_larger: bool = False
+    canonical: bool = True
+
+
+@dataclass(frozen=True)
+class BoardDetection:
+    """Chessboard corners found in one image.
+
+    Attributes
+    ----------
+    corners : ndarray, shape (N, 2), float64
+        Pixel positions, OpenCV row-major order (``N = cols * rows``).
+    pattern : tuple of int
+        ``(cols, rows)`` inner corners.
+    method : str
+        ``"sb"`` or ``"classic"``.
+    larger_pattern : tuple of int or None
+        A grid larger than ``pattern`` seen in the same image (only with ``check_larger``).
+    """
+
+    corners: NDArray[np.float64]
+    pattern: tuple[int, int]
+    method: str
+    larger_pattern: tuple[int, int] | None = None
+
+    def grid(self) -> NDArray[np.float64]:
+        """Corners as ``(rows, cols, 2)``."""
+        cols, rows = self.pattern
+        return self.corners.reshape(rows, cols, 2)
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"corners": self.corners.tolist(), "pattern": list(self.pattern), "method": self.method,
+                "larger_pattern": None if self.larger_pattern is None else list(self.larger_pattern)}
+
+
+def load_gray(image: str | Path | NDArray) -> NDArray[np.uint8]:
+    """An image path or array as a single-channel uint8 array."""
+    if isinstance(image, str | Path):
+        im = cv2.imread(str(image), cv2.IMREAD_GRAYSCALE)
+        if im is None:
+            raise InputError(f"{image}: cannot read as an image")
+        return im
+    im = np.asarray(image)
+    if im.ndim == 3:
+        im = cv2.cvtColor(im, cv2.COLOR_BGRA2GRAY if im.shape[2] == 4 else cv2.COLOR_BGR2GRAY)
+    if im.dtype != np.uint8:
+        im = cv2.normalize(im, None, 0, 255, cv2.NORM_MINMAX).astype(np.uint8)
+    return im
+
+
+def board_points(pattern: tuple[int, int], square: float) -> NDArray[np.float64]:
+    """Inner-corner positions in the board frame.
+
+    Parameters
+    ----------
+    pattern : tuple of int
+        ``(cols, rows)`` inner corners.
+    square : float
+        Square size (m, or any unit).
+
+    Returns
+    -------
+    ndarray, shape (cols * rows, 3)
+        Row-major (``k = r * cols + c``), ``z = 0``.
+    """
+    cols, rows = pattern
+    j, i = np.mgrid[0:rows, 0:cols]
+    return np.column_stack([i.ravel() * square, j.ravel() * square, np.zeros(i.size)]).astype(np.float64)
+
+
+def board_symmetric(pattern: tuple[int, int]) -> bool:
+    """True when the board looks the same after a 180-degree turn (inner-corner counts of one parity)."""
+    cols, rows = pattern
+    return (cols + rows) % 2 == 0
+
+
+def _subpix_window(corners: NDArray[np.float64], pattern: tuple[int, int]) -> int:
+    cols, rows = pattern
+    g = corners.reshape(rows, cols, 2)
+    d = [np.linalg.norm(np.diff(g, axis=1), axis=2).ravel(),
+         np.linalg.norm(np.diff(g, axis=0), axis=2).ravel()]
+    spacing = float(np.min(np.concatenate(d))) if cols * rows > 1 else 20.0
+    return int(np.clip(spacing * 0.4, 2, 11))
+
+
+def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
+                 options: DetectOptions | None = None) -> BoardDetection | None:
+    """Find a chessboard's inner corners.
+
+    Parameters
+    ----------
+    image : path or ndarray
+        Gray or BGR image.
+    pattern : tuple of int or None
+        ``(cols, rows)`` inner corners; ``None`` finds the biggest grid in the image (SB detector with
+        ``CALIB_CB_LARGER``; the grid comes back as ``(max, min)`` when it can be transposed).
+    options : DetectOptions, optional
+
+    Returns
+    -------
+    BoardDetection or None
+        None when no detector finds the board.
+    """
+    opt = options or DetectOptions()
+    gray = load_gray(image)
+    if pattern is None:
+        return _detect_auto(gray, opt)
+    pattern = (int(pattern[0]), int(pattern[1]))
+    det: BoardDetection | None = None
+    if opt.use_sb:
+        ok, c = cv2.findChessboardCornersSB(gray, pattern, flags=opt.sb_flags)
+        if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
+            det = BoardDetection(np.asarray(c, dtype=np.float64).reshape(-1, 2), pattern, "sb")
+    if det is None and opt.use_classic:
+        ok, c = cv2.findChessboardCorners(gray, pattern, flags=opt.classic_flags)
+        if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
+            c = np.asarray(c, dtype=np.float32).reshape(-1, 1, 2)
+            w = opt.subpix_window or _subpix_window(c.reshape(-1, 2).astype(np.float64), pattern)
+            c = cv2.cornerSubPix(gray, c, (w, w), (-1, -1), opt.subpix_criteria)
+            det = BoardDetection(np.asarray(c, dtype=np.float64).reshape(-1, 2), pattern, "classic")
+    if det is not None and opt.canonical and not board_symmetric(pattern):
+        det = _canonical_order(gray, det)
+    if det is not None and opt.check_larger:
+        big = _largest_grid(gray, (3, 3), opt.sb_flags)
+        if big is not None and big[0] * big[1] > pattern[0] * pattern[1]:
+            det = replace(det, larger_pattern=big)
+    return det
+
+
+def _square_brightness(gray: NDArray[np.uint8], g: NDArray[np.float64], r: int, c: int) -> float:
+    """Mean gray level near the centre of the square between corners (r, c) and (r+1, c+1)."""
+    quad = g[r:r + 2, c:c + 2].reshape(-1, 2)
+    centre = quad.mean(axis=0)
+    half = max(1.0, 0.25 * float(np.min(np.linalg.norm(quad - centre, axis=1))))
+    size = (int(2 * half) | 1, int(2 * half) | 1)
+    patch = cv2.getRectSubPix(gray, size, (float(centre[0]), float(centre[1])))
+    return float(np.mean(patch))
+
+
+def _canonical_order(gray: NDArray[np.uint8], det: BoardDetection) -> BoardDetection:
+    cols, rows = det.pattern
+    if cols < 3 or rows < 2:
+        return det
+    g = det.grid()
+    first = _square_brightness(gray, g, 0, 0)
+    nxt = _square_brightness(gray, g, 0, 1)
+    if first >= nxt:
+        return det
+    return replace(det, corners=det.corners[::-1].copy())
+
+
+def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -> tuple[int, int] | None:
+    """``(cols, rows)`` of the grid found by SB with ``CALIB_CB_LARGER`` (meta is rows x cols)."""
+    try:
+        ok, c, meta = cv2.findChessboardCornersSBWithMeta(gray, start, flags=flags | cv2.CALIB_CB_LARGER)
+    except cv2.error:
+        return None
+    if not ok or c is None or meta is None:
+        return None
+    rows, cols = meta.shape[:2]
+    return int(cols), int(rows)
+
+
+def _detect_auto(gray: NDArray[np.uint8], opt: DetectOptions) -> BoardDetection | None:
+    big = _largest_grid(gray, (3, 3), opt.sb_flags)
+    if big is None:
+        return None
+    pat = (max(big), min(big))
+    det = detect_board(gray, pat, replace(opt, check_larger=False))
+    return det
+
+
+def find_board_pattern(images: Iterable[str | Path | NDArray], min_fraction: float = 0.3,
+                       options: DetectOptions | None = None) -> tuple[int, int]:
+    """The inner-corner grid ``(cols, rows)`` (``cols >= rows``) of the board shown in a set of images.
+
+    Each image's biggest grid is found with ``CALIB_CB_LARGER``; partial views give smaller grids, so
+    the answer is the biggest grid seen in at least ``min_fraction`` of the images where a grid was seen
+    (falling back to the most frequent one).
+
+    Raises
+    ------
+    InputError
+        When no chessboard is found in any image.
+    """
+    opt = options or DetectOptions()
+    seen: Counter[tuple[int, int]] = Counter()
+    n = 0
+    for im in images:
+        n += 1
+        big = _largest_grid(load_gray(im), (3, 3), opt.sb_flags)
+        if big is not None:
+            seen[(max(big), min(big))] += 1
+    if not seen:
+        raise InputError(f"--board auto: no chessboard found in any of {n} images — "
+                         "check the images or give --board COLSxROWS")
+    total = sum(seen.values())
+    frequent = [p for p, k in seen.items() if k >= min_fraction * total]
+    if frequent:
+        return max(frequent, key=lambda p: (p[0] * p[1], seen[p]))
+    return seen.most_common(1)[0][0]
+
+
+def grid_orders(pattern: tuple[int, int]) -> list[NDArray[np.intp]]:
+    """Index permutations of a grid's corners that map the board onto itself (identity first).
+
+    A non-square grid has 4 (identity, 180-degree turn, two mirrors); a square one 8 (the mirrors and
+    transposes a detector may produce for it). Each entry ``p`` reorders corners as ``corners[p]``.
+    """
+    cols, rows = pattern
+    idx = np.arange(cols * rows).reshape(rows, cols)
+    cands = [idx, idx[::-1, ::-1], idx[:, ::-1], idx[::-1, :]]
+    if cols == rows:
+        t = idx.T
+        cands += [t, t[::-1, ::-1], t[:, ::-1], t[::-1, :]]
+    return [c.ravel().copy() for c in cands]
+
+
+def _grid_axes(corners: NDArray[np.float64], pattern: tuple[int, int]) -> tuple[NDArray, NDArray]:
+    cols, rows = pattern
+    g = corners.reshape(rows, cols, 2)
+    ax_c = np.mean(np.diff(g, axis=1).reshape(-1, 2), axis=0)
+    ax_r = np.mean(np.diff(g, axis=0).reshape(-1, 2), axis=0)
+    return ax_c / (np.linalg.norm(ax_c) + 1e-12), ax_r / (np.linalg.norm(ax_r) + 1e-12)
+
+
+def consistent_pair_order(det_left: BoardDetection, det_right: BoardDetection,
+                          F: ArrayLike | None = None) -> BoardDetection:
+    """Re-order the right detection so its corner ``k`` is the same board corner as the left one's.
+
+    Parameters
+    ----------
+    det_left, det_right : BoardDetection
+        Detections of one board in the left and right image of a pair (same pattern).
+    F : array-like, shape (3, 3), optional
+        Fundamental matrix (``x_r^T F x_l = 0``, raw pixels are fine for this test). When given, the
+        order with the smallest mean point-to-epipolar-line distance wins; without it, the order whose
+        grid axes (column and row directions in the image) agree best with the left image's wins,
+        which holds for any rig whose cameras are turned less than 90 degrees against each other
+        about their optical axes (with ``F``, orders whose axes point backwards are excluded too).
+
+    Returns
+    -------
+    BoardDetection
+        ``det_right`` itself, or a re-ordered copy.
+    """
+    if det_left.pattern != det_right.pattern:
+        raise ValueError(f"patterns differ: {det_left.pattern} vs {det_right.pattern}")
+    orders = grid_orders(det_left.pattern)
+    ul = det_left.corners
+    al = _grid_axes(ul, det_left.pattern)
+    agree = []
+    for p in orders:
+        ar = _grid_axes(det_right.corners[p], det_right.pattern)
+        agree.append(float(al[0] @ ar[0] + al[1] @ ar[1]))
+    best = int(np.argmax(agree))
+    if F is not None:
+        # a mirror of the grid along the epipolar direction keeps every corner on its epipolar line,
+        # so the epipolar test only chooses among orders whose axes do not point backwards
+        F = np.asarray(F, dtype=float).reshape(3, 3)
+        lines = np.column_stack([ul, np.ones(len(ul))]) @ F.T  # epipolar lines in the right image
+        norm = np.linalg.norm(lines[:, :2], axis=1) + 1e-12
+        allowed = [i for i, a in enumerate(agree) if a > 0.0] or list(range(len(orders)))
+        dist = {}
+        for i in allowed:
+            ur = det_right.corners[orders[i]]
+            dist[i] = float(np.mean(np.abs(np.sum(lines[:, :2] * ur, axis=1) + lines[:, 2]) / norm))
+        best = min(dist, key=dist.get)
+    if best == 0:
+        return det_right
+    return replace(det_right, corners=det_right.corners[orders[best]].copy())
+
+
+def draw_detection(image: NDArray, det: BoardDetection | None, found: bool = True) -> NDArray[np.uint8]:
+    """A BGR copy of ``image`` with the detected corners drawn (OpenCV's coloured grid)."""
+    im = np.asarray(image)
+    out = cv2.cvtColor(im, cv2.COLOR_GRAY2BGR) if im.ndim == 2 else im.copy()
+    if det is not None:
+        cv2.drawChessboardCorners(out, det.pattern, det.corners.astype(np.float32).reshape(-1, 1, 2), found)
+    return out
