@@ -1,0 +1,795 @@
+"""Eye-to-hand calibration: ``T_base_cam`` (and the board mount ``T_tool_board``) from paired samples.
+
+Each sample is one stereo pair of the chessboard on the robot's tool plus the robot's joints. The
+estimation runs in stages:
+
+1. Per sample: board corners in both images, triangulated in the left camera frame; FK gives
+   ``T_base_tool``; with the mount ``T_tool_board`` the corners are known in the base frame.
+2. Closed-form start: SVD registration (Kabsch, no scale) of all corners of all samples (known mount),
+   or ``AX = ZB`` (OpenCV ``calibrateRobotWorldHandEye``, Shah) from the per-sample board poses when
+   the mount is unknown.
+3. Robustness: RANSAC over samples (minimal sets of samples), then rejection by residual against a
+   MAD-based threshold; each rejected sample is named with its reason.
+4. Refinement (always): ``scipy.optimize.least_squares`` of ``T_base_cam`` (and ``T_tool_board`` when
+   estimated) minimising the reprojection error of the board corners in BOTH images. Triangulated
+   points have anisotropic (depth) errors, so the registration alone is an order of magnitude less
+   accurate than this refinement.
+5. Validation: per-sample residuals (mm and px), RMS, leave-one-out prediction errors and the predicted
+   uncertainty of ``T_base_cam`` from the Jacobian at the solution (``sigma^2 (J^T J)^-1``).
+6. Comparison with OpenCV's ``calibrateHandEye`` (eye-to-hand adaptation) and
+   ``calibrateRobotWorldHandEye`` on the same samples (per-sample ``T_cam_board`` from ``solvePnP``).
+
+Parametrisation of the refinement: ``R = exp([dr]) R0`` (rotation vector applied in the base frame for
+``T_base_cam``, in the tool frame for ``T_tool_board``) and ``t = t0 + dt``; the covariance of
+``dt`` is therefore directly that of the camera position in the base frame.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from scipy.optimize import least_squares
+
+from pickplace.camera import StereoRig
+from pickplace.errors import InputError
+from pickplace.geometry import invert, make_T, rigid_register, rotation_error_deg, rotvec_to_R
+
+__all__ = [
+    "HandEyeOptions",
+    "SampleObservation",
+    "HandEyeResult",
+    "calibrate_handeye",
+    "observations_from_session",
+    "read_handeye",
+    "HandEyeFile",
+    "board_poses_from_observations",
+    "OPENCV_METHODS",
+]
+
+#: OpenCV solvers compared in the report: name -> (function kind, method flag).
+OPENCV_METHODS: dict[str, tuple[str, int]] = {
+    "opencv_rwhe_shah": ("rwhe", cv2.CALIB_ROBOT_WORLD_HAND_EYE_SHAH),
+    "opencv_rwhe_li": ("rwhe", cv2.CALIB_ROBOT_WORLD_HAND_EYE_LI),
+    "opencv_he_tsai": ("he", cv2.CALIB_HAND_EYE_TSAI),
+    "opencv_he_park": ("he", cv2.CALIB_HAND_EYE_PARK),
+    "opencv_he_horaud": ("he", cv2.CALIB_HAND_EYE_HORAUD),
+    "opencv_he_andreff": ("he", cv2.CALIB_HAND_EYE_ANDREFF),
+    "opencv_he_daniilidis": ("he", cv2.CALIB_HAND_EYE_DANIILIDIS),
+}
+
+
+@dataclass(frozen=True)
+class HandEyeOptions:
+    """Settings of :func:`calibrate_handeye`.
+
+    Attributes
+    ----------
+    estimate_mount : bool
+        Estimate ``T_tool_board`` jointly (closed-form ``AX = ZB`` start, then refinement). When False
+        the mount is taken as known (from the workcell or the ``T_tool_board`` argument).
+    mount_prior_sigma_m, mount_prior_sigma_deg : float or None
+        With a known mount: refine the mount too, held to the given value by a Gaussian prior of these
+        standard deviations. None (default): the known mount is held fixed.
+    corner_sigma_px : float
+        Expected corner noise; only used to weigh the mount prior against the reprojection residuals.
+    ransac_iterations : int
+        Random minimal sets tried (all of them when there are fewer).
+    ransac_threshold_px : float
+        A sample is an inlier of a hypothesis when its RMS reprojection error is below this.
+    reject_k : float
+        After the fit a sample is rejected when its RMS reprojection error exceeds
+        ``max(reject_floor_px, median + reject_k * 1.4826 * MAD)`` of the used samples.
+    reject_floor_px : float
+        Never reject below this residual (px).
+    loss : str
+        ``least_squares`` loss of the refinement (``linear``, ``soft_l1``, ``huber``, ``cauchy``).
+    f_scale_px : float
+        Scale of a robust loss (px).
+    leave_one_out : bool
+        Compute leave-one-out prediction errors (one refit per used sample).
+    compare_opencv : bool
+        Also solve with OpenCV's hand-eye functions (see :data:`OPENCV_METHODS`).
+    min_samples : int
+        Fewest usable samples accepted (>= 3).
+    min_rotation_spread_deg : float
+        Samples whose tool rotations span less than this (largest pairwise angle; with an estimated
+        mount also the second rotation axis) are rejected as degenerate.
+    seed : int
+        Seed of the RANSAC sampling.
+    """
+
+    estimate_mount: bool = False
+    mount_prior_sigma_m: float | None = None
+    mount_prior_sigma_deg: float | None = None
+    corner_sigma_px: float = 0.2
+    ransac_iterations: int = 300
+    ransac_threshold_px: float = 8.0
+    reject_k: float = 6.0
+    reject_floor_px: float = 1.0
+    loss: str = "linear"
+    f_scale_px: float = 1.0
+    leave_one_out: bool = True
+    compare_opencv: bool = True
+    min_samples: int = 3
+    min_rotation_spread_deg: float = 10.0
+    seed: int = 0
+
+
+@dataclass(frozen=True)
+class SampleObservation:
+    """One sample: joints and the board corners found in both images.
+
+    Attributes
+    ----------
+    index : int
+        The sample's index in its session.
+    q : ndarray, shape (nq,)
+        Joint values (rad), robot model order.
+    uv_left, uv_right : ndarray, shape (N, 2), or None
+        Board corners (OpenCV row-major order, the same order in both images); None when not found.
+    problem : str or None
+        Why the sample cannot be used (e.g. ``"board not found in left image"``), None when usable.
+    """
+
+    index: int
+    q: NDArray[np.float64]
+    uv_left: NDArray[np.float64] | None
+    uv_right: NDArray[np.float64] | None
+    problem: str | None = None
+
+
+@dataclass(frozen=True)
+class HandEyeResult:
+    """Result of :func:`calibrate_handeye` (see the module docstring for the method).
+
+    Attributes
+    ----------
+    T_base_cam, T_tool_board : ndarray, shape (4, 4)
+        The left camera in the base frame; the board on the tool (estimated or as given).
+    method : str
+        Short description of the estimator that produced ``T_base_cam``.
+    mount_estimated : bool
+    used : tuple of int
+        Indices of the samples used in the final fit.
+    rejected : tuple of (int, str)
+        Rejected samples with their reasons.
+    samples : tuple of dict
+        Per sample: ``index, used, residual_mm, residual_px, loo_mm, loo_px`` (None where not computed).
+    stats : dict
+        Residual statistics (RMS / median / max in mm and px, leave-one-out RMS).
+    uncertainty : dict
+        Predicted 1-sigma of ``T_base_cam``: ``t_mm`` (x, y, z), ``rot_deg`` (about base x, y, z),
+        ``t_mm_norm`` and ``rot_deg_norm`` (root of the summed variances), and the same for the mount
+        when estimated.
+    alternatives : dict
+        Other estimators on the same samples (``svd_corners``, ``svd_centroids``, OpenCV methods): each
+        with ``T_base_cam``, ``T_tool_board``, ``rms_px``, ``rms_mm`` and the difference from this
+        result (``d_mm``, ``d_deg``).
+    inputs : dict
+        Input file hashes and provenance (filled in by the caller writing the file).
+    """
+
+    T_base_cam: NDArray[np.float64]
+    T_tool_board: NDArray[np.float64]
+    method: str
+    mount_estimated: bool
+    used: tuple[int, ...]
+    rejected: tuple[tuple[int, str], ...]
+    samples: tuple[dict[str, Any], ...]
+    stats: dict[str, Any]
+    uncertainty: dict[str, Any]
+    alternatives: dict[str, dict[str, Any]] = field(default_factory=dict)
+    inputs: dict[str, Any] = field(default_factory=dict)
+
+    def to_dict(self) -> dict[str, Any]:
+        def T(a: NDArray) -> list:
+            return [[float(round(v, 12)) for v in row] for row in np.asarray(a)]
+
+        alts = {}
+        for k, v in self.alternatives.items():
+            d = dict(v)
+            for key in ("T_base_cam", "T_tool_board"):
+                if d.get(key) is not None:
+                    d[key] = T(d[key])
+            alts[k] = d
+        return {
+            "T_base_cam": T(self.T_base_cam),
+            "T_tool_board": T(self.T_tool_board),
+            "method": self.method,
+            "mount_estimated": self.mount_estimated,
+            "samples_used": list(self.used),
+            "samples_rejected": [{"index": i, "reason": r} for i, r in self.rejected],
+            "residuals": self.stats,
+            "uncertainty": self.uncertainty,
+            "per_sample": [dict(s) for s in self.samples],
+            "alternatives": alts,
+            "inputs": self.inputs,
+        }
+
+    def with_inputs(self, inputs: dict[str, Any]) -> HandEyeResult:
+        """A copy with ``inputs`` (hashes, provenance) set."""
+        return dataclasses.replace(self, inputs=dict(inputs))
+
+    def write(self, path: str | Path) -> Path:
+        """Write ``handeye.yaml`` (plain YAML, atomically)."""
+        from pickplace.io import atomic_write_yaml
+
+        return atomic_write_yaml(path, self.to_dict())
+
+
+@dataclass(frozen=True)
+class HandEyeFile:
+    """What :func:`read_handeye` returns: the transforms and the rest of the file as a dict."""
+
+    T_base_cam: NDArray[np.float64]
+    T_tool_board: NDArray[np.float64] | None
+    data: dict[str, Any]
+
+
+def read_handeye(path: str | Path) -> HandEyeFile:
+    """Read ``handeye.yaml`` written by :meth:`HandEyeResult.write`.
+
+    Returns
+    -------
+    HandEyeFile
+        ``T_base_cam`` (4, 4), ``T_tool_board`` (4, 4) or None, and the whole file as ``data``.
+    """
+    from pickplace.io import read_yaml
+
+    path = Path(path)
+    d = read_yaml(path)
+    if not isinstance(d, dict) or "T_base_cam" not in d:
+        raise InputError(f"{path}: not a hand-eye file (no T_base_cam) — run 'pickplace calibrate handeye'")
+
+    def mat(key: str) -> NDArray[np.float64] | None:
+        if d.get(key) is None:
+            return None
+        try:
+            m = np.asarray(d[key], dtype=float).reshape(4, 4)
+        except (TypeError, ValueError):
+            raise InputError(f"{path}: {key} must be a 4x4 matrix (nested lists)") from None
+        R = m[:3, :3]
+        if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or abs(np.linalg.det(R) - 1) > 1e-6 or not (
+            np.allclose(m[3], [0, 0, 0, 1])
+        ):
+            raise InputError(f"{path}: {key} is not a rigid transform")
+        return m
+
+    T_base_cam = mat("T_base_cam")
+    assert T_base_cam is not None
+    return HandEyeFile(T_base_cam, mat("T_tool_board"), d)
+
+
+# ------------------------------------------------------------------------------------ observations
+def observations_from_session(session: Any, rig: StereoRig, pattern: tuple[int, int],
+                              joint_names: Sequence[str] | None = None) -> list[SampleObservation]:
+    """Detect the board in every sample of a capture session.
+
+    Parameters
+    ----------
+    session : CaptureSession or path
+        A session read by :func:`pickplace.calibration.session.read_session` (or its folder).
+    rig : StereoRig
+        Only its image size is checked here.
+    pattern : tuple of int
+        ``(cols, rows)`` inner corners.
+    joint_names : sequence of str, optional
+        The robot's joint order; the session's joints are reordered to it (InputError on a mismatch).
+
+    Returns
+    -------
+    list of SampleObservation
+    """
+    from pickplace.calibration.board import consistent_pair_order, detect_board
+    from pickplace.calibration.session import read_session
+
+    if isinstance(session, str | Path):
+        session = read_session(session)
+    perm = _joint_permutation(session, joint_names)
+    out = []
+    for s in session.samples:
+        q = np.asarray(s.q, dtype=float)[perm]
+        dets = []
+        problem = None
+        for side, p in (("left", s.left_path), ("right", s.right_path)):
+            img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
+            if img is None:
+                problem = problem or f"cannot read {side} image {p}"
+                dets.append(None)
+                continue
+            h, w = img.shape[:2]
+            if (w, h) != tuple(rig.image_size):
+                raise InputError(f"{p}: image is {w}x{h} but the stereo file is for "
+                                 f"{rig.image_size[0]}x{rig.image_size[1]} — use the stereo calibration "
+                                 "of this camera at this resolution")
+            det = detect_board(img, pattern)
+            if det is None:
+                problem = problem or f"board not found in {side} image"
+            dets.append(det)
+        uv: list[NDArray | None] = [None if dt is None else np.asarray(dt.corners, float).reshape(-1, 2)
+                                    for dt in dets]
+        if dets[0] is not None and dets[1] is not None:
+            # corner k must be the same board corner in both images
+            uv[1] = np.asarray(consistent_pair_order(dets[0], dets[1], rig.fundamental()).corners,
+                               float).reshape(-1, 2)
+        out.append(SampleObservation(int(s.index), q, uv[0], uv[1], problem))
+    return out
+
+
+def _joint_permutation(session: Any, joint_names: Sequence[str] | None) -> NDArray[np.int64]:
+    names = list(getattr(session, "joint_names", None) or [])
+    if joint_names is None or not names:
+        return np.arange(len(session.samples[0].q) if session.samples else 0)
+    missing = [n for n in joint_names if n not in names]
+    if missing or len(names) != len(joint_names):
+        where = getattr(session, "path", "session")
+        raise InputError(f"{where}: session joints {names} do not match the robot's {list(joint_names)} "
+                         "— pass the robot the session was recorded with (--robot)")
+    return np.array([names.index(n) for n in joint_names])
+
+
+# ------------------------------------------------------------------------------------ internals
+@dataclass
+class _Data:
+    index: NDArray[np.int64]           # (S,)
+    T_base_tool: NDArray[np.float64]   # (S, 4, 4)
+    uv_l: NDArray[np.float64]          # (S, N, 2)
+    uv_r: NDArray[np.float64]          # (S, N, 2)
+    P_cam: NDArray[np.float64]         # (S, N, 3) triangulated
+    obj: NDArray[np.float64]           # (N, 3)
+
+    def sub(self, m: NDArray) -> _Data:
+        return _Data(self.index[m], self.T_base_tool[m], self.uv_l[m], self.uv_r[m], self.P_cam[m], self.obj)
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+
+def _predict_cam(T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArray:
+    """Predicted corners in the camera frame (S, N, 3)."""
+    A = invert(T_base_cam)[None] @ d.T_base_tool @ T_tool_board[None]
+    return np.einsum("sij,nj->sni", A[:, :3, :3], d.obj) + A[:, None, :3, 3]
+
+
+def _project(rig: StereoRig, P: NDArray) -> tuple[NDArray, NDArray]:
+    shape = P.shape[:-1]
+    ul, ur = rig.project(P.reshape(-1, 3))
+    return ul.reshape(*shape, 2), ur.reshape(*shape, 2)
+
+
+def _per_sample_px(rig: StereoRig, T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArray:
+    """RMS reprojection error (px) per sample over both images (S,)."""
+    P = _predict_cam(T_base_cam, T_tool_board, d)
+    bad = P[..., 2] <= 1e-3
+    ul, ur = _project(rig, np.where(bad[..., None], np.array([0.0, 0.0, 1.0]), P))
+    e = np.concatenate([np.sum((ul - d.uv_l) ** 2, -1), np.sum((ur - d.uv_r) ** 2, -1)], 1)
+    e[np.concatenate([bad, bad], 1)] = 1e8
+    return np.sqrt(np.mean(e, 1))
+
+
+def _per_sample_mm(T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArray:
+    """RMS distance (mm) per sample of triangulated and predicted corners (S,)."""
+    P = _predict_cam(T_base_cam, T_tool_board, d)
+    return 1000.0 * np.sqrt(np.mean(np.sum((P - d.P_cam) ** 2, -1), 1))
+
+
+def board_poses_from_observations(d: _Data) -> NDArray[np.float64]:
+    """Per-sample ``T_cam_board`` (S, 4, 4) by registering the board model to the triangulated corners."""
+    return np.stack([rigid_register(d.obj, P) for P in d.P_cam])
+
+
+def _svd_known_mount(d: _Data, T_tool_board: NDArray, centroids: bool = False) -> NDArray:
+    """Plain SVD registration of triangulated corners (or their centroids) to their base positions."""
+    P_base = np.einsum("sij,nj->sni", (d.T_base_tool @ T_tool_board)[:, :3, :3], d.obj) + (
+        d.T_base_tool @ T_tool_board)[:, None, :3, 3]
+    if centroids:
+        return rigid_register(d.P_cam.mean(1), P_base.mean(1))
+    return rigid_register(d.P_cam.reshape(-1, 3), P_base.reshape(-1, 3))
+
+
+def _rwhe(T_cam_board: NDArray, T_base_tool: NDArray, method: int) -> tuple[NDArray, NDArray]:
+    """OpenCV ``calibrateRobotWorldHandEye`` adapted to eye-to-hand.
+
+    ``T_cam_board_i = T_cam_base T_base_tool_i T_tool_board`` is OpenCV's ``cTw = cTg gTb bTw`` with
+    OpenCV's world = our board, gripper = our base, base = our tool: pass ``T_cam_board`` as
+    world2cam and ``T_base_tool`` as base2gripper; base2world is then ``T_board_tool`` and
+    gripper2cam ``T_cam_base``.
+    """
+    Rw = [T[:3, :3] for T in T_cam_board]
+    tw = [T[:3, 3].reshape(3, 1) for T in T_cam_board]
+    Rb = [T[:3, :3] for T in T_base_tool]
+    tb = [T[:3, 3].reshape(3, 1) for T in T_base_tool]
+    R1, t1, R2, t2 = cv2.calibrateRobotWorldHandEye(Rw, tw, Rb, tb, method=method)
+    T_board_tool = make_T(R1, t1)
+    T_cam_base = make_T(R2, t2)
+    return invert(T_cam_base), invert(T_board_tool)
+
+
+def _he(T_cam_board: NDArray, T_base_tool: NDArray, method: int) -> tuple[NDArray, NDArray]:
+    """OpenCV ``calibrateHandEye`` adapted to eye-to-hand (DESIGN.md, known traps): pass
+    ``T_tool_base`` in place of gripper2base; cam2gripper is then ``T_base_cam``. The mount follows
+    as the (chordal) mean of ``T_tool_base_i T_base_cam T_cam_board_i``.
+    """
+    Tgb = [invert(T) for T in T_base_tool]
+    R, t = cv2.calibrateHandEye([T[:3, :3] for T in Tgb], [T[:3, 3].reshape(3, 1) for T in Tgb],
+                                [T[:3, :3] for T in T_cam_board],
+                                [T[:3, 3].reshape(3, 1) for T in T_cam_board], method=method)
+    T_base_cam = make_T(R, t)
+    mounts = np.stack([invert(Tb) @ T_base_cam @ Tc for Tb, Tc in zip(T_base_tool, T_cam_board,
+                                                                      strict=True)])
+    return T_base_cam, _mean_pose(mounts)
+
+
+def _mean_pose(Ts: NDArray) -> NDArray:
+    U, _, Vt = np.linalg.svd(Ts[:, :3, :3].sum(0))
+    R = U @ np.diag([1, 1, np.linalg.det(U @ Vt)]) @ Vt
+    return make_T(R, Ts[:, :3, 3].mean(0))
+
+
+def _closed_form(d: _Data, T_tool_board: NDArray | None) -> tuple[NDArray, NDArray]:
+    """Closed-form start: SVD registration (known mount) or AX=ZB (Shah) from board poses."""
+    if T_tool_board is not None:
+        return _svd_known_mount(d, T_tool_board), T_tool_board
+    return _rwhe(board_poses_from_observations(d), d.T_base_tool, cv2.CALIB_ROBOT_WORLD_HAND_EYE_SHAH)
+
+
+def _compose(T0: NDArray, dr: NDArray, dt: NDArray, left: bool) -> NDArray:
+    R = rotvec_to_R(dr) @ T0[:3, :3] if left else T0[:3, :3] @ rotvec_to_R(dr)
+    return make_T(R, T0[:3, 3] + dt)
+
+
+@dataclass
+class _Fit:
+    T_base_cam: NDArray
+    T_tool_board: NDArray
+    cov: NDArray | None
+    sigma_px: float
+    nfev: int
+
+
+def _refine(rig: StereoRig, d: _Data, T_bc0: NDArray, T_tb0: NDArray, mode: str, opts: HandEyeOptions,
+            T_tb_prior: NDArray | None = None, want_cov: bool = False) -> _Fit:
+    """Minimise the reprojection error of the corners in both images over T_base_cam (and the mount).
+
+    ``mode``: ``fixed`` (mount held), ``free`` (mount estimated), ``prior`` (mount estimated with a
+    Gaussian prior around ``T_tb_prior``).
+    """
+    n = 6 if mode == "fixed" else 12
+    obs = np.concatenate([d.uv_l.reshape(-1, 2), d.uv_r.reshape(-1, 2)]).ravel()
+    T_tb_prior = T_tb0 if T_tb_prior is None else T_tb_prior
+    if mode == "prior":
+        w_t = opts.corner_sigma_px / (opts.mount_prior_sigma_m or 1e-3)
+        w_r = opts.corner_sigma_px / np.radians(opts.mount_prior_sigma_deg or 0.1)
+
+    def unpack(x: NDArray) -> tuple[NDArray, NDArray]:
+        Tbc = _compose(T_bc0, x[:3], x[3:6], left=True)
+        Ttb = T_tb0 if n == 6 else _compose(T_tb0, x[6:9], x[9:12], left=False)
+        return Tbc, Ttb
+
+    def fun(x: NDArray) -> NDArray:
+        Tbc, Ttb = unpack(x)
+        P = _predict_cam(Tbc, Ttb, d)
+        ul, ur = _project(rig, P)
+        r = np.concatenate([ul.reshape(-1, 2), ur.reshape(-1, 2)]).ravel() - obs
+        if mode == "prior":
+            D = invert(T_tb_prior) @ Ttb
+            rv = cv2.Rodrigues(D[:3, :3])[0].ravel()
+            r = np.concatenate([r, w_r * rv, w_t * D[:3, 3]])
+        return r
+
+    x0 = np.zeros(n)
+    sol = least_squares(fun, x0, method="trf", x_scale="jac", loss=opts.loss, f_scale=opts.f_scale_px,
+                        jac="2-point", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
+    Tbc, Ttb = unpack(sol.x)
+    m = len(obs)
+    r = sol.fun[:m]
+    dof = max(m - n, 1)
+    sigma = float(np.sqrt(np.sum(r ** 2) / dof))
+    cov = None
+    if want_cov:
+        # central differences at a fixed step: least_squares' relative steps vanish near x = 0
+        h = 1e-6
+        J = np.stack([(fun(sol.x + h * e) - fun(sol.x - h * e)) / (2 * h) for e in np.eye(n)], 1)[:m]
+        try:
+            cov = sigma ** 2 * np.linalg.inv(J.T @ J)
+        except np.linalg.LinAlgError:
+            cov = None
+    return _Fit(Tbc, Ttb, cov, sigma, int(sol.nfev))
+
+
+def _rotation_spread(T_base_tool: NDArray) -> tuple[float, float]:
+    """Largest pairwise tool rotation (deg) and the spread about the second axis (deg)."""
+    R = T_base_tool[:, :3, :3]
+    R0 = _mean_pose(T_base_tool)[:3, :3]
+    rv = np.stack([cv2.Rodrigues(r @ R0.T)[0].ravel() for r in R])
+    rv -= rv.mean(0)
+    s = np.linalg.svd(rv, compute_uv=False) / np.sqrt(max(len(rv), 1))
+    best = 0.0
+    for i in range(len(R)):
+        for j in range(i + 1, len(R)):
+            best = max(best, rotation_error_deg(R[i], R[j]))
+    return best, float(np.degrees(2 * s[1])) if len(s) > 1 else 0.0
+
+
+def _fit(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeOptions,
+         want_cov: bool = False, start: tuple[NDArray, NDArray] | None = None) -> _Fit:
+    """Closed form (unless ``start``) + refinement on the samples of ``d``."""
+    if start is None:
+        T_bc0, T_tb0 = _closed_form(d, None if opts.estimate_mount else T_tb_given)
+    else:
+        T_bc0, T_tb0 = start
+    if opts.estimate_mount:
+        mode = "free"
+    elif opts.mount_prior_sigma_m is not None or opts.mount_prior_sigma_deg is not None:
+        mode = "prior"
+    else:
+        mode = "fixed"
+    if mode == "free" and start is None:
+        # a bad closed-form rotation can leave the refinement in a wrong basin: refine the camera with
+        # the mount held first, then both
+        f0 = _refine(rig, d, T_bc0, T_tb0, "fixed", opts)
+        T_bc0 = f0.T_base_cam
+    return _refine(rig, d, T_bc0, T_tb0, mode, opts, T_tb_prior=T_tb_given, want_cov=want_cov)
+
+
+def _ransac(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeOptions) -> NDArray:
+    """Inlier mask (S,) of the best hypothesis from minimal sets of samples."""
+    S = len(d)
+    k = 3 if opts.estimate_mount else 2
+    rng = np.random.default_rng(opts.seed)
+    if S <= k:
+        return np.ones(S, bool)
+    from itertools import combinations
+    from math import comb
+
+    if comb(S, k) <= opts.ransac_iterations:
+        sets = [np.array(c) for c in combinations(range(S), k)]
+    else:
+        sets = [rng.choice(S, k, replace=False) for _ in range(opts.ransac_iterations)]
+    best, best_score = np.ones(S, bool), (-1, np.inf)
+    for idx in sets:
+        sub = d.sub(idx)
+        try:
+            with np.errstate(all="ignore"):
+                T_bc, T_tb = _closed_form(sub, None if opts.estimate_mount else T_tb_given)
+        except (cv2.error, np.linalg.LinAlgError, ValueError):
+            continue
+        if not (np.all(np.isfinite(T_bc)) and np.all(np.isfinite(T_tb))):
+            continue
+        e = _per_sample_px(rig, T_bc, T_tb, d)
+        inl = e < opts.ransac_threshold_px
+        score = (int(inl.sum()), float(np.sum(np.minimum(e, opts.ransac_threshold_px))))
+        if score[0] > best_score[0] or (score[0] == best_score[0] and score[1] < best_score[1]):
+            best, best_score = inl, score
+    return best
+
+
+def _stack(obs: Sequence[SampleObservation], rig: StereoRig, robot: Any, obj: NDArray,
+           rejected: list[tuple[int, str]]) -> _Data:
+    from pickplace.calibration.triangulate import triangulate
+
+    keep = []
+    n = len(obj)
+    for o in obs:
+        if o.problem is not None or o.uv_left is None or o.uv_right is None:
+            rejected.append((o.index, o.problem or "board not found"))
+            continue
+        if len(o.uv_left) != n or len(o.uv_right) != n:
+            rejected.append((o.index, f"{len(o.uv_left)}/{len(o.uv_right)} corners found, the board has {n}"))
+            continue
+        keep.append(o)
+    if not keep:
+        raise InputError("no usable sample: the board was found in both images of none of "
+                         f"{len(obs)} samples ({_reasons(rejected)}) — check the board size and the images")
+    q = [robot.check_q(o.q) for o in keep]
+    T_bt = np.stack([robot.fk_tool(qi) for qi in q])
+    uv_l = np.stack([np.asarray(o.uv_left, float) for o in keep])
+    uv_r = np.stack([np.asarray(o.uv_right, float) for o in keep])
+    P = np.stack([triangulate(rig, a, b) for a, b in zip(uv_l, uv_r, strict=True)])
+    return _Data(np.array([o.index for o in keep]), T_bt, uv_l, uv_r, P, obj)
+
+
+def _reasons(rejected: list[tuple[int, str]]) -> str:
+    from collections import Counter
+
+    c = Counter(r for _, r in rejected)
+    return "; ".join(f"{v}x {k}" for k, v in c.most_common(3)) or "no samples"
+
+
+def _uncertainty(cov: NDArray | None, mount: bool) -> dict[str, Any]:
+    if cov is None:
+        return {}
+    sd = np.sqrt(np.clip(np.diag(cov), 0, None))
+    out = {
+        "t_mm": (1000 * sd[3:6]).round(5).tolist(),
+        "rot_deg": np.degrees(sd[:3]).round(6).tolist(),
+        "t_mm_norm": float(round(1000 * np.sqrt(np.sum(sd[3:6] ** 2)), 5)),
+        "rot_deg_norm": float(round(np.degrees(np.sqrt(np.sum(sd[:3] ** 2))), 6)),
+    }
+    if mount and len(sd) >= 12:
+        out["mount_t_mm_norm"] = float(round(1000 * np.sqrt(np.sum(sd[9:12] ** 2)), 5))
+        out["mount_rot_deg_norm"] = float(round(np.degrees(np.sqrt(np.sum(sd[6:9] ** 2))), 6))
+    return out
+
+
+def _diff(A: NDArray, B: NDArray) -> tuple[float, float]:
+    return float(1000 * np.linalg.norm(A[:3, 3] - B[:3, 3])), rotation_error_deg(A, B)
+
+
+def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDArray]]:
+    """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image."""
+    Tcb = []
+    for uv in d.uv_l:
+        ok, rv, tv = cv2.solvePnP(d.obj, uv.reshape(-1, 1, 2), rig.left.K, rig.left.D,
+                                  flags=cv2.SOLVEPNP_ITERATIVE)
+        Tcb.append(make_T(cv2.Rodrigues(rv)[0], tv.ravel()))
+    Tcb = np.stack(Tcb)
+    out = {}
+    for name, (kind, flag) in OPENCV_METHODS.items():
+        try:
+            out[name] = (_rwhe if kind == "rwhe" else _he)(Tcb, d.T_base_tool, flag)
+        except cv2.error:
+            continue
+    return out
+
+
+# ------------------------------------------------------------------------------------ entry point
+def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEyeOptions | None = None,
+                      T_tool_board: ArrayLike | None = None) -> HandEyeResult:
+    """Estimate ``T_base_cam`` (eye-to-hand) from a capture session or per-sample observations.
+
+    Parameters
+    ----------
+    data : CaptureSession, path or sequence of SampleObservation
+        A session (its images are searched for the board) or observations made elsewhere.
+    rig : StereoRig
+        The calibrated stereo rig (``stereo.yaml``).
+    workcell : Workcell
+        Gives the robot (FK, tool frame) and the marker (board geometry, nominal mount).
+    options : HandEyeOptions, optional
+    T_tool_board : array-like, shape (4, 4), optional
+        The mount, overriding the workcell's (a start value only when ``options.estimate_mount``).
+
+    Returns
+    -------
+    HandEyeResult
+
+    Raises
+    ------
+    InputError
+        No usable sample, fewer than ``options.min_samples``, degenerate rotations, images of another
+        size than the stereo file, joint names that do not match the robot.
+    """
+    opts = options or HandEyeOptions()
+    marker = workcell.marker
+    if marker is None:
+        raise InputError(f"workcell {workcell.name}: no 'marker' section (board size and mount needed)")
+    robot = workcell.robot
+    T_tb_given = np.asarray(marker.T_tool_board if T_tool_board is None else T_tool_board, dtype=float)
+    if T_tb_given.shape != (4, 4):
+        raise InputError("T_tool_board must be a 4x4 matrix")
+    if isinstance(data, str | Path) or hasattr(data, "samples"):
+        obs = observations_from_session(data, rig, (marker.cols, marker.rows), robot.joint_names)
+    else:
+        obs = list(data)
+    rejected: list[tuple[int, str]] = []
+    d_all = _stack(obs, rig, robot, marker.object_points(), rejected)
+    need = max(3, opts.min_samples)
+    if len(d_all) < need:
+        raise InputError(f"only {len(d_all)} usable samples (need at least {need}; {_reasons(rejected)}) "
+                         "— capture more poses with the board visible in both images")
+    spread, second = _rotation_spread(d_all.T_base_tool)
+    if spread < opts.min_rotation_spread_deg or (opts.estimate_mount and second < opts.min_rotation_spread_deg
+                                                 / 4):
+        raise InputError(f"degenerate samples: the tool rotations span only {spread:.1f} deg (second axis "
+                         f"{second:.1f} deg) — T_base_cam is ill-determined; re-capture with the board "
+                         "tilted +-20-40 deg about different axes (pickplace calibrate plan-poses)")
+
+    # robust: RANSAC over samples, then residual-based rejection on the refined fit
+    inl = _ransac(rig, d_all, T_tb_given, opts)
+    if inl.sum() < need:
+        inl = np.ones(len(d_all), bool)
+    fit = _fit(rig, d_all.sub(inl), T_tb_given, opts)
+    for _ in range(6):
+        e = _per_sample_px(rig, fit.T_base_cam, fit.T_tool_board, d_all)
+        med = float(np.median(e[inl]))
+        mad = float(np.median(np.abs(e[inl] - med)))
+        thr = max(opts.reject_floor_px, med + opts.reject_k * 1.4826 * mad)
+        new = e <= thr
+        if new.sum() < need:
+            break
+        if np.array_equal(new, inl):
+            break
+        inl = new
+        fit = _fit(rig, d_all.sub(inl), T_tb_given, opts, start=(fit.T_base_cam, fit.T_tool_board))
+    d = d_all.sub(inl)
+    if len(d) < need:
+        raise InputError(f"only {len(d)} consistent samples (need {need}) — the samples disagree; check "
+                         "the pairing of images and joints and that the board did not move on the tool")
+    fit = _fit(rig, d, T_tb_given, opts, want_cov=True, start=(fit.T_base_cam, fit.T_tool_board))
+    e_px = _per_sample_px(rig, fit.T_base_cam, fit.T_tool_board, d_all)
+    e_mm = _per_sample_mm(fit.T_base_cam, fit.T_tool_board, d_all)
+    for k in np.flatnonzero(~inl):
+        rejected.append((int(d_all.index[k]), f"residual {e_mm[k]:.1f} mm / {e_px[k]:.1f} px "
+                         "— probably mispaired or moved"))
+    rejected.sort()
+
+    loo_px = np.full(len(d_all), np.nan)
+    loo_mm = np.full(len(d_all), np.nan)
+    if opts.leave_one_out and len(d) > need:
+        pos = np.flatnonzero(inl)
+        for j, k in enumerate(pos):
+            m = np.ones(len(d), bool)
+            m[j] = False
+            f = _fit(rig, d.sub(m), T_tb_given, opts, start=(fit.T_base_cam, fit.T_tool_board))
+            one = d_all.sub(np.array([k]))
+            loo_px[k] = _per_sample_px(rig, f.T_base_cam, f.T_tool_board, one)[0]
+            loo_mm[k] = _per_sample_mm(f.T_base_cam, f.T_tool_board, one)[0]
+
+    samples = []
+    for k in range(len(d_all)):
+        samples.append({
+            "index": int(d_all.index[k]), "used": bool(inl[k]),
+            "residual_mm": round(float(e_mm[k]), 4), "residual_px": round(float(e_px[k]), 4),
+            "loo_mm": None if np.isnan(loo_mm[k]) else round(float(loo_mm[k]), 4),
+            "loo_px": None if np.isnan(loo_px[k]) else round(float(loo_px[k]), 4),
+        })
+    u = inl
+
+    def rms(a: NDArray) -> float:
+        return float(round(np.sqrt(np.mean(a ** 2)), 5)) if a.size else float("nan")
+
+    stats = {
+        "n_used": int(u.sum()), "n_rejected": len(rejected),
+        "rms_px": rms(e_px[u]), "median_px": float(round(np.median(e_px[u]), 5)),
+        "max_px": float(round(e_px[u].max(), 5)),
+        "rms_mm": rms(e_mm[u]), "median_mm": float(round(np.median(e_mm[u]), 5)),
+        "max_mm": float(round(e_mm[u].max(), 5)),
+        "reprojection_sigma_px": round(fit.sigma_px, 5),
+        "rotation_spread_deg": round(spread, 3),
+    }
+    if np.any(~np.isnan(loo_px)):
+        stats["loo_rms_px"] = rms(loo_px[~np.isnan(loo_px)])
+        stats["loo_rms_mm"] = rms(loo_mm[~np.isnan(loo_mm)])
+
+    alts: dict[str, dict[str, Any]] = {}
+
+    def alt(name: str, Tbc: NDArray, Ttb: NDArray | None) -> None:
+        dm, dd = _diff(Tbc, fit.T_base_cam)
+        rec: dict[str, Any] = {"T_base_cam": Tbc, "T_tool_board": Ttb, "d_mm": round(dm, 5),
+                               "d_deg": round(dd, 6)}
+        if Ttb is not None:
+            rec["rms_px"] = rms(_per_sample_px(rig, Tbc, Ttb, d))
+            rec["rms_mm"] = rms(_per_sample_mm(Tbc, Ttb, d))
+        alts[name] = rec
+
+    T_mount_for_svd = fit.T_tool_board if opts.estimate_mount else T_tb_given
+    alt("svd_corners", _svd_known_mount(d, T_mount_for_svd), T_mount_for_svd)
+    alt("svd_centroids", _svd_known_mount(d, T_mount_for_svd, centroids=True), T_mount_for_svd)
+    if opts.estimate_mount:
+        Tbc, Ttb = _closed_form(d, None)
+        alt("closed_form_shah_triangulated", Tbc, Ttb)
+    if opts.compare_opencv:
+        for name, (Tbc, Ttb) in _opencv_solutions(rig, d).items():
+            alt(name, Tbc, Ttb)
+
+    if opts.estimate_mount:
+        method = "AX=ZB (Shah, triangulated board poses) + reprojection refinement of T_base_cam and mount"
+    elif opts.mount_prior_sigma_m is not None or opts.mount_prior_sigma_deg is not None:
+        method = "SVD registration of corners + reprojection refinement (mount with a prior)"
+    else:
+        method = "SVD registration of corners + reprojection refinement of T_base_cam (mount fixed)"
+    return HandEyeResult(
+        T_base_cam=fit.T_base_cam, T_tool_board=fit.T_tool_board, method=method,
+        mount_estimated=bool(opts.estimate_mount or method.endswith("prior)")),
+        used=tuple(int(i) for i in d.index), rejected=tuple(rejected), samples=tuple(samples),
+        stats=stats, uncertainty=_uncertainty(fit.cov, fit.cov is not None and fit.cov.shape[0] == 12),
+        alternatives=alts,
+    )
