@@ -103,6 +103,22 @@ def resolve_robot(name_or_path: str, srdf: str | Path | None = None,
     raise InputError(f"unknown robot '{name_or_path}': give one of {known} or a path to a URDF")
 
 
+def _disable_cached_gjk_guess(geom_data) -> None:
+    """Make every collision check independent of the previous one.
+
+    With coal 3.0.3 / pin 4.1.0 the default requests reuse the last GJK guess per pair; for
+    primitive pairs (e.g. lab6r's cylinders) this made ``in_collision(q)`` depend on the configuration
+    checked before it: about 3 % of random lab6r checks missed penetrations of over 1 cm (measured
+    against a fresh ``coal.collide``). Without the cache: 0 mismatches in 3000, same speed.
+    """
+    import warnings
+
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore", DeprecationWarning)  # the flag is deprecated, still honoured
+        for req in geom_data.collisionRequests:
+            req.enable_cached_gjk_guess = False
+
+
 def _parse_srdf(path: Path) -> tuple[list[tuple[str, str]], dict[str, list[str]], dict[str, tuple]]:
     """Disabled collision pairs, groups (joint lists or chains) and group states of an SRDF."""
     try:
@@ -399,6 +415,7 @@ class Robot:
                         continue
                 cm.addCollisionPair(pin.CollisionPair(i, j))
         self.geom_data = cm.createData()
+        _disable_cached_gjk_guess(self.geom_data)
 
     def in_collision(self, q: ArrayLike) -> bool:
         """True when any checked pair collides at ``q`` (limits not checked)."""
