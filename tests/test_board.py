@@ -53,7 +53,7 @@ def test_classic_and_sb_agree_on_order(opencv_dets):
         diff = np.linalg.norm(sb.corners - cl.corners, axis=1)
         # without the canonical order the classic detector starts at the opposite corner (~300 px)
         assert diff.max() < 5.0, k
-        raw = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_sb=False, canonical=False))
+        raw = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_classic=False, canonical=False))
         assert np.linalg.norm(raw.corners[::-1] - sb.corners, axis=1).max() < 5.0
 
 

@@ -65,11 +65,16 @@ class DetectOptions:
     check_larger : bool
         Also look for a grid larger than ``pattern`` (costs one more SB run) and record it in
         ``BoardDetection.larger_pattern``: the sign of a wrong, too small ``--board``.
+    refine_sb : bool
+        Refine SB's corners with ``cornerSubPix`` too: on rendered boards with known corners SB alone
+        is off by 0.10-0.24 px (mean), refined by 0.05 px, the same as the classic detector.
     canonical : bool
         For boards without the 180-degree symmetry, turn the corner order so that the first inner
-        square (between corners 0, 1, cols, cols+1) is the *white* one: SB's order on OpenCV's boards.
-        The classic detector gives the opposite order (measured on all 26 OpenCV sample images), so
-        without this a pair where only one image falls back to it would be 180 degrees inconsistent.
+        square (between corners 0, 1, cols, cols+1) is the *black* one, i.e. the outer square at the
+        board frame's (-x, -y) side is black, as ``pickplace.sim`` prints its boards. SB and the
+        classic detector start at opposite corners (measured on all 26 OpenCV sample images: SB on
+        the white, classic on the black first square); without this a pair where only one image falls
+        back to the classic detector would be 180 degrees inconsistent.
     """
 
     use_sb: bool = True
@@ -78,6 +83,7 @@ class DetectOptions:
     classic_flags: int = _CLASSIC_FLAGS
     subpix_criteria: tuple[int, int, float] = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 40, 1e-3)
     subpix_window: int | None = None
+    refine_sb: bool = True
     check_larger: bool = False
     canonical: bool = True
 
@@ -190,14 +196,15 @@ def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
     if opt.use_sb:
         ok, c = cv2.findChessboardCornersSB(gray, pattern, flags=opt.sb_flags)
         if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
-            det = BoardDetection(np.asarray(c, dtype=np.float64).reshape(-1, 2), pattern, "sb")
+            c = np.asarray(c, dtype=np.float64).reshape(-1, 2)
+            if opt.refine_sb:
+                c = _subpix(gray, c, pattern, opt)
+            det = BoardDetection(c, pattern, "sb")
     if det is None and opt.use_classic:
         ok, c = cv2.findChessboardCorners(gray, pattern, flags=opt.classic_flags)
         if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
-            c = np.asarray(c, dtype=np.float32).reshape(-1, 1, 2)
-            w = opt.subpix_window or _subpix_window(c.reshape(-1, 2).astype(np.float64), pattern)
-            c = cv2.cornerSubPix(gray, c, (w, w), (-1, -1), opt.subpix_criteria)
-            det = BoardDetection(np.asarray(c, dtype=np.float64).reshape(-1, 2), pattern, "classic")
+            c = _subpix(gray, np.asarray(c, dtype=np.float64).reshape(-1, 2), pattern, opt)
+            det = BoardDetection(c, pattern, "classic")
     if det is not None and opt.canonical and not board_symmetric(pattern):
         det = _canonical_order(gray, det)
     if det is not None and opt.check_larger:
@@ -205,6 +212,14 @@ def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
         if big is not None and big[0] * big[1] > pattern[0] * pattern[1]:
             det = replace(det, larger_pattern=big)
     return det
+
+
+def _subpix(gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int],
+            opt: DetectOptions) -> NDArray[np.float64]:
+    w = opt.subpix_window or _subpix_window(c, pattern)
+    out = cv2.cornerSubPix(gray, c.astype(np.float32).reshape(-1, 1, 2), (w, w), (-1, -1),
+                           opt.subpix_criteria)
+    return np.asarray(out, dtype=np.float64).reshape(-1, 2)
 
 
 def _square_brightness(gray: NDArray[np.uint8], g: NDArray[np.float64], r: int, c: int) -> float:
@@ -224,7 +239,7 @@ def _canonical_order(gray: NDArray[np.uint8], det: BoardDetection) -> BoardDetec
     g = det.grid()
     first = _square_brightness(gray, g, 0, 0)
     nxt = _square_brightness(gray, g, 0, 1)
-    if first >= nxt:
+    if first <= nxt:
         return det
     return replace(det, corners=det.corners[::-1].copy())
 
