@@ -5,6 +5,7 @@
 (:func:`ik_lab6r`), the cross-check of the numerical solver.
 """
 
+from pickplace.ik.lab6r import ik_lab6r, lab6r_branches, solve_ik_lab6r
 from pickplace.ik.numerical import (
     IK_REASONS,
     IKOptions,
@@ -23,4 +24,7 @@ __all__ = [
     "solve_ik_all",
     "reach_bound",
     "pose_errors",
+    "ik_lab6r",
+    "lab6r_branches",
+    "solve_ik_lab6r",
 ]

@@ -26,6 +26,7 @@ from typing import Any
 import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
+from scipy.linalg import lapack
 
 from pickplace.errors import InputError
 
@@ -82,7 +83,7 @@ class IKOptions:
     lm_weight: float = 0.05
     max_step_rad: float = 0.8
     check_collision: bool = True
-    time_limit_s: float = 0.05
+    time_limit_s: float = 0.03
     collect: int = 1
     diagnose_limits: bool = True
 
@@ -151,6 +152,7 @@ class _Chain:
         self.revolute = revolute
         # a revolute joint whose range covers a full turn can always be wrapped back into it
         self.wrap = revolute & (self.hi - self.lo >= _TWO_PI - 1e-9)
+        self.bounded = ~self.wrap
         self.center, self.bound = _reach(m, self.fid, self.lo, self.hi, revolute)
 
 
@@ -255,6 +257,23 @@ class _Attempt:
         self.rot_tol = np.radians(opts.rot_tol_deg)
         self.eye = np.eye(3 if opts.position_only else 6)
 
+    def _polish(self, q: NDArray, J: NDArray, e: NDArray, pe: float, re: float,
+                ) -> tuple[NDArray, float, float]:
+        """One more Gauss–Newton step from a converged ``q`` (quadratic convergence: the error drops
+        by orders of magnitude for one Jacobian); kept only if it stays inside the limits and helps.
+        """
+        c = self.c
+        q2 = q + _dls(J, e, self.o.damping, self.eye)
+        if np.any(q2 < c.lo) or np.any(q2 > c.hi):
+            return q, pe, re
+        pin.forwardKinematics(c.model, c.data, q2)
+        oMf = pin.updateFramePlacement(c.model, c.data, c.fid)
+        e2 = pin.log6(oMf.actInv(self.M)).vector
+        dp = oMf.translation - self.p_t
+        if float(dp @ dp) <= pe * pe and float(e2[3:] @ e2[3:]) <= re * re:
+            return q2, float(np.sqrt(dp @ dp)), float(np.sqrt(e2[3:] @ e2[3:]))
+        return q, pe, re
+
     def run(self, q: NDArray, deadline: float) -> tuple[NDArray, float, float, int, bool]:
         c, o, M = self.c, self.o, self.M
         m, d, fid = c.model, c.data, c.fid
@@ -284,7 +303,7 @@ class _Attempt:
                 w = e[3:]
                 re = float(np.sqrt(w @ w))
                 if pe < pos_tol and re < rot_tol:
-                    return q, pe, re, it, True
+                    return (*self._polish(q, J, e, pe, re), it, True)
                 err2 = float(e @ e)
             # stalled: no real progress for a while (on a limit, near a singularity, local minimum)
             if err2 < 0.9 * best:
@@ -294,18 +313,42 @@ class _Attempt:
                 stall += 1
                 if stall >= 6:
                     break
-            A = J @ J.T
-            A += (o.damping + o.lm_weight * err2) * self.eye
-            dq = J.T @ np.linalg.solve(A, e)
-            mx = np.abs(dq).max()
-            if mx > o.max_step_rad:
-                dq *= o.max_step_rad / mx
-            q = q + dq
-            if self.limits:
-                q = _into_limits(c, q)
+            lam = o.damping + o.lm_weight * err2
+            dq = _dls(J, e, lam, self.eye)
+            qn = q + dq
+            if self.limits and ((qn > c.hi) | (qn < c.lo)).any():
+                # joints resting on a bound and pushed further out leave the problem for this step,
+                # so the others compensate (instead of the projection silently eating the step)
+                blocked = c.bounded & (((qn > c.hi) & (q >= c.hi - 1e-9))
+                                       | ((qn < c.lo) & (q <= c.lo + 1e-9)))
+                if blocked.any():
+                    J = J.copy()
+                    J[:, blocked] = 0.0
+                    dq = _dls(J, e, lam, self.eye)
+                mx = np.abs(dq).max()
+                if mx > o.max_step_rad:
+                    dq *= o.max_step_rad / mx
+                q = _into_limits(c, q + dq)
+            else:
+                mx = np.abs(dq).max()
+                if mx > o.max_step_rad:
+                    dq *= o.max_step_rad / mx
+                q = q + dq
             if (it & 7) == 0 and time.perf_counter() > deadline:
                 break
         return q, pe, re, it, False
+
+
+def _dls(J: NDArray, e: NDArray, lam: float, eye: NDArray) -> NDArray:
+    """``J^T (J J^T + lam I)^-1 e`` by a Cholesky solve (LAPACK ``dposv``: 7x less overhead than
+    ``numpy.linalg.solve`` on 6x6); least squares if the damped matrix is not positive definite.
+    """
+    A = J @ J.T
+    A += lam * eye
+    _, y, info = lapack.dposv(A, e)
+    if info != 0:
+        y = np.linalg.lstsq(A, e, rcond=None)[0]
+    return J.T @ y
 
 
 def _collision_message(robot, q: NDArray) -> str:
