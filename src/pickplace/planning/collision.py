@@ -1,0 +1,607 @@
+"""Fast, exact collision checking of states and whole joint-space edges.
+
+:class:`CollisionChecker` answers the same question as :meth:`pickplace.robot.Robot.in_collision`
+(any checked pair of the robot's collision model in contact) but for many states at once:
+
+1. a batched forward kinematics in numpy gives every joint frame for all states of an edge;
+2. a *conservative* sphere model (every moving geometry covered by spheres that contain its
+   surface, built here from the meshes/primitives themselves) is tested against the static
+   geometries (exact box / cylinder / sphere distance; other shapes by their local AABB) and against
+   the other moving geometries of each checked pair. A pair whose spheres are apart is proven free;
+3. only the pairs the spheres cannot clear are checked exactly, one pair at a time, with
+   ``pin.computeCollision`` (the exact mesh test), the deepest sphere overlap first, stopping at the
+   first contact.
+
+Because the spheres contain the geometry, the answer equals the exact check: spheres only ever
+*prove free*, never declare a collision. (The spherized URDFs shipped with MotionBenchMaker are not
+used: nothing shows they contain the meshes, so they could not be used to declare a state free.)
+
+Edges are validated continuously where it is cheap: between two samples every point of a link moves at
+most ``sum_j L_j |dq_j|`` (``L_j`` bounds the distance of the point from joint ``j``), so spheres
+inflated by half that bound at the samples cover the swept volume. Intervals the inflated spheres
+cannot clear are sampled at the stated joint resolution and checked state by state in bisection
+order (a colliding edge fails early).
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import coal
+import numpy as np
+import pinocchio as pin
+from numpy.typing import ArrayLike, NDArray
+from scipy.cluster.vq import kmeans2
+
+from pickplace.robot import Robot
+
+__all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
+
+_SPHERE_CACHE: dict[tuple, tuple[NDArray, NDArray]] = {}
+
+
+@dataclass
+class CheckStats:
+    """Counters of a checker (mutable on purpose: they count)."""
+
+    states: int = 0          # states decided (sphere-proven or exact)
+    exact_pairs: int = 0     # exact pair tests run
+    edges: int = 0           # edges validated
+    edge_states: int = 0     # states sampled on edges
+
+    def to_dict(self) -> dict:
+        return {"states": self.states, "exact_pairs": self.exact_pairs, "edges": self.edges,
+                "edge_states": self.edge_states}
+
+
+def bisection_order(n: int) -> NDArray[np.int64]:
+    """Indices ``0..n-1`` in bisection (van der Corput-like) order: middle first, then quarters ..."""
+    if n <= 0:
+        return np.zeros(0, dtype=np.int64)
+    out, seen = [], np.zeros(n, bool)
+    queue = [(0, n - 1)]
+    while queue:
+        nxt = []
+        for lo, hi in queue:
+            if lo > hi:
+                continue
+            mid = (lo + hi) // 2
+            if not seen[mid]:
+                seen[mid] = True
+                out.append(mid)
+            nxt += [(lo, mid - 1), (mid + 1, hi)]
+        queue = nxt
+    return np.asarray(out, dtype=np.int64)
+
+
+def interpolate_edge(q1: ArrayLike, q2: ArrayLike, max_step: float) -> NDArray[np.float64]:
+    """States from ``q1`` to ``q2`` (both included), no joint moving more than ``max_step`` per step.
+
+    Returns
+    -------
+    ndarray, shape (M, nq)
+    """
+    q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+    n = max(1, int(np.ceil(np.max(np.abs(q2 - q1)) / max_step - 1e-12)))
+    t = np.linspace(0.0, 1.0, n + 1)[:, None]
+    return q1 + t * (q2 - q1)
+
+
+# ------------------------------------------------------------------------------- sphere covers
+def _triangles(geom) -> NDArray[np.float64]:
+    """Triangles (T, 3, 3) of a BVH mesh, vertices in the geometry frame."""
+    V = np.asarray(geom.vertices(), dtype=float)
+    idx = np.array([[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))],
+                   dtype=np.int64).reshape(-1, 3)
+    if idx.size == 0:
+        return V[:, None, :].repeat(3, axis=1)
+    return V[idx]
+
+
+def _subdivide(tris: NDArray, max_edge: float) -> NDArray:
+    """Split triangles (4-way) until no edge is longer than ``max_edge``; covers the same surface."""
+    for _ in range(8):
+        e = np.max(np.linalg.norm(tris - np.roll(tris, 1, axis=1), axis=2), axis=1)
+        big = e > max_edge
+        if not big.any():
+            break
+        b = tris[big]
+        a, c, d = b[:, 0], b[:, 1], b[:, 2]
+        ac, cd, da = (a + c) / 2, (c + d) / 2, (d + a) / 2
+        new = np.concatenate([np.stack([a, ac, da], 1), np.stack([ac, c, cd], 1),
+                              np.stack([da, cd, d], 1), np.stack([ac, cd, da], 1)])
+        tris = np.concatenate([tris[~big], new])
+    return tris
+
+
+def cover_spheres(geom, n_spheres: int = 10, seed: int = 0) -> tuple[NDArray, NDArray]:
+    """Spheres (centres (S, 3), radii (S,)) in the geometry frame that contain the geometry.
+
+    Meshes: triangles are subdivided, clustered by centroid (k-means), and each sphere encloses all
+    vertices of its triangles (a sphere is convex, so it then contains the triangles). Boxes and
+    cylinders are split into cells along their longest axis, each cell's circumscribed sphere.
+    """
+    if isinstance(geom, coal.Sphere):
+        return np.zeros((1, 3)), np.array([float(geom.radius)])
+    if isinstance(geom, coal.Box):
+        h = np.asarray(geom.halfSide, float)
+        return _box_cells(h, n_spheres)
+    if isinstance(geom, coal.Cylinder):
+        r, hl = float(geom.radius), float(geom.halfLength)
+        k = int(np.clip(np.ceil(hl / max(r, 1e-6)), 1, n_spheres))
+        z = np.linspace(-hl + hl / k, hl - hl / k, k)
+        return np.column_stack([np.zeros(k), np.zeros(k), z]), np.full(k, np.hypot(r, hl / k))
+    if isinstance(geom, coal.Capsule):
+        r, hl = float(geom.radius), float(geom.halfLength)
+        k = max(1, int(np.ceil(hl / max(r, 1e-6))))
+        z = np.linspace(-hl + hl / k, hl - hl / k, k)
+        return np.column_stack([np.zeros(k), np.zeros(k), z]), np.full(k, np.hypot(r, hl / k))
+    if hasattr(geom, "tri_indices") and geom.num_tris > 0:
+        tris = _triangles(geom)
+        ext = float(np.max(np.ptp(tris.reshape(-1, 3), axis=0)))
+        tris = _subdivide(tris, max(ext / (2 * n_spheres), 1e-3))
+        cent = tris.mean(axis=1)
+        k = min(n_spheres, len(cent))
+        rng = np.random.default_rng(seed)
+        _, lab = kmeans2(cent, k, minit="++", seed=rng)
+        C, R = [], []
+        for c in range(k):
+            pts = tris[lab == c].reshape(-1, 3)
+            if len(pts) == 0:
+                continue
+            ctr = (pts.min(0) + pts.max(0)) / 2
+            C.append(ctr)
+            R.append(np.max(np.linalg.norm(pts - ctr, axis=1)) + 1e-6)
+        return np.asarray(C), np.asarray(R)
+    # unknown shape: its local AABB's circumscribed sphere
+    geom.computeLocalAABB()
+    bb = geom.aabb_local
+    lo, hi = np.asarray(bb.min_, float), np.asarray(bb.max_, float)
+    return ((lo + hi) / 2)[None], np.array([np.linalg.norm(hi - lo) / 2 + 1e-6])
+
+
+def _box_cells(h: NDArray, n: int) -> tuple[NDArray, NDArray]:
+    ax = int(np.argmax(h))
+    k = int(np.clip(np.ceil(h[ax] / max(np.sort(h)[1], 1e-6)), 1, n))
+    cell = h.copy()
+    cell[ax] = h[ax] / k
+    c = np.zeros((k, 3))
+    c[:, ax] = np.linspace(-h[ax] + cell[ax], h[ax] - cell[ax], k)
+    return c, np.full(k, np.linalg.norm(cell) + 1e-9)
+
+
+# ------------------------------------------------------------------------------------ checker
+class CollisionChecker:
+    """Exact collision checks of many states, accelerated by a conservative sphere model.
+
+    Built from a robot's *current* collision world: rebuild it (or call :meth:`refresh`) after
+    obstacles or attached objects change.
+
+    Parameters
+    ----------
+    robot : Robot
+    spheres_per_geometry : int
+        Spheres used to cover each moving mesh.
+    use_spheres : bool
+        False: every state runs the plain exact check (``pin.computeCollisions``), for comparison.
+    """
+
+    def __init__(self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True) -> None:
+        self.robot = robot
+        self.spheres_per_geometry = spheres_per_geometry
+        self.use_spheres = use_spheres
+        self.stats = CheckStats()
+        self.refresh()
+
+    # ------------------------------------------------------------------ model snapshot
+    def refresh(self) -> None:
+        """Re-read the robot's collision model (after obstacles or attachments changed)."""
+        r = self.robot
+        m, cm = r.model, r.collision_model
+        self.model, self.cmodel = m, cm
+        self.gdata = cm.createData()
+        self.data = m.createData()
+        self._version = self._model_version()
+        nj = m.njoints
+        self.parents = np.array([m.parents[j] for j in range(nj)])
+        self.M = np.stack([m.jointPlacements[j].homogeneous for j in range(nj)])
+        self.idx_q = np.array([m.joints[j].idx_q if j > 0 else -1 for j in range(nj)])
+        kinds, axes = [], []
+        for j in range(1, nj):
+            sn = m.joints[j].shortname()
+            ax = np.zeros(3)
+            if sn in ("JointModelRX", "JointModelRY", "JointModelRZ"):
+                ax["XYZ".index(sn[-1])] = 1.0
+                kind = "R"
+            elif sn in ("JointModelPX", "JointModelPY", "JointModelPZ"):
+                ax["XYZ".index(sn[-1])] = 1.0
+                kind = "P"
+            elif sn == "JointModelRevoluteUnaligned":
+                ax = np.asarray(m.joints[j].extract().axis, float)
+                kind = "R"
+            elif sn == "JointModelPrismaticUnaligned":
+                ax = np.asarray(m.joints[j].extract().axis, float)
+                kind = "P"
+            else:
+                raise ValueError(f"joint type {sn} is not supported by the batched checker")
+            kinds.append(kind)
+            axes.append(ax / np.linalg.norm(ax))
+        self.kinds, self.axes = [""] + kinds, np.vstack([np.zeros(3)] + axes)
+        self._aligned = [-1] + [int(np.argmax(np.abs(a))) if np.isclose(np.max(np.abs(a)), 1.0)
+                                and np.max(a) > 0 else -1 for a in axes]
+        # ancestors of each joint (for the motion bound)
+        self.chain = [[] for _ in range(nj)]
+        for j in range(1, nj):
+            c, k = [], j
+            while k > 0:
+                c.append(k)
+                k = self.parents[k]
+            self.chain[j] = c[::-1]
+        objs = list(cm.geometryObjects)
+        # moving geometries -> spheres in their joint frame
+        centers, radii, sgeom, sjoint = [], [], [], []
+        self.g_spheres: dict[int, NDArray] = {}
+        for gi, g in enumerate(objs):
+            if g.parentJoint == 0:
+                continue
+            key = (self._geom_key(g), self.spheres_per_geometry)
+            if key not in _SPHERE_CACHE or key[0] is None:
+                c, rad = cover_spheres(g.geometry, self.spheres_per_geometry)
+                if key[0] is not None:
+                    _SPHERE_CACHE[key] = (c, rad)
+            else:
+                c, rad = _SPHERE_CACHE[key]
+            P = g.placement.homogeneous
+            cj = c @ P[:3, :3].T + P[:3, 3]
+            start = len(radii)
+            centers.append(cj)
+            radii.extend(rad.tolist())
+            sgeom += [gi] * len(rad)
+            sjoint += [g.parentJoint] * len(rad)
+            self.g_spheres[gi] = np.arange(start, start + len(rad))
+        self.s_center = np.vstack(centers) if centers else np.zeros((0, 3))
+        self.s_radius = np.asarray(radii, float)
+        self.s_joint = np.asarray(sjoint, dtype=np.int64)
+        S = len(self.s_radius)
+        # motion bound: L[s, j] >= distance of sphere s's points from joint j's origin, any config
+        tlen = np.linalg.norm(self.M[:, :3, 3], axis=1)
+        self.L = np.zeros((S, m.nq))
+        for s in range(S):
+            jj = self.s_joint[s]
+            ch = self.chain[jj]
+            for a, j in enumerate(ch):
+                if self.kinds[j] == "P":
+                    self.L[s, self.idx_q[j]] = 1.0
+                else:
+                    d = sum(tlen[k] for k in ch[a + 1:]) + np.linalg.norm(self.s_center[s])
+                    self.L[s, self.idx_q[j]] = d + self.s_radius[s]
+        # pair tests. Static-vs-moving: every moving sphere against every static shape of a kind at
+        # once (one matmul), then the smallest clearance per (geometry, shape). Moving-vs-moving: the
+        # geometries' bounding spheres first, sphere-level tests only for the pairs they cannot clear.
+        self.pairs = [(cp.first, cp.second) for cp in cm.collisionPairs]
+        self.n_pairs = len(self.pairs)
+        moving = sorted(self.g_spheres)
+        self.g_index = {g: i for i, g in enumerate(moving)}
+        self.g_starts = np.array([self.g_spheres[g][0] for g in moving], dtype=np.int64)
+        # geometry bounding spheres in the joint frame, from their spheres
+        gb_c, gb_r = [], []
+        for g in moving:
+            ids = self.g_spheres[g]
+            c = self.s_center[ids].mean(axis=0)
+            gb_c.append(c)
+            gb_r.append(np.max(np.linalg.norm(self.s_center[ids] - c, axis=1) + self.s_radius[ids]))
+        self.gb_center = np.asarray(gb_c).reshape(-1, 3)
+        self.gb_radius = np.asarray(gb_r)
+        self.gb_joint = np.array([objs[g].parentJoint for g in moving], dtype=np.int64)
+        statics: dict[str, list] = {"box": [], "cyl": [], "sph": []}
+        spairs: dict[str, list] = {"box": [], "cyl": [], "sph": []}  # (pair, geometry row, shape col)
+        self_pairs = []
+        static_col: dict[int, tuple[str, int]] = {}
+        for k, (a, b) in enumerate(self.pairs):
+            ga, gb = objs[a], objs[b]
+            if ga.parentJoint == 0 and gb.parentJoint == 0:
+                continue
+            if ga.parentJoint == 0 or gb.parentJoint == 0:
+                st, mv = (a, b) if ga.parentJoint == 0 else (b, a)
+                if st not in static_col:
+                    kind, T_inv, par = self._static_shape(objs[st])
+                    static_col[st] = (kind, len(statics[kind]))
+                    statics[kind].append((T_inv, par))
+                kind, col = static_col[st]
+                spairs[kind].append((k, self.g_index[mv], col))
+            else:
+                self_pairs.append((k, self.g_index[a], self.g_index[b]))
+        self._st = {}
+        for kind in statics:
+            if not statics[kind]:
+                continue
+            Rt = np.concatenate([T[:3, :3].T for T, _ in statics[kind]], axis=1)  # (3, 3*O)
+            t = np.concatenate([T[:3, 3] for T, _ in statics[kind]])              # (3*O,)
+            par = np.stack([p for _, p in statics[kind]])                          # (O, 3)
+            sp = np.asarray(spairs[kind], dtype=np.int64).reshape(-1, 3)
+            Rk = np.stack([T[:3, :3] for T, _ in statics[kind]])
+            tk = np.stack([T[:3, 3] for T, _ in statics[kind]])
+            self._st[kind] = (Rt, t, par, sp, Rk, tk)
+        self.g_rows = [self.g_spheres[g] for g in moving]
+        sp = np.asarray(self_pairs, dtype=np.int64).reshape(-1, 3)
+        self._self = sp
+        # sphere-level rows of each self pair
+        self._self_rows = {}
+        for k, ia, ib in sp:
+            sa, sb = self.g_spheres[moving[ia]], self.g_spheres[moving[ib]]
+            aa, bb = np.meshgrid(sa, sb, indexing="ij")
+            self._self_rows[int(k)] = (aa.ravel(), bb.ravel())
+        self._always_exact = np.array([k for k, (a, b) in enumerate(self.pairs)
+                                       if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
+                                      dtype=np.int64)
+
+    def _model_version(self):
+        # Robot.rebuild_collision_pairs makes a new GeometryData on every change of the world
+        return self.robot.geom_data
+
+    def _ensure_current(self) -> None:
+        if self.robot.geom_data is not self._version or self.robot.collision_model is not self.cmodel:
+            self.refresh()
+
+    def _geom_key(self, g) -> tuple | None:
+        geo = g.geometry
+        if isinstance(geo, coal.Box | coal.Cylinder | coal.Sphere | coal.Capsule):
+            return None  # cheap to recompute, and parameters may differ under the same name
+        return (str(self.robot.source.urdf), g.name, int(geo.num_vertices), int(geo.num_tris))
+
+    @staticmethod
+    def _static_shape(g) -> tuple[str, NDArray, NDArray]:
+        T = g.placement.homogeneous
+        T_inv = np.linalg.inv(T)
+        geo = g.geometry
+        if isinstance(geo, coal.Box):
+            return "box", T_inv, np.asarray(geo.halfSide, float)
+        if isinstance(geo, coal.Cylinder):
+            return "cyl", T_inv, np.array([geo.radius, geo.halfLength, 0.0])
+        if isinstance(geo, coal.Sphere):
+            return "sph", T_inv, np.array([geo.radius, 0.0, 0.0])
+        geo.computeLocalAABB()
+        bb = geo.aabb_local
+        lo, hi = np.asarray(bb.min_, float), np.asarray(bb.max_, float)
+        Tc = T @ np.block([[np.eye(3), ((lo + hi) / 2)[:, None]], [np.zeros((1, 3)), np.ones((1, 1))]])
+        return "box", np.linalg.inv(Tc), (hi - lo) / 2 + 1e-9
+
+    # ------------------------------------------------------------------ kinematics
+    def joint_frames(self, Q: NDArray) -> tuple[NDArray, NDArray]:
+        """Rotations (N, nj, 3, 3) and origins (N, nj, 3) of every joint frame for states Q (N, nq)."""
+        N = Q.shape[0]
+        nj = len(self.parents)
+        R = np.empty((N, nj, 3, 3))
+        p = np.empty((N, nj, 3))
+        R[:, 0] = np.eye(3)
+        p[:, 0] = 0.0
+        for j in range(1, nj):
+            pa = self.parents[j]
+            Mj = self.M[j]
+            Rp = R[:, pa] @ Mj[:3, :3]
+            pp = p[:, pa] + R[:, pa] @ Mj[:3, 3]
+            q = Q[:, self.idx_q[j]]
+            ax = self.axes[j]
+            if self.kinds[j] == "R":
+                c, s = np.cos(q)[:, None], np.sin(q)[:, None]
+                a_i = self._aligned[j]
+                if a_i >= 0:  # rotation about a frame axis: mix two columns
+                    u, v = (a_i + 1) % 3, (a_i + 2) % 3
+                    Rj = np.empty_like(Rp)
+                    Rj[:, :, a_i] = Rp[:, :, a_i]
+                    Rj[:, :, u] = c * Rp[:, :, u] + s * Rp[:, :, v]
+                    Rj[:, :, v] = -s * Rp[:, :, u] + c * Rp[:, :, v]
+                    R[:, j] = Rj
+                else:
+                    K = np.array([[0, -ax[2], ax[1]], [ax[2], 0, -ax[0]], [-ax[1], ax[0], 0]])
+                    Rq = (np.eye(3)[None] + s[:, :, None] * K[None]
+                          + (1 - c)[:, :, None] * (K @ K)[None])
+                    R[:, j] = Rp @ Rq
+                p[:, j] = pp
+            else:
+                R[:, j] = Rp
+                p[:, j] = pp + (Rp @ ax) * q[:, None]
+        return R, p
+
+    def sphere_centers(self, Q: NDArray) -> NDArray:
+        """World centres (N, S, 3) of the moving spheres."""
+        R, p = self.joint_frames(Q)
+        return self._centers(R, p, self.s_joint, self.s_center)
+
+    @staticmethod
+    def _centers(R: NDArray, p: NDArray, joint: NDArray, local: NDArray) -> NDArray:
+        Rs = R[:, joint]  # (N, S, 3, 3)
+        return (Rs @ local[None, :, :, None])[..., 0] + p[:, joint]
+
+    # ------------------------------------------------------------------ sphere pass
+    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None) -> NDArray:
+        """Smallest sphere clearance (N, P) per pair (``+inf`` = not tested); < 0 = not proven free."""
+        N = Q.shape[0]
+        out = np.full((N, self.n_pairs), np.inf)
+        S = len(self.s_radius)
+        if S == 0:
+            return out
+        R, p = self.joint_frames(Q)
+        C = self._centers(R, p, self.s_joint, self.s_center)
+        rad = self.s_radius if inflate is None else self.s_radius + inflate
+        gr = self.gb_radius if inflate is None else self.gb_radius + np.maximum.reduceat(
+            inflate, self.g_starts)
+        Cg = self._centers(R, p, self.gb_joint, self.gb_center)  # (N, G, 3)
+        G = len(gr)
+        for kind, (Rt, t, par, sp, Rk, tk) in self._st.items():
+            if len(sp) == 0:
+                continue
+            O = len(par)
+            # level 1: geometry bounding spheres against every shape of this kind
+            xg = (Cg.reshape(-1, 3) @ Rt + t).reshape(N, G, O, 3)
+            m1 = self._shape_dist(kind, xg, par[None, None]) - gr[None, :, None]
+            m1 = m1[:, sp[:, 1], sp[:, 2]]  # (N, pairs of this kind)
+            out[:, sp[:, 0]] = m1
+            near = np.flatnonzero(np.any(m1 < 0.0, axis=0))
+            if len(near) == 0:
+                continue
+            # level 2: the spheres of the geometries that level 1 could not clear
+            ids = [self.g_rows[g] for g in sp[near, 1]]
+            lens = np.array([len(i) for i in ids])
+            srows = np.concatenate(ids)
+            orows = np.repeat(sp[near, 2], lens)
+            x = np.einsum("kij,nkj->nki", Rk[orows], C[:, srows]) + tk[orows][None]
+            m2 = self._shape_dist(kind, x, par[orows][None]) - rad[srows][None]
+            starts = np.r_[0, np.cumsum(lens)[:-1]]
+            out[:, sp[near, 0]] = np.minimum.reduceat(m2, starts, axis=1)
+        if len(self._self):
+            sp = self._self
+            d = np.sqrt(np.sum((Cg[:, sp[:, 1]] - Cg[:, sp[:, 2]]) ** 2, axis=2))
+            m = d - gr[sp[:, 1]] - gr[sp[:, 2]]
+            out[:, sp[:, 0]] = m
+            near = np.flatnonzero(np.any(m < 0.0, axis=0))
+            if len(near):
+                ra = np.concatenate([self._self_rows[int(sp[j, 0])][0] for j in near])
+                rb = np.concatenate([self._self_rows[int(sp[j, 0])][1] for j in near])
+                lens = [len(self._self_rows[int(sp[j, 0])][0]) for j in near]
+                starts = np.r_[0, np.cumsum(lens)[:-1]]
+                diff = C[:, ra] - C[:, rb]
+                dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
+                out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
+        return out
+
+    @staticmethod
+    def _shape_dist(kind: str, x: NDArray, par: NDArray) -> NDArray:
+        """Distance of points ``x`` (..., 3), in the shapes' frames, to solid shapes ``par``."""
+        if kind == "box":
+            e = np.maximum(np.abs(x) - par, 0.0)
+            return np.sqrt(np.einsum("...i,...i->...", e, e))
+        if kind == "cyl":
+            rho = np.sqrt(x[..., 0] ** 2 + x[..., 1] ** 2)
+            dr = np.maximum(rho - par[..., 0], 0.0)
+            dz = np.maximum(np.abs(x[..., 2]) - par[..., 1], 0.0)
+            return np.sqrt(dr * dr + dz * dz)
+        return np.sqrt(np.einsum("...i,...i->...", x, x)) - par[..., 0]
+
+    # ------------------------------------------------------------------ exact pass
+    def _exact_state(self, q: NDArray, margins: NDArray | None) -> bool:
+        """Exact check of the pairs the spheres did not clear; True = collision."""
+        self.stats.states += 1
+        if not self.use_spheres or margins is None:
+            self.stats.exact_pairs += self.n_pairs
+            return bool(pin.computeCollisions(self.model, self.data, self.cmodel, self.gdata, q, True))
+        cand = np.flatnonzero(margins < 0.0)
+        if len(self._always_exact):
+            cand = np.union1d(cand, self._always_exact)
+        if len(cand) == 0:
+            return False
+        cand = cand[np.argsort(margins[cand])]  # deepest overlap first
+        pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)
+        for k in cand:
+            self.stats.exact_pairs += 1
+            if pin.computeCollision(self.cmodel, self.gdata, int(k)):
+                return True
+        return False
+
+    # ------------------------------------------------------------------ public API
+    def in_collision(self, q: ArrayLike) -> bool:
+        """True when any checked pair collides at ``q`` (same answer as ``Robot.in_collision``)."""
+        self._ensure_current()
+        q = np.asarray(q, float).reshape(1, -1)
+        m = self._pair_margins(q)[0] if self.use_spheres else None
+        return self._exact_state(q[0], m)
+
+    def in_collision_exact(self, q: NDArray) -> bool:
+        """The plain exact check of one state (for a single state it beats the sphere pass)."""
+        self.stats.states += 1
+        self.stats.exact_pairs += self.n_pairs
+        return bool(pin.computeCollisions(self.model, self.data, self.cmodel, self.gdata, q, True))
+
+    def states_in_collision(self, Q: ArrayLike, stop_at_first: bool = False,
+                            order: NDArray | None = None) -> NDArray[np.bool_]:
+        """Collision flag (N,) per state of ``Q`` (N, nq); with ``stop_at_first`` the states after
+        the first collision found (in ``order``) are left False.
+        """
+        self._ensure_current()
+        Q = np.atleast_2d(np.asarray(Q, float))
+        res = np.zeros(len(Q), bool)
+        margins = self._pair_margins(Q) if self.use_spheres else None
+        idx = np.arange(len(Q)) if order is None else order
+        for i in idx:
+            if margins is not None and not np.any(margins[i] < 0.0) and not len(self._always_exact):
+                self.stats.states += 1
+                continue
+            if self._exact_state(Q[i], None if margins is None else margins[i]):
+                res[i] = True
+                if stop_at_first:
+                    break
+        return res
+
+    def edge_free(self, q1: ArrayLike, q2: ArrayLike, resolution: float,
+                  coarse_inflation_m: float = 0.03) -> bool:
+        """True when the straight joint-space edge ``q1 -> q2`` is collision-free.
+
+        Adaptive: the edge is cut into intervals; an interval is proven free (for the continuous
+        motion) when the spheres, inflated by half the interval's motion bound, clear every pair at
+        both its ends. Intervals that are not cleared are halved, down to ``resolution`` (rad,
+        largest joint step); states the spheres flag are checked exactly on the way (a colliding edge
+        fails early). What remains at ``resolution`` is decided by the exact checks of its states.
+        """
+        self._ensure_current()
+        q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+        self.stats.edges += 1
+        dq = q2 - q1
+        adq = np.abs(dq)
+        maxdq = float(np.max(adq)) if len(adq) else 0.0
+        if maxdq == 0.0:
+            return not self.in_collision_exact(q1)
+        if not self.use_spheres:
+            Q = interpolate_edge(q1, q2, resolution)
+            self.stats.edge_states += len(Q)
+            return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
+        sweep = self.L @ adq
+        n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
+        n = int(np.clip(np.ceil(np.max(sweep) / (2 * coarse_inflation_m)), 1, n_fine))
+        scale = 1 << 20
+        # integer parameter grid: t = k / (n * scale)
+        total = n * scale
+        ka = np.arange(n, dtype=np.int64) * scale
+        kb = ka + scale
+        width = scale
+        exact: dict[int, bool] = {}   # k -> in collision
+        while True:
+            pts = np.unique(np.concatenate([ka, kb]))
+            Q = q1 + (pts / total)[:, None] * dq
+            final = width * maxdq / total <= resolution * (1 + 1e-9) or width == 1
+            infl = None if final else sweep * (width / total) / 2
+            marg = self._pair_margins(Q, infl)
+            self.stats.edge_states += len(pts)
+            flagged = np.any(marg < 0.0, axis=1)
+            # exact checks of flagged points, in bisection order of the point list
+            bad_pts = np.flatnonzero(flagged)
+            for i in bad_pts[bisection_order(len(bad_pts))]:
+                k = int(pts[i])
+                if k not in exact:
+                    exact[k] = self._exact_state(Q[i], marg[i])
+                    if exact[k]:
+                        return False
+            self.stats.states += int(np.count_nonzero(~flagged))
+            if final:
+                return True
+            clear = ~flagged
+            pos = np.searchsorted(pts, ka), np.searchsorted(pts, kb)
+            bad_iv = ~(clear[pos[0]] & clear[pos[1]])
+            if not bad_iv.any():
+                return True
+            ka, kb = ka[bad_iv], kb[bad_iv]
+            half = width // 2
+            if half == 0:
+                return True
+            mid = ka + half
+            ka, kb = np.concatenate([ka, mid]), np.concatenate([mid, kb])
+            width = half
+
+    def path_free(self, waypoints: ArrayLike, resolution: float) -> tuple[bool, int]:
+        """Check every segment of a path; ``(ok, index of the first bad segment or -1)``."""
+        W = np.atleast_2d(np.asarray(waypoints, float))
+        if len(W) == 1:
+            return (not self.in_collision(W[0])), (-1 if not self.in_collision(W[0]) else 0)
+        for i in range(len(W) - 1):
+            if not self.edge_free(W[i], W[i + 1], resolution):
+                return False, i
+        return True, -1

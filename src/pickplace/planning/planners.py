@@ -1,0 +1,256 @@
+"""Joint-space path planning with OMPL: planners, simplification and the final dense check.
+
+``plan_joint_path`` plans one start-goal query for any robot and collision world (a workcell, or a
+robot with its obstacles added), simplifies the path and re-validates it densely (largest joint step
+``final_step_rad``, 0.5 deg by default) before calling it valid. ``check_path`` is an independent
+dense check that uses only ``Robot.in_collision`` (no sphere model, no OMPL).
+"""
+
+from __future__ import annotations
+
+import time
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+from ompl import base as ob
+from ompl import geometric as og
+from ompl import util as ou
+
+from pickplace.errors import InputError
+from pickplace.planning.collision import CollisionChecker, interpolate_edge
+from pickplace.planning.space import from_state, make_space_information, to_state
+from pickplace.robot import Robot
+
+__all__ = [
+    "PlannerOptions",
+    "PlanResult",
+    "PLANNERS",
+    "OPTIMIZING",
+    "plan_joint_path",
+    "check_path",
+    "path_length",
+    "make_planner",
+    "seed_ompl",
+    "FINAL_STEP_RAD",
+]
+
+FINAL_STEP_RAD = float(np.radians(0.5))
+
+PLANNERS = {
+    "prm": og.PRM, "prmstar": og.PRMstar, "rrt": og.RRT, "rrtconnect": og.RRTConnect,
+    "rrtstar": og.RRTstar, "bitstar": og.BITstar, "kpiece1": og.KPIECE1, "bkpiece1": og.BKPIECE1,
+    "lbkpiece1": og.LBKPIECE1, "fmt": og.FMT, "bfmt": og.BFMT, "aorrtc": og.AORRTC,
+    "informedrrtstar": og.InformedRRTstar, "sorrtstar": og.SORRTstar,
+}
+# asymptotically optimal planners: given a path-length objective, they use their whole time budget
+OPTIMIZING = {"prmstar", "rrtstar", "bitstar", "fmt", "bfmt", "aorrtc", "informedrrtstar", "sorrtstar"}
+
+_SEEDED: list[int] = []
+
+
+def seed_ompl(seed: int | None) -> None:
+    """Seed OMPL's RNG. OMPL honours this only before its first random number in the process, so a
+    run is reproducible per seed in a fresh process; later calls are ignored (with no warning).
+    """
+    if seed is None or _SEEDED:
+        return
+    ou.RNG.setSeed(int(seed) & 0x7FFFFFFF or 1)
+    _SEEDED.append(int(seed))
+
+
+@dataclass(frozen=True)
+class PlannerOptions:
+    """Settings of one planning query.
+
+    planner : one of :data:`PLANNERS` (lower case).
+    time_s : planning time limit (optimizing planners use all of it).
+    resolution_rad : largest joint step between the states an edge check samples where the
+        conservative sphere sweep test cannot clear it.
+    simplify : run OMPL's PathSimplifier (shortcutting, smoothing) after a solution.
+    simplify_time_s : its time limit.
+    final_step_rad : largest joint step of the final dense re-validation (<= 0.5 deg).
+    seed : OMPL RNG seed (see :func:`seed_ompl`).
+    use_spheres : False checks every state exactly (the slow, plain path; for comparisons).
+    range_rad : planner's extension range (RRT family), None = OMPL's default.
+    """
+
+    planner: str = "rrtconnect"
+    time_s: float = 2.0
+    resolution_rad: float = FINAL_STEP_RAD
+    simplify: bool = True
+    simplify_time_s: float = 0.1
+    final_step_rad: float = FINAL_STEP_RAD
+    seed: int | None = None
+    use_spheres: bool = True
+    range_rad: float | None = None
+
+    def __post_init__(self) -> None:
+        if self.planner.lower() not in PLANNERS:
+            raise InputError(f"--planner: unknown planner '{self.planner}' (one of {', '.join(PLANNERS)})")
+        if not self.time_s > 0:
+            raise InputError(f"--time: must be positive, got {self.time_s}")
+        if not 0 < self.final_step_rad <= FINAL_STEP_RAD + 1e-12:
+            raise InputError("final_step_rad must be in (0, 0.5 deg]")
+
+
+@dataclass(frozen=True)
+class PlanResult:
+    """One planning query's outcome. ``waypoints`` (M, nq) rad; ``valid`` only after the dense check."""
+
+    solved: bool
+    valid: bool
+    waypoints: NDArray[np.float64]
+    planner: str
+    plan_s: float
+    simplify_s: float
+    length_rad: float
+    states_before_simplify: int
+    collision_checks: int
+    message: str = ""
+    check_s: float = 0.0
+    extra: dict = field(default_factory=dict)
+
+    def to_dict(self) -> dict:
+        return {"solved": self.solved, "valid": self.valid, "planner": self.planner,
+                "plan_s": self.plan_s, "simplify_s": self.simplify_s, "check_s": self.check_s,
+                "length_rad": self.length_rad, "states_before_simplify": self.states_before_simplify,
+                "states": int(len(self.waypoints)), "collision_checks": self.collision_checks,
+                "message": self.message, "waypoints": self.waypoints.tolist(), **self.extra}
+
+
+def path_length(waypoints: ArrayLike) -> float:
+    """Joint-space length (sum of Euclidean segment lengths, rad) of a path (M, nq)."""
+    W = np.atleast_2d(np.asarray(waypoints, float))
+    return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
+
+
+def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_STEP_RAD
+               ) -> tuple[bool, int]:
+    """Independent dense check of a path with the robot's own exact collision check.
+
+    Every segment is interpolated so that no joint moves more than ``max_step_rad`` between two
+    checked states; states outside the joint limits count as bad.
+
+    Returns
+    -------
+    ok : bool
+    first_bad_index : int
+        Index of the first waypoint segment (``i`` for segment ``i -> i+1``) holding a bad state,
+        or -1 when the path is valid.
+    """
+    W = np.atleast_2d(np.asarray(waypoints, float))
+    if len(W) == 0:
+        return False, 0
+    if len(W) == 1:
+        return (robot.is_collision_free(W[0]), -1 if robot.is_collision_free(W[0]) else 0)
+    for i in range(len(W) - 1):
+        for q in interpolate_edge(W[i], W[i + 1], max_step_rad):
+            if not robot.is_collision_free(q):
+                return False, i
+    return True, -1
+
+
+def make_planner(name: str, si: ob.SpaceInformation, range_rad: float | None = None):
+    """An OMPL planner by our lower-case name."""
+    name = name.lower()
+    if name not in PLANNERS:
+        raise InputError(f"--planner: unknown planner '{name}' (one of {', '.join(PLANNERS)})")
+    p = PLANNERS[name](si)
+    if range_rad is not None and hasattr(p, "setRange"):
+        p.setRange(float(range_rad))
+    return p
+
+
+def _robot_of(obj) -> Robot:
+    return obj if isinstance(obj, Robot) else obj.robot
+
+
+def _endpoint_problem(robot: Robot, checker: CollisionChecker, q: NDArray, what: str) -> str:
+    bad = robot.limit_violations(q)
+    if bad:
+        return f"{what} outside the joint limits: {'; '.join(bad)}"
+    if checker.in_collision_exact(q):
+        pairs = robot.colliding_pairs(q)
+        return f"{what} in collision: " + ", ".join(f"{a}-{b}" for a, b in pairs[:4])
+    return ""
+
+
+def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
+                    options: PlannerOptions | None = None,
+                    checker: CollisionChecker | None = None) -> PlanResult:
+    """Plan a collision-free joint path from ``q_start`` to ``q_goal``.
+
+    Parameters
+    ----------
+    workcell_or_robot : Workcell or Robot
+        The collision world is the robot's current collision model (obstacles, attached objects).
+    q_start, q_goal : array-like, shape (nq,)
+    options : PlannerOptions
+    checker : CollisionChecker, optional
+        Reuse a checker built for this robot and world (building one costs a little).
+
+    Returns
+    -------
+    PlanResult
+        ``solved`` when OMPL found an exact solution; ``valid`` when the returned path also passed
+        the dense final check. Endpoints in collision or outside the limits give ``solved=False``
+        and a message saying which.
+    """
+    opt = options or PlannerOptions()
+    robot = _robot_of(workcell_or_robot)
+    q_start, q_goal = robot.check_q(q_start), robot.check_q(q_goal)
+    checker = checker or CollisionChecker(robot, use_spheres=opt.use_spheres)
+    checker.use_spheres = opt.use_spheres
+    name = opt.planner.lower()
+    empty = np.zeros((0, robot.nq))
+    for q, what in ((q_start, "start"), (q_goal, "goal")):
+        msg = _endpoint_problem(robot, checker, q, what)
+        if msg:
+            return PlanResult(False, False, empty, name, 0.0, 0.0, 0.0, 0, 0, msg)
+    seed_ompl(opt.seed)
+    checks0 = checker.stats.states
+    # a direct edge needs no planner
+    t0 = time.perf_counter()
+    if checker.edge_free(q_start, q_goal, opt.resolution_rad):
+        W = np.vstack([q_start, q_goal])
+        plan_s = time.perf_counter() - t0
+        return _finish(checker, W, name, plan_s, 0.0, 2, checks0, opt, "direct edge")
+    space, si = make_space_information(robot, checker, opt.resolution_rad)
+    pdef = ob.ProblemDefinition(si)
+    pdef.setStartAndGoalStates(to_state(si, q_start), to_state(si, q_goal))
+    if name in OPTIMIZING:
+        pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
+    planner = make_planner(name, si, opt.range_rad)
+    planner.setProblemDefinition(pdef)
+    planner.setup()
+    t0 = time.perf_counter()
+    status = planner.solve(float(opt.time_s))
+    plan_s = time.perf_counter() - t0
+    exact = pdef.hasExactSolution() if hasattr(pdef, "hasExactSolution") else (
+        str(status) == "Exact solution")
+    if not exact:
+        return PlanResult(False, False, empty, name, plan_s, 0.0, 0.0, 0,
+                          checker.stats.states - checks0, f"no solution in {opt.time_s:g} s ({status})")
+    path = pdef.getSolutionPath()
+    n_before = path.getStateCount()
+    simplify_s = 0.0
+    if opt.simplify and n_before > 2:
+        t1 = time.perf_counter()
+        og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s))
+        simplify_s = time.perf_counter() - t1
+    W = np.array([from_state(s, robot.nq) for s in path.getStates()])
+    W[0], W[-1] = q_start, q_goal
+    return _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
+
+
+def _finish(checker: CollisionChecker, W: NDArray, name: str, plan_s: float, simplify_s: float,
+            n_before: int, checks0: int, opt: PlannerOptions, note: str) -> PlanResult:
+    t = time.perf_counter()
+    robot = checker.robot
+    ok, bad = checker.path_free(W, opt.final_step_rad)
+    ok = ok and all(robot.within_limits(q) for q in W)
+    check_s = time.perf_counter() - t
+    msg = note if ok else f"the path failed the dense final check at segment {bad}"
+    return PlanResult(True, ok, W, name, plan_s, simplify_s, path_length(W), n_before,
+                      checker.stats.states - checks0, msg, check_s)
