@@ -1,0 +1,203 @@
+"""``bench mbm``: MotionBenchMaker problem sets, every returned path re-checked independently.
+
+A set folder holds ``sceneNNNN.yaml`` (MoveIt planning scene) + ``requestNNNN.yaml`` (start state and
+joint goal) pairs, e.g. ``../shared/data/mbm/problems/ur5/table_pick_ur5``. The robot of a set is
+found by name under the robot folder (``--robot-dir ../shared/data/mbm/robots``: ``<name>/<name>.urdf``
+with its SRDF beside it), the name being the set folder's parent (``problems/<name>/...``) or the
+suffix of the set's name (``table_pick_<name>``); a robot folder holding a URDF itself is used for
+every set. Each worker loads each robot once and swaps the scene's obstacles per problem.
+"""
+
+from __future__ import annotations
+
+import re
+import time
+import zlib
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from pickplace.bench.parallel import map_tasks, task_seed, worker_state
+from pickplace.bench.records import MbmRun
+from pickplace.bench.validate import DEFAULT_STEP_RAD, dense_check
+from pickplace.errors import InputError
+
+__all__ = ["MbmBenchOptions", "MbmProblem", "MbmBenchResult", "find_problems", "robot_urdf_for",
+           "run_mbm_bench"]
+
+
+@dataclass(frozen=True)
+class MbmBenchOptions:
+    """Settings of ``bench mbm``; ``max_problems`` keeps the first N problems of each set."""
+
+    planners: tuple[str, ...] = ("rrtconnect",)
+    time_s: float = 2.0
+    seed: int = 0
+    jobs: int = 1
+    simplify: bool = True
+    simplify_time_s: float = 0.5
+    resolution_rad: float = DEFAULT_STEP_RAD
+    check_step_rad: float = DEFAULT_STEP_RAD
+    save_paths: bool = False
+    max_problems: int | None = None
+
+    def __post_init__(self) -> None:
+        from pickplace.planning.planners import PLANNERS
+
+        bad = [p for p in self.planners if p not in PLANNERS]
+        if bad or not self.planners:
+            raise InputError(f"--planners: unknown planner '{bad[0] if bad else ''}' "
+                             f"(one of {', '.join(PLANNERS)})")
+        if not self.time_s > 0:
+            raise InputError(f"--time: must be positive, got {self.time_s}")
+        if self.jobs < 1:
+            raise InputError("--jobs: must be >= 1")
+        if not 0 < self.check_step_rad <= DEFAULT_STEP_RAD + 1e-12:
+            raise InputError("check step must be in (0, 0.5 deg]")
+
+    def to_dict(self) -> dict[str, Any]:
+        return asdict(self)
+
+
+@dataclass(frozen=True)
+class MbmProblem:
+    """One problem: its set, number, scene and request files and the robot URDF."""
+
+    set: str
+    problem: str
+    scene: Path
+    request: Path
+    urdf: Path
+
+
+@dataclass(frozen=True)
+class MbmBenchResult:
+    runs: list[MbmRun]
+    options: MbmBenchOptions
+    problems: int
+    total_s: float
+    paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = field(default_factory=dict)
+
+
+def robot_urdf_for(set_dir: Path, robot_dir: Path) -> Path:
+    """The URDF of a set's robot (see the module docstring)."""
+    own = sorted(p for p in robot_dir.glob("*.urdf") if "spherized" not in p.name)
+    if own:
+        return own[0]
+    names = [set_dir.parent.name, set_dir.name.rsplit("_", 1)[-1]]
+    for n in names:
+        cand = robot_dir / n / f"{n}.urdf"
+        if cand.is_file():
+            return cand
+    raise InputError(f"--robot-dir {robot_dir}: no robot for set {set_dir.name} (looked for "
+                     f"{', '.join(str(robot_dir / n / (n + '.urdf')) for n in dict.fromkeys(names))})")
+
+
+def find_problems(set_dirs: list[str | Path], robot_dir: str | Path,
+                  max_problems: int | None = None) -> list[MbmProblem]:
+    """Every (scene, request) pair of the sets, in set order and problem number order."""
+    robot_dir = Path(robot_dir)
+    if not robot_dir.is_dir():
+        raise InputError(f"--robot-dir {robot_dir}: not a folder")
+    out = []
+    for sd in map(Path, set_dirs):
+        if not sd.is_dir():
+            raise InputError(f"--problems {sd}: not a folder")
+        urdf = robot_urdf_for(sd, robot_dir)
+        probs = []
+        for scene in sorted(sd.glob("scene*.yaml")):
+            m = re.fullmatch(r"scene(\d+)\.yaml", scene.name)
+            if not m:
+                continue
+            req = sd / f"request{m.group(1)}.yaml"
+            if req.is_file():
+                probs.append(MbmProblem(sd.name, m.group(1), scene, req, urdf))
+        if not probs:
+            raise InputError(f"--problems {sd}: no sceneNNNN.yaml + requestNNNN.yaml pairs")
+        out += probs[:max_problems] if max_problems else probs
+    return out
+
+
+def _init_worker() -> dict[str, Any]:
+    from ompl import util as ou
+
+    ou.setLogLevel(ou.LogLevel.LOG_NONE)
+    return {"workcells": {}}
+
+
+def _workcell(urdf: Path):
+    from pickplace.robot import Robot, resolve_robot
+    from pickplace.workcell import make_workcell
+
+    cache = worker_state()["workcells"]
+    key = str(urdf)
+    if key not in cache:
+        cache[key] = make_workcell(Robot(resolve_robot(key)), [], name=urdf.stem)
+    return cache[key]
+
+
+def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]] | None]]:
+    from ompl import util as ou
+
+    from pickplace.planning.collision import CollisionChecker
+    from pickplace.planning.planners import PlannerOptions, plan_joint_path
+    from pickplace.workcell import load_moveit_request, load_moveit_scene
+
+    p: MbmProblem = task["problem"]
+    o: MbmBenchOptions = task["options"]
+    wc = _workcell(p.urdf)
+    wc.replace_obstacles(load_moveit_scene(p.scene))
+    robot = wc.robot
+    start, goal = load_moveit_request(p.request, robot.joint_names)
+    checker = CollisionChecker(robot)
+    out = []
+    for pi, name in enumerate(o.planners):
+        seed = task_seed(o.seed, zlib.crc32(p.set.encode()) & 0x7FFFFFFF, int(p.problem), pi)
+        ou.RNG.setSeed(seed)
+        res = plan_joint_path(wc, start, goal, PlannerOptions(
+            planner=name, time_s=o.time_s, resolution_rad=o.resolution_rad, simplify=o.simplify,
+            simplify_time_s=o.simplify_time_s, seed=None), checker=checker)
+        valid, msg = False, res.message
+        W = np.asarray(res.waypoints, float)
+        if res.solved:
+            chk = dense_check(robot, W, o.check_step_rad)
+            valid = chk.valid
+            if not valid:
+                msg = f"re-check: {chk.reason} on segment {chk.segment}"
+        run = MbmRun(p.set, p.problem, name, bool(res.solved), bool(valid), float(res.plan_s),
+                     float(res.simplify_s) if res.solved else float("nan"),
+                     float(res.length_rad) if res.solved else float("nan"),
+                     int(res.states_before_simplify) if res.solved else -1,
+                     int(len(W)) if res.solved else -1, int(res.collision_checks), seed, msg)
+        out.append((run, W.tolist() if (res.solved and o.save_paths) else None))
+    return out
+
+
+def run_mbm_bench(set_dirs: list[str | Path], robot_dir: str | Path, options: MbmBenchOptions,
+                  progress: bool | None = None) -> MbmBenchResult:
+    """Solve every problem of the sets with every planner and re-check every returned path."""
+    t0 = time.perf_counter()
+    problems = find_problems(set_dirs, robot_dir, options.max_problems)
+    tasks = [{"problem": p, "options": options} for p in problems]
+    out = map_tasks(_solve_problem, tasks, options.jobs, init=_init_worker, desc="bench mbm",
+                    progress=progress)
+    runs: list[MbmRun] = []
+    paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}
+    names_by_urdf: dict[str, list[str]] = {}
+    for prob, rows in zip(problems, out, strict=True):
+        for run, W in rows:
+            runs.append(run)
+            if W is not None:
+                key = str(prob.urdf)
+                if key not in names_by_urdf:
+                    names_by_urdf[key] = _joint_names(prob.urdf)
+                paths[(run.set, run.problem, run.planner)] = (names_by_urdf[key], W)
+    return MbmBenchResult(runs, options, len(problems), time.perf_counter() - t0, paths)
+
+
+def _joint_names(urdf: Path) -> list[str]:
+    from pickplace.robot import Robot, resolve_robot
+
+    return list(Robot(resolve_robot(str(urdf))).joint_names)
