@@ -6,8 +6,8 @@ import sqlite3
 
 import numpy as np
 import pytest
-from conftest import shared_data
 
+from conftest import shared_data
 from pickplace.bench import PLANNER_COLUMNS, MbmRun, QueryRun, read_runs_csv
 from pickplace.bench.planners import PlannersBenchOptions, make_queries, run_planners_bench
 from pickplace.bench.validate import dense_check
@@ -38,8 +38,8 @@ def test_dense_check_interpolates(ur5_table):
 def test_queries_are_free_blocked_and_seeded(ur5_table):
     q1 = make_queries(ur5_table, 4, seed=5, home_query=False)
     q2 = make_queries(ur5_table, 4, seed=5, home_query=False)
-    assert [np.array_equal(a.start, b.start) and np.array_equal(a.goal, b.goal) for a, b in zip(q1, q2)] \
-        == [True] * 4
+    assert all(np.array_equal(a.start, b.start) and np.array_equal(a.goal, b.goal)
+               for a, b in zip(q1, q2, strict=True))
     r = ur5_table.robot
     for q in q1:
         assert r.is_collision_free(q.start) and r.is_collision_free(q.goal) and not q.direct_free
