@@ -150,3 +150,17 @@ def test_write_and_read_back(tmp_path, known):
     (tmp_path / "bad.yaml").write_text("foo: 1\n")
     with pytest.raises(InputError, match="T_base_cam"):
         read_handeye(tmp_path / "bad.yaml")
+
+
+def test_mount_check_flags_a_wrong_cad_mount(ur5_table, data, known):
+    assert known.stats["mount_check"]["given_mount_inconsistent"] is False
+    T = ur5_table.marker.T_tool_board
+    cad = T @ make_T(None, [0.001, 0.0, 0.0])  # 1 mm off
+    r = calibrate_handeye(data, ur5_table.stereo, ur5_table, HandEyeOptions(leave_one_out=False,
+                                                                           compare_opencv=False),
+                          T_tool_board=cad)
+    mc = r.stats["mount_check"]
+    assert mc["given_mount_inconsistent"] is True and 0.8 < mc["estimated_minus_given_mm"] < 1.2
+    # with the mount estimated the CAD error does not leak into T_base_cam
+    f = r.alternatives["refined_mount_estimated"]
+    assert err(f["T_base_cam"], ur5_table.T_base_cam)[0] < 0.3

@@ -776,6 +776,19 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
     if opts.estimate_mount:
         Tbc, Ttb = _closed_form(d, None)
         alt("closed_form_shah_triangulated", Tbc, Ttb)
+    else:
+        # is the given mount consistent with the data? refit with the mount free and compare
+        free = _refine(rig, d, fit.T_base_cam, T_tb_given, "free", opts, want_cov=True)
+        alt("refined_mount_estimated", free.T_base_cam, free.T_tool_board)
+        um = _uncertainty(free.cov, True)
+        dm_mm, dm_deg = _diff(free.T_tool_board, T_tb_given)
+        off = bool(um) and (dm_mm > 3 * um["mount_t_mm_norm"] + 0.05
+                            or dm_deg > 3 * um["mount_rot_deg_norm"] + 0.005)
+        stats["mount_check"] = {
+            "estimated_minus_given_mm": round(dm_mm, 4), "estimated_minus_given_deg": round(dm_deg, 5),
+            "sigma_mm": um.get("mount_t_mm_norm"), "sigma_deg": um.get("mount_rot_deg_norm"),
+            "given_mount_inconsistent": off,
+        }
     if opts.compare_opencv:
         for name, (Tbc, Ttb) in _opencv_solutions(rig, d).items():
             alt(name, Tbc, Ttb)

@@ -142,6 +142,11 @@ def run_handeye(args: argparse.Namespace) -> int:
     print(f"  samples used {s['n_used']}, rejected {s['n_rejected']}; residual RMS {px}{s['rms_mm']:.3f} mm")
     for i, why in res.rejected:
         print(f"  rejected sample {i}: {why}")
+    mc = s.get("mount_check")
+    if mc and mc["given_mount_inconsistent"]:
+        print(f"  warning: the data put the board {mc['estimated_minus_given_mm']:.2f} mm / "
+              f"{mc['estimated_minus_given_deg']:.3f} deg from the given mount (1-sigma "
+              f"{mc['sigma_mm']:.3f} mm / {mc['sigma_deg']:.4f} deg) — rerun with --estimate-mount")
     if u:
         print(f"  predicted 1-sigma: {u['t_mm_norm']:.3f} mm, {u['rot_deg_norm']:.4f} deg")
     print(f"wrote {args.out}" + (f" and {args.report}" if args.report else ""))
