@@ -331,6 +331,30 @@ class CollisionChecker:
             sa, sb = self.g_spheres[moving[ia]], self.g_spheres[moving[ib]]
             aa, bb = np.meshgrid(sa, sb, indexing="ij")
             self._self_rows[int(k)] = (aa.ravel(), bb.ravel())
+        # motion bound per pair: the distance of a pair changes by at most Wp[k] @ |dq| along an edge
+        # (self pairs: only the joints that are not common to both geometries' chains move them
+        # relative to each other)
+        Lg = np.zeros((len(moving), m.nq))
+        for i, g in enumerate(moving):
+            Lg[i] = self.L[self.g_spheres[g]].max(axis=0)
+        self.Wp = np.zeros((self.n_pairs, m.nq))
+
+        def qmask(j: int) -> NDArray:
+            mk = np.zeros(m.nq, bool)
+            for jj in self.chain[j]:
+                mk[self.idx_q[jj]] = True
+            return mk
+
+        for k, (a, b) in enumerate(self.pairs):
+            ja, jb = objs[a].parentJoint, objs[b].parentJoint
+            if ja == 0 and jb == 0:
+                continue
+            if ja == 0 or jb == 0:
+                self.Wp[k] = Lg[self.g_index[b if ja == 0 else a]]
+            else:
+                ma, mb = qmask(ja), qmask(jb)
+                common = ma & mb
+                self.Wp[k] = (Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common))
         self._always_exact = np.array([k for k, (a, b) in enumerate(self.pairs)
                                        if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
                                       dtype=np.int64)
@@ -414,8 +438,12 @@ class CollisionChecker:
         return (Rs @ local[None, :, :, None])[..., 0] + p[:, joint]
 
     # ------------------------------------------------------------------ sphere pass
-    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None) -> NDArray:
-        """Smallest sphere clearance (N, P) per pair (``+inf`` = not tested); < 0 = not proven free."""
+    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None, need: float = 0.0) -> NDArray:
+        """Lower bounds (N, P) on each pair's distance from the spheres (``+inf`` = not tested).
+
+        < 0: not proven free. Bounds from the geometries' bounding spheres are refined with their
+        spheres where they are below ``need`` (m).
+        """
         N = Q.shape[0]
         out = np.full((N, self.n_pairs), np.inf)
         S = len(self.s_radius)
@@ -437,7 +465,7 @@ class CollisionChecker:
             m1 = self._shape_dist(kind, xg, par[None, None]) - gr[None, :, None]
             m1 = m1[:, sp[:, 1], sp[:, 2]]  # (N, pairs of this kind)
             out[:, sp[:, 0]] = m1
-            near = np.flatnonzero(np.any(m1 < 0.0, axis=0))
+            near = np.flatnonzero(np.any(m1 < need, axis=0))
             if len(near) == 0:
                 continue
             # level 2: the spheres of the geometries that level 1 could not clear
@@ -454,7 +482,7 @@ class CollisionChecker:
             d = np.sqrt(np.sum((Cg[:, sp[:, 1]] - Cg[:, sp[:, 2]]) ** 2, axis=2))
             m = d - gr[sp[:, 1]] - gr[sp[:, 2]]
             out[:, sp[:, 0]] = m
-            near = np.flatnonzero(np.any(m < 0.0, axis=0))
+            near = np.flatnonzero(np.any(m < need, axis=0))
             if len(near):
                 ra = np.concatenate([self._self_rows[int(sp[j, 0])][0] for j in near])
                 rb = np.concatenate([self._self_rows[int(sp[j, 0])][1] for j in near])
@@ -536,11 +564,12 @@ class CollisionChecker:
                   coarse_inflation_m: float = 0.03) -> bool:
         """True when the straight joint-space edge ``q1 -> q2`` is collision-free.
 
-        Adaptive: the edge is cut into intervals; an interval is proven free (for the continuous
-        motion) when the spheres, inflated by half the interval's motion bound, clear every pair at
-        both its ends. Intervals that are not cleared are halved, down to ``resolution`` (rad,
-        largest joint step); states the spheres flag are checked exactly on the way (a colliding edge
-        fails early). What remains at ``resolution`` is decided by the exact checks of its states.
+        Adaptive and mostly continuous: the edge is cut into intervals; around each interval end a
+        pair is cleared for half the interval when a lower bound on its distance (spheres, or the
+        exact coal distance where the spheres are too coarse) exceeds the pair's motion bound over
+        that half interval. Intervals not cleared are halved, down to ``resolution`` (rad, largest
+        joint step), where the states are checked exactly. A collision found on the way ends the
+        check early.
         """
         self._ensure_current()
         q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
@@ -554,47 +583,96 @@ class CollisionChecker:
             Q = interpolate_edge(q1, q2, resolution)
             self.stats.edge_states += len(Q)
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
-        sweep = self.L @ adq
+        psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
-        n = int(np.clip(np.ceil(np.max(sweep) / (2 * coarse_inflation_m)), 1, n_fine))
+        n = int(np.clip(np.ceil(np.max(psweep, initial=0.0) / (2 * coarse_inflation_m)), 1, n_fine))
         scale = 1 << 20
-        # integer parameter grid: t = k / (n * scale)
         total = n * scale
         ka = np.arange(n, dtype=np.int64) * scale
         kb = ka + scale
         width = scale
-        exact: dict[int, bool] = {}   # k -> in collision
+        marg: dict[int, NDArray] = {}       # point -> sphere lower bounds (P,)
+        anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
+        coll: dict[int, bool] = {}
+        placed = [None]
+        if len(self._always_exact):
+            if self._exact_pairs_collide(q1, self._always_exact):
+                return False
+
+        def place(k: int) -> None:
+            if placed[0] != k:
+                pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata,
+                                             q1 + (k / total) * dq)
+                placed[0] = k
+
         while True:
-            pts = np.unique(np.concatenate([ka, kb]))
-            Q = q1 + (pts / total)[:, None] * dq
             final = width * maxdq / total <= resolution * (1 + 1e-9) or width == 1
-            infl = None if final else sweep * (width / total) / 2
-            marg = self._pair_margins(Q, infl)
-            self.stats.edge_states += len(pts)
-            flagged = np.any(marg < 0.0, axis=1)
-            # exact checks of flagged points, in bisection order of the point list
-            bad_pts = np.flatnonzero(flagged)
-            for i in bad_pts[bisection_order(len(bad_pts))]:
+            infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
+            pts = np.unique(np.concatenate([ka, kb]))
+            new = [int(k) for k in pts if int(k) not in marg]
+            if new:
+                Qn = q1 + (np.asarray(new) / total)[:, None] * dq
+                mn = self._pair_margins(Qn, None, need=float(np.max(infl, initial=0.0)))
+                for i, k in enumerate(new):
+                    marg[k] = mn[i]
+                self.stats.edge_states += len(new)
+            ok_pt = {}
+            for i in bisection_order(len(pts)):
                 k = int(pts[i])
-                if k not in exact:
-                    exact[k] = self._exact_state(Q[i], marg[i])
-                    if exact[k]:
+                m = marg[k]
+                cand = np.flatnonzero(m <= infl) if not final else np.flatnonzero(m < 0.0)
+                good = True
+                if final:
+                    if k not in coll:
+                        if len(cand):
+                            place(k)
+                            hit = False
+                            for c in cand[np.argsort(m[cand])]:
+                                self.stats.exact_pairs += 1
+                                if pin.computeCollision(self.cmodel, self.gdata, int(c)):
+                                    hit = True
+                                    break
+                            coll[k] = hit
+                        else:
+                            coll[k] = False
+                        self.stats.states += 1
+                    if coll[k]:
                         return False
-            self.stats.states += int(np.count_nonzero(~flagged))
+                    ok_pt[k] = True
+                    continue
+                tk = k / total
+                for c in cand[np.argsort(m[cand])]:
+                    c = int(c)
+                    # Lipschitz bound from exact distances already known on this edge
+                    lb = -np.inf
+                    for ta, da in anchors.get(c, ()):
+                        lb = max(lb, da - psweep[c] * abs(tk - ta))
+                    if lb > infl[c]:
+                        continue
+                    place(k)
+                    self.stats.exact_pairs += 1
+                    d = float(pin.computeDistance(self.cmodel, self.gdata, c).min_distance)
+                    if d <= 1e-9 and pin.computeCollision(self.cmodel, self.gdata, c):
+                        return False
+                    anchors.setdefault(c, []).append((tk, d))
+                    if d <= infl[c]:
+                        good = False
+                        break
+                ok_pt[k] = good
             if final:
                 return True
-            clear = ~flagged
-            pos = np.searchsorted(pts, ka), np.searchsorted(pts, kb)
-            bad_iv = ~(clear[pos[0]] & clear[pos[1]])
+            bad_iv = np.array([not (ok_pt[int(a)] and ok_pt[int(b)]) for a, b in zip(ka, kb, strict=True)])
             if not bad_iv.any():
                 return True
             ka, kb = ka[bad_iv], kb[bad_iv]
             half = width // 2
-            if half == 0:
-                return True
             mid = ka + half
             ka, kb = np.concatenate([ka, mid]), np.concatenate([mid, kb])
             width = half
+
+    def _exact_pairs_collide(self, q: NDArray, pairs: NDArray) -> bool:
+        pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)
+        return any(pin.computeCollision(self.cmodel, self.gdata, int(c)) for c in pairs)
 
     def path_free(self, waypoints: ArrayLike, resolution: float) -> tuple[bool, int]:
         """Check every segment of a path; ``(ok, index of the first bad segment or -1)``."""
