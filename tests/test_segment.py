@@ -1,0 +1,96 @@
+"""HSV segmentation with hue wrap-around, morphology and shape filters, on images drawn with cv2."""
+
+from __future__ import annotations
+
+import cv2
+import numpy as np
+import pytest
+
+from pickplace.vision.segment import SegmentOptions, clean_mask, find_blobs, hsv_mask, segment
+
+
+def _bgr_of_hsv(h: int, s: int, v: int) -> tuple[int, int, int]:
+    px = cv2.cvtColor(np.uint8([[[h, s, v]]]), cv2.COLOR_HSV2BGR)[0, 0]
+    return int(px[0]), int(px[1]), int(px[2])
+
+
+def _scene(rng: np.random.Generator) -> tuple[np.ndarray, dict]:
+    img = np.full((360, 480, 3), (100, 105, 110), np.uint8)
+    # a red quad whose hue straddles 0 (left half hue 175, right half hue 4)
+    quad = np.array([[60, 80], [170, 60], [190, 150], [80, 170]], np.int32)
+    cv2.fillPoly(img, [quad], _bgr_of_hsv(175, 220, 200))
+    cv2.fillPoly(img, [np.array([[125, 70], [170, 60], [190, 150], [135, 160]], np.int32)],
+                 _bgr_of_hsv(4, 220, 200))
+    # a dark text-like stroke inside the red quad (a hole the closing must fill)
+    cv2.line(img, (90, 110), (150, 120), (20, 20, 60), 3)
+    # a green ellipse (can top seen obliquely) and a thin green line (rejected by aspect)
+    cv2.ellipse(img, (330, 250), (50, 30), 15, 0, 360, _bgr_of_hsv(60, 200, 180), -1)
+    cv2.line(img, (250, 40), (450, 48), _bgr_of_hsv(60, 200, 180), 4)
+    # specks of red noise (removed by the opening)
+    for _ in range(40):
+        x, y = rng.integers(0, 480), rng.integers(200, 360)
+        img[y, x] = _bgr_of_hsv(2, 230, 200)
+    noisy = np.clip(img.astype(np.int16) + rng.normal(0, 2, img.shape).round().astype(np.int16), 0, 255)
+    return noisy.astype(np.uint8), {"quad": quad}
+
+
+def test_hue_wrap_around_keeps_both_ends():
+    img = np.zeros((2, 3, 3), np.uint8)
+    img[0, 0] = _bgr_of_hsv(176, 200, 200)
+    img[0, 1] = _bgr_of_hsv(3, 200, 200)
+    img[0, 2] = _bgr_of_hsv(90, 200, 200)
+    img[1, 0] = _bgr_of_hsv(176, 50, 200)  # too little saturation
+    m = hsv_mask(img, (170, 120, 50), (8, 255, 255))
+    assert m.tolist() == [[255, 255, 0], [0, 0, 0]]
+    # the same range without wrap-around semantics would keep nothing
+    assert hsv_mask(img, (8, 120, 50), (170, 255, 255))[0, 0] == 0
+    with pytest.raises(ValueError):
+        hsv_mask(img[..., 0], (0, 0, 0), (10, 255, 255))
+
+
+def test_segment_red_wraps_fills_holes_and_drops_specks():
+    img, truth = _scene(np.random.default_rng(0))
+    mask, blobs = segment(img, (170, 120, 50), (8, 255, 255), SegmentOptions(open_px=3, close_px=9))
+    assert len(blobs) == 1
+    b = blobs[0]
+    ref = np.zeros(img.shape[:2], np.uint8)
+    cv2.fillPoly(ref, [truth["quad"]], 255)
+    inter = np.logical_and(b.mask > 0, ref > 0).sum()
+    union = np.logical_or(b.mask > 0, ref > 0).sum()
+    assert inter / union > 0.97
+    m = cv2.moments(ref, binaryImage=True)
+    assert np.allclose(b.centroid, [m["m10"] / m["m00"], m["m01"] / m["m00"]], atol=1.0)
+    assert abs(b.area - cv2.contourArea(truth["quad"].astype(np.float32))) < 0.04 * b.area
+    assert b.contour.ndim == 2 and b.contour.shape[1] == 2 and b.contour.dtype == np.float64
+    assert b.solidity > 0.95 and b.aspect < 2
+    assert b.rect_corners().shape == (4, 2)
+    x, y, w, h = b.bbox
+    assert x <= truth["quad"][:, 0].min() + 1 and x + w >= truth["quad"][:, 0].max() - 1
+    assert b.to_dict()["bbox"] == list(b.bbox)
+
+
+def test_shape_filters_reject_lines_and_small_blobs():
+    img, _ = _scene(np.random.default_rng(1))
+    _, blobs = segment(img, (50, 120, 50), (70, 255, 255), SegmentOptions(max_aspect=4.0))
+    assert len(blobs) == 1  # the ellipse; the 200x4 px line fails the aspect filter
+    (w, h) = sorted(blobs[0].rect_size)
+    assert abs(h - 100) < 4 and abs(w - 60) < 4
+    assert abs(blobs[0].rect_center[0] - 330) < 1.5 and abs(blobs[0].rect_center[1] - 250) < 1.5
+    _, none = segment(img, (50, 120, 50), (70, 255, 255), SegmentOptions(min_area_px=20000))
+    assert none == []
+    # solidity: an L shape is rejected at 0.9, kept at 0.5
+    m = np.zeros((100, 100), np.uint8)
+    m[10:90, 10:30] = 255
+    m[70:90, 10:90] = 255
+    assert find_blobs(m, SegmentOptions(min_solidity=0.9)) == []
+    assert len(find_blobs(m, SegmentOptions(min_solidity=0.5))) == 1
+
+
+def test_clean_mask_open_close():
+    m = np.zeros((50, 50), np.uint8)
+    m[10:40, 10:40] = 255
+    m[25, 25] = 0  # pin hole
+    m[2, 2] = 255  # speck
+    c = clean_mask(m, 3, 5)
+    assert c[25, 25] == 255 and c[2, 2] == 0
+    assert np.array_equal(clean_mask(m, 0, 0) > 0, m > 0)
