@@ -202,6 +202,7 @@ class CollisionChecker:
         self.gdata = cm.createData()
         self.data = m.createData()
         self._version = self._model_version()
+        self._edge_cache: dict[bytes, tuple[bool, float]] = {}  # same world, same edge, resolution <= asked
         nj = m.njoints
         self.parents = np.array([m.parents[j] for j in range(nj)])
         self.M = np.stack([m.jointPlacements[j].homogeneous for j in range(nj)])
@@ -573,6 +574,17 @@ class CollisionChecker:
         """
         self._ensure_current()
         q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+        key = q1.tobytes() + q2.tobytes()
+        hit = self._edge_cache.get(key)
+        if hit is not None and hit[1] <= resolution:
+            return hit[0]
+        res = self._edge_free(q1, q2, resolution, coarse_inflation_m)
+        if len(self._edge_cache) > 100_000:
+            self._edge_cache.clear()
+        self._edge_cache[key] = (res, resolution)
+        return res
+
+    def _edge_free(self, q1: NDArray, q2: NDArray, resolution: float, coarse_inflation_m: float) -> bool:
         self.stats.edges += 1
         dq = q2 - q1
         adq = np.abs(dq)

@@ -113,6 +113,7 @@ class Roadmap:
         opt = options or RoadmapOptions(**{k: v for k, v in header.get("options", {}).items()
                                            if k in RoadmapOptions.__dataclass_fields__})
         rm = cls(V, E, ev, vv, header, workcell, None, opt)
+        rm._built_world = robot.geom_data
         if header.get("workcell_hash") != workcell.hash():
             # same robot, other obstacles: nothing stored can be trusted until re-checked
             rm.edge_valid[:] = -1
@@ -126,28 +127,42 @@ class Roadmap:
             self.checker = CollisionChecker(self.workcell.robot)
         return self.checker
 
+    def _sync_world(self) -> None:
+        """Flags that hold for the robot's current world. The stored flags belong to the world the
+        roadmap was built or loaded in; any other world (obstacles or objects added, an object
+        attached) sees every stored "free" as uncertain, re-checked on use."""
+        gd = self.workcell.robot.geom_data
+        if getattr(self, "_world", None) is gd:
+            return
+        if getattr(self, "_built_world", None) is gd:
+            self._ev, self._vv = self.edge_valid, self.vertex_valid
+        else:
+            self._ev = np.where(self.edge_valid == 1, -1, self.edge_valid).astype(np.int8)
+            self._vv = np.where(self.vertex_valid == 1, -1, self.vertex_valid).astype(np.int8)
+        self._world = gd
+
     def _adjacency(self) -> list[list[tuple[int, int]]]:
         adj: list[list[tuple[int, int]]] = [[] for _ in range(len(self.vertices))]
         for e, (a, b) in enumerate(self.edges):
-            if self.edge_valid[e] != 0:
+            if self._ev[e] != 0:
                 adj[a].append((int(b), e))
                 adj[b].append((int(a), e))
         return adj
 
     def _vertex_ok(self, v: int) -> bool:
-        if self.vertex_valid[v] == -1:
+        if self._vv[v] == -1:
             q = self.vertices[v]
             ok = self.workcell.robot.within_limits(q) and not self._chk().in_collision_exact(q)
-            self.vertex_valid[v] = 1 if ok else 0
-        return self.vertex_valid[v] == 1
+            self._vv[v] = 1 if ok else 0
+        return self._vv[v] == 1
 
     def _edge_ok(self, e: int) -> bool:
-        if self.edge_valid[e] == -1:
+        if self._ev[e] == -1:
             a, b = self.edges[e]
             ok = (self._vertex_ok(int(a)) and self._vertex_ok(int(b)) and
                   self._chk().edge_free(self.vertices[a], self.vertices[b], self.options.resolution_rad))
-            self.edge_valid[e] = 1 if ok else 0
-        return self.edge_valid[e] == 1
+            self._ev[e] = 1 if ok else 0
+        return self._ev[e] == 1
 
     def stats(self) -> dict:
         return {"vertices": int(len(self.vertices)), "edges": int(len(self.edges)),
@@ -168,6 +183,7 @@ class Roadmap:
         robot = self.workcell.robot
         qs, qg = robot.check_q(q_start), robot.check_q(q_goal)
         chk = self._chk()
+        self._sync_world()
         checks0 = chk.stats.states
         empty = np.zeros((0, robot.nq))
         for q, what in ((qs, "start"), (qg, "goal")):
@@ -241,7 +257,7 @@ class Roadmap:
             if v in goal_nbrs and gv + goal_nbrs[v] < best_cost:
                 best_cost, best_goal = gv + goal_nbrs[v], v
             for u, e in adj[v]:
-                if self.edge_valid[e] == 0:
+                if self._ev[e] == 0:
                     continue
                 ng = gv + float(np.linalg.norm(V[u] - V[v]))
                 if ng < g.get(u, np.inf):
@@ -381,4 +397,5 @@ def build_roadmap(workcell, time_s: float | None = None, milestones: int | None 
     }
     rm = Roadmap(Varr, E, np.array(valid, dtype=np.int8), np.ones(len(Varr), np.int8), header,
                  workcell, chk, opt)
+    rm._built_world = robot.geom_data
     return rm
