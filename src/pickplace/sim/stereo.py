@@ -30,6 +30,10 @@ __all__ = ["StereoSimOptions", "BoardView", "sample_board_views", "simulate_ster
            "board_prim"]
 
 
+# light from behind the camera, slightly from the upper left (left camera frame)
+_LIGHT = (0.3, 0.4, 1.0)
+
+
 @dataclass(frozen=True)
 class StereoSimOptions:
     """Options of :func:`simulate_stereo_calibration`.
@@ -39,7 +43,8 @@ class StereoSimOptions:
     image_scale : float
         Render the rig scaled by this factor (``Camera.scaled``), e.g. 0.5 for small test images.
     render : RenderOptions
-        Look of the images (noise, blur, lighting; ``gray`` for single-channel images).
+        Look of the images (noise, blur, lighting; ``gray`` for single-channel images). The light
+        direction is in the left camera frame here.
     distance_range : tuple of float
         Board distances as multiples of the rig's working distance (camera to table).
     max_tilt_deg, max_roll_deg : float
@@ -53,7 +58,7 @@ class StereoSimOptions:
     """
 
     image_scale: float = 1.0
-    render: RenderOptions = field(default_factory=lambda: RenderOptions(gray=True))
+    render: RenderOptions = field(default_factory=lambda: RenderOptions(gray=True, light_dir=_LIGHT))
     distance_range: tuple[float, float] = (0.5, 1.5)
     max_tilt_deg: float = 45.0
     max_roll_deg: float = 30.0
