@@ -20,7 +20,7 @@ from typing import Any
 import numpy as np
 
 from pickplace.bench.parallel import map_tasks, task_seed, worker_state
-from pickplace.bench.records import MbmRun
+from pickplace.bench.records import MBM_COLUMNS, MbmRun, runs_to_csv
 from pickplace.bench.validate import DEFAULT_STEP_RAD, dense_check
 from pickplace.errors import InputError
 
@@ -176,13 +176,28 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
 
 
 def run_mbm_bench(set_dirs: list[str | Path], robot_dir: str | Path, options: MbmBenchOptions,
-                  progress: bool | None = None) -> MbmBenchResult:
-    """Solve every problem of the sets with every planner and re-check every returned path."""
+                  progress: bool | None = None, partial_csv: str | Path | None = None) -> MbmBenchResult:
+    """Solve every problem of the sets with every planner and re-check every returned path.
+
+    ``partial_csv``: rows are appended there as problems finish (in completion order), so an
+    interrupted run leaves what it finished; the file is removed when the run completes.
+    """
     t0 = time.perf_counter()
     problems = find_problems(set_dirs, robot_dir, options.max_problems)
     tasks = [{"problem": p, "options": options} for p in problems]
+    on_result = None
+    if partial_csv is not None:
+        partial = Path(partial_csv)
+        partial.parent.mkdir(parents=True, exist_ok=True)
+        partial.write_text(",".join(MBM_COLUMNS) + "\n")
+
+        def on_result(i: int, rows: list) -> None:
+            text = runs_to_csv([r for r, _ in rows], MbmRun).split("\n", 1)[1]
+            with open(partial, "a", encoding="utf-8") as f:
+                f.write(text)
+
     out = map_tasks(_solve_problem, tasks, options.jobs, init=_init_worker, desc="bench mbm",
-                    progress=progress)
+                    progress=progress, on_result=on_result)
     runs: list[MbmRun] = []
     paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}
     names_by_urdf: dict[str, list[str]] = {}

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import multiprocessing as mp
 import sys
+import time
 from collections.abc import Callable, Sequence
 from typing import Any
 
@@ -49,7 +50,8 @@ def _call(payload: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:
 
 def map_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], jobs: int = 1,
               init: Callable[..., dict[str, Any]] | None = None, init_args: tuple = (),
-              desc: str = "bench", progress: bool | None = None) -> list[Any]:
+              desc: str = "bench", progress: bool | None = None,
+              on_result: Callable[[int, Any], None] | None = None) -> list[Any]:
     """``[fn(t) for t in tasks]``, in ``jobs`` processes, results in task order.
 
     Parameters
@@ -61,26 +63,43 @@ def map_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], jobs: int = 1,
         Builds the per-process state (returns a dict); run once per worker (once in-process for
         ``jobs == 1``), so heavy objects (Pinocchio models, OMPL spaces) are never pickled.
     progress : bool or None
-        A tqdm progress bar on stderr; ``None`` shows it only on a terminal, after 2 s.
+        A tqdm progress bar on stderr; ``None`` shows it only on a terminal, after 2 s (elsewhere,
+        e.g. under nohup, a plain progress line every 60 s).
+    on_result : callable, optional
+        Called as ``on_result(index, result)`` in the parent as each task finishes (e.g. to append
+        to a partial CSV that survives an interrupted run).
     """
     from tqdm import tqdm
 
     bar = tqdm(total=len(tasks), desc=desc, file=sys.stderr, delay=2.0, unit="task",
                disable=(None if progress is None else not progress), leave=False)
     out: list[Any] = [None] * len(tasks)
+    t_start = last = time.monotonic()
+    done = 0
+
+    def finished(i: int, r: Any) -> None:
+        nonlocal last, done
+        out[i] = r
+        done += 1
+        bar.update(1)
+        if on_result is not None:
+            on_result(i, r)
+        now = time.monotonic()
+        if bar.disable and progress is None and now - last >= 60.0:
+            last = now
+            print(f"{desc}: {done}/{len(tasks)} tasks, {now - t_start:.0f} s", file=sys.stderr, flush=True)
+
     try:
         if jobs <= 1 or len(tasks) <= 1:
             _init(init, init_args)
             for i, t in enumerate(tasks):
-                out[i] = fn(t)
-                bar.update(1)
+                finished(i, fn(t))
         else:
             # spawn, not fork: OMPL and Pinocchio hold threads and native state that fork may not copy
             ctx = mp.get_context("spawn")
             with ctx.Pool(min(jobs, len(tasks)), initializer=_init, initargs=(init, init_args)) as pool:
                 for i, r in pool.imap_unordered(_call, [(fn, i, t) for i, t in enumerate(tasks)]):
-                    out[i] = r
-                    bar.update(1)
+                    finished(i, r)
     finally:
         bar.close()
     return out

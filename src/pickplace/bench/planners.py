@@ -10,7 +10,10 @@ when inverse kinematics finds one.
 
 The PRM is OMPL's own ``PRM``/``PRMstar`` kept in memory between queries (``clearQuery`` + new start
 and goal + ``solve``, with a cost threshold of infinity so a query returns at its first path), on the
-space, validity checker and edge validator of :mod:`pickplace.planning`. Tree planners go through
+space, validity checker and edge validator of :mod:`pickplace.planning`. ``roadmap`` is pickplace's
+own stored PRM graph (:func:`pickplace.planning.roadmap.build_roadmap` for ``time_s``, then
+``Roadmap.query``: connect to the nearest milestones, A*, shortcut), the one ``pickplace plan
+--roadmap`` uses; it does not grow during queries. Tree planners go through
 :func:`pickplace.planning.planners.plan_joint_path`.
 """
 
@@ -72,8 +75,9 @@ class PlannersBenchOptions:
         from pickplace.planning.planners import PLANNERS
 
         for p in self.planners:
-            if p not in PLANNERS:
-                raise InputError(f"--planners: unknown planner '{p}' (one of {', '.join(PLANNERS)})")
+            if p not in PLANNERS and p != "roadmap":
+                raise InputError(f"--planners: unknown planner '{p}' (one of roadmap, "
+                                 f"{', '.join(PLANNERS)})")
         if not self.planners:
             raise InputError("--planners: give at least one planner")
         if self.runs < 1 or self.queries < 0 or self.jobs < 1:
@@ -313,7 +317,35 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
     return rows
 
 
+def _stored_roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
+    """``roadmap``: pickplace's own stored PRM graph (what ``pickplace plan --roadmap`` queries)."""
+    from pickplace.planning.roadmap import RoadmapOptions, build_roadmap
+
+    st = worker_state()
+    wc = st["wc"]
+    opt: PlannersBenchOptions = task["options"]
+    name, run, seed = task["planner"], task["run"], task["seed"]
+    t0 = time.perf_counter()
+    rm = build_roadmap(wc, time_s=opt.time_s, options=RoadmapOptions(resolution_rad=opt.resolution_rad,
+                                                                     seed=seed))
+    construct_s = time.perf_counter() - t0
+    construct_checks = int(rm.header.get("collision_states", -1))
+    milestones = int(len(rm.vertices))
+    rows = []
+    for j, p in enumerate(task["pairs"]):
+        res = rm.query(p.start, p.goal)
+        rows.append(QueryRun(name, run, j, seed, construct_s, res.plan_s,
+                             res.simplify_s if res.solved else math.nan, res.solved, res.valid,
+                             res.states_before_simplify if res.solved else -1,
+                             len(res.waypoints) if res.solved else -1,
+                             res.length_rad if res.solved else math.nan, res.collision_checks,
+                             construct_checks, milestones, res.message))
+    return rows
+
+
 def _run_task(task: dict[str, Any]) -> list[QueryRun]:
+    if task["planner"] == "roadmap":
+        return _stored_roadmap_run(task)
     return (_roadmap_run if is_roadmap_planner(task["planner"]) else _tree_run)(task)
 
 

@@ -27,7 +27,7 @@ __all__ = [
     "is_roadmap_planner",
 ]
 
-ROADMAP_PLANNERS = ("prm", "prmstar", "lazyprm", "lazyprmstar")
+ROADMAP_PLANNERS = ("roadmap", "prm", "prmstar", "lazyprm", "lazyprmstar")
 
 
 def is_roadmap_planner(name: str) -> bool:

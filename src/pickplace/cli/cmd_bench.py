@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+from pathlib import Path
 
 from pickplace.cli._common import add_workcell_arg, group
 from pickplace.errors import InputError
@@ -65,6 +66,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
     m.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
+    m.epilog = ("While it runs, finished problems are appended to OUT.partial.csv (removed on success), "
+                "so an interrupted run keeps what it did.")
     m.set_defaults(func=run_mbm)
 
 
@@ -94,8 +97,10 @@ def run_mbm(args: argparse.Namespace) -> int:
     opt = MbmBenchOptions(planners=_planner_list(args.planners), time_s=args.time_s, seed=args.seed,
                           jobs=args.jobs, simplify=not args.no_simplify, save_paths=args.save_paths,
                           max_problems=args.max_problems)
-    res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args))
+    partial = Path(str(args.out).rstrip("/") + ".partial.csv")
+    res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
     out = write_mbm_output(res, args.out)
+    partial.unlink(missing_ok=True)
     print(f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s "
           f"-> {out}")
     print(mbm_table_md(summarize_mbm(res.runs)))
