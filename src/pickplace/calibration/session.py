@@ -1,0 +1,291 @@
+"""Capture sessions: stereo image pairs of the marker on the tool, paired with the robot's joints.
+
+A session is a folder::
+
+    session.yaml   board: {cols, rows, square_m}; robot; tool_frame; joint_names; created; notes
+    samples.csv    header: index,t_left,t_right,t_robot,<joint_name>...   one row per sample
+                   (joints in radians, capture times in seconds)
+    left/NNNN.png  right/NNNN.png   (NNNN = index, zero-padded to 4)
+
+:func:`read_session` checks all of it and says what is wrong; :func:`write_session` writes the two text
+files; :func:`append_sample` adds one sample (images first, then the CSV row, each file atomically), as
+``pickplace collect`` does.
+"""
+
+from __future__ import annotations
+
+import csv
+import io
+import math
+from collections.abc import Sequence
+from dataclasses import dataclass, field
+from datetime import UTC, datetime
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+import yaml
+from numpy.typing import ArrayLike, NDArray
+
+from pickplace.errors import InputError
+from pickplace.io import atomic_write_bytes, atomic_write_text, read_yaml
+
+__all__ = ["Sample", "CaptureSession", "read_session", "write_session", "append_sample",
+           "image_paths", "SAMPLE_COLUMNS"]
+
+SAMPLE_COLUMNS = ("index", "t_left", "t_right", "t_robot")
+
+
+def image_paths(folder: str | Path, index: int) -> tuple[Path, Path]:
+    """``folder/left/NNNN.png`` and ``folder/right/NNNN.png`` of a sample."""
+    folder = Path(folder)
+    return folder / "left" / f"{index:04d}.png", folder / "right" / f"{index:04d}.png"
+
+
+@dataclass(frozen=True)
+class Sample:
+    """One sample: capture times (s), joints (radians, in the session's ``joint_names`` order) and the
+    paths of its two images.
+    """
+
+    index: int
+    t_left: float
+    t_right: float
+    t_robot: float
+    q: NDArray[np.float64]
+    left_path: Path
+    right_path: Path
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"index": self.index, "t_left": self.t_left, "t_right": self.t_right,
+                "t_robot": self.t_robot, "q": np.asarray(self.q).tolist(),
+                "left_path": str(self.left_path), "right_path": str(self.right_path)}
+
+
+@dataclass(frozen=True)
+class CaptureSession:
+    """A capture session (see the module docstring for the files).
+
+    Attributes
+    ----------
+    cols, rows : int
+        Inner corners of the chessboard.
+    square_m : float
+        Square size (m).
+    robot : str
+        Robot name (or URDF) the joints belong to.
+    tool_frame : str
+        The link the marker is mounted on (the tool frame of the robot model).
+    joint_names : tuple of str
+        Order of the joint values in every sample.
+    created : str
+        ISO time the session was started.
+    notes : str
+    samples : tuple of Sample
+    path : Path, optional
+        The folder it was read from.
+    """
+
+    cols: int
+    rows: int
+    square_m: float
+    robot: str
+    tool_frame: str
+    joint_names: tuple[str, ...]
+    created: str = field(default_factory=lambda: datetime.now(UTC).isoformat(timespec="seconds"))
+    notes: str = ""
+    samples: tuple[Sample, ...] = ()
+    path: Path | None = None
+
+    @property
+    def pattern(self) -> tuple[int, int]:
+        """``(cols, rows)`` inner corners, as OpenCV's detectors take them."""
+        return self.cols, self.rows
+
+    def to_dict(self) -> dict[str, Any]:
+        """The ``session.yaml`` content."""
+        return {"board": {"cols": self.cols, "rows": self.rows, "square_m": self.square_m},
+                "robot": self.robot, "tool_frame": self.tool_frame, "joint_names": list(self.joint_names),
+                "created": self.created, "notes": self.notes}
+
+
+# ---------------------------------------------------------------------------------------------- read
+def _read_meta(folder: Path) -> dict[str, Any]:
+    path = folder / "session.yaml"
+    if not path.is_file():
+        raise InputError(f"{path}: session file not found — a capture session folder holds session.yaml, "
+                         "samples.csv, left/ and right/")
+    raw = read_yaml(path)
+    if not isinstance(raw, dict):
+        raise InputError(f"{path}: expected a mapping (board, robot, tool_frame, joint_names, ...)")
+    for key in ("board", "joint_names"):
+        if key not in raw:
+            raise InputError(f"{path}: missing key '{key}'")
+    b = raw["board"]
+    if not isinstance(b, dict) or any(k not in b for k in ("cols", "rows", "square_m")):
+        raise InputError(f"{path}: board: needs cols, rows and square_m")
+    try:
+        cols, rows, sq = int(b["cols"]), int(b["rows"]), float(b["square_m"])
+    except (TypeError, ValueError):
+        raise InputError(f"{path}: board: cols and rows must be integers, square_m a number") from None
+    if cols < 3 or rows < 3 or not sq > 0:
+        raise InputError(f"{path}: board: needs at least 3x3 inner corners and a positive square_m")
+    names = raw["joint_names"]
+    if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+        raise InputError(f"{path}: joint_names: expected a list of joint names")
+    if len(set(names)) != len(names):
+        raise InputError(f"{path}: joint_names: duplicate names")
+    return {"cols": cols, "rows": rows, "square_m": sq, "robot": str(raw.get("robot", "")),
+            "tool_frame": str(raw.get("tool_frame", "")), "joint_names": tuple(names),
+            "created": str(raw.get("created", "")), "notes": str(raw.get("notes", "") or "")}
+
+
+def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool) -> tuple[Sample, ...]:
+    path = folder / "samples.csv"
+    if not path.is_file():
+        raise InputError(f"{path}: samples file not found")
+    lines = [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.strip()]
+    if not lines:
+        raise InputError(f"{path}: empty — expected a header "
+                         f"{','.join(SAMPLE_COLUMNS)},<joint names> and one row per sample")
+    header = [c.strip() for c in next(csv.reader([lines[0]]))]
+    want = list(SAMPLE_COLUMNS)
+    if header[:4] != want:
+        raise InputError(f"{path}: header must start with {','.join(want)}, got {','.join(header[:4])}")
+    jn = header[4:]
+    if sorted(jn) != sorted(joint_names) or len(jn) != len(joint_names):
+        raise InputError(f"{path}: header joints {jn} do not match session.yaml joint_names "
+                         f"{list(joint_names)}")
+    perm = [jn.index(n) for n in joint_names]
+    samples: list[Sample] = []
+    seen: set[int] = set()
+    for k, ln in enumerate(lines[1:], start=2):
+        cells = [c.strip() for c in next(csv.reader([ln]))]
+        if len(cells) != len(header):
+            raise InputError(f"{path} (line {k}): {len(cells)} values for {len(header)} columns "
+                             f"({len(joint_names)} joints)")
+        try:
+            idx_f = float(cells[0])
+            vals = [float(c) for c in cells[1:]]
+        except ValueError:
+            raise InputError(f"{path} (line {k}): values must be numbers") from None
+        if idx_f != int(idx_f) or idx_f < 0:
+            raise InputError(f"{path} (line {k}): index must be a non-negative integer, got {cells[0]}")
+        idx = int(idx_f)
+        if idx in seen:
+            raise InputError(f"{path} (line {k}): duplicate index {idx}")
+        seen.add(idx)
+        if not all(math.isfinite(v) for v in vals):
+            raise InputError(f"{path} (line {k}): values must be finite")
+        q = np.array(vals[3:], dtype=float)[perm]
+        lp, rp = image_paths(folder, idx)
+        if check_images:
+            for p in (lp, rp):
+                if not p.is_file():
+                    raise InputError(f"{p}: image of sample {idx} not found")
+        samples.append(Sample(idx, vals[0], vals[1], vals[2], q, lp, rp))
+    return tuple(samples)
+
+
+def read_session(folder: str | Path, check_images: bool = True) -> CaptureSession:
+    """Read and check a capture session folder.
+
+    Raises
+    ------
+    InputError
+        For a missing folder or file, a bad ``session.yaml``, a ``samples.csv`` header that does not
+        start with ``index,t_left,t_right,t_robot`` or whose joints differ from ``joint_names``, a row
+        with the wrong number of values, a duplicate index, or a missing image.
+    """
+    folder = Path(folder)
+    if not folder.is_dir():
+        raise InputError(f"{folder}: capture session folder not found")
+    meta = _read_meta(folder)
+    samples = _read_samples(folder, meta["joint_names"], check_images)
+    return CaptureSession(**meta, samples=samples, path=folder)
+
+
+# --------------------------------------------------------------------------------------------- write
+def _csv_text(joint_names: Sequence[str], samples: Sequence[Sample]) -> str:
+    buf = io.StringIO()
+    w = csv.writer(buf, lineterminator="\n")
+    w.writerow([*SAMPLE_COLUMNS, *joint_names])
+    for s in samples:
+        q = np.asarray(s.q, float).reshape(-1)
+        if q.size != len(joint_names):
+            raise InputError(f"sample {s.index}: {q.size} joint values for {len(joint_names)} joints")
+        w.writerow([s.index, f"{s.t_left:.6f}", f"{s.t_right:.6f}", f"{s.t_robot:.6f}",
+                    *(repr(float(v)) for v in q)])
+    return buf.getvalue()
+
+
+def write_session(folder: str | Path, session: CaptureSession) -> Path:
+    """Write ``session.yaml`` and ``samples.csv`` of ``session`` into ``folder`` (each atomically).
+
+    The images are not written here: they are expected at ``left/NNNN.png``, ``right/NNNN.png``
+    (see :func:`image_paths` and :func:`append_sample`).
+    """
+    folder = Path(folder)
+    folder.mkdir(parents=True, exist_ok=True)
+    csv_text = _csv_text(session.joint_names, sorted(session.samples, key=lambda s: s.index))
+    text = yaml.safe_dump(session.to_dict(), sort_keys=False, default_flow_style=None, width=120)
+    atomic_write_text(folder / "session.yaml", text)
+    atomic_write_text(folder / "samples.csv", csv_text)
+    return folder
+
+
+def _encode_png(img: NDArray, what: str) -> bytes:
+    img = np.asarray(img)
+    if img.dtype != np.uint8 or img.ndim not in (2, 3):
+        raise InputError(f"{what}: expected a uint8 gray or BGR image, got {img.dtype} {img.shape}")
+    ok, buf = cv2.imencode(".png", img)
+    if not ok:
+        raise InputError(f"{what}: cannot encode as PNG")
+    return buf.tobytes()
+
+
+def append_sample(folder: str | Path, images: tuple[NDArray, NDArray], q: ArrayLike,
+                  times: tuple[float, float, float], index: int | None = None) -> Sample:
+    """Append one sample to an existing session.
+
+    Parameters
+    ----------
+    folder : path
+        A session folder with ``session.yaml`` (and ``samples.csv`` unless this is the first sample).
+    images : tuple of ndarray
+        Left and right images (uint8, gray or BGR).
+    q : array-like, shape (n,)
+        Joint values in the session's ``joint_names`` order (radians).
+    times : tuple of float
+        ``(t_left, t_right, t_robot)`` capture times (s).
+    index : int, optional
+        Default: one more than the largest index so far (0 for the first sample).
+
+    Returns
+    -------
+    Sample
+        The appended sample. The images are written first and the CSV row last (each atomically), so
+        an interrupted append never leaves a row without its images.
+    """
+    folder = Path(folder)
+    meta = _read_meta(folder)
+    names = meta["joint_names"]
+    existing = _read_samples(folder, names, False) if (folder / "samples.csv").is_file() else ()
+    qv = np.asarray(q, dtype=float).reshape(-1)
+    if qv.size != len(names):
+        raise InputError(f"joints: {qv.size} values for the session's {len(names)} joints {list(names)}")
+    if not np.all(np.isfinite(qv)):
+        raise InputError("joints: values must be finite")
+    if len(times) != 3 or not all(math.isfinite(float(t)) for t in times):
+        raise InputError("times: expected three finite numbers (t_left, t_right, t_robot)")
+    idx = (max((s.index for s in existing), default=-1) + 1) if index is None else int(index)
+    if any(s.index == idx for s in existing):
+        raise InputError(f"{folder}: sample {idx} already exists")
+    lp, rp = image_paths(folder, idx)
+    atomic_write_bytes(lp, _encode_png(images[0], "left image"))
+    atomic_write_bytes(rp, _encode_png(images[1], "right image"))
+    s = Sample(idx, float(times[0]), float(times[1]), float(times[2]), qv, lp, rp)
+    atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s]))
+    return s
+
