@@ -537,6 +537,8 @@ class CollisionChecker:
 
     def in_collision_exact(self, q: NDArray) -> bool:
         """The plain exact check of one state (for a single state it beats the sphere pass)."""
+        if self.robot.geom_data is not self._version:
+            self.refresh()
         self.stats.states += 1
         self.stats.exact_pairs += self.n_pairs
         return bool(pin.computeCollisions(self.model, self.data, self.cmodel, self.gdata, q, True))

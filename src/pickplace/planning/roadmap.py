@@ -130,7 +130,8 @@ class Roadmap:
     def _sync_world(self) -> None:
         """Flags that hold for the robot's current world. The stored flags belong to the world the
         roadmap was built or loaded in; any other world (obstacles or objects added, an object
-        attached) sees every stored "free" as uncertain, re-checked on use."""
+        attached) sees every stored "free" as uncertain, re-checked on use.
+        """
         gd = self.workcell.robot.geom_data
         if getattr(self, "_world", None) is gd:
             return

@@ -1,0 +1,42 @@
+"""``pickplace roadmap build``: build a PRM roadmap of a workcell once and store it."""
+
+from __future__ import annotations
+
+import argparse
+
+from pickplace.cli._common import add_workcell_arg, group
+from pickplace.errors import InputError
+
+ORDER = 60
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    g = group(sub, "roadmap", "PRM roadmaps: build once per workcell, reuse for every query")
+    p = g.add_parser("build", help="build a PRM roadmap of a workcell and store it (.npz)")
+    add_workcell_arg(p)
+    p.add_argument("--time", type=float, default=None, help="build for SEC seconds")
+    p.add_argument("--milestones", type=int, default=None, help="build until N milestones")
+    p.add_argument("--k", type=int, default=10, help="edges tried per milestone (nearest neighbours)")
+    p.add_argument("--lazy", action="store_true", help="store edges unchecked; check them on first use")
+    p.add_argument("--seed", type=int, default=0)
+    p.add_argument("--out", required=True, help="roadmap file to write (.npz)")
+    p.set_defaults(func=run_build)
+
+
+def run_build(args: argparse.Namespace) -> int:
+    from pickplace.planning.roadmap import RoadmapOptions, build_roadmap
+    from pickplace.workcell import load_workcell
+
+    if args.time is None and args.milestones is None:
+        raise InputError("roadmap build: give --time SEC or --milestones N")
+    if args.k < 1:
+        raise InputError(f"--k: must be at least 1, got {args.k}")
+    wc = load_workcell(args.workcell)
+    rm = build_roadmap(wc, args.time, args.milestones,
+                       RoadmapOptions(k_neighbors=args.k, lazy=args.lazy, seed=args.seed))
+    rm.save(args.out)
+    st = rm.stats()
+    print(f"roadmap of {wc.name}: {st['vertices']} milestones, {st['edges']} edges "
+          f"({st['edges_valid']} free, {st['edges_blocked']} blocked, {st['edges_uncertain']} unchecked) "
+          f"in {rm.header['build_s']:.2f} s -> {args.out}")
+    return 0
