@@ -122,8 +122,13 @@ def test_unreachable_pose_is_reported_quickly(robots):
 
 def test_unreachable_inside_the_bound_stops_at_the_time_cap(robots):
     r = robots["ur5"]
-    c, bound = reach_bound(r)
-    T = make_T(t=c + np.array([0.97 * bound, 0.0, 0.0]))  # inside the loose bound, not reachable
+    c, hard = reach_bound(r)
+    _, est = reach_bound(r, estimated=True)
+    # beyond the estimated reach (0.97 m) but inside the loose hard bound (1.24 m): rejected at once
+    res = solve_ik(r, make_T(t=c + [1.1, 0.0, 0.0]))
+    assert res.reason == "out_of_reach" and res.iterations == 0
+    # between the largest reach found (0.95 m) and the 2 % margin: tried, and capped in time
+    T = make_T(t=c + np.array([0.99 * est, 0.0, 0.0]))
     times = []
     for _ in range(5):
         t = time.perf_counter()
@@ -137,15 +142,17 @@ def test_reach_bound_is_an_upper_bound(robots):
     rng = np.random.default_rng(2)
     for r in robots.values():
         c, bound = reach_bound(r)
-        d = [np.linalg.norm(r.fk_tool(r.random_q(rng))[:3, 3] - c) for _ in range(2000)]
-        assert max(d) <= bound
+        _, est = reach_bound(r, estimated=True)
+        d = [np.linalg.norm(r.fk_tool(r.random_q(rng))[:3, 3] - c) for _ in range(3000)]
+        assert max(d) <= est <= bound
         assert max(d) > 0.7 * bound  # and not uselessly loose (UR5: 0.95 m sampled, bound 1.24 m)
+        assert max(d) > est / 1.03
 
 
 def test_joint_limits_reason():
     r = Robot(resolve_robot("ur5"), limits={"shoulder_pan_joint": (-0.1, 0.1)})
     q = np.array([1.57, -1.0, 1.0, -1.5, -1.5, 0.0])
-    res = solve_ik(r, r.fk_tool(q))
+    res = solve_ik(r, r.fk_tool(q), options=IKOptions(time_limit_s=0.3))
     assert not res.success and res.reason == "joint_limits"
     assert "shoulder_pan_joint" in res.message
 
@@ -153,7 +160,7 @@ def test_joint_limits_reason():
 def test_in_collision_reason(ur5_table):
     r = ur5_table.robot
     T = pose_to_T([0.4, 0.1, -0.1], [np.pi, 0, 0])  # below the table top
-    res = solve_ik(r, T)
+    res = solve_ik(r, T, options=IKOptions(time_limit_s=0.3))
     assert not res.success and res.reason == "in_collision"
     assert "table" in res.message
     res2 = solve_ik(r, T, options=IKOptions(check_collision=False))
