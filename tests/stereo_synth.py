@@ -26,16 +26,17 @@ def ur5_like_rig(size=(1280, 720)) -> StereoRig:
     return StereoRig(L, Rc, R, T)
 
 
-def board_poses(n: int, seed: int, pattern=(9, 6), square=0.03) -> list[np.ndarray]:
-    """``n`` poses T_cam_board spread over the view, tilted up to ~40 degrees, 0.6-1.3 m away."""
+def board_poses(n: int, seed: int, pattern=(9, 6), square=0.03, z_range=(0.6, 1.3), tilt_deg=40.0,
+                spread=(0.35, 0.2)) -> list[np.ndarray]:
+    """``n`` poses T_cam_board spread over the view, tilted up to ``tilt_deg``, ``z_range`` m away."""
     rng = np.random.default_rng(seed)
     cols, rows = pattern
     centre = np.array([(cols - 1) * square / 2, (rows - 1) * square / 2, 0.0])
     out = []
     while len(out) < n:
-        z = rng.uniform(0.6, 1.3)
-        target = np.array([rng.uniform(-0.35, 0.35) * z, rng.uniform(-0.2, 0.2) * z, z])
-        tilt = np.deg2rad(rng.uniform(-40, 40, 2))
+        z = rng.uniform(*z_range)
+        target = np.array([rng.uniform(-spread[0], spread[0]) * z, rng.uniform(-spread[1], spread[1]) * z, z])
+        tilt = np.deg2rad(rng.uniform(-tilt_deg, tilt_deg, 2))
         R = rpy_to_R([tilt[0], tilt[1], rng.uniform(-0.4, 0.4)])  # facing the camera
         T = make_T(R, target - R @ centre)
         out.append(T)

@@ -1,0 +1,225 @@
+"""Stereo calibration: OpenCV's real sample pairs (reference table in ../shared/data/README.md) and
+simulated corners with ground truth."""
+
+from __future__ import annotations
+
+import shutil
+
+import cv2
+import numpy as np
+import pytest
+import yaml
+
+from conftest import shared_data
+from pickplace.calibration.board import BoardDetection, DetectOptions, grid_orders
+from pickplace.calibration.stereo import (
+    StereoCalibOptions,
+    calibrate_from_detections,
+    calibrate_stereo,
+    find_image_pairs,
+    write_stereo_calibration,
+)
+from pickplace.camera import read_stereo_yaml
+from pickplace.errors import CheckFailed, InputError
+from pickplace.geometry import rotation_angle
+from stereo_synth import board_poses, project_board, ur5_like_rig
+
+# OpenCV's C++ stereo_calib sample settings: classic detector, cornerSubPix 11x11, (COUNT+EPS, 30, 0.01)
+REFERENCE_DETECT = DetectOptions(use_sb=False, subpix_window=11,
+                                 subpix_criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 30, 0.01))
+
+
+@pytest.fixture(scope="module")
+def opencv_calib():
+    return calibrate_stereo(shared_data("opencv_stereo"), (9, 6), 1.0)
+
+
+@pytest.fixture(scope="module")
+def opencv_reference_calib():
+    # no rejection and no joint refinement: the method of the reference table
+    opt = StereoCalibOptions(detect=REFERENCE_DETECT, max_reject_fraction=0.0, joint_refine=False)
+    return calibrate_stereo(shared_data("opencv_stereo"), (9, 6), 1.0, opt)
+
+
+def test_reference_method_reproduces_the_reference_table(opencv_reference_calib):
+    c = opencv_reference_calib
+    assert c.rms_left == pytest.approx(0.408, rel=0.10)
+    assert c.rms_right == pytest.approx(0.458, rel=0.10)
+    assert c.rms_stereo <= 0.50  # intrinsics fixed; table: 0.447
+    assert c.epipolar_px <= 0.35
+    assert abs(c.square_rel_err) <= 0.005
+    assert len(c.views_used()) == 13
+
+
+def test_default_pipeline_on_opencv_pairs(opencv_calib):
+    c = opencv_calib
+    assert c.ok, c.errors
+    assert c.board == (9, 6) and c.image_size == (640, 480)
+    # SB + cornerSubPix with a window fitted to the squares: better than the reference (measured
+    # 0.179 / 0.219 / 0.216 px, epipolar 0.108 px, square +0.02 %)
+    assert c.rms_left < 0.408 * 0.6 and c.rms_right < 0.458 * 0.6
+    assert c.rms_stereo <= 0.30
+    assert c.epipolar_px <= 0.2
+    assert c.row_alignment_px <= 0.2
+    assert abs(c.square_rel_err) <= 0.005
+    assert abs(c.square_size_fit - 1.0) <= 0.005
+    assert len(c.views_used()) == 13
+    # the rig: right camera about 3.3 squares to the left-camera's +x (T = -R C_right)
+    assert 3.0 < c.rig.baseline < 3.6
+    assert c.rig.T[0] < 0 and abs(c.rig.T[0]) > 0.95 * c.rig.baseline
+    for cam in (c.rig.left, c.rig.right):
+        assert 520 < cam.K[0, 0] < 550 and 300 < cam.K[0, 2] < 360
+    for v in c.views:
+        assert v.rms_left is not None and v.rms_left < 0.6 and v.rms_stereo is not None
+
+
+def test_written_file_reads_back(opencv_calib, tmp_path):
+    out = tmp_path / "stereo.yaml"
+    files = write_stereo_calibration(out, opencv_calib, ros_dir=tmp_path / "ros")
+    assert out in files and (tmp_path / "ros" / "left.yaml") in files
+    rig = read_stereo_yaml(out)
+    np.testing.assert_allclose(rig.left.K, opencv_calib.rig.left.K)
+    np.testing.assert_allclose(rig.T, opencv_calib.rig.T)
+    assert rig.extra["rms_stereo"] == pytest.approx(opencv_calib.rms_stereo)
+    fs = cv2.FileStorage(str(out), cv2.FILE_STORAGE_READ)
+    try:
+        for n in ("image_size", "K1", "D1", "K2", "D2", "R", "T", "E", "F", "R1", "R2", "P1", "P2", "Q"):
+            assert not fs.getNode(n).empty(), n
+        for n in ("rms_left", "rms_right", "rms_stereo", "epipolar_px"):
+            assert fs.getNode(n).real() > 0, n
+        assert fs.getNode("board").getNode("cols").real() == 9
+        used = fs.getNode("views_used")
+        assert used.size() == 13 and used.at(0).getNode("rms_left").real() > 0
+        F = fs.getNode("F").mat()
+    finally:
+        fs.release()
+    # F maps left ideal pixels to right epipolar lines
+    ul = cv2.undistortPoints(opencv_calib.corners_left[0].reshape(-1, 1, 2), rig.left.K, rig.left.D,
+                             P=rig.left.K).reshape(-1, 2)
+    ur = cv2.undistortPoints(opencv_calib.corners_right[0].reshape(-1, 1, 2), rig.right.K, rig.right.D,
+                             P=rig.right.K).reshape(-1, 2)
+    r = np.sum(np.column_stack([ur, np.ones(54)]) * (np.column_stack([ul, np.ones(54)]) @ F.T), axis=1)
+    assert np.abs(r).max() < 0.05 * np.abs(F[:2, 2]).max() * 640 + 1e-3
+    ros = yaml.safe_load((tmp_path / "ros" / "right.yaml").read_text())
+    assert ros["distortion_model"] == "plumb_bob" and ros["image_width"] == 640
+    P2 = np.array(ros["projection_matrix"]["data"]).reshape(3, 4)
+    np.testing.assert_allclose(P2, opencv_calib.rectification.P2)
+    assert len(ros["distortion_coefficients"]["data"]) == 5
+
+
+def test_wrong_board_fails_loudly():
+    d = shared_data("opencv_stereo")
+    with pytest.raises(InputError, match=r"bigger board \(9x6"):
+        calibrate_stereo(d, (6, 5), 1.0)
+    # without the sub-grid check the sanity checks still refuse the result (8 pairs: a quicker test)
+    opt = StereoCalibOptions(larger_checks=0, joint_refine=False, detect=DetectOptions(use_classic=False))
+    c = calibrate_stereo(find_image_pairs(d)[:8], (6, 5), 1.0, opt)
+    assert not c.ok and any("RMS" in e for e in c.errors)
+    with pytest.raises(CheckFailed):
+        c.check()
+
+
+def test_pairing_layouts_and_bad_input(tmp_path):
+    src = shared_data("opencv_stereo")
+    a = tmp_path / "a"
+    (a / "left").mkdir(parents=True)
+    (a / "right").mkdir()
+    for k in ("01", "02", "03"):
+        shutil.copy(src / f"left{k}.jpg", a / "left" / f"{k}.jpg")
+        shutil.copy(src / f"right{k}.jpg", a / "right" / f"{k}.jpg")
+    pairs = find_image_pairs(a)
+    assert [p[0].name for p in pairs] == ["01.jpg", "02.jpg", "03.jpg"]
+    assert all(p[1].parent.name == "right" for p in pairs)
+    assert len(find_image_pairs(src)) == 13
+    with pytest.raises(InputError, match="at least 5 pairs"):
+        calibrate_stereo(a, (9, 6), 1.0)
+    with pytest.raises(InputError, match="found in 0/3 left images"):
+        calibrate_stereo(a, (10, 7), 1.0, StereoCalibOptions(detect=DetectOptions(use_classic=False)))
+    (a / "left" / "04.jpg").write_bytes((src / "left04.jpg").read_bytes())
+    with pytest.raises(InputError, match="unpaired"):
+        find_image_pairs(a)
+    (a / "left" / "04.jpg").unlink()
+    small = cv2.resize(cv2.imread(str(src / "right03.jpg")), (320, 240))
+    cv2.imwrite(str(a / "right" / "03.jpg"), small)
+    with pytest.raises(InputError, match="one size"):
+        calibrate_stereo(a, (9, 6), 1.0)
+    with pytest.raises(InputError, match="no stereo images"):
+        find_image_pairs(tmp_path / "a" / "left")
+    with pytest.raises(InputError):
+        find_image_pairs(tmp_path / "missing")
+
+
+# ----------------------------------------------------------------------- simulated corners, ground truth
+def _simulated(seed, n_views=20, sigma=0.2, pattern=(9, 6), square=0.06, flip_right=()):
+    rig = ur5_like_rig()
+    rng = np.random.default_rng(seed)
+    dl, dr = [], []
+    for T in board_poses(400, seed, pattern, square, z_range=(0.5, 1.2), tilt_deg=60, spread=(0.5, 0.35)):
+        ul, ur, inside = project_board(rig, T, pattern, square)
+        if not inside:
+            continue
+        ul = ul + rng.normal(0, sigma, ul.shape)
+        ur = ur + rng.normal(0, sigma, ur.shape)
+        if len(dl) in flip_right:
+            ur = ur[grid_orders(pattern)[1]]  # what a detector may do with a symmetric board
+        dl.append(BoardDetection(ul, pattern, "sb"))
+        dr.append(BoardDetection(ur, pattern, "sb"))
+        if len(dl) == n_views:
+            break
+    return rig, dl, dr
+
+
+def _errors(truth, rig):
+    f = max(abs(a.K[i, i] / b.K[i, i] - 1) for a, b in ((rig.left, truth.left), (rig.right, truth.right))
+            for i in (0, 1))
+    pp = max(np.abs(rig.left.K[:2, 2] - truth.left.K[:2, 2]).max(),
+             np.abs(rig.right.K[:2, 2] - truth.right.K[:2, 2]).max())
+    b = abs(rig.baseline / truth.baseline - 1)
+    rot = np.degrees(rotation_angle(rig.R @ truth.R.T))
+    return f, pp, b, rot
+
+
+def test_simulated_corners_ground_truth():
+    """1280x720, 20 views, 0.2 px noise, over 8 seeds (view sets drawn at random, tilts up to 60 deg).
+
+    Measured with the joint refinement (medians / max over seeds 0-7): focal 0.03 % / 0.07 %,
+    principal point 0.76 / 1.43 px, baseline 0.017 % / 0.057 %, rotation 0.036 / 0.053 deg; with the
+    intrinsics fixed after the mono calibrations: pp 1.7 / 2.3 px, rotation 0.08 / 0.19 deg.
+    The principal point is the weakest figure: calibrateCamera's own standard deviation of cx is 1.0-1.4 px
+    per camera on such view sets, so "within 1 px" holds for the median, not for every draw.
+    """
+    res = []
+    for seed in range(8):
+        truth, dl, dr = _simulated(seed)
+        c = calibrate_from_detections(dl, dr, truth.image_size, (9, 6), 0.06)
+        assert c.ok, c.errors
+        assert c.rms_stereo_joint is not None and c.rms_stereo_joint <= c.rms_stereo + 1e-9
+        assert 0.25 < c.rms_stereo < 0.31  # sqrt(2) * 0.2 px
+        res.append(_errors(truth, c.rig))
+    res = np.array(res)
+    med, mx = np.median(res, axis=0), res.max(axis=0)
+    assert mx[0] < 0.002 and mx[2] < 0.003  # focal 0.2 %, baseline 0.3 %: every seed
+    assert med[1] < 1.0 and med[3] < 0.05  # principal point 1 px, rotation 0.05 deg: the median
+    assert mx[1] < 2.0 and mx[3] < 0.1
+
+
+def test_simulated_symmetric_board_with_flipped_detections():
+    """8x6 board (180-degree symmetric): flipped right detections are put back in order."""
+    truth, dl, dr = _simulated(11, n_views=14, pattern=(8, 6), flip_right=(1, 4, 9))
+    c = calibrate_from_detections(dl, dr, truth.image_size, (8, 6), 0.06)
+    assert c.ok, c.errors
+    f, pp, b, rot = _errors(truth, c.rig)
+    assert c.rms_stereo < 0.31 and f < 0.003 and b < 0.005 and rot < 0.2
+
+
+def test_outlier_view_is_rejected_with_reason():
+    truth, dl, dr = _simulated(5, n_views=16)
+    bad = BoardDetection(dl[3].corners + np.random.default_rng(1).normal(0, 3.0, dl[3].corners.shape),
+                         (9, 6), "sb")
+    dl[3] = bad
+    c = calibrate_from_detections(dl, dr, truth.image_size, (9, 6), 0.06, names=[f"v{i}" for i in range(16)])
+    v = c.views[3]
+    assert not v.used_stereo and not v.used_left and v.used_right
+    assert "left view RMS" in v.reason and "median" in v.reason
+    assert any("v3" in w for w in c.warnings)
+    assert len(c.views_used()) == 15 and c.rms_left < 0.31
