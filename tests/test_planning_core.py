@@ -1,0 +1,118 @@
+"""Planning core: the sphere-accelerated checker equals the exact check; planned paths pass an
+independent dense check at 0.5 deg; a small MotionBenchMaker smoke run."""
+
+import warnings
+
+import numpy as np
+import pytest
+from ompl import util as ou
+
+from conftest import shared_data
+from pickplace.errors import InputError
+from pickplace.planning.collision import CollisionChecker, bisection_order, interpolate_edge
+from pickplace.planning.planners import PlannerOptions, check_path, plan_joint_path
+from pickplace.robot import Robot, resolve_robot
+from pickplace.workcell import load_moveit_request, load_moveit_scene, load_workcell, make_workcell
+
+warnings.filterwarnings("ignore")
+ou.setLogLevel(ou.LOG_WARN)
+STEP = np.radians(0.5)
+
+
+@pytest.fixture(scope="module")
+def wc():
+    return load_workcell()
+
+
+def free_pairs(robot, rng, n):
+    out = []
+    while len(out) < n:
+        q = robot.random_q(rng)
+        if not robot.in_collision(q):
+            out.append(q)
+    return out
+
+
+def test_bisection_order_is_a_permutation_middle_first():
+    o = bisection_order(9)
+    assert sorted(o.tolist()) == list(range(9)) and o[0] == 4
+
+
+def test_checker_equals_exact_check(wc):
+    r = wc.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(0)
+    Q = np.array([r.random_q(rng) for _ in range(400)])
+    exact = np.array([r.in_collision(q) for q in Q])
+    assert 0.1 < exact.mean() < 0.9  # both outcomes exercised
+    assert np.array_equal(ch.states_in_collision(Q), exact)
+
+
+def test_edge_check_never_misses_a_dense_collision(wc):
+    r = wc.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(1)
+    blocked, free = [], []
+    while len(blocked) < 3 or len(free) < 3:  # edges between free ends, half of them blocked inside
+        a, b = free_pairs(r, rng, 2)
+        dense_free = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
+        (free if dense_free else blocked).append((a, b))
+    for a, b in blocked[:3]:
+        assert not ch.edge_free(a, b, STEP)
+    n_ok = sum(ch.edge_free(a, b, STEP) for a, b in free[:3])
+    assert n_ok == 3  # free at 0.5 deg samples; the continuous check may only refuse true grazes
+
+
+def test_rrtconnect_path_passes_dense_check(wc):
+    r = wc.robot
+    # from home to a free configuration that the straight edge cannot reach
+    q0 = wc.home
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(5)
+    while True:
+        q1 = free_pairs(r, rng, 1)[0]
+        if not ch.edge_free(q0, q1, STEP):
+            break
+    res = plan_joint_path(wc, q0, q1, PlannerOptions("rrtconnect", 2.0, seed=3))
+    assert res.solved and res.valid
+    assert np.allclose(res.waypoints[0], q0) and np.allclose(res.waypoints[-1], q1)
+    assert check_path(r, res.waypoints, STEP)[0]
+
+
+def test_start_in_collision_is_reported(wc):
+    r = wc.robot
+    bad = np.array([0.0, -0.2, 1.0, 0.0, 0.0, 0.0])  # forearm down through the table
+    assert r.in_collision(bad)
+    res = plan_joint_path(wc, bad, wc.home, PlannerOptions(time_s=0.2))
+    assert not res.solved and "start in collision" in res.message
+
+
+def test_unknown_planner_is_input_error():
+    with pytest.raises(InputError):
+        PlannerOptions("nosuch")
+
+
+def test_check_path_finds_the_bad_segment(wc):
+    r = wc.robot
+    bad = np.array([0.0, -0.2, 1.0, 0.0, 0.0, 0.0])
+    ok, i = check_path(r, np.vstack([wc.home, wc.home + 0.01, bad]), STEP)
+    assert not ok and i == 1
+
+
+@pytest.mark.parametrize("robot_name", ["panda", "ur5"])
+def test_mbm_smoke(robot_name):
+    root = shared_data("mbm")
+    rd = root / "robots" / robot_name
+    robot = Robot(resolve_robot(str(rd / f"{robot_name}.urdf")))
+    sd = root / "problems" / robot_name / f"table_pick_{robot_name}"
+    solved = 0
+    for i in (1, 2, 3):
+        wc = make_workcell(robot, load_moveit_scene(sd / f"scene{i:04d}.yaml"))
+        q0, q1 = load_moveit_request(sd / f"request{i:04d}.yaml", robot.joint_names)
+        res = plan_joint_path(wc, q0, q1, PlannerOptions("rrtconnect", 2.0, seed=i))
+        solved += res.solved
+        if res.solved:
+            assert res.valid and check_path(robot, res.waypoints, STEP)[0]
+        for o in list(wc.obstacles):
+            robot.remove_geometry(o.name)
+    assert solved >= 2
