@@ -15,7 +15,11 @@ differences, so this is not 100 %).
 
 Usage::
 
-    python scripts/bench_ik.py [--n 1000] [--robots ur5 panda lab6r] [--seed 0] [--json out.json]
+    python scripts/bench_ik.py [--n 1000] [--robots ur5 panda lab6r wc:ur5_table] [--seed 0]
+                               [--json out.json]
+
+``wc:NAME`` benchmarks a workcell's robot (its limits, TCP offset, gripper and obstacles: the targets
+are then FK of configurations free of collision with the whole cell).
 """
 
 from __future__ import annotations
@@ -31,6 +35,7 @@ import numpy as np
 from pickplace.dh import LAB6R_DH, dh_fk
 from pickplace.ik import IKOptions, ik_lab6r, pose_errors, solve_ik
 from pickplace.robot import Robot, resolve_robot
+from pickplace.workcell import load_workcell
 
 
 def reachable_targets(r: Robot, n: int, rng: np.random.Generator) -> list[np.ndarray]:
@@ -43,7 +48,8 @@ def reachable_targets(r: Robot, n: int, rng: np.random.Generator) -> list[np.nda
 
 
 def bench_robot(name: str, n: int, seed: int, opts: IKOptions) -> dict:
-    r = Robot(resolve_robot(name))
+    # "wc:NAME": the robot of a workcell, with its limits, TCP, gripper and obstacles
+    r = load_workcell(name[3:]).robot if name.startswith("wc:") else Robot(resolve_robot(name))
     rng = np.random.default_rng(seed)
     qs = reachable_targets(r, n, rng)
     targets = [r.fk_tool(q) for q in qs]
@@ -78,7 +84,8 @@ def bench_lab6r_agreement(n: int, seed: int, opts: IKOptions, agree_rad: float) 
     rng = np.random.default_rng(seed + 1)
     lo = np.array([row.lower for row in LAB6R_DH])
     hi = np.array([row.upper for row in LAB6R_DH])
-    o = IKOptions(**{**opts.to_dict(), "check_collision": False})
+    # correctness, not speed: a generous time cap so that machine load does not decide the outcome
+    o = IKOptions(**{**opts.to_dict(), "check_collision": False, "time_limit_s": 0.5})
     worst_fk, gen_found, agree, solved, nbranches, worst_dist, is_branch = 0.0, 0, 0, 0, [], 0.0, 0
     t_an = []
     for _ in range(n):
