@@ -1,6 +1,7 @@
 """Grasp candidates and grasp/place selection: geometry of the candidates, and no configuration that
 selection returns is in collision, checked on an independently loaded workcell with
-``robot.colliding_pairs`` (with the held object attached where it is held)."""
+``robot.colliding_pairs`` (with the held object attached where it is held), densely: the waypoints of
+every straight line and the joint-space interpolation between them at <= 0.5 deg."""
 
 from __future__ import annotations
 
@@ -110,8 +111,18 @@ def checker():
     return load_workcell("ur5_table")
 
 
+def _dense(qs, step=np.radians(0.5)):
+    """The waypoints and the joint-space interpolation between them at <= 0.5 deg per joint."""
+    qs = np.atleast_2d(qs)
+    out = [qs[0]]
+    for a, b in zip(qs[:-1], qs[1:], strict=True):
+        n = max(1, int(np.ceil(np.abs(b - a).max() / step)))
+        out += [a + (b - a) * k / n for k in range(1, n + 1)]
+    return np.array(out)
+
+
 def _assert_free(robot, qs, what):
-    for q in np.atleast_2d(qs):
+    for q in _dense(qs):
         assert robot.within_limits(q), what
         pairs = robot.colliding_pairs(q)
         assert not pairs, f"{what}: {pairs}"
