@@ -262,3 +262,22 @@ def test_solve_ik_lab6r_uses_the_robots_tool_offset(ur5_table):
     assert np.abs(sols[0] - wc.home).max() < 1e-9
     for s in sols:
         assert np.abs(r.fk_tool(s) - T).max() < 1e-9
+
+
+def test_collect_returns_the_solution_nearest_the_seed(robots):
+    r = robots["lab6r"]
+    rng = np.random.default_rng(9)
+    checked = 0
+    while checked < 3:
+        q = r.random_q(rng)
+        T = r.fk_tool(q)
+        an = ik_lab6r(T)
+        if len(an) < 4 or any(min(abs(b[2]), abs(b[4])) < 0.05 for b in an):
+            continue
+        checked += 1
+        seed = np.clip(q + rng.normal(0, 0.6, 6), r.lower, r.upper)
+        nearest = min(an, key=lambda b: np.abs(b - seed).sum())
+        opts = IKOptions(check_collision=False, collect=40, time_limit_s=0.5)
+        res = solve_ik(r, T, q_seed=seed, options=opts, rng=rng)
+        assert res.success
+        assert np.abs(res.q - nearest).max() < 1e-3
