@@ -53,7 +53,7 @@ from pickplace.vision.features import (
     orb_features,
     perspective_transform,
 )
-from pickplace.vision.segment import Blob, SegmentOptions, segment
+from pickplace.vision.segment import Blob, SegmentOptions, hsv_mask, segment
 
 __all__ = [
     "DetectOptions",
@@ -100,6 +100,9 @@ class DetectOptions:
         Lowe ratio.
     ransac_px : float
         RANSAC threshold in full-size image pixels.
+    homography_method : int
+        ``cv2.findHomography`` method: ``cv2.USAC_ACCURATE`` (GC-RANSAC with local optimisation) is
+        about 8x faster than ``cv2.RANSAC`` on these match sets (0.27 vs 2.2 ms), same inliers.
     min_inliers : int
         RANSAC inliers needed in each image.
     stereo_transfer : bool
@@ -143,6 +146,13 @@ class DetectOptions:
         RMS residual allowed of the rigid registration of the triangulated face points.
     silhouette_points : int
         Contour points per image used by the silhouette fit of untextured objects.
+    outline_points : int
+        Points per circle of a cylinder's model outline.
+    silhouette_max_nfev : int
+        Function evaluations of the silhouette fit at most.
+    contour_offset_px : float
+        How far inside the true outline the segmented contour's pixel centres lie (half a pixel in
+        principle; 0.6-0.65 measured on anti-aliased renders, where mixed pixels fail the HSV test).
     max_silhouette_rms_px : float
         RMS silhouette residual above which an untextured detection is rejected.
     max_area_ratio : float
@@ -152,7 +162,7 @@ class DetectOptions:
 
     segment_scale: float = 0.5
     segment: SegmentOptions = field(default_factory=lambda: SegmentOptions(
-        open_px=3, close_px=7, min_area_px=60.0, min_solidity=0.75, max_aspect=5.0, max_blobs=3))
+        open_px=3, close_px=7, min_area_px=60.0, min_solidity=0.5, max_aspect=5.0, max_blobs=3))
     max_candidates: int = 2
     roi_margin_px: int = 12
     roi_target_px: float = 300.0
@@ -164,6 +174,7 @@ class DetectOptions:
     fast_threshold: int = 7
     ratio: float = 0.85
     ransac_px: float = 2.0
+    homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 12
     stereo_transfer: bool = True
     transfer_max_shift_px: float = 10.0
@@ -177,12 +188,15 @@ class DetectOptions:
     ecc_blur: int = 3
     photometric: bool = True
     photo_oversample: float = 1.0
-    photo_iters: int = 3
+    photo_iters: int = 4
     grid: int = 5
     max_reproj_px: float = 1.5
     max_size_error: float = 0.10
     max_register_rms_m: float = 0.004
-    silhouette_points: int = 90
+    silhouette_points: int = 40
+    outline_points: int = 24
+    silhouette_max_nfev: int = 20
+    contour_offset_px: float = 0.6
     max_silhouette_rms_px: float = 2.0
     max_area_ratio: float = 1.35
 
@@ -409,6 +423,10 @@ def _ideal_crop(gray: NDArray, cam: Any, x0: int, y0: int, x1: int, y1: int) -> 
     return cv2.remap(gray, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).astype(np.float32)
 
 
+_ELL3 = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
+_ELL5 = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (5, 5))
+
+
 class _IdealMap:
     """Remap tables from a camera's ideal (distortion-free, same K) image to its raw image, over the
     image plus a margin (so that faces near the border still have their ideal crop). Built once.
@@ -424,19 +442,29 @@ class _IdealMap:
         self.mx = src[:, 0].reshape(uu.shape).astype(np.float32)
         self.my = src[:, 1].reshape(uu.shape).astype(np.float32)
 
-    def crop(self, gray: NDArray, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
-        """The region ``[x0, x1) x [y0, y1)`` of the ideal image (float32)."""
+    def crop(self, img: NDArray, x0: int, y0: int, x1: int, y1: int, as_float: bool = True) -> NDArray:
+        """The region ``[x0, x1) x [y0, y1)`` of the ideal image (float32, or the input's dtype)."""
         m = self.margin
         H, W = self.mx.shape
         if x0 + m < 0 or y0 + m < 0 or x1 + m > W or y1 + m > H:
-            return _ideal_crop(gray, self.cam, x0, y0, x1, y1)
+            out = _ideal_crop(img, self.cam, x0, y0, x1, y1)
+            return out if as_float else np.clip(out, 0, 255).round().astype(img.dtype)
         sl = (slice(y0 + m, y1 + m), slice(x0 + m, x1 + m))
-        return cv2.remap(gray, self.mx[sl], self.my[sl], cv2.INTER_LINEAR,
-                         borderMode=cv2.BORDER_REPLICATE).astype(np.float32)
+        out = cv2.remap(img, self.mx[sl], self.my[sl], cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+        return out.astype(np.float32) if as_float else out
+
+    def color_mask(self, bgr: NDArray, spec: Any, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.uint8]:
+        """Where the ideal crop shows the object's colour (255), closed over dark texture strokes and
+        slightly dilated: pixels outside are other things (an occluder) and are not compared."""
+        c = self.crop(bgr, x0, y0, x1, y1, as_float=False)
+        m = hsv_mask(c, spec.hsv_lower, spec.hsv_upper)
+        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
+        return cv2.dilate(m, _ELL3)
 
 
 def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, opt: DetectOptions,
-                max_shift_px: float | None = None) -> tuple[NDArray | None, float]:
+                max_shift_px: float | None = None, bgr: NDArray | None = None,
+                spec: Any = None) -> tuple[NDArray | None, float]:
     """Photometric (ECC) refinement of a texture -> *ideal* image pixel homography.
 
     Returns the refined H and its ECC correlation, or ``(None, corr)`` when ECC fails, correlates below
@@ -463,13 +491,14 @@ def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, o
     if x1 <= 0 or y1 <= 0 or x0 >= W_img or y0 >= H_img or x1 - x0 < 8 or y1 - y0 < 8:
         return None, -1.0
     crop = imap.crop(gray, x0, y0, x1, y1)
+    mask = imap.color_mask(bgr, spec, x0, y0, x1, y1) if bgr is not None else None
     Tsh = np.array([[1.0, 0, -x0], [0, 1.0, -y0], [0, 0, 1.0]])
     W = Tsh @ W0
     W = (W / W[2, 2]).astype(np.float32)
     try:
         corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY,
                                        (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, opt.ecc_iters, 1e-6),
-                                       None, opt.ecc_blur)
+                                       mask, opt.ecc_blur)
     except cv2.error:
         return None, -1.0
     Hr = np.linalg.inv(Tsh) @ W.astype(np.float64) @ S
@@ -521,7 +550,7 @@ def _skew(v: NDArray) -> NDArray:
     return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
 
-def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArray, int, int]],
+def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArray, int, int, NDArray]],
                         cams: list[tuple[NDArray, NDArray, NDArray]], opt: DetectOptions
                         ) -> tuple[NDArray, float]:
     """Refine a face pose by aligning the template with both ideal images at once (6 DoF + gain/bias
@@ -532,8 +561,9 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
     tm : TemplateModel
     T0 : ndarray, shape (4, 4)
         Initial T_cam_obj.
-    crops : list of (ndarray, int, int)
-        Per image: ideal-image crop (float32) and its top-left corner (x0, y0) in ideal pixels.
+    crops : list of (ndarray, int, int, ndarray)
+        Per image: ideal-image crop (float32), its top-left corner (x0, y0) in ideal pixels and a mask
+        (uint8, same size) of the pixels that may be compared (the object's colour: not an occluder).
     cams : list of (K, R, t)
         Per image: intrinsics and the pose of the left camera frame in that camera (``x_k = R x + t``).
     opt : DetectOptions
@@ -560,7 +590,7 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
     uv_t = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
     P = tm.to_object(uv_t)
     grads = []
-    for img, _, _ in crops:
+    for img, _, _, _ in crops:
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
         gy = cv2.Sobel(img, cv2.CV_32F, 0, 1, ksize=3, scale=1 / 8)
         grads.append((gx, gy))
@@ -573,7 +603,8 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
         Jtr = np.zeros(10)
         corrs = []
         X = transform_points(T, P)
-        for k, ((img, x0, y0), (K, Rk, tk), (gx, gy)) in enumerate(zip(crops, cams, grads, strict=True)):
+        for k, ((img, x0, y0, vmask), (K, Rk, tk), (gx, gy)) in enumerate(zip(crops, cams, grads,
+                                                                                strict=True)):
             Xk = X @ Rk.T + tk
             Z = Xk[:, 2]
             iz = 1.0 / Z
@@ -584,6 +615,7 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
             val = cv2.remap(img, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel().astype(
                 np.float64)
             inside = (u >= 1) & (v >= 1) & (u < img.shape[1] - 2) & (v < img.shape[0] - 2)
+            inside &= cv2.remap(vmask, mx, my, cv2.INTER_NEAREST).ravel() > 0
             if inside.sum() < 10:
                 return T, -1.0
             if it == 0:  # gain and bias of the image against the template, by regression
@@ -595,15 +627,16 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
             r = val - (ab[k][0] * tvals + ab[k][1])
             Gx = cv2.remap(gx, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel()
             Gy = cv2.remap(gy, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel()
-            # dI/dX_k through the pinhole, rotated back into the left camera frame; a left-multiplied
-            # perturbation (v, w) of the pose moves X by v + w x X, so dI/dw = X x dI/dX
+            # dI/dX_k through the pinhole, rotated back into the left camera frame; the perturbation
+            # (v, w) moves X by v + w x (X - t) (a rotation about the object's origin t decouples the
+            # two better than one about the camera's), so dI/dw = (X - t) x dI/dX
             fu = Gx * K[0, 0] * iz
             fv = Gy * K[1, 1] * iz
             gk = np.column_stack([fu, fv, -(fu * Xk[:, 0] + fv * Xk[:, 1]) * iz])
             gX = gk @ Rk
             J = np.empty((len(P), 10))
             J[:, 0:3] = gX
-            J[:, 3:6] = np.cross(X, gX)
+            J[:, 3:6] = np.cross(X - T[:3, 3], gX)
             J[:, 6:] = 0.0
             J[:, 6 + 2 * k] = -tvals
             J[:, 7 + 2 * k] = -1.0
@@ -621,7 +654,7 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
         except np.linalg.LinAlgError:
             break
         dR = rotvec_to_R(d[3:6])
-        T = make_T(dR @ T[:3, :3], dR @ T[:3, 3] + d[0:3])
+        T = make_T(dR @ T[:3, :3], T[:3, 3] + d[0:3])
         for k in range(len(crops)):
             ab[k] = ab[k] + d[6 + 2 * k: 8 + 2 * k]
         if np.linalg.norm(d[0:3]) < 2e-6 and np.linalg.norm(d[3:6]) < 2e-5:
@@ -667,14 +700,18 @@ def _outline_points(spec: Any, n: int = 32) -> NDArray:
 
 
 def _dist_to_polygon(p: NDArray, poly: NDArray) -> NDArray:
-    """Distance (N,) of points (N, 2) to the boundary of a closed polygon (M, 2)."""
+    """Signed distance (N,) of points (N, 2) to the boundary of a convex polygon (M, 2): negative
+    inside."""
     a = poly
-    b = np.roll(poly, -1, axis=0)
-    ab = b - a
+    ab = np.roll(poly, -1, axis=0) - a
     ap = p[:, None, :] - a[None, :, :]
     t = np.clip((ap * ab[None]).sum(-1) / np.maximum((ab**2).sum(-1), 1e-12)[None], 0.0, 1.0)
     d = ap - t[..., None] * ab[None]
-    return np.sqrt((d**2).sum(-1)).min(axis=1)
+    dist = np.sqrt((d**2).sum(-1)).min(axis=1)
+    cross = ab[None, :, 0] * ap[..., 1] - ab[None, :, 1] * ap[..., 0]
+    area2 = float(np.sum(a[:, 0] * np.roll(a[:, 1], -1) - a[:, 1] * np.roll(a[:, 0], -1)))
+    inside = np.all(cross * np.sign(area2) >= 0, axis=1)
+    return np.where(inside, -dist, dist)
 
 
 def _hull(uv: NDArray) -> NDArray:
@@ -744,6 +781,7 @@ class Detector:
                 out.append(_not_found(spec.name, f"no region of the object's colour in the {which} image",
                                       "texture" if spec.name in self.templates else "silhouette"))
             elif spec.name in self.templates:
+                self._bgr, self._spec = (left, right), spec
                 out.append(self._detect_textured(spec, self.templates[spec.name], gray, blobs))
             else:
                 out.append(self._detect_untextured(spec, left, right, blobs))
@@ -782,7 +820,8 @@ class Detector:
                     best = (None, 0, -1.0, b, f"{len(m)} template matches in the region")
                 continue
             dst = undistort_pixels(cam, feats.points[m[:, 0]])
-            hr = find_homography(tm.features.points[m[:, 1]], dst, opt.ransac_px, opt.min_inliers)
+            hr = find_homography(tm.features.points[m[:, 1]], dst, opt.ransac_px, opt.min_inliers,
+                                 method=opt.homography_method)
             if not hr.found:
                 if best[0] is None and hr.n_inliers >= best[1]:
                     best = (None, hr.n_inliers, -1.0, b, hr.reason)
@@ -796,7 +835,8 @@ class Detector:
                 continue
             H, corr = hr.H, -1.0
             if opt.ecc and (opt.ecc_left or cam is not self.rig.left):
-                He, corr = _ecc_refine(gray, self._imaps[0 if cam is self.rig.left else 1], tm, hr.H, opt)
+                k = 0 if cam is self.rig.left else 1
+                He, corr = _ecc_refine(gray, self._imaps[k], tm, hr.H, opt, None, self._bgr[k], self._spec)
                 if He is None:
                     if best[0] is None:
                         best = (None, hr.n_inliers, corr, b, f"texture does not correlate (ECC {corr:.2f})")
@@ -815,7 +855,7 @@ class Detector:
         how = "ORB in both images"
         if opt.stereo_transfer and HL is not None and opt.ecc:
             HR, cr = _ecc_refine(gray[1], self._imaps[1], tm, self._transfer(tm, HL), opt,
-                                 opt.transfer_max_shift_px)
+                                 opt.transfer_max_shift_px, self._bgr[1], spec)
             how = "ORB left, predicted + ECC right"
         if HR is None:
             HR, nr, cr, br, why_r = self._face_homography(tm, gray[1], rig.right, blobs[1])
@@ -883,12 +923,13 @@ class Detector:
         crops = []
         cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
         Xc = transform_points(T, tm.to_object(tm.corners_px()))
-        for (K, Rk, tk), imap, g in zip(cams, self._imaps, gray, strict=True):
+        for (K, Rk, tk), imap, g, bgr in zip(cams, self._imaps, gray, self._bgr, strict=True):
             q = (Xc @ Rk.T + tk) @ K.T
             uv = q[:, :2] / q[:, 2:3]
             x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
             x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
-            crops.append((imap.crop(g, x0, y0, x1, y1), int(x0), int(y0)))
+            crops.append((imap.crop(g, x0, y0, x1, y1), int(x0), int(y0),
+                          imap.color_mask(bgr, self._spec, x0, y0, x1, y1)))
         return _photometric_refine(tm, T, crops, cams, self.options)
 
     def _transfer(self, tm: TemplateModel, H_left: NDArray) -> NDArray:
@@ -953,7 +994,7 @@ class Detector:
         yaw0 = 0.0
         if spec.shape == "box":
             yaw0 = self._yaw_from_rect(bl, s, n, p_base0)
-        outline = _outline_points(spec)
+        outline = _outline_points(spec, opt.outline_points)
         sym = spec.shape == "cylinder"
 
         def pose(x: NDArray) -> NDArray:
@@ -963,12 +1004,13 @@ class Detector:
         def resid(x: NDArray) -> NDArray:
             T_cam = self.T_cam_base @ pose(x)
             pl, pr = _project_cam(rig, T_cam, outline)
+            # boundary pixels' centres lie about half a pixel inside the true outline
             return np.concatenate([_dist_to_polygon(contours[0], _hull(pl)),
-                                   _dist_to_polygon(contours[1], _hull(pr))])
+                                   _dist_to_polygon(contours[1], _hull(pr))]) + opt.contour_offset_px
 
         x0 = np.concatenate([p_base0, [] if sym else [yaw0]])
         res = least_squares(resid, x0, loss="soft_l1", f_scale=1.5, x_scale=np.r_[[0.01] * 3,
-                            [] if sym else [0.1]], diff_step=1e-4, max_nfev=100)
+                            [] if sym else [0.1]], diff_step=1e-4, max_nfev=opt.silhouette_max_nfev)
         T_base = pose(res.x)
         T_cam = self.T_cam_base @ T_base
         r = resid(res.x)

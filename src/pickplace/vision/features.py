@@ -245,13 +245,18 @@ class DescriptorIndex:
     descriptors : array-like, shape (T, 32), uint8
     table_number, key_size, multi_probe_level : int
         LSH parameters (see :func:`make_matcher`).
+    seed : int or None
+        Seeds OpenCV's RNG before the index is built (LSH draws its hash functions from it), so that
+        the same descriptors give the same matches; None leaves the RNG alone.
     """
 
     def __init__(self, descriptors: ArrayLike | None, table_number: int = 6, key_size: int = 12,
-                 multi_probe_level: int = 1) -> None:
+                 multi_probe_level: int = 1, seed: int | None = 0) -> None:
         self.descriptors = _as_desc(descriptors)
         self._matcher = make_matcher(table_number, key_size, multi_probe_level)
         if len(self.descriptors) >= 2:
+            if seed is not None:
+                cv2.setRNGSeed(int(seed))
             self._matcher.add([self.descriptors])
             self._matcher.train()
 
