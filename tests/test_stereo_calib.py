@@ -223,3 +223,32 @@ def test_outlier_view_is_rejected_with_reason():
     assert "left view RMS" in v.reason and "median" in v.reason
     assert any("v3" in w for w in c.warnings)
     assert len(c.views_used()) == 15 and c.rms_left < 0.31
+
+
+def test_cli_calibrate_stereo(tmp_path, capsys):
+    from pickplace.cli import main
+
+    src = shared_data("opencv_stereo")
+    d = tmp_path / "pairs"
+    d.mkdir()
+    for k in ("01", "02", "03", "04", "05", "06", "07", "08"):
+        for side in ("left", "right"):
+            (d / f"{side}{k}.jpg").symlink_to(src / f"{side}{k}.jpg")
+    out = tmp_path / "o" / "stereo.yaml"
+    rc = main(["calibrate", "stereo", "--images", str(d), "--board", "9x6", "--square", "0.025",
+               "--out", str(out), "--report", str(tmp_path / "o" / "R.md"), "--ros", str(tmp_path / "ros")])
+    assert rc == 0
+    rig = read_stereo_yaml(out)
+    assert 0.07 < rig.baseline < 0.095  # ~3.3 squares of 25 mm
+    assert (tmp_path / "ros" / "left.yaml").is_file()
+    md = (tmp_path / "o" / "R.md").read_text()
+    assert "stereo RMS (intrinsics fixed)" in md and "R_coverage.png" in md
+    for k in ("views", "coverage", "rectified", "square"):
+        assert (tmp_path / "o" / f"R_{k}.png").stat().st_size > 1000
+    assert "only 8 pairs used" in capsys.readouterr().err
+    out2 = tmp_path / "bad" / "stereo.yaml"
+    rc = main(["calibrate", "stereo", "--images", str(d), "--board", "6x5", "--square", "0.025",
+               "--out", str(out2)])
+    assert rc == 2 and not out2.exists()
+    err = capsys.readouterr().err.strip().splitlines()
+    assert len(err) == 1 and "bigger board (9x6" in err[0]
