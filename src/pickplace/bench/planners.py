@@ -55,6 +55,7 @@ class PlannersBenchOptions:
     resolution_rad : joint step of edge validation.
     simplify, simplify_time_s : OMPL path simplification after each solve.
     pairs : size of the pool of random query pairs (default: enough for every query to differ).
+    range_rad : extension range of the tree planners (None: OMPL's default, 0.2 x the space extent).
     """
 
     planners: tuple[str, ...] = ("prm", "prmstar", "rrt", "rrtconnect")
@@ -70,6 +71,7 @@ class PlannersBenchOptions:
     simplify_time_s: float = 0.5
     pairs: int | None = None
     home_query: bool = True
+    range_rad: float | None = None
 
     def __post_init__(self) -> None:
         from pickplace.planning.planners import PLANNERS
@@ -300,7 +302,8 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
     opt: PlannersBenchOptions = task["options"]
     name, run, seed = task["planner"], task["run"], task["seed"]
     popt = PlannerOptions(planner=name, time_s=opt.time_s, resolution_rad=opt.resolution_rad,
-                          simplify=opt.simplify, simplify_time_s=opt.simplify_time_s, seed=None)
+                          simplify=opt.simplify, simplify_time_s=opt.simplify_time_s, seed=None,
+                          range_rad=opt.range_rad)
     rows = []
     construct_s, construct_checks = math.nan, -1
     for j, p in enumerate(task["pairs"]):

@@ -201,11 +201,32 @@ def interpret_planners(summaries: Sequence[PlannerSummary]) -> list[str]:
             n = p.construct.median / gain
             lines.append(
                 f"- Break-even: {p.planner}'s construction is repaid after about {n:.0f} queries against "
-                f"{t.planner} ({fmt_num(p.construct.median)} s / "
-                f"{fmt_num(gain * 1000)} ms saved per query); below that, the tree planner is cheaper.")
+                f"{t.planner} ({fmt_num(p.construct.median)} s / {fmt_num(gain * 1000)} ms saved per "
+                f"query; solved {_pct(p.solved_pct)} % vs {_pct(t.solved_pct)} %); below that, the tree "
+                "planner is cheaper.")
         else:
             lines.append(
-                f"- {t.planner} answers a query from scratch ({fmt_num(t.query.median * 1000)} ms) no slower "
-                f"than {p.planner} on its stored roadmap ({fmt_num(p.query.median * 1000)} ms): here the "
-                "roadmap pays only through path quality and predictability, not speed.")
+                f"- {t.planner} answers a query from scratch ({fmt_num(t.query.median * 1000)} ms, "
+                f"{_pct(t.solved_pct)} % solved) faster than {p.planner} on its reused roadmap "
+                f"({fmt_num(p.query.median * 1000)} ms, {_pct(p.solved_pct)} % solved): with roadmaps of "
+                f"this size (about {fmt_num(p.milestones.median)} milestones) a reused roadmap does not pay "
+                "here.")
+    rrt = [s for s in tree if s.planner in ("rrt", "rrtconnect") and s.states_before.n]
+    if prm or rrt:
+        ours = []
+        if prm:
+            p = prm[0]
+            ours.append(f"{p.planner} creation {fmt_num(p.construct.median)} s, reused-roadmap query "
+                        f"{fmt_num(p.query.median)} s, {fmt_num(p.states_before.median)} configurations")
+        for t in rrt:
+            ours.append(f"{t.planner} {fmt_num(t.query.median)} s, {fmt_num(t.states_before.median)} "
+                        "configurations")
+        lines.append("- The classic study: PRM creation ~5 s, reused-roadmap query ~0.9 s, ~4 "
+                     "configurations; RRT ~0.06 s, ~30 configurations. Here: " + "; ".join(ours) + ".")
+        few = [t for t in rrt if t.states_before.median < 15]
+        if few:
+            lines.append("- The RRT paths have few configurations because OMPL's default range (a fifth of "
+                         "the joint space's extent) lets each extension travel far "
+                         "(set --range to change it); the classic ~30 came from small fixed steps. The "
+                         "configuration count measures the step rule, not path quality: compare the lengths.")
     return lines

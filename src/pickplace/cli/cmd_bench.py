@@ -41,6 +41,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--construct", choices=("time", "first"), default="time",
                    help="PRM construction: for --time seconds, or until it answers query 0")
     p.add_argument("--no-simplify", action="store_true", help="skip path simplification")
+    p.add_argument("--range", type=float, default=None, dest="range_rad",
+                   help="extension range of the tree planners, rad (default: OMPL's, 0.2 x space extent)")
     p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
     p.add_argument("--seed", type=int, default=0, help="seed of the queries and of every run")
     p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
@@ -80,7 +82,7 @@ def run_planners(args: argparse.Namespace) -> int:
     opt = PlannersBenchOptions(planners=_planner_list(args.planners), runs=args.runs, time_s=args.time_s,
                                queries=args.queries, seed=args.seed, jobs=args.jobs,
                                construct=args.construct, query_time_s=args.query_time,
-                               simplify=not args.no_simplify)
+                               simplify=not args.no_simplify, range_rad=args.range_rad)
     wpath = resolve_workcell_path(args.workcell)
     res = run_planners_bench(wpath, opt, progress=_progress(args))
     out = write_planners_output(res, args.out, {"workcell": wpath})
