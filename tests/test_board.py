@@ -53,7 +53,7 @@ def test_classic_and_sb_agree_on_order(opencv_dets):
         diff = np.linalg.norm(sb.corners - cl.corners, axis=1)
         # without the canonical order the classic detector starts at the opposite corner (~300 px)
         assert diff.max() < 5.0, k
-        raw = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_classic=False, canonical=False))
+        raw = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_sb=False, canonical=False))
         assert np.linalg.norm(raw.corners[::-1] - sb.corners, axis=1).max() < 5.0
 
 
@@ -141,3 +141,21 @@ def test_symmetric_board_rendered_pair():
             assert np.abs(fixed.corners - ur).max() < 1.0
         n_checked += 1
     assert n_checked >= 3
+
+
+def test_canonical_order_is_the_simulator_board_frame():
+    """Both detectors return corner k at the board-frame point k of pickplace.sim's printed board."""
+    sim = pytest.importorskip("pickplace.sim.render")
+    rig = ur5_like_rig((640, 360))
+    opts = sim.RenderOptions()
+    r = sim.Renderer(rig.left, opts.supersample)
+    for pattern in ((9, 6), (8, 5)):
+        for T in board_poses(2, 2, pattern, 0.04, z_range=(0.7, 1.0), tilt_deg=30):
+            ul, _, inside = project_board(rig, T, pattern, 0.04)
+            if not inside:
+                continue
+            im = r.render([sim.BoardPrim(np.eye(4), pattern[0], pattern[1], 0.04)], T, opts)
+            for opt in (DetectOptions(use_classic=False), DetectOptions(use_sb=False)):
+                det = detect_board(im, pattern, opt)
+                assert det is not None
+                assert np.abs(det.corners - ul).max() < 0.5, (pattern, opt.use_sb)

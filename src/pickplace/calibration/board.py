@@ -70,11 +70,12 @@ class DetectOptions:
         is off by 0.10-0.24 px (mean), refined by 0.05 px, the same as the classic detector.
     canonical : bool
         For boards without the 180-degree symmetry, turn the corner order so that the first inner
-        square (between corners 0, 1, cols, cols+1) is the *black* one, i.e. the outer square at the
-        board frame's (-x, -y) side is black, as ``pickplace.sim`` prints its boards. SB and the
-        classic detector start at opposite corners (measured on all 26 OpenCV sample images: SB on
-        the white, classic on the black first square); without this a pair where only one image falls
-        back to the classic detector would be 180 degrees inconsistent.
+        square (between corners 0, 1, cols, cols+1) is the *white* one, i.e. the outer square at the
+        board frame's (-x, -y) side is white: SB's own order, and the layout ``pickplace.sim`` prints
+        (``BoardPrim(origin_black=False)``). SB and the classic detector start at opposite corners
+        (measured on all 26 OpenCV sample images: SB on the white, classic on the black first
+        square); without this a pair where only one image falls back to the classic detector would
+        be 180 degrees inconsistent, and the board frame would flip between views.
     """
 
     use_sb: bool = True
@@ -239,7 +240,7 @@ def _canonical_order(gray: NDArray[np.uint8], det: BoardDetection) -> BoardDetec
     g = det.grid()
     first = _square_brightness(gray, g, 0, 0)
     nxt = _square_brightness(gray, g, 0, 1)
-    if first <= nxt:
+    if first >= nxt:
         return det
     return replace(det, corners=det.corners[::-1].copy())
 
