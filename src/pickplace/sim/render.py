@@ -199,6 +199,37 @@ def _box_faces(T_cam_obj: NDArray[np.float64], size: tuple[float, float, float])
     ]
 
 
+def _distort(xy: NDArray[np.float64], D: NDArray) -> NDArray[np.float64]:
+    """OpenCV's distortion of normalised points (N, 2) with ``D = [k1, k2, p1, p2, k3]``."""
+    k1, k2, p1, p2, k3 = (float(v) for v in D[:5])
+    x, y = xy[:, 0], xy[:, 1]
+    r2 = x * x + y * y
+    rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3))
+    return np.column_stack([x * rad + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
+                            y * rad + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y])
+
+
+def _newton_undistort(target: NDArray, xy: NDArray, D: NDArray, iters: int) -> NDArray[np.float64]:
+    """Newton iterations solving ``_distort(xy) = target`` (both (N, 2))."""
+    k1, k2, p1, p2, k3 = (float(v) for v in D[:5])
+    tx, ty = np.ascontiguousarray(target[:, 0]), np.ascontiguousarray(target[:, 1])
+    x, y = np.ascontiguousarray(xy[:, 0]), np.ascontiguousarray(xy[:, 1])
+    for _ in range(iters):
+        xx, yy, xy2 = x * x, y * y, 2 * x * y
+        r2 = xx + yy
+        rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3))
+        drad2 = 2 * (k1 + r2 * (2 * k2 + 3 * k3 * r2))  # 2 d rad / d r2
+        ex = tx - (x * rad + p1 * xy2 + p2 * (r2 + 2 * xx))
+        ey = ty - (y * rad + p1 * (r2 + 2 * yy) + p2 * xy2)
+        j11 = rad + xx * drad2 + 2 * p1 * y + 6 * p2 * x
+        j12 = 0.5 * xy2 * drad2 + 2 * p1 * x + 2 * p2 * y
+        j22 = rad + yy * drad2 + 6 * p1 * y + 2 * p2 * x
+        inv = 1.0 / (j11 * j22 - j12 * j12)
+        x = x + (j22 * ex - j12 * ey) * inv
+        y = y + (j11 * ey - j12 * ex) * inv
+    return np.column_stack([x, y])
+
+
 # -------------------------------------------------------------------------------------------- renderer
 class Renderer:
     """Renders images of one camera (maps are computed once and reused).
@@ -250,30 +281,24 @@ class Renderer:
 
     @staticmethod
     def _undistort(pix: NDArray[np.float64], K: NDArray, D: NDArray) -> NDArray[np.float64]:
-        """Normalised undistorted coordinates (N, 2) of distorted pixels (N, 2), to ~1e-9 px."""
-        if not np.any(D):
-            Kinv = np.linalg.inv(K)
-            return (np.column_stack([pix, np.ones(len(pix))]) @ Kinv.T)[:, :2]
-        crit = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 50, 1e-14)
-        xy = cv2.undistortPoints(pix.reshape(-1, 1, 2), K, D, None, None, criteria=crit).reshape(-1, 2)
-        # a few Newton steps on the distortion model polish what the fixed-point iteration left
-        k1, k2, p1, p2, k3 = D[:5]
+        """Normalised undistorted coordinates (N, 2) of distorted pixels (N, 2), to ~1e-12.
+
+        Newton's method on OpenCV's distortion model, started at the distorted coordinates; points that
+        do not converge (strong distortion) start again from ``cv2.undistortPoints`` with a tight
+        criterion.
+        """
         Kinv = np.linalg.inv(K)
         target = (np.column_stack([pix, np.ones(len(pix))]) @ Kinv.T)[:, :2]
-        for _ in range(3):
-            x, y = xy[:, 0], xy[:, 1]
-            r2 = x * x + y * y
-            rad = 1 + k1 * r2 + k2 * r2 ** 2 + k3 * r2 ** 3
-            drad = k1 + 2 * k2 * r2 + 3 * k3 * r2 ** 2  # d rad / d r2
-            xd = x * rad + 2 * p1 * x * y + p2 * (r2 + 2 * x * x)
-            yd = y * rad + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y
-            j11 = rad + 2 * x * x * drad + 2 * p1 * y + 6 * p2 * x
-            j12 = 2 * x * y * drad + 2 * p1 * x + 2 * p2 * y
-            j21 = 2 * x * y * drad + 2 * p1 * x + 2 * p2 * y
-            j22 = rad + 2 * y * y * drad + 6 * p1 * y + 2 * p2 * x
-            ex, ey = target[:, 0] - xd, target[:, 1] - yd
-            det = j11 * j22 - j12 * j21
-            xy = np.column_stack([x + (j22 * ex - j12 * ey) / det, y + (-j21 * ex + j11 * ey) / det])
+        if not np.any(D):
+            return target
+        xy = _newton_undistort(target, target, D, 6)
+        res = np.abs(_distort(xy, D) - target).max(axis=1)
+        bad = ~(res < 1e-12)
+        if bad.any():
+            crit = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-15)
+            start = cv2.undistortPoints(pix[bad].reshape(-1, 1, 2), K, D, None, None,
+                                        criteria=crit).reshape(-1, 2)
+            xy[bad] = _newton_undistort(target[bad], start, D, 5)
         return xy
 
     # ---------------------------------------------------------------------------------- public
@@ -377,8 +402,11 @@ class Renderer:
             if opt.blur_sigma > 0:
                 f = cv2.GaussianBlur(f, (0, 0), opt.blur_sigma).reshape(f.shape)
             if opt.noise_sigma > 0:
-                f += rng.standard_normal(f.shape, dtype=np.float32) * np.float32(opt.noise_sigma)
-            out = np.clip(np.rint(f), 0, 255).astype(np.uint8)
+                noise = rng.standard_normal(f.shape, dtype=np.float32)
+                noise *= np.float32(opt.noise_sigma)
+                f += noise
+            # round and saturate in one pass
+            out = cv2.convertScaleAbs(np.maximum(f, 0, out=f)).reshape(f.shape)
         return out[:, :, 0] if opt.gray else out
 
     def _ids_out(self, ids: NDArray[np.int16]) -> NDArray[np.int32]:
@@ -431,49 +459,50 @@ class _Ctx:
         return x, y
 
     def write(self, box, invz: NDArray, alpha: NDArray, col: NDArray, ident: int) -> None:
-        """Depth-tested write of colours ``col`` ((h, w, C) or (C,)) with coverage ``alpha`` (h, w)
-        in [0, 1] (bool for fully covered/not): blended over what is drawn, depth set where >= 0.5.
+        """Depth-tested write of colours ``col`` ((h, w, C) or (C,)) with coverage ``alpha`` (h, w) in
+        [0, 1]: blended over what is drawn; the depth (and id) is set where ``alpha >= 0.5``.
         """
         u0, v0, u1, v1 = box
         zb = self.zbuf[v0:v1, u0:u1]
-        front = invz > zb
-        if alpha.dtype == bool:
-            upd = alpha & front
-            solid = upd
-        else:
-            upd = (alpha > 0) & front
-            solid = upd & (alpha >= 0.5)
-        if not upd.any():
+        a = np.where(invz > zb, alpha, np.float32(0)).astype(np.float32, copy=False)
+        solid = a >= 0.5
+        if not (a > 0).any():
             return
-        zb[solid] = invz[solid]
+        np.copyto(zb, invz, where=solid, casting="unsafe")
         cv = self.canvas[v0:v1, u0:u1]
-        c = col[upd] if col.ndim > 1 else col[None, :]
-        if alpha.dtype == bool:
-            cv[upd] = np.clip(np.rint(c), 0, 255).astype(np.uint8)
-        else:
-            a = alpha[upd][:, None]
-            cv[upd] = np.clip(np.rint(a * c + (1 - a) * cv[upd]), 0, 255).astype(np.uint8)
+        a3 = a[:, :, None]
+        c = np.asarray(col, np.float32)
+        if c.ndim == 1:
+            c = c[None, None, :]
+        cv[:] = (cv * (np.float32(1) - a3) + c * a3 + np.float32(0.5)).astype(np.uint8)
         if self.ids is not None:
-            self.ids[v0:v1, u0:u1][solid] = ident
+            np.copyto(self.ids[v0:v1, u0:u1], ident, where=solid, casting="unsafe")
 
     def plane(self, f: _Face, box) -> tuple[NDArray, ...]:
-        """Face coordinates (a, b), their gradients' norms (m per canvas pixel) and the inverse depth
-        of every ray in ``box``; invz <= 0 where the ray misses the plane in front of the camera.
+        """Face coordinates (a, b) of every ray in ``box``, their gradients' norms (m per canvas pixel,
+        taken at the face centre: the coverage ramp's width, which does not move the edges) and the
+        inverse depth; invz <= 0 where the ray misses the plane in front of the camera.
         """
         u0, v0, u1, v1 = box
         H = np.column_stack([f.e1, f.e2, f.o])
         shift = np.array([[1.0, 0, u0], [0, 1.0, v0], [0, 0, 1.0]])
         M = self.r.Ks_inv @ shift  # ROI pixel (U, V, 1) -> ray (x, y, 1)
         G = np.linalg.inv(H) @ M
-        U = np.arange(u1 - u0, dtype=np.float64)[None, :]
-        V = np.arange(v1 - v0, dtype=np.float64)[:, None]
+        # gradients at the face centre
+        pc = f.o + 0.5 * f.la * f.e1 + 0.5 * f.lb * f.e2
+        uc = np.linalg.solve(M, pc / pc[2])
+        wc = G[2] @ uc
+        ac, bc = (G[0] @ uc) / wc, (G[1] @ uc) / wc
+        ga = float(np.hypot(G[0, 0] - ac * G[2, 0], G[0, 1] - ac * G[2, 1]) / abs(wc))
+        gb = float(np.hypot(G[1, 0] - bc * G[2, 0], G[1, 1] - bc * G[2, 1]) / abs(wc))
+        G = G.astype(np.float32)
+        U = np.arange(u1 - u0, dtype=np.float32)[None, :]
+        V = np.arange(v1 - v0, dtype=np.float32)[:, None]
         w = G[2, 0] * U + (G[2, 1] * V + G[2, 2])
         a = (G[0, 0] * U + (G[0, 1] * V + G[0, 2])) / w
         b = (G[1, 0] * U + (G[1, 1] * V + G[1, 2])) / w
-        ga = np.hypot(G[0, 0] - a * G[2, 0], G[0, 1] - a * G[2, 1]) / np.abs(w)
-        gb = np.hypot(G[1, 0] - b * G[2, 0], G[1, 1] - b * G[2, 1]) / np.abs(w)
-        nM = f.n @ M
-        invz = (nM[0] * U + (nM[1] * V + nM[2])) / float(f.n @ f.o)
+        nM = (f.n @ M / float(f.n @ f.o)).astype(np.float32)
+        invz = nM[0] * U + (nM[1] * V + nM[2])
         return a, b, ga, gb, invz
 
     @staticmethod
@@ -481,11 +510,13 @@ class _Ctx:
         """Coverage of a pixel by a half-plane whose edge is ``d_px`` pixels from its centre (box filter
         of a straight edge, exact for edges along the pixel grid, unbiased otherwise).
         """
-        return np.clip(d_px + 0.5, 0.0, 1.0)
+        return np.clip(d_px + np.float32(0.5), np.float32(0), np.float32(1))
 
     def rect_alpha(self, a, b, ga, gb, la, lb, invz) -> NDArray:
-        al = self.ramp(np.minimum(a, la - a) / ga) * self.ramp(np.minimum(b, lb - b) / gb)
-        return np.where(invz > 0, al, 0.0)
+        al = self.ramp(np.minimum(a, np.float32(la) - a) * np.float32(1 / ga))
+        al *= self.ramp(np.minimum(b, np.float32(lb) - b) * np.float32(1 / gb))
+        al[invz <= 0] = 0
+        return al
 
     # ---------------------------------------------------------------------------- primitives
     def ground_box(self, T_cam_obj: NDArray, p: BoxPrim) -> None:
@@ -546,15 +577,15 @@ class _Ctx:
         R, t = T_cam_obj[:3, :3], T_cam_obj[:3, 3]
         r, hh = p.radius, p.height / 2
         ang = np.linspace(0, 2 * np.pi, 48, endpoint=False)
-        ring = np.column_stack([r * np.cos(ang), r * np.sin(ang), np.zeros_like(ang)])
-        pts = np.vstack([ring + [0, 0, hh], ring - [0, 0, hh]]) * [1.02, 1.02, 1.0]
-        pc = pts @ R.T + t
+        ring = np.column_stack([r * np.cos(ang), r * np.sin(ang), np.zeros_like(ang)]) * [1.02, 1.02, 1.0]
+        zs = np.linspace(-hh, hh, 2)
+        pc = (np.vstack([ring + [0, 0, z] for z in zs])) @ R.T + t
         if np.any(pc[:, 2] < _NEAR):
-            Ws, Hs = self.r.size_s
-            box = (0, 0, Ws, Hs)
+            # crosses the near plane: bound what lies in front by a dense sampling of the surface
+            zs = np.linspace(-hh, hh, 64)
+            pc = (np.vstack([ring + [0, 0, z] for z in zs])) @ R.T + t
             pc = pc[pc[:, 2] >= _NEAR]
-        else:
-            box = self.roi(pc)
+        box = self.roi(pc)
         if box is None:
             return
         x, y = self.rays(box)

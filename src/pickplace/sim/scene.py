@@ -1,0 +1,290 @@
+"""Synthetic scenes: the workcell's objects at random collision-free poses on the table, seen by the rig."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from pickplace.errors import InputError
+from pickplace.geometry import invert, make_T, rpy_to_R
+from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
+from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_rig, write_png
+from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
+from pickplace.workcell import ObjectSpec, Workcell
+
+__all__ = ["SceneSimOptions", "PlacedObject", "Scene", "sample_scene", "scene_prims", "obstacle_prims",
+           "object_prim", "render_scene", "simulate_scene", "distractor_color_ok"]
+
+
+@dataclass(frozen=True)
+class SceneSimOptions:
+    """Options of :func:`simulate_scene`.
+
+    Attributes
+    ----------
+    image_scale : float
+        Render the rig scaled by this factor.
+    render : RenderOptions
+        Look of the images (light direction in the robot base frame).
+    objects : tuple of str, optional
+        Names of the workcell objects to place (default all).
+    n_distractors : int
+        Random boxes whose colours match no object's HSV range.
+    distractor_size_m : tuple of float
+        Range of the distractors' edge lengths (m).
+    clearance_m : float
+        Least gap between the footprints of any two placed things (m).
+    max_attempts : int
+        Placement tries per object before giving up.
+    """
+
+    image_scale: float = 1.0
+    render: RenderOptions = field(default_factory=RenderOptions)
+    objects: tuple[str, ...] | None = None
+    n_distractors: int = 0
+    distractor_size_m: tuple[float, float] = (0.03, 0.07)
+    clearance_m: float = 0.01
+    max_attempts: int = 2000
+
+
+@dataclass(frozen=True)
+class PlacedObject:
+    """An object (or distractor) on the table; ``T_base_obj`` is its centre pose (z up)."""
+
+    name: str
+    shape: str
+    size: tuple[float, ...]
+    color_bgr: tuple[int, int, int]
+    T_base_obj: NDArray[np.float64]
+    spec: ObjectSpec | None = None
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"name": self.name, "shape": self.shape, "size": list(self.size),
+                "color_bgr": list(self.color_bgr), "T_base_obj": self.T_base_obj.tolist()}
+
+
+@dataclass(frozen=True)
+class Scene:
+    """Placed objects and distractors."""
+
+    objects: tuple[PlacedObject, ...]
+    distractors: tuple[PlacedObject, ...]
+
+
+def _footprint_radius(shape: str, size: tuple[float, ...]) -> float:
+    return float(np.hypot(size[0], size[1]) / 2 if shape == "box" else size[0])
+
+
+def _height(shape: str, size: tuple[float, ...]) -> float:
+    return float(size[2] if shape == "box" else size[1])
+
+
+def _raised_obstacles_xy(wc: Workcell) -> list[tuple[float, float, float, float]]:
+    """Xy bounding boxes of the obstacles that rise above the table top (bins ...)."""
+    out = []
+    z_top = wc.table.z_top
+    for o in wc.obstacles:
+        if o.name == wc.table.obstacle:
+            continue
+        if o.type == "box":
+            ext = np.abs(o.T_base_obs[:3, :3]) @ (np.asarray(o.size) / 2)
+        elif o.type in ("cylinder", "sphere"):
+            r = o.size[0]
+            h = o.size[1] / 2 if o.type == "cylinder" else r
+            ext = np.abs(o.T_base_obs[:3, :3]) @ np.array([r, r, h])
+        else:
+            continue
+        c = o.T_base_obs[:3, 3]
+        if c[2] + ext[2] <= z_top + 1e-6 or c[2] - ext[2] > z_top + 0.5:
+            continue
+        out.append((c[0] - ext[0], c[0] + ext[0], c[1] - ext[1], c[1] + ext[1]))
+    return out
+
+
+def distractor_color_ok(bgr: tuple[int, int, int], objects: list[ObjectSpec],
+                        shades: tuple[float, ...] = (0.45, 0.6, 0.8, 1.0)) -> bool:
+    """True when no shaded version of ``bgr`` falls inside any object's HSV range (with margin)."""
+    for k in shades:
+        c = np.clip(np.rint(np.asarray(bgr, float) * k), 0, 255).astype(np.uint8).reshape(1, 1, 3)
+        h, s, v = (int(x) for x in cv2.cvtColor(c, cv2.COLOR_BGR2HSV).reshape(3))
+        for o in objects:
+            lo, hi = o.hsv_lower, o.hsv_upper
+            m = 8  # hue margin
+            if lo[0] <= hi[0]:
+                in_h = lo[0] - m <= h <= hi[0] + m
+            else:  # wraps through 0
+                in_h = h >= lo[0] - m or h <= hi[0] + m
+            if in_h and s >= lo[1] - 30 and v >= lo[2] - 30:
+                return False
+    return True
+
+
+def sample_scene(wc: Workcell, rng: np.random.Generator, options: SceneSimOptions | None = None) -> Scene:
+    """Random non-overlapping poses on the table region for the objects (and distractors).
+
+    Every footprint (a circle around the object) lies inside ``workcell.table``'s region, clear of the
+    others and of raised obstacles by ``clearance_m``; the objects rest on the table top, random yaw.
+    """
+    opt = options or SceneSimOptions()
+    if wc.table is None:
+        raise InputError(f"workcell {wc.name}: a scene needs a 'table' section (where objects rest)")
+    specs = list(wc.objects)
+    if opt.objects is not None:
+        specs = [wc.object(n) for n in opt.objects]
+    (x0, x1), (y0, y1), z_top = wc.table.x_range, wc.table.y_range, wc.table.z_top
+    taken: list[tuple[float, float, float]] = []
+    blocked = _raised_obstacles_xy(wc)
+
+    def place(shape: str, size: tuple[float, ...], what: str) -> NDArray[np.float64]:
+        r = _footprint_radius(shape, size)
+        if x1 - x0 < 2 * r or y1 - y0 < 2 * r:
+            raise InputError(f"workcell {wc.name}: {what} does not fit in the table region")
+        for _ in range(opt.max_attempts):
+            x, y = rng.uniform(x0 + r, x1 - r), rng.uniform(y0 + r, y1 - r)
+            if any(np.hypot(x - a, y - b) < r + rb + opt.clearance_m for a, b, rb in taken):
+                continue
+            c = opt.clearance_m
+            if any(x + r + c > bx0 and x - r - c < bx1 and y + r + c > by0 and y - r - c < by1
+                   for bx0, bx1, by0, by1 in blocked):
+                continue
+            taken.append((x, y, r))
+            yaw = rng.uniform(-np.pi, np.pi)
+            return make_T(rpy_to_R([0.0, 0.0, yaw]), [x, y, z_top + _height(shape, size) / 2])
+        raise InputError(f"workcell {wc.name}: no free place on the table for {what} after "
+                         f"{opt.max_attempts} tries — fewer distractors or a larger table region")
+
+    objs = []
+    for o in rng.permutation(len(specs)):
+        s = specs[int(o)]
+        T = place(s.shape, s.size, s.name)
+        objs.append(PlacedObject(s.name, s.shape, tuple(s.size), s.color_bgr, T, s))
+    objs.sort(key=lambda p: [x.name for x in specs].index(p.name))
+    dis = []
+    lo, hi = opt.distractor_size_m
+    for k in range(opt.n_distractors):
+        size = tuple(float(v) for v in rng.uniform(lo, hi, 3))
+        for _ in range(1000):
+            if rng.uniform() < 0.2:
+                g = int(rng.integers(40, 230))
+                col = (g, g, g)
+            else:
+                hsv = np.array([[[rng.integers(0, 180), rng.integers(80, 256), rng.integers(90, 240)]]],
+                               np.uint8)
+                col = tuple(int(v) for v in cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR).reshape(3))
+            if distractor_color_ok(col, list(wc.objects)):
+                break
+        dis.append(PlacedObject(f"distractor_{k}", "box", size, col, place("box", size, f"distractor {k}")))
+    return Scene(tuple(objs), tuple(dis))
+
+
+def obstacle_prims(wc: Workcell) -> list:
+    """Render primitives of the workcell's box and cylinder obstacles (spheres and meshes are not drawn);
+    the table and everything below its top are ``ground`` boxes.
+    """
+    z_top = wc.table.z_top if wc.table is not None else None
+    prims: list = []
+    for o in wc.obstacles:
+        if o.type == "box":
+            top = o.T_base_obs[2, 3] + (np.abs(o.T_base_obs[2, :3]) @ np.asarray(o.size)) / 2
+            ground = z_top is not None and (o.name == wc.table.obstacle or top <= z_top + 1e-6)
+            prims.append(BoxPrim(o.T_base_obs, tuple(o.size), o.color_bgr, ground=ground))
+        elif o.type == "cylinder":
+            prims.append(CylinderPrim(o.T_base_obs, o.size[0], o.size[1], o.color_bgr))
+    return prims
+
+
+def _load_texture(spec: ObjectSpec, cache: dict[Path, NDArray]) -> NDArray[np.uint8] | None:
+    if spec.texture is None:
+        return None
+    p = Path(spec.texture.image)
+    if p not in cache:
+        img = cv2.imread(str(p), cv2.IMREAD_COLOR)
+        if img is None:
+            raise InputError(f"{p}: cannot read the texture of object '{spec.name}'")
+        cache[p] = img
+    return cache[p]
+
+
+def object_prim(p: PlacedObject, ident: int = 0, cache: dict | None = None):
+    """The render primitive of a placed object (texture on a box's top face)."""
+    if p.shape == "box":
+        tex = _load_texture(p.spec, {} if cache is None else cache) if p.spec is not None else None
+        ts = p.spec.texture.size_m if tex is not None else None
+        return BoxPrim(p.T_base_obj, tuple(p.size), p.color_bgr, tex, ts, ident=ident)
+    return CylinderPrim(p.T_base_obj, p.size[0], p.size[1], p.color_bgr, ident=ident)
+
+
+def scene_prims(wc: Workcell, scene: Scene) -> list:
+    """Obstacles + objects (``ident`` = 1 + index in ``scene.objects``) + distractors (ids after them)."""
+    cache: dict = {}
+    prims = obstacle_prims(wc)
+    prims += [object_prim(p, k + 1, cache) for k, p in enumerate(scene.objects)]
+    n = len(scene.objects)
+    prims += [object_prim(p, n + 1 + k) for k, p in enumerate(scene.distractors)]
+    return prims
+
+
+def render_scene(wc: Workcell, scene: Scene, rig, renderers: tuple[Renderer, Renderer],
+                 options: RenderOptions, seed_seq: list[int], return_ids: bool = False):
+    """Left and right images (and id buffers) of a scene; ``rig`` is the (scaled) rig."""
+    prims = scene_prims(wc, scene)
+    T_cam_base = invert(wc.T_base_cam)
+    out = []
+    for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], T_right_left(rig) @ T_cam_base))):
+        out.append(r.render(prims, T, options, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
+    return out
+
+
+def simulate_scene(workcell: Workcell, seed: int, out_dir: str | Path,
+                   options: SceneSimOptions | None = None) -> Path:
+    """Write one stereo pair of the table with the workcell's objects at random poses, with ground truth.
+
+    Output (atomic): ``left.png``, ``right.png`` (BGR) and ``ground_truth.yaml``: the rig (left/right
+    K, D, image_size, R, T, T_base_cam), ``objects: [{name, T_base_obj, shape, size, color_bgr,
+    pixels: [left, right]}]`` (``pixels``: how many pixels of each image show the object),
+    ``distractors`` likewise, and the table top height.
+
+    Parameters
+    ----------
+    workcell : Workcell
+    seed : int
+    out_dir : path
+    options : SceneSimOptions, optional
+
+    Returns
+    -------
+    Path
+        ``out_dir``.
+    """
+    opt = options or SceneSimOptions()
+    base_rig = require_rig(workcell, "simulate scene")
+    if opt.n_distractors < 0:
+        raise InputError(f"--distractors: must be >= 0, got {opt.n_distractors}")
+    rig = scaled_rig(base_rig, opt.image_scale)
+    rng = np.random.default_rng(seed)
+    scene = sample_scene(workcell, rng, opt)
+    s = opt.render.supersample
+    rends = (Renderer(rig.left, s), Renderer(rig.right, s))
+    (il, idl), (ir, idr) = render_scene(workcell, scene, rig, rends, opt.render, [int(seed)], return_ids=True)
+    out_dir = Path(out_dir)
+    with atomic_output_dir(out_dir) as tmp:
+        write_png(tmp / "left.png", il)
+        write_png(tmp / "right.png", ir)
+        gt = rig_truth(rig, workcell.T_base_cam)
+        n = len(scene.objects)
+        gt["objects"] = [{**p.to_dict(), "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())]}
+                         for k, p in enumerate(scene.objects)]
+        gt["distractors"] = [{**p.to_dict(), "pixels": [int((idl == n + 1 + k).sum()),
+                                                         int((idr == n + 1 + k).sum())]}
+                             for k, p in enumerate(scene.distractors)]
+        gt["table_z_top"] = workcell.table.z_top
+        gt["image_scale"] = opt.image_scale
+        gt["seed"] = int(seed)
+        gt["provenance"] = provenance({"workcell": workcell.path} if workcell.path else None)
+        atomic_write_yaml(tmp / "ground_truth.yaml", gt)
+    return out_dir
