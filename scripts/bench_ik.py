@@ -123,12 +123,53 @@ def bench_lab6r_agreement(n: int, seed: int, opts: IKOptions, agree_rad: float) 
             "closed_form_median_ms": float(np.median(t_an) * 1e3)}
 
 
+def bench_grasps(workcell: str, n: int, seed: int) -> list[dict]:
+    """select_grasps / select_places timings on random object poses in the workcell's table region."""
+    from pickplace.geometry import make_T, rpy_to_R
+    from pickplace.grasp import select_grasps, select_places
+
+    wc = load_workcell(workcell)
+    rng = np.random.default_rng(seed + 2)
+    t = wc.table
+    rows = []
+    for obj in wc.objects:
+        tg, tp, cg, cp, n_ok, n_place_ok, n_plans = [], [], [], [], 0, 0, []
+        for _ in range(n):
+            xy = [rng.uniform(*t.x_range), rng.uniform(*t.y_range)]
+            T = make_T(rpy_to_R([0, 0, rng.uniform(-np.pi, np.pi)]), [*xy, t.z_top + obj.height / 2])
+            t0, c0 = time.perf_counter(), time.thread_time()
+            plans = select_grasps(wc, obj, T, wc.home)
+            tg.append(time.perf_counter() - t0)
+            cg.append(time.thread_time() - c0)
+            n_plans.append(len(plans))
+            if not plans:
+                continue
+            n_ok += 1
+            place = wc.places[int(rng.integers(len(wc.places)))]
+            t0, c0 = time.perf_counter(), time.thread_time()
+            pp = select_places(wc, obj, plans[0].grasp, place, plans[0].q_lift)
+            tp.append(time.perf_counter() - t0)
+            cp.append(time.thread_time() - c0)
+            n_place_ok += bool(pp)
+        rows.append({"object": obj.name, "poses": n, "with_grasp": n_ok,
+                     "median_plans": float(np.median(n_plans)),
+                     "select_grasps_median_ms": float(np.median(tg) * 1e3),
+                     "select_grasps_median_cpu_ms": float(np.median(cg) * 1e3),
+                     "select_places_median_ms": float(np.median(tp) * 1e3) if tp else None,
+                     "select_places_median_cpu_ms": float(np.median(cp) * 1e3) if cp else None,
+                     "place_found": n_place_ok})
+    return rows
+
+
 def main() -> None:
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--n", type=int, default=1000)
     ap.add_argument("--robots", nargs="+", default=["ur5", "panda", "lab6r"])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--agree-rad", type=float, default=1e-3)
+    ap.add_argument("--grasps", type=int, default=0,
+                    help="also time grasp/place selection on this many random object poses per object")
+    ap.add_argument("--grasp-workcell", default="ur5_table")
     ap.add_argument("--json", help="write the results here")
     args = ap.parse_args()
     opts = IKOptions()
@@ -150,10 +191,16 @@ def main() -> None:
     if "lab6r" in args.robots:
         agreement = bench_lab6r_agreement(args.n, args.seed, opts, args.agree_rad)
         print(f"\nlab6r closed form vs numerical ({agreement['n']} poses): {agreement}")
+    grasps = None
+    if args.grasps:
+        grasps = bench_grasps(args.grasp_workcell, args.grasps, args.seed)
+        print(f"\ngrasp selection, workcell {args.grasp_workcell} (home seed, random table poses and yaw):")
+        for g in grasps:
+            print(f"  {g}")
     if args.json:
         with open(args.json, "w") as f:
             json.dump({"load_average": load, "options": opts.to_dict(), "robots": rows,
-                       "lab6r_agreement": agreement}, f, indent=2)
+                       "lab6r_agreement": agreement, "grasps": grasps}, f, indent=2)
 
 
 if __name__ == "__main__":

@@ -111,7 +111,7 @@ def checker():
     return load_workcell("ur5_table")
 
 
-def _dense(qs, step=np.radians(0.5)):
+def _dense(qs, step=0.5 * np.pi / 180):
     """The waypoints and the joint-space interpolation between them at <= 0.5 deg per joint."""
     qs = np.atleast_2d(qs)
     out = [qs[0]]

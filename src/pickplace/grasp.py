@@ -38,7 +38,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from pickplace.errors import InputError
 from pickplace.geometry import make_T
-from pickplace.ik import IKOptions, solve_ik
+from pickplace.ik import IKOptions, solve_ik, solve_ik_local
 from pickplace.workcell import ObjectSpec, Obstacle, PlaceSpec, obstacle_geometry
 
 __all__ = [
@@ -55,6 +55,7 @@ __all__ = [
     "cartesian_path",
     "object_geometry",
     "attached_object",
+    "gripper_collisions",
     "ATTACHED_OBJECT_NAME",
 ]
 
@@ -168,20 +169,21 @@ class GraspOptions:
         Within this distance of the resting pose the held object is not checked against the world
         (it touches its support there).
     ik : IKOptions
-        For the pre-grasp / pre-place IK (collision filter forced on).
+        For the pre-grasp / pre-place IK (collision filter forced on); by default a candidate is
+        dropped after 16 colliding IK solutions without a free one.
     max_plans : int
-        Keep at most this many plans (best first); 0 keeps all.
+        Stop after this many plans pass (candidates are tried nearest pre-grasp first; 0: try all).
     clearance_m : float
         Wanted gap between each open finger and the object (see :func:`grasp_candidates`).
     """
 
     n_yaw: int = 8
     n_side: int = 8
-    step_m: float = 0.01
+    step_m: float = 0.02
     max_joint_step_rad: float = 0.2
     contact_m: float = 0.01
-    ik: IKOptions = field(default_factory=IKOptions)
-    max_plans: int = 0
+    ik: IKOptions = field(default_factory=lambda: IKOptions(max_colliding=16))
+    max_plans: int = 8
     clearance_m: float = 0.005
 
 
@@ -334,6 +336,78 @@ def attached_object(robot, obj: ObjectSpec, T_obj_tool: ArrayLike,
         robot.remove_geometry(name)
 
 
+class _HeldObject:
+    """The object attached to the tool once, re-posed per grasp without rebuilding the pair list.
+
+    ``robot.add_geometry`` / ``remove_geometry`` rebuild every collision pair (~2 ms in the default
+    cell); a grasp changes only the object's placement on the tool, set in place here the way
+    ``Robot.add_geometry(parent="tool")`` composes it (tool frame placement times ``T_tool_obj``).
+    When the object must not count (approach, contact with its support) it is parked 1 km away.
+    """
+
+    _PARK = make_T(t=[0.0, 0.0, 1000.0])
+
+    def __init__(self, robot, obj: ObjectSpec, name: str = ATTACHED_OBJECT_NAME) -> None:
+        self.robot, self.obj, self.name = robot, obj, name
+        self.gid: int | None = None
+
+    def __enter__(self) -> _HeldObject:
+        self.robot.add_geometry(self.name, object_geometry(self.obj), self._PARK, parent="tool")
+        self.gid = self.robot.collision_model.getGeometryId(self.name)
+        return self
+
+    def _place(self, T_tool_obj: NDArray) -> None:
+        r = self.robot
+        tf = r.model.frames[r.tool_frame_id]
+        r.collision_model.geometryObjects[self.gid].placement = tf.placement * pin.SE3(
+            T_tool_obj[:3, :3].copy(), T_tool_obj[:3, 3].copy())
+
+    def set(self, T_obj_tool: ArrayLike) -> None:
+        """Hold the object with this grasp."""
+        self._place(np.linalg.inv(np.asarray(T_obj_tool, dtype=float)))
+
+    def park(self) -> None:
+        """Out of the way: collision checks see the robot (and the world) alone."""
+        self._place(self._PARK)
+
+    def __exit__(self, *exc) -> None:
+        if self.gid is not None:
+            self.robot.remove_geometry(self.name)
+            self.gid = None
+
+
+def gripper_collisions(robot, T_base_tool: ArrayLike, skip: tuple[str, ...] = ()) -> list[tuple[str, str]]:
+    """Pairs (tool geometry, world obstacle) that collide with the tool alone placed at ``T_base_tool``.
+
+    The geometries attached to the tool (gripper body and fingers, from the workcell's
+    ``robot.tool.collision``) are placed at the pose and tested against the world obstacles with coal
+    directly: no arm, no IK. A grasp whose gripper already hits the table there needs no IK to be
+    rejected (this saves the IK's whole search for a collision-free branch that cannot exist).
+    """
+    r = robot
+    T = np.asarray(T_base_tool, dtype=float)
+    cm = r.collision_model
+    M_tool = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
+    M_joint_tool_inv = r.model.frames[r.tool_frame_id].placement.inverse()
+    world_names = set(r.world_geometry_names())
+    tool_names = set(r.attached_geometry_names()) - set(skip)
+    world = [g for g in cm.geometryObjects if g.parentJoint == 0 and g.name in world_names]
+    tool = [g for g in cm.geometryObjects if g.name in tool_names and g.parentJoint == r.tool_joint]
+    req = coal.CollisionRequest()
+    with contextlib.suppress(AttributeError):
+        req.gjk_initial_guess = coal.GJKInitialGuess.DefaultGuess
+    out = []
+    for tg in tool:
+        Mg = M_tool * M_joint_tool_inv * tg.placement
+        tf_t = coal.Transform3s(Mg.rotation, Mg.translation)
+        for wg in world:
+            res = coal.CollisionResult()
+            tf_w = coal.Transform3s(wg.placement.rotation, wg.placement.translation)
+            if coal.collide(tg.geometry, tf_t, wg.geometry, tf_w, req, res) > 0:
+                out.append((tg.name, wg.name))
+    return out
+
+
 # ----------------------------------------------------------------------------- Cartesian lines
 def _interp(T0: NDArray, T1: NDArray, s: float) -> NDArray:
     M0 = pin.SE3(T0[:3, :3].copy(), T0[:3, 3].copy())
@@ -365,9 +439,7 @@ def cartesian_path(robot, T_start: ArrayLike, T_end: ArrayLike, q_start: ArrayLi
     """
     T0, T1 = np.asarray(T_start, float), np.asarray(T_end, float)
     q = robot.check_q(q_start).copy()
-    base = options or IKOptions()
-    o = IKOptions(**{**base.to_dict(), "restarts": 0, "check_collision": False, "diagnose_limits": False,
-                     "time_limit_s": max(base.time_limit_s, 0.01)})
+    o = options or IKOptions()
     dist = float(np.linalg.norm(T1[:3, 3] - T0[:3, 3]))
     n = max(2, int(np.ceil(dist / step_m)))
     if check is not None and not check(q, 0.0):
@@ -375,16 +447,17 @@ def cartesian_path(robot, T_start: ArrayLike, T_end: ArrayLike, q_start: ArrayLi
     path = [q]
     for k in range(1, n + 1):
         s = k / n
-        res = solve_ik(robot, _interp(T0, T1, s), q_seed=q, options=o)
-        if not res.success:
-            return None, f"IK failed at {100 * s:.0f} % of the line ({res.reason})"
-        jump = np.abs(res.q - q)
+        q_new, pe, re = solve_ik_local(robot, _interp(T0, T1, s), q, o)
+        if q_new is None:
+            return None, (f"IK from the previous waypoint fails at {100 * s:.0f} % of the line (left "
+                          f"{pe * 1000:.2f} mm, {re:.3f} deg: a joint limit or singularity)")
+        jump = np.abs(q_new - q)
         if jump.max() > max_joint_step_rad:
             j = int(np.argmax(jump))
             hint = " (a joint limit is in the way)" if abs(jump[j] - 2 * np.pi) < 0.3 else ""
             return None, (f"{robot.joint_names[j]} jumps {jump[j]:.2f} rad at {100 * s:.0f} % of the "
                           f"line{hint}")
-        q = res.q
+        q = q_new
         if check is not None and not check(q, s):
             return None, f"collision at {100 * s:.0f} % of the line"
         path.append(q)
@@ -434,17 +507,31 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
     up = _up(workcell)
     ik = IKOptions(**{**o.ik.to_dict(), "check_collision": True})
     plans, rejected = [], []
-    with _extra_obstacles(robot, obstacles_extra):
+    with _extra_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
+        # 1. cheap filters and the pre-grasp IK of every candidate
         staged = []
         for g in cands:
             T_grasp = T_obj @ g.T_obj_tool
             T_pre = T_grasp @ make_T(t=[0.0, 0.0, -approach_m])
-            T_lift = _translate(T_grasp, lift_m * up)
+            hit = gripper_collisions(robot, T_grasp, (held.name,)) or gripper_collisions(
+                robot, T_pre, (held.name,))
+            if hit:
+                rejected.append((g.name, "the gripper alone collides at the grasp or pre-grasp pose ("
+                                 + ", ".join(f"{a}-{b}" for a, b in hit[:3]) + ")"))
+                continue
             res = solve_ik(robot, T_pre, q_seed=q_cur, options=ik)
             if not res.success:
                 rejected.append((g.name, f"pre-grasp: {res.reason}: {res.message}"))
                 continue
-            appr, why = cartesian_path(robot, T_pre, T_grasp, res.q, o.step_m, o.max_joint_step_rad, None, ik)
+            staged.append((float(np.linalg.norm(res.q - q_cur)), g, T_pre, T_grasp, res.q))
+        # 2. the straight lines, nearest pre-grasp first, until max_plans pass
+        staged.sort(key=lambda x: x[0])
+        for _d, g, T_pre, T_grasp, q_pre in staged:
+            if o.max_plans and len(plans) >= o.max_plans:
+                break
+            T_lift = _translate(T_grasp, lift_m * up)
+            held.park()
+            appr, why = cartesian_path(robot, T_pre, T_grasp, q_pre, o.step_m, o.max_joint_step_rad, None, ik)
             if appr is None or not _all_free(robot, appr):
                 rejected.append((g.name, f"approach: {why if appr is None else 'collision on the line'}"))
                 continue
@@ -457,12 +544,8 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
             if not _all_free(robot, lift[:k]):  # still touching the support: robot alone
                 rejected.append((g.name, "lift: collision near the grasp"))
                 continue
-            staged.append((g, T_pre, T_grasp, T_lift, appr, lift, k))
-        # the held object on the rest of the lift; attaching rebuilds the pair list, so once per grasp
-        for g, T_pre, T_grasp, T_lift, appr, lift, k in staged:
-            with attached_object(robot, obj, g.T_obj_tool):
-                ok = _all_free(robot, lift[k:])
-            if not ok:
+            held.set(g.T_obj_tool)
+            if not _all_free(robot, lift[k:]):
                 rejected.append((g.name, "lift: collision with the object in hand"))
                 continue
             cost = float(np.linalg.norm(appr[0] - q_cur)) + _path_len(appr) + _path_len(lift)
@@ -522,31 +605,41 @@ def select_places_report(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSp
     ik = IKOptions(**{**o.ik.to_dict(), "check_collision": True})
     plans, rejected = [], []
     alts = place_alternatives(obj, T_place_obj, o.n_yaw)
-    with _extra_obstacles(robot, obstacles_extra):
+    with _extra_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
+        # 1. object in hand: cheap filter and the pre-place IK (its collision filter sees the object)
+        held.set(grasp.T_obj_tool)
         staged = []
-        # object in hand: pre-place IK (collision filter sees it) and the descent above the contact zone
-        with attached_object(robot, obj, grasp.T_obj_tool):
-            for k, T_obj in enumerate(alts):
-                yaw = round(360 * k / len(alts))
-                label = f"yaw+{yaw}"
-                T_place = T_obj @ grasp.T_obj_tool
-                T_pre = _translate(T_place, approach_m * up)
-                res = solve_ik(robot, T_pre, q_seed=q_cur, options=ik)
-                if not res.success:
-                    rejected.append((label, f"pre-place: {res.reason}: {res.message}"))
-                    continue
-                desc, why = cartesian_path(robot, T_pre, T_place, res.q, o.step_m, o.max_joint_step_rad,
-                                           None, ik)
-                if desc is None:
-                    rejected.append((label, f"descent: {why}"))
-                    continue
-                j = _split(len(desc), 1.0 - o.contact_m / max(approach_m, 1e-9), from_end=True)
-                if not _all_free(robot, desc[:j]):
-                    rejected.append((label, "descent: collision with the object in hand"))
-                    continue
-                staged.append((label, T_obj, T_pre, T_place, desc, j))
-        for label, T_obj, T_pre, T_place, desc, j in staged:
-            if not _all_free(robot, desc[j:]):  # touching the support: the robot alone
+        for k, T_obj in enumerate(alts):
+            label = f"yaw+{round(360 * k / len(alts))}"
+            T_place = T_obj @ grasp.T_obj_tool
+            T_pre = _translate(T_place, approach_m * up)
+            hit = (gripper_collisions(robot, T_place, (held.name,))
+                   or gripper_collisions(robot, T_pre, (held.name,)))
+            if hit:
+                rejected.append((label, "the gripper alone collides at the place or pre-place pose ("
+                                 + ", ".join(f"{a}-{b}" for a, b in hit[:3]) + ")"))
+                continue
+            res = solve_ik(robot, T_pre, q_seed=q_cur, options=ik)
+            if not res.success:
+                rejected.append((label, f"pre-place: {res.reason}: {res.message}"))
+                continue
+            staged.append((float(np.linalg.norm(res.q - q_cur)), label, T_obj, T_pre, T_place, res.q))
+        # 2. the straight lines, nearest pre-place first, until max_plans pass
+        staged.sort(key=lambda x: x[0])
+        for _d, label, T_obj, T_pre, T_place, q_pre in staged:
+            if o.max_plans and len(plans) >= o.max_plans:
+                break
+            desc, why = cartesian_path(robot, T_pre, T_place, q_pre, o.step_m, o.max_joint_step_rad, None, ik)
+            if desc is None:
+                rejected.append((label, f"descent: {why}"))
+                continue
+            j = _split(len(desc), 1.0 - o.contact_m / max(approach_m, 1e-9), from_end=True)
+            held.set(grasp.T_obj_tool)
+            if not _all_free(robot, desc[:j]):
+                rejected.append((label, "descent: collision with the object in hand"))
+                continue
+            held.park()  # touching its support, then released: the robot alone
+            if not _all_free(robot, desc[j:]):
                 rejected.append((label, "descent: collision near the place pose"))
                 continue
             T_ret = T_place @ make_T(t=[0.0, 0.0, -retreat])

@@ -14,6 +14,7 @@ from pickplace.ik.numerical import (
     reach_bound,
     solve_ik,
     solve_ik_all,
+    solve_ik_local,
 )
 
 __all__ = [
@@ -22,6 +23,7 @@ __all__ = [
     "IK_REASONS",
     "solve_ik",
     "solve_ik_all",
+    "solve_ik_local",
     "reach_bound",
     "pose_errors",
     "ik_lab6r",

@@ -36,6 +36,7 @@ __all__ = [
     "IK_REASONS",
     "solve_ik",
     "solve_ik_all",
+    "solve_ik_local",
     "reach_bound",
     "pose_errors",
 ]
@@ -75,6 +76,9 @@ class IKOptions:
     diagnose_limits : bool
         When nothing converges within the limits, try without them to tell ``joint_limits`` apart
         from ``no_convergence`` (within the same time cap).
+    max_colliding : int
+        Give up (``in_collision``) after this many colliding solutions and no free one (0: go on
+        until the time cap); grasp selection uses it to drop blocked candidates early.
     """
 
     pos_tol_m: float = 1e-4
@@ -89,6 +93,7 @@ class IKOptions:
     time_limit_s: float = 0.03
     collect: int = 1
     diagnose_limits: bool = True
+    max_colliding: int = 0
 
     def __post_init__(self) -> None:
         if not (self.pos_tol_m > 0 and self.rot_tol_deg > 0):
@@ -247,14 +252,35 @@ def pose_errors(robot, q: ArrayLike, T_base_target: ArrayLike) -> tuple[float, f
 
 
 # --------------------------------------------------------------------------------- the solver
+_EYE3 = np.eye(3)
+
+
 def _check_target(T: ArrayLike) -> NDArray[np.float64]:
     T = np.asarray(T, dtype=float)
-    if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+    if T.shape != (4, 4) or not np.isfinite(T).all():
         raise InputError(f"IK target must be a finite 4x4 pose, got shape {T.shape}")
     R = T[:3, :3]
-    if np.abs(R.T @ R - np.eye(3)).max() > 1e-6 or np.linalg.det(R) < 0:
+    # orthonormal, and right-handed (det R = +1; the scalar triple product, numpy.cross is slow)
+    a, b, c = R.tolist()
+    det = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
+           + a[2] * (b[0] * c[1] - b[1] * c[0]))
+    if det < 0 or np.abs(R.T @ R - _EYE3).max() > 1e-6:
         raise InputError("IK target: the rotation part is not a rotation matrix")
     return T
+
+
+class _LazyRng:
+    """The default random source, made on first use (``default_rng`` costs ~20 us, most calls from a
+    good seed never restart).
+    """
+
+    def __init__(self, rng: np.random.Generator | None) -> None:
+        self._rng = rng
+
+    def get(self) -> np.random.Generator:
+        if self._rng is None:
+            self._rng = np.random.default_rng(0)
+        return self._rng
 
 
 def _into_limits(c: _Chain, q: NDArray) -> NDArray:
@@ -422,7 +448,7 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
     T = _check_target(T_base_target)
     c = _chain(robot)  # built on a robot's first call (~25 ms: the reach estimate), not timed
     t0 = time.perf_counter()
-    rng = rng if rng is not None else np.random.default_rng(0)
+    lazy = _LazyRng(rng)
     seed = None if q_seed is None else _into_limits(c, robot.check_q(q_seed).copy())
     dist = float(np.linalg.norm(T[:3, 3] - c.center))
     if dist > c.reach + o.pos_tol_m:
@@ -440,7 +466,7 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
     collide_q = None
     best = (np.inf, np.inf, None)
     while attempts <= o.restarts and (attempts == 0 or time.perf_counter() < main_deadline):
-        q0 = seed.copy() if (attempts == 0 and seed is not None) else robot.random_q(rng)
+        q0 = seed.copy() if (attempts == 0 and seed is not None) else robot.random_q(lazy.get())
         attempts += 1
         q, pe, re, it, ok = att.run(q0, main_deadline)
         iters += it
@@ -451,6 +477,8 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
         if o.check_collision and robot.in_collision(q):
             n_colliding += 1
             collide_q = q
+            if o.max_colliding and n_colliding >= o.max_colliding and not found:
+                break
             continue
         found.append((q, pe, re))
         if len(found) >= o.collect:
@@ -474,7 +502,7 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
     if o.diagnose_limits:
         free = _Attempt(c, M, o, limits=False)
         while time.perf_counter() < deadline:
-            q, pe, re, it, ok = free.run(robot.random_q(rng), deadline)
+            q, pe, re, it, ok = free.run(robot.random_q(lazy.get()), deadline)
             iters += it
             if not ok:
                 continue
@@ -499,6 +527,30 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
                     f"{o.rot_tol_deg:g} deg after {attempts} attempts ({time.perf_counter() - t0:.3f} s); "
                     f"best {best[0] * 1000:.2f} mm / {np.degrees(best[1]):.3f} deg",
                     time.perf_counter() - t0)
+
+
+def solve_ik_local(robot, T_base_target: ArrayLike, q_seed: ArrayLike, options: IKOptions | None = None,
+                   ) -> tuple[NDArray[np.float64] | None, float, float]:
+    """One descent from ``q_seed``, no restart, no collision check: for following a path.
+
+    Used for Cartesian lines, where each waypoint is solved from the previous one so the path stays on
+    one IK branch; about 5x cheaper per call than :func:`solve_ik` (no result object, no random
+    source, no limit diagnosis).
+
+    Returns
+    -------
+    (q or None, pos_err_m, rot_err_deg)
+        ``q`` within the limits and the tolerances, or None (errors of the last iterate).
+    """
+    o = options or IKOptions()
+    T = _check_target(T_base_target)
+    c = _chain(robot)
+    q0 = _into_limits(c, robot.check_q(q_seed).copy())
+    M = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
+    q, pe, re, _, ok = _Attempt(c, M, o, limits=True).run(q0, time.perf_counter() + o.time_limit_s)
+    if not ok:
+        return None, pe, float(np.degrees(re))
+    return _nearest_equivalent(c, q, q0), pe, float(np.degrees(re))
 
 
 def solve_ik_all(robot, T_base_target: ArrayLike, options: IKOptions | None = None, n_max: int = 16,
