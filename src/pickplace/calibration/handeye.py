@@ -98,6 +98,10 @@ class HandEyeOptions:
         Also solve with OpenCV's hand-eye functions (see :data:`OPENCV_METHODS`).
     min_samples : int
         Fewest usable samples accepted (>= 3).
+    try_reversed_order : bool
+        For an asymmetric board, also try every sample's corners in reversed order (a detector whose
+        board origin is the opposite corner) and keep the order that fits (with a known mount) or
+        whose mount is nearer the given one (estimated mount).
     min_rotation_spread_deg : float
         Samples whose tool rotations span less than this (largest pairwise angle; with an estimated
         mount also the second rotation axis) are rejected as degenerate.
@@ -119,7 +123,14 @@ class HandEyeOptions:
     compare_opencv: bool = True
     min_samples: int = 3
     min_rotation_spread_deg: float = 10.0
+    try_reversed_order: bool = True
     seed: int = 0
+
+    def __post_init__(self) -> None:
+        if self.loss not in ("linear", "soft_l1", "huber", "cauchy", "arctan"):
+            raise InputError(f"hand-eye loss '{self.loss}': use linear, soft_l1, huber, cauchy or arctan")
+        if self.min_samples < 3 or self.ransac_iterations < 1 or self.ransac_threshold_px <= 0:
+            raise InputError("hand-eye options: min_samples >= 3, ransac_iterations >= 1, threshold > 0")
 
 
 @dataclass(frozen=True)
@@ -344,6 +355,11 @@ class _Data:
     uv_r: NDArray[np.float64]          # (S, N, 2)
     P_cam: NDArray[np.float64]         # (S, N, 3) triangulated
     obj: NDArray[np.float64]           # (N, 3)
+
+    def reversed(self) -> _Data:
+        """The same samples with every image's corner order reversed (a 180-degree turn of the grid)."""
+        return _Data(self.index, self.T_base_tool, self.uv_l[:, ::-1].copy(), self.uv_r[:, ::-1].copy(),
+                     self.P_cam[:, ::-1].copy(), self.obj)
 
     def sub(self, m: NDArray) -> _Data:
         return _Data(self.index[m], self.T_base_tool[m], self.uv_l[m], self.uv_r[m], self.P_cam[m], self.obj)
@@ -692,11 +708,28 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
                          f"{second:.1f} deg) — T_base_cam is ill-determined; re-capture with the board "
                          "tilted +-20-40 deg about different axes (pickplace calibrate plan-poses)")
 
-    # robust: RANSAC over samples, then residual-based rejection on the refined fit
-    inl = _ransac(rig, d_all, T_tb_given, opts)
-    if inl.sum() < need:
-        inl = np.ones(len(d_all), bool)
-    fit = _fit(rig, d_all.sub(inl), T_tb_given, opts)
+    # robust: RANSAC over samples, then residual-based rejection on the refined fit; an asymmetric
+    # board's detected corner order may start at either end of the grid (detectors and printed
+    # layouts differ): both orders are tried and the consistent one is kept
+    starts = [(False, d_all)]
+    if (marker.cols + marker.rows) % 2 == 1 and opts.try_reversed_order:
+        starts.append((True, d_all.reversed()))
+    best = None
+    for rev, d_try in starts:
+        inl_t = _ransac(rig, d_try, T_tb_given, opts)
+        if inl_t.sum() < need:
+            inl_t = np.ones(len(d_try), bool)
+        fit_t = _fit(rig, d_try.sub(inl_t), T_tb_given, opts)
+        score = float(np.median(_per_sample_px(rig, fit_t.T_base_cam, fit_t.T_tool_board, d_try)))
+        # equal fits (estimated mount): the order whose mount is nearer the given one (pose distance,
+        # rotation weighted by a 0.1 m lever), i.e. the given mount says where the board origin is
+        mount_dist = float(np.linalg.norm(fit_t.T_tool_board[:3, 3] - T_tb_given[:3, 3])
+                           + 0.1 * np.radians(rotation_error_deg(fit_t.T_tool_board, T_tb_given)))
+        key = (round(score / max(opts.corner_sigma_px, 1e-3), 0) if score > 2 * opts.corner_sigma_px else 0,
+               mount_dist)
+        if best is None or key < best[0]:
+            best = (key, rev, d_try, inl_t, fit_t)
+    _, reversed_order, d_all, inl, fit = best
     for _ in range(6):
         e = _per_sample_px(rig, fit.T_base_cam, fit.T_tool_board, d_all)
         med = float(np.median(e[inl]))
@@ -754,6 +787,8 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
         "max_mm": float(round(e_mm[u].max(), 5)),
         "reprojection_sigma_px": round(fit.sigma_px, 5),
         "rotation_spread_deg": round(spread, 3),
+        "corner_order": ("reversed: the detector's first corner is the board frame's last — its board "
+                         "origin convention differs from the mount's" if reversed_order else "as detected"),
     }
     if np.any(~np.isnan(loo_px)):
         stats["loo_rms_px"] = rms(loo_px[~np.isnan(loo_px)])
