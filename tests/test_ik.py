@@ -281,3 +281,30 @@ def test_collect_returns_the_solution_nearest_the_seed(robots):
         res = solve_ik(r, T, q_seed=seed, options=opts, rng=rng)
         assert res.success
         assert np.abs(res.q - nearest).max() < 1e-3
+
+
+def test_collision_filter_does_not_depend_on_the_previous_check(robots):
+    """IK trusts robot.in_collision for every solution it returns; with coal's cached GJK guess it
+    missed about 3 % of lab6r penetrations depending on the configuration checked before (robot.py now
+    disables the cache). Reference: a fresh coal.collide per pair."""
+    import coal
+    import pinocchio as pin
+
+    r = robots["lab6r"]
+    ref = Robot(resolve_robot("lab6r"))
+    cm, gd = ref.collision_model, ref.geom_data
+    rng = np.random.default_rng(5)
+    mismatches = 0
+    for _ in range(1500):
+        q = r.random_q(rng)
+        pin.updateGeometryPlacements(ref.model, ref.data, cm, gd, q)
+        truth = False
+        for cp in cm.collisionPairs:
+            a, b = gd.oMg[cp.first], gd.oMg[cp.second]
+            truth |= coal.collide(cm.geometryObjects[cp.first].geometry,
+                                  coal.Transform3s(a.rotation, a.translation),
+                                  cm.geometryObjects[cp.second].geometry,
+                                  coal.Transform3s(b.rotation, b.translation),
+                                  coal.CollisionRequest(), coal.CollisionResult()) > 0
+        mismatches += r.in_collision(q) != truth
+    assert mismatches == 0
