@@ -501,8 +501,12 @@ def _refine(rig: StereoRig, d: _Data, T_bc0: NDArray, T_tb0: NDArray, mode: str,
         return r
 
     x0 = np.zeros(n)
-    sol = least_squares(fun, x0, method="trf", x_scale="jac", loss=opts.loss, f_scale=opts.f_scale_px,
-                        jac="2-point", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=200)
+    # MINPACK's LM (QR) for the plain loss: trf's SVD of the whole Jacobian per step costs more than
+    # the residuals themselves
+    kw = {"method": "lm"} if opts.loss == "linear" else {"method": "trf", "loss": opts.loss,
+                                                         "f_scale": opts.f_scale_px}
+    sol = least_squares(fun, x0, x_scale="jac", jac="2-point", xtol=1e-12, ftol=1e-12, gtol=1e-12,
+                        max_nfev=60 * (n + 1), **kw)
     Tbc, Ttb = unpack(sol.x)
     m = len(obs)
     r = sol.fun[:m]
