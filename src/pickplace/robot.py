@@ -29,6 +29,7 @@ __all__ = [
     "example_robot_data_share",
     "KNOWN_ROBOTS",
     "TOOL_FRAME",
+    "disable_cached_gjk_guess",
 ]
 
 TOOL_FRAME = "tool"
@@ -103,8 +104,9 @@ def resolve_robot(name_or_path: str, srdf: str | Path | None = None,
     raise InputError(f"unknown robot '{name_or_path}': give one of {known} or a path to a URDF")
 
 
-def _disable_cached_gjk_guess(geom_data) -> None:
-    """Make every collision check independent of the previous one.
+def disable_cached_gjk_guess(geom_data) -> None:
+    """Make every collision check independent of the previous one (call it on any ``GeometryData``
+    made with ``collision_model.createData()``; :class:`Robot` does it for ``robot.geom_data``).
 
     With coal 3.0.3 / pin 4.1.0 the default requests reuse the last GJK guess per pair; for
     primitive pairs (e.g. lab6r's cylinders) this made ``in_collision(q)`` depend on the configuration
@@ -415,7 +417,7 @@ class Robot:
                         continue
                 cm.addCollisionPair(pin.CollisionPair(i, j))
         self.geom_data = cm.createData()
-        _disable_cached_gjk_guess(self.geom_data)
+        disable_cached_gjk_guess(self.geom_data)
 
     def in_collision(self, q: ArrayLike) -> bool:
         """True when any checked pair collides at ``q`` (limits not checked)."""
