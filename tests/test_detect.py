@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import subprocess
 import sys
 from dataclasses import replace
 from pathlib import Path
@@ -171,12 +170,27 @@ def test_detections_file_roundtrip_and_planner_reader(wc, detector, renderers, t
     assert {d.name for d in load_detections(path)} == set(found)
 
 
-def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
-    return subprocess.run([sys.executable, "-m", "pickplace", *args], cwd=cwd, capture_output=True, text=True,
-                          timeout=300)
+class _Run:
+    def __init__(self, returncode: int, stdout: str, stderr: str) -> None:
+        self.returncode, self.stdout, self.stderr = returncode, stdout, stderr
 
 
-def test_cli_detect_on_simulated_scene(tmp_path):
+@pytest.fixture
+def cli(capsys, monkeypatch):
+    """Run ``pickplace ...`` in this process (a subprocess would re-import pinocchio & co: slow)."""
+    from pickplace.cli import main
+
+    def run(*args: str, cwd: Path) -> _Run:
+        monkeypatch.chdir(cwd)
+        capsys.readouterr()
+        rc = main(list(args))
+        out = capsys.readouterr()
+        return _Run(rc, out.out, out.err)
+
+    return run
+
+
+def test_cli_detect_on_simulated_scene(tmp_path, cli):
     from pickplace.sim.scene import simulate_scene
     from pickplace.workcell import load_workcell
 
@@ -185,7 +199,7 @@ def test_cli_detect_on_simulated_scene(tmp_path):
     gt = __import__("yaml").safe_load((scene / "ground_truth.yaml").read_text())
     he = tmp_path / "handeye.yaml"
     he.write_text(json.dumps({"T_base_cam": gt["T_base_cam"]}))
-    r = _cli("detect", "--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--handeye",
+    r = cli("detect", "--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--handeye",
              str(he), "--object", "red_box", "--object", "green_box", "--out", "det.json", "--overlay", "ov.png",
              cwd=tmp_path)
     assert r.returncode == 0, r.stderr
@@ -204,12 +218,12 @@ def test_cli_detect_on_simulated_scene(tmp_path):
                       (["--left", "small.png", "--right", "small.png"], "stereo calibration is for"),
                       (["--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--object", "x"],
                        "no object 'x'")):
-        r = _cli("detect", *args, "--out", "bad.json", cwd=tmp_path)
+        r = cli("detect", *args, "--out", "bad.json", cwd=tmp_path)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
         assert not (tmp_path / "bad.json").exists()
 
 
-def test_add_template_rectifies_a_photo(tmp_path, wc):
+def test_add_template_rectifies_a_photo(tmp_path, wc, cli):
     spec = wc.object("green_box")
     tex = cv2.imread(str(spec.texture.image))
     h, w = tex.shape[:2]
@@ -219,7 +233,7 @@ def test_add_template_rectifies_a_photo(tmp_path, wc):
     photo = cv2.warpPerspective(tex, M, (640, 480), flags=cv2.INTER_LINEAR, borderValue=(90, 90, 90))
     cv2.imwrite(str(tmp_path / "photo.png"), photo)
     cs = " ".join(f"{x},{y}" for x, y in corners)
-    r = _cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners", cs,
+    r = cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners", cs,
              "--size-mm", "70", "50", "--out", "tpl.png", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     assert "size_m: [0.0700, 0.0500]" in r.stdout
@@ -228,7 +242,7 @@ def test_add_template_rectifies_a_photo(tmp_path, wc):
     g1 = cv2.cvtColor(tpl, cv2.COLOR_BGR2GRAY)[4:-4, 4:-4].astype(float)
     g2 = cv2.cvtColor(ref, cv2.COLOR_BGR2GRAY)[4:-4, 4:-4].astype(float)
     assert np.corrcoef(g1.ravel(), g2.ravel())[0, 1] > 0.9
-    r = _cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners",
+    r = cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners",
              "1,1 2,2 3,3", "--out", "t2.png", cwd=tmp_path)
     assert r.returncode == 2 and "four" in r.stderr
 

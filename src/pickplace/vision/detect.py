@@ -401,14 +401,28 @@ def _roi_features(gray: NDArray, blob_mask_small: NDArray, box: tuple[int, int, 
 
 
 def _distort(cam: Any, uv_ideal: NDArray) -> NDArray:
-    """Ideal (undistorted) pixels (N, 2) of a camera -> its raw (distorted) pixels (N, 2)."""
+    """Ideal (undistorted) pixels (N, 2) of a camera -> its raw (distorted) pixels (N, 2).
+
+    OpenCV's 5-coefficient model evaluated in numpy (``cv2.projectPoints`` gives the same to 1e-9 px
+    but is far slower on the million points of a remap table).
+    """
     uv = np.asarray(uv_ideal, dtype=np.float64).reshape(-1, 2)
-    if not np.any(cam.D):
+    D = np.asarray(cam.D, dtype=np.float64).reshape(-1)
+    if not np.any(D):
         return uv.copy()
-    xy = (uv - cam.K[:2, 2]) @ np.linalg.inv(cam.K[:2, :2]).T
-    p = np.column_stack([xy, np.ones(len(xy))])
-    out, _ = cv2.projectPoints(p.reshape(-1, 1, 3), np.zeros(3), np.zeros(3), cam.K, cam.D)
-    return out.reshape(-1, 2)
+    K = cam.K
+    y = (uv[:, 1] - K[1, 2]) / K[1, 1]
+    x = (uv[:, 0] - K[0, 2] - K[0, 1] * y) / K[0, 0]
+    if D.size > 5 and np.any(D[5:]):
+        p = np.column_stack([x, y, np.ones(len(x))])
+        out, _ = cv2.projectPoints(p.reshape(-1, 1, 3), np.zeros(3), np.zeros(3), K, D)
+        return out.reshape(-1, 2)
+    k1, k2, p1, p2, k3 = (list(D[:5]) + [0.0] * 5)[:5]
+    r2 = x * x + y * y
+    radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
+    xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
+    yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
+    return np.column_stack([K[0, 0] * xd + K[0, 1] * yd + K[0, 2], K[1, 1] * yd + K[1, 2]])
 
 
 def _ideal_crop(gray: NDArray, cam: Any, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
@@ -455,7 +469,8 @@ class _IdealMap:
 
     def color_mask(self, bgr: NDArray, spec: Any, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.uint8]:
         """Where the ideal crop shows the object's colour (255), closed over dark texture strokes and
-        slightly dilated: pixels outside are other things (an occluder) and are not compared."""
+        slightly dilated: pixels outside are other things (an occluder) and are not compared.
+        """
         c = self.crop(bgr, x0, y0, x1, y1, as_float=False)
         m = hsv_mask(c, spec.hsv_lower, spec.hsv_upper)
         m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
@@ -701,7 +716,8 @@ def _outline_points(spec: Any, n: int = 32) -> NDArray:
 
 def _dist_to_polygon(p: NDArray, poly: NDArray) -> NDArray:
     """Signed distance (N,) of points (N, 2) to the boundary of a convex polygon (M, 2): negative
-    inside."""
+    inside.
+    """
     a = poly
     ab = np.roll(poly, -1, axis=0) - a
     ap = p[:, None, :] - a[None, :, :]
