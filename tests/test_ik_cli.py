@@ -60,3 +60,10 @@ def test_ik_bad_input_exit_2():
                            capture_output=True, text=True)
         assert r.returncode == 2, extra
         assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
+
+
+def test_ik_no_solution_does_not_write_out(tmp_path):
+    out = tmp_path / "ik.json"
+    out.write_text("earlier\n")
+    assert main(["ik", "--pose", "3 0 0.2 180 0 0", "--out", str(out)]) == 1
+    assert out.read_text() == "earlier\n"

@@ -40,7 +40,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-collision", action="store_true", help="do not reject configurations in collision")
     p.add_argument("--time", type=float, default=None,
                    help="time limit, s (default 0.03 for one solution, 0.3 with --all)")
-    p.add_argument("--out", help="also write the result as JSON here")
+    p.add_argument("--out", help="also write the result as JSON here (only when solved)")
     p.set_defaults(func=run_ik)
 
 
@@ -100,12 +100,14 @@ def run_ik(args: argparse.Namespace) -> int:
                 print(f"  [{i}] {_fmt_q(r.joint_names, s)}")
                 print(f"      error {pe * 1000:.4f} mm, {re:.4f} deg"
                       + (f", {np.abs(s - seed).sum():.3f} rad from the seed" if seed is not None else ""))
-    if args.out:
-        record["provenance"] = provenance({"workcell": wc.path} if wc.path else None)
-        atomic_write_json(args.out, record)
     if not res.success and not (args.all and record.get("solutions")):
         print(f"no solution: {res.reason}: {res.message}")
+        if args.out:
+            print(f"{args.out} not written (no solution)")
         return 1
+    if args.out:  # only a solved run writes: a failure never replaces an earlier result
+        record["provenance"] = provenance({"workcell": wc.path} if wc.path else None)
+        atomic_write_json(args.out, record)
     if not args.all:
         pe, re = pose_errors(r, res.q, T)
         print(f"solution ({res.iterations} iterations, {res.restarts_used} restarts, "

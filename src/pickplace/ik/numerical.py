@@ -138,8 +138,13 @@ class IKResult:
     time_s: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
+        """Plain types for JSON; an unknown (infinite) error becomes None."""
+
+        def num(v: float) -> float | None:
+            return float(v) if np.isfinite(v) else None
+
         return {"success": self.success, "q": None if self.q is None else self.q.tolist(),
-                "pos_err_m": self.pos_err_m, "rot_err_deg": self.rot_err_deg,
+                "pos_err_m": num(self.pos_err_m), "rot_err_deg": num(self.rot_err_deg),
                 "iterations": self.iterations, "restarts_used": self.restarts_used,
                 "reason": self.reason, "message": self.message, "time_s": self.time_s}
 
