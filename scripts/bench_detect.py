@@ -90,7 +90,8 @@ def run(seeds: int, drop: float, distractors: int, noise: float, workcell: str, 
 
     out = {"seeds": seeds, "first_seed": first_seed, "drop": drop, "distractors": distractors,
            "noise_sigma": noise, "load_avg": os.getloadavg(),
-           "time_ms": {"wall_median": 1000 * float(np.median(times)), "cpu_median": 1000 * float(np.median(cpu)),
+           "time_ms": {"wall_median": 1000 * float(np.median(times)),
+                       "cpu_median": 1000 * float(np.median(cpu)),
                        "wall_p95": 1000 * float(np.percentile(times, 95))},
            "objects": {}, "misses": misses}
     for n, r in rec.items():

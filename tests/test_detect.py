@@ -12,7 +12,14 @@ import numpy as np
 import pytest
 
 from pickplace.errors import InputError
-from pickplace.geometry import invert, make_T, rotation_error_deg, rpy_to_R, transform_points, translation_error
+from pickplace.geometry import (
+    invert,
+    make_T,
+    rotation_error_deg,
+    rpy_to_R,
+    transform_points,
+    translation_error,
+)
 from pickplace.vision import detect as D
 from pickplace.vision.detect import DetectOptions, Detector, read_detections, write_detections
 
@@ -200,8 +207,8 @@ def test_cli_detect_on_simulated_scene(tmp_path, cli):
     he = tmp_path / "handeye.yaml"
     he.write_text(json.dumps({"T_base_cam": gt["T_base_cam"]}))
     r = cli("detect", "--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--handeye",
-             str(he), "--object", "red_box", "--object", "green_box", "--out", "det.json", "--overlay", "ov.png",
-             cwd=tmp_path)
+            str(he), "--object", "red_box", "--object", "green_box", "--out", "det.json", "--overlay",
+            "ov.png", cwd=tmp_path)
     assert r.returncode == 0, r.stderr
     data = json.loads((tmp_path / "det.json").read_text())
     truth = {o["name"]: np.asarray(o["T_base_obj"]) for o in gt["objects"]}
@@ -216,11 +223,36 @@ def test_cli_detect_on_simulated_scene(tmp_path, cli):
     for args, msg in ((["--left", "junk.png", "--right", str(scene / "right.png")], "cannot read"),
                       (["--left", "small.png", "--right", str(scene / "right.png")], "differ in size"),
                       (["--left", "small.png", "--right", "small.png"], "stereo calibration is for"),
-                      (["--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--object", "x"],
-                       "no object 'x'")):
+                      (["--left", str(scene / "left.png"), "--right", str(scene / "right.png"),
+                        "--object", "x"], "no object 'x'")):
         r = cli("detect", *args, "--out", "bad.json", cwd=tmp_path)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
         assert not (tmp_path / "bad.json").exists()
+
+
+def test_cli_stream_prints_one_json_line_per_pair(tmp_path, cli):
+    from pickplace.sim.scene import SceneSimOptions, simulate_scene
+    from pickplace.workcell import load_workcell
+
+    wc = load_workcell("ur5_table", check_home=False)
+    scene = simulate_scene(wc, 9, tmp_path / "scene", SceneSimOptions(objects=("green_box",)))
+    for side in ("left", "right"):
+        im = cv2.imread(str(scene / f"{side}.png"))
+        w = cv2.VideoWriter(str(tmp_path / f"{side}.avi"), cv2.VideoWriter_fourcc(*"FFV1"), 5, (1280, 720))
+        if not w.isOpened():
+            pytest.skip("this OpenCV build cannot write FFV1 video")
+        for _ in range(2):
+            w.write(im)
+        w.release()
+    r = cli("detect", "--left", "left.avi", "--right", "right.avi", "--stream", "--object", "green_box",
+            "--object", "red_box", cwd=tmp_path)
+    assert r.returncode == 0, r.stderr
+    lines = [json.loads(x) for x in r.stdout.strip().splitlines()]
+    assert [x["frame"] for x in lines] == [0, 1]
+    for x in lines:
+        assert [d["name"] for d in x["detections"]] == ["green_box"] and "red_box" in x["not_found"]
+    r = cli("detect", "--left", "nope.avi", "--right", "right.avi", "--stream", cwd=tmp_path)
+    assert r.returncode == 2 and len(r.stderr.strip().splitlines()) == 1
 
 
 def test_add_template_rectifies_a_photo(tmp_path, wc, cli):

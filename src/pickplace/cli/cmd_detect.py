@@ -13,14 +13,17 @@ ORDER = 50
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("detect", help="detect the workcell's objects in a stereo pair: 6D poses in the base frame",
-                       description="Detect the workcell's objects (HSV segmentation, ORB + FLANN-LSH template "
-                       "matching, stereo triangulation, pose refinement) and write detections.json.")
-    p.add_argument("--left", required=True, help="left image (or, with --stream, a device index or video file)")
-    p.add_argument("--right", required=True, help="right image (or, with --stream, a device index or video file)")
-    p.add_argument("--stereo", help="stereo.yaml (pickplace calibrate stereo); default: the workcell's nominal rig")
-    p.add_argument("--handeye", help="handeye.yaml with T_base_cam (pickplace calibrate handeye); default: the "
-                   "workcell's nominal camera pose")
+    p = sub.add_parser("detect", help="detect the workcell's objects in a stereo pair: 6D poses, base frame",
+                       description="Detect the workcell's objects (HSV segmentation, ORB + FLANN-LSH "
+                       "template matching, stereo triangulation, pose refinement); write detections.json.")
+    p.add_argument("--left", required=True,
+                   help="left image (or, with --stream, a device index or video file)")
+    p.add_argument("--right", required=True,
+                   help="right image (or, with --stream, a device index or video file)")
+    p.add_argument("--stereo",
+                   help="stereo.yaml (pickplace calibrate stereo); default: the workcell's nominal rig")
+    p.add_argument("--handeye", help="handeye.yaml with T_base_cam (pickplace calibrate handeye); default: "
+                   "the workcell's nominal camera pose")
     add_workcell_arg(p)
     p.add_argument("--object", action="append", default=None, metavar="NAME",
                    help="look only for this object (repeatable; default: all of the workcell's)")
@@ -29,7 +32,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--overlay", help="PNG of the left image with masks, matched faces and axes")
     p.add_argument("--stream", action="store_true",
                    help="read frame pairs from two devices or video files; print one JSON line per pair")
-    p.add_argument("--max-frames", type=int, default=0, help="with --stream: stop after N pairs (0 = until the end)")
+    p.add_argument("--max-frames", type=int, default=0,
+                   help="with --stream: stop after N pairs (0 = until the end)")
     p.set_defaults(func=run_detect)
 
 
@@ -139,6 +143,10 @@ def _open(src: str, flag: str):
 
     from pickplace.errors import InputError
 
+    try:  # OpenCV's own warnings would break the one-line error
+        cv2.utils.logging.setLogLevel(cv2.utils.logging.LOG_LEVEL_ERROR)
+    except AttributeError:  # pragma: no cover
+        pass
     cap = cv2.VideoCapture(int(src)) if src.isdigit() else cv2.VideoCapture(src)
     if not cap.isOpened():
         raise InputError(f"{flag} {src}: cannot open as a camera device or video file")

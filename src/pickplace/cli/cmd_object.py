@@ -12,9 +12,10 @@ ORDER = 51
 def register(sub: argparse._SubParsersAction) -> None:
     g = group(sub, "object", "object definitions: texture templates")
     p = g.add_parser("add-template", help="crop and rectify a texture template from a photo of the face",
-                     description="Rectify an object's top face from a photo given its four corners (order: the "
-                     "template's top-left, top-right, bottom-right, bottom-left = the object's (-x,+y), (+x,+y), "
-                     "(+x,-y), (-x,-y) top corners) and print the workcell YAML that attaches it.")
+                     description="Rectify an object's top face from a photo given its four corners "
+                     "(order: the template's top-left, top-right, bottom-right, bottom-left = the object's "
+                     "(-x,+y), (+x,+y), (+x,-y), (-x,-y) top corners) and print the workcell YAML that "
+                     "attaches it.")
     add_workcell_arg(p)
     p.add_argument("--object", required=True, help="object name in the workcell")
     p.add_argument("--image", required=True, help="photo showing the face")
@@ -44,7 +45,8 @@ def run_add_template(args: argparse.Namespace) -> int:
     elif spec.shape == "box":
         size_m = (spec.size[0], spec.size[1])
     else:
-        raise InputError(f"--size-mm: object '{spec.name}' is a {spec.shape}; give the template's physical size")
+        raise InputError(f"--size-mm: object '{spec.name}' is a {spec.shape}; give the template's "
+                         "physical size")
     if min(size_m) <= 0:
         raise InputError(f"--size-mm: the template needs a positive physical size, got {args.size_mm}")
     photo = cv2.imread(str(args.image), cv2.IMREAD_COLOR)
