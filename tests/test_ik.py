@@ -308,3 +308,23 @@ def test_collision_filter_does_not_depend_on_the_previous_check(robots):
                                   coal.CollisionRequest(), coal.CollisionResult()) > 0
         mismatches += r.in_collision(q) != truth
     assert mismatches == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["ur5", "panda", "lab6r"])
+def test_issue_targets_on_1000_poses(robots, name):
+    """The issue's numbers (>= 99.5 % within 0.1 mm / 0.01 deg; lab6r: agreement on 1000 poses),
+    without the timing, which scripts/bench_ik.py reports."""
+    r = robots[name]
+    rng = np.random.default_rng(1000)
+    ok = 0
+    for q, T in _targets(r, 1000, rng):
+        res = solve_ik(r, T, options=IKOptions(time_limit_s=0.2), rng=rng)
+        if res.success:
+            pe, re = pose_errors(r, res.q, T)
+            ok += pe <= 1e-4 and re <= 0.01 and r.within_limits(res.q) and not r.in_collision(res.q)
+        if name == "lab6r":
+            assert any(np.abs(b - q).max() < 1e-7 for b in ik_lab6r(T))
+            if res.success:
+                assert any(np.abs(res.q - b).max() < 1e-7 for b in ik_lab6r(r.fk_tool(res.q)))
+    assert ok >= 995
