@@ -347,7 +347,8 @@ class _HeldObject:
 
     _PARK = make_T(t=[0.0, 0.0, 1000.0])
 
-    def __init__(self, robot, obj: ObjectSpec, name: str = ATTACHED_OBJECT_NAME) -> None:
+    def __init__(self, robot, obj: ObjectSpec, name: str = f"{ATTACHED_OBJECT_NAME}_selection") -> None:
+        # its own name: a caller may hold an object attached under ATTACHED_OBJECT_NAME meanwhile
         self.robot, self.obj, self.name = robot, obj, name
         self.gid: int | None = None
 
@@ -665,7 +666,8 @@ def select_places(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSpec | Ar
 
     The object is attached to the tool (``robot.add_geometry(..., parent="tool")``, removed after)
     for the pre-place IK and the descent (except the last ``contact_m``, where it meets its support);
-    the retreat runs without it. Alternatives: :func:`place_alternatives`.
+    the retreat runs without it. Alternatives: :func:`place_alternatives`. Call it with the object
+    *not* attached already (this function attaches its own copy).
 
     Parameters
     ----------
