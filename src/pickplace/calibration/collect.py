@@ -1,0 +1,203 @@
+"""Recording a capture session: image pairs + robot joints, checked and appended (``pickplace collect``).
+
+Joint lines (one per sample): ``q1,...,qn`` (radians, the session's joint order) or ``t,q1,...,qn``
+where ``t`` is the robot's timestamp in seconds since the Unix epoch; commas and/or spaces separate,
+``#`` starts a comment, blank lines are skipped.
+
+Capture times: live frames are stamped right after their grab (both cameras are grabbed first, then
+decoded, to keep them close), image files by their modification time; joints by their timestamp, else
+when their line is read; for image files an untimestamped line takes the images' time (no skew is
+measured then). A sample is refused when its two images or its images and joints differ by more than
+``max_skew`` seconds, or when the board is not found in both images.
+"""
+
+from __future__ import annotations
+
+import time
+from collections.abc import Callable, Iterable, Iterator
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Any
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from pickplace.errors import InputError
+
+__all__ = ["parse_joint_line", "CollectResult", "collect_samples", "ensure_session", "camera_pairs",
+           "file_pairs", "FramePair"]
+
+#: (left image, t_left, right image, t_right)
+FramePair = tuple[NDArray[np.uint8], float, NDArray[np.uint8], float]
+
+
+def parse_joint_line(line: str, n: int) -> tuple[float | None, NDArray[np.float64]] | None:
+    """``(timestamp or None, q (n,))`` from a joint line; None for a blank or comment line.
+
+    Raises
+    ------
+    InputError
+        When the line has neither n nor n+1 numbers.
+    """
+    text = line.split("#", 1)[0].strip()
+    if not text:
+        return None
+    try:
+        vals = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise InputError(f"joint line '{line.strip()}': expected numbers (radians)") from None
+    if len(vals) == n:
+        return None, np.array(vals)
+    if len(vals) == n + 1:
+        return vals[0], np.array(vals[1:])
+    raise InputError(f"joint line '{line.strip()}': {len(vals)} numbers for {n} joints "
+                     f"(give q1..q{n}, or a timestamp then q1..q{n})")
+
+
+@dataclass(frozen=True)
+class CollectResult:
+    """Indices appended and the refused samples ``(line number, reason)``."""
+
+    appended: tuple[int, ...]
+    refused: tuple[tuple[int, str], ...]
+
+    def to_dict(self) -> dict[str, Any]:
+        return {"appended": list(self.appended),
+                "refused": [{"line": k, "reason": r} for k, r in self.refused]}
+
+
+def ensure_session(folder: str | Path, workcell: Any, create: bool = True) -> Any:
+    """The session in ``folder``; made from the workcell when there is none (and written, with an empty
+    ``samples.csv``, when ``create``). An existing session must have as many joints as the robot.
+    """
+    from pickplace.calibration.session import CaptureSession, read_session, write_session
+
+    folder = Path(folder)
+    if (folder / "session.yaml").is_file():
+        s = read_session(folder, check_images=False)
+        if len(s.joint_names) != workcell.robot.nq:
+            raise InputError(f"{folder}: the session has {len(s.joint_names)} joints {list(s.joint_names)}, "
+                             f"the workcell's robot {workcell.robot.nq} — use the session's workcell")
+        return s
+    m = workcell.marker
+    if m is None:
+        raise InputError(f"workcell {workcell.name}: no 'marker' section (the board a session records)")
+    r = workcell.robot
+    s = CaptureSession(m.cols, m.rows, m.square_m, r.name, r.tool_link, tuple(r.joint_names),
+                       notes=f"recorded with pickplace collect (workcell {workcell.name})")
+    if create:
+        write_session(folder, s)
+    return s
+
+
+def camera_pairs(left: str, right: str, clock: Callable[[], float] = time.time) -> Callable[[], FramePair]:
+    """A function grabbing one stereo pair from two ``cv2.VideoCapture`` sources (index or URL)."""
+    caps = []
+    for side, src in (("--left", left), ("--right", right)):
+        cap = cv2.VideoCapture(int(src) if str(src).isdigit() else str(src))
+        if not cap.isOpened():
+            raise InputError(f"{side} {src}: cannot open the camera or stream")
+        caps.append(cap)
+
+    def grab() -> FramePair:
+        ok_l = caps[0].grab()
+        t_l = clock()
+        ok_r = caps[1].grab()
+        t_r = clock()
+        if not (ok_l and ok_r):
+            raise InputError("camera: grab failed (disconnected?)")
+        im_l, im_r = caps[0].retrieve()[1], caps[1].retrieve()[1]
+        return im_l, t_l, im_r, t_r
+
+    return grab
+
+
+def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair, bool]]:
+    """Image pairs from two files, or two folders paired in sorted order; stamped by modification time."""
+    def listing(p: Path) -> list[Path]:
+        if p.is_dir():
+            return sorted(q for q in p.iterdir() if q.suffix.lower() in (".png", ".jpg", ".jpeg", ".bmp",
+                                                                         ".tif", ".tiff"))
+        if not p.is_file():
+            raise InputError(f"{p}: image file or folder not found")
+        return [p]
+
+    L, R = listing(Path(left)), listing(Path(right))
+    if len(L) != len(R):
+        raise InputError(f"{left}: {len(L)} images but {right}: {len(R)} — the pairs must match")
+    for a, b in zip(L, R, strict=True):
+        ia, ib = cv2.imread(str(a), cv2.IMREAD_UNCHANGED), cv2.imread(str(b), cv2.IMREAD_UNCHANGED)
+        if ia is None or ib is None:
+            raise InputError(f"{a if ia is None else b}: cannot read the image")
+        yield (ia, a.stat().st_mtime, ib, b.stat().st_mtime), True
+
+
+def collect_samples(folder: str | Path, workcell: Any, joint_lines: Iterable[str],
+                    frames: Callable[[], FramePair] | Iterator[tuple[FramePair, bool]],
+                    max_skew: float = 0.05, clock: Callable[[], float] = time.time) -> CollectResult:
+    """Append one sample per joint line, with the next image pair from ``frames``.
+
+    Parameters
+    ----------
+    folder : path
+        Session folder (created from the workcell when it has no ``session.yaml``).
+    workcell : Workcell
+    joint_lines : iterable of str
+        Joint lines (see the module docstring); read lazily, so a pipe works sample by sample.
+    frames : callable or iterator
+        A live grabber (:func:`camera_pairs`, called after each line is read) or the pairs of
+        :func:`file_pairs` (one per line, in order).
+    max_skew : float
+        Largest time difference (s) between the two images and between images and joints.
+
+    Returns
+    -------
+    CollectResult
+    """
+    from pickplace.calibration.board import detect_board
+    from pickplace.calibration.session import append_sample
+
+    if not max_skew > 0:
+        raise InputError(f"--max-skew {max_skew}: must be positive (seconds)")
+    # the folder is written only with the first accepted sample: bad input leaves nothing behind
+    sess = ensure_session(folder, workcell, create=False)
+    n = len(sess.joint_names)
+    live = callable(frames)
+    appended, refused = [], []
+    for k, line in enumerate(joint_lines, start=1):
+        parsed = parse_joint_line(line, n)
+        if parsed is None:
+            continue
+        t_q, q = parsed
+        t_read = clock()
+        if live:
+            im_l, t_l, im_r, t_r = frames()
+            from_files = False
+        else:
+            try:
+                (im_l, t_l, im_r, t_r), from_files = next(frames)
+            except StopIteration:
+                raise InputError(f"joint line {k}: no image pair left for it (more joint lines than "
+                                 "images)") from None
+        if t_q is None:
+            t_q = 0.5 * (t_l + t_r) if from_files else t_read
+        why = None
+        if abs(t_l - t_r) > max_skew:
+            why = f"left and right images {abs(t_l - t_r):.3f} s apart (> --max-skew {max_skew:g})"
+        elif max(abs(t_l - t_q), abs(t_r - t_q)) > max_skew:
+            why = (f"images and joints {max(abs(t_l - t_q), abs(t_r - t_q)):.3f} s apart "
+                   f"(> --max-skew {max_skew:g})")
+        else:
+            for side, im in (("left", im_l), ("right", im_r)):
+                if detect_board(im, sess.pattern) is None:
+                    why = f"board {sess.cols}x{sess.rows} not found in the {side} image"
+                    break
+        if why is not None:
+            refused.append((k, why))
+            continue
+        if not (Path(folder) / "session.yaml").is_file():
+            ensure_session(folder, workcell, create=True)
+        s = append_sample(folder, (im_l, im_r), q, (t_l, t_r, t_q))
+        appended.append(s.index)
+    return CollectResult(tuple(appended), tuple(refused))

@@ -1,0 +1,90 @@
+"""pickplace collect: samples appended with capture times, skew and visibility checks, stdin joints."""
+
+from __future__ import annotations
+
+import io
+import os
+
+import cv2
+import numpy as np
+import pytest
+
+from pickplace.calibration.collect import parse_joint_line
+from pickplace.calibration.session import read_session
+from pickplace.cli import main
+from pickplace.errors import InputError
+
+Q = "0.1,-1.2,1.3,-1.4,1.5,0.6"
+
+
+def board_image(tmp_path, name, t, visible=True):
+    """A 9x6-square (8x5 inner corners) chessboard drawn on a white page, file mtime ``t``."""
+    img = np.full((360, 640), 200, np.uint8)
+    if visible:
+        for j in range(6):
+            for i in range(9):
+                if (i + j) % 2 == 0:
+                    img[60 + 30 * j:90 + 30 * j, 150 + 30 * i:180 + 30 * i] = 20
+    p = tmp_path / name
+    cv2.imwrite(str(p), img)
+    os.utime(p, (t, t))
+    return p
+
+
+def test_parse_joint_line():
+    assert parse_joint_line("  # comment", 6) is None
+    t, q = parse_joint_line("1700000000.5, " + Q, 6)
+    assert t == 1700000000.5 and q.shape == (6,)
+    t, q = parse_joint_line(Q.replace(",", " "), 6)
+    assert t is None and q[0] == 0.1
+    with pytest.raises(InputError, match="5 numbers for 6 joints"):
+        parse_joint_line("1 2 3 4 5", 6)
+
+
+def test_collect_files_creates_session(tmp_path, capsys):
+    t = 1.7e9
+    left, right = board_image(tmp_path, "l.png", t), board_image(tmp_path, "r.png", t + 0.01)
+    s = tmp_path / "session"
+    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image", str(right),
+                 "--joints", Q]) == 0
+    sess = read_session(s)
+    assert len(sess.samples) == 1 and sess.pattern == (8, 5) and len(sess.joint_names) == 6
+    smp = sess.samples[0]
+    assert smp.t_left == pytest.approx(t) and smp.t_right == pytest.approx(t + 0.01)
+    assert smp.t_robot == pytest.approx(t + 0.005)  # untimestamped line takes the images' time
+    np.testing.assert_allclose(smp.q, [float(v) for v in Q.split(",")])
+    assert "appended 1 sample" in capsys.readouterr().out
+
+
+def test_collect_stdin_skew_and_visibility(tmp_path, monkeypatch, capsys):
+    t = 1.7e9
+    L, R = tmp_path / "L", tmp_path / "R"
+    L.mkdir()
+    R.mkdir()
+    for k, vis in enumerate([True, True, False]):
+        board_image(L, f"{k}.png", t + 10 * k, vis)
+        board_image(R, f"{k}.png", t + 10 * k + 0.002, vis)
+    lines = f"{t + 0.01},{Q}\n# driver comment\n{t + 10.3},{Q}\n{t + 20},{Q}\n"
+    monkeypatch.setattr("sys.stdin", io.StringIO(lines))
+    s = tmp_path / "session"
+    rc = main(["collect", "--session", str(s), "--left-image", str(L), "--right-image", str(R),
+               "--joints-from", "-", "--max-skew", "0.05"])
+    out = capsys.readouterr()
+    assert rc == 1 and "2 sample(s) refused" in out.err
+    assert "joint line 3): images and joints 0.30" in out.out  # 0.3 s skew
+    assert "joint line 4): board 8x5 not found in the left image" in out.out
+    sess = read_session(s)
+    assert [x.index for x in sess.samples] == [0] and sess.samples[0].t_robot == pytest.approx(t + 0.01)
+
+
+def test_collect_bad_input(tmp_path, capsys):
+    left = board_image(tmp_path, "l.png", 1.7e9)
+    s = tmp_path / "session"
+    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image", str(left),
+                 "--joints", "1,2,3"]) == 2
+    assert "3 numbers for 6 joints" in capsys.readouterr().err
+    assert main(["collect", "--session", str(s), "--left", "0", "--left-image", str(left),
+                 "--joints", Q]) == 2
+    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image",
+                 str(tmp_path / "missing.png"), "--joints", Q]) == 2
+    assert not s.exists()
