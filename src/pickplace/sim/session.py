@@ -174,7 +174,9 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
     facing the camera, a turn about its normal), the tool pose that carries it is solved by
     :func:`pickplace.ik.solve_ik` (collision-checked, the board plate attached to the tool), and the
     result is kept when the board is fully inside both images, not hidden by the robot, and turned at
-    least ``min_rotation_sep_deg`` from every earlier sample.
+    least ``min_rotation_sep_deg`` from every earlier sample. When IK reaches fewer than 5 % of the
+    sampled board poses (an arm with a small workspace), random configurations are drawn instead and
+    kept on the same conditions.
     """
     from pickplace.ik import IKOptions, solve_ik
 
@@ -183,13 +185,34 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
     d0 = working_distance(wc)
     w, h = rig.left.image_size
     Kinv = np.linalg.inv(rig.left.K)
-    ik_opt = IKOptions(restarts=12, max_iters=80, time_limit_s=2.0, check_collision=True,
+    # bounded by restarts, not by the clock (a time limit would make the result load-dependent)
+    ik_opt = IKOptions(restarts=12, max_iters=80, time_limit_s=60.0, check_collision=True,
                        diagnose_limits=False)
     margin = opt.margin_px * rig.left.image_size[0] / wc.stereo.left.image_size[0]
     T_tool_board_inv = invert(m.T_tool_board)
     poses: list[SessionPose] = []
+    ik_tries = ik_ok = 0
+    joint_space = False  # switched on when IK rarely reaches the sampled board poses (small arms)
+
+    def keep(q: NDArray, T_cam_board: NDArray) -> bool:
+        if any(rotation_error_deg(p.T_cam_board, T_cam_board) < opt.min_rotation_sep_deg for p in poses):
+            return False
+        return wc.robot.is_collision_free(q) and _visible(wc, rig, q, margin, opt.check_occlusion)
+
     for k in range(n):
+        found = None
         for _attempt in range(opt.max_attempts):
+            if joint_space:
+                # random configurations, kept when they show the board (FK + projection first: cheap)
+                for _ in range(50):
+                    q = wc.robot.random_q(rng)
+                    T = _pose_of(wc, q)
+                    if view_ok(rig, m, T, margin, opt.max_tilt_deg + 5) and keep(q, T):
+                        found = SessionPose(q, T, True)
+                        break
+                if found is not None:
+                    break
+                continue
             ray = Kinv @ np.array([rng.uniform(0.2, 0.8) * (w - 1), rng.uniform(0.2, 0.8) * (h - 1), 1.0])
             centre = ray / ray[2] * rng.uniform(*opt.distance_range) * d0
             # tilt directions spread evenly over the samples, with jitter
@@ -202,19 +225,19 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
                 continue
             if any(rotation_error_deg(p.T_cam_board, T_cam_board) < opt.min_rotation_sep_deg for p in poses):
                 continue
-            T_base_tool = wc.T_base_cam @ T_cam_board @ T_tool_board_inv
-            res = solve_ik(wc.robot, T_base_tool, wc.home, ik_opt, rng)
-            if not res.success:
-                continue
-            q = res.q
-            if not wc.robot.is_collision_free(q) or not _visible(wc, rig, q, margin, opt.check_occlusion):
-                continue
-            poses.append(SessionPose(q, _pose_of(wc, q), True))
-            break
-        else:
+            res = solve_ik(wc.robot, wc.T_base_cam @ T_cam_board @ T_tool_board_inv, wc.home, ik_opt, rng)
+            ik_tries += 1
+            ik_ok += int(res.success)
+            if ik_tries >= 60 and ik_ok < 0.05 * ik_tries:
+                joint_space = True
+            if res.success and keep(res.q, _pose_of(wc, res.q)):
+                found = SessionPose(res.q, _pose_of(wc, res.q), True)
+                break
+        if found is None:
             raise InputError(f"workcell {wc.name}: found only {len(poses)} of {n} reachable poses that show "
                              "the board to both cameras — check the rig pose, the marker mount and the "
                              "robot's reach")
+        poses.append(found)
     return poses
 
 
