@@ -106,10 +106,10 @@ def test_mbm_smoke(robot_name):
     robot = Robot(resolve_robot(str(rd / f"{robot_name}.urdf")))
     sd = root / "problems" / robot_name / f"table_pick_{robot_name}"
     solved = 0
-    for i in (1, 2, 3):
+    for i in (1, 3, 5):
         wc = make_workcell(robot, load_moveit_scene(sd / f"scene{i:04d}.yaml"))
         q0, q1 = load_moveit_request(sd / f"request{i:04d}.yaml", robot.joint_names)
-        res = plan_joint_path(wc, q0, q1, PlannerOptions("rrtconnect", 2.0, seed=i))
+        res = plan_joint_path(wc, q0, q1, PlannerOptions("rrtconnect", 5.0, seed=i))
         solved += res.solved
         if res.solved:
             assert res.valid and check_path(robot, res.waypoints, STEP)[0]

@@ -37,7 +37,9 @@ from pickplace.robot import Robot
 
 __all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
 
-_SPHERE_CACHE: dict[tuple, tuple[NDArray, NDArray]] = {}
+_SPHERE_CACHE: dict[tuple, tuple] = {}
+_TABLE_STEP = 0.06  # rad, grid step of the self-pair distance tables
+_ANCHORS = 64       # exact distances remembered per pair
 
 
 @dataclass
@@ -356,9 +358,70 @@ class CollisionChecker:
                 ma, mb = qmask(ja), qmask(jb)
                 common = ma & mb
                 self.Wp[k] = (Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common))
+        self._tables = self._distance_tables(objs) if self.use_spheres else []
+        # exact distances met so far, per pair: d(q) >= d_a - Wp[k] @ |q - q_a| anywhere (same world)
+        self._anc_q: dict[int, NDArray] = {}
+        self._anc_d: dict[int, NDArray] = {}
+        self._anc_n: dict[int, int] = {}
+        self._anc_w: dict[int, int] = {}
         self._always_exact = np.array([k for k, (a, b) in enumerate(self.pairs)
                                        if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
                                       dtype=np.int64)
+
+    def _distance_tables(self, objs) -> list:
+        """Exact-distance tables of the self pairs whose relative pose depends on at most two joints.
+
+        Such pairs (e.g. a wrist link and the hand) are often closer than the spheres' slack, so
+        the spheres never clear them; a table over those joints (coal distances on a grid) gives a
+        lower bound anywhere: ``d(grid point) - sum_j Wp_j |q_j - g_j|``.
+        """
+        out = []
+        m = self.model
+        q0 = np.clip(np.zeros(m.nq), self.robot.lower, self.robot.upper)
+        for k, (a, b) in enumerate(self.pairs):
+            world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
+            js = np.flatnonzero(self.Wp[k] > 0)
+            # world pairs: only those moved by one joint (a 1-D table is cheap to make per world)
+            if not 1 <= len(js) <= (1 if world else 2):
+                continue
+            ga, gb = objs[a], objs[b]
+            key = None
+            if not world and self._geom_key(ga) is not None and self._geom_key(gb) is not None:
+                key = ("table", self._geom_key(ga), self._geom_key(gb), tuple(js.tolist()),
+                       ga.placement.homogeneous.tobytes(), gb.placement.homogeneous.tobytes())
+            if key is not None and key in _SPHERE_CACHE:
+                lo, h, tab = _SPHERE_CACHE[key]
+            else:
+                lo = self.robot.lower[js]
+                hi = self.robot.upper[js]
+                n = np.maximum(2, np.ceil((hi - lo) / _TABLE_STEP).astype(int) + 1)
+                h = (hi - lo) / (n - 1)
+                axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
+                grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
+                tab = np.empty(len(grid))
+                q = q0.copy()
+                for i, g in enumerate(grid):
+                    q[js] = g
+                    pin.updateGeometryPlacements(m, self.data, self.cmodel, self.gdata, q)
+                    tab[i] = pin.computeDistance(self.cmodel, self.gdata, k).min_distance
+                tab = np.where(tab > 0, tab, -1.0).reshape(tuple(n))  # contact: no bound
+                if key is not None:
+                    _SPHERE_CACHE[key] = (lo, h, tab)
+            out.append((k, js, lo, h, tab))
+        return out
+
+    def _add_anchor(self, k: int, q: NDArray, d: float) -> None:
+        if d <= 0.0:
+            return
+        w = self._anc_w.get(k, 0)
+        if w == 0:
+            self._anc_q[k] = np.empty((_ANCHORS, len(q)))
+            self._anc_d[k] = np.empty(_ANCHORS)
+        i = w % _ANCHORS  # ring buffer: the newest replace the oldest
+        self._anc_q[k][i] = q
+        self._anc_d[k][i] = d
+        self._anc_w[k] = w + 1
+        self._anc_n[k] = min(w + 1, _ANCHORS)
 
     def _model_version(self):
         # Robot.rebuild_collision_pairs makes a new GeometryData on every change of the world
@@ -492,6 +555,16 @@ class CollisionChecker:
                 diff = C[:, ra] - C[:, rb]
                 dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
                 out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
+        for k, js, lo, h, tab in self._tables:
+            x = (Q[:, js] - lo) / h
+            i = np.clip(np.rint(x), 0, np.array(tab.shape) - 1).astype(np.int64)
+            g = lo + i * h
+            lb = tab[tuple(i.T)] - np.abs(Q[:, js] - g) @ self.Wp[k, js]
+            out[:, k] = np.maximum(out[:, k], lb)
+        for k, n in self._anc_n.items():
+            qa, da = self._anc_q[k][:n], self._anc_d[k][:n]
+            lb = (da[None] - np.abs(Q[:, None, :] - qa[None]) @ self.Wp[k]).max(axis=1)
+            out[:, k] = np.maximum(out[:, k], lb)
         return out
 
     @staticmethod
@@ -669,6 +742,7 @@ class CollisionChecker:
                     if d <= 1e-9 and pin.computeCollision(self.cmodel, self.gdata, c):
                         return False
                     anchors.setdefault(c, []).append((tk, d))
+                    self._add_anchor(c, q1 + tk * dq, d)
                     if d <= infl[c]:
                         good = False
                         break
