@@ -47,7 +47,7 @@ def main() -> None:
     for setdir in a.problems:
         sd = Path(setdir)
         scenes = sorted(sd.glob("scene*.yaml"))[: a.n]
-        times, solved, valid, checks, cs_time = [], 0, 0, 0, 0.0
+        times, solves, solved, valid, checks, cs_time = [], [], 0, 0, 0, 0.0
         for sc in scenes:
             req = sc.with_name(sc.name.replace("scene", "request"))
             wc = make_workcell(robot, load_moveit_scene(sc))
@@ -56,6 +56,8 @@ def main() -> None:
             res = plan_joint_path(wc, q0, q1, opt, checker=ch)
             t = res.plan_s + res.simplify_s
             times.append(t)
+            if res.solved:
+                solves.append(res.plan_s)
             checks += res.collision_checks
             cs_time += t + res.check_s
             solved += res.solved
@@ -67,9 +69,13 @@ def main() -> None:
                 robot.remove_geometry(o.name)
         n = len(scenes)
         ts = sorted(times)
+        ss = sorted(solves) or [float("nan")]
         print(f"{sd.name}: {n} problems, {a.planner} {a.time:g}s, spheres={'off' if a.exact else 'on'}: "
               f"solved {100 * solved / n:.0f}%, valid {100 * valid / n:.0f}%, "
-              f"median {1000 * statistics.median(ts):.1f} ms, p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
+              f"solve median {1000 * statistics.median(ss):.1f} ms "
+              f"p95 {1000 * ss[int(0.95 * (len(ss) - 1))]:.1f} ms; "
+              f"solve+simplify median {1000 * statistics.median(ts):.1f} ms, "
+              f"p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
               f"{checks / max(cs_time, 1e-9):,.0f} states decided/s", flush=True)
 
 

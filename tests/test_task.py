@@ -24,7 +24,8 @@ STEP = np.radians(0.5)
 def detections(wc):
     z = wc.table.z_top
     return [{"name": "red_box", "T_base_obj": make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02]).tolist()},
-            {"name": "green_box", "T_base_obj": make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025]).tolist()},
+            {"name": "green_box",
+             "T_base_obj": make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025]).tolist()},
             {"name": "blue_can", "T_base_obj": make_T(np.eye(3), [0.35, -0.32, z + 0.05]).tolist()}]
 
 

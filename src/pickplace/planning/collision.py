@@ -523,9 +523,9 @@ class CollisionChecker:
         for kind, (Rt, t, par, sp, Rk, tk) in self._st.items():
             if len(sp) == 0:
                 continue
-            O = len(par)
+            n_obs = len(par)
             # level 1: geometry bounding spheres against every shape of this kind
-            xg = (Cg.reshape(-1, 3) @ Rt + t).reshape(N, G, O, 3)
+            xg = (Cg.reshape(-1, 3) @ Rt + t).reshape(N, G, n_obs, 3)
             m1 = self._shape_dist(kind, xg, par[None, None]) - gr[None, :, None]
             m1 = m1[:, sp[:, 1], sp[:, 2]]  # (N, pairs of this kind)
             out[:, sp[:, 0]] = m1

@@ -159,7 +159,8 @@ def load_detections(path: str | Path) -> list[Detection]:
         try:
             T = np.asarray(d["T_base_obj"], dtype=float).reshape(4, 4)
         except (TypeError, ValueError):
-            raise InputError(f"{path}: detection [{i}] '{d['name']}': T_base_obj must be 4x4 numbers") from None
+            raise InputError(f"{path}: detection [{i}] '{d['name']}': T_base_obj must be 4x4 "
+                             "numbers") from None
         R = T[:3, :3]
         if (not np.all(np.isfinite(T)) or not np.allclose(R @ R.T, np.eye(3), atol=1e-4)
                 or not np.allclose(T[3], [0, 0, 0, 1])):
