@@ -89,3 +89,12 @@ def test_session_from_given_joints(ur5_table, session, tmp_path):
         assert np.allclose(a["T_cam_board"], b["T_cam_board"])
         assert (b["bad"] == "not_visible") == (a["bad"] == "not_visible")
     assert np.allclose(np.array([smp.q for smp in read_session(out).samples]), Q)
+
+
+def test_session_deterministic(ur5_table, tmp_path):
+    opt = SessionSimOptions(image_scale=0.25, joint_noise_rad=1e-3, n_mispaired=1)
+    a = simulate_calibration_session(ur5_table, 3, 9, tmp_path / "a", opt)
+    b = simulate_calibration_session(ur5_table, 3, 9, tmp_path / "b", opt)
+    assert (a / "samples.csv").read_bytes() == (b / "samples.csv").read_bytes()
+    assert (a / "left" / "0002.png").read_bytes() == (b / "left" / "0002.png").read_bytes()
+    assert read_yaml(a / "ground_truth.yaml")["samples"] == read_yaml(b / "ground_truth.yaml")["samples"]
