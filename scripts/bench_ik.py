@@ -2,9 +2,10 @@
 
 For each robot: N random reachable poses = FK of uniformly random configurations within the joint
 limits that are free of self-collision (so a collision-free solution exists); the solver runs with its
-defaults (collision filter on, random start: no seed), single-threaded. A pose counts as solved when
-the returned q is within the limits and its FK (recomputed independently here) is within 0.1 mm and
-0.01 deg of the target. Reported: success rate, median / p95 / max time per call.
+defaults (collision filter on, random start: no seed, 30 ms CPU-time cap), single-threaded. Wall-clock
+times and the calling thread's CPU times are both reported (on a shared machine they differ). A pose
+counts as solved when the returned q is within the limits and its FK (recomputed independently here) is
+within 0.1 mm and 0.01 deg of the target. Reported: success rate, median / p95 / max time per call.
 
 lab6r agreement: for N poses, every closed-form branch's FK matches the target (max error reported),
 the generating configuration is among the in-limit branches, and each numerical solution (collision
@@ -55,10 +56,12 @@ def bench_robot(name: str, n: int, seed: int, opts: IKOptions) -> dict:
     targets = [r.fk_tool(q) for q in qs]
     times, ok, iters, restarts, reasons = [], 0, [], [], {}
     perr, rerr = [], []
+    cpu = []
     for T in targets:
-        t = time.perf_counter()
+        t, tc = time.perf_counter(), time.thread_time()
         res = solve_ik(r, T, options=opts, rng=rng)
         times.append(time.perf_counter() - t)
+        cpu.append(time.thread_time() - tc)
         iters.append(res.iterations)
         restarts.append(res.restarts_used)
         if not res.success:
@@ -74,6 +77,7 @@ def bench_robot(name: str, n: int, seed: int, opts: IKOptions) -> dict:
     t_ms = np.array(times) * 1e3
     return {"robot": name, "n": n, "solved": ok / n, "median_ms": float(np.median(t_ms)),
             "p95_ms": float(np.percentile(t_ms, 95)), "max_ms": float(t_ms.max()),
+            "median_cpu_ms": float(np.median(cpu) * 1e3), "p95_cpu_ms": float(np.percentile(cpu, 95) * 1e3),
             "median_iters": float(np.median(iters)), "mean_restarts": float(np.mean(restarts)),
             "max_pos_err_mm": float(np.max(perr) * 1e3) if perr else None,
             "max_rot_err_deg": float(np.max(rerr)) if rerr else None, "failures": reasons}
@@ -178,14 +182,15 @@ def main() -> None:
           f"{os.cpu_count()} cores, single thread)")
     print(f"options: {opts.to_dict()}\n")
     rows = []
-    print("| robot | poses | solved (0.1 mm / 0.01 deg) | median ms | p95 ms | max ms | median iters "
-          "| mean restarts | failures |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    print("| robot | poses | solved (0.1 mm / 0.01 deg) | median ms | p95 ms | max ms | median / p95 CPU ms "
+          "| median iters | mean restarts | failures |")
+    print("|---|---|---|---|---|---|---|---|---|---|")
     for name in args.robots:
         res = bench_robot(name, args.n, args.seed, opts)
         rows.append(res)
         print(f"| {name} | {res['n']} | {100 * res['solved']:.1f} % | {res['median_ms']:.3f} | "
-              f"{res['p95_ms']:.3f} | {res['max_ms']:.2f} | {res['median_iters']:.0f} | "
+              f"{res['p95_ms']:.3f} | {res['max_ms']:.2f} | {res['median_cpu_ms']:.3f} / "
+              f"{res['p95_cpu_ms']:.3f} | {res['median_iters']:.0f} | "
               f"{res['mean_restarts']:.2f} | {res['failures'] or '-'} |", flush=True)
     agreement = None
     if "lab6r" in args.robots:

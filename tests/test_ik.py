@@ -129,13 +129,15 @@ def test_unreachable_inside_the_bound_stops_at_the_time_cap(robots):
     assert res.reason == "out_of_reach" and res.iterations == 0
     # between the largest reach found (0.95 m) and the 2 % margin: tried, and capped in time
     T = make_T(t=c + np.array([0.99 * est, 0.0, 0.0]))
-    times = []
+    cpu, wall = [], []
     for _ in range(5):
-        t = time.perf_counter()
+        t, tc = time.perf_counter(), time.thread_time()
         res = solve_ik(r, T)
-        times.append(time.perf_counter() - t)
+        wall.append(time.perf_counter() - t)
+        cpu.append(time.thread_time() - tc)
     assert not res.success and res.reason == "no_convergence"
-    assert np.median(times) < 0.05
+    # the cap is 30 ms of CPU time, with a wall-clock backstop at 90 ms for a loaded machine
+    assert np.median(cpu) < 0.05 and np.median(wall) < 0.1
 
 
 def test_reach_bound_is_an_upper_bound(robots):

@@ -13,7 +13,8 @@ is abandoned for a random restart. A solution is accepted when it is within both
 limits and (``check_collision``) collision-free in the robot's collision world.
 
 Poses farther from the first joint than the chain can stretch are rejected at once (``out_of_reach``)
-from a bound computed from the model's joint placements, and every call is capped at ``time_limit_s``.
+from a reach estimate, and every call is capped at ``time_limit_s`` (CPU time, with a wall-clock
+backstop).
 """
 
 from __future__ import annotations
@@ -69,7 +70,10 @@ class IKOptions:
     check_collision : bool
         Accept only collision-free configurations (``robot.in_collision``).
     time_limit_s : float
-        Wall-clock cap of one call.
+        Cap of one call, in CPU seconds of the calling thread (so the machine's load does not change
+        which poses are solved); ``wall_factor * time_limit_s`` of wall-clock time caps it too.
+    wall_factor : float
+        See ``time_limit_s``.
     collect : int
         Solutions to gather (time permitting) before returning the one nearest to the seed; 1 returns
         the first found (the attempt from the seed comes first, so it is usually the nearest anyway).
@@ -91,6 +95,7 @@ class IKOptions:
     max_step_rad: float = 0.8
     check_collision: bool = True
     time_limit_s: float = 0.03
+    wall_factor: float = 3.0
     collect: int = 1
     diagnose_limits: bool = True
     max_colliding: int = 0
@@ -99,8 +104,10 @@ class IKOptions:
         if not (self.pos_tol_m > 0 and self.rot_tol_deg > 0):
             raise InputError(f"IK tolerances must be positive (got {self.pos_tol_m} m, "
                              f"{self.rot_tol_deg} deg)")
-        if self.time_limit_s <= 0 or self.max_iters < 1 or self.restarts < 0 or self.collect < 1:
-            raise InputError("IK options: time_limit_s > 0, max_iters >= 1, restarts >= 0, collect >= 1")
+        if (self.time_limit_s <= 0 or self.wall_factor < 1 or self.max_iters < 1 or self.restarts < 0
+                or self.collect < 1):
+            raise InputError("IK options: time_limit_s > 0, wall_factor >= 1, max_iters >= 1, restarts >= 0, "
+                             "collect >= 1")
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -274,6 +281,24 @@ def _check_target(T: ArrayLike) -> NDArray[np.float64]:
     return T
 
 
+class _Budget:
+    """A time cap on the calling thread's CPU time, with a wall-clock backstop.
+
+    CPU time makes the outcome independent of how loaded the machine is (a shared machine at load 8
+    gave a wall-clock cap a seventh of the work); the wall-clock cap (``wall_factor`` times longer)
+    still bounds the wait.
+    """
+
+    __slots__ = ("c_end", "w_end")
+
+    def __init__(self, seconds: float, wall_factor: float) -> None:
+        self.c_end = time.thread_time() + seconds
+        self.w_end = time.perf_counter() + seconds * wall_factor
+
+    def over(self) -> bool:
+        return time.thread_time() > self.c_end or time.perf_counter() > self.w_end
+
+
 class _LazyRng:
     """The default random source, made on first use (``default_rng`` costs ~20 us, most calls from a
     good seed never restart).
@@ -343,7 +368,7 @@ class _Attempt:
             return q2, float(np.sqrt(dp @ dp)), float(np.sqrt(e2[3:] @ e2[3:]))
         return q, pe, re
 
-    def run(self, q: NDArray, deadline: float) -> tuple[NDArray, float, float, int, bool]:
+    def run(self, q: NDArray, budget: _Budget) -> tuple[NDArray, float, float, int, bool]:
         c, o, M = self.c, self.o, self.M
         m, d, fid = c.model, c.data, c.fid
         pos_only = o.position_only
@@ -403,7 +428,7 @@ class _Attempt:
                 if mx > o.max_step_rad:
                     dq *= o.max_step_rad / mx
                 q = q + dq
-            if (it & 7) == 0 and time.perf_counter() > deadline:
+            if (it & 7) == 0 and budget.over():
                 break
         return q, pe, re, it, False
 
@@ -462,15 +487,15 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
                         f"{c.reach:.3f} m", time.perf_counter() - t0)
     M = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
     att = _Attempt(c, M, o, limits=True)
-    deadline = t0 + o.time_limit_s
-    main_deadline = t0 + (0.75 if o.diagnose_limits else 1.0) * o.time_limit_s
+    deadline = _Budget(o.time_limit_s, o.wall_factor)
+    main_deadline = _Budget((0.75 if o.diagnose_limits else 1.0) * o.time_limit_s, o.wall_factor)
     iters = 0
     attempts = 0
     found: list[tuple[NDArray, float, float]] = []
     n_colliding = 0
     collide_q = None
     best = (np.inf, np.inf, None)
-    while attempts <= o.restarts and (attempts == 0 or time.perf_counter() < main_deadline):
+    while attempts <= o.restarts and (attempts == 0 or not main_deadline.over()):
         q0 = seed.copy() if (attempts == 0 and seed is not None) else robot.random_q(lazy.get())
         attempts += 1
         q, pe, re, it, ok = att.run(q0, main_deadline)
@@ -506,7 +531,7 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
     # nothing within the limits: is there a solution outside them?
     if o.diagnose_limits:
         free = _Attempt(c, M, o, limits=False)
-        while time.perf_counter() < deadline:
+        while not deadline.over():
             q, pe, re, it, ok = free.run(robot.random_q(lazy.get()), deadline)
             iters += it
             if not ok:
@@ -552,7 +577,7 @@ def solve_ik_local(robot, T_base_target: ArrayLike, q_seed: ArrayLike, options: 
     c = _chain(robot)
     q0 = _into_limits(c, robot.check_q(q_seed).copy())
     M = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
-    q, pe, re, _, ok = _Attempt(c, M, o, limits=True).run(q0, time.perf_counter() + o.time_limit_s)
+    q, pe, re, _, ok = _Attempt(c, M, o, limits=True).run(q0, _Budget(o.time_limit_s, o.wall_factor))
     if not ok:
         return None, pe, float(np.degrees(re))
     return _nearest_equivalent(c, q, q0), pe, float(np.degrees(re))
@@ -568,7 +593,8 @@ def solve_ik_all(robot, T_base_target: ArrayLike, options: IKOptions | None = No
     n_max : int
         Stop after this many distinct solutions.
     time_s : float, optional
-        Time budget; default ``max(4 * options.time_limit_s, 0.2)`` seconds.
+        Time budget (CPU seconds, wall-clock backstop as for ``time_limit_s``); default
+        ``max(4 * options.time_limit_s, 0.2)``.
     q_ref : array-like, shape (nq,), optional
         Full-turn joints of each solution are shifted by 2*pi to the copy nearest ``q_ref`` (default:
         the middle of the limits); copies that differ by full turns count as one solution.
@@ -586,15 +612,14 @@ def solve_ik_all(robot, T_base_target: ArrayLike, options: IKOptions | None = No
     c = _chain(robot)
     rng = rng if rng is not None else np.random.default_rng(0)
     ref = (c.lo + c.hi) / 2 if q_ref is None else robot.check_q(q_ref)
-    t0 = time.perf_counter()
     budget = max(4 * o.time_limit_s, 0.2) if time_s is None else float(time_s)
     if float(np.linalg.norm(T[:3, 3] - c.center)) > c.reach + o.pos_tol_m:
         return []
     M = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
     att = _Attempt(c, M, o, limits=True)
-    deadline = t0 + budget
+    deadline = _Budget(budget, o.wall_factor)
     sols: list[NDArray] = []
-    while len(sols) < n_max and time.perf_counter() < deadline:
+    while len(sols) < n_max and not deadline.over():
         q, _, _, _, ok = att.run(robot.random_q(rng), deadline)
         if not ok:
             continue
