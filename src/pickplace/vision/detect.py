@@ -127,6 +127,8 @@ class DetectOptions:
         Border of the face (image pixels) left out of the ECC alignment.
     ecc_iters : int
         ECC iterations at most.
+    ecc_eps : float
+        ECC stops when the correlation gains less than this.
     ecc_blur : int
         ECC's Gaussian pre-filter size (odd; 1 = none).
     photometric : bool
@@ -184,18 +186,19 @@ class DetectOptions:
     ecc_max_shift_px: float = 6.0
     ecc_oversample: float = 1.5
     ecc_border_px: float = 1.0
-    ecc_iters: int = 100
+    ecc_iters: int = 15
+    ecc_eps: float = 1e-3
     ecc_blur: int = 3
     photometric: bool = True
-    photo_oversample: float = 1.0
-    photo_iters: int = 4
+    photo_oversample: float = 0.75
+    photo_iters: int = 3
     grid: int = 5
     max_reproj_px: float = 1.5
     max_size_error: float = 0.10
     max_register_rms_m: float = 0.004
-    silhouette_points: int = 40
+    silhouette_points: int = 30
     outline_points: int = 24
-    silhouette_max_nfev: int = 20
+    silhouette_max_nfev: int = 12
     contour_offset_px: float = 0.6
     max_silhouette_rms_px: float = 2.0
     max_area_ratio: float = 1.35
@@ -511,9 +514,8 @@ def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, o
     W = Tsh @ W0
     W = (W / W[2, 2]).astype(np.float32)
     try:
-        corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY,
-                                       (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, opt.ecc_iters, 1e-6),
-                                       mask, opt.ecc_blur)
+        crit = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, opt.ecc_iters, opt.ecc_eps)
+        corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY, crit, mask, opt.ecc_blur)
     except cv2.error:
         return None, -1.0
     Hr = np.linalg.inv(Tsh) @ W.astype(np.float64) @ S
@@ -719,13 +721,14 @@ def _dist_to_polygon(p: NDArray, poly: NDArray) -> NDArray:
     inside.
     """
     a = poly
-    ab = np.roll(poly, -1, axis=0) - a
+    b = np.concatenate([poly[1:], poly[:1]])
+    ab = b - a
     ap = p[:, None, :] - a[None, :, :]
     t = np.clip((ap * ab[None]).sum(-1) / np.maximum((ab**2).sum(-1), 1e-12)[None], 0.0, 1.0)
     d = ap - t[..., None] * ab[None]
     dist = np.sqrt((d**2).sum(-1)).min(axis=1)
     cross = ab[None, :, 0] * ap[..., 1] - ab[None, :, 1] * ap[..., 0]
-    area2 = float(np.sum(a[:, 0] * np.roll(a[:, 1], -1) - a[:, 1] * np.roll(a[:, 0], -1)))
+    area2 = float(np.sum(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]))
     inside = np.all(cross * np.sign(area2) >= 0, axis=1)
     return np.where(inside, -dist, dist)
 
@@ -1013,9 +1016,13 @@ class Detector:
         outline = _outline_points(spec, opt.outline_points)
         sym = spec.shape == "cylinder"
 
+        R0 = _frame_from_normal(n, yaw0)
+
         def pose(x: NDArray) -> NDArray:
-            yaw = yaw0 if sym else x[3]
-            return make_T(_frame_from_normal(n, yaw), x[:3])
+            if sym:
+                return make_T(R0, x[:3])
+            c, si = np.cos(x[3] - yaw0), np.sin(x[3] - yaw0)
+            return make_T(R0 @ np.array([[c, -si, 0.0], [si, c, 0.0], [0.0, 0.0, 1.0]]), x[:3])
 
         def resid(x: NDArray) -> NDArray:
             T_cam = self.T_cam_base @ pose(x)
