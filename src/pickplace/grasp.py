@@ -170,7 +170,8 @@ class GraspOptions:
         (it touches its support there).
     ik : IKOptions
         For the pre-grasp / pre-place IK (collision filter forced on); by default a candidate is
-        dropped after 16 colliding IK solutions without a free one.
+        dropped after 16 colliding IK solutions without a free one or 15 ms of CPU time (a reachable
+        pre-grasp takes well under 1 ms; there are other candidates).
     max_plans : int
         Stop after this many plans pass (candidates are tried nearest pre-grasp first; 0: try all).
     clearance_m : float
@@ -182,7 +183,7 @@ class GraspOptions:
     step_m: float = 0.02
     max_joint_step_rad: float = 0.2
     contact_m: float = 0.01
-    ik: IKOptions = field(default_factory=lambda: IKOptions(max_colliding=16))
+    ik: IKOptions = field(default_factory=lambda: IKOptions(max_colliding=16, time_limit_s=0.015))
     max_plans: int = 8
     clearance_m: float = 0.005
 

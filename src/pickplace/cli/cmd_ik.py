@@ -39,7 +39,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--tol-deg", type=float, default=0.01, help="orientation tolerance, deg (default 0.01)")
     p.add_argument("--no-collision", action="store_true", help="do not reject configurations in collision")
     p.add_argument("--time", type=float, default=None,
-                   help="time limit, s (default 0.03 for one solution, 0.3 with --all)")
+                   help="time limit, CPU s (default 0.03 for one solution, 0.3 with --all)")
     p.add_argument("--out", help="also write the result as JSON here (only when solved)")
     p.set_defaults(func=run_ik)
 
