@@ -37,25 +37,36 @@ def err(T, Tt):
     return 1000 * translation_error(T, Tt), rotation_error_deg(T, Tt)
 
 
-def rendered_observations(wc, qs, seed, bad_mispaired=0):
-    from pickplace.calibration.session import read_session
-
+def rendered_observations(wc, qs, seed, noise_sigma, scale=1.0):
+    """Render a session at ``qs`` (true rig); returns observations, the true rig and measured corner noise."""
     from pickplace.calibration.handeye import observations_from_session
-    from pickplace.sim import SessionSimOptions, simulate_calibration_session
+    from pickplace.camera import Camera, StereoRig
+    from pickplace.io import read_yaml
+    from pickplace.sim.render import RenderOptions
+    from pickplace.sim.session import SessionSimOptions, simulate_calibration_session
 
-    out = Path(tempfile.mkdtemp(prefix="bench_he_"))
-    kw = {}
-    fields = {f.name for f in dataclasses.fields(SessionSimOptions)}
-    for name in ("joints", "joint_list", "q_list", "configurations"):
-        if name in fields:
-            kw[name] = [list(map(float, q)) for q in qs]
-    if bad_mispaired:
-        for name in ("n_mispaired", "mispaired"):
-            if name in fields:
-                kw[name] = bad_mispaired
-    d = simulate_calibration_session(wc, len(qs), seed, out / "s", options=SessionSimOptions(**kw))
-    s = read_session(d)
-    return observations_from_session(s, wc.stereo, (wc.marker.cols, wc.marker.rows), wc.robot.joint_names)
+    out = Path(tempfile.mkdtemp(prefix="bench_he_")) / "s"
+    opt = SessionSimOptions(joints=np.asarray(qs), image_scale=scale,
+                            render=RenderOptions(noise_sigma=noise_sigma, blur_sigma=0.6))
+    d = simulate_calibration_session(wc, len(qs), seed, out, options=opt)
+    gt = read_yaml(d / "ground_truth.yaml")
+
+    def cam(c):
+        return Camera(np.array(c["K"], float), np.array(c["D"], float), tuple(c["image_size"]))
+
+    rig = StereoRig(cam(gt["left"]), cam(gt["right"]), np.array(gt["R"]), np.array(gt["T"]).reshape(3))
+    obs = observations_from_session(d, rig, (wc.marker.cols, wc.marker.rows), wc.robot.joint_names)
+    # corner noise: detected minus true projections, per coordinate
+    res = []
+    obj = wc.marker.object_points()
+    for o, s in zip(obs, gt["samples"], strict=True):
+        if o.uv_left is None:
+            continue
+        T = np.array(s["T_cam_board"])
+        ul, ur = rig.project(obj @ T[:3, :3].T + T[:3, 3])
+        res += [o.uv_left - ul, o.uv_right - ur]
+    noise = float(np.sqrt(np.mean(np.concatenate(res) ** 2))) if res else float("nan")
+    return obs, rig, noise
 
 
 def main() -> None:
@@ -63,7 +74,9 @@ def main() -> None:
     ap.add_argument("--data", default="corners", choices=["corners", "rendered"])
     ap.add_argument("--poses", default="random", choices=["random", "planned"])
     ap.add_argument("--seeds", type=int, default=6)
-    ap.add_argument("--noise", type=float, default=0.2)
+    ap.add_argument("--noise", type=float, default=0.2, help="corner noise (px), corners data")
+    ap.add_argument("--render-noise", type=float, default=14.0, help="sensor noise (grey levels), rendered")
+    ap.add_argument("--scale", type=float, default=1.0, help="image scale of rendered sessions")
     a = ap.parse_args()
     wc = load_workcell("ur5_table")
     T_true, M_true = wc.T_base_cam, wc.marker.T_tool_board
@@ -79,10 +92,15 @@ def main() -> None:
     for seed in range(a.seeds):
         rng = np.random.default_rng(seed)
         qs = plan.q if a.poses == "planned" else presenting_configs(wc, 20, rng)
+        rig = wc.stereo
         if a.data == "corners":
             obs = synth_observations(wc, qs, rng, a.noise)
         else:
-            obs = rendered_observations(wc, qs, seed)
+            t0 = time.perf_counter()
+            obs, rig, noise = rendered_observations(wc, qs, seed, a.render_noise, a.scale)
+            print(f"seed {seed}: rendered + detected in {time.perf_counter() - t0:.0f} s, corner noise "
+                  f"{noise:.3f} px, {sum(o.uv_left is None or o.uv_right is None for o in obs)} not found",
+                  flush=True)
         bad = {2: 9, 5: 13, 11: 17}
         obs_bad = [dataclasses.replace(o, q=obs[bad[o.index]].q) if o.index in bad else o for o in obs]
         cad = M_true @ make_T(rotvec_to_R(np.radians(0.2) * np.array([0.6, 0.8, 0.0])), [0.0006, -0.0008, 0])
@@ -98,7 +116,7 @@ def main() -> None:
         }
         for name, (o, opt, T0) in runs.items():
             t0 = time.perf_counter()
-            r = calibrate_handeye(o, wc.stereo, wc, dataclasses.replace(opt, leave_one_out=(name == "known")),
+            r = calibrate_handeye(o, rig, wc, dataclasses.replace(opt, leave_one_out=(name == "known")),
                                   T_tool_board=T0)
             dt = time.perf_counter() - t0
             if name == "known":
@@ -109,7 +127,7 @@ def main() -> None:
             cen = err(r.alternatives["svd_centroids"]["T_base_cam"], T_true)
             cv = min((err(v["T_base_cam"], T_true) for k, v in r.alternatives.items()
                       if k.startswith("opencv")), key=lambda x: x[0])
-            rej = sorted(i for i, _ in r.rejected)
+            rej = sorted(i for i, why in r.rejected if "not found" not in why)
             rows.setdefault(name, []).append((*e, *m, *svd, *cen, *cv, r.uncertainty.get("t_mm_norm", np.nan),
                                               r.uncertainty.get("rot_deg_norm", np.nan), rej == sorted(bad)
                                               if name == "mispaired" else not rej))

@@ -152,3 +152,40 @@ def test_full_resolution_matrix(tmp_path_factory, ur5_table):
                            T_tool_board=make_T(np.eye(3), Mt[:3, 3] + [0.05, 0, 0]))
     assert err(r2.T_base_cam, Tt)[0] < 0.3 and err(r2.T_base_cam, Tt)[1] < 0.015
     assert err(r2.T_tool_board, Mt)[0] < 0.3
+
+
+@pytest.mark.slow
+def test_calibrated_stereo_end_to_end(tmp_path, session, ur5_table):
+    """simulate stereo-calibration -> calibrate stereo -> calibrate handeye, all through the CLI."""
+    d, gt, rig = session
+    views = tmp_path / "views"
+    assert main(["simulate", "stereo-calibration", "--views", "16", "--seed", "4", "--image-scale", "0.5",
+                 "--out", str(views)]) == 0
+    stereo = tmp_path / "stereo.yaml"
+    m = ur5_table.marker
+    assert main(["calibrate", "stereo", "--images", str(views), "--board", f"{m.cols}x{m.rows}",
+                 "--square", str(m.square_m), "--out", str(stereo)]) == 0
+    out = tmp_path / "handeye.yaml"
+    assert main(["calibrate", "handeye", "--session", str(d), "--stereo", str(stereo), "--out", str(out),
+                 "--no-loo", "--estimate-mount"]) == 0
+    T_est, T_true = read_handeye(out).T_base_cam, np.array(gt["T_base_cam"])
+    dt, dr = err(T_est, T_true)
+    # the camera frame itself moves with the calibrated intrinsics (a principal point error turns it),
+    # so judge what the stage is for: points seen by the calibrated rig, put into the base frame
+    from pickplace.calibration.triangulate import triangulate
+    from pickplace.camera import read_stereo_yaml
+    from pickplace.geometry import transform_points
+
+    cal = read_stereo_yaml(stereo)
+    obj = m.object_points()
+    e = []
+    for smp in gt["samples"]:
+        P = transform_points(np.array(smp["T_cam_board"]), obj)
+        ul, ur = rig.project(P)
+        e.append(np.linalg.norm(transform_points(T_est, triangulate(cal, ul, ur))
+                                - transform_points(T_true, P), axis=1))
+    e = np.concatenate(e)
+    print(f"calibrated stereo: T_base_cam {dt:.3f} mm / {dr:.4f} deg; board corners in the base frame "
+          f"{np.sqrt(np.mean(e ** 2)):.3f} mm RMS, {e.max():.3f} mm max")
+    assert dt < 2.0 and dr < 0.5, (dt, dr)
+    assert np.sqrt(np.mean(e ** 2)) < 1.0 and e.max() < 3.0
