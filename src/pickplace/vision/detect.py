@@ -800,8 +800,8 @@ class Detector:
                 out.append(_not_found(spec.name, f"no region of the object's colour in the {which} image",
                                       "texture" if spec.name in self.templates else "silhouette"))
             elif spec.name in self.templates:
-                self._bgr, self._spec = (left, right), spec
-                out.append(self._detect_textured(spec, self.templates[spec.name], gray, blobs))
+                out.append(self._detect_textured(spec, self.templates[spec.name], gray, (left, right),
+                                                 blobs))
             else:
                 out.append(self._detect_untextured(spec, left, right, blobs))
             self.timings[spec.name + "_s"] = time.perf_counter() - t1
@@ -822,7 +822,8 @@ class Detector:
                              f"{w}x{h} — use the calibration of this camera and resolution")
 
     # ------------------------------------------------------------------------------- textured
-    def _face_homography(self, tm: TemplateModel, gray: NDArray, cam: Any, blobs: list[Blob]
+    def _face_homography(self, tm: TemplateModel, gray: NDArray, k: int, bgr: NDArray, spec: Any,
+                         blobs: list[Blob]
                          ) -> tuple[NDArray | None, int, float, Blob | None, str]:
         """Best texture -> ideal-pixel homography over the candidate blobs of one image.
 
@@ -838,7 +839,7 @@ class Detector:
                 if best[0] is None and best[1] == 0:
                     best = (None, 0, -1.0, b, f"{len(m)} template matches in the region")
                 continue
-            dst = undistort_pixels(cam, feats.points[m[:, 0]])
+            dst = undistort_pixels(self.rig.left if k == 0 else self.rig.right, feats.points[m[:, 0]])
             hr = find_homography(tm.features.points[m[:, 1]], dst, opt.ransac_px, opt.min_inliers,
                                  method=opt.homography_method)
             if not hr.found:
@@ -853,9 +854,8 @@ class Detector:
             if best[0] is not None and hr.n_inliers <= best[1]:
                 continue
             H, corr = hr.H, -1.0
-            if opt.ecc and (opt.ecc_left or cam is not self.rig.left):
-                k = 0 if cam is self.rig.left else 1
-                He, corr = _ecc_refine(gray, self._imaps[k], tm, hr.H, opt, None, self._bgr[k], self._spec)
+            if opt.ecc and (opt.ecc_left or k != 0):
+                He, corr = _ecc_refine(gray, self._imaps[k], tm, hr.H, opt, None, bgr, spec)
                 if He is None:
                     if best[0] is None:
                         best = (None, hr.n_inliers, corr, b, f"texture does not correlate (ECC {corr:.2f})")
@@ -865,19 +865,20 @@ class Detector:
         return best
 
     def _detect_textured(self, spec: Any, tm: TemplateModel, gray: list[NDArray],
+                         bgr: tuple[NDArray, NDArray],
                          blobs: list[list[Blob]]) -> Detection:
         opt = self.options
         rig = self.rig
-        HL, nl, cl, bl, why_l = self._face_homography(tm, gray[0], rig.left, blobs[0])
+        HL, nl, cl, bl, why_l = self._face_homography(tm, gray[0], 0, bgr[0], spec, blobs[0])
         HR = None
         nr, cr, br, why_r = 0, -1.0, None, ""
         how = "ORB in both images"
         if opt.stereo_transfer and HL is not None and opt.ecc:
             HR, cr = _ecc_refine(gray[1], self._imaps[1], tm, self._transfer(tm, HL), opt,
-                                 opt.transfer_max_shift_px, self._bgr[1], spec)
+                                 opt.transfer_max_shift_px, bgr[1], spec)
             how = "ORB left, predicted + ECC right"
         if HR is None:
-            HR, nr, cr, br, why_r = self._face_homography(tm, gray[1], rig.right, blobs[1])
+            HR, nr, cr, br, why_r = self._face_homography(tm, gray[1], 1, bgr[1], spec, blobs[1])
             how = "ORB in both images"
         inl = (nl, nr)
         bb = (bl, br)
@@ -915,7 +916,7 @@ class Detector:
         if not opt.photometric:
             T, el, er = _refine_pose_stereo(rig, T0, p_obj, uv_l, uv_r)
         else:
-            T, cp = self._photometric(tm, T, gray)
+            T, cp = self._photometric(tm, T, gray, bgr, spec)
             if cp < opt.ecc_min_corr:
                 return _not_found(spec.name, f"texture does not correlate at the stereo pose ({cp:.2f})",
                                   "texture", inl, bb)
@@ -937,18 +938,19 @@ class Detector:
                          f"within {100 * size_err:.1f}%, reprojection {el:.2f}/{er:.2f} px", "texture",
                          None, None, (c_l, c_r), bb)
 
-    def _photometric(self, tm: TemplateModel, T: NDArray, gray: list[NDArray]) -> tuple[NDArray, float]:
+    def _photometric(self, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple[NDArray, NDArray],
+                     spec: Any) -> tuple[NDArray, float]:
         rig = self.rig
         crops = []
         cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
         Xc = transform_points(T, tm.to_object(tm.corners_px()))
-        for (K, Rk, tk), imap, g, bgr in zip(cams, self._imaps, gray, self._bgr, strict=True):
+        for (K, Rk, tk), imap, g, im in zip(cams, self._imaps, gray, bgr, strict=True):
             q = (Xc @ Rk.T + tk) @ K.T
             uv = q[:, :2] / q[:, 2:3]
             x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
             x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
             crops.append((imap.crop(g, x0, y0, x1, y1), int(x0), int(y0),
-                          imap.color_mask(bgr, self._spec, x0, y0, x1, y1)))
+                          imap.color_mask(im, spec, x0, y0, x1, y1)))
         return _photometric_refine(tm, T, crops, cams, self.options)
 
     def _transfer(self, tm: TemplateModel, H_left: NDArray) -> NDArray:
