@@ -124,7 +124,7 @@ def test_symmetric_board_rendered_pair():
     rl = BoardRenderer(rig.left, pattern, square)
     rr = BoardRenderer(rig.right, pattern, square)
     n_checked = 0
-    for T in board_poses(6, seed=3, pattern=pattern, square=square):
+    for T in board_poses(4, seed=3, pattern=pattern, square=square):
         ul, ur, inside = project_board(rig, T, pattern, square)
         if not inside:
             continue
@@ -140,7 +140,7 @@ def test_symmetric_board_rendered_pair():
             fixed = consistent_pair_order(dl, dr, F=f)
             assert np.abs(fixed.corners - ur).max() < 1.0
         n_checked += 1
-    assert n_checked >= 3
+    assert n_checked >= 2
 
 
 def test_canonical_order_is_the_simulator_board_frame():

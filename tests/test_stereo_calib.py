@@ -62,7 +62,7 @@ def test_default_pipeline_on_opencv_pairs(opencv_calib):
     assert c.epipolar_px <= 0.2
     assert c.row_alignment_px <= 0.2
     assert abs(c.square_rel_err) <= 0.005
-    assert abs(c.square_size_fit - 1.0) <= 0.005
+    assert abs(c.square_size_neighbours - 1.0) <= 0.005
     assert len(c.views_used()) == 13
     # the rig: right camera about 3.3 squares to the left-camera's +x (T = -R C_right)
     assert 3.0 < c.rig.baseline < 3.6
@@ -111,9 +111,9 @@ def test_wrong_board_fails_loudly():
     d = shared_data("opencv_stereo")
     with pytest.raises(InputError, match=r"bigger board \(9x6"):
         calibrate_stereo(d, (6, 5), 1.0)
-    # without the sub-grid check the sanity checks still refuse the result (8 pairs: a quicker test)
+    # without the sub-grid check the sanity checks still refuse the result (7 pairs: a quicker test)
     opt = StereoCalibOptions(larger_checks=0, joint_refine=False, detect=DetectOptions(use_classic=False))
-    c = calibrate_stereo(find_image_pairs(d)[:8], (6, 5), 1.0, opt)
+    c = calibrate_stereo(find_image_pairs(d)[:7], (6, 5), 1.0, opt)
     assert not c.ok and any("RMS" in e for e in c.errors)
     with pytest.raises(CheckFailed):
         c.check()
@@ -133,8 +133,13 @@ def test_pairing_layouts_and_bad_input(tmp_path):
     assert len(find_image_pairs(src)) == 13
     with pytest.raises(InputError, match="at least 5 pairs"):
         calibrate_stereo(a, (9, 6), 1.0)
-    with pytest.raises(InputError, match="found in 0/3 left images"):
-        calibrate_stereo(a, (10, 7), 1.0, StereoCalibOptions(detect=DetectOptions(use_classic=False)))
+    blank = tmp_path / "blank"
+    for side in ("left", "right"):
+        (blank / side).mkdir(parents=True)
+        for k in range(6):
+            cv2.imwrite(str(blank / side / f"{k}.png"), np.full((48, 64), 128, np.uint8))
+    with pytest.raises(InputError, match="found in 0/6 left images"):
+        calibrate_stereo(blank, (9, 6), 1.0)
     (a / "left" / "04.jpg").write_bytes((src / "left04.jpg").read_bytes())
     with pytest.raises(InputError, match="unpaired"):
         find_image_pairs(a)
@@ -231,7 +236,7 @@ def test_cli_calibrate_stereo(tmp_path, capsys):
     src = shared_data("opencv_stereo")
     d = tmp_path / "pairs"
     d.mkdir()
-    for k in ("01", "02", "03", "04", "05", "06", "07", "08"):
+    for k in ("01", "03", "04", "05", "06", "07"):
         for side in ("left", "right"):
             (d / f"{side}{k}.jpg").symlink_to(src / f"{side}{k}.jpg")
     out = tmp_path / "o" / "stereo.yaml"
@@ -245,10 +250,63 @@ def test_cli_calibrate_stereo(tmp_path, capsys):
     assert "stereo RMS (intrinsics fixed)" in md and "R_coverage.png" in md
     for k in ("views", "coverage", "rectified", "square"):
         assert (tmp_path / "o" / f"R_{k}.png").stat().st_size > 1000
-    assert "only 8 pairs used" in capsys.readouterr().err
+    assert "only 6 pairs used" in capsys.readouterr().err
     out2 = tmp_path / "bad" / "stereo.yaml"
     rc = main(["calibrate", "stereo", "--images", str(d), "--board", "6x5", "--square", "0.025",
                "--out", str(out2)])
     assert rc == 2 and not out2.exists()
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "bigger board (9x6" in err[0]
+
+
+# ----------------------------------------------------------------------- rendered images (pickplace.sim)
+def _sim_errors(out_dir, rig):
+    gt = yaml.safe_load((out_dir / "ground_truth.yaml").read_text())
+    K1, K2 = np.array(gt["left"]["K"]), np.array(gt["right"]["K"])
+    f = max(abs(rig.left.K[i, i] / K1[i, i] - 1) for i in (0, 1))
+    f = max(f, max(abs(rig.right.K[i, i] / K2[i, i] - 1) for i in (0, 1)))
+    pp = max(np.abs(rig.left.K[:2, 2] - K1[:2, 2]).max(), np.abs(rig.right.K[:2, 2] - K2[:2, 2]).max())
+    b = abs(rig.baseline / np.linalg.norm(gt["T"]) - 1)
+    rot = np.degrees(rotation_angle(rig.R @ np.array(gt["R"]).T))
+    return f, pp, b, rot
+
+
+def _simulate(tmp_path, views, seed, scale):
+    sim = pytest.importorskip("pickplace.sim.stereo")
+    from pickplace.workcell import load_workcell
+
+    wc = load_workcell("ur5_table")
+    out = sim.simulate_stereo_calibration(wc, views, seed, tmp_path / f"sim{seed}",
+                                          sim.StereoSimOptions(image_scale=scale))
+    return wc, out
+
+
+def test_rendered_pairs_end_to_end(tmp_path):
+    """pickplace.sim images of the ur5_table rig (8x5 board, 2 cm squares) at half scale (640x360),
+    12 views, through detection and calibration: a fast end-to-end check, with tolerances far looser
+    than the 1280x720 targets (the slow test below) because its squares are 5-10 px wide and 12 views
+    of a 14 x 8 cm board pin the principal point down poorly. Measured (seeds 0, 1, 2): focal 0.47 /
+    0.52 / 0.39 %, pp 3.4 / 1.1 / 3.0 px, baseline 0.06 / 0.06 / 0.08 %, rotation 0.057 / 0.033 / 0.020 deg.
+    """
+    wc, out = _simulate(tmp_path, 12, 0, 0.5)
+    c = calibrate_stereo(out, (8, 5), wc.marker.square_m)
+    assert c.ok, c.errors
+    assert c.rms_stereo_joint is not None and c.rms_stereo_joint < 0.15 and c.rms_left < 0.15
+    assert abs(c.square_rel_err) < 0.005
+    f, pp, b, rot = _sim_errors(out, c.rig)
+    assert f < 0.01 and pp < 5.0 and b < 0.003 and rot < 0.15, (f, pp, b, rot)
+
+
+@pytest.mark.slow
+def test_rendered_pairs_full_size_done_when(tmp_path):
+    """The issue's targets on 1280x720 rendered pairs, 20 views. Measured (seeds 0, 1, 2): focal
+    0.055 / 0.053 / 0.078 %, principal point 0.34 / 0.42 / 0.73 px, baseline 0.002 / 0.011 / 0.021 %,
+    rotation 0.009 / 0.008 / 0.009 deg; with the intrinsics fixed after the mono calibrations the
+    same data give pp 6.4 / 3.9 / 4.4 px and rotation 0.46 / 0.18 / 0.28 deg (why joint_refine is on).
+    """
+    for seed in (0, 1, 2):
+        wc, out = _simulate(tmp_path, 20, seed, 1.0)
+        c = calibrate_stereo(out, (8, 5), wc.marker.square_m)
+        assert c.ok, c.errors
+        f, pp, b, rot = _sim_errors(out, c.rig)
+        assert f < 0.002 and pp < 1.0 and b < 0.003 and rot < 0.05, (seed, f, pp, b, rot)

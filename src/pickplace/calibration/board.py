@@ -68,6 +68,11 @@ class DetectOptions:
     refine_sb : bool
         Refine SB's corners with ``cornerSubPix`` too: on rendered boards with known corners SB alone
         is off by 0.10-0.24 px (mean), refined by 0.05 px, the same as the classic detector.
+    sb_max_width : int or None
+        Wider images are searched by SB at this width (``INTER_AREA``), the corners then refined with
+        ``cornerSubPix`` at full resolution (full-resolution SB when that fails). On the simulator's
+        1280x720 boards: the same corners (within 0.025 px; 0.044-0.085 px mean error against ground
+        truth either way), 1.2-1.8x faster (medians on a 2-core machine at load 15, noisy).
     canonical : bool
         For boards without the 180-degree symmetry, turn the corner order so that the first inner
         square (between corners 0, 1, cols, cols+1) is the *white* one, i.e. the outer square at the
@@ -85,6 +90,7 @@ class DetectOptions:
     subpix_criteria: tuple[int, int, float] = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 40, 1e-3)
     subpix_window: int | None = None
     refine_sb: bool = True
+    sb_max_width: int | None = 1000
     check_larger: bool = False
     canonical: bool = True
 
@@ -195,11 +201,19 @@ def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
     pattern = (int(pattern[0]), int(pattern[1]))
     det: BoardDetection | None = None
     if opt.use_sb:
-        ok, c = cv2.findChessboardCornersSB(gray, pattern, flags=opt.sb_flags)
-        if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
-            c = np.asarray(c, dtype=np.float64).reshape(-1, 2)
-            if opt.refine_sb:
+        c = None
+        w = gray.shape[1]
+        if opt.sb_max_width and w > opt.sb_max_width:
+            f = opt.sb_max_width / w
+            small = cv2.resize(gray, None, fx=f, fy=f, interpolation=cv2.INTER_AREA)
+            c = _sb(small, pattern, opt.sb_flags)
+            if c is not None:  # back to full-resolution pixels (pixel centres at integers)
+                c = _subpix(gray, (c + 0.5) / f - 0.5, pattern, opt)
+        if c is None:
+            c = _sb(gray, pattern, opt.sb_flags)
+            if c is not None and opt.refine_sb:
                 c = _subpix(gray, c, pattern, opt)
+        if c is not None:
             det = BoardDetection(c, pattern, "sb")
     if det is None and opt.use_classic:
         ok, c = cv2.findChessboardCorners(gray, pattern, flags=opt.classic_flags)
@@ -213,6 +227,13 @@ def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
         if big is not None and big[0] * big[1] > pattern[0] * pattern[1]:
             det = replace(det, larger_pattern=big)
     return det
+
+
+def _sb(gray: NDArray[np.uint8], pattern: tuple[int, int], flags: int) -> NDArray[np.float64] | None:
+    ok, c = cv2.findChessboardCornersSB(gray, pattern, flags=flags)
+    if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
+        return np.asarray(c, dtype=np.float64).reshape(-1, 2)
+    return None
 
 
 def _subpix(gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int],

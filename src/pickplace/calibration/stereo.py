@@ -93,7 +93,9 @@ class StereoCalibOptions:
         Detections per camera re-run with ``CALIB_CB_LARGER`` to catch a too small ``--board``.
     joint_refine : bool
         Finish with ``stereoCalibrate`` on all parameters (intrinsics started from the mono results);
-        kept only when its RMS is not higher and no focal length or the baseline moves by 2 % or more.
+        kept when its RMS is not higher and no focal length or the baseline moves by 30 % or more (a
+        guard against divergence only: with small boards the mono focal lengths can be off by 10 %,
+        simulated, and the joint refinement is what fixes them).
         On simulated corners (1280x720, 20 views, 0.2 px noise, 8 seeds) it halves the focal length,
         baseline and rotation errors (medians 0.07 -> 0.04 %, 0.06 -> 0.035 %, 0.064 -> 0.045 deg).
     calib_flags : int
@@ -149,7 +151,7 @@ class ViewRecord:
     rms_stereo : tuple of float or None
         Per-view RMS of the stereo calibration, (left, right) px.
     square_rel_err : float or None
-        Triangulated mean square size / nominal - 1 for this pair.
+        Triangulated square size (whole-board similarity fit) / nominal - 1 for this pair.
     reason : str or None
         Why the view was not used (fully).
     """
@@ -197,13 +199,16 @@ class StereoCalibration:
     row_alignment_px : float
         Mean ``|y_left - y_right|`` of the corners after rectification (px).
     square_size : float
-        Mean triangulated neighbouring-corner distance (units of ``square``).
+        Triangulated square size: median over the pairs of the scale of the least-squares similarity
+        transform from the board model to the triangulated corners, times ``square``. This is the
+        figure checked against ``square_tol``.
     square_rel_err : float
-        ``square_size / square - 1``. Noise biases neighbour distances upwards (by about
-        ``sigma_3d^2 / (2 square)``: 0.4 % for 3 cm squares at 1 m with 0.2 px noise, simulated).
-    square_size_fit : float
-        Median over the pairs of the scale of the similarity transform from the board model to the
-        triangulated corners times ``square``: the whole board's size, nearly free of that bias.
+        ``square_size / square - 1``.
+    square_size_neighbours : float
+        Mean distance of neighbouring triangulated corners. Noise biases it upwards by about
+        ``sigma_3d^2 / (2 square)`` (simulated: +2.5 % for the 2 cm squares of workcells/ur5_table.yaml
+        at 640x360 where the whole-board fit is within 0.02 %; +0.02 % on OpenCV's sample pairs), so
+        it is reported, not checked.
     coverage_left, coverage_right : float
         Fraction of coverage-grid cells holding at least one corner.
     views : tuple of ViewRecord
@@ -227,7 +232,7 @@ class StereoCalibration:
     row_alignment_px: float
     square_size: float
     square_rel_err: float
-    square_size_fit: float
+    square_size_neighbours: float
     coverage_left: float
     coverage_right: float
     views: tuple[ViewRecord, ...]
@@ -273,7 +278,7 @@ class StereoCalibration:
             "row_alignment_px": self.row_alignment_px,
             "square_size": self.square_size,
             "square_rel_err": self.square_rel_err,
-            "square_size_fit": self.square_size_fit,
+            "square_size_neighbours": self.square_size_neighbours,
             "coverage_left": self.coverage_left,
             "coverage_right": self.coverage_right,
             "baseline": self.rig.baseline,
@@ -611,7 +616,7 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
         rms_j, K1j, D1j, K2j, D2j, Rj, Tj, pvJ = stereo(used, K1, D1, K2, D2, flags, R, T)
         jump = max(abs(K1j[0, 0] / K1[0, 0] - 1), abs(K2j[0, 0] / K2[0, 0] - 1),
                    abs(np.linalg.norm(Tj) / np.linalg.norm(T) - 1))
-        if np.isfinite(rms_j) and rms_j <= rmsS * 1.001 and jump < 0.02:
+        if np.isfinite(rms_j) and rms_j <= rmsS * 1.001 and jump < 0.3:
             rms_joint, pvS = rms_j, pvJ
             rig = StereoRig(Camera(K1j, D1j, size), Camera(K2j, D2j, size), Rj, Tj)
         else:
@@ -626,12 +631,12 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     yl = undistort_pixels(rig.left, UL, P=rect.P1, R=rect.R1)[:, 1]
     yr = undistort_pixels(rig.right, UR, P=rect.P2, R=rect.R2)[:, 1]
     row_al = float(np.mean(np.abs(yl - yr)))
-    sq_view = {i: square_sizes(rig, dl[i].corners, dr[i].corners, board) for i in used}
-    sq_all = np.concatenate(list(sq_view.values()))
-    sq_mean = float(np.mean(sq_all))
+    sq_nb = float(np.mean(np.concatenate([square_sizes(rig, dl[i].corners, dr[i].corners, board)
+                                          for i in used])))
+    sq_view = {i: _similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners)) * square
+               for i in used}
+    sq_mean = float(np.median(list(sq_view.values())))
     sq_rel = sq_mean / square - 1.0
-    sq_fit = float(np.median([_similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners))
-                              for i in used])) * square
     cov_l = coverage_grid(ul, size, opt.coverage_cells)
     cov_r = coverage_grid(ur, size, opt.coverage_cells)
     fl, fr = float(np.mean(cov_l > 0)), float(np.mean(cov_r > 0))
@@ -649,7 +654,7 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
             found_right=dr[i] is not None, used_left=i in pvL, used_right=i in pvR, used_stereo=i in pv_s,
             rms_left=pvL.get(i, first_rms["left"].get(i)), rms_right=pvR.get(i, first_rms["right"].get(i)),
             rms_stereo=pv_s.get(i),
-            square_rel_err=float(np.mean(sq_view[i]) / square - 1.0) if i in sq_view else None,
+            square_rel_err=float(sq_view[i] / square - 1.0) if i in sq_view else None,
             reason="; ".join(rs) or None))
 
     errors: list[str] = []
@@ -671,7 +676,7 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     return StereoCalibration(
         rig=rig, board=board, square=float(square), rms_left=rmsL, rms_right=rmsR, rms_stereo=rmsS,
         rms_stereo_joint=rms_joint, epipolar_px=epi, row_alignment_px=row_al, square_size=sq_mean,
-        square_rel_err=sq_rel, square_size_fit=sq_fit, coverage_left=fl, coverage_right=fr,
+        square_rel_err=sq_rel, square_size_neighbours=sq_nb, coverage_left=fl, coverage_right=fr,
         views=tuple(views), rectification=rect,
         warnings=tuple(warnings), errors=tuple(errors), corners_left=tuple(ul), corners_right=tuple(ur),
         std_left=stdL, std_right=stdR)
@@ -760,7 +765,7 @@ def write_stereo_calibration(path: str | Path, calib: StereoCalibration, ros_dir
         "epipolar_note": "mean distance of a corner to the epipolar line of its match, per image (px)",
         "row_alignment_px": calib.row_alignment_px,
         "square_size": calib.square_size, "square_rel_err": calib.square_rel_err,
-        "square_size_fit": calib.square_size_fit,
+        "square_size_neighbours": calib.square_size_neighbours,
         "board": {"cols": calib.board[0], "rows": calib.board[1], "square": calib.square},
         "baseline": calib.rig.baseline,
         "coverage": {"left": calib.coverage_left, "right": calib.coverage_right},

@@ -99,11 +99,11 @@ def _fig_square(calib: StereoCalibration, path: Path) -> None:
     used = [v for v in calib.views if v.square_rel_err is not None]
     fig, ax = plt.subplots(figsize=(max(6.0, 0.45 * len(used) + 2), 3.4))
     rel = np.array([v.square_rel_err * 100 for v in used])
-    ax.plot(np.arange(len(used)), rel, "o", color="#4477aa", label="mean neighbour distance per pair")
+    ax.plot(np.arange(len(used)), rel, "o", color="#4477aa", label="whole-board fit per pair")
     ax.axhline(0, color="k", lw=0.8)
-    ax.axhline(calib.square_rel_err * 100, color="#4477aa", ls="--", lw=0.8, label="all pairs")
-    ax.axhline((calib.square_size_fit / calib.square - 1) * 100, color="#228833", ls=":", lw=1.0,
-               label="whole-board similarity fit")
+    ax.axhline(calib.square_rel_err * 100, color="#4477aa", ls="--", lw=0.8, label="median (checked)")
+    ax.axhline((calib.square_size_neighbours / calib.square - 1) * 100, color="#228833", ls=":", lw=1.0,
+               label="mean neighbour distance (noise-biased)")
     lim = max(2.5, float(np.max(np.abs(rel))) * 1.2 if len(rel) else 2.5)
     ax.axhspan(-2, 2, color="#ccebc5", zorder=0, label="±2 % check")
     ax.set_ylim(-lim, lim)
@@ -153,9 +153,9 @@ def write_stereo_report(path: str | Path, calib: StereoCalibration,
         ["rectified row alignment", f"{np.mean(np.abs(dy)):.3f} px mean, {np.max(np.abs(dy)):.3f} px max",
          "mean abs(y_left - y_right)"],
         ["triangulated square size", f"{calib.square_size:.6g} {unit} ({calib.square_rel_err * 100:+.3f} %)",
-         f"nominal {s:g}; error above ±2 %"],
-        ["whole-board fit", f"{calib.square_size_fit:.6g} ({(calib.square_size_fit / s - 1) * 100:+.3f} %)",
-         "scale of a similarity fit"],
+         f"whole-board fit, nominal {s:g}; error above ±2 %"],
+        ["mean neighbour distance", f"{calib.square_size_neighbours:.6g} "
+         f"({(calib.square_size_neighbours / s - 1) * 100:+.3f} %)", "biased upwards by noise; not checked"],
         ["corner coverage left / right",
          f"{calib.coverage_left * 100:.0f} % / {calib.coverage_right * 100:.0f} %",
          "of 8x6 image cells; warning below 50 %"],
