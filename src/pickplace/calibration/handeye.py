@@ -304,33 +304,42 @@ def observations_from_session(session: Any, rig: StereoRig, pattern: tuple[int, 
     if isinstance(session, str | Path):
         session = read_session(session)
     perm = _joint_permutation(session, joint_names)
+    # a size mismatch is bad input: check one image before the (slow) detection of all of them
+    if session.samples:
+        first = cv2.imread(str(session.samples[0].left_path), cv2.IMREAD_GRAYSCALE)
+        if first is not None and (first.shape[1], first.shape[0]) != tuple(rig.image_size):
+            raise InputError(f"{session.samples[0].left_path}: image is {first.shape[1]}x{first.shape[0]} "
+                             f"but the stereo file is for {rig.image_size[0]}x{rig.image_size[1]} — use "
+                             "the stereo calibration of this camera at this resolution")
+
+    def detect(side: str, p: Path) -> tuple[Any, str | None]:
+        img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
+        if img is None:
+            return None, f"cannot read {side} image {p}"
+        h, w = img.shape[:2]
+        if (w, h) != tuple(rig.image_size):
+            return None, (f"{side} image is {w}x{h}, the stereo file is for "
+                          f"{rig.image_size[0]}x{rig.image_size[1]}")
+        det = detect_board(img, pattern)
+        return det, None if det is not None else f"board not found in {side} image"
+
+    from concurrent.futures import ThreadPoolExecutor
+
+    jobs = [(side, p) for smp in session.samples for side, p in (("left", smp.left_path),
+                                                                 ("right", smp.right_path))]
+    with ThreadPoolExecutor() as ex:  # OpenCV's detectors release the GIL
+        found = list(ex.map(lambda a: detect(*a), jobs))
     out = []
-    for s in session.samples:
-        q = np.asarray(s.q, dtype=float)[perm]
-        dets = []
-        problem = None
-        for side, p in (("left", s.left_path), ("right", s.right_path)):
-            img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
-            if img is None:
-                problem = problem or f"cannot read {side} image {p}"
-                dets.append(None)
-                continue
-            h, w = img.shape[:2]
-            if (w, h) != tuple(rig.image_size):
-                raise InputError(f"{p}: image is {w}x{h} but the stereo file is for "
-                                 f"{rig.image_size[0]}x{rig.image_size[1]} — use the stereo calibration "
-                                 "of this camera at this resolution")
-            det = detect_board(img, pattern)
-            if det is None:
-                problem = problem or f"board not found in {side} image"
-            dets.append(det)
-        uv: list[NDArray | None] = [None if dt is None else np.asarray(dt.corners, float).reshape(-1, 2)
-                                    for dt in dets]
-        if dets[0] is not None and dets[1] is not None:
+    for k, smp in enumerate(session.samples):
+        q = np.asarray(smp.q, dtype=float)[perm]
+        (dl, pl), (dr, pr) = found[2 * k], found[2 * k + 1]
+        problem = pl or pr
+        uv_l = None if dl is None else np.asarray(dl.corners, float).reshape(-1, 2)
+        uv_r = None if dr is None else np.asarray(dr.corners, float).reshape(-1, 2)
+        if dl is not None and dr is not None:
             # corner k must be the same board corner in both images
-            uv[1] = np.asarray(consistent_pair_order(dets[0], dets[1], rig.fundamental()).corners,
-                               float).reshape(-1, 2)
-        out.append(SampleObservation(int(s.index), q, uv[0], uv[1], problem))
+            uv_r = np.asarray(consistent_pair_order(dl, dr, rig.fundamental()).corners, float).reshape(-1, 2)
+        out.append(SampleObservation(int(smp.index), q, uv_l, uv_r, problem))
     return out
 
 
