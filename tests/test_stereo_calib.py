@@ -289,7 +289,8 @@ def test_rendered_pairs_end_to_end(tmp_path):
     0.52 / 0.39 %, pp 3.4 / 1.1 / 3.0 px, baseline 0.06 / 0.06 / 0.08 %, rotation 0.057 / 0.033 / 0.020 deg.
     """
     wc, out = _simulate(tmp_path, 12, 0, 0.5)
-    c = calibrate_stereo(out, (8, 5), wc.marker.square_m)
+    c = calibrate_stereo(out, None, wc.marker.square_m)  # --board auto
+    assert c.board == (8, 5)
     assert c.ok, c.errors
     assert c.rms_stereo_joint is not None and c.rms_stereo_joint < 0.15 and c.rms_left < 0.15
     assert abs(c.square_rel_err) < 0.005

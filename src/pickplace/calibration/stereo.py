@@ -480,7 +480,7 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
     size = (w0, h0)
     n = len(plist)
     if board is None:
-        board = find_board_pattern(grays_l + grays_r, options=opt.detect)
+        board = find_board_pattern(grays_l[:6] + grays_r[:6], options=opt.detect)  # a sample is enough
     board = (int(board[0]), int(board[1]))
     det_opt = replace(opt.detect, check_larger=False)
     chk_opt = replace(opt.detect, check_larger=True)
