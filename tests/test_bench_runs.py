@@ -68,6 +68,7 @@ def test_cli_bench_planners_writes_everything(tmp_path, capsys):
     assert rc == 0
     for f in ("runs.csv", "summary.md", "summary.json", "boxplots.png", "queries.json", "ompl/ur5_table.log"):
         assert (out / f).is_file(), f
+    assert not (tmp_path / "bp.partial.csv").exists()  # the partial CSV goes once the run completes
     runs = read_runs_csv(out / "runs.csv", QueryRun)
     assert (out / "runs.csv").read_text().splitlines()[0] == ",".join(PLANNER_COLUMNS)
     assert [(r.planner, r.run, r.query) for r in runs] == [("prm", 0, 0), ("prm", 0, 1),

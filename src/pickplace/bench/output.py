@@ -58,7 +58,11 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
           f"{o.jobs} job(s), workcell hash {result.workcell_hash}.", "",
           "Queries: random collision-free start/goal pairs whose straight joint line is blocked, the same "
           "for every planner" + (", and home -> a pre-grasp pose above the table" if any(
-              q.label.startswith("home") for q in result.queries) else "") + ".", "",
+              q.label.startswith("home") for q in result.queries) else "") + f" ({len(result.queries)} "
+          "pairs, used cyclically)." + (
+              f" {result.extra['pairs_blocked']} of {result.extra['pairs_tried']} random free pairs drawn "
+              "had a blocked straight line (the others need no planner at all)."
+              if result.extra.get("pairs_tried") else ""), "",
           planners_table_md(summaries), "",
           "Cells are `median (IQR)`, IQR = q75 - q25. *creation*: roadmap construction (PRM family) or "
           "the solve of query 0 (tree planners), one value per run. *query*: queries 1..K on the reused "
@@ -76,7 +80,8 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
         atomic_write_text(tmp / "summary.md", "\n".join(md))
         atomic_write_json(tmp / "summary.json", {
             "workcell": result.workcell, "workcell_hash": result.workcell_hash, "options": o.to_dict(),
-            "total_s": result.total_s, "summaries": [s.to_dict() for s in summaries],
+            "total_s": result.total_s, "query_pairs": result.extra,
+            "summaries": [s.to_dict() for s in summaries],
             "provenance": provenance(inputs)})
         planners_boxplots(result.runs, tmp / "boxplots.png")
         settings = {"time_limit": o.time_s, "construct": o.construct, "queries": k,

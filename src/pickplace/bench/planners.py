@@ -29,7 +29,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.bench.parallel import map_tasks, task_seed, worker_state
-from pickplace.bench.records import QueryRun
+from pickplace.bench.records import PLANNER_COLUMNS, QueryRun, runs_to_csv
 from pickplace.bench.summary import is_roadmap_planner
 from pickplace.errors import InputError
 
@@ -54,7 +54,8 @@ class PlannersBenchOptions:
     query_time_s : limit of one query on the roadmap (default ``time_s``).
     resolution_rad : joint step of edge validation.
     simplify, simplify_time_s : OMPL path simplification after each solve.
-    pairs : size of the pool of random query pairs (default: enough for every query to differ).
+    pairs : size of the pool of random query pairs (default: one per query, at most 50; run ``i``
+        uses pairs ``i*(K+1) .. i*(K+1)+K`` of the pool, cyclically).
     range_rad : extension range of the tree planners (None: OMPL's default, 0.2 x the space extent).
     """
 
@@ -147,12 +148,13 @@ def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
 
 
 def make_queries(wc, n: int, seed: int, checker=None, home_query: bool = True,
-                 max_tries: int = 200000) -> list[QueryPair]:
+                 max_tries: int = 200000, stats: dict | None = None) -> list[QueryPair]:
     """``n`` query pairs of a workcell, the same for a given seed.
 
     Random configurations inside the limits and collision-free (exact check), paired so that the
     straight joint-space line between them is in collision; the first pair is home -> a pre-grasp
-    pose when ``home_query`` and IK finds one.
+    pose when ``home_query`` and IK finds one. ``stats`` (a dict) receives ``pairs_tried`` and
+    ``pairs_blocked``: how often a random free pair needs a planner at all.
     """
     from pickplace.planning.collision import CollisionChecker
 
@@ -176,10 +178,15 @@ def make_queries(wc, n: int, seed: int, checker=None, home_query: bool = True,
         raise InputError(f"workcell {wc.name}: found no collision-free configuration in {max_tries} "
                          "random samples — check the limits and obstacles")
 
+    tried = blocked = 0
     while len(out) < n:
         a, b = free(), free()
+        tried += 1
         if not checker.edge_free(a, b, _STEP):
+            blocked += 1
             out.append(QueryPair(f"random{len(out)}", a, b, False))
+    if stats is not None:
+        stats.update(pairs_tried=tried, pairs_blocked=blocked)
     return out[:n]
 
 
@@ -353,11 +360,13 @@ def _run_task(task: dict[str, Any]) -> list[QueryRun]:
 
 
 def run_planners_bench(workcell: str | Path | None, options: PlannersBenchOptions,
-                       progress: bool | None = None) -> PlannersBenchResult:
+                       progress: bool | None = None,
+                       partial_csv: str | Path | None = None) -> PlannersBenchResult:
     """Run ``bench planners``: every planner, ``options.runs`` runs of ``1 + options.queries`` queries.
 
     Run ``i`` of every planner uses the same query pairs (pool index ``(i * (K+1) + j) mod pool``) and
     the seed ``task_seed(seed, i, planner index)``; results do not depend on ``options.jobs``.
+    ``partial_csv``: rows are appended there as runs finish, so an interrupted benchmark keeps them.
     """
     from pickplace.planning.collision import CollisionChecker
     from pickplace.workcell import load_workcell, resolve_workcell_path
@@ -367,15 +376,30 @@ def run_planners_bench(workcell: str | Path | None, options: PlannersBenchOption
     wc = load_workcell(path)
     checker = CollisionChecker(wc.robot)
     k1 = 1 + options.queries
-    n_pairs = options.pairs or options.runs * k1
-    pairs = make_queries(wc, n_pairs, options.seed, checker, options.home_query)
+    n_pairs = options.pairs or min(options.runs * k1, 50)
+    qstats: dict[str, int] = {}
+    pairs = make_queries(wc, n_pairs, options.seed, checker, options.home_query, stats=qstats)
     tasks = []
-    for pi, p in enumerate(options.planners):
-        for i in range(options.runs):
+    # run-major order: an interrupted run has every planner with the runs it finished
+    for i in range(options.runs):
+        for pi, p in enumerate(options.planners):
             sel = [pairs[(i * k1 + j) % len(pairs)] for j in range(k1)]
             tasks.append({"planner": p, "run": i, "seed": task_seed(options.seed, i, pi),
                           "pairs": sel, "options": options})
+    on_result = None
+    if partial_csv is not None:
+        partial = Path(partial_csv)
+        partial.parent.mkdir(parents=True, exist_ok=True)
+        partial.write_text(",".join(PLANNER_COLUMNS) + "\n")
+
+        def on_result(i: int, rows: list[QueryRun]) -> None:
+            with open(partial, "a", encoding="utf-8") as f:
+                f.write(runs_to_csv(rows, QueryRun).split("\n", 1)[1])
+
     out = map_tasks(_run_task, tasks, options.jobs, init=_init_worker, init_args=(path, None),
-                    desc="bench planners", progress=progress)
+                    desc="bench planners", progress=progress, on_result=on_result)
+    order = {p: k for k, p in enumerate(options.planners)}
+    out = sorted(out, key=lambda rows: (order[rows[0].planner], rows[0].run))
     runs = [r for rows in out for r in rows]
-    return PlannersBenchResult(runs, pairs, options, wc.name, wc.hash(), time.perf_counter() - t0)
+    return PlannersBenchResult(runs, pairs, options, wc.name, wc.hash(), time.perf_counter() - t0,
+                               {"joint_names": list(wc.robot.joint_names), **qstats})

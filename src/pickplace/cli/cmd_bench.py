@@ -84,8 +84,10 @@ def run_planners(args: argparse.Namespace) -> int:
                                construct=args.construct, query_time_s=args.query_time,
                                simplify=not args.no_simplify, range_rad=args.range_rad)
     wpath = resolve_workcell_path(args.workcell)
-    res = run_planners_bench(wpath, opt, progress=_progress(args))
+    partial = Path(str(args.out).rstrip("/") + ".partial.csv")
+    res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
     out = write_planners_output(res, args.out, {"workcell": wpath})
+    partial.unlink(missing_ok=True)
     print(f"bench planners: {len(res.runs)} queries in {res.total_s:.1f} s -> {out}")
     print(planners_table_md(summarize_planners(res.runs)))
     return 0
