@@ -64,7 +64,8 @@ def write_handeye_report(result: Any, path: str | Path, truth: dict[str, Any] | 
              f"{s['rotation_spread_deg']:.1f} deg",
              f"- residuals: RMS {_fmt(s.get('rms_px'))} px ({_fmt(s.get('rms_mm'))} mm), max "
              f"{_fmt(s.get('max_px'))} px ({_fmt(s.get('max_mm'))} mm); leave-one-out RMS "
-             f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm)"]
+             f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm). px: reprojection in both "
+             "images; mm: triangulated corners to predicted ones (mostly the triangulation's depth noise)"]
     if u:
         lines.append(f"- predicted 1-sigma of `T_base_cam`: {u['t_mm_norm']:.4f} mm (x, y, z: {u['t_mm']}), "
                      f"{u['rot_deg_norm']:.5f} deg")
@@ -126,8 +127,9 @@ def write_handeye_report(result: Any, path: str | Path, truth: dict[str, Any] | 
         vals = [errs[n]["mm"] for n in names]
         ax.set_ylabel("T_base_cam error vs truth (mm)")
     else:
-        vals = [0.0] + [v["d_mm"] for v in result.alternatives.values()]
-        ax.set_ylabel("difference from ours (mm)")
+        key = "rms_px" if s.get("rms_px") is not None else "rms_mm"
+        vals = [s.get(key) or np.nan] + [v.get(key, np.nan) or np.nan for v in result.alternatives.values()]
+        ax.set_ylabel("RMS reprojection error (px)" if key == "rms_px" else "RMS pose residual (mm)")
     ax.bar(range(len(names)), np.maximum(vals, 1e-4), color=["tab:green"] + ["tab:gray"] * (len(names) - 1))
     ax.set_yscale("log")
     ax.set_xticks(range(len(names)), names, rotation=35, ha="right", fontsize=8)
