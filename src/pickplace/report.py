@@ -93,6 +93,7 @@ def plot_workcell_3d(workcell, path: str | Path, tool_path: NDArray | None = Non
     plt = _plt()
     fig = plt.figure(figsize=(8, 7))
     ax = fig.add_subplot(projection="3d")
+    focus: list[NDArray] = []  # points the view is framed on (not the floor or far fixtures)
     for o in workcell.obstacles:
         if o.type == "box":
             c = box_corners(o.size, o.T_base_obs)
@@ -111,6 +112,7 @@ def plot_workcell_3d(workcell, path: str | Path, tool_path: NDArray | None = Non
         col = np.asarray(obj.color_bgr[::-1]) / 255.0
         for a, b in _EDGES:
             ax.plot(*zip(c[a], c[b], strict=True), color=col, lw=1.2)
+        focus.append(c)
     r = workcell.robot
     for k, q in enumerate(q_show):
         pin.forwardKinematics(r.model, r.data, np.asarray(q, float))
@@ -118,22 +120,30 @@ def plot_workcell_3d(workcell, path: str | Path, tool_path: NDArray | None = Non
         pts = [r.data.oMi[j].translation for j in range(r.model.njoints)]
         pts.append(r.data.oMf[r.tool_frame_id].translation)
         pts = np.array(pts)
+        focus.append(pts)
         ax.plot(*pts.T, "-o", color=plt.cm.viridis(k / max(1, len(q_show) - 1)), lw=2.2, ms=3)
     if tool_path is not None and len(tool_path):
         ax.plot(*np.asarray(tool_path).T, color="crimson", lw=1.6, label="tool path")
+        focus.append(np.asarray(tool_path))
     if T_base_cam is not None:
         o = T_base_cam[:3, 3]
         for k, col in enumerate(("r", "g", "b")):
             ax.plot(*zip(o, o + 0.12 * T_base_cam[:3, k], strict=True), color=col, lw=2)
         ax.text(*o, " camera", fontsize=8)
+        focus.append(o[None])
     ax.set_xlabel("x (m)")
     ax.set_ylabel("y (m)")
     ax.set_zlabel("z (m)")
-    lims = np.array([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()])
+    if focus:
+        P = np.vstack(focus)
+        lims = np.column_stack([P.min(axis=0) - 0.15, P.max(axis=0) + 0.15])
+    else:
+        lims = np.array([ax.get_xlim(), ax.get_ylim(), ax.get_zlim()])
     centre, half = lims.mean(axis=1), (lims[:, 1] - lims[:, 0]).max() / 2
     ax.set_xlim(centre[0] - half, centre[0] + half)
     ax.set_ylim(centre[1] - half, centre[1] + half)
     ax.set_zlim(max(centre[2] - half, -0.1), centre[2] + half)
+    ax.set_box_aspect((1, 1, 1))
     if title:
         ax.set_title(title)
     if tool_path is not None:
