@@ -440,7 +440,7 @@ def _as_pairs(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]) -> li
 
 
 def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]],
-                     board: tuple[int, int] | None, square: float,
+                     board: tuple[int, int] | None, square_m: float,
                      options: StereoCalibOptions | None = None) -> StereoCalibration:
     """Calibrate a stereo rig from chessboard image pairs.
 
@@ -450,7 +450,7 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
         A folder is paired by :func:`find_image_pairs`.
     board : tuple of int or None
         ``(cols, rows)`` inner corners; None finds it (:func:`find_board_pattern`).
-    square : float
+    square_m : float
         Square size (m). The rig's ``T`` and all triangulated sizes are in this unit.
     options : StereoCalibOptions, optional
 
@@ -466,6 +466,7 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
         ``min_pairs`` pairs, a ``board`` smaller than the printed one.
     """
     opt = options or StereoCalibOptions()
+    square = float(square_m)
     if not square > 0:
         raise InputError(f"--square: must be a positive size, got {square}")
     plist = _as_pairs(pairs)
@@ -507,7 +508,7 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
 
 def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
                               dets_right: Sequence[BoardDetection | None], image_size: tuple[int, int],
-                              board: tuple[int, int], square: float,
+                              board: tuple[int, int], square_m: float,
                               options: StereoCalibOptions | None = None, names: Sequence[str] | None = None,
                               paths: Sequence[tuple[str, str]] | None = None) -> StereoCalibration:
     """The calibration of :func:`calibrate_stereo` from corners already detected (or simulated).
@@ -519,7 +520,7 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     image_size : tuple of int
         ``(width, height)``.
     board : tuple of int
-    square : float
+    square_m : float
     options : StereoCalibOptions, optional
     names : sequence of str, optional
         View names (default ``"0", "1", ...``).
@@ -531,6 +532,7 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     StereoCalibration
     """
     opt = options or StereoCalibOptions()
+    square = float(square_m)
     dl = list(dets_left)
     dr = list(dets_right)
     n = len(dl)
