@@ -776,9 +776,9 @@ def write_stereo_calibration(path: str | Path, calib: StereoCalibration, ros_dir
         "warnings": list(calib.warnings), "errors": list(calib.errors),
         "provenance": _fs_safe(provenance(inputs)),
     })
-    out = [write_stereo_yaml(path, calib.rig, extra=extra)]
-    for p, d in ros_files:
-        out.append(atomic_write_yaml(p, d))
+    # the ROS files first: stereo.yaml, the main result, appears only once everything else is written
+    out = [atomic_write_yaml(p, d) for p, d in ros_files]
+    out.insert(0, write_stereo_yaml(path, calib.rig, extra=extra))
     return out
 
 
