@@ -38,11 +38,18 @@ def axis_error_deg(T1: np.ndarray, T2: np.ndarray) -> float:
 
 
 def run(seeds: int, drop: float, distractors: int, noise: float, workcell: str, first_seed: int = 0,
-        options: DetectOptions | None = None, verbose: bool = False) -> dict:
+        options: DetectOptions | None = None, verbose: bool = False, blur: float = 0.0,
+        vignetting: float = 0.0, eye_scale: float = 1.0) -> dict:
     cv2.setNumThreads(1)
     wc = load_workcell(workcell)
     rig = wc.stereo
-    render = RenderOptions(noise_sigma=noise)
+    if eye_scale != 1.0:
+        # move the camera along its viewing ray towards (or away from) the table region's centre
+        c = np.array([np.mean(wc.table.x_range), np.mean(wc.table.y_range), wc.table.z_top])
+        T = wc.T_base_cam.copy()
+        T[:3, 3] = c + eye_scale * (T[:3, 3] - c)
+        wc.T_base_cam = T
+    render = RenderOptions(noise_sigma=noise, blur_sigma=blur, vignetting=vignetting)
     rends = (Renderer(rig.left, render.supersample), Renderer(rig.right, render.supersample))
     det = Detector(rig, wc.T_base_cam, wc, options=options)
     names = [o.name for o in wc.objects]
@@ -89,7 +96,8 @@ def run(seeds: int, drop: float, distractors: int, noise: float, workcell: str, 
         return {"median": float(np.median(a)), "p95": float(np.percentile(a, 95)), "max": float(a.max())}
 
     out = {"seeds": seeds, "first_seed": first_seed, "drop": drop, "distractors": distractors,
-           "noise_sigma": noise, "load_avg": os.getloadavg(),
+           "noise_sigma": noise, "blur_sigma": blur, "vignetting": vignetting, "eye_scale": eye_scale,
+           "load_avg": os.getloadavg(),
            "time_ms": {"wall_median": 1000 * float(np.median(times)),
                        "cpu_median": 1000 * float(np.median(cpu)),
                        "wall_p95": 1000 * float(np.percentile(times, 95))},
@@ -109,12 +117,18 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--drop", type=float, default=0.25, help="probability of leaving an object out")
     ap.add_argument("--distractors", type=int, default=2)
     ap.add_argument("--noise", type=float, default=2.0, help="sensor noise sigma (grey levels)")
+    ap.add_argument("--blur", type=float, default=0.0, help="Gaussian blur sigma (px)")
+    ap.add_argument("--vignetting", type=float, default=0.0, help="relative darkening at the corners")
+    ap.add_argument("--eye-scale", type=float, default=1.0,
+                    help="scale the camera's distance to the table centre (0.75: objects ~0.8 m away)")
     ap.add_argument("--workcell", default="ur5_table")
     ap.add_argument("--out", help="write the numbers as JSON")
     ap.add_argument("-v", "--verbose", action="store_true")
     a = ap.parse_args(argv)
-    res = run(a.seeds, a.drop, a.distractors, a.noise, a.workcell, a.first_seed, verbose=a.verbose)
-    print(f"{a.seeds} scenes, drop {a.drop}, {a.distractors} distractors, noise {a.noise}; "
+    res = run(a.seeds, a.drop, a.distractors, a.noise, a.workcell, a.first_seed, verbose=a.verbose,
+              blur=a.blur, vignetting=a.vignetting, eye_scale=a.eye_scale)
+    print(f"{a.seeds} scenes, drop {a.drop}, {a.distractors} distractors, noise {a.noise}, blur {a.blur}, "
+          f"vignetting {a.vignetting}, eye scale {a.eye_scale}; "
           f"load average {res['load_avg'][0]:.1f}")
     print(f"time per stereo pair: median {res['time_ms']['wall_median']:.1f} ms wall "
           f"({res['time_ms']['cpu_median']:.1f} ms CPU), p95 {res['time_ms']['wall_p95']:.1f} ms")

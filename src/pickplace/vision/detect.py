@@ -120,7 +120,8 @@ class DetectOptions:
     ecc_min_corr : float
         ECC correlation needed to accept the refined homography (else the RANSAC one is kept).
     ecc_max_shift_px : float
-        The ECC result may move the face corners at most this much from the RANSAC homography.
+        The ECC result may move the face (inner points) at most this much from the RANSAC homography
+        (a poor RANSAC fit on a small, blurred face can be 10+ px off; ECC recovers it).
     ecc_oversample : float
         Template pixels per image pixel in the ECC alignment.
     ecc_border_px : float
@@ -183,10 +184,10 @@ class DetectOptions:
     ecc: bool = True
     ecc_left: bool = True
     ecc_min_corr: float = 0.85
-    ecc_max_shift_px: float = 6.0
+    ecc_max_shift_px: float = 20.0
     ecc_oversample: float = 1.5
     ecc_border_px: float = 1.0
-    ecc_iters: int = 15
+    ecc_iters: int = 30
     ecc_eps: float = 1e-3
     ecc_blur: int = 3
     photometric: bool = True
@@ -516,6 +517,10 @@ def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, o
     try:
         crit = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, opt.ecc_iters, opt.ecc_eps)
         corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY, crit, mask, opt.ecc_blur)
+        if corr < opt.ecc_min_corr:
+            # a far start (a poor RANSAC fit) converges slowly: go on with a strict criterion first
+            crit = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 4 * opt.ecc_iters, 1e-6)
+            corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY, crit, mask, opt.ecc_blur)
     except cv2.error:
         return None, -1.0
     Hr = np.linalg.inv(Tsh) @ W.astype(np.float64) @ S
@@ -858,7 +863,8 @@ class Detector:
                 He, corr = _ecc_refine(gray, self._imaps[k], tm, hr.H, opt, None, bgr, spec)
                 if He is None:
                     if best[0] is None:
-                        best = (None, hr.n_inliers, corr, b, f"texture does not correlate (ECC {corr:.2f})")
+                        best = (None, hr.n_inliers, corr, b, f"ECC alignment rejected (correlation "
+                                f"{corr:.2f}, or it moved the face too far)")
                     continue
                 H = He
             best = (H, hr.n_inliers, corr, b, "")
