@@ -5,14 +5,18 @@ Per object of the workcell (``ObjectSpec``):
 1. **Segmentation** (:mod:`pickplace.vision.segment`) of both images with the object's HSV range, on a
    downscaled copy for speed; each blob gives a region of interest (ROI).
 2. **Textured object** (a texture image on the box's top face):
-   ORB features of the ROI (upsampled so the face is about as large as the template's working size,
-   keypoints only inside the blob) matched with FLANN-LSH + ratio test against the template's features
-   (computed once per workcell at several scales, :class:`Detector`), a RANSAC homography texture ->
-   image per image, then refined photometrically (ECC, ``cv2.findTransformECC`` with a homography
-   model) for sub-pixel accuracy. A grid of face points mapped by both homographies is triangulated
-   (:func:`pickplace.calibration.triangulate.triangulate`) and registered rigidly to the face's
-   physical points (:func:`pickplace.geometry.rigid_register`); the pose is then refined by minimising
-   the reprojection error of those points in both images (``scipy.optimize.least_squares``).
+   ORB features of the left ROI (upsampled so the face is about as large as the template's working
+   size, keypoints only inside the blob) matched with FLANN-LSH + ratio test against the template's
+   features (computed once per workcell at several scales, :class:`Detector`), a USAC homography
+   texture -> *ideal* (undistorted) pixels, refined photometrically (ECC, ``cv2.findTransformECC``,
+   homography model, on the undistorted crop, occluders masked out by colour). The right image's
+   homography is predicted from the left face's monocular pose and refined by ECC the same way (ORB runs
+   in the right image only when that fails: ``DetectOptions.stereo_transfer``). A grid of face points
+   mapped by both homographies is triangulated (:func:`pickplace.calibration.triangulate.triangulate`)
+   and registered rigidly to the face's physical points (:func:`pickplace.geometry.rigid_register`);
+   the pose is then refined by aligning the template with both images at once (6 DoF + gain/bias per
+   image, Gauss-Newton; ``photometric=False`` minimises the grid's reprojection error in both images
+   with ``scipy.optimize.least_squares`` instead).
 3. **Untextured object**: the blob centroids triangulated give a first position; the object is then
    fitted to the segmented silhouettes of both images (its projected outline, convex hull of the
    projected top and bottom outlines), with its axis along the table normal. A cylinder's rotation
