@@ -101,3 +101,20 @@ def test_cli_pose_pairs(tmp_path, pairs, ur5_table, capsys):
     assert rep.is_file() and (tmp_path / "r" / "report_residuals.png").is_file()
     assert main(["calibrate", "handeye", "--out", str(tmp_path / "x.yaml")]) == 2
     assert not (tmp_path / "x.yaml").exists()
+
+
+def test_cli_overrides_and_marker_file(tmp_path, pairs, capsys):
+    from pickplace.cli.cmd_calibrate_handeye import read_marker_in_tool
+
+    A, B = pairs
+    write_camodocal(tmp_path / "pairs.yml", A, B)
+    out = tmp_path / "h.yaml"
+    assert main(["calibrate", "handeye", "--pose-pairs", str(tmp_path / "pairs.yml"), "--out", str(out),
+                 "--tool-frame", "no_such_link"]) == 2
+    assert "no_such_link" in capsys.readouterr().err and not out.exists()
+    T = make_T(rotvec_to_R([0.1, 0.2, 0.3]), [0.01, 0.02, 0.03])
+    (tmp_path / "m.yaml").write_text(yaml.safe_dump({"T_tool_board": T.tolist()}))
+    np.testing.assert_allclose(read_marker_in_tool(tmp_path / "m.yaml"), T)
+    (tmp_path / "bad.yaml").write_text(yaml.safe_dump({"T_tool_board": (2 * T).tolist()}))
+    with pytest.raises(InputError, match="not a rigid transform"):
+        read_marker_in_tool(tmp_path / "bad.yaml")
