@@ -170,7 +170,9 @@ def test_detections_file_roundtrip_and_planner_reader(wc, detector, renderers, t
     found = {d.name: d for d in dets if d.found}
     for r in back:
         assert np.allclose(r["T_base_obj"], found[r["name"]].T_base_obj)
-    report = json.loads(rep.read_text())
+    text = rep.read_text()
+    assert "Infinity" not in text and "NaN" not in text  # standard JSON
+    report = json.loads(text)
     assert "green_box" in report["not_found"] and report["note"] == "test"
     from pickplace.planning.task import load_detections
 

@@ -209,7 +209,15 @@ class DetectOptions:
     max_area_ratio: float = 1.35
 
     def to_dict(self) -> dict[str, Any]:
-        return asdict(self)
+        """Plain values (infinite limits as None, so that the JSON stays standard)."""
+        def clean(v: Any) -> Any:
+            if isinstance(v, dict):
+                return {k: clean(x) for k, x in v.items()}
+            if isinstance(v, float) and not np.isfinite(v):
+                return None
+            return v
+
+        return clean(asdict(self))
 
 
 # ------------------------------------------------------------------------------------------ results
