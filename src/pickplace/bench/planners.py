@@ -246,7 +246,7 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
         construct_s = time.perf_counter() - t0
         construct_checks = checker.stats.states - c0
     rows = []
-    milestones = -1
+    milestones = int(planner.milestoneCount()) if opt.construct == "time" else -1
     for j, p in enumerate(pairs):
         if j > 0 or opt.construct == "time":
             planner.clearQuery()
@@ -262,7 +262,6 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
         checks = checker.stats.states - c0
         if j == 0 and opt.construct == "first":
             construct_s, construct_checks = query_s, checks
-        if j == 0:
             milestones = int(planner.milestoneCount())
         solved = bool(pdef.hasExactSolution())
         rows.append(_finish_path(name, run, j, seed, construct_s, query_s, solved, pdef, si, checker,
