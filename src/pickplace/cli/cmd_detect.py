@@ -124,6 +124,8 @@ def _write(args: argparse.Namespace, det, dets, left) -> None:
         inputs["stereo"] = args.stereo
     if args.handeye:
         inputs["handeye"] = args.handeye
+    if det.workcell.path is not None:
+        inputs["workcell"] = str(det.workcell.path)
     png = None
     if args.overlay:
         ok, buf = cv2.imencode(".png", draw_overlay(left, dets, det.rig.left,
