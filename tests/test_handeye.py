@@ -164,3 +164,11 @@ def test_mount_check_flags_a_wrong_cad_mount(ur5_table, data, known):
     # with the mount estimated the CAD error does not leak into T_base_cam
     f = r.alternatives["refined_mount_estimated"]
     assert err(f["T_base_cam"], ur5_table.T_base_cam)[0] < 0.3
+
+
+def test_robust_loss_option(ur5_table, data, known):
+    r = calibrate_handeye(data, ur5_table.stereo, ur5_table,
+                          HandEyeOptions(loss="soft_l1", leave_one_out=False, compare_opencv=False))
+    assert err(r.T_base_cam, known.T_base_cam)[0] < 0.05
+    with pytest.raises(InputError, match="loss"):
+        HandEyeOptions(loss="l2")

@@ -31,6 +31,9 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--marker-in-tool", help="YAML with a 4x4 T_tool_board (overrides the workcell's mount)")
     p.add_argument("--estimate-mount", action="store_true",
                    help="estimate the board mount T_tool_board jointly (the workcell's is only a start)")
+    p.add_argument("--loss", default="linear", choices=["linear", "soft_l1", "huber", "cauchy"],
+                   help="loss of the reprojection refinement (default linear: bad samples are already "
+                   "rejected)")
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
     p.set_defaults(func=run_handeye)
@@ -117,7 +120,7 @@ def run_handeye(args: argparse.Namespace) -> int:
             raise InputError(f"--session {session}: folder not found")
         rig = read_stereo_yaml(args.stereo)
         opts = HandEyeOptions(estimate_mount=args.estimate_mount, seed=args.seed,
-                              leave_one_out=not args.no_loo)
+                              leave_one_out=not args.no_loo, loss=args.loss)
         res = calibrate_handeye(session, rig, wc, opts, T_tool_board=T_tb)
         inputs["stereo"] = Path(args.stereo)
         inputs.update(_session_files(session))
