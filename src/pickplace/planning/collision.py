@@ -378,17 +378,32 @@ class CollisionChecker:
         out = []
         m = self.model
         q0 = np.clip(np.zeros(m.nq), self.robot.lower, self.robot.upper)
+        self._tables = []
+        self._anc_n = {}
+        # pairs moved by one joint: the spheres over that joint's range tell which need a table
+        weak = np.zeros(self.n_pairs, bool)
+        one = [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 1]
+        for j in sorted({int(np.flatnonzero(self.Wp[k] > 0)[0]) for k in one}):
+            Qg = np.repeat(q0[None], 64, axis=0)
+            Qg[:, j] = np.linspace(self.robot.lower[j], self.robot.upper[j], 64)
+            mg = self._pair_margins(Qg, need=0.05).min(axis=0)
+            weak |= mg < 0.05
         for k, (a, b) in enumerate(self.pairs):
             world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
             js = np.flatnonzero(self.Wp[k] > 0)
             # world pairs: only those moved by one joint (a 1-D table is cheap to make per world)
             if not 1 <= len(js) <= (1 if world else 2):
                 continue
+            if len(js) == 1 and not weak[k]:
+                continue
             ga, gb = objs[a], objs[b]
+            if len(js) == 2 and not (self._lasting(ga) and self._lasting(gb)):
+                continue  # 2-D tables only for the robot's own (and its tool's) geometries
             key = None
-            if not world and self._geom_key(ga) is not None and self._geom_key(gb) is not None:
-                key = ("table", self._geom_key(ga), self._geom_key(gb), tuple(js.tolist()),
-                       ga.placement.homogeneous.tobytes(), gb.placement.homogeneous.tobytes())
+            if not world:
+                key = ("table", self._shape_key(ga), self._shape_key(gb), tuple(js.tolist()),
+                       ga.placement.homogeneous.round(12).tobytes(),
+                       gb.placement.homogeneous.round(12).tobytes())
             if key is not None and key in _SPHERE_CACHE:
                 lo, h, tab = _SPHERE_CACHE[key]
             else:
@@ -409,6 +424,23 @@ class CollisionChecker:
                     _SPHERE_CACHE[key] = (lo, h, tab)
             out.append((k, js, lo, h, tab))
         return out
+
+    def _lasting(self, g) -> bool:
+        """Robot link geometries and the workcell's tool geometries (``tool_<i>``) stay for good."""
+        return g.name in self.robot._robot_geom_names or g.name.startswith("tool_")
+
+    def _shape_key(self, g) -> tuple:
+        geo = g.geometry
+        if isinstance(geo, coal.Box):
+            return ("box", *np.round(geo.halfSide, 12).tolist())
+        if isinstance(geo, coal.Cylinder):
+            return ("cyl", round(geo.radius, 12), round(geo.halfLength, 12))
+        if isinstance(geo, coal.Sphere):
+            return ("sph", round(geo.radius, 12))
+        if isinstance(geo, coal.Capsule):
+            return ("cap", round(geo.radius, 12), round(geo.halfLength, 12))
+        return ("mesh", str(self.robot.source.urdf), g.name, int(getattr(geo, "num_vertices", 0)),
+                int(getattr(geo, "num_tris", 0)))
 
     def _add_anchor(self, k: int, q: NDArray, d: float) -> None:
         if d <= 0.0:

@@ -244,6 +244,8 @@ def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, obje
         why = "; ".join(f"{g}: {r}" for g, r in rejected[:3])
         raise InputError(f"grasp: no grasp of '{object_name}' has a collision-free IK solution ({why})")
     checker = CollisionChecker(robot)
+    if roadmap is not None and roadmap.checker is None:
+        roadmap.checker = checker  # one checker: its caches serve both
     popt = PlannerOptions(planner if planner != "prm" or roadmap is None else "rrtconnect",
                           opt.time_s, seed=opt.seed)
     problems = []
