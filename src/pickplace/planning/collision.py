@@ -705,11 +705,13 @@ class CollisionChecker:
         psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         n = int(np.clip(np.ceil(np.max(psweep, initial=0.0) / (2 * coarse_inflation_m)), 1, n_fine))
-        scale = 1 << 20
-        total = n * scale
-        ka = np.arange(n, dtype=np.int64) * scale
-        kb = ka + scale
-        width = scale
+        # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
+        # width-th of them, width a power of two
+        total = n_fine
+        tgrid = np.linspace(0.0, 1.0, n_fine + 1)
+        width = 1 << max(0, int(np.ceil(np.log2(n_fine / n))))
+        ka = np.arange(0, n_fine, width, dtype=np.int64)
+        kb = np.minimum(ka + width, n_fine)
         marg: dict[int, NDArray] = {}       # point -> sphere lower bounds (P,)
         anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
         coll: dict[int, bool] = {}
@@ -721,16 +723,16 @@ class CollisionChecker:
         def place(k: int) -> None:
             if placed[0] != k:
                 pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata,
-                                             q1 + (k / total) * dq)
+                                             q1 + tgrid[k] * dq)
                 placed[0] = k
 
         while True:
-            final = width * maxdq / total <= resolution * (1 + 1e-9) or width == 1
+            final = width == 1
             infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
             pts = np.unique(np.concatenate([ka, kb]))
             new = [int(k) for k in pts if int(k) not in marg]
             if new:
-                Qn = q1 + (np.asarray(new) / total)[:, None] * dq
+                Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
                 mn = self._pair_margins(Qn, None, need=float(np.max(infl, initial=0.0)))
                 for i, k in enumerate(new):
                     marg[k] = mn[i]
@@ -759,7 +761,7 @@ class CollisionChecker:
                         return False
                     ok_pt[k] = True
                     continue
-                tk = k / total
+                tk = float(tgrid[k])
                 for c in cand[np.argsort(m[cand])]:
                     c = int(c)
                     # Lipschitz bound from exact distances already known on this edge
@@ -786,8 +788,10 @@ class CollisionChecker:
                 return True
             ka, kb = ka[bad_iv], kb[bad_iv]
             half = width // 2
-            mid = ka + half
+            mid = np.minimum(ka + half, kb)
             ka, kb = np.concatenate([ka, mid]), np.concatenate([mid, kb])
+            keep = kb > ka
+            ka, kb = ka[keep], kb[keep]
             width = half
 
     def _exact_pairs_collide(self, q: NDArray, pairs: NDArray) -> bool:
