@@ -63,7 +63,7 @@ def planners_boxplots(runs: Sequence[QueryRun], path: str | Path) -> Path:
                               lambda r: r.solved and (r.query >= 1 or not has_later)),
          "query (reused roadmap / scratch)", "ms", True)
     _box(ax[2], planners, col(lambda r: r.states_before, lambda r: r.solved),
-         "configurations before simplify", "states", True)
+         "configurations before simplify", "states", False)
     _box(ax[3], planners, col(lambda r: r.length_rad, lambda r: r.solved), "path length", "rad", False)
     _box(ax[4], planners, col(lambda r: r.collision_checks, lambda r: r.solved and r.collision_checks >= 0),
          "collision checks per query", "checks", True)
