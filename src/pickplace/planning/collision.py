@@ -38,7 +38,8 @@ from pickplace.robot import Robot
 __all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
 
 _SPHERE_CACHE: dict[tuple, tuple] = {}
-_TABLE_STEP = 0.06  # rad, grid step of the self-pair distance tables
+_TABLE_STEP = 0.06     # rad, grid step of the 1-D distance tables
+_TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 _ANCHORS = 64       # exact distances remembered per pair
 
 
@@ -186,10 +187,16 @@ class CollisionChecker:
         Spheres used to cover each moving mesh.
     use_spheres : bool
         False: every state runs the plain exact check (``pin.computeCollisions``), for comparison.
+    tables_2d : bool
+        Also tabulate exact distances of the self pairs moved by two joints (a few seconds per
+        robot and process for mesh pairs; off by default). Pairs moved by one joint always get a
+        cheap 1-D table where the spheres are weak.
     """
 
-    def __init__(self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True) -> None:
+    def __init__(self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True,
+                 tables_2d: bool = False) -> None:
         self.robot = robot
+        self.tables_2d = tables_2d
         self.spheres_per_geometry = spheres_per_geometry
         self.use_spheres = use_spheres
         self.stats = CheckStats()
@@ -387,14 +394,26 @@ class CollisionChecker:
             Qg = np.repeat(q0[None], 64, axis=0)
             Qg[:, j] = np.linspace(self.robot.lower[j], self.robot.upper[j], 64)
             mg = self._pair_margins(Qg, need=0.05).min(axis=0)
-            weak |= mg < 0.05
+            sel = np.zeros(self.n_pairs, bool)
+            sel[[k for k in one if self.Wp[k, j] > 0]] = True
+            weak |= sel & (mg < 0.05)
+        two = [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 2] \
+            if self.tables_2d else []
+        for jj in sorted({tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) for k in two}):
+            g = np.meshgrid(*[np.linspace(self.robot.lower[j], self.robot.upper[j], 16) for j in jj],
+                            indexing="ij")
+            Qg = np.repeat(q0[None], g[0].size, axis=0)
+            for j, gj in zip(jj, g, strict=True):
+                Qg[:, j] = gj.ravel()
+            mg = self._pair_margins(Qg, need=0.05).min(axis=0)
+            sel = np.zeros(self.n_pairs, bool)
+            sel[[k for k in two if tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) == jj]] = True
+            weak |= sel & (mg < 0.02)
         for k, (a, b) in enumerate(self.pairs):
             world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
             js = np.flatnonzero(self.Wp[k] > 0)
             # world pairs: only those moved by one joint (a 1-D table is cheap to make per world)
-            if not 1 <= len(js) <= (1 if world else 2):
-                continue
-            if len(js) == 1 and not weak[k]:
+            if not 1 <= len(js) <= (1 if world else 2) or not weak[k]:
                 continue
             ga, gb = objs[a], objs[b]
             if len(js) == 2 and not (self._lasting(ga) and self._lasting(gb)):
@@ -409,7 +428,8 @@ class CollisionChecker:
             else:
                 lo = self.robot.lower[js]
                 hi = self.robot.upper[js]
-                n = np.maximum(2, np.ceil((hi - lo) / _TABLE_STEP).astype(int) + 1)
+                step = _TABLE_STEP if len(js) == 1 else _TABLE_STEP_2D
+                n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
                 h = (hi - lo) / (n - 1)
                 axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
                 grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
@@ -423,6 +443,7 @@ class CollisionChecker:
                 if key is not None:
                     _SPHERE_CACHE[key] = (lo, h, tab)
             out.append((k, js, lo, h, tab))
+        self._q0 = q0
         return out
 
     def _lasting(self, g) -> bool:
@@ -588,11 +609,16 @@ class CollisionChecker:
                 dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
                 out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
         for k, js, lo, h, tab in self._tables:
-            x = (Q[:, js] - lo) / h
+            rows = np.flatnonzero(out[:, k] <= need)
+            if len(rows) == 0:
+                continue
+            x = (Q[rows][:, js] - lo) / h
             i = np.clip(np.rint(x), 0, np.array(tab.shape) - 1).astype(np.int64)
+            cells = tuple(i.T)
+            vals = tab[cells]
             g = lo + i * h
-            lb = tab[tuple(i.T)] - np.abs(Q[:, js] - g) @ self.Wp[k, js]
-            out[:, k] = np.maximum(out[:, k], lb)
+            lb = vals - np.abs(Q[rows][:, js] - g) @ self.Wp[k, js]
+            out[rows, k] = np.maximum(out[rows, k], lb)
         for k, n in self._anc_n.items():
             qa, da = self._anc_q[k][:n], self._anc_d[k][:n]
             lb = (da[None] - np.abs(Q[:, None, :] - qa[None]) @ self.Wp[k]).max(axis=1)
@@ -734,6 +760,7 @@ class CollisionChecker:
             if new:
                 Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
                 mn = self._pair_margins(Qn, None, need=float(np.max(infl, initial=0.0)))
+                placed[0] = None  # table cells may have moved the geometry placements
                 for i, k in enumerate(new):
                     marg[k] = mn[i]
                 self.stats.edge_states += len(new)

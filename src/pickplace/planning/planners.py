@@ -237,7 +237,7 @@ def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
     simplify_s = 0.0
     if opt.simplify and n_before > 2:
         t1 = time.perf_counter()
-        og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s))
+        og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s), False)
         simplify_s = time.perf_counter() - t1
     W = np.array([from_state(s, robot.nq) for s in path.getStates()])
     W[0], W[-1] = q_start, q_goal
