@@ -88,17 +88,22 @@ def main() -> None:
     st = rm.stats()
     print(f"roadmap: {st['vertices']} milestones, {st['edges']} edges ({st['edges_valid']} free) built in "
           f"{build_s:.2f} s; save {1000 * save_s:.1f} ms, load {1000 * load_s:.1f} ms")
-    qt, ok = [], 0
-    for _ in range(a.queries):
-        q0, q1 = free_q(r, rng), free_q(r, rng)
-        t = time.perf_counter()
-        res = rm.query(q0, q1)
-        qt.append(time.perf_counter() - t)
-        ok += res.valid
-    print(f"roadmap query (connect, A*, lazy re-check, shortcut, dense final check): median "
-          f"{1000 * statistics.median(qt):.1f} ms, "
-          f"p95 {1000 * sorted(qt)[int(0.95 * (len(qt) - 1))]:.1f} ms, "
-          f"{ok}/{a.queries} valid")
+    pairs = [(free_q(r, rng), free_q(r, rng)) for _ in range(a.queries)]
+    for label, o in (("direct edge first + shortcut", RoadmapOptions(seed=a.seed)),
+                     ("graph path only", RoadmapOptions(seed=a.seed, try_direct=False, shortcut=False))):
+        rm.options = o
+        qt, ok, lens = [], 0, []
+        for q0, q1 in pairs:
+            t = time.perf_counter()
+            res = rm.query(q0, q1)
+            qt.append(time.perf_counter() - t)
+            ok += res.valid
+            lens.append(res.length_rad)
+        print(f"roadmap query ({label}; dense final check included): median "
+              f"{1000 * statistics.median(qt):.1f} ms, "
+              f"p95 {1000 * sorted(qt)[int(0.95 * (len(qt) - 1))]:.1f} ms, "
+              f"{ok}/{a.queries} valid, median length {statistics.median(lens):.2f} rad")
+    rm.options = RoadmapOptions(seed=a.seed)
     if wc.table is not None and wc.objects:
         z = wc.table.z_top
         dets = [Detection("red_box", make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])),

@@ -717,6 +717,14 @@ class CollisionChecker:
         self._edge_cache[key] = (res, resolution)
         return res
 
+    def remember_edge(self, q1: NDArray, q2: NDArray, free: bool, resolution: float) -> None:
+        """Record the outcome of an edge checked earlier by this same method in the current world
+        (e.g. a stored roadmap edge).
+        """
+        self._ensure_current()
+        key = np.asarray(q1, float).tobytes() + np.asarray(q2, float).tobytes()
+        self._edge_cache[key] = (bool(free), float(resolution))
+
     def _edge_free(self, q1: NDArray, q2: NDArray, resolution: float, coarse_inflation_m: float) -> bool:
         self.stats.edges += 1
         dq = q2 - q1

@@ -45,6 +45,8 @@ class RoadmapOptions:
     lazy : store edges unchecked (-1) at build time and check them on first use.
     connect_k : milestones tried when connecting a query's start or goal.
     seed : numpy seed of the milestone sampler.
+    try_direct : try the straight start-goal edge before the graph search.
+    shortcut : shortcut the graph path (costs edge checks of long edges).
     """
 
     k_neighbors: int = 10
@@ -54,6 +56,8 @@ class RoadmapOptions:
     seed: int = 0
     final_step_rad: float = FINAL_STEP_RAD
     shortcut_iters: int = 30
+    try_direct: bool = True
+    shortcut: bool = True
 
 
 @dataclass
@@ -192,7 +196,7 @@ class Roadmap:
                 return PlanResult(False, False, empty, "prm-roadmap", 0.0, 0.0, 0.0, 0, 0,
                                   f"{what} in collision or outside the joint limits")
         res = self.options.resolution_rad
-        if chk.edge_free(qs, qg, res):
+        if self.options.try_direct and chk.edge_free(qs, qg, res):
             W = np.vstack([qs, qg])
             return self._finish(W, t0, 0.0, 2, checks0, "direct edge")
         V = self.vertices
@@ -227,12 +231,20 @@ class Roadmap:
         else:
             return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0, 0,
                               chk.stats.states - checks0, "too many blocked edges on the roadmap")
+        # edges known free in this world were checked at this resolution by this same check:
+        # tell the checker, so that the final dense pass does not redo them
+        for e in edges:
+            if self._ev[e] == 1:
+                a, b = self.edges[e]
+                for x, y in ((V[a], V[b]), (V[b], V[a])):
+                    chk.remember_edge(x, y, True, res)
         W = np.vstack([qs, V[verts], qg])
         plan_s = time.perf_counter() - t0
         t1 = time.perf_counter()
         n_before = len(W)
-        W = shortcut_path(chk, W, res, self.options.shortcut_iters,
-                          np.random.default_rng(self.options.seed))
+        if self.options.shortcut:
+            W = shortcut_path(chk, W, res, self.options.shortcut_iters,
+                              np.random.default_rng(self.options.seed))
         return self._finish(W, t0, time.perf_counter() - t1, n_before, checks0, "", plan_s)
 
     def _astar(self, adj, start_links, goal_nbrs: dict[int, float], qg: NDArray):
