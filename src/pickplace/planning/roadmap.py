@@ -203,29 +203,40 @@ class Roadmap:
         tree = cKDTree(V)
         nV = len(V)
         S, G = nV, nV + 1  # virtual vertex ids of start and goal
+        # start and goal links to their nearest milestones are checked lazily, like uncertain edges
         links: dict[int, list[tuple[int, float]]] = {S: [], G: []}
         for q, vid in ((qs, S), (qg, G)):
-            k = min(self.options.connect_k * 3, nV)
-            d, idx = tree.query(q, k=k)
-            for dist, v in zip(np.atleast_1d(d), np.atleast_1d(idx), strict=True):
-                if len(links[vid]) >= self.options.connect_k:
-                    break
-                if self._vertex_ok(int(v)) and chk.edge_free(q, V[v], res):
-                    links[vid].append((int(v), float(dist)))
-        if not links[S] or not links[G]:
-            return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0, 0,
-                              chk.stats.states - checks0,
-                              f"could not connect the {'start' if not links[S] else 'goal'} to the roadmap")
+            d, idx = tree.query(q, k=min(self.options.connect_k, nV))
+            links[vid] = [(int(v), float(dd)) for dd, v in zip(np.atleast_1d(d), np.atleast_1d(idx),
+                                                                 strict=True)]
+        link_ok: dict[tuple[int, int], bool] = {}
+
+        def link_free(vid: int, v: int) -> bool:
+            if (vid, v) not in link_ok:
+                q = qs if vid == S else qg
+                link_ok[(vid, v)] = self._vertex_ok(v) and chk.edge_free(q, V[v], res)
+            return link_ok[(vid, v)]
+
         adj = self._adjacency()
-        goal_nbrs = {v: d for v, d in links[G]}
         for _ in range(max_researches):
-            path = self._astar(adj, links[S], goal_nbrs, qg)
+            if not links[S] or not links[G]:
+                return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0,
+                                  0, chk.stats.states - checks0,
+                                  f"could not connect the {'start' if not links[S] else 'goal'} "
+                                  "to the roadmap")
+            path = self._astar(adj, links[S], {v: d for v, d in links[G]}, qg)
             if path is None:
                 return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0,
                                   0, chk.stats.states - checks0, "no path through the roadmap")
             verts, edges = path
-            bad = [e for e in edges if not self._edge_ok(e)]
-            if not bad:
+            ok = True
+            if not link_free(S, verts[0]):
+                links[S] = [(v, d) for v, d in links[S] if v != verts[0]]
+                ok = False
+            if not link_free(G, verts[-1]):
+                links[G] = [(v, d) for v, d in links[G] if v != verts[-1]]
+                ok = False
+            if ok and all(self._edge_ok(e) for e in edges):
                 break
             adj = self._adjacency()
         else:
