@@ -420,7 +420,9 @@ class CollisionChecker:
                 continue  # 2-D tables only for the robot's own (and its tool's) geometries
             key = None
             if not world:
-                key = ("table", self._shape_key(ga), self._shape_key(gb), tuple(js.tolist()),
+                key = ("table", str(self.robot.source.urdf), tuple(self.robot.joint_names),
+                       self._shape_key(ga), self._shape_key(gb),
+                       tuple(js.tolist()),
                        ga.placement.homogeneous.round(12).tobytes(),
                        gb.placement.homogeneous.round(12).tobytes())
             if key is not None and key in _SPHERE_CACHE:
