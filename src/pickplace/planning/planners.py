@@ -234,6 +234,8 @@ def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
                           checker.stats.states - checks0, f"no solution in {opt.time_s:g} s ({status})")
     path = pdef.getSolutionPath()
     n_before = path.getStateCount()
+    W_raw = np.array([from_state(s, robot.nq) for s in path.getStates()])
+    W_raw[0], W_raw[-1] = q_start, q_goal
     simplify_s = 0.0
     if opt.simplify and n_before > 2:
         t1 = time.perf_counter()
@@ -241,7 +243,20 @@ def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
         simplify_s = time.perf_counter() - t1
     W = np.array([from_state(s, robot.nq) for s in path.getStates()])
     W[0], W[-1] = q_start, q_goal
-    return _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
+    res = _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
+    if res.valid or len(W) == len(W_raw) and np.array_equal(W, W_raw):
+        return res
+    # OMPL's simplifier produced an edge our validator never saw (seen on MBM: an OMPL-internal
+    # check that bypasses the Python validator). The planner's own path consists of validated
+    # edges: shortcut it with our own checks instead
+    from pickplace.planning.postprocess import shortcut_path
+
+    t1 = time.perf_counter()
+    W2 = shortcut_path(checker, W_raw, opt.resolution_rad, 30, np.random.default_rng(opt.seed or 0))
+    raw = _finish(checker, W2, name, plan_s, simplify_s + time.perf_counter() - t1, n_before, checks0,
+                  opt, f"OMPL-simplified path failed the dense check ({res.message}); "
+                  "re-simplified with our own edge checks")
+    return raw if raw.valid else res
 
 
 def _finish(checker: CollisionChecker, W: NDArray, name: str, plan_s: float, simplify_s: float,

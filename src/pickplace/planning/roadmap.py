@@ -30,6 +30,7 @@ from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, provenance
 from pickplace.planning.collision import CollisionChecker
 from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult, path_length
+from pickplace.planning.postprocess import shortcut_path
 
 __all__ = ["RoadmapOptions", "Roadmap", "build_roadmap", "shortcut_path"]
 
@@ -309,36 +310,6 @@ class Roadmap:
         msg = note if ok else f"the path failed the dense final check at segment {bad}"
         return PlanResult(True, ok, W, "prm-roadmap", plan_s, simplify_s, path_length(W), n_before,
                           chk.stats.states - checks0, msg, check_s)
-
-
-def shortcut_path(checker: CollisionChecker, W: NDArray, resolution: float, iters: int,
-                  rng: np.random.Generator) -> NDArray:
-    """Shortcut a path: drop intermediate waypoints whose neighbours connect directly (greedy from
-    the start), then ``iters`` random shortcuts between points on segments.
-    """
-    W = np.asarray(W, float)
-    out = [W[0]]
-    i = 0
-    while i < len(W) - 1:
-        j = len(W) - 1
-        while j > i + 1 and not checker.edge_free(W[i], W[j], resolution):
-            j -= 1
-        out.append(W[j])
-        i = j
-    W = np.array(out)
-    for _ in range(iters):
-        if len(W) < 3:
-            break
-        a, b = sorted(rng.choice(len(W) - 1, 2, replace=False))
-        if b - a < 1:
-            continue
-        ta, tb = rng.random(2)
-        pa = W[a] + ta * (W[a + 1] - W[a])
-        pb = W[b] + tb * (W[b + 1] - W[b])
-        old = path_length(np.vstack([pa, W[a + 1:b + 1], pb]))
-        if np.linalg.norm(pb - pa) < old - 1e-6 and checker.edge_free(pa, pb, resolution):
-            W = np.vstack([W[:a + 1], pa, pb, W[b + 1:]])
-    return W
 
 
 def build_roadmap(workcell, time_s: float | None = None, milestones: int | None = None,
