@@ -41,8 +41,8 @@ class DemoOptions:
 
     workcell: str | None = None
     seed: int = 0
-    stereo_views: int = 16
-    handeye_poses: int = 16
+    stereo_views: int = 20
+    handeye_poses: int = 20
     image_scale: float = 1.0
     roadmap_milestones: int = 300
     object: str | None = None

@@ -17,8 +17,8 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--seed", type=int, default=0, help="random seed (default 0)")
     p.add_argument("--out", default="pickplace-demo", help="output folder (default ./pickplace-demo; "
                    "replaced only when the demo succeeds)")
-    p.add_argument("--views", type=int, default=16, help="stereo calibration pairs (default 16)")
-    p.add_argument("--poses", type=int, default=16, help="hand-eye samples (default 16)")
+    p.add_argument("--views", type=int, default=20, help="stereo calibration pairs (default 20)")
+    p.add_argument("--poses", type=int, default=20, help="hand-eye samples (default 20)")
     p.add_argument("--image-scale", type=float, default=1.0, help="render smaller images, e.g. 0.5")
     p.add_argument("--milestones", type=int, default=300, help="PRM roadmap milestones (default 300)")
     p.add_argument("--object", help="object to pick (default: the first textured object)")
