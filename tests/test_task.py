@@ -48,10 +48,11 @@ def test_plan_segments_valid_in_their_worlds(setup):
     for a, b in zip(plan.segments[:-1], plan.segments[1:], strict=True):
         assert np.allclose(a.waypoints[-1], b.waypoints[0])
     # independent dense check of the robot (other objects as obstacles) on every segment
-    from pickplace.planning.task import _object_obstacle, _world
+    from pickplace.planning.task import _object_obstacle
+    from pickplace.workcell import temporary_obstacles
     dets = load_detections(p)
     others = [_object_obstacle(wc, d) for d in dets if d.name != "red_box"]
-    with _world(r, others):
+    with temporary_obstacles(r, others):
         for s in plan.segments:
             assert check_path(r, s.waypoints, STEP)[0], s.name
         # with the object attached: the transfer, and the lift/descent away from the table contact

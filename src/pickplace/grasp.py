@@ -39,7 +39,7 @@ from numpy.typing import ArrayLike, NDArray
 from pickplace.errors import InputError
 from pickplace.geometry import make_T
 from pickplace.ik import IKOptions, solve_ik, solve_ik_local
-from pickplace.workcell import ObjectSpec, Obstacle, PlaceSpec, obstacle_geometry
+from pickplace.workcell import ObjectSpec, Obstacle, PlaceSpec, temporary_obstacles
 
 __all__ = [
     "Grasp",
@@ -312,17 +312,6 @@ def object_geometry(obj: ObjectSpec):
 
 
 # ---------------------------------------------------------------------------- collision world
-@contextlib.contextmanager
-def _extra_obstacles(robot, obstacles: Sequence[Obstacle]) -> Iterator[None]:
-    added = []
-    try:
-        for o in obstacles:
-            robot.add_geometry(o.name, obstacle_geometry(o), o.T_base_obs)
-            added.append(o.name)
-        yield
-    finally:
-        for n in added:
-            robot.remove_geometry(n)
 
 
 @contextlib.contextmanager
@@ -509,7 +498,7 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
     up = _up(workcell)
     ik = IKOptions(**{**o.ik.to_dict(), "check_collision": True})
     plans, rejected = [], []
-    with _extra_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
+    with temporary_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
         # 1. cheap filters and the pre-grasp IK of every candidate
         staged = []
         for g in cands:
@@ -607,7 +596,7 @@ def select_places_report(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSp
     ik = IKOptions(**{**o.ik.to_dict(), "check_collision": True})
     plans, rejected = [], []
     alts = place_alternatives(obj, T_place_obj, o.n_yaw)
-    with _extra_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
+    with temporary_obstacles(robot, obstacles_extra), _HeldObject(robot, obj) as held:
         # 1. object in hand: cheap filter and the pre-place IK (its collision filter sees the object)
         held.set(grasp.T_obj_tool)
         staged = []

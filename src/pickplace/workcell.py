@@ -13,8 +13,10 @@ MoveIt planning-scene YAML (e.g. MotionBenchMaker scenes) can be imported as obs
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import json
+from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
@@ -44,6 +46,7 @@ __all__ = [
     "load_moveit_scene",
     "load_moveit_request",
     "make_workcell",
+    "temporary_obstacles",
     "obstacle_geometry",
     "DEFAULT_WORKCELL",
 ]
@@ -540,6 +543,20 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
         if pairs:
             raise ctx.err("robot.home", "in collision: " + ", ".join(f"{a}-{b}" for a, b in pairs[:4]))
     return wc
+
+
+@contextlib.contextmanager
+def temporary_obstacles(robot: Robot, obstacles: Sequence[Obstacle]) -> Iterator[None]:
+    """Add ``obstacles`` to the robot's collision world for the duration of a ``with`` block."""
+    added = []
+    try:
+        for o in obstacles:
+            robot.add_geometry(o.name, obstacle_geometry(o), o.T_base_obs)
+            added.append(o.name)
+        yield
+    finally:
+        for n in added:
+            robot.remove_geometry(n)
 
 
 def make_workcell(robot: Robot, obstacles: list[Obstacle] | None = None, name: str = "scene",

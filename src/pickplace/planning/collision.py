@@ -33,7 +33,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 from scipy.cluster.vq import kmeans2
 
-from pickplace.robot import Robot
+from pickplace.robot import Robot, disable_cached_gjk_guess
 
 __all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
 
@@ -209,6 +209,7 @@ class CollisionChecker:
         m, cm = r.model, r.collision_model
         self.model, self.cmodel = m, cm
         self.gdata = cm.createData()
+        disable_cached_gjk_guess(self.gdata)  # else a check depends on the one before (see robot.py)
         self.data = m.createData()
         self._version = self._model_version()
         self._edge_cache: dict[bytes, tuple[bool, float]] = {}  # same world, same edge, resolution <= asked

@@ -19,10 +19,8 @@ Grasp and place poses and the straight lines come from :mod:`pickplace.grasp`.
 
 from __future__ import annotations
 
-import contextlib
-import json
 import time
-from collections.abc import Iterator, Sequence
+from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -40,7 +38,7 @@ from pickplace.planning.planners import (
     plan_joint_path,
 )
 from pickplace.planning.timing import time_parameterize
-from pickplace.workcell import Obstacle, obstacle_geometry
+from pickplace.workcell import Obstacle, temporary_obstacles
 
 __all__ = ["Detection", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
 
@@ -134,39 +132,17 @@ class PickPlacePlan:
 
 
 def load_detections(path: str | Path) -> list[Detection]:
-    """Read ``detections.json``: a list of ``{name, T_base_obj (4x4), ...}`` (or ``{"detections": [...]}``).
+    """Read ``detections.json`` (:func:`pickplace.vision.detect.read_detections`) as planning inputs.
 
     Raises
     ------
     InputError
         Missing file, bad JSON, an entry without a name or a proper 4x4 rigid pose.
     """
-    path = Path(path)
-    if not path.is_file():
-        raise InputError(f"{path}: detections file not found")
-    try:
-        raw = json.loads(path.read_text())
-    except (json.JSONDecodeError, UnicodeDecodeError) as e:
-        raise InputError(f"{path}: not valid JSON: {e}") from None
-    if isinstance(raw, dict):
-        raw = raw.get("detections", raw.get("objects"))
-    if not isinstance(raw, list):
-        raise InputError(f"{path}: expected a list of detections ({{name, T_base_obj}})")
-    out = []
-    for i, d in enumerate(raw):
-        if not isinstance(d, dict) or "name" not in d or "T_base_obj" not in d:
-            raise InputError(f"{path}: detection [{i}] needs 'name' and 'T_base_obj'")
-        try:
-            T = np.asarray(d["T_base_obj"], dtype=float).reshape(4, 4)
-        except (TypeError, ValueError):
-            raise InputError(f"{path}: detection [{i}] '{d['name']}': T_base_obj must be 4x4 "
-                             "numbers") from None
-        R = T[:3, :3]
-        if (not np.all(np.isfinite(T)) or not np.allclose(R @ R.T, np.eye(3), atol=1e-4)
-                or not np.allclose(T[3], [0, 0, 0, 1])):
-            raise InputError(f"{path}: detection [{i}] '{d['name']}': T_base_obj is not a rigid transform")
-        out.append(Detection(str(d["name"]), T, float(d.get("score", 1.0))))
-    return out
+    from pickplace.vision.detect import read_detections
+
+    return [Detection(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0)))
+            for d in read_detections(path)]
 
 
 def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle | None:
@@ -178,17 +154,6 @@ def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obsta
     return Obstacle(name or f"object_{det.name}", typ, tuple(spec.size), det.T_base_obj)
 
 
-@contextlib.contextmanager
-def _world(robot, obstacles: Sequence[Obstacle]) -> Iterator[None]:
-    added = []
-    try:
-        for o in obstacles:
-            robot.add_geometry(o.name, obstacle_geometry(o), o.T_base_obs)
-            added.append(o.name)
-        yield
-    finally:
-        for n in added:
-            robot.remove_geometry(n)
 
 
 def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, object_name: str,
@@ -231,7 +196,7 @@ def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, obje
     robot = workcell.robot
     home = robot.check_q(workcell.home if q_start is None else q_start)
     target_obs = _object_obstacle(workcell, det, f"object_{det.name}_target")
-    with _world(robot, [*others, target_obs]):
+    with temporary_obstacles(robot, [*others, target_obs]):
         if not robot.within_limits(home):
             raise InputError(f"start: outside the joint limits: {'; '.join(robot.limit_violations(home))}")
         if robot.in_collision(home):
@@ -309,9 +274,9 @@ def _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner,
             raise _SegmentFailed(f"{name}: collision between line waypoints {bad} and {bad + 1}")
         segs.append(Segment(name, "line", W, "cartesian", time.perf_counter() - t, path_length(W), attached))
 
-    with _world(robot, [*others, target_obs]):
+    with temporary_obstacles(robot, [*others, target_obs]):
         free("to_pregrasp", home, gp.q_pregrasp, False)
-    with _world(robot, others):
+    with temporary_obstacles(robot, others):
         line("approach", gp.approach_path, False)
         # the lift's first part: the object leaves its support (touching it), checked without it
         lift = np.asarray(gp.lift_path, float)
@@ -330,6 +295,6 @@ def _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner,
         if not ok:
             raise _SegmentFailed(f"descent: the robot collides near the place pose (segment {bad})")
         line("retreat", pp.retreat_path, False)
-    with _world(robot, [*others, placed]):
+    with temporary_obstacles(robot, [*others, placed]):
         free("to_home", pp.q_retreat, home, False)
     return segs

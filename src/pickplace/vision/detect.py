@@ -1171,9 +1171,15 @@ def read_detections(path: str | Path) -> list[dict[str, Any]]:
     for i, d in enumerate(data):
         if not isinstance(d, dict) or "name" not in d or "T_base_obj" not in d:
             raise InputError(f"{path}: entry {i} needs 'name' and 'T_base_obj'")
-        T = np.asarray(d["T_base_obj"], dtype=float)
+        try:
+            T = np.asarray(d["T_base_obj"], dtype=float)
+        except (TypeError, ValueError):
+            T = np.zeros(0)
         if T.shape != (4, 4) or not np.all(np.isfinite(T)):
             raise InputError(f"{path}: entry {i} ('{d['name']}'): T_base_obj must be a 4x4 matrix")
+        R = T[:3, :3]
+        if not np.allclose(R @ R.T, np.eye(3), atol=1e-4) or not np.allclose(T[3], [0, 0, 0, 1]):
+            raise InputError(f"{path}: entry {i} ('{d['name']}'): T_base_obj is not a rigid transform")
         rec = dict(d)
         rec["T_base_obj"] = T
         if rec.get("T_cam_obj") is not None:
