@@ -35,8 +35,10 @@ def wc():
 
 @pytest.fixture(scope="module")
 def detector(wc):
+    n = cv2.getNumThreads()
     cv2.setNumThreads(1)
-    return Detector(wc.stereo, wc.T_base_cam, wc)
+    yield Detector(wc.stereo, wc.T_base_cam, wc)
+    cv2.setNumThreads(n)  # OpenCV's thread count is process-global: leave it as found
 
 
 @pytest.fixture(scope="module")

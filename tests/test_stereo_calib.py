@@ -116,10 +116,16 @@ def test_wrong_board_fails_loudly():
         calibrate_stereo(d, (6, 5), 1.0)
     # without the sub-grid check the sanity checks still refuse the result (7 pairs: a quicker test)
     opt = StereoCalibOptions(larger_checks=0, joint_refine=False, detect=DetectOptions(use_classic=False))
-    c = calibrate_stereo(find_image_pairs(d)[:7], (6, 5), 1.0, opt)
-    assert not c.ok and any("RMS" in e for e in c.errors)
-    with pytest.raises(CheckFailed):
-        c.check()
+    # (which sub-grid SB picks varies with OpenCV's thread count: the view rejection may then leave
+    # too few pairs, another loud failure)
+    try:
+        c = calibrate_stereo(find_image_pairs(d)[:7], (6, 5), 1.0, opt)
+    except InputError as e:
+        assert "board 6x5" in str(e)
+    else:
+        assert not c.ok and any("RMS" in e for e in c.errors)
+        with pytest.raises(CheckFailed):
+            c.check()
 
 
 def test_pairing_layouts_and_bad_input(tmp_path):
