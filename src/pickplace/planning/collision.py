@@ -740,6 +740,7 @@ class CollisionChecker:
             self.stats.edge_states += len(Q)
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
         psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
+        psweep_l = psweep.tolist()
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         n = int(np.clip(np.ceil(np.max(psweep, initial=0.0) / (2 * coarse_inflation_m)), 1, n_fine))
         # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
@@ -766,6 +767,7 @@ class CollisionChecker:
         while True:
             final = width == 1
             infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
+            infl_l = infl.tolist()
             pts = np.unique(np.concatenate([ka, kb]))
             new = [int(k) for k in pts if int(k) not in marg]
             if new:
@@ -800,13 +802,12 @@ class CollisionChecker:
                     ok_pt[k] = True
                     continue
                 tk = float(tgrid[k])
-                for c in cand[np.argsort(m[cand])]:
-                    c = int(c)
-                    # Lipschitz bound from exact distances already known on this edge
-                    lb = -np.inf
-                    for ta, da in anchors.get(c, ()):
-                        lb = max(lb, da - psweep[c] * abs(tk - ta))
-                    if lb > infl[c]:
+                for c in cand[np.argsort(m[cand])].tolist():
+                    # Lipschitz bound from exact distances already known on this edge: the pair is
+                    # cleared when any anchor's bound exceeds the inflation (the same test as the
+                    # max over the anchors, stopped at the first anchor that suffices)
+                    L, thr = psweep_l[c], infl_l[c]
+                    if any(da - L * abs(tk - ta) > thr for ta, da in anchors.get(c, ())):
                         continue
                     place(k)
                     self.stats.exact_pairs += 1
