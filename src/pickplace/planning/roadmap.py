@@ -147,13 +147,24 @@ class Roadmap:
             self._vv = np.where(self.vertex_valid == 1, -1, self.vertex_valid).astype(np.int8)
         self._world = gd
 
-    def _adjacency(self) -> list[list[tuple[int, int]]]:
-        adj: list[list[tuple[int, int]]] = [[] for _ in range(len(self.vertices))]
-        for e, (a, b) in enumerate(self.edges):
-            if self._ev[e] != 0:
-                adj[a].append((int(b), e))
-                adj[b].append((int(a), e))
-        return adj
+    def _graph(self):
+        """KD-tree of the milestones and adjacency lists ``[(neighbour, edge, length)]`` of every
+        stored edge, built once per vertex/edge arrays (A* skips the edges known blocked).
+        """
+        key = (id(self.vertices), id(self.edges), len(self.vertices), len(self.edges))
+        cached = getattr(self, "_graph_cache", None)
+        if cached is not None and cached[0] == key:
+            return cached[1], cached[2]
+        V, E = self.vertices, self.edges
+        adj: list[list[tuple[int, int, float]]] = [[] for _ in range(len(V))]
+        if len(E):
+            lens = np.linalg.norm(V[E[:, 1]] - V[E[:, 0]], axis=1).tolist()
+            for e, (a, b) in enumerate(E.tolist()):
+                adj[a].append((b, e, lens[e]))
+                adj[b].append((a, e, lens[e]))
+        tree = cKDTree(V)
+        self._graph_cache = (key, tree, adj)
+        return tree, adj
 
     def _vertex_ok(self, v: int) -> bool:
         if self._vv[v] == -1:
@@ -201,7 +212,7 @@ class Roadmap:
             W = np.vstack([qs, qg])
             return self._finish(W, t0, 0.0, 2, checks0, "direct edge")
         V = self.vertices
-        tree = cKDTree(V)
+        tree, adj = self._graph()
         nV = len(V)
         S, G = nV, nV + 1  # virtual vertex ids of start and goal
         # start and goal links to their nearest milestones are checked lazily, like uncertain edges
@@ -218,7 +229,6 @@ class Roadmap:
                 link_ok[(vid, v)] = self._vertex_ok(v) and chk.edge_free(q, V[v], res)
             return link_ok[(vid, v)]
 
-        adj = self._adjacency()
         for _ in range(max_researches):
             if not links[S] or not links[G]:
                 return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0,
@@ -239,7 +249,6 @@ class Roadmap:
                 ok = False
             if ok and all(self._edge_ok(e) for e in edges):
                 break
-            adj = self._adjacency()
         else:
             return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0, 0,
                               chk.stats.states - checks0, "too many blocked edges on the roadmap")
@@ -260,17 +269,18 @@ class Roadmap:
         return self._finish(W, t0, time.perf_counter() - t1, n_before, checks0, "", plan_s)
 
     def _astar(self, adj, start_links, goal_nbrs: dict[int, float], qg: NDArray):
-        V = self.vertices
-        h = np.linalg.norm(V - qg, axis=1)
-        g = {}
+        h = np.linalg.norm(self.vertices - qg, axis=1).tolist()
+        ev = self._ev
+        g: dict[int, float] = {}
         prev: dict[int, tuple[int, int]] = {}
         heap = []
+        inf = float("inf")
         for v, d in start_links:
-            if d < g.get(v, np.inf):
+            if d < g.get(v, inf):
                 g[v] = d
                 prev[v] = (-1, -1)
                 heapq.heappush(heap, (d + h[v], d, v))
-        best_goal, best_cost = None, np.inf
+        best_goal, best_cost = None, inf
         done = set()
         while heap:
             f, gv, v = heapq.heappop(heap)
@@ -281,11 +291,11 @@ class Roadmap:
             done.add(v)
             if v in goal_nbrs and gv + goal_nbrs[v] < best_cost:
                 best_cost, best_goal = gv + goal_nbrs[v], v
-            for u, e in adj[v]:
-                if self._ev[e] == 0:
+            for u, e, length in adj[v]:
+                if ev[e] == 0:
                     continue
-                ng = gv + float(np.linalg.norm(V[u] - V[v]))
-                if ng < g.get(u, np.inf):
+                ng = gv + length
+                if ng < g.get(u, inf):
                     g[u] = ng
                     prev[u] = (v, e)
                     heapq.heappush(heap, (ng + h[u], ng, u))
