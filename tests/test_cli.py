@@ -42,3 +42,22 @@ def test_workcell_check_failing_request_exit_1(tmp_path, data_dir):
     rc = main(["workcell", "check", "--robot", str(data_dir / "mbm/robots/ur5/ur5.urdf"),
                "--scene", str(scene), "--request", str(req)])
     assert rc == 1
+
+
+def test_verb_groups_belong_to_their_parser():
+    """Parsers built one after another (as tests do) each get their own verb groups.
+
+    A cache keyed by ``id()`` once handed a freed parser's group to a new one ("conflicting
+    subparser: check" in CI); ids of freed parsers are reused within a few hundred rounds.
+    """
+    import argparse
+
+    from pickplace.cli._common import group
+
+    for i in range(300):
+        sub = argparse.ArgumentParser().add_subparsers()
+        g = group(sub, "calibrate", "calibrate things")
+        assert "calibrate" in sub.choices, f"round {i}: group not added to this parser"
+        assert group(sub, "calibrate", "calibrate things") is g
+        g.add_parser("stereo")
+        del sub, g

@@ -10,20 +10,19 @@ from pickplace.errors import InputError
 
 __all__ = ["group", "add_workcell_arg", "parse_floats", "parse_board"]
 
-_GROUPS: dict[tuple[int, str], argparse._SubParsersAction] = {}
-
-
 def group(sub: argparse._SubParsersAction, name: str, help: str) -> argparse._SubParsersAction:
     """The subparsers of a verb group (``calibrate``, ``simulate`` ...), created on first use.
 
-    Several ``cmd_*`` modules add verbs to the same group through this.
+    Several ``cmd_*`` modules add verbs to the same group through this. The groups are kept on
+    ``sub`` itself: a module-level cache keyed by ``id(sub)`` handed a stale group to a new parser
+    whenever a collected parser's id was reused (seen in CI as "conflicting subparser").
     """
-    key = (id(sub), name)
-    if key not in _GROUPS:
+    groups = sub.__dict__.setdefault("_pickplace_groups", {})
+    if name not in groups:
         p = sub.add_parser(name, help=help, description=help)
         p.set_defaults(_group_parser=p)
-        _GROUPS[key] = p.add_subparsers(dest=f"{name}_command", metavar="<verb>")
-    return _GROUPS[key]
+        groups[name] = p.add_subparsers(dest=f"{name}_command", metavar="<verb>")
+    return groups[name]
 
 
 def add_workcell_arg(p: argparse.ArgumentParser, required: bool = False) -> None:
