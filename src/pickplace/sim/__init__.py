@@ -6,7 +6,7 @@ folders with PNG images and ``ground_truth.yaml``; :class:`Renderer` is the ray-
 behind them (OpenCV's pinhole + distortion model).
 """
 
-from pickplace.sim.render import RenderOptions, Renderer
+from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import SceneSimOptions, simulate_scene
 from pickplace.sim.session import SessionSimOptions, simulate_calibration_session
 from pickplace.sim.stereo import StereoSimOptions, simulate_stereo_calibration

@@ -6,8 +6,8 @@ RANSAC homographies (every OpenCV edge case handled there); ``detect`` turns a s
 """
 
 from pickplace.vision.detect import (
-    DetectOptions,
     Detection,
+    DetectOptions,
     Detector,
     detect_objects,
     read_detections,
