@@ -116,3 +116,54 @@ def test_mbm_smoke(robot_name):
         for o in list(wc.obstacles):
             robot.remove_geometry(o.name)
     assert solved >= 2
+
+
+@pytest.fixture(scope="module")
+def mbm_ur5():
+    """The MotionBenchMaker UR5 (concave Robotiq gripper meshes) in a table_pick scene."""
+    root = shared_data("mbm")
+    robot = Robot(resolve_robot(str(root / "robots" / "ur5" / "ur5.urdf")))
+    sd = root / "problems" / "ur5" / "table_pick_ur5"
+    wc = make_workcell(robot, load_moveit_scene(sd / "scene0002.yaml"))
+    yield wc
+    for o in list(wc.obstacles):
+        robot.remove_geometry(o.name)
+
+
+def test_hull_bound_never_exceeds_mesh_distance(mbm_ur5):
+    import pinocchio as pin
+
+    r = mbm_ur5.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(2)
+    cm, gd = r.collision_model, r.collision_model.createData()
+    tight = 0
+    for _ in range(40):
+        q = r.random_q(rng)
+        lb = ch.distance_lower_bounds(q)
+        pin.updateGeometryPlacements(r.model, r.model.createData(), cm, gd, q)
+        exact = np.array([pin.computeDistance(cm, gd, k).min_distance for k in range(ch.n_pairs)])
+        free = exact > 0
+        assert np.all(lb[free] <= exact[free] + 1e-9)
+        tight += np.count_nonzero(np.abs(lb[free] - exact[free]) < 0.01)
+    assert tight > 0.5 * 40 * ch.n_pairs * 0.5  # the bound is useful, not just safe
+
+
+def test_edge_check_on_meshes_never_misses_a_dense_collision(mbm_ur5):
+    r = mbm_ur5.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(4)
+    blocked, free = 0, 0
+    for _ in range(200):
+        a = free_pairs(r, rng, 1)[0]
+        b = np.clip(a + rng.uniform(-2.0, 2.0, len(a)), r.lower, r.upper)  # edges of up to 2 rad
+        if r.in_collision(b):
+            continue
+        dense_free = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
+        got = ch.edge_free(a, b, STEP)
+        assert dense_free or not got, "edge_free passed an edge with a collision at 0.5 deg"
+        blocked += not dense_free
+        free += got
+        if blocked >= 4 and free >= 4:
+            break
+    assert blocked >= 4 and free >= 4  # both outcomes exercised

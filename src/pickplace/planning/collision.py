@@ -12,6 +12,11 @@
    ``pin.computeCollision`` (the exact mesh test), the deepest sphere overlap first, stopping at the
    first contact.
 
+Where an edge needs a pair's *distance* (a lower bound that clears an interval), it is taken between
+the convex hulls of the two geometries (GJK, a few microseconds) instead of between the meshes (a BVH
+distance query, 0.2-0.5 ms on the MotionBenchMaker arms): a hull contains its mesh, so the hulls'
+distance never exceeds the meshes'. Only where the hulls touch is the mesh distance computed.
+
 Because the spheres contain the geometry, the answer equals the exact check: spheres only ever
 *prove free*, never declare a collision. (The spherized URDFs shipped with MotionBenchMaker are not
 used: nothing shows they contain the meshes, so they could not be used to declare a state free.)
@@ -41,6 +46,7 @@ _SPHERE_CACHE: dict[tuple, tuple] = {}
 _TABLE_STEP = 0.06     # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 _ANCHORS = 64       # exact distances remembered per pair
+_GJK_TOL = 1e-4     # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
 @dataclass
@@ -48,13 +54,14 @@ class CheckStats:
     """Counters of a checker (mutable on purpose: they count)."""
 
     states: int = 0          # states decided (sphere-proven or exact)
-    exact_pairs: int = 0     # exact pair tests run
+    exact_pairs: int = 0     # exact pair tests run (collision or mesh distance)
+    hull_pairs: int = 0      # convex-hull distance queries
     edges: int = 0           # edges validated
     edge_states: int = 0     # states sampled on edges
 
     def to_dict(self) -> dict:
-        return {"states": self.states, "exact_pairs": self.exact_pairs, "edges": self.edges,
-                "edge_states": self.edge_states}
+        return {"states": self.states, "exact_pairs": self.exact_pairs, "hull_pairs": self.hull_pairs,
+                "edges": self.edges, "edge_states": self.edge_states}
 
 
 def bisection_order(n: int) -> NDArray[np.int64]:
@@ -173,6 +180,27 @@ def _box_cells(h: NDArray, n: int) -> tuple[NDArray, NDArray]:
     return c, np.full(k, np.linalg.norm(cell) + 1e-9)
 
 
+def convex_hull(geom):
+    """The convex hull (``coal.Convex``) of a mesh geometry; primitives (already convex) unchanged.
+
+    A mesh qhull cannot hull (flat, or fewer than four points) is returned as it is: its distance is
+    then the exact one.
+    """
+    if not (hasattr(geom, "buildConvexHull") and getattr(geom, "num_tris", 0) > 0):
+        return geom
+    try:
+        geom.buildConvexHull(True, "Qt")
+        hull = geom.convex
+    except Exception:  # qhull refuses degenerate input  # noqa: BLE001
+        return geom
+    return hull if hull is not None and hull.num_points >= 4 else geom
+
+
+def _rotate(R: NDArray, v: NDArray) -> NDArray:
+    """``R @ v`` for stacks (..., 3, 3) and (..., 3), broadcast; three multiply-adds beat einsum."""
+    return R[..., 0] * v[..., 0, None] + R[..., 1] * v[..., 1, None] + R[..., 2] * v[..., 2, None]
+
+
 # ------------------------------------------------------------------------------------ checker
 class CollisionChecker:
     """Exact collision checks of many states, accelerated by a conservative sphere model.
@@ -211,6 +239,7 @@ class CollisionChecker:
         self.gdata = cm.createData()
         disable_cached_gjk_guess(self.gdata)  # else a check depends on the one before (see robot.py)
         self.data = m.createData()
+        self._build_hulls()
         self._version = self._model_version()
         self._edge_cache: dict[bytes, tuple[bool, float]] = {}  # same world, same edge, resolution <= asked
         nj = m.njoints
@@ -376,6 +405,51 @@ class CollisionChecker:
                                        if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
                                       dtype=np.int64)
 
+    def _build_hulls(self) -> None:
+        """A geometry model like the collision model (same objects, same pair order) with every mesh
+        replaced by its convex hull: a cheap lower bound on each pair's distance.
+        """
+        hm = pin.GeometryModel()
+        for g in self.cmodel.geometryObjects:
+            key = self._geom_key(g)
+            hkey = None if key is None else ("hull", *key)
+            if hkey is not None and hkey in _SPHERE_CACHE:
+                hull = _SPHERE_CACHE[hkey]
+            else:
+                hull = convex_hull(g.geometry)
+                if hkey is not None:
+                    _SPHERE_CACHE[hkey] = hull
+            hm.addGeometryObject(pin.GeometryObject(g.name, g.parentJoint, g.parentFrame, g.placement,
+                                                    hull))
+        for cp in self.cmodel.collisionPairs:
+            hm.addCollisionPair(pin.CollisionPair(cp.first, cp.second))
+        self.hmodel, self.hdata = hm, hm.createData()
+        disable_cached_gjk_guess(self.hdata)
+        convex = [g.geometry is h.geometry or not hasattr(g.geometry, "buildConvexHull")
+                  for g, h in zip(self.cmodel.geometryObjects, hm.geometryObjects, strict=True)]
+        # pairs whose hull distance is their exact distance (both shapes primitives or unhullable)
+        self._hull_exact = [convex[cp.first] and convex[cp.second] for cp in self.cmodel.collisionPairs]
+
+    def _place(self, q: NDArray) -> None:
+        """Geometry placements of both models (meshes and hulls) at ``q``."""
+        pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)
+        pin.updateGeometryPlacements(self.model, self.data, self.hmodel, self.hdata)
+
+    def _distance_lb(self, k: int) -> float:
+        """A lower bound on pair ``k``'s distance at the placed state (see :meth:`_place`).
+
+        The hulls' distance when they are apart; else the meshes' distance (<= 0: in contact, or
+        unknown for a pair whose hulls are exact).
+        """
+        self.stats.hull_pairs += 1
+        d = float(pin.computeDistance(self.hmodel, self.hdata, k).min_distance) - _GJK_TOL
+        if d > 0.0:
+            return d
+        if self._hull_exact[k]:
+            return 0.0
+        self.stats.exact_pairs += 1
+        return float(pin.computeDistance(self.cmodel, self.gdata, k).min_distance)
+
     def _distance_tables(self, objs) -> list:
         """Exact-distance tables of the self pairs whose relative pose depends on at most two joints.
 
@@ -440,8 +514,8 @@ class CollisionChecker:
                 q = q0.copy()
                 for i, g in enumerate(grid):
                     q[js] = g
-                    pin.updateGeometryPlacements(m, self.data, self.cmodel, self.gdata, q)
-                    tab[i] = pin.computeDistance(self.cmodel, self.gdata, k).min_distance
+                    self._place(q)
+                    tab[i] = self._distance_lb(k)
                 tab = np.where(tab > 0, tab, -1.0).reshape(tuple(n))  # contact: no bound
                 if key is not None:
                     _SPHERE_CACHE[key] = (lo, h, tab)
@@ -554,17 +628,24 @@ class CollisionChecker:
 
     @staticmethod
     def _centers(R: NDArray, p: NDArray, joint: NDArray, local: NDArray) -> NDArray:
-        Rs = R[:, joint]  # (N, S, 3, 3)
-        return (Rs @ local[None, :, :, None])[..., 0] + p[:, joint]
+        """World positions (N, S, 3) of points ``local`` (S, 3) fixed in joint frames ``joint`` (S,)."""
+        out = np.empty((R.shape[0], len(joint), 3))
+        for j in np.unique(joint):
+            rows = np.flatnonzero(joint == j)
+            out[:, rows] = np.swapaxes(R[:, j] @ local[rows].T, 1, 2) + p[:, j, None]
+        return out
 
     # ------------------------------------------------------------------ sphere pass
-    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None, need: float = 0.0) -> NDArray:
+    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None,
+                      need: float | NDArray = 0.0) -> NDArray:
         """Lower bounds (N, P) on each pair's distance from the spheres (``+inf`` = not tested).
 
         < 0: not proven free. Bounds from the geometries' bounding spheres are refined with their
-        spheres where they are below ``need`` (m).
+        spheres where they are below ``need`` (m; one value, or one per pair): a bound above ``need``
+        is not refined further (tables, anchors) as the caller needs no more.
         """
         N = Q.shape[0]
+        need = np.broadcast_to(np.asarray(need, float), (self.n_pairs,))
         out = np.full((N, self.n_pairs), np.inf)
         S = len(self.s_radius)
         if S == 0:
@@ -585,7 +666,7 @@ class CollisionChecker:
             m1 = self._shape_dist(kind, xg, par[None, None]) - gr[None, :, None]
             m1 = m1[:, sp[:, 1], sp[:, 2]]  # (N, pairs of this kind)
             out[:, sp[:, 0]] = m1
-            near = np.flatnonzero(np.any(m1 < need, axis=0))
+            near = np.flatnonzero(np.any(m1 < need[sp[:, 0]], axis=0))
             if len(near) == 0:
                 continue
             # level 2: the spheres of the geometries that level 1 could not clear
@@ -593,7 +674,7 @@ class CollisionChecker:
             lens = np.array([len(i) for i in ids])
             srows = np.concatenate(ids)
             orows = np.repeat(sp[near, 2], lens)
-            x = np.einsum("kij,nkj->nki", Rk[orows], C[:, srows]) + tk[orows][None]
+            x = _rotate(Rk[orows][None], C[:, srows]) + tk[orows][None]
             m2 = self._shape_dist(kind, x, par[orows][None]) - rad[srows][None]
             starts = np.r_[0, np.cumsum(lens)[:-1]]
             out[:, sp[near, 0]] = np.minimum.reduceat(m2, starts, axis=1)
@@ -602,7 +683,7 @@ class CollisionChecker:
             d = np.sqrt(np.sum((Cg[:, sp[:, 1]] - Cg[:, sp[:, 2]]) ** 2, axis=2))
             m = d - gr[sp[:, 1]] - gr[sp[:, 2]]
             out[:, sp[:, 0]] = m
-            near = np.flatnonzero(np.any(m < need, axis=0))
+            near = np.flatnonzero(np.any(m < need[sp[:, 0]], axis=0))
             if len(near):
                 ra = np.concatenate([self._self_rows[int(sp[j, 0])][0] for j in near])
                 rb = np.concatenate([self._self_rows[int(sp[j, 0])][1] for j in near])
@@ -612,7 +693,7 @@ class CollisionChecker:
                 dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
                 out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
         for k, js, lo, h, tab in self._tables:
-            rows = np.flatnonzero(out[:, k] <= need)
+            rows = np.flatnonzero(out[:, k] <= need[k])
             if len(rows) == 0:
                 continue
             x = (Q[rows][:, js] - lo) / h
@@ -622,7 +703,10 @@ class CollisionChecker:
             g = lo + i * h
             lb = vals - np.abs(Q[rows][:, js] - g) @ self.Wp[k, js]
             out[rows, k] = np.maximum(out[rows, k], lb)
+        low = (out <= need).any(axis=0)
         for k, n in self._anc_n.items():
+            if not low[k]:
+                continue
             qa, da = self._anc_q[k][:n], self._anc_d[k][:n]
             lb = (da[None] - np.abs(Q[:, None, :] - qa[None]) @ self.Wp[k]).max(axis=1)
             out[:, k] = np.maximum(out[:, k], lb)
@@ -668,6 +752,14 @@ class CollisionChecker:
         q = np.asarray(q, float).reshape(1, -1)
         m = self._pair_margins(q)[0] if self.use_spheres else None
         return self._exact_state(q[0], m)
+
+    def distance_lower_bounds(self, q: ArrayLike) -> NDArray[np.float64]:
+        """Per checked pair (P,), the lower bound on its distance at ``q`` that edges are cleared
+        with: the convex hulls' distance, or the meshes' where the hulls touch (<= 0: in contact).
+        """
+        self._ensure_current()
+        self._place(np.asarray(q, float))
+        return np.array([self._distance_lb(k) for k in range(self.n_pairs)])
 
     def in_collision_exact(self, q: NDArray) -> bool:
         """The plain exact check of one state (for a single state it beats the sphere pass)."""
@@ -760,8 +852,7 @@ class CollisionChecker:
 
         def place(k: int) -> None:
             if placed[0] != k:
-                pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata,
-                                             q1 + tgrid[k] * dq)
+                self._place(q1 + tgrid[k] * dq)
                 placed[0] = k
 
         while True:
@@ -772,7 +863,7 @@ class CollisionChecker:
             new = [int(k) for k in pts if int(k) not in marg]
             if new:
                 Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
-                mn = self._pair_margins(Qn, None, need=float(np.max(infl, initial=0.0)))
+                mn = self._pair_margins(Qn, None, need=infl)
                 placed[0] = None  # table cells may have moved the geometry placements
                 for i, k in enumerate(new):
                     marg[k] = mn[i]
@@ -810,10 +901,11 @@ class CollisionChecker:
                     if any(da - L * abs(tk - ta) > thr for ta, da in anchors.get(c, ())):
                         continue
                     place(k)
-                    self.stats.exact_pairs += 1
-                    d = float(pin.computeDistance(self.cmodel, self.gdata, c).min_distance)
-                    if d <= 1e-9 and pin.computeCollision(self.cmodel, self.gdata, c):
-                        return False
+                    d = self._distance_lb(c)
+                    if d <= 1e-9:
+                        self.stats.exact_pairs += 1
+                        if pin.computeCollision(self.cmodel, self.gdata, c):
+                            return False
                     anchors.setdefault(c, []).append((tk, d))
                     self._add_anchor(c, q1 + tk * dq, d)
                     if d <= infl[c]:
