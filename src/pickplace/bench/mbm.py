@@ -23,6 +23,7 @@ from pickplace.bench.parallel import map_tasks, task_seed, worker_state
 from pickplace.bench.records import MBM_COLUMNS, MbmRun, runs_to_csv
 from pickplace.bench.validate import DEFAULT_STEP_RAD, dense_check
 from pickplace.errors import InputError
+from pickplace.planning.planners import DEFAULT_RANGE_RAD
 
 __all__ = ["MbmBenchOptions", "MbmProblem", "MbmBenchResult", "find_problems", "robot_urdf_for",
            "run_mbm_bench"]
@@ -39,6 +40,7 @@ class MbmBenchOptions:
     simplify: bool = True
     simplify_time_s: float = 0.5
     resolution_rad: float = DEFAULT_STEP_RAD
+    range_rad: float | None = DEFAULT_RANGE_RAD
     check_step_rad: float = DEFAULT_STEP_RAD
     save_paths: bool = False
     max_problems: int | None = None
@@ -158,7 +160,7 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
         ou.RNG.setSeed(seed)
         res = plan_joint_path(wc, start, goal, PlannerOptions(
             planner=name, time_s=o.time_s, resolution_rad=o.resolution_rad, simplify=o.simplify,
-            simplify_time_s=o.simplify_time_s, seed=None), checker=checker)
+            simplify_time_s=o.simplify_time_s, seed=None, range_rad=o.range_rad), checker=checker)
         valid, msg = False, res.message
         W = np.asarray(res.waypoints, float)
         if res.solved:

@@ -32,6 +32,7 @@ from pickplace.bench.parallel import map_tasks, task_seed, worker_state
 from pickplace.bench.records import PLANNER_COLUMNS, QueryRun, runs_to_csv
 from pickplace.bench.summary import is_roadmap_planner
 from pickplace.errors import InputError
+from pickplace.planning.planners import DEFAULT_RANGE_RAD
 
 __all__ = [
     "PlannersBenchOptions",
@@ -56,7 +57,8 @@ class PlannersBenchOptions:
     simplify, simplify_time_s : OMPL path simplification after each solve.
     pairs : size of the pool of random query pairs (default: one per query, at most 50; run ``i``
         uses pairs ``i*(K+1) .. i*(K+1)+K`` of the pool, cyclically).
-    range_rad : extension range of the tree planners (None: OMPL's default, 0.2 x the space extent).
+    range_rad : extension range of the tree planners, rad (None: OMPL's default, 0.2 x the space
+        extent).
     """
 
     planners: tuple[str, ...] = ("prm", "prmstar", "rrt", "rrtconnect")
@@ -72,7 +74,7 @@ class PlannersBenchOptions:
     simplify_time_s: float = 0.5
     pairs: int | None = None
     home_query: bool = True
-    range_rad: float | None = None
+    range_rad: float | None = DEFAULT_RANGE_RAD
 
     def __post_init__(self) -> None:
         from pickplace.planning.planners import PLANNERS

@@ -22,6 +22,20 @@ def _progress(args: argparse.Namespace) -> bool | None:
     return False if args.no_progress else None
 
 
+def _add_range(p: argparse.ArgumentParser) -> None:
+    from pickplace.planning.planners import DEFAULT_RANGE_RAD
+
+    p.add_argument("--range", type=float, default=DEFAULT_RANGE_RAD, dest="range_rad",
+                   help=f"extension range of the tree planners, rad (default {DEFAULT_RANGE_RAD:g}; "
+                   "0: OMPL's own, 0.2 x the space extent)")
+
+
+def _range(args: argparse.Namespace) -> float | None:
+    if args.range_rad < 0:
+        raise InputError(f"--range: must be >= 0 (0: OMPL's default), got {args.range_rad:g}")
+    return args.range_rad or None
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     g = group(sub, "bench", "benchmark planners (PRM vs RRT on a workcell; MotionBenchMaker sets)")
     p = g.add_parser("planners", help="PRM vs RRT on a workcell: construction, reused-roadmap queries, "
@@ -41,8 +55,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--construct", choices=("time", "first"), default="time",
                    help="PRM construction: for --time seconds, or until it answers query 0")
     p.add_argument("--no-simplify", action="store_true", help="skip path simplification")
-    p.add_argument("--range", type=float, default=None, dest="range_rad",
-                   help="extension range of the tree planners, rad (default: OMPL's, 0.2 x space extent)")
+    _add_range(p)
     p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
     p.add_argument("--seed", type=int, default=0, help="seed of the queries and of every run")
     p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
@@ -63,6 +76,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--time", type=float, default=2.0, dest="time_s", help="time limit per problem, s")
     m.add_argument("--max-problems", type=int, default=None, help="only the first N problems of each set")
     m.add_argument("--no-simplify", action="store_true", help="skip path simplification")
+    _add_range(m)
     m.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
@@ -82,7 +96,7 @@ def run_planners(args: argparse.Namespace) -> int:
     opt = PlannersBenchOptions(planners=_planner_list(args.planners), runs=args.runs, time_s=args.time_s,
                                queries=args.queries, seed=args.seed, jobs=args.jobs,
                                construct=args.construct, query_time_s=args.query_time,
-                               simplify=not args.no_simplify, range_rad=args.range_rad)
+                               simplify=not args.no_simplify, range_rad=_range(args))
     wpath = resolve_workcell_path(args.workcell)
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
@@ -100,7 +114,7 @@ def run_mbm(args: argparse.Namespace) -> int:
 
     opt = MbmBenchOptions(planners=_planner_list(args.planners), time_s=args.time_s, seed=args.seed,
                           jobs=args.jobs, simplify=not args.no_simplify, save_paths=args.save_paths,
-                          max_problems=args.max_problems)
+                          max_problems=args.max_problems, range_rad=_range(args))
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
     out = write_mbm_output(res, args.out)

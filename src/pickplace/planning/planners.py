@@ -23,6 +23,7 @@ from pickplace.planning.space import from_state, make_space_information, to_stat
 from pickplace.robot import Robot
 
 __all__ = [
+    "DEFAULT_RANGE_RAD",
     "PlannerOptions",
     "PlanResult",
     "PLANNERS",
@@ -36,6 +37,11 @@ __all__ = [
 ]
 
 FINAL_STEP_RAD = float(np.radians(0.5))
+# Extension range of the tree planners. OMPL's own default, 0.2 x the space's extent (3.1 rad for a
+# 6-joint arm with +-pi limits), grows long edges that clutter refuses: on 20 MotionBenchMaker
+# problems per set (RRT-Connect, 2 s) 0.5 rad solved bookshelf_small UR5 18/20 vs 14/20 and Panda
+# 20/20 vs 15/20, table_pick UR5 in 57 vs 172 ms median; 1.0 rad was faster on box but solved less.
+DEFAULT_RANGE_RAD = 0.5
 
 PLANNERS = {
     "prm": og.PRM, "prmstar": og.PRMstar, "rrt": og.RRT, "rrtconnect": og.RRTConnect,
@@ -72,7 +78,8 @@ class PlannerOptions:
     final_step_rad : largest joint step of the final dense re-validation (<= 0.5 deg).
     seed : OMPL RNG seed (see :func:`seed_ompl`).
     use_spheres : False checks every state exactly (the slow, plain path; for comparisons).
-    range_rad : planner's extension range (RRT family), None = OMPL's default.
+    range_rad : planner's extension range (RRT family), rad; None = OMPL's default (0.2 x the
+        space extent). See :data:`DEFAULT_RANGE_RAD`.
     """
 
     planner: str = "rrtconnect"
@@ -83,9 +90,11 @@ class PlannerOptions:
     final_step_rad: float = FINAL_STEP_RAD
     seed: int | None = None
     use_spheres: bool = True
-    range_rad: float | None = None
+    range_rad: float | None = DEFAULT_RANGE_RAD
 
     def __post_init__(self) -> None:
+        if self.range_rad is not None and not self.range_rad > 0:
+            raise InputError(f"--range: must be positive (or omitted), got {self.range_rad}")
         if self.planner.lower() not in PLANNERS:
             raise InputError(f"--planner: unknown planner '{self.planner}' (one of {', '.join(PLANNERS)})")
         if not self.time_s > 0:
