@@ -167,3 +167,34 @@ def test_edge_check_on_meshes_never_misses_a_dense_collision(mbm_ur5):
         if blocked >= 4 and free >= 4:
             break
     assert blocked >= 4 and free >= 4  # both outcomes exercised
+
+
+def test_convex_pieces_bound_where_the_hulls_touch(mbm_ur5):
+    """Concave meshes: where two hulls touch but the meshes are apart, the pieces' bound is used; it
+    must stay below the mesh distance and mostly be positive (else it is useless)."""
+    import pinocchio as pin
+
+    r = mbm_ur5.robot
+    ch = CollisionChecker(r)
+    cm, gd, hd = r.collision_model, r.collision_model.createData(), ch.hmodel.createData()
+    data = r.model.createData()
+    rng = np.random.default_rng(3)
+    cases, positive = 0, 0
+    for _ in range(3000):
+        q = r.random_q(rng)
+        pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+        pin.updateGeometryPlacements(r.model, data, ch.hmodel, hd)
+        touch = [k for k in ch._piece_order
+                 if pin.computeDistance(ch.hmodel, hd, k).min_distance <= 0
+                 and pin.computeDistance(cm, gd, k).min_distance > 0]
+        if not touch:
+            continue
+        lb = ch.distance_lower_bounds(q)
+        for k in touch:
+            exact = pin.computeDistance(cm, gd, k).min_distance
+            assert lb[k] <= exact + 1e-9
+            cases += 1
+            positive += lb[k] > 0
+        if cases >= 30:
+            break
+    assert cases >= 30 and positive >= cases // 2

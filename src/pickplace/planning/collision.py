@@ -15,7 +15,11 @@
 Where an edge needs a pair's *distance* (a lower bound that clears an interval), it is taken between
 the convex hulls of the two geometries (GJK, a few microseconds) instead of between the meshes (a BVH
 distance query, 0.2-0.5 ms on the MotionBenchMaker arms): a hull contains its mesh, so the hulls'
-distance never exceeds the meshes'. Only where the hulls touch is the mesh distance computed.
+distance never exceeds the meshes'. A concave mesh also has convex pieces, the hulls of clusters of
+its triangles: every triangle lies in one piece, so the smallest distance of the pieces is again a
+lower bound, and a much tighter one near a concavity (the MBM UR5's upper arm beside its base: 16
+piece distances, ~50 us, bound 7.8 mm where the meshes are 10.9 mm apart and the hulls touch). Only
+where the pieces touch too is the mesh distance computed.
 
 Because the spheres contain the geometry, the answer equals the exact check: spheres only ever
 *prove free*, never declare a collision. (The spherized URDFs shipped with MotionBenchMaker are not
@@ -46,6 +50,7 @@ _SPHERE_CACHE: dict[tuple, tuple] = {}
 _TABLE_STEP = 0.06     # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 _ANCHORS = 64       # exact distances remembered per pair
+_PIECES = 16        # convex pieces of a concave mesh (hulls of clusters of its triangles)
 _GJK_TOL = 1e-4     # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -196,6 +201,44 @@ def convex_hull(geom):
     return hull if hull is not None and hull.num_points >= 4 else geom
 
 
+def _radius(geom) -> float:
+    geom.computeLocalAABB()
+    return float(geom.aabb_radius)
+
+
+def convex_pieces(geom, n: int = _PIECES, seed: int = 0) -> list:
+    """Hulls of ``n`` clusters of a mesh's triangles (k-means on their centroids); [] when the mesh
+    is convex (its hull keeps nearly all its vertices) or a cluster cannot be hulled (flat).
+
+    Each triangle lies in its cluster's hull, so the pieces together contain the surface.
+    """
+    if not (hasattr(geom, "tri_indices") and getattr(geom, "num_tris", 0) >= 4 * n):
+        return []
+    hull = convex_hull(geom)
+    V = np.asarray(geom.vertices(), dtype=float)
+    if hull is geom or hull.num_points >= 0.9 * len(np.unique(V.round(9), axis=0)):
+        return []
+    idx = np.array([[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))],
+                   dtype=np.int64)
+    _, lab = kmeans2(V[idx].mean(axis=1), n, minit="++", seed=np.random.default_rng(seed))
+    out = []
+    for c in range(n):
+        tri = idx[lab == c]
+        if len(tri) == 0:
+            continue
+        used, local = np.unique(tri, return_inverse=True)
+        bvh = coal.BVHModelOBBRSS()
+        bvh.beginModel(len(tri), len(used))
+        bvh.addVertices(V[used])
+        bvh.addTriangles(local.reshape(-1, 3))
+        bvh.endModel()
+        piece = convex_hull(bvh)
+        if piece is bvh:
+            return []
+        out.append(piece)
+    return out
+
+
 def _rotate(R: NDArray, v: NDArray) -> NDArray:
     """``R @ v`` for stacks (..., 3, 3) and (..., 3), broadcast; three multiply-adds beat einsum."""
     return R[..., 0] * v[..., 0, None] + R[..., 1] * v[..., 1, None] + R[..., 2] * v[..., 2, None]
@@ -333,6 +376,11 @@ class CollisionChecker:
         self.gb_center = np.asarray(gb_c).reshape(-1, 3)
         self.gb_radius = np.asarray(gb_r)
         self.gb_joint = np.array([objs[g].parentJoint for g in moving], dtype=np.int64)
+        # sphere centres then geometry centres, grouped by joint: (joint, rows, local points (3, n))
+        pts_j = np.concatenate([self.s_joint, self.gb_joint])
+        pts = np.vstack([self.s_center, self.gb_center])
+        self._point_groups = [(int(j), np.flatnonzero(pts_j == j), pts[pts_j == j].T.copy())
+                              for j in np.unique(pts_j)]
         statics: dict[str, list] = {"box": [], "cyl": [], "sph": []}
         spairs: dict[str, list] = {"box": [], "cyl": [], "sph": []}  # (pair, geometry row, shape col)
         self_pairs = []
@@ -410,15 +458,17 @@ class CollisionChecker:
         replaced by its convex hull: a cheap lower bound on each pair's distance.
         """
         hm = pin.GeometryModel()
+        self._pieces: list[list] = []
         for g in self.cmodel.geometryObjects:
             key = self._geom_key(g)
             hkey = None if key is None else ("hull", *key)
             if hkey is not None and hkey in _SPHERE_CACHE:
-                hull = _SPHERE_CACHE[hkey]
+                hull, pieces = _SPHERE_CACHE[hkey]
             else:
-                hull = convex_hull(g.geometry)
+                hull, pieces = convex_hull(g.geometry), convex_pieces(g.geometry)
                 if hkey is not None:
-                    _SPHERE_CACHE[hkey] = hull
+                    _SPHERE_CACHE[hkey] = (hull, pieces)
+            self._pieces.append(pieces)
             hm.addGeometryObject(pin.GeometryObject(g.name, g.parentJoint, g.parentFrame, g.placement,
                                                     hull))
         for cp in self.cmodel.collisionPairs:
@@ -429,6 +479,13 @@ class CollisionChecker:
                   for g, h in zip(self.cmodel.geometryObjects, hm.geometryObjects, strict=True)]
         # pairs whose hull distance is their exact distance (both shapes primitives or unhullable)
         self._hull_exact = [convex[cp.first] and convex[cp.second] for cp in self.cmodel.collisionPairs]
+        # pieces of the geometry with the larger hull go against the other's hull first
+        self._piece_order: dict[int, tuple[int, int]] = {}
+        for k, cp in enumerate(self.cmodel.collisionPairs):
+            a, b = cp.first, cp.second
+            ra, rb = (_radius(hm.geometryObjects[i].geometry) if self._pieces[i] else -1.0 for i in (a, b))
+            if max(ra, rb) >= 0:
+                self._piece_order[k] = (a, b) if ra >= rb else (b, a)
 
     def _place(self, q: NDArray) -> None:
         """Geometry placements of both models (meshes and hulls) at ``q``."""
@@ -447,8 +504,34 @@ class CollisionChecker:
             return d
         if self._hull_exact[k]:
             return 0.0
+        if k in self._piece_order:
+            lb = self._pieces_lb(*self._piece_order[k])
+            if lb > 0.0:
+                return lb
         self.stats.exact_pairs += 1
         return float(pin.computeDistance(self.cmodel, self.gdata, k).min_distance)
+
+    def _pieces_lb(self, a: int, b: int) -> float:
+        """Smallest distance of ``a``'s pieces to ``b`` (its hull, then its pieces where a piece
+        touches that hull) at the placed state; 0 when some pieces touch.
+        """
+        tf = [coal.Transform3s(self.gdata.oMg[i].rotation, self.gdata.oMg[i].translation) for i in (a, b)]
+        hull_b, pieces_b = self.hmodel.geometryObjects[b].geometry, self._pieces[b]
+        req = coal.DistanceRequest()
+        lb = np.inf
+        for x in self._pieces[a]:
+            self.stats.hull_pairs += 1
+            d = coal.distance(x, tf[0], hull_b, tf[1], req, coal.DistanceResult()) - _GJK_TOL
+            if d <= 0.0:
+                if not pieces_b:
+                    return 0.0
+                self.stats.hull_pairs += len(pieces_b)
+                d = min(coal.distance(x, tf[0], y, tf[1], req, coal.DistanceResult())
+                        for y in pieces_b) - _GJK_TOL
+                if d <= 0.0:
+                    return 0.0
+            lb = min(lb, d)
+        return float(lb)
 
     def _distance_tables(self, objs) -> list:
         """Exact-distance tables of the self pairs whose relative pose depends on at most two joints.
@@ -593,6 +676,7 @@ class CollisionChecker:
         p = np.empty((N, nj, 3))
         R[:, 0] = np.eye(3)
         p[:, 0] = 0.0
+        cos, sin = np.cos(Q).T[:, :, None], np.sin(Q).T[:, :, None]  # (nq, N, 1)
         for j in range(1, nj):
             pa = self.parents[j]
             Mj = self.M[j]
@@ -601,15 +685,14 @@ class CollisionChecker:
             q = Q[:, self.idx_q[j]]
             ax = self.axes[j]
             if self.kinds[j] == "R":
-                c, s = np.cos(q)[:, None], np.sin(q)[:, None]
+                c, s = cos[self.idx_q[j]], sin[self.idx_q[j]]
                 a_i = self._aligned[j]
                 if a_i >= 0:  # rotation about a frame axis: mix two columns
                     u, v = (a_i + 1) % 3, (a_i + 2) % 3
-                    Rj = np.empty_like(Rp)
+                    Rj = R[:, j]
                     Rj[:, :, a_i] = Rp[:, :, a_i]
                     Rj[:, :, u] = c * Rp[:, :, u] + s * Rp[:, :, v]
-                    Rj[:, :, v] = -s * Rp[:, :, u] + c * Rp[:, :, v]
-                    R[:, j] = Rj
+                    Rj[:, :, v] = c * Rp[:, :, v] - s * Rp[:, :, u]
                 else:
                     K = np.array([[0, -ax[2], ax[1]], [ax[2], 0, -ax[0]], [-ax[1], ax[0], 0]])
                     Rq = (np.eye(3)[None] + s[:, :, None] * K[None]
@@ -623,16 +706,13 @@ class CollisionChecker:
 
     def sphere_centers(self, Q: NDArray) -> NDArray:
         """World centres (N, S, 3) of the moving spheres."""
-        R, p = self.joint_frames(Q)
-        return self._centers(R, p, self.s_joint, self.s_center)
+        return self._centers(*self.joint_frames(Q))[:, :len(self.s_radius)]
 
-    @staticmethod
-    def _centers(R: NDArray, p: NDArray, joint: NDArray, local: NDArray) -> NDArray:
-        """World positions (N, S, 3) of points ``local`` (S, 3) fixed in joint frames ``joint`` (S,)."""
-        out = np.empty((R.shape[0], len(joint), 3))
-        for j in np.unique(joint):
-            rows = np.flatnonzero(joint == j)
-            out[:, rows] = np.swapaxes(R[:, j] @ local[rows].T, 1, 2) + p[:, j, None]
+    def _centers(self, R: NDArray, p: NDArray) -> NDArray:
+        """World positions (N, S + G, 3) of the sphere centres, then of the geometries' centres."""
+        out = np.empty((R.shape[0], len(self.s_radius) + len(self.gb_radius), 3))
+        for j, rows, local in self._point_groups:
+            out[:, rows] = np.swapaxes(R[:, j] @ local, 1, 2) + p[:, j, None]
         return out
 
     # ------------------------------------------------------------------ sphere pass
@@ -651,11 +731,12 @@ class CollisionChecker:
         if S == 0:
             return out
         R, p = self.joint_frames(Q)
-        C = self._centers(R, p, self.s_joint, self.s_center)
+        Call = self._centers(R, p)
+        C = Call[:, :S]
         rad = self.s_radius if inflate is None else self.s_radius + inflate
         gr = self.gb_radius if inflate is None else self.gb_radius + np.maximum.reduceat(
             inflate, self.g_starts)
-        Cg = self._centers(R, p, self.gb_joint, self.gb_center)  # (N, G, 3)
+        Cg = Call[:, S:]  # (N, G, 3)
         G = len(gr)
         for kind, (Rt, t, par, sp, Rk, tk) in self._st.items():
             if len(sp) == 0:
