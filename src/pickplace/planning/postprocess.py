@@ -41,6 +41,9 @@ def shortcut_path(checker: CollisionChecker, W: NDArray, resolution: float, iter
         pa = W[a] + ta * (W[a + 1] - W[a])
         pb = W[b] + tb * (W[b + 1] - W[b])
         old = path_length(np.vstack([pa, W[a + 1:b + 1], pb]))
-        if np.linalg.norm(pb - pa) < old - 1e-6 and checker.edge_free(pa, pb, resolution):
+        # the pieces W[a] -> pa and pb -> W[b+1] are checked too: a part of a checked segment is
+        # sampled at other points than the segment was (a graze between its samples can land on one)
+        if (np.linalg.norm(pb - pa) < old - 1e-6 and checker.edge_free(pa, pb, resolution)
+                and checker.edge_free(W[a], pa, resolution) and checker.edge_free(pb, W[b + 1], resolution)):
             W = np.vstack([W[:a + 1], pa, pb, W[b + 1:]])
     return W
