@@ -7,7 +7,9 @@ Usage:
 
 Every returned path is re-checked independently (``check_path``, 0.5 deg steps) unless ``--no-check``.
 ``--exact`` turns the sphere pre-check off (every state checked with the plain exact check), for the
-before/after comparison.
+before/after comparison. "states validated/s" is the comparable rate: the 0.5 deg samples of the edges
+decided (what a plain state-by-state validator checks) per second of checking; in exact mode, the
+states checked per second.
 """
 
 import argparse
@@ -47,7 +49,7 @@ def main() -> None:
     for setdir in a.problems:
         sd = Path(setdir)
         scenes = sorted(sd.glob("scene*.yaml"))[: a.n]
-        times, solves, solved, valid, checks, cs_time = [], [], 0, 0, 0, 0.0
+        times, solves, solved, valid, checks, covered, cs_time = [], [], 0, 0, 0, 0, 0.0
         for sc in scenes:
             req = sc.with_name(sc.name.replace("scene", "request"))
             wc = make_workcell(robot, load_moveit_scene(sc))
@@ -59,6 +61,7 @@ def main() -> None:
             if res.solved:
                 solves.append(res.plan_s)
             checks += res.collision_checks
+            covered += ch.stats.states if a.exact else ch.stats.covered
             cs_time += t + res.check_s
             solved += res.solved
             ok = res.valid
@@ -76,7 +79,9 @@ def main() -> None:
               f"p95 {1000 * ss[int(0.95 * (len(ss) - 1))]:.1f} ms; "
               f"solve+simplify median {1000 * statistics.median(ts):.1f} ms, "
               f"p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
-              f"{checks / max(cs_time, 1e-9):,.0f} states decided/s", flush=True)
+              f"{checks / max(cs_time, 1e-9):,.0f} states decided/s, "
+              f"{covered / max(cs_time, 1e-9):,.0f} states validated/s (0.5 deg samples of the "
+              "edges decided; exact mode: states checked)", flush=True)
 
 
 if __name__ == "__main__":

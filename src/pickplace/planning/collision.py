@@ -63,10 +63,13 @@ class CheckStats:
     hull_pairs: int = 0      # convex-hull distance queries
     edges: int = 0           # edges validated
     edge_states: int = 0     # states sampled on edges
+    covered: int = 0         # states at the asked resolution on the edges decided (what a plain
+    #                          state-by-state validator would have checked; a colliding edge counts
+    #                          up to its end)
 
     def to_dict(self) -> dict:
         return {"states": self.states, "exact_pairs": self.exact_pairs, "hull_pairs": self.hull_pairs,
-                "edges": self.edges, "edge_states": self.edge_states}
+                "edges": self.edges, "edge_states": self.edge_states, "covered": self.covered}
 
 
 def bisection_order(n: int) -> NDArray[np.int64]:
@@ -915,6 +918,7 @@ class CollisionChecker:
         psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
         psweep_l = psweep.tolist()
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
+        self.stats.covered += n_fine + 1
         n = int(np.clip(np.ceil(np.max(psweep, initial=0.0) / (2 * coarse_inflation_m)), 1, n_fine))
         # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
         # width-th of them, width a power of two
