@@ -48,6 +48,19 @@ def test_checker_equals_exact_check(wc):
     assert np.array_equal(ch.states_in_collision(Q), exact)
 
 
+def test_single_state_check_equals_exact_check(wc, mbm_ur5):
+    """The broad-phase single-state check gives Robot.in_collision's answer (default cell with its
+    tool, and the MBM UR5 in a table_pick scene)."""
+    for w, seed in ((wc, 6), (mbm_ur5, 7)):
+        r = w.robot
+        ch = CollisionChecker(r)
+        rng = np.random.default_rng(seed)
+        Q = [r.random_q(rng) for _ in range(300)]
+        exact = [r.in_collision(q) for q in Q]
+        assert 0.05 < np.mean(exact) < 0.95
+        assert [ch.in_collision_exact(q) for q in Q] == exact
+
+
 def test_edge_check_never_misses_a_dense_collision(wc):
     r = wc.robot
     ch = CollisionChecker(r)
