@@ -49,6 +49,10 @@ __all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_orde
 _SPHERE_CACHE: dict[tuple, tuple] = {}
 _TABLE_STEP = 0.06     # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
+# Spheres only pre-sort pairs (hull distances do the fine work): one per 10 cm of a geometry's extent
+# beat 10 per geometry (MBM, 0.5 rad range, RRT-Connect: table_pick UR5 30 problems median 48 -> 38 ms,
+# bookshelf_small UR5 20 problems 153 -> 121 ms; Panda table_pick 21 -> 20 ms), about as fast as 2 each
+_SPHERE_SIZE = 0.1
 _ANCHORS = 64       # exact distances remembered per pair
 _PIECES = 16        # convex pieces of a concave mesh (hulls of clusters of its triangles)
 _GJK_TOL = 1e-4     # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
@@ -242,6 +246,15 @@ def convex_pieces(geom, n: int = _PIECES, seed: int = 0) -> list:
     return out
 
 
+def _sphere_count(geom, most: int, size: float = _SPHERE_SIZE) -> int:
+    """Spheres for a geometry: one per ``size`` (m) of its largest extent, 2 to ``most``."""
+    if not hasattr(geom, "computeLocalAABB"):
+        return most
+    geom.computeLocalAABB()
+    ext = float(np.max(np.asarray(geom.aabb_local.max_) - np.asarray(geom.aabb_local.min_)))
+    return int(np.clip(np.ceil(ext / size), 2, most))
+
+
 def _rotate(R: NDArray, v: NDArray) -> NDArray:
     """``R @ v`` for stacks (..., 3, 3) and (..., 3), broadcast; three multiply-adds beat einsum."""
     return R[..., 0] * v[..., 0, None] + R[..., 1] * v[..., 1, None] + R[..., 2] * v[..., 2, None]
@@ -258,7 +271,7 @@ class CollisionChecker:
     ----------
     robot : Robot
     spheres_per_geometry : int
-        Spheres used to cover each moving mesh.
+        Most spheres covering one moving geometry (one per 10 cm of its extent, at least 2).
     use_spheres : bool
         False: every state runs the plain exact check (``pin.computeCollisions``), for comparison.
     tables_2d : bool
@@ -336,7 +349,7 @@ class CollisionChecker:
                 continue
             key = (self._geom_key(g), self.spheres_per_geometry)
             if key not in _SPHERE_CACHE or key[0] is None:
-                c, rad = cover_spheres(g.geometry, self.spheres_per_geometry)
+                c, rad = cover_spheres(g.geometry, _sphere_count(g.geometry, self.spheres_per_geometry))
                 if key[0] is not None:
                     _SPHERE_CACHE[key] = (c, rad)
             else:
