@@ -61,6 +61,38 @@ def test_results_do_not_depend_on_jobs():
     assert len({k[3] for k in key}) == 2  # one seed per run
 
 
+def test_rrt_results_do_not_depend_on_jobs():
+    # plain RRT is deterministic for a seed as well when it finishes inside its limit
+    opt = dict(planners=("rrt",), runs=2, queries=1, time_s=30.0, seed=5, simplify=False,
+               home_query=False)
+    one = run_planners_bench("ur5_table", PlannersBenchOptions(jobs=1, **opt), progress=False)
+    two = run_planners_bench("ur5_table", PlannersBenchOptions(jobs=2, **opt), progress=False)
+    key = [(r.run, r.query, r.seed, r.solved, r.states_before, r.collision_checks) for r in one.runs]
+    assert key == [(r.run, r.query, r.seed, r.solved, r.states_before, r.collision_checks)
+                   for r in two.runs]
+    assert len(key) == 4 and all(k[3] for k in key)
+
+
+def test_mbm_results_do_not_depend_on_jobs():
+    # each problem seeds its own planner: which worker solves it, after which other problems, must
+    # not change the outcome (solved, raw path states, checks, the path itself)
+    from pickplace.bench.mbm import MbmBenchOptions, run_mbm_bench
+
+    sd = shared_data("mbm", "problems", "panda", "table_pick_panda")
+    rd = shared_data("mbm", "robots")
+    opt = dict(planners=("rrtconnect",), time_s=30.0, seed=3, simplify=False, max_problems=4,
+               save_paths=True)
+    one = run_mbm_bench([sd], rd, MbmBenchOptions(jobs=1, **opt), progress=False)
+    two = run_mbm_bench([sd], rd, MbmBenchOptions(jobs=2, **opt), progress=False)
+    key = [(r.problem, r.seed, r.solved, r.states_before, r.collision_checks) for r in one.runs]
+    assert key == [(r.problem, r.seed, r.solved, r.states_before, r.collision_checks) for r in two.runs]
+    assert len(key) == 4 and all(k[2] for k in key)
+    assert sum(k[3] > 2 for k in key) >= 2  # planned, not answered by the direct edge
+    assert one.paths.keys() == two.paths.keys()
+    for k in one.paths:
+        assert np.array_equal(np.array(one.paths[k][1]), np.array(two.paths[k][1]))
+
+
 def test_cli_bench_planners_writes_everything(tmp_path, capsys):
     out = tmp_path / "bp"
     rc = main(["bench", "planners", "--planners", "prm,rrtconnect", "--runs", "1", "--queries", "1",
