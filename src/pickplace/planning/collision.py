@@ -255,6 +255,13 @@ def _sphere_count(geom, most: int, size: float = _SPHERE_SIZE) -> int:
     return int(np.clip(np.ceil(ext / size), 2, most))
 
 
+def _starts(lens: NDArray) -> NDArray:
+    """Start index of each run of lengths ``lens`` in their concatenation (for ``reduceat``)."""
+    out = np.zeros(len(lens), dtype=np.int64)
+    np.cumsum(lens[:-1], out=out[1:])
+    return out
+
+
 def _rotate(R: NDArray, v: NDArray) -> NDArray:
     """``R @ v`` for stacks (..., 3, 3) and (..., 3), broadcast; three multiply-adds beat einsum."""
     return R[..., 0] * v[..., 0, None] + R[..., 1] * v[..., 1, None] + R[..., 2] * v[..., 2, None]
@@ -431,6 +438,7 @@ class CollisionChecker:
             tk = np.stack([T[:3, 3] for T, _ in statics[kind]])
             self._st[kind] = (Rt, t, par, sp, Rk, tk)
         self.g_rows = [self.g_spheres[g] for g in moving]
+        self.g_nspheres = np.array([len(r) for r in self.g_rows], dtype=np.int64)
         sp = np.asarray(self_pairs, dtype=np.int64).reshape(-1, 3)
         self._self = sp
         # sphere-level rows of each self pair
@@ -745,7 +753,8 @@ class CollisionChecker:
         is not refined further (tables, anchors) as the caller needs no more.
         """
         N = Q.shape[0]
-        need = np.broadcast_to(np.asarray(need, float), (self.n_pairs,))
+        if np.ndim(need) == 0:
+            need = np.full(self.n_pairs, float(need))
         out = np.full((N, self.n_pairs), np.inf)
         S = len(self.s_radius)
         if S == 0:
@@ -772,12 +781,12 @@ class CollisionChecker:
                 continue
             # level 2: the spheres of the geometries that level 1 could not clear
             ids = [self.g_rows[g] for g in sp[near, 1]]
-            lens = np.array([len(i) for i in ids])
+            lens = self.g_nspheres[sp[near, 1]]
             srows = np.concatenate(ids)
             orows = np.repeat(sp[near, 2], lens)
             x = _rotate(Rk[orows][None], C[:, srows]) + tk[orows][None]
             m2 = self._shape_dist(kind, x, par[orows][None]) - rad[srows][None]
-            starts = np.r_[0, np.cumsum(lens)[:-1]]
+            starts = _starts(lens)
             out[:, sp[near, 0]] = np.minimum.reduceat(m2, starts, axis=1)
         if len(self._self):
             sp = self._self
@@ -788,8 +797,7 @@ class CollisionChecker:
             if len(near):
                 ra = np.concatenate([self._self_rows[int(sp[j, 0])][0] for j in near])
                 rb = np.concatenate([self._self_rows[int(sp[j, 0])][1] for j in near])
-                lens = [len(self._self_rows[int(sp[j, 0])][0]) for j in near]
-                starts = np.r_[0, np.cumsum(lens)[:-1]]
+                starts = _starts(np.array([len(self._self_rows[int(sp[j, 0])][0]) for j in near]))
                 diff = C[:, ra] - C[:, rb]
                 dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
                 out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
