@@ -34,6 +34,8 @@ order (a colliding edge fails early).
 
 from __future__ import annotations
 
+import functools
+import math
 from dataclasses import dataclass
 
 import coal
@@ -94,6 +96,19 @@ def bisection_order(n: int) -> NDArray[np.int64]:
             nxt += [(lo, mid - 1), (mid + 1, hi)]
         queue = nxt
     return np.asarray(out, dtype=np.int64)
+
+
+@functools.lru_cache(maxsize=4096)
+def _bisection_cached(n: int) -> tuple[int, ...]:
+    return tuple(bisection_order(n).tolist())
+
+
+@functools.lru_cache(maxsize=4096)
+def _unit_grid(n: int) -> NDArray[np.float64]:
+    """``np.linspace(0, 1, n + 1)`` (the parameters of :func:`interpolate_edge`), read-only."""
+    t = np.linspace(0.0, 1.0, n + 1)
+    t.flags.writeable = False
+    return t
 
 
 def interpolate_edge(q1: ArrayLike, q2: ArrayLike, max_step: float) -> NDArray[np.float64]:
@@ -948,11 +963,11 @@ class CollisionChecker:
         psweep_l = psweep.tolist()
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         self.stats.covered += n_fine + 1
-        n = int(np.clip(np.ceil(np.max(psweep, initial=0.0) / (2 * coarse_inflation_m)), 1, n_fine))
+        n = min(max(1, math.ceil(max(psweep_l, default=0.0) / (2 * coarse_inflation_m))), n_fine)
         # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
         # width-th of them, width a power of two
         total = n_fine
-        tgrid = np.linspace(0.0, 1.0, n_fine + 1)
+        tgrid = _unit_grid(n_fine)
         width = 1 << max(0, int(np.ceil(np.log2(n_fine / n))))
         ka = np.arange(0, n_fine, width, dtype=np.int64)
         kb = np.minimum(ka + width, n_fine)
@@ -973,7 +988,7 @@ class CollisionChecker:
             final = width == 1
             infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
             infl_l = infl.tolist()
-            pts = np.unique(np.concatenate([ka, kb]))
+            pts = np.array(sorted(set(ka.tolist()) | set(kb.tolist())), dtype=np.int64)
             new = [int(k) for k in pts if int(k) not in marg]
             if new:
                 Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
@@ -983,7 +998,7 @@ class CollisionChecker:
                     marg[k] = mn[i]
                 self.stats.edge_states += len(new)
             ok_pt = {}
-            for i in bisection_order(len(pts)):
+            for i in _bisection_cached(len(pts)):
                 k = int(pts[i])
                 m = marg[k]
                 cand = np.flatnonzero(m <= infl) if not final else np.flatnonzero(m < 0.0)
