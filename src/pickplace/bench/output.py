@@ -71,7 +71,7 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
           "simplification. *checks / query*: state validity decisions per solved query. *solved %*: all "
           "queries; *valid %*: solved paths that passed the dense final check (0.5 deg joint steps, "
           "exact meshes).", "",
-          "## Interpretation", "", *interpret_planners(summaries), "",
+          "## Interpretation", "", *interpret_planners(summaries, result.options.range_rad), "",
           f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.", ""]
     with atomic_output_dir(out) as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs)

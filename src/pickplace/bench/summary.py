@@ -175,7 +175,7 @@ def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
     return md_table(headers, rows)
 
 
-def interpret_planners(summaries: Sequence[PlannerSummary]) -> list[str]:
+def interpret_planners(summaries: Sequence[PlannerSummary], range_rad: float | None = None) -> list[str]:
     """A few sentences comparing roadmap planners with tree planners, from the numbers alone."""
     prm = [s for s in summaries if is_roadmap_planner(s.planner) and s.construct.n]
     tree = [s for s in summaries if not is_roadmap_planner(s.planner) and s.query.n]
@@ -225,8 +225,9 @@ def interpret_planners(summaries: Sequence[PlannerSummary]) -> list[str]:
                      "configurations; RRT ~0.06 s, ~30 configurations. Here: " + "; ".join(ours) + ".")
         few = [t for t in rrt if t.states_before.median < 15]
         if few:
-            lines.append("- The RRT paths have few configurations because OMPL's default range (a fifth of "
-                         "the joint space's extent) lets each extension travel far "
-                         "(set --range to change it); the classic ~30 came from small fixed steps. The "
+            step = (f"an extension range of {fmt_num(range_rad)} rad" if range_rad else
+                    "OMPL's default range (a fifth of the joint space's extent)")
+            lines.append(f"- The RRT paths have few configurations: with {step} each extension travels "
+                         "far (--range sets it); the classic ~30 came from small fixed steps. The "
                          "configuration count measures the step rule, not path quality: compare the lengths.")
     return lines
