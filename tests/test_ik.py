@@ -234,6 +234,15 @@ def test_lab6r_numerical_agrees_with_closed_form(robots):
     assert near >= 0.95 * n  # measured 98.4 % on 1000 (the rest: elbow straight or theta5 ~ 0)
 
 
+def _min_singular_value(r, q) -> float:
+    """Smallest singular value of the tool Jacobian (6 x nq, LOCAL) at q."""
+    import pinocchio as pin
+
+    J = pin.computeFrameJacobian(r.model, r.model.createData(), np.asarray(q, float), r.tool_frame_id,
+                                 pin.LOCAL)
+    return float(np.linalg.svd(J, compute_uv=False).min())
+
+
 def test_lab6r_solve_ik_all_finds_the_closed_form_branches(robots):
     r = robots["lab6r"]
     rng = np.random.default_rng(4)
@@ -243,8 +252,10 @@ def test_lab6r_solve_ik_all_finds_the_closed_form_branches(robots):
         q = r.random_q(rng)
         T = r.fk_tool(q)
         an = ik_lab6r(T)
-        # away from the elbow-straight (q3 = 0) and wrist (q5 = 0) singularities, where branches merge
-        if any(min(abs(b[2]), abs(b[4])) < 0.05 for b in an):
+        # away from singularities, where branches merge and a numerical solver meets a valley of
+        # near-solutions within its tolerance: elbow straight (q3 = 0), wrist (q5 = 0), and any other
+        # (wrist centre over the base axis: seen under load as 16 "distinct" solutions for 4 branches)
+        if any(min(abs(b[2]), abs(b[4])) < 0.05 or _min_singular_value(r, b) < 0.05 for b in an):
             continue
         done += 1
         sols = solve_ik_all(r, T, options=opts, rng=rng, time_s=0.4)
