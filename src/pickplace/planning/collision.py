@@ -228,15 +228,16 @@ def _radius(geom) -> float:
     return float(geom.aabb_radius)
 
 
-def convex_pieces(geom, n: int = _PIECES, seed: int = 0) -> list:
+def convex_pieces(geom, n: int = _PIECES, seed: int = 0, hull=None) -> list:
     """Hulls of ``n`` clusters of a mesh's triangles (k-means on their centroids); [] when the mesh
     is convex (its hull keeps nearly all its vertices) or a cluster cannot be hulled (flat).
 
-    Each triangle lies in its cluster's hull, so the pieces together contain the surface.
+    Each triangle lies in its cluster's hull, so the pieces together contain the surface. ``hull``:
+    the mesh's :func:`convex_hull` when already made.
     """
     if not (hasattr(geom, "tri_indices") and getattr(geom, "num_tris", 0) >= 4 * n):
         return []
-    hull = convex_hull(geom)
+    hull = convex_hull(geom) if hull is None else hull
     V = np.asarray(geom.vertices(), dtype=float)
     if hull is geom or hull.num_points >= 0.9 * len(np.unique(V.round(9), axis=0)):
         return []
@@ -508,7 +509,8 @@ class CollisionChecker:
             if hkey is not None and hkey in _SPHERE_CACHE:
                 hull, pieces = _SPHERE_CACHE[hkey]
             else:
-                hull, pieces = convex_hull(g.geometry), convex_pieces(g.geometry)
+                hull = convex_hull(g.geometry)
+                pieces = convex_pieces(g.geometry, hull=hull)
                 if hkey is not None:
                     _SPHERE_CACHE[hkey] = (hull, pieces)
             self._pieces.append(pieces)
