@@ -55,7 +55,6 @@ _TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres 
 # beat 10 per geometry (MBM, 0.5 rad range, RRT-Connect: table_pick UR5 30 problems median 48 -> 38 ms,
 # bookshelf_small UR5 20 problems 153 -> 121 ms; Panda table_pick 21 -> 20 ms), about as fast as 2 each
 _SPHERE_SIZE = 0.1
-_ANCHORS = 64       # exact distances remembered per pair
 _PIECES = 16        # convex pieces of a concave mesh (hulls of clusters of its triangles)
 _GJK_TOL = 1e-4     # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
@@ -488,11 +487,6 @@ class CollisionChecker:
                 common = ma & mb
                 self.Wp[k] = (Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common))
         self._tables = self._distance_tables(objs) if self.use_spheres else []
-        # exact distances met so far, per pair: d(q) >= d_a - Wp[k] @ |q - q_a| anywhere (same world)
-        self._anc_q: dict[int, NDArray] = {}
-        self._anc_d: dict[int, NDArray] = {}
-        self._anc_n: dict[int, int] = {}
-        self._anc_w: dict[int, int] = {}
         self._always_exact = np.array([k for k, (a, b) in enumerate(self.pairs)
                                        if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
                                       dtype=np.int64)
@@ -589,7 +583,6 @@ class CollisionChecker:
         m = self.model
         q0 = np.clip(np.zeros(m.nq), self.robot.lower, self.robot.upper)
         self._tables = []
-        self._anc_n = {}
         # pairs moved by one joint: the spheres over that joint's range tell which need a table
         weak = np.zeros(self.n_pairs, bool)
         one = [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 1]
@@ -667,19 +660,6 @@ class CollisionChecker:
             return ("cap", round(geo.radius, 12), round(geo.halfLength, 12))
         return ("mesh", str(self.robot.source.urdf), g.name, int(getattr(geo, "num_vertices", 0)),
                 int(getattr(geo, "num_tris", 0)))
-
-    def _add_anchor(self, k: int, q: NDArray, d: float) -> None:
-        if d <= 0.0:
-            return
-        w = self._anc_w.get(k, 0)
-        if w == 0:
-            self._anc_q[k] = np.empty((_ANCHORS, len(q)))
-            self._anc_d[k] = np.empty(_ANCHORS)
-        i = w % _ANCHORS  # ring buffer: the newest replace the oldest
-        self._anc_q[k][i] = q
-        self._anc_d[k][i] = d
-        self._anc_w[k] = w + 1
-        self._anc_n[k] = min(w + 1, _ANCHORS)
 
     def _model_version(self):
         # Robot.rebuild_collision_pairs makes a new GeometryData on every change of the world
@@ -767,7 +747,7 @@ class CollisionChecker:
 
         < 0: not proven free. Bounds from the geometries' bounding spheres are refined with their
         spheres where they are below ``need`` (m; one value, or one per pair): a bound above ``need``
-        is not refined further (tables, anchors) as the caller needs no more.
+        is not refined further (tables) as the caller needs no more.
         """
         N = Q.shape[0]
         if np.ndim(need) == 0:
@@ -829,13 +809,6 @@ class CollisionChecker:
             g = lo + i * h
             lb = vals - np.abs(Q[rows][:, js] - g) @ self.Wp[k, js]
             out[rows, k] = np.maximum(out[rows, k], lb)
-        low = (out <= need).any(axis=0)
-        for k, n in self._anc_n.items():
-            if not low[k]:
-                continue
-            qa, da = self._anc_q[k][:n], self._anc_d[k][:n]
-            lb = (da[None] - np.abs(Q[:, None, :] - qa[None]) @ self.Wp[k]).max(axis=1)
-            out[:, k] = np.maximum(out[:, k], lb)
         return out
 
     @staticmethod
@@ -1038,7 +1011,6 @@ class CollisionChecker:
                         if pin.computeCollision(self.cmodel, self.gdata, c):
                             return False
                     anchors.setdefault(c, []).append((tk, d))
-                    self._add_anchor(c, q1 + tk * dq, d)
                     if d <= infl[c]:
                         good = False
                         break
