@@ -28,9 +28,11 @@ def main() -> None:
         t = time.perf_counter()
         free = sum(not r.in_collision(q) for q in qs)
         rates.append(a.n / (time.perf_counter() - t))
-    print(f"{wc.name}: {len(r.collision_model.collisionPairs)} pairs, {free / a.n:.1%} of random "
-          f"configurations free; median {statistics.median(rates):,.0f} checks/s "
-          f"({1e6 / statistics.median(rates):.1f} us/check) over {a.repeats} x {a.n}")
+    print(
+        f"{wc.name}: {len(r.collision_model.collisionPairs)} pairs, {free / a.n:.1%} of random "
+        f"configurations free; median {statistics.median(rates):,.0f} checks/s "
+        f"({1e6 / statistics.median(rates):.1f} us/check) over {a.repeats} x {a.n}"
+    )
 
 
 if __name__ == "__main__":

@@ -46,8 +46,11 @@ def rendered_observations(wc, qs, seed, noise_sigma, scale=1.0):
     from pickplace.sim.session import SessionSimOptions, simulate_calibration_session
 
     out = Path(tempfile.mkdtemp(prefix="bench_he_")) / "s"
-    opt = SessionSimOptions(joints=np.asarray(qs), image_scale=scale,
-                            render=RenderOptions(noise_sigma=noise_sigma, blur_sigma=0.6))
+    opt = SessionSimOptions(
+        joints=np.asarray(qs),
+        image_scale=scale,
+        render=RenderOptions(noise_sigma=noise_sigma, blur_sigma=0.6),
+    )
     d = simulate_calibration_session(wc, len(qs), seed, out, options=opt)
     gt = read_yaml(d / "ground_truth.yaml")
 
@@ -87,8 +90,9 @@ def main() -> None:
 
         t0 = time.perf_counter()
         plan = plan_calibration_poses(wc, 20, seed=0)
-        print(f"plan-poses 20: {time.perf_counter() - t0:.1f} s, "
-              f"spread {plan.info['rotation_spread_deg']} deg")
+        print(
+            f"plan-poses 20: {time.perf_counter() - t0:.1f} s, spread {plan.info['rotation_spread_deg']} deg"
+        )
     for seed in range(a.seeds):
         rng = np.random.default_rng(seed)
         qs = plan.q if a.poses == "planned" else presenting_configs(wc, 20, rng)
@@ -98,9 +102,11 @@ def main() -> None:
         else:
             t0 = time.perf_counter()
             obs, rig, noise = rendered_observations(wc, qs, seed, a.render_noise, a.scale)
-            print(f"seed {seed}: rendered + detected in {time.perf_counter() - t0:.0f} s, corner noise "
-                  f"{noise:.3f} px, {sum(o.uv_left is None or o.uv_right is None for o in obs)} not found",
-                  flush=True)
+            print(
+                f"seed {seed}: rendered + detected in {time.perf_counter() - t0:.0f} s, corner noise "
+                f"{noise:.3f} px, {sum(o.uv_left is None or o.uv_right is None for o in obs)} not found",
+                flush=True,
+            )
         bad = {2: 9, 5: 13, 11: 17}
         obs_bad = [dataclasses.replace(o, q=obs[bad[o.index]].q) if o.index in bad else o for o in obs]
         cad = M_true @ make_T(rotvec_to_R(np.radians(0.2) * np.array([0.6, 0.8, 0.0])), [0.0006, -0.0008, 0])
@@ -116,8 +122,9 @@ def main() -> None:
         }
         for name, (o, opt, T0) in runs.items():
             t0 = time.perf_counter()
-            r = calibrate_handeye(o, rig, wc, dataclasses.replace(opt, leave_one_out=(name == "known")),
-                                  T_tool_board=T0)
+            r = calibrate_handeye(
+                o, rig, wc, dataclasses.replace(opt, leave_one_out=(name == "known")), T_tool_board=T0
+            )
             dt = time.perf_counter() - t0
             if name == "known":
                 times.append(dt)
@@ -125,26 +132,58 @@ def main() -> None:
             m = err(r.T_tool_board, M_true)
             svd = err(r.alternatives["svd_corners"]["T_base_cam"], T_true)
             cen = err(r.alternatives["svd_centroids"]["T_base_cam"], T_true)
-            cv = min((err(v["T_base_cam"], T_true) for k, v in r.alternatives.items()
-                      if k.startswith("opencv")), key=lambda x: x[0])
+            cv = min(
+                (err(v["T_base_cam"], T_true) for k, v in r.alternatives.items() if k.startswith("opencv")),
+                key=lambda x: x[0],
+            )
             rej = sorted(i for i, why in r.rejected if "not found" not in why)
-            rows.setdefault(name, []).append((*e, *m, *svd, *cen, *cv, r.uncertainty.get("t_mm_norm", np.nan),
-                                              r.uncertainty.get("rot_deg_norm", np.nan), rej == sorted(bad)
-                                              if name == "mispaired" else not rej))
+            rows.setdefault(name, []).append(
+                (
+                    *e,
+                    *m,
+                    *svd,
+                    *cen,
+                    *cv,
+                    r.uncertainty.get("t_mm_norm", np.nan),
+                    r.uncertainty.get("rot_deg_norm", np.nan),
+                    rej == sorted(bad) if name == "mispaired" else not rej,
+                )
+            )
     print(f"data={a.data} poses={a.poses} seeds={a.seeds} noise={a.noise}px; errors mm / deg, median (max)")
-    hdr = ("scenario", "T_base_cam", "mount", "plain SVD", "centroid SVD", "best OpenCV", "pred 1-sigma",
-           "rejections ok")
+    hdr = (
+        "scenario",
+        "T_base_cam",
+        "mount",
+        "plain SVD",
+        "centroid SVD",
+        "best OpenCV",
+        "pred 1-sigma",
+        "rejections ok",
+    )
     print(" | ".join(hdr))
     for name, v in rows.items():
         v = np.array(v, dtype=float)
 
         def c(i, j, v=v):
-            return (f"{np.median(v[:, i]):.3f} ({v[:, i].max():.3f}) / "
-                    f"{np.median(v[:, j]):.4f} ({v[:, j].max():.4f})")
+            return (
+                f"{np.median(v[:, i]):.3f} ({v[:, i].max():.3f}) / "
+                f"{np.median(v[:, j]):.4f} ({v[:, j].max():.4f})"
+            )
 
-        print(" | ".join([name, c(0, 1), c(2, 3), c(4, 5), c(6, 7), c(8, 9),
-                          f"{np.median(v[:, 10]):.3f} / {np.median(v[:, 11]):.4f}",
-                          f"{int(v[:, 12].sum())}/{len(v)}"]))
+        print(
+            " | ".join(
+                [
+                    name,
+                    c(0, 1),
+                    c(2, 3),
+                    c(4, 5),
+                    c(6, 7),
+                    c(8, 9),
+                    f"{np.median(v[:, 10]):.3f} / {np.median(v[:, 11]):.4f}",
+                    f"{int(v[:, 12].sum())}/{len(v)}",
+                ]
+            )
+        )
     print(f"calibrate_handeye (known mount, with LOO and OpenCV comparison): median {np.median(times):.2f} s")
 
 

@@ -75,12 +75,21 @@ def bench_robot(name: str, n: int, seed: int, opts: IKOptions) -> dict:
         else:
             reasons["out_of_tolerance"] = reasons.get("out_of_tolerance", 0) + 1
     t_ms = np.array(times) * 1e3
-    return {"robot": name, "n": n, "solved": ok / n, "median_ms": float(np.median(t_ms)),
-            "p95_ms": float(np.percentile(t_ms, 95)), "max_ms": float(t_ms.max()),
-            "median_cpu_ms": float(np.median(cpu) * 1e3), "p95_cpu_ms": float(np.percentile(cpu, 95) * 1e3),
-            "median_iters": float(np.median(iters)), "mean_restarts": float(np.mean(restarts)),
-            "max_pos_err_mm": float(np.max(perr) * 1e3) if perr else None,
-            "max_rot_err_deg": float(np.max(rerr)) if rerr else None, "failures": reasons}
+    return {
+        "robot": name,
+        "n": n,
+        "solved": ok / n,
+        "median_ms": float(np.median(t_ms)),
+        "p95_ms": float(np.percentile(t_ms, 95)),
+        "max_ms": float(t_ms.max()),
+        "median_cpu_ms": float(np.median(cpu) * 1e3),
+        "p95_cpu_ms": float(np.percentile(cpu, 95) * 1e3),
+        "median_iters": float(np.median(iters)),
+        "mean_restarts": float(np.mean(restarts)),
+        "max_pos_err_mm": float(np.max(perr) * 1e3) if perr else None,
+        "max_rot_err_deg": float(np.max(rerr)) if rerr else None,
+        "failures": reasons,
+    }
 
 
 def bench_lab6r_agreement(n: int, seed: int, opts: IKOptions, agree_rad: float) -> dict:
@@ -118,13 +127,20 @@ def bench_lab6r_agreement(n: int, seed: int, opts: IKOptions, agree_rad: float) 
         own = ik_lab6r(r.fk_tool(res.q))
         if any(float(np.abs(res.q - b).max()) < 1e-7 for b in own):
             is_branch += 1
-    return {"n": n, "closed_form_max_fk_err": worst_fk, "generator_among_branches": gen_found / n,
-            "numerical_solved": solved / n, "numerical_within_agree_rad_of_a_target_branch": agree / n,
-            "numerical_is_a_branch_of_its_own_pose": is_branch / n,
-            "worst_joint_dist_rad": worst_dist, "agree_rad": agree_rad,
-            "branches_per_pose": {int(k): int(v) for k, v in zip(*np.unique(nbranches, return_counts=True),
-                                                                 strict=True)},
-            "closed_form_median_ms": float(np.median(t_an) * 1e3)}
+    return {
+        "n": n,
+        "closed_form_max_fk_err": worst_fk,
+        "generator_among_branches": gen_found / n,
+        "numerical_solved": solved / n,
+        "numerical_within_agree_rad_of_a_target_branch": agree / n,
+        "numerical_is_a_branch_of_its_own_pose": is_branch / n,
+        "worst_joint_dist_rad": worst_dist,
+        "agree_rad": agree_rad,
+        "branches_per_pose": {
+            int(k): int(v) for k, v in zip(*np.unique(nbranches, return_counts=True), strict=True)
+        },
+        "closed_form_median_ms": float(np.median(t_an) * 1e3),
+    }
 
 
 def bench_grasps(workcell: str, n: int, seed: int) -> list[dict]:
@@ -155,13 +171,19 @@ def bench_grasps(workcell: str, n: int, seed: int) -> list[dict]:
             tp.append(time.perf_counter() - t0)
             cp.append(time.thread_time() - c0)
             n_place_ok += bool(pp)
-        rows.append({"object": obj.name, "poses": n, "with_grasp": n_ok,
-                     "median_plans": float(np.median(n_plans)),
-                     "select_grasps_median_ms": float(np.median(tg) * 1e3),
-                     "select_grasps_median_cpu_ms": float(np.median(cg) * 1e3),
-                     "select_places_median_ms": float(np.median(tp) * 1e3) if tp else None,
-                     "select_places_median_cpu_ms": float(np.median(cp) * 1e3) if cp else None,
-                     "place_found": n_place_ok})
+        rows.append(
+            {
+                "object": obj.name,
+                "poses": n,
+                "with_grasp": n_ok,
+                "median_plans": float(np.median(n_plans)),
+                "select_grasps_median_ms": float(np.median(tg) * 1e3),
+                "select_grasps_median_cpu_ms": float(np.median(cg) * 1e3),
+                "select_places_median_ms": float(np.median(tp) * 1e3) if tp else None,
+                "select_places_median_cpu_ms": float(np.median(cp) * 1e3) if cp else None,
+                "place_found": n_place_ok,
+            }
+        )
     return rows
 
 
@@ -171,27 +193,38 @@ def main() -> None:
     ap.add_argument("--robots", nargs="+", default=["ur5", "panda", "lab6r"])
     ap.add_argument("--seed", type=int, default=0)
     ap.add_argument("--agree-rad", type=float, default=1e-3)
-    ap.add_argument("--grasps", type=int, default=0,
-                    help="also time grasp/place selection on this many random object poses per object")
+    ap.add_argument(
+        "--grasps",
+        type=int,
+        default=0,
+        help="also time grasp/place selection on this many random object poses per object",
+    )
     ap.add_argument("--grasp-workcell", default="ur5_table")
     ap.add_argument("--json", help="write the results here")
     args = ap.parse_args()
     opts = IKOptions()
     load = os.getloadavg()
-    print(f"# IK benchmark  ({platform.node()}, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}, "
-          f"{os.cpu_count()} cores, single thread)")
+    print(
+        f"# IK benchmark  ({platform.node()}, load average {load[0]:.2f} {load[1]:.2f} {load[2]:.2f}, "
+        f"{os.cpu_count()} cores, single thread)"
+    )
     print(f"options: {opts.to_dict()}\n")
     rows = []
-    print("| robot | poses | solved (0.1 mm / 0.01 deg) | median ms | p95 ms | max ms | median / p95 CPU ms "
-          "| median iters | mean restarts | failures |")
+    print(
+        "| robot | poses | solved (0.1 mm / 0.01 deg) | median ms | p95 ms | max ms | median / p95 CPU ms "
+        "| median iters | mean restarts | failures |"
+    )
     print("|---|---|---|---|---|---|---|---|---|---|")
     for name in args.robots:
         res = bench_robot(name, args.n, args.seed, opts)
         rows.append(res)
-        print(f"| {name} | {res['n']} | {100 * res['solved']:.1f} % | {res['median_ms']:.3f} | "
-              f"{res['p95_ms']:.3f} | {res['max_ms']:.2f} | {res['median_cpu_ms']:.3f} / "
-              f"{res['p95_cpu_ms']:.3f} | {res['median_iters']:.0f} | "
-              f"{res['mean_restarts']:.2f} | {res['failures'] or '-'} |", flush=True)
+        print(
+            f"| {name} | {res['n']} | {100 * res['solved']:.1f} % | {res['median_ms']:.3f} | "
+            f"{res['p95_ms']:.3f} | {res['max_ms']:.2f} | {res['median_cpu_ms']:.3f} / "
+            f"{res['p95_cpu_ms']:.3f} | {res['median_iters']:.0f} | "
+            f"{res['mean_restarts']:.2f} | {res['failures'] or '-'} |",
+            flush=True,
+        )
     agreement = None
     if "lab6r" in args.robots:
         agreement = bench_lab6r_agreement(args.n, args.seed, opts, args.agree_rad)
@@ -204,8 +237,17 @@ def main() -> None:
             print(f"  {g}")
     if args.json:
         with open(args.json, "w") as f:
-            json.dump({"load_average": load, "options": opts.to_dict(), "robots": rows,
-                       "lab6r_agreement": agreement, "grasps": grasps}, f, indent=2)
+            json.dump(
+                {
+                    "load_average": load,
+                    "options": opts.to_dict(),
+                    "robots": rows,
+                    "lab6r_agreement": agreement,
+                    "grasps": grasps,
+                },
+                f,
+                indent=2,
+            )
 
 
 if __name__ == "__main__":

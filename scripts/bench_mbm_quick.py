@@ -44,8 +44,9 @@ def main() -> None:
     rd = Path(a.robot_dir)
     urdf = next(p for p in sorted(rd.glob("*.urdf")) if "spherized" not in p.name)
     robot = Robot(resolve_robot(str(urdf)))
-    opt = PlannerOptions(a.planner, a.time, resolution_rad=np.radians(a.resolution_deg), seed=a.seed,
-                         use_spheres=not a.exact)
+    opt = PlannerOptions(
+        a.planner, a.time, resolution_rad=np.radians(a.resolution_deg), seed=a.seed, use_spheres=not a.exact
+    )
     for setdir in a.problems:
         sd = Path(setdir)
         scenes = sorted(sd.glob("scene*.yaml"))[: a.n]
@@ -73,15 +74,18 @@ def main() -> None:
         n = len(scenes)
         ts = sorted(times)
         ss = sorted(solves) or [float("nan")]
-        print(f"{sd.name}: {n} problems, {a.planner} {a.time:g}s, spheres={'off' if a.exact else 'on'}: "
-              f"solved {100 * solved / n:.0f}%, valid {100 * valid / n:.0f}%, "
-              f"solve median {1000 * statistics.median(ss):.1f} ms "
-              f"p95 {1000 * ss[int(0.95 * (len(ss) - 1))]:.1f} ms; "
-              f"solve+simplify median {1000 * statistics.median(ts):.1f} ms, "
-              f"p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
-              f"{checks / max(cs_time, 1e-9):,.0f} states decided/s, "
-              f"{covered / max(cs_time, 1e-9):,.0f} states validated/s (0.5 deg samples of the "
-              "edges decided; exact mode: states checked)", flush=True)
+        print(
+            f"{sd.name}: {n} problems, {a.planner} {a.time:g}s, spheres={'off' if a.exact else 'on'}: "
+            f"solved {100 * solved / n:.0f}%, valid {100 * valid / n:.0f}%, "
+            f"solve median {1000 * statistics.median(ss):.1f} ms "
+            f"p95 {1000 * ss[int(0.95 * (len(ss) - 1))]:.1f} ms; "
+            f"solve+simplify median {1000 * statistics.median(ts):.1f} ms, "
+            f"p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
+            f"{checks / max(cs_time, 1e-9):,.0f} states decided/s, "
+            f"{covered / max(cs_time, 1e-9):,.0f} states validated/s (0.5 deg samples of the "
+            "edges decided; exact mode: states checked)",
+            flush=True,
+        )
 
 
 if __name__ == "__main__":

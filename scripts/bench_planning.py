@@ -70,10 +70,12 @@ def main() -> None:
         fast_t.append(time.perf_counter() - t)
         n_states += len(S)
     md, mf = statistics.median(dense_t), statistics.median(fast_t)
-    print(f"edge validation at 0.5 deg ({a.edges} edges, {n_states / a.edges:.0f} states each on average): "
-          f"plain dense exact {1000 * md:.2f} ms/edge, edge_free {1000 * mf:.2f} ms/edge "
-          f"(x{md / mf:.1f}); dense-equivalent {n_states / sum(fast_t):,.0f} states/s vs "
-          f"{n_states / sum(dense_t):,.0f}")
+    print(
+        f"edge validation at 0.5 deg ({a.edges} edges, {n_states / a.edges:.0f} states each on average): "
+        f"plain dense exact {1000 * md:.2f} ms/edge, edge_free {1000 * mf:.2f} ms/edge "
+        f"(x{md / mf:.1f}); dense-equivalent {n_states / sum(fast_t):,.0f} states/s vs "
+        f"{n_states / sum(dense_t):,.0f}"
+    )
     t = time.perf_counter()
     rm = build_roadmap(wc, milestones=a.milestones, options=RoadmapOptions(seed=a.seed))
     build_s = time.perf_counter() - t
@@ -86,11 +88,15 @@ def main() -> None:
         rm = Roadmap.load(p, wc)
         load_s = time.perf_counter() - t
     st = rm.stats()
-    print(f"roadmap: {st['vertices']} milestones, {st['edges']} edges ({st['edges_valid']} free) built in "
-          f"{build_s:.2f} s; save {1000 * save_s:.1f} ms, load {1000 * load_s:.1f} ms")
+    print(
+        f"roadmap: {st['vertices']} milestones, {st['edges']} edges ({st['edges_valid']} free) built in "
+        f"{build_s:.2f} s; save {1000 * save_s:.1f} ms, load {1000 * load_s:.1f} ms"
+    )
     pairs = [(free_q(r, rng), free_q(r, rng)) for _ in range(a.queries)]
-    for label, o in (("direct edge first + shortcut", RoadmapOptions(seed=a.seed)),
-                     ("graph path only", RoadmapOptions(seed=a.seed, try_direct=False, shortcut=False))):
+    for label, o in (
+        ("direct edge first + shortcut", RoadmapOptions(seed=a.seed)),
+        ("graph path only", RoadmapOptions(seed=a.seed, try_direct=False, shortcut=False)),
+    ):
         rm.options = o
         qt, ok, lens = [], 0, []
         for q0, q1 in pairs:
@@ -99,16 +105,20 @@ def main() -> None:
             qt.append(time.perf_counter() - t)
             ok += res.valid
             lens.append(res.length_rad)
-        print(f"roadmap query ({label}; dense final check included): median "
-              f"{1000 * statistics.median(qt):.1f} ms, "
-              f"p95 {1000 * sorted(qt)[int(0.95 * (len(qt) - 1))]:.1f} ms, "
-              f"{ok}/{a.queries} valid, median length {statistics.median(lens):.2f} rad")
+        print(
+            f"roadmap query ({label}; dense final check included): median "
+            f"{1000 * statistics.median(qt):.1f} ms, "
+            f"p95 {1000 * sorted(qt)[int(0.95 * (len(qt) - 1))]:.1f} ms, "
+            f"{ok}/{a.queries} valid, median length {statistics.median(lens):.2f} rad"
+        )
     rm.options = RoadmapOptions(seed=a.seed)
     if wc.table is not None and wc.objects:
         z = wc.table.z_top
-        dets = [Detection("red_box", make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])),
-                Detection("green_box", make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025])),
-                Detection("blue_can", make_T(np.eye(3), [0.35, -0.32, z + 0.05]))]
+        dets = [
+            Detection("red_box", make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])),
+            Detection("green_box", make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025])),
+            Detection("blue_can", make_T(np.eye(3), [0.35, -0.32, z + 0.05])),
+        ]
         tt = []
         for _ in range(3):
             t = time.perf_counter()

@@ -46,12 +46,16 @@ def main() -> None:
         times.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
     w, h = rig.image_size
-    print(f"workcell {wc.name}: {w}x{h} stereo pair, supersample {args.supersample}, "
-          f"{len(wc.objects)} objects + {args.distractors} distractors, {len(wc.obstacles)} obstacles")
+    print(
+        f"workcell {wc.name}: {w}x{h} stereo pair, supersample {args.supersample}, "
+        f"{len(wc.objects)} objects + {args.distractors} distractors, {len(wc.obstacles)} obstacles"
+    )
     print(f"camera maps (once per camera, cached): {t_maps:.3f} s for both")
-    print(f"render one stereo pair: median {statistics.median(times):.3f} s "
-          f"(min {min(times):.3f}, max {max(times):.3f}, n={len(times)}); CPU time median "
-          f"{statistics.median(cpu):.3f} s; target < 0.5 s")
+    print(
+        f"render one stereo pair: median {statistics.median(times):.3f} s "
+        f"(min {min(times):.3f}, max {max(times):.3f}, n={len(times)}); CPU time median "
+        f"{statistics.median(cpu):.3f} s; target < 0.5 s"
+    )
     print(f"load: {os.getloadavg()[0]:.2f} (1-min average), cv2 threads {cv2.getNumThreads()}")
 
 

@@ -41,8 +41,10 @@ def main() -> None:
                 triangulate(rig, ul, ur, **kw)
                 ts.append(time.perf_counter() - t)
             res[label] = float(np.median(ts)) * 1e3
-        print(f"{n:>6} {res['niter2']:>10.3f} {res['opencv']:>10.3f} {res['none']:>9.3f} "
-              f"{res['opencv'] / res['niter2']:>6.1f}")
+        print(
+            f"{n:>6} {res['niter2']:>10.3f} {res['opencv']:>10.3f} {res['none']:>9.3f} "
+            f"{res['opencv'] / res['niter2']:>6.1f}"
+        )
 
 
 if __name__ == "__main__":

@@ -33,8 +33,16 @@ def texture(hue: int, seed: int, w: int = 320, h: int = 240) -> np.ndarray:
             cv2.fillPoly(img, [pts], c)
     for k in range(4):
         txt = "".join(rng.choice(list("ABCDEFGHKMNPRSTXYZ2345789"), 4))
-        cv2.putText(img, txt, (int(rng.integers(5, w - 120)), 40 + 55 * k), cv2.FONT_HERSHEY_SIMPLEX,
-                    1.3, (hue, 255, 60), 3, cv2.LINE_AA)
+        cv2.putText(
+            img,
+            txt,
+            (int(rng.integers(5, w - 120)), 40 + 55 * k),
+            cv2.FONT_HERSHEY_SIMPLEX,
+            1.3,
+            (hue, 255, 60),
+            3,
+            cv2.LINE_AA,
+        )
     cv2.rectangle(img, (0, 0), (w - 1, h - 1), (hue, 255, 90), 6)
     img[..., 0] = hue
     return cv2.cvtColor(img, cv2.COLOR_HSV2BGR)

@@ -15,10 +15,12 @@ from pickplace.geometry import make_T, rpy_to_R
 def ur5_like_rig(size=(1280, 720)) -> StereoRig:
     """The nominal rig of workcells/ur5_table.yaml (x_right = R x_left + T, baseline 0.12 m)."""
     s = size[0] / 1280.0
-    L = Camera.from_intrinsics(1100 * s, 1100 * s, 642 * s, 358 * s, [-0.12, 0.09, 0.0004, -0.0003, -0.02],
-                               size)
-    Rc = Camera.from_intrinsics(1104 * s, 1103 * s, 636 * s, 362 * s, [-0.11, 0.08, -0.0003, 0.0002, -0.015],
-                                size)
+    L = Camera.from_intrinsics(
+        1100 * s, 1100 * s, 642 * s, 358 * s, [-0.12, 0.09, 0.0004, -0.0003, -0.02], size
+    )
+    Rc = Camera.from_intrinsics(
+        1104 * s, 1103 * s, 636 * s, 362 * s, [-0.11, 0.08, -0.0003, 0.0002, -0.015], size
+    )
     R_left_right = rpy_to_R(np.deg2rad([0.3, -0.8, 0.2]))
     # right camera centre at +0.12 m along the left x axis; x_r = R x_l + T
     R = R_left_right.T
@@ -26,8 +28,9 @@ def ur5_like_rig(size=(1280, 720)) -> StereoRig:
     return StereoRig(L, Rc, R, T)
 
 
-def board_poses(n: int, seed: int, pattern=(9, 6), square=0.03, z_range=(0.6, 1.3), tilt_deg=40.0,
-                spread=(0.35, 0.2)) -> list[np.ndarray]:
+def board_poses(
+    n: int, seed: int, pattern=(9, 6), square=0.03, z_range=(0.6, 1.3), tilt_deg=40.0, spread=(0.35, 0.2)
+) -> list[np.ndarray]:
     """``n`` poses T_cam_board spread over the view, tilted up to ``tilt_deg``, ``z_range`` m away."""
     rng = np.random.default_rng(seed)
     cols, rows = pattern
@@ -49,8 +52,9 @@ def project_board(rig: StereoRig, T_cam_board: np.ndarray, pattern, square):
     Pc = P @ T_cam_board[:3, :3].T + T_cam_board[:3, 3]
     ul, ur = rig.project(Pc)
     w, h = rig.image_size
-    inside = all(((u[:, 0] > 15) & (u[:, 0] < w - 15) & (u[:, 1] > 15) & (u[:, 1] < h - 15)).all()
-                 for u in (ul, ur))
+    inside = all(
+        ((u[:, 0] > 15) & (u[:, 0] < w - 15) & (u[:, 1] > 15) & (u[:, 1] < h - 15)).all() for u in (ul, ur)
+    )
     return ul, ur, inside
 
 
@@ -64,7 +68,7 @@ def board_texture(pattern, px_per_square=40, margin_squares=1.0):
         for i in range(nx):
             if (i + j) % 2 == 0:
                 y0, x0 = m + j * px_per_square, m + i * px_per_square
-                img[y0:y0 + px_per_square, x0:x0 + px_per_square] = 0
+                img[y0 : y0 + px_per_square, x0 : x0 + px_per_square] = 0
     origin = np.array([m + px_per_square, m + px_per_square], dtype=float) - 0.5
     return img, origin, px_per_square
 
@@ -95,8 +99,7 @@ class BoardRenderer:
         my = (B[:, 1] / self.square * self.pps + self.origin[1]).reshape(h, w).astype(np.float32)
         bad = (s <= 0).reshape(h, w)
         mx[bad] = -1e4
-        img = cv2.remap(self.tex, mx, my, cv2.INTER_LINEAR,
-                        borderMode=cv2.BORDER_CONSTANT, borderValue=128)
+        img = cv2.remap(self.tex, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_CONSTANT, borderValue=128)
         img = cv2.GaussianBlur(img, (0, 0), 0.7)
         if noise_sigma > 0:
             rng = rng or np.random.default_rng(0)

@@ -25,21 +25,56 @@ from pickplace.bench.summary import interpret_planners, mbm_table_md, planners_t
 NAN = math.nan
 
 
-def q(planner, run, query, construct, qs, solved=True, states=(4, 3), length=1.5, checks=100,
-      milestones=-1, valid=True):
-    return QueryRun(planner, run, query, 7, construct, qs, 0.001 if solved else NAN, solved,
-                    valid and solved, states[0] if solved else -1, states[1] if solved else -1,
-                    length if solved else NAN, checks, 5000, milestones, "" if solved else "timeout")
+def q(
+    planner,
+    run,
+    query,
+    construct,
+    qs,
+    solved=True,
+    states=(4, 3),
+    length=1.5,
+    checks=100,
+    milestones=-1,
+    valid=True,
+):
+    return QueryRun(
+        planner,
+        run,
+        query,
+        7,
+        construct,
+        qs,
+        0.001 if solved else NAN,
+        solved,
+        valid and solved,
+        states[0] if solved else -1,
+        states[1] if solved else -1,
+        length if solved else NAN,
+        checks,
+        5000,
+        milestones,
+        "" if solved else "timeout",
+    )
 
 
 def tiny_runs():
     # PRM: 2 runs (construction 1 s and 3 s), queries 1..2 of run 0 and 1..3 of run 1, one unsolved
-    runs = [q("prm", 0, 0, 1.0, 0.005, milestones=100), q("prm", 0, 1, 1.0, 0.01), q("prm", 0, 2, 1.0, 0.02),
-            q("prm", 1, 0, 3.0, 0.006, milestones=300), q("prm", 1, 1, 3.0, 0.03), q("prm", 1, 2, 3.0, 0.04),
-            q("prm", 1, 3, 3.0, 1.0, solved=False)]
+    runs = [
+        q("prm", 0, 0, 1.0, 0.005, milestones=100),
+        q("prm", 0, 1, 1.0, 0.01),
+        q("prm", 0, 2, 1.0, 0.02),
+        q("prm", 1, 0, 3.0, 0.006, milestones=300),
+        q("prm", 1, 1, 3.0, 0.03),
+        q("prm", 1, 2, 3.0, 0.04),
+        q("prm", 1, 3, 3.0, 1.0, solved=False),
+    ]
     # RRT: one run, each query a new solve; construct_s is the query-0 solve
-    runs += [q("rrt", 0, 0, 0.2, 0.2, states=(30, 5)), q("rrt", 0, 1, 0.2, 0.1, states=(20, 4)),
-             q("rrt", 0, 2, 0.2, 0.3, states=(40, 6), valid=False)]
+    runs += [
+        q("rrt", 0, 0, 0.2, 0.2, states=(30, 5)),
+        q("rrt", 0, 1, 0.2, 0.1, states=(20, 4)),
+        q("rrt", 0, 2, 0.2, 0.3, states=(40, 6), valid=False),
+    ]
     return runs
 
 
@@ -76,8 +111,23 @@ def test_summary_arithmetic_on_hand_made_runs():
 
 
 def test_mbm_summary_p95_and_rates():
-    runs = [MbmRun("box", f"{i:04d}", "rrtconnect", i != 3, i not in (3, 4), 0.01 * (i + 1), 0.001, 2.0,
-                   10, 3, 500, 1) for i in range(10)]
+    runs = [
+        MbmRun(
+            "box",
+            f"{i:04d}",
+            "rrtconnect",
+            i != 3,
+            i not in (3, 4),
+            0.01 * (i + 1),
+            0.001,
+            2.0,
+            10,
+            3,
+            500,
+            1,
+        )
+        for i in range(10)
+    ]
     (s,) = summarize_mbm(runs)
     assert s.problems == 10 and s.solved_pct == 90.0
     assert s.valid_pct == pytest.approx(800 / 9)
@@ -93,8 +143,18 @@ def test_csv_columns_and_round_trip(tmp_path):
     p = write_runs_csv(tmp_path / "runs.csv", runs)
     header = p.read_text().splitlines()[0].split(",")
     assert header == list(PLANNER_COLUMNS)
-    for col in ("planner", "run", "query", "construct_s", "query_s", "solved", "states_before",
-                "states_after", "length_rad", "collision_checks"):
+    for col in (
+        "planner",
+        "run",
+        "query",
+        "construct_s",
+        "query_s",
+        "solved",
+        "states_before",
+        "states_after",
+        "length_rad",
+        "collision_checks",
+    ):
         assert col in header
     back = read_runs_csv(p, QueryRun)
     assert len(back) == len(runs)
@@ -105,7 +165,15 @@ def test_csv_columns_and_round_trip(tmp_path):
     m = [MbmRun("table_pick_ur5", "0001", "rrtconnect", True, True, 0.05, 0.01, 3.2, 9, 4, 800, 3)]
     pm = write_runs_csv(tmp_path / "mbm.csv", m)
     assert pm.read_text().splitlines()[0].split(",")[:8] == [
-        "set", "problem", "planner", "solved", "valid", "plan_s", "simplify_s", "length"]
+        "set",
+        "problem",
+        "planner",
+        "solved",
+        "valid",
+        "plan_s",
+        "simplify_s",
+        "length",
+    ]
     assert list(MBM_COLUMNS[:8]) == pm.read_text().splitlines()[0].split(",")[:8]
     assert read_runs_csv(pm, MbmRun) == m
 
@@ -113,20 +181,33 @@ def test_csv_columns_and_round_trip(tmp_path):
 def test_ompl_log_parses_with_ompl_benchmark_statistics(tmp_path, capsys):
     stats = pytest.importorskip("ompl._benchmark_statistics")
     runs = tiny_runs()
-    log = write_ompl_log(tmp_path / "planners.log", planners_experiment(
-        runs, "ur5_table", 5.0, 42, 12.5, {"time_limit": 5.0, "simplify": True},
-        setup="workcell ur5_table\nK=3",
-        properties={"queries": ("INTEGER", 3)}))
-    mruns = [MbmRun("box_ur5", f"{i:04d}", p, i != 1, i != 1, 0.02 * (i + 1), 0.003, 1.0 + i, 7, 3, 400, 9)
-             for i in range(3) for p in ("rrtconnect", "prm")]
+    log = write_ompl_log(
+        tmp_path / "planners.log",
+        planners_experiment(
+            runs,
+            "ur5_table",
+            5.0,
+            42,
+            12.5,
+            {"time_limit": 5.0, "simplify": True},
+            setup="workcell ur5_table\nK=3",
+            properties={"queries": ("INTEGER", 3)},
+        ),
+    )
+    mruns = [
+        MbmRun("box_ur5", f"{i:04d}", p, i != 1, i != 1, 0.02 * (i + 1), 0.003, 1.0 + i, 7, 3, 400, 9)
+        for i in range(3)
+        for p in ("rrtconnect", "prm")
+    ]
     log2 = write_ompl_log(tmp_path / "box.log", mbm_experiment(mruns, "box_ur5", 2.0, 1, 3.0, {"t": 2}))
     db = tmp_path / "bench.db"
     # what ompl_benchmark_statistics.py does: parse every log, then compute Planner Arena's views
     stats.readBenchmarkLog(str(db), [str(log), str(log2)], False)
     stats.computeViews(str(db), False)
     con = sqlite3.connect(db)
-    exps = con.execute("SELECT name, timelimit, runcount, seed, queries FROM experiments "
-                       "ORDER BY id").fetchall()
+    exps = con.execute(
+        "SELECT name, timelimit, runcount, seed, queries FROM experiments ORDER BY id"
+    ).fetchall()
     assert exps[0] == ("ur5_table", 5.0, 7, "42", 3) and exps[1][:3] == ("box_ur5", 2.0, 3)
     rows = con.execute(
         "SELECT p.name, r.time, r.solved, r.construction_time, r.solution_segments, r.query, r.graph_states "

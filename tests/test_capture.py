@@ -23,8 +23,11 @@ def videos(tmp_path_factory):
     rig = ur5_like_rig((640, 360))
     pattern, square = (9, 6), 0.05
     rl, rr = BoardRenderer(rig.left, pattern, square), BoardRenderer(rig.right, pattern, square)
-    poses = [T for T in board_poses(60, 4, pattern, square, z_range=(0.8, 1.2), tilt_deg=25)
-             if project_board(rig, T, pattern, square)[2]][:10]
+    poses = [
+        T
+        for T in board_poses(60, 4, pattern, square, z_range=(0.8, 1.2), tilt_deg=25)
+        if project_board(rig, T, pattern, square)[2]
+    ][:10]
     assert len(poses) == 10
     blank = np.full((360, 640), 128, np.uint8)
     wl = cv2.VideoWriter(str(d / "left.avi"), cv2.VideoWriter_fourcc(*"MJPG"), FPS, (640, 360))
@@ -65,8 +68,9 @@ def test_saves_only_pairs_with_the_board_in_both(videos, tmp_path):
 
 def test_every_and_count(videos, tmp_path):
     d, both = videos
-    res = capture_stereo(d / "left.avi", d / "right.avi", tmp_path / "c1",
-                         CaptureOptions(count=3, every_s=0.5))
+    res = capture_stereo(
+        d / "left.avi", d / "right.avi", tmp_path / "c1", CaptureOptions(count=3, every_s=0.5)
+    )
     # a pair at least 0.5 s (2.5 frames) after the previous saved one: frames 0, 3, 6
     assert [r.frame_left for r in res.records] == [0, 3, 6]
     assert [r.index for r in res.records] == [0, 1, 2]
@@ -75,8 +79,13 @@ def test_every_and_count(videos, tmp_path):
 def test_on_enter_trigger(videos, tmp_path):
     d, _ = videos
     presses = iter([True, True, True, False])
-    res = capture_stereo(d / "left.avi", d / "right.avi", tmp_path / "c2",
-                         CaptureOptions(count=10, on_enter=True), trigger=lambda: next(presses))
+    res = capture_stereo(
+        d / "left.avi",
+        d / "right.avi",
+        tmp_path / "c2",
+        CaptureOptions(count=10, on_enter=True),
+        trigger=lambda: next(presses),
+    )
     # three presses read frames 0, 1, 2 (2 has no board), then the trigger stops
     assert [r.frame_left for r in res.records] == [0, 1] and res.frames_read == 3
 
@@ -95,8 +104,24 @@ def test_cli_capture(videos, tmp_path, capsys):
     from pickplace.cli import main
 
     d, both = videos
-    rc = main(["capture", "stereo", "--left", str(d / "left.avi"), "--right", str(d / "right.avi"),
-               "--out", str(tmp_path / "cap"), "--board", "9x6", "--count", "2", "--every", "0"])
+    rc = main(
+        [
+            "capture",
+            "stereo",
+            "--left",
+            str(d / "left.avi"),
+            "--right",
+            str(d / "right.avi"),
+            "--out",
+            str(tmp_path / "cap"),
+            "--board",
+            "9x6",
+            "--count",
+            "2",
+            "--every",
+            "0",
+        ]
+    )
     assert rc == 0
     assert sorted(p.name for p in (tmp_path / "cap" / "left").iterdir()) == ["0000.png", "0001.png"]
     assert "saved 2 pairs" in capsys.readouterr().out

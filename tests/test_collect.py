@@ -24,7 +24,7 @@ def board_image(tmp_path, name, t, visible=True):
         for j in range(6):
             for i in range(9):
                 if (i + j) % 2 == 0:
-                    img[60 + 30 * j:90 + 30 * j, 150 + 30 * i:180 + 30 * i] = 20
+                    img[60 + 30 * j : 90 + 30 * j, 150 + 30 * i : 180 + 30 * i] = 20
     p = tmp_path / name
     cv2.imwrite(str(p), img)
     os.utime(p, (t, t))
@@ -45,8 +45,22 @@ def test_collect_files_creates_session(tmp_path, capsys):
     t = 1.7e9
     left, right = board_image(tmp_path, "l.png", t), board_image(tmp_path, "r.png", t + 0.01)
     s = tmp_path / "session"
-    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image", str(right),
-                 "--joints", Q]) == 0
+    assert (
+        main(
+            [
+                "collect",
+                "--session",
+                str(s),
+                "--left-image",
+                str(left),
+                "--right-image",
+                str(right),
+                "--joints",
+                Q,
+            ]
+        )
+        == 0
+    )
     sess = read_session(s)
     assert len(sess.samples) == 1 and sess.pattern == (8, 5) and len(sess.joint_names) == 6
     smp = sess.samples[0]
@@ -67,8 +81,21 @@ def test_collect_stdin_skew_and_visibility(tmp_path, monkeypatch, capsys):
     lines = f"{t + 0.01},{Q}\n# driver comment\n{t + 10.3},{Q}\n{t + 20},{Q}\n"
     monkeypatch.setattr("sys.stdin", io.StringIO(lines))
     s = tmp_path / "session"
-    rc = main(["collect", "--session", str(s), "--left-image", str(L), "--right-image", str(R),
-               "--joints-from", "-", "--max-skew", "0.05"])
+    rc = main(
+        [
+            "collect",
+            "--session",
+            str(s),
+            "--left-image",
+            str(L),
+            "--right-image",
+            str(R),
+            "--joints-from",
+            "-",
+            "--max-skew",
+            "0.05",
+        ]
+    )
     out = capsys.readouterr()
     assert rc == 1 and "2 sample(s) refused" in out.err
     assert "joint line 3): images and joints 0.30" in out.out  # 0.3 s skew
@@ -80,11 +107,40 @@ def test_collect_stdin_skew_and_visibility(tmp_path, monkeypatch, capsys):
 def test_collect_bad_input(tmp_path, capsys):
     left = board_image(tmp_path, "l.png", 1.7e9)
     s = tmp_path / "session"
-    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image", str(left),
-                 "--joints", "1,2,3"]) == 2
+    assert (
+        main(
+            [
+                "collect",
+                "--session",
+                str(s),
+                "--left-image",
+                str(left),
+                "--right-image",
+                str(left),
+                "--joints",
+                "1,2,3",
+            ]
+        )
+        == 2
+    )
     assert "3 numbers for 6 joints" in capsys.readouterr().err
-    assert main(["collect", "--session", str(s), "--left", "0", "--left-image", str(left),
-                 "--joints", Q]) == 2
-    assert main(["collect", "--session", str(s), "--left-image", str(left), "--right-image",
-                 str(tmp_path / "missing.png"), "--joints", Q]) == 2
+    assert (
+        main(["collect", "--session", str(s), "--left", "0", "--left-image", str(left), "--joints", Q]) == 2
+    )
+    assert (
+        main(
+            [
+                "collect",
+                "--session",
+                str(s),
+                "--left-image",
+                str(left),
+                "--right-image",
+                str(tmp_path / "missing.png"),
+                "--joints",
+                Q,
+            ]
+        )
+        == 2
+    )
     assert not s.exists()

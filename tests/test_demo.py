@@ -11,18 +11,35 @@ from pickplace.demo import DemoOptions, run_demo
 def demo(tmp_path_factory):
     out = tmp_path_factory.mktemp("demo") / "run"
     lines: list[str] = []
-    res = run_demo(out, DemoOptions(seed=3, stereo_views=10, handeye_poses=10, image_scale=0.5,
-                                    roadmap_milestones=120), log=lines.append)
+    res = run_demo(
+        out,
+        DemoOptions(seed=3, stereo_views=10, handeye_poses=10, image_scale=0.5, roadmap_milestones=120),
+        log=lines.append,
+    )
     return res, lines
 
 
 def test_demo_writes_every_stage_file_and_report(demo):
     res, lines = demo
     root = res.out_dir
-    for f in ("stereo_images/ground_truth.yaml", "stereo.yaml", "stereo_report.md", "poses.csv",
-              "session/samples.csv", "handeye.yaml", "scene/left.png", "detections.json", "overlay.png",
-              "roadmap.npz", "plan.json", "plan.csv", "report.md", "joint_paths.png", "workcell_3d.png",
-              "summary.json"):
+    for f in (
+        "stereo_images/ground_truth.yaml",
+        "stereo.yaml",
+        "stereo_report.md",
+        "poses.csv",
+        "session/samples.csv",
+        "handeye.yaml",
+        "scene/left.png",
+        "detections.json",
+        "overlay.png",
+        "roadmap.npz",
+        "plan.json",
+        "plan.csv",
+        "report.md",
+        "joint_paths.png",
+        "workcell_3d.png",
+        "summary.json",
+    ):
         assert (root / f).is_file(), f
     report = (root / "report.md").read_text()
     assert "pickplace calibrate handeye --session session" in report  # rerun commands are printed

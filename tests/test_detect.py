@@ -53,8 +53,11 @@ def _render(wc, renderers, seed, objects=None, distractors=1, extra=()):
     from pickplace.sim.scene import Scene, SceneSimOptions, render_scene, sample_scene
 
     ro, rends = renderers
-    scene = sample_scene(wc, np.random.default_rng(seed), SceneSimOptions(render=ro, objects=objects,
-                                                                          n_distractors=distractors))
+    scene = sample_scene(
+        wc,
+        np.random.default_rng(seed),
+        SceneSimOptions(render=ro, objects=objects, n_distractors=distractors),
+    )
     if extra:
         scene = Scene(scene.objects, scene.distractors + tuple(extra))
     left, right = render_scene(wc, scene, wc.stereo, rends, ro, [seed])
@@ -115,16 +118,20 @@ def test_template_mapping_and_stereo_pose_math(wc):
     # texture corners -> object frame: image x along +x, image down along -y, centre at face centre
     c = tm.to_object(tm.corners_px())
     sx, sy = spec.texture.size_m
-    assert np.allclose(c, [[-sx / 2, sy / 2, 0.02], [sx / 2, sy / 2, 0.02], [sx / 2, -sy / 2, 0.02],
-                           [-sx / 2, -sy / 2, 0.02]])
+    assert np.allclose(
+        c,
+        [[-sx / 2, sy / 2, 0.02], [sx / 2, sy / 2, 0.02], [sx / 2, -sy / 2, 0.02], [-sx / 2, -sy / 2, 0.02]],
+    )
     assert np.allclose(tm.to_object([[(w - 1) / 2, (h - 1) / 2]]), [[0, 0, 0.02]])
     # pose from noisy projections of face points (0.2 px): stereo reprojection refinement
     rng = np.random.default_rng(0)
     rig = wc.stereo
     errs_t, errs_r = [], []
     for _ in range(10):
-        T_base_obj = make_T(rpy_to_R([0, 0, rng.uniform(-np.pi, np.pi)]),
-                            [rng.uniform(0.3, 0.6), rng.uniform(-0.4, 0.1), 0.02])
+        T_base_obj = make_T(
+            rpy_to_R([0, 0, rng.uniform(-np.pi, np.pi)]),
+            [rng.uniform(0.3, 0.6), rng.uniform(-0.4, 0.1), 0.02],
+        )
         T_cam = invert(wc.T_base_cam) @ T_base_obj
         p = tm.to_object(tm.grid_px(5))
         ul, ur = rig.project(transform_points(T_cam, p))
@@ -210,9 +217,24 @@ def test_cli_detect_on_simulated_scene(tmp_path, cli):
     gt = __import__("yaml").safe_load((scene / "ground_truth.yaml").read_text())
     he = tmp_path / "handeye.yaml"
     he.write_text(json.dumps({"T_base_cam": gt["T_base_cam"]}))
-    r = cli("detect", "--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--handeye",
-            str(he), "--object", "red_box", "--object", "green_box", "--out", "det.json", "--overlay",
-            "ov.png", cwd=tmp_path)
+    r = cli(
+        "detect",
+        "--left",
+        str(scene / "left.png"),
+        "--right",
+        str(scene / "right.png"),
+        "--handeye",
+        str(he),
+        "--object",
+        "red_box",
+        "--object",
+        "green_box",
+        "--out",
+        "det.json",
+        "--overlay",
+        "ov.png",
+        cwd=tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     data = json.loads((tmp_path / "det.json").read_text())
     truth = {o["name"]: np.asarray(o["T_base_obj"]) for o in gt["objects"]}
@@ -224,11 +246,15 @@ def test_cli_detect_on_simulated_scene(tmp_path, cli):
     # bad input: exit 2 with one line, nothing written
     cv2.imwrite(str(tmp_path / "small.png"), np.zeros((100, 100, 3), np.uint8))
     (tmp_path / "junk.png").write_bytes(b"not an image")
-    for args, msg in ((["--left", "junk.png", "--right", str(scene / "right.png")], "cannot read"),
-                      (["--left", "small.png", "--right", str(scene / "right.png")], "differ in size"),
-                      (["--left", "small.png", "--right", "small.png"], "stereo calibration is for"),
-                      (["--left", str(scene / "left.png"), "--right", str(scene / "right.png"),
-                        "--object", "x"], "no object 'x'")):
+    for args, msg in (
+        (["--left", "junk.png", "--right", str(scene / "right.png")], "cannot read"),
+        (["--left", "small.png", "--right", str(scene / "right.png")], "differ in size"),
+        (["--left", "small.png", "--right", "small.png"], "stereo calibration is for"),
+        (
+            ["--left", str(scene / "left.png"), "--right", str(scene / "right.png"), "--object", "x"],
+            "no object 'x'",
+        ),
+    ):
         r = cli("detect", *args, "--out", "bad.json", cwd=tmp_path)
         assert r.returncode == 2 and msg in r.stderr and len(r.stderr.strip().splitlines()) == 1, r.stderr
         assert not (tmp_path / "bad.json").exists()
@@ -248,8 +274,19 @@ def test_cli_stream_prints_one_json_line_per_pair(tmp_path, cli):
         for _ in range(2):
             w.write(im)
         w.release()
-    r = cli("detect", "--left", "left.avi", "--right", "right.avi", "--stream", "--object", "green_box",
-            "--object", "red_box", cwd=tmp_path)
+    r = cli(
+        "detect",
+        "--left",
+        "left.avi",
+        "--right",
+        "right.avi",
+        "--stream",
+        "--object",
+        "green_box",
+        "--object",
+        "red_box",
+        cwd=tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     lines = [json.loads(x) for x in r.stdout.strip().splitlines()]
     assert [x["frame"] for x in lines] == [0, 1]
@@ -269,8 +306,22 @@ def test_add_template_rectifies_a_photo(tmp_path, wc, cli):
     photo = cv2.warpPerspective(tex, M, (640, 480), flags=cv2.INTER_LINEAR, borderValue=(90, 90, 90))
     cv2.imwrite(str(tmp_path / "photo.png"), photo)
     cs = " ".join(f"{x},{y}" for x, y in corners)
-    r = cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners", cs,
-             "--size-mm", "70", "50", "--out", "tpl.png", cwd=tmp_path)
+    r = cli(
+        "object",
+        "add-template",
+        "--object",
+        "green_box",
+        "--image",
+        "photo.png",
+        "--corners",
+        cs,
+        "--size-mm",
+        "70",
+        "50",
+        "--out",
+        "tpl.png",
+        cwd=tmp_path,
+    )
     assert r.returncode == 0, r.stderr
     assert "size_m: [0.0700, 0.0500]" in r.stdout
     tpl = cv2.imread(str(tmp_path / "tpl.png"))
@@ -278,8 +329,19 @@ def test_add_template_rectifies_a_photo(tmp_path, wc, cli):
     g1 = cv2.cvtColor(tpl, cv2.COLOR_BGR2GRAY)[4:-4, 4:-4].astype(float)
     g2 = cv2.cvtColor(ref, cv2.COLOR_BGR2GRAY)[4:-4, 4:-4].astype(float)
     assert np.corrcoef(g1.ravel(), g2.ravel())[0, 1] > 0.9
-    r = cli("object", "add-template", "--object", "green_box", "--image", "photo.png", "--corners",
-             "1,1 2,2 3,3", "--out", "t2.png", cwd=tmp_path)
+    r = cli(
+        "object",
+        "add-template",
+        "--object",
+        "green_box",
+        "--image",
+        "photo.png",
+        "--corners",
+        "1,1 2,2 3,3",
+        "--out",
+        "t2.png",
+        cwd=tmp_path,
+    )
     assert r.returncode == 2 and "four" in r.stderr
 
 

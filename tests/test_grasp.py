@@ -182,8 +182,9 @@ def test_extra_obstacles_are_avoided_and_removed_after(wc, checker):
     assert any(p.grasp.kind == "top" for p in free_plans)
     # a plate 6 cm above the can blocks every top approach
     lid = Obstacle("lid", "box", (0.3, 0.3, 0.01), make_T(t=T_obj[:3, 3] + [0, 0, 0.11]))
-    plans, rejected = select_grasps_report(wc, obj, T_obj, wc.home, obstacles_extra=[lid],
-                                           options=GraspOptions(n_yaw=4, n_side=4))
+    plans, rejected = select_grasps_report(
+        wc, obj, T_obj, wc.home, obstacles_extra=[lid], options=GraspOptions(n_yaw=4, n_side=4)
+    )
     assert not any(p.grasp.kind == "top" for p in plans)
     assert any(name.startswith("top") for name, _ in rejected)
     for p in plans:

@@ -56,8 +56,11 @@ def test_known_mount_accuracy_and_svd_baseline(ur5_table, known):
 
 def test_no_worse_than_best_opencv(ur5_table, known):
     ours = err(known.T_base_cam, ur5_table.T_base_cam)
-    cv = {k: err(v["T_base_cam"], ur5_table.T_base_cam) for k, v in known.alternatives.items()
-          if k.startswith("opencv_")}
+    cv = {
+        k: err(v["T_base_cam"], ur5_table.T_base_cam)
+        for k, v in known.alternatives.items()
+        if k.startswith("opencv_")
+    }
     assert {"opencv_rwhe_shah", "opencv_rwhe_li", "opencv_he_park", "opencv_he_tsai"} <= set(cv)
     assert ours[0] <= min(v[0] for v in cv.values())
     assert ours[1] <= min(v[1] for v in cv.values())
@@ -79,8 +82,9 @@ def test_uncertainty_is_calibrated_over_seeds(ur5_table):
     for seed in range(1, 5):
         rng = np.random.default_rng(seed)
         obs = synth_observations(ur5_table, presenting_configs(ur5_table, 15, rng), rng, 0.2)
-        r = calibrate_handeye(obs, ur5_table.stereo, ur5_table,
-                              HandEyeOptions(leave_one_out=False, compare_opencv=False))
+        r = calibrate_handeye(
+            obs, ur5_table.stereo, ur5_table, HandEyeOptions(leave_one_out=False, compare_opencv=False)
+        )
         dt, dr = err(r.T_base_cam, ur5_table.T_base_cam)
         ratios_t.append(dt / r.uncertainty["t_mm_norm"])
         ratios_r.append(dr / r.uncertainty["rot_deg_norm"])
@@ -92,8 +96,13 @@ def test_uncertainty_is_calibrated_over_seeds(ur5_table):
 def test_unknown_mount_from_5cm_off(ur5_table, data):
     T_true = ur5_table.marker.T_tool_board
     guess = make_T(np.eye(3), T_true[:3, 3] + [0.05, 0.0, 0.0])  # identity rotation, 5 cm off
-    r = calibrate_handeye(data, ur5_table.stereo, ur5_table,
-                          HandEyeOptions(estimate_mount=True, leave_one_out=False), T_tool_board=guess)
+    r = calibrate_handeye(
+        data,
+        ur5_table.stereo,
+        ur5_table,
+        HandEyeOptions(estimate_mount=True, leave_one_out=False),
+        T_tool_board=guess,
+    )
     dt, dr = err(r.T_base_cam, ur5_table.T_base_cam)
     assert dt < 0.3 and dr < 0.015, (dt, dr)
     mt, mr = err(r.T_tool_board, T_true)
@@ -106,8 +115,12 @@ def test_mispaired_samples_rejected_and_named(ur5_table, data):
     bad = {2: 9, 5: 13, 11: 17}  # sample a carries the joints of sample b
     obs = [dataclasses.replace(o, q=data[bad[o.index]].q) if o.index in bad else o for o in data]
     for est in (False, True):
-        r = calibrate_handeye(obs, ur5_table.stereo, ur5_table,
-                              HandEyeOptions(estimate_mount=est, leave_one_out=False, compare_opencv=False))
+        r = calibrate_handeye(
+            obs,
+            ur5_table.stereo,
+            ur5_table,
+            HandEyeOptions(estimate_mount=est, leave_one_out=False, compare_opencv=False),
+        )
         assert sorted(i for i, _ in r.rejected) == sorted(bad)
         assert all("mispaired" in why and "mm" in why for _, why in r.rejected)
         dt, dr = err(r.T_base_cam, ur5_table.T_base_cam)
@@ -131,8 +144,10 @@ def test_bad_input(ur5_table, data):
         calibrate_handeye(none, rig, ur5_table)
     with pytest.raises(InputError, match="only 2 usable samples"):
         calibrate_handeye(data[:2], rig, ur5_table)
-    same = [dataclasses.replace(o, q=data[0].q, uv_left=data[0].uv_left, uv_right=data[0].uv_right)
-            for o in data[:8]]
+    same = [
+        dataclasses.replace(o, q=data[0].q, uv_left=data[0].uv_left, uv_right=data[0].uv_right)
+        for o in data[:8]
+    ]
     with pytest.raises(InputError, match="degenerate"):
         calibrate_handeye(same, rig, ur5_table)
     short = [SampleObservation(o.index, o.q[:5], o.uv_left, o.uv_right) for o in data]
@@ -156,9 +171,13 @@ def test_mount_check_flags_a_wrong_cad_mount(ur5_table, data, known):
     assert known.stats["mount_check"]["given_mount_inconsistent"] is False
     T = ur5_table.marker.T_tool_board
     cad = T @ make_T(None, [0.001, 0.0, 0.0])  # 1 mm off
-    r = calibrate_handeye(data, ur5_table.stereo, ur5_table, HandEyeOptions(leave_one_out=False,
-                                                                           compare_opencv=False),
-                          T_tool_board=cad)
+    r = calibrate_handeye(
+        data,
+        ur5_table.stereo,
+        ur5_table,
+        HandEyeOptions(leave_one_out=False, compare_opencv=False),
+        T_tool_board=cad,
+    )
     mc = r.stats["mount_check"]
     assert mc["given_mount_inconsistent"] is True and 0.8 < mc["estimated_minus_given_mm"] < 1.2
     # with the mount estimated the CAD error does not leak into T_base_cam
@@ -167,8 +186,12 @@ def test_mount_check_flags_a_wrong_cad_mount(ur5_table, data, known):
 
 
 def test_robust_loss_option(ur5_table, data, known):
-    r = calibrate_handeye(data, ur5_table.stereo, ur5_table,
-                          HandEyeOptions(loss="soft_l1", leave_one_out=False, compare_opencv=False))
+    r = calibrate_handeye(
+        data,
+        ur5_table.stereo,
+        ur5_table,
+        HandEyeOptions(loss="soft_l1", leave_one_out=False, compare_opencv=False),
+    )
     assert err(r.T_base_cam, known.T_base_cam)[0] < 0.05
     with pytest.raises(InputError, match="loss"):
         HandEyeOptions(loss="l2")

@@ -52,14 +52,25 @@ def write_camodocal(path, A, B):
 def test_formats_read_the_same(tmp_path, pairs):
     A, B = pairs
     write_camodocal(tmp_path / "pairs.yml", A, B)
-    (tmp_path / "pairs.yaml").write_text(yaml.safe_dump(
-        {"pairs": [{"T_base_tool": a.tolist(), "T_cam_marker": b.tolist()}
-                   for a, b in zip(A, B, strict=True)]}))
-    hdr = "index,tool_x,tool_y,tool_z,tool_qx,tool_qy,tool_qz,tool_qw,marker_x,marker_y,marker_z," \
-          "marker_qx,marker_qy,marker_qz,marker_qw"
-    rows = [hdr] + [",".join(str(v) for v in [i, *a[:3, 3], *R_to_quat_xyzw(a[:3, :3]), *b[:3, 3],
-                                              *R_to_quat_xyzw(b[:3, :3])]) for i, (a, b) in
-                    enumerate(zip(A, B, strict=True))]
+    (tmp_path / "pairs.yaml").write_text(
+        yaml.safe_dump(
+            {
+                "pairs": [
+                    {"T_base_tool": a.tolist(), "T_cam_marker": b.tolist()} for a, b in zip(A, B, strict=True)
+                ]
+            }
+        )
+    )
+    hdr = (
+        "index,tool_x,tool_y,tool_z,tool_qx,tool_qy,tool_qz,tool_qw,marker_x,marker_y,marker_z,"
+        "marker_qx,marker_qy,marker_qz,marker_qw"
+    )
+    rows = [hdr] + [
+        ",".join(
+            str(v) for v in [i, *a[:3, 3], *R_to_quat_xyzw(a[:3, :3]), *b[:3, 3], *R_to_quat_xyzw(b[:3, :3])]
+        )
+        for i, (a, b) in enumerate(zip(A, B, strict=True))
+    ]
     (tmp_path / "pairs.csv").write_text("\n".join(rows) + "\n")
     for name in ("pairs.yml", "pairs.yaml", "pairs.csv"):
         a, b = read_pose_pairs(tmp_path / name)
@@ -93,8 +104,21 @@ def test_cli_pose_pairs(tmp_path, pairs, ur5_table, capsys):
     A, B = pairs
     write_camodocal(tmp_path / "pairs.yml", A, B)
     out, rep = tmp_path / "handeye.yaml", tmp_path / "r" / "report.md"
-    assert main(["calibrate", "handeye", "--pose-pairs", str(tmp_path / "pairs.yml"), "--out", str(out),
-                 "--report", str(rep)]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "handeye",
+                "--pose-pairs",
+                str(tmp_path / "pairs.yml"),
+                "--out",
+                str(out),
+                "--report",
+                str(rep),
+            ]
+        )
+        == 0
+    )
     d = yaml.safe_load(out.read_text())
     assert 1000 * translation_error(np.array(d["T_base_cam"]), ur5_table.T_base_cam) < 1.2
     assert d["inputs"]["inputs"]["pose_pairs"]["sha256"]
@@ -109,8 +133,21 @@ def test_cli_overrides_and_marker_file(tmp_path, pairs, capsys):
     A, B = pairs
     write_camodocal(tmp_path / "pairs.yml", A, B)
     out = tmp_path / "h.yaml"
-    assert main(["calibrate", "handeye", "--pose-pairs", str(tmp_path / "pairs.yml"), "--out", str(out),
-                 "--tool-frame", "no_such_link"]) == 2
+    assert (
+        main(
+            [
+                "calibrate",
+                "handeye",
+                "--pose-pairs",
+                str(tmp_path / "pairs.yml"),
+                "--out",
+                str(out),
+                "--tool-frame",
+                "no_such_link",
+            ]
+        )
+        == 2
+    )
     assert "no_such_link" in capsys.readouterr().err and not out.exists()
     T = make_T(rotvec_to_R([0.1, 0.2, 0.3]), [0.01, 0.02, 0.03])
     (tmp_path / "m.yaml").write_text(yaml.safe_dump({"T_tool_board": T.tolist()}))

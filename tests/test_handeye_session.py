@@ -32,8 +32,9 @@ def rig_from_truth(gt) -> StereoRig:
     def cam(c):
         return Camera(np.array(c["K"], float), np.array(c["D"], float), tuple(c["image_size"]))
 
-    return StereoRig(cam(gt["left"]), cam(gt["right"]), np.array(gt["R"], float),
-                     np.array(gt["T"], float).reshape(3))
+    return StereoRig(
+        cam(gt["left"]), cam(gt["right"]), np.array(gt["R"], float), np.array(gt["T"], float).reshape(3)
+    )
 
 
 def err(T, Tt):
@@ -51,8 +52,9 @@ def render(tmp_path_factory, ur5_table, name, n, seed, **kw):
 
 @pytest.fixture(scope="module")
 def session(tmp_path_factory, ur5_table):
-    return render(tmp_path_factory, ur5_table, "he_session", 12, 3, image_scale=0.5, n_mispaired=2,
-                  n_not_visible=1)
+    return render(
+        tmp_path_factory, ur5_table, "he_session", 12, 3, image_scale=0.5, n_mispaired=2, n_not_visible=1
+    )
 
 
 @pytest.fixture(scope="module")
@@ -70,8 +72,24 @@ def test_cli_known_mount_end_to_end(tmp_path, session, ur5_table, capsys):
     d, gt, rig = session
     stereo = write_stereo_yaml(tmp_path / "stereo.yaml", rig)
     out, rep = tmp_path / "handeye.yaml", tmp_path / "report.md"
-    assert main(["calibrate", "handeye", "--session", str(d), "--stereo", str(stereo), "--out", str(out),
-                 "--report", str(rep), "--no-loo"]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "handeye",
+                "--session",
+                str(d),
+                "--stereo",
+                str(stereo),
+                "--out",
+                str(out),
+                "--report",
+                str(rep),
+                "--no-loo",
+            ]
+        )
+        == 0
+    )
     f = read_handeye(out)
     dt, dr = err(f.T_base_cam, np.array(gt["T_base_cam"]))
     assert dt < 0.2 and dr < 0.01, (dt, dr)
@@ -98,9 +116,13 @@ def test_estimated_mount_and_opencv(session, observations, ur5_table):
     d, gt, rig = session
     Tt, Mt = np.array(gt["T_base_cam"]), np.array(gt["T_tool_board"])
     guess = make_T(np.eye(3), Mt[:3, 3] + [0.05, 0, 0])  # identity rotation, 5 cm off
-    r = calibrate_handeye(observations, rig, ur5_table, HandEyeOptions(estimate_mount=True,
-                                                                       leave_one_out=False),
-                          T_tool_board=guess)
+    r = calibrate_handeye(
+        observations,
+        rig,
+        ur5_table,
+        HandEyeOptions(estimate_mount=True, leave_one_out=False),
+        T_tool_board=guess,
+    )
     dt, dr = err(r.T_base_cam, Tt)
     assert dt < 0.3 and dr < 0.015, (dt, dr)
     mt, mr = err(r.T_tool_board, Mt)
@@ -114,8 +136,9 @@ def test_estimated_mount_and_opencv(session, observations, ur5_table):
 def test_bad_inputs_write_nothing(tmp_path, session, ur5_table, capsys):
     d, gt, rig = session
     out = tmp_path / "handeye.yaml"
-    big = write_stereo_yaml(tmp_path / "big.yaml", StereoRig(rig.left.scaled(2), rig.right.scaled(2),
-                                                             rig.R, rig.T))
+    big = write_stereo_yaml(
+        tmp_path / "big.yaml", StereoRig(rig.left.scaled(2), rig.right.scaled(2), rig.R, rig.T)
+    )
     assert main(["calibrate", "handeye", "--session", str(d), "--stereo", str(big), "--out", str(out)]) == 2
     err_line = capsys.readouterr().err.strip().splitlines()
     assert len(err_line) == 1 and "stereo file is for 1280x720" in err_line[0]
@@ -129,8 +152,9 @@ def test_bad_inputs_write_nothing(tmp_path, session, ur5_table, capsys):
     csv = (bad / "samples.csv").read_text().replace(old, "j_unknown", 1)
     (bad / "samples.csv").write_text(csv)
     stereo = write_stereo_yaml(tmp_path / "stereo.yaml", rig)
-    assert main(["calibrate", "handeye", "--session", str(bad), "--stereo", str(stereo),
-                 "--out", str(out)]) == 2
+    assert (
+        main(["calibrate", "handeye", "--session", str(bad), "--stereo", str(stereo), "--out", str(out)]) == 2
+    )
     assert "do not match the robot" in capsys.readouterr().err
     assert not out.exists()
 
@@ -140,16 +164,28 @@ def test_full_resolution_matrix(tmp_path_factory, ur5_table):
     """The issue's Done-when at 1280x720, 20 samples, sensor noise raised to ~0.2 px corner noise."""
     from pickplace.sim.render import RenderOptions
 
-    d, gt, rig = render(tmp_path_factory, ur5_table, "he_full", 20, 7, n_mispaired=3,
-                        render=RenderOptions(noise_sigma=14.0, blur_sigma=0.6))
+    d, gt, rig = render(
+        tmp_path_factory,
+        ur5_table,
+        "he_full",
+        20,
+        7,
+        n_mispaired=3,
+        render=RenderOptions(noise_sigma=14.0, blur_sigma=0.6),
+    )
     m = ur5_table.marker
     obs = observations_from_session(d, rig, (m.cols, m.rows), ur5_table.robot.joint_names)
     Tt, Mt = np.array(gt["T_base_cam"]), np.array(gt["T_tool_board"])
     r = calibrate_handeye(obs, rig, ur5_table, HandEyeOptions(leave_one_out=False))
     assert err(r.T_base_cam, Tt)[0] < 0.2 and err(r.T_base_cam, Tt)[1] < 0.01
     assert sorted(i for i, _ in r.rejected) == bad_of(gt, "mispaired")
-    r2 = calibrate_handeye(obs, rig, ur5_table, HandEyeOptions(estimate_mount=True, leave_one_out=False),
-                           T_tool_board=make_T(np.eye(3), Mt[:3, 3] + [0.05, 0, 0]))
+    r2 = calibrate_handeye(
+        obs,
+        rig,
+        ur5_table,
+        HandEyeOptions(estimate_mount=True, leave_one_out=False),
+        T_tool_board=make_T(np.eye(3), Mt[:3, 3] + [0.05, 0, 0]),
+    )
     assert err(r2.T_base_cam, Tt)[0] < 0.3 and err(r2.T_base_cam, Tt)[1] < 0.015
     assert err(r2.T_tool_board, Mt)[0] < 0.3
 
@@ -159,15 +195,60 @@ def test_calibrated_stereo_end_to_end(tmp_path, session, ur5_table):
     """simulate stereo-calibration -> calibrate stereo -> calibrate handeye, all through the CLI."""
     d, gt, rig = session
     views = tmp_path / "views"
-    assert main(["simulate", "stereo-calibration", "--views", "16", "--seed", "4", "--image-scale", "0.5",
-                 "--out", str(views)]) == 0
+    assert (
+        main(
+            [
+                "simulate",
+                "stereo-calibration",
+                "--views",
+                "16",
+                "--seed",
+                "4",
+                "--image-scale",
+                "0.5",
+                "--out",
+                str(views),
+            ]
+        )
+        == 0
+    )
     stereo = tmp_path / "stereo.yaml"
     m = ur5_table.marker
-    assert main(["calibrate", "stereo", "--images", str(views), "--board", f"{m.cols}x{m.rows}",
-                 "--square", str(m.square_m), "--out", str(stereo)]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "stereo",
+                "--images",
+                str(views),
+                "--board",
+                f"{m.cols}x{m.rows}",
+                "--square",
+                str(m.square_m),
+                "--out",
+                str(stereo),
+            ]
+        )
+        == 0
+    )
     out = tmp_path / "handeye.yaml"
-    assert main(["calibrate", "handeye", "--session", str(d), "--stereo", str(stereo), "--out", str(out),
-                 "--no-loo", "--estimate-mount"]) == 0
+    assert (
+        main(
+            [
+                "calibrate",
+                "handeye",
+                "--session",
+                str(d),
+                "--stereo",
+                str(stereo),
+                "--out",
+                str(out),
+                "--no-loo",
+                "--estimate-mount",
+            ]
+        )
+        == 0
+    )
     T_est, T_true = read_handeye(out).T_base_cam, np.array(gt["T_base_cam"])
     dt, dr = err(T_est, T_true)
     # the camera frame itself moves with the calibrated intrinsics (a principal point error turns it),
@@ -182,10 +263,15 @@ def test_calibrated_stereo_end_to_end(tmp_path, session, ur5_table):
     for smp in gt["samples"]:
         P = transform_points(np.array(smp["T_cam_board"]), obj)
         ul, ur = rig.project(P)
-        e.append(np.linalg.norm(transform_points(T_est, triangulate(cal, ul, ur))
-                                - transform_points(T_true, P), axis=1))
+        e.append(
+            np.linalg.norm(
+                transform_points(T_est, triangulate(cal, ul, ur)) - transform_points(T_true, P), axis=1
+            )
+        )
     e = np.concatenate(e)
-    print(f"calibrated stereo: T_base_cam {dt:.3f} mm / {dr:.4f} deg; board corners in the base frame "
-          f"{np.sqrt(np.mean(e ** 2)):.3f} mm RMS, {e.max():.3f} mm max")
+    print(
+        f"calibrated stereo: T_base_cam {dt:.3f} mm / {dr:.4f} deg; board corners in the base frame "
+        f"{np.sqrt(np.mean(e**2)):.3f} mm RMS, {e.max():.3f} mm max"
+    )
     assert dt < 2.0 and dr < 0.5, (dt, dr)
-    assert np.sqrt(np.mean(e ** 2)) < 1.0 and e.max() < 3.0
+    assert np.sqrt(np.mean(e**2)) < 1.0 and e.max() < 3.0

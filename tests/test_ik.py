@@ -238,8 +238,9 @@ def _min_singular_value(r, q) -> float:
     """Smallest singular value of the tool Jacobian (6 x nq, LOCAL) at q."""
     import pinocchio as pin
 
-    J = pin.computeFrameJacobian(r.model, r.model.createData(), np.asarray(q, float), r.tool_frame_id,
-                                 pin.LOCAL)
+    J = pin.computeFrameJacobian(
+        r.model, r.model.createData(), np.asarray(q, float), r.tool_frame_id, pin.LOCAL
+    )
     return float(np.linalg.svd(J, compute_uv=False).min())
 
 
@@ -314,11 +315,17 @@ def test_collision_filter_does_not_depend_on_the_previous_check(robots):
         truth = False
         for cp in cm.collisionPairs:
             a, b = gd.oMg[cp.first], gd.oMg[cp.second]
-            truth |= coal.collide(cm.geometryObjects[cp.first].geometry,
-                                  coal.Transform3s(a.rotation, a.translation),
-                                  cm.geometryObjects[cp.second].geometry,
-                                  coal.Transform3s(b.rotation, b.translation),
-                                  coal.CollisionRequest(), coal.CollisionResult()) > 0
+            truth |= (
+                coal.collide(
+                    cm.geometryObjects[cp.first].geometry,
+                    coal.Transform3s(a.rotation, a.translation),
+                    cm.geometryObjects[cp.second].geometry,
+                    coal.Transform3s(b.rotation, b.translation),
+                    coal.CollisionRequest(),
+                    coal.CollisionResult(),
+                )
+                > 0
+            )
         mismatches += r.in_collision(q) != truth
     assert mismatches == 0
 

@@ -54,10 +54,14 @@ def test_ik_in_collision_exit_1(capsys):
 
 
 def test_ik_bad_input_exit_2():
-    for extra in (["--pose", "0.4 0.1 0.2 180 0"], ["--pose", "0.4 0.1 0.2 180 0 0", "--seed-q", "1 2"],
-                  ["--pose", "0.4 0.1 0.2 180 0 0", "--tol-mm", "0"]):
-        r = subprocess.run([sys.executable, "-m", "pickplace.cli", "ik", *extra],
-                           capture_output=True, text=True)
+    for extra in (
+        ["--pose", "0.4 0.1 0.2 180 0"],
+        ["--pose", "0.4 0.1 0.2 180 0 0", "--seed-q", "1 2"],
+        ["--pose", "0.4 0.1 0.2 180 0 0", "--tol-mm", "0"],
+    ):
+        r = subprocess.run(
+            [sys.executable, "-m", "pickplace.cli", "ik", *extra], capture_output=True, text=True
+        )
         assert r.returncode == 2, extra
         assert len(r.stderr.strip().splitlines()) == 1 and "Traceback" not in r.stderr
 

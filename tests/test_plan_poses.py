@@ -40,10 +40,10 @@ def test_every_pose_feasible_and_visible(ur5_table, plan):
 
 def test_orientation_spread_and_short_tour(ur5_table, plan):
     T = [ur5_table.robot.fk_tool(q) for q in plan.q]
-    angles = [rotation_error_deg(a, b) for i, a in enumerate(T) for b in T[i + 1:]]
+    angles = [rotation_error_deg(a, b) for i, a in enumerate(T) for b in T[i + 1 :]]
     assert max(angles) > 90 and np.median(angles) > 30
     # no two poses nearly the same
-    assert min(angles) + 1000 * min(translation_error(a, b) for i, a in enumerate(T) for b in T[i + 1:]) > 5
+    assert min(angles) + 1000 * min(translation_error(a, b) for i, a in enumerate(T) for b in T[i + 1 :]) > 5
 
     def length(Q):
         return np.linalg.norm(Q[0] - ur5_table.home) + np.sum(np.linalg.norm(np.diff(Q, axis=0), axis=1))

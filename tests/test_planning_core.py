@@ -197,9 +197,12 @@ def test_convex_pieces_bound_where_the_hulls_touch(mbm_ur5):
         q = r.random_q(rng)
         pin.updateGeometryPlacements(r.model, data, cm, gd, q)
         pin.updateGeometryPlacements(r.model, data, ch.hmodel, hd)
-        touch = [k for k in ch._piece_order
-                 if pin.computeDistance(ch.hmodel, hd, k).min_distance <= 0
-                 and pin.computeDistance(cm, gd, k).min_distance > 0]
+        touch = [
+            k
+            for k in ch._piece_order
+            if pin.computeDistance(ch.hmodel, hd, k).min_distance <= 0
+            and pin.computeDistance(cm, gd, k).min_distance > 0
+        ]
         if not touch:
             continue
         lb = ch.distance_lower_bounds(q)

@@ -82,8 +82,10 @@ def test_added_obstacle_blocks_stored_edge_and_query_avoids_it(tmp_path):
     wc.add_obstacle(blocker)
     assert r.in_collision(q_mid)
     back = Roadmap.load(p, wc)
-    assert back.header.get("revalidate") and back.stats()["edges_uncertain"] == len(back.edges) \
-        - back.stats()["edges_blocked"]
+    assert (
+        back.header.get("revalidate")
+        and back.stats()["edges_uncertain"] == len(back.edges) - back.stats()["edges_blocked"]
+    )
     res = back.query(qa, qb)
     assert res.solved and res.valid
     assert check_path(r, res.waypoints, STEP)[0]  # so it does not run through the blocked edge

@@ -41,6 +41,12 @@ def test_self_collision_detected():
 def test_mbm_robot_locks_gripper_joints(data_dir):
     d = data_dir / "mbm" / "robots" / "ur5"
     r = Robot(resolve_robot(str(d / "ur5.urdf")))
-    assert r.joint_names == ["shoulder_pan_joint", "shoulder_lift_joint", "elbow_joint",
-                             "wrist_1_joint", "wrist_2_joint", "wrist_3_joint"]
+    assert r.joint_names == [
+        "shoulder_pan_joint",
+        "shoulder_lift_joint",
+        "elbow_joint",
+        "wrist_1_joint",
+        "wrist_2_joint",
+        "wrist_3_joint",
+    ]
     assert r.srdf_disabled, "the SRDF beside the URDF must be used"

@@ -19,8 +19,9 @@ def _scene(rng: np.random.Generator) -> tuple[np.ndarray, dict]:
     # a red quad whose hue straddles 0 (left half hue 175, right half hue 4)
     quad = np.array([[60, 80], [170, 60], [190, 150], [80, 170]], np.int32)
     cv2.fillPoly(img, [quad], _bgr_of_hsv(175, 220, 200))
-    cv2.fillPoly(img, [np.array([[125, 70], [170, 60], [190, 150], [135, 160]], np.int32)],
-                 _bgr_of_hsv(4, 220, 200))
+    cv2.fillPoly(
+        img, [np.array([[125, 70], [170, 60], [190, 150], [135, 160]], np.int32)], _bgr_of_hsv(4, 220, 200)
+    )
     # a dark text-like stroke inside the red quad (a hole the closing must fill)
     cv2.line(img, (90, 110), (150, 120), (20, 20, 60), 3)
     # a green ellipse (can top seen obliquely) and a thin green line (rejected by aspect)

@@ -58,17 +58,20 @@ def test_reordered_joint_columns(tmp_path):
     assert np.array_equal(read_session(tmp_path).samples[0].q, qs[0])
 
 
-@pytest.mark.parametrize("damage, message", [
-    (lambda d: (d / "session.yaml").unlink(), "session.yaml: session file not found"),
-    (lambda d: (d / "samples.csv").unlink(), "samples.csv: samples file not found"),
-    (lambda d: (d / "left" / "0001.png").unlink(), "0001.png: image of sample 1 not found"),
-    (lambda d: _edit(d, 0, "idx,t_left,t_right,t_robot,j1,j2,j3"), "header must start with"),
-    (lambda d: _edit(d, 0, "index,t_left,t_right,t_robot,j1,j2,j4"), "do not match session.yaml"),
-    (lambda d: _edit(d, 2, "1,11.0,11.0,11.0,0.1,0.2"), "(line 3): 6 values for 7 columns"),
-    (lambda d: _edit(d, 2, "0,11.0,11.0,11.0,0.1,0.2,0.3"), "duplicate index 0"),
-    (lambda d: _edit(d, 1, "0,x,11.0,11.0,0.1,0.2,0.3"), "values must be numbers"),
-    (lambda d: (d / "session.yaml").write_text("board: {cols: 8}\njoint_names: [j1]\n"), "board: needs"),
-])
+@pytest.mark.parametrize(
+    "damage, message",
+    [
+        (lambda d: (d / "session.yaml").unlink(), "session.yaml: session file not found"),
+        (lambda d: (d / "samples.csv").unlink(), "samples.csv: samples file not found"),
+        (lambda d: (d / "left" / "0001.png").unlink(), "0001.png: image of sample 1 not found"),
+        (lambda d: _edit(d, 0, "idx,t_left,t_right,t_robot,j1,j2,j3"), "header must start with"),
+        (lambda d: _edit(d, 0, "index,t_left,t_right,t_robot,j1,j2,j4"), "do not match session.yaml"),
+        (lambda d: _edit(d, 2, "1,11.0,11.0,11.0,0.1,0.2"), "(line 3): 6 values for 7 columns"),
+        (lambda d: _edit(d, 2, "0,11.0,11.0,11.0,0.1,0.2,0.3"), "duplicate index 0"),
+        (lambda d: _edit(d, 1, "0,x,11.0,11.0,0.1,0.2,0.3"), "values must be numbers"),
+        (lambda d: (d / "session.yaml").write_text("board: {cols: 8}\njoint_names: [j1]\n"), "board: needs"),
+    ],
+)
 def test_bad_sessions(tmp_path, damage, message):
     _session(tmp_path)
     damage(tmp_path)

@@ -10,16 +10,67 @@ from pickplace.io import read_yaml
 
 
 def test_simulate_verbs(tmp_path, capsys):
-    assert main(["simulate", "stereo-calibration", "--views", "2", "--seed", "1", "--image-scale", "0.25",
-                 "--out", str(tmp_path / "sc")]) == 0
+    assert (
+        main(
+            [
+                "simulate",
+                "stereo-calibration",
+                "--views",
+                "2",
+                "--seed",
+                "1",
+                "--image-scale",
+                "0.25",
+                "--out",
+                str(tmp_path / "sc"),
+            ]
+        )
+        == 0
+    )
     assert len(read_yaml(tmp_path / "sc" / "ground_truth.yaml")["views"]) == 2
     assert (tmp_path / "sc" / "right" / "0001.png").is_file()
-    assert main(["simulate", "scene", "--seed", "2", "--image-scale", "0.25", "--objects", "blue_can",
-                 "--distractors", "1", "--out", str(tmp_path / "scene")]) == 0
+    assert (
+        main(
+            [
+                "simulate",
+                "scene",
+                "--seed",
+                "2",
+                "--image-scale",
+                "0.25",
+                "--objects",
+                "blue_can",
+                "--distractors",
+                "1",
+                "--out",
+                str(tmp_path / "scene"),
+            ]
+        )
+        == 0
+    )
     gt = read_yaml(tmp_path / "scene" / "ground_truth.yaml")
     assert [o["name"] for o in gt["objects"]] == ["blue_can"]
-    assert main(["simulate", "calibration", "--poses", "3", "--seed", "3", "--image-scale", "0.25",
-                 "--joint-noise-deg", "0.01", "--not-visible", "1", "--out", str(tmp_path / "sess")]) == 0
+    assert (
+        main(
+            [
+                "simulate",
+                "calibration",
+                "--poses",
+                "3",
+                "--seed",
+                "3",
+                "--image-scale",
+                "0.25",
+                "--joint-noise-deg",
+                "0.01",
+                "--not-visible",
+                "1",
+                "--out",
+                str(tmp_path / "sess"),
+            ]
+        )
+        == 0
+    )
     s = read_session(tmp_path / "sess")
     gt = read_yaml(tmp_path / "sess" / "ground_truth.yaml")
     assert len(s.samples) == 4 and sum(g["bad"] == "not_visible" for g in gt["samples"]) == 1
@@ -28,8 +79,21 @@ def test_simulate_verbs(tmp_path, capsys):
     csv = tmp_path / "poses.csv"
     rows = [",".join(s.joint_names)] + [",".join(repr(float(v)) for v in r) for r in q]
     csv.write_text("\n".join(rows) + "\n")
-    assert main(["simulate", "calibration", "--joints-from", str(csv), "--image-scale", "0.25",
-                 "--out", str(tmp_path / "sess2")]) == 0
+    assert (
+        main(
+            [
+                "simulate",
+                "calibration",
+                "--joints-from",
+                str(csv),
+                "--image-scale",
+                "0.25",
+                "--out",
+                str(tmp_path / "sess2"),
+            ]
+        )
+        == 0
+    )
     assert np.allclose([x.q for x in read_session(tmp_path / "sess2").samples], q)
 
 

@@ -18,7 +18,7 @@ def test_distortion_map_matches_projectpoints():
     cam = Camera.from_intrinsics(1100, 1100, 642, 358, UR5_D, (1280, 720)).scaled(0.5)
     r = Renderer(cam, 2)
     mx, my = r._map_float
-    vv, uu = np.mgrid[0:mx.shape[0]:7, 0:mx.shape[1]:9]
+    vv, uu = np.mgrid[0 : mx.shape[0] : 7, 0 : mx.shape[1] : 9]
     y = (my[vv, uu] - r.K1[1, 2]) / r.K1[1, 1]
     x = (mx[vv, uu] - r.K1[0, 2] - r.K1[0, 1] * y) / r.K1[0, 0]
     uv = cam.project(np.column_stack([x.ravel(), y.ravel(), np.ones(x.size)]))
@@ -35,14 +35,20 @@ def test_edges_at_projected_positions(s):
     r = Renderer(cam, s)
     T = make_T(np.eye(3), [-0.0537, -0.031, 0.6])
     prim = BoardPrim(T, 8, 5, 0.02, 0.02, black_bgr=(0, 0, 0), white_bgr=(200, 200, 200))
-    img = r.render([prim], np.eye(4), RenderOptions(noise_sigma=0, gray=True, ambient=1.0, diffuse=0.0,
-                                                    supersample=s)).astype(float) / 200.0
+    img = (
+        r.render(
+            [prim],
+            np.eye(4),
+            RenderOptions(noise_sigma=0, gray=True, ambient=1.0, diffuse=0.0, supersample=s),
+        ).astype(float)
+        / 200.0
+    )
     v = int(round(240.1 + 900 * (-0.031 + 0.01) / 0.6))  # a row through the middle of square row 0
     errs = []
     for k in range(0, 8):
         ue = 320.3 + 900 * (-0.0537 + 0.02 * k) / 0.6
         a = int(ue) - 5
-        seg = img[v, a:a + 11]
+        seg = img[v, a : a + 11]
         left_black = seg[0] < 0.5
         est = a - 0.5 + np.sum(1 - seg if left_black else seg)  # count of pixels on the left side
         errs.append(est - ue)
@@ -62,9 +68,13 @@ def test_textured_face_matches_homography():
     img = Renderer(cam, 2).render([box], np.eye(4), FLAT)
     Ht, Wt = tex.shape[:2]
     # texture pixel (c, r) -> object (x, y, z_top): x = ((c+.5)/W - .5) sx, y = -((r+.5)/H - .5) sy
-    A = np.array([[size[0] / Wt, 0, -size[0] / 2 + 0.5 * size[0] / Wt],
-                  [0, -size[1] / Ht, size[1] / 2 - 0.5 * size[1] / Ht],
-                  [0, 0, 1.0]])
+    A = np.array(
+        [
+            [size[0] / Wt, 0, -size[0] / 2 + 0.5 * size[0] / Wt],
+            [0, -size[1] / Ht, size[1] / 2 - 0.5 * size[1] / Ht],
+            [0, 0, 1.0],
+        ]
+    )
     top = T_cam_obj @ make_T(np.eye(3), [0, 0, size[2] / 2])
     H = cam.K @ np.column_stack([top[:3, 0], top[:3, 1], top[:3, 3]]) @ A
     warped = cv2.warpPerspective(tex, H, (640, 480), flags=cv2.INTER_LINEAR)

@@ -55,7 +55,7 @@ def test_placements_on_table(ur5_table):
             assert t.x_range[0] + r <= x <= t.x_range[1] - r and t.y_range[0] + r <= y <= t.y_range[1] - r
             assert abs(z - (t.z_top + h / 2)) < 1e-12 and abs(o.T_base_obj[2, 2] - 1) < 1e-12
         for i, a in enumerate(things):
-            for b in things[i + 1:]:
+            for b in things[i + 1 :]:
                 ra = np.hypot(*a.size[:2]) / 2 if a.shape == "box" else a.size[0]
                 rb = np.hypot(*b.size[:2]) / 2 if b.shape == "box" else b.size[0]
                 assert np.linalg.norm(a.T_base_obj[:2, 3] - b.T_base_obj[:2, 3]) >= ra + rb

@@ -17,8 +17,13 @@ SB_FLAGS = cv2.CALIB_CB_EXHAUSTIVE | cv2.CALIB_CB_ACCURACY
 
 @pytest.fixture(scope="module")
 def session(ur5_table, tmp_path_factory):
-    opt = SessionSimOptions(image_scale=0.5, render=RenderOptions(noise_sigma=0.0), joint_noise_rad=1e-4,
-                            n_not_visible=1, n_mispaired=1)
+    opt = SessionSimOptions(
+        image_scale=0.5,
+        render=RenderOptions(noise_sigma=0.0),
+        joint_noise_rad=1e-4,
+        n_not_visible=1,
+        n_mispaired=1,
+    )
     out = simulate_calibration_session(ur5_table, 7, 3, tmp_path_factory.mktemp("s") / "sess", opt)
     return out, read_session(out), read_yaml(out / "ground_truth.yaml")
 
@@ -53,7 +58,7 @@ def test_session_truth_consistent(ur5_table, session):
 def test_session_boards_where_truth_says(session):
     out, s, gt = session
     b = gt["board"]
-    j, i = np.mgrid[0:b["rows"], 0:b["cols"]]
+    j, i = np.mgrid[0 : b["rows"], 0 : b["cols"]]
     objp = np.column_stack([i.ravel(), j.ravel(), np.zeros(i.size)]) * b["square_m"]
     R, T = np.array(gt["R"]), np.array(gt["T"])
     errs = []
@@ -68,8 +73,13 @@ def test_session_boards_where_truth_says(session):
             Tcb = np.array(g["T_cam_board"])
             if side == "right":
                 Tcb = np.vstack([np.column_stack([R, T]), [0, 0, 0, 1]]) @ Tcb
-            ref, _ = cv2.projectPoints(objp, cv2.Rodrigues(Tcb[:3, :3])[0], Tcb[:3, 3],
-                                       np.array(gt[side]["K"]), np.array(gt[side]["D"]))
+            ref, _ = cv2.projectPoints(
+                objp,
+                cv2.Rodrigues(Tcb[:3, :3])[0],
+                Tcb[:3, 3],
+                np.array(gt[side]["K"]),
+                np.array(gt[side]["D"]),
+            )
             errs.append(np.median(np.linalg.norm(c.reshape(-1, 2) - ref.reshape(-1, 2), axis=1)))
         if g["bad"] == "not_visible":
             assert not all(found)

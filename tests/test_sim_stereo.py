@@ -20,7 +20,7 @@ def test_stereo_calibration_images_match_truth(ur5_table, tmp_path):
     gt = read_yaml(out / "ground_truth.yaml")
     assert gt["left"]["image_size"] == [1280, 720] and len(gt["views"]) == 9
     b = gt["board"]
-    j, i = np.mgrid[0:b["rows"], 0:b["cols"]]
+    j, i = np.mgrid[0 : b["rows"], 0 : b["cols"]]
     objp = np.column_stack([i.ravel(), j.ravel(), np.zeros(i.size)]) * b["square_m"]
     R, T = np.array(gt["R"]), np.array(gt["T"])
     errs, reach = [], []

@@ -25,8 +25,11 @@ from pickplace.geometry import rotation_angle
 from stereo_synth import board_poses, project_board, ur5_like_rig
 
 # OpenCV's C++ stereo_calib sample settings: classic detector, cornerSubPix 11x11, (COUNT+EPS, 30, 0.01)
-REFERENCE_DETECT = DetectOptions(use_sb=False, subpix_window=11,
-                                 subpix_criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 30, 0.01))
+REFERENCE_DETECT = DetectOptions(
+    use_sb=False,
+    subpix_window=11,
+    subpix_criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 30, 0.01),
+)
 
 
 @pytest.fixture(scope="module")
@@ -94,10 +97,12 @@ def test_written_file_reads_back(opencv_calib, tmp_path):
     finally:
         fs.release()
     # F maps left ideal pixels to right epipolar lines
-    ul = cv2.undistortPoints(opencv_calib.corners_left[0].reshape(-1, 1, 2), rig.left.K, rig.left.D,
-                             P=rig.left.K).reshape(-1, 2)
-    ur = cv2.undistortPoints(opencv_calib.corners_right[0].reshape(-1, 1, 2), rig.right.K, rig.right.D,
-                             P=rig.right.K).reshape(-1, 2)
+    ul = cv2.undistortPoints(
+        opencv_calib.corners_left[0].reshape(-1, 1, 2), rig.left.K, rig.left.D, P=rig.left.K
+    ).reshape(-1, 2)
+    ur = cv2.undistortPoints(
+        opencv_calib.corners_right[0].reshape(-1, 1, 2), rig.right.K, rig.right.D, P=rig.right.K
+    ).reshape(-1, 2)
     r = np.sum(np.column_stack([ur, np.ones(54)]) * (np.column_stack([ul, np.ones(54)]) @ F.T), axis=1)
     assert np.abs(r).max() < 0.05 * np.abs(F[:2, 2]).max() * 640 + 1e-3
     ros = yaml.safe_load((tmp_path / "ros" / "right.yaml").read_text())
@@ -184,10 +189,15 @@ def _simulated(seed, n_views=20, sigma=0.2, pattern=(9, 6), square=0.06, flip_ri
 
 
 def _errors(truth, rig):
-    f = max(abs(a.K[i, i] / b.K[i, i] - 1) for a, b in ((rig.left, truth.left), (rig.right, truth.right))
-            for i in (0, 1))
-    pp = max(np.abs(rig.left.K[:2, 2] - truth.left.K[:2, 2]).max(),
-             np.abs(rig.right.K[:2, 2] - truth.right.K[:2, 2]).max())
+    f = max(
+        abs(a.K[i, i] / b.K[i, i] - 1)
+        for a, b in ((rig.left, truth.left), (rig.right, truth.right))
+        for i in (0, 1)
+    )
+    pp = max(
+        np.abs(rig.left.K[:2, 2] - truth.left.K[:2, 2]).max(),
+        np.abs(rig.right.K[:2, 2] - truth.right.K[:2, 2]).max(),
+    )
     b = abs(rig.baseline / truth.baseline - 1)
     rot = np.degrees(rotation_angle(rig.R @ truth.R.T))
     return f, pp, b, rot
@@ -228,8 +238,9 @@ def test_simulated_symmetric_board_with_flipped_detections():
 
 def test_outlier_view_is_rejected_with_reason():
     truth, dl, dr = _simulated(5, n_views=16)
-    bad = BoardDetection(dl[3].corners + np.random.default_rng(1).normal(0, 3.0, dl[3].corners.shape),
-                         (9, 6), "sb")
+    bad = BoardDetection(
+        dl[3].corners + np.random.default_rng(1).normal(0, 3.0, dl[3].corners.shape), (9, 6), "sb"
+    )
     dl[3] = bad
     c = calibrate_from_detections(dl, dr, truth.image_size, (9, 6), 0.06, names=[f"v{i}" for i in range(16)])
     v = c.views[3]
@@ -249,8 +260,24 @@ def test_cli_calibrate_stereo(tmp_path, capsys):
         for side in ("left", "right"):
             (d / f"{side}{k}.jpg").symlink_to(src / f"{side}{k}.jpg")
     out = tmp_path / "o" / "stereo.yaml"
-    rc = main(["calibrate", "stereo", "--images", str(d), "--board", "9x6", "--square", "0.025",
-               "--out", str(out), "--report", str(tmp_path / "o" / "R.md"), "--ros", str(tmp_path / "ros")])
+    rc = main(
+        [
+            "calibrate",
+            "stereo",
+            "--images",
+            str(d),
+            "--board",
+            "9x6",
+            "--square",
+            "0.025",
+            "--out",
+            str(out),
+            "--report",
+            str(tmp_path / "o" / "R.md"),
+            "--ros",
+            str(tmp_path / "ros"),
+        ]
+    )
     assert rc == 0
     rig = read_stereo_yaml(out)
     assert 0.07 < rig.baseline < 0.095  # ~3.3 squares of 25 mm
@@ -261,8 +288,9 @@ def test_cli_calibrate_stereo(tmp_path, capsys):
         assert (tmp_path / "o" / f"R_{k}.png").stat().st_size > 1000
     assert "only 6 pairs used" in capsys.readouterr().err
     out2 = tmp_path / "bad" / "stereo.yaml"
-    rc = main(["calibrate", "stereo", "--images", str(d), "--board", "6x5", "--square", "0.025",
-               "--out", str(out2)])
+    rc = main(
+        ["calibrate", "stereo", "--images", str(d), "--board", "6x5", "--square", "0.025", "--out", str(out2)]
+    )
     assert rc == 2 and not out2.exists()
     err = capsys.readouterr().err.strip().splitlines()
     assert len(err) == 1 and "bigger board (9x6" in err[0]
@@ -285,8 +313,9 @@ def _simulate(tmp_path, views, seed, scale):
     from pickplace.workcell import load_workcell
 
     wc = load_workcell("ur5_table")
-    out = sim.simulate_stereo_calibration(wc, views, seed, tmp_path / f"sim{seed}",
-                                          sim.StereoSimOptions(image_scale=scale))
+    out = sim.simulate_stereo_calibration(
+        wc, views, seed, tmp_path / f"sim{seed}", sim.StereoSimOptions(image_scale=scale)
+    )
     return wc, out
 
 

@@ -23,10 +23,11 @@ STEP = np.radians(0.5)
 
 def detections(wc):
     z = wc.table.z_top
-    return [{"name": "red_box", "T_base_obj": make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02]).tolist()},
-            {"name": "green_box",
-             "T_base_obj": make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025]).tolist()},
-            {"name": "blue_can", "T_base_obj": make_T(np.eye(3), [0.35, -0.32, z + 0.05]).tolist()}]
+    return [
+        {"name": "red_box", "T_base_obj": make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02]).tolist()},
+        {"name": "green_box", "T_base_obj": make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025]).tolist()},
+        {"name": "blue_can", "T_base_obj": make_T(np.eye(3), [0.35, -0.32, z + 0.05]).tolist()},
+    ]
 
 
 @pytest.fixture(scope="module")
@@ -50,6 +51,7 @@ def test_plan_segments_valid_in_their_worlds(setup):
     # independent dense check of the robot (other objects as obstacles) on every segment
     from pickplace.planning.task import _object_obstacle
     from pickplace.workcell import temporary_obstacles
+
     dets = load_detections(p)
     others = [_object_obstacle(wc, d) for d in dets if d.name != "red_box"]
     with temporary_obstacles(r, others):
@@ -57,6 +59,7 @@ def test_plan_segments_valid_in_their_worlds(setup):
             assert check_path(r, s.waypoints, STEP)[0], s.name
         # with the object attached: the transfer, and the lift/descent away from the table contact
         from pickplace.grasp import select_grasps  # noqa: F401  (the grasp's T_obj_tool is in the plan)
+
         T_obj_tool = np.array(plan.grasp["T_obj_tool"])
         with attached_object(r, wc.object("red_box"), T_obj_tool):
             assert check_path(r, plan.segments[3].waypoints, STEP)[0]
@@ -71,21 +74,53 @@ def test_plan_segments_valid_in_their_worlds(setup):
 def test_cli_plan_and_bad_input(setup, tmp_path, capsys):
     wc, p = setup
     out = tmp_path / "plan.json"
-    assert main(["plan", "--detections", str(p), "--object", "blue_can", "--place", "bin_b",
-                 "--out", str(out), "--csv", str(tmp_path / "plan.csv")]) == 0
+    assert (
+        main(
+            [
+                "plan",
+                "--detections",
+                str(p),
+                "--object",
+                "blue_can",
+                "--place",
+                "bin_b",
+                "--out",
+                str(out),
+                "--csv",
+                str(tmp_path / "plan.csv"),
+            ]
+        )
+        == 0
+    )
     d = json.loads(out.read_text())
     assert d["joint_names"] == wc.robot.joint_names and len(d["segments"]) == 7
     assert (tmp_path / "plan.csv").read_text().startswith("t,shoulder_pan_joint")
-    for args in (["--object", "green_box", "--place", "nowhere"],
-                 ["--object", "nothing", "--place", "bin_a"]):
+    for args in (
+        ["--object", "green_box", "--place", "nowhere"],
+        ["--object", "nothing", "--place", "bin_a"],
+    ):
         bad = tmp_path / "bad.json"
         assert main(["plan", "--detections", str(p), *args, "--out", str(bad)]) == 2
         assert not bad.exists()
     # detected list without the object
     q = tmp_path / "d2.json"
     q.write_text(json.dumps(detections(wc)[1:]))
-    assert main(["plan", "--detections", str(q), "--object", "red_box", "--place", "bin_a",
-                 "--out", str(tmp_path / "b2.json")]) == 2
+    assert (
+        main(
+            [
+                "plan",
+                "--detections",
+                str(q),
+                "--object",
+                "red_box",
+                "--place",
+                "bin_a",
+                "--out",
+                str(tmp_path / "b2.json"),
+            ]
+        )
+        == 2
+    )
     assert "not detected" in capsys.readouterr().err
 
 
@@ -93,12 +128,17 @@ def test_unreachable_object_is_input_error(setup):
     wc, _ = setup
     far = [{"name": "red_box", "T_base_obj": make_T(np.eye(3), [2.5, 0.0, 0.02])}]
     with pytest.raises(InputError, match="grasp"):
-        plan_pick_place(wc, [type("D", (), {"name": d["name"], "T_base_obj": d["T_base_obj"], "score": 1.0})()
-                             for d in far], "red_box", "bin_a", planner="rrtconnect")
+        plan_pick_place(
+            wc,
+            [type("D", (), {"name": d["name"], "T_base_obj": d["T_base_obj"], "score": 1.0})() for d in far],
+            "red_box",
+            "bin_a",
+            planner="rrtconnect",
+        )
 
 
 def test_bad_detections_file(tmp_path):
     p = tmp_path / "d.json"
-    p.write_text("[{\"name\": \"x\"}]")
+    p.write_text('[{"name": "x"}]')
     with pytest.raises(InputError, match="T_base_obj"):
         load_detections(p)

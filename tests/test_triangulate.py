@@ -77,8 +77,9 @@ def test_undistort_criterion_converges_with_strong_distortion():
     uv = cam.project(p)
     ideal = g * 600 + [640, 360]
     ours = np.abs(undistort_pixels(cam, uv) - ideal).max()
-    default = np.abs(cv2.undistortPoints(uv.reshape(-1, 1, 2), cam.K, cam.D, P=cam.K).reshape(-1, 2)
-                     - ideal).max()
+    default = np.abs(
+        cv2.undistortPoints(uv.reshape(-1, 1, 2), cam.K, cam.D, P=cam.K).reshape(-1, 2) - ideal
+    ).max()
     assert ours < 1e-6
     assert default > 100 * ours  # OpenCV's 5 fixed iterations stop short near the corners
 

@@ -34,8 +34,10 @@ def test_arm_through_table_is_in_collision(ur5_table):
 
 def test_everything_in_base_frame(tmp_path):
     src = shipped_workcells()["ur5_table"].read_text()
-    moved = src.replace("base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}",
-                        "base_pose: {xyz: [1.0, 2.0, 0.5], rpy_deg: [0, 0, 90]}")
+    moved = src.replace(
+        "base_pose: {xyz: [0, 0, 0], rpy_deg: [0, 0, 0]}",
+        "base_pose: {xyz: [1.0, 2.0, 0.5], rpy_deg: [0, 0, 90]}",
+    )
     assert moved != src
     p = tmp_path / "moved.yaml"
     p.write_text(moved)
@@ -48,10 +50,13 @@ def test_everything_in_base_frame(tmp_path):
     np.testing.assert_allclose(b.T_world_base @ table_b, a.T_world_base @ table_a, atol=1e-12)
 
 
-@pytest.mark.parametrize("snippet,match", [
-    ("obstacle:", "unknown key 'obstacle'"),
-    ("robot:\n  name: ur55\n", "unknown robot"),
-])
+@pytest.mark.parametrize(
+    "snippet,match",
+    [
+        ("obstacle:", "unknown key 'obstacle'"),
+        ("robot:\n  name: ur55\n", "unknown robot"),
+    ],
+)
 def test_bad_workcells_name_file_and_field(tmp_path, snippet, match):
     src = shipped_workcells()["ur5_table"].read_text()
     if snippet == "obstacle:":
@@ -67,8 +72,9 @@ def test_bad_workcells_name_file_and_field(tmp_path, snippet, match):
 
 def test_home_in_collision_is_rejected(tmp_path):
     src = shipped_workcells()["ur5_table"].read_text()
-    text = src.replace("home: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]",
-                       "home: [0.0, -0.3, 1.0, 0.0, 0.0, 0.0]")
+    text = src.replace(
+        "home: [0.0, -1.5708, 1.5708, -1.5708, -1.5708, 0.0]", "home: [0.0, -0.3, 1.0, 0.0, 0.0, 0.0]"
+    )
     assert text != src
     p = tmp_path / "bad_home.yaml"
     tex = str(shipped_workcells()["ur5_table"].parent / "textures")
@@ -93,8 +99,9 @@ def _mbm_check(data_dir: Path, robot: str) -> None:
     for scene in scenes:
         wc.replace_obstacles(load_moveit_scene(scene))
         assert wc.obstacles
-        start, goal = load_moveit_request(scene.with_name(scene.name.replace("scene", "request")),
-                                          wc.robot.joint_names)
+        start, goal = load_moveit_request(
+            scene.with_name(scene.name.replace("scene", "request")), wc.robot.joint_names
+        )
         assert wc.robot.is_collision_free(start), f"{scene.name}: start in collision"
         assert wc.robot.is_collision_free(goal), f"{scene.name}: goal in collision"
 
@@ -109,10 +116,12 @@ def test_mbm_table_pick_panda_all_free(data_dir):
 
 def test_moveit_cylinder_dimensions_are_height_radius(tmp_path):
     p = tmp_path / "scene.yaml"
-    p.write_text("world:\n  collision_objects:\n    - id: c\n      pose: {position: [1, 0, 0], "
-                 "orientation: [0, 0, 0, 1]}\n      primitives:\n        - {type: cylinder, "
-                 "dimensions: [0.5, 0.1]}\n      primitive_poses:\n        - {position: [0, 0, 0.25], "
-                 "orientation: [0, 0, 0, 1]}\n")
+    p.write_text(
+        "world:\n  collision_objects:\n    - id: c\n      pose: {position: [1, 0, 0], "
+        "orientation: [0, 0, 0, 1]}\n      primitives:\n        - {type: cylinder, "
+        "dimensions: [0.5, 0.1]}\n      primitive_poses:\n        - {position: [0, 0, 0.25], "
+        "orientation: [0, 0, 0, 1]}\n"
+    )
     (o,) = load_moveit_scene(p)
     assert o.size == (0.1, 0.5)  # radius, height
     np.testing.assert_allclose(o.T_base_obs[:3, 3], [1, 0, 0.25])

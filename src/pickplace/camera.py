@@ -40,8 +40,14 @@ class Camera:
     image_size: tuple[int, int]
 
     @staticmethod
-    def from_intrinsics(fx: float, fy: float, cx: float, cy: float, dist: ArrayLike = (0, 0, 0, 0, 0),
-                        image_size: tuple[int, int] = (1280, 720)) -> Camera:
+    def from_intrinsics(
+        fx: float,
+        fy: float,
+        cx: float,
+        cy: float,
+        dist: ArrayLike = (0, 0, 0, 0, 0),
+        image_size: tuple[int, int] = (1280, 720),
+    ) -> Camera:
         K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
         D = np.zeros(5)
         d = np.asarray(dist, dtype=float).reshape(-1)
@@ -106,8 +112,15 @@ class StereoRig:
     def rectification(self, alpha: float = 0.0) -> Rectification:
         """Rectifying rotations and projections (``cv2.stereoRectify``, zero-disparity)."""
         R1, R2, P1, P2, Q, _, _ = cv2.stereoRectify(
-            self.left.K, self.left.D, self.right.K, self.right.D, self.left.image_size,
-            self.R, self.T.reshape(3, 1), flags=cv2.CALIB_ZERO_DISPARITY, alpha=alpha,
+            self.left.K,
+            self.left.D,
+            self.right.K,
+            self.right.D,
+            self.left.image_size,
+            self.R,
+            self.T.reshape(3, 1),
+            flags=cv2.CALIB_ZERO_DISPARITY,
+            alpha=alpha,
         )
         return Rectification(R1, R2, P1, P2, Q)
 
@@ -141,10 +154,21 @@ def write_stereo_yaml(path: str | Path, rig: StereoRig, extra: dict[str, Any] | 
     fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
     try:
         fs.write("image_size", np.array(rig.image_size, dtype=np.int32).reshape(1, 2))
-        for name, val in (("K1", rig.left.K), ("D1", rig.left.D.reshape(1, -1)), ("K2", rig.right.K),
-                          ("D2", rig.right.D.reshape(1, -1)), ("R", rig.R), ("T", rig.T.reshape(3, 1)),
-                          ("E", rig.essential()), ("F", rig.fundamental()), ("R1", rect.R1),
-                          ("R2", rect.R2), ("P1", rect.P1), ("P2", rect.P2), ("Q", rect.Q)):
+        for name, val in (
+            ("K1", rig.left.K),
+            ("D1", rig.left.D.reshape(1, -1)),
+            ("K2", rig.right.K),
+            ("D2", rig.right.D.reshape(1, -1)),
+            ("R", rig.R),
+            ("T", rig.T.reshape(3, 1)),
+            ("E", rig.essential()),
+            ("F", rig.fundamental()),
+            ("R1", rect.R1),
+            ("R2", rect.R2),
+            ("P1", rect.P1),
+            ("P2", rect.P2),
+            ("Q", rect.Q),
+        ):
             fs.write(name, np.asarray(val, dtype=np.float64))
         for k, v in (extra or {}).items():
             _fs_write(fs, k, v)
@@ -229,8 +253,9 @@ def read_stereo_yaml(path: str | Path) -> StereoRig:
     size = tuple(int(x) for x in np.asarray(vals["image_size"]).reshape(-1)[:2])
     left = Camera(vals["K1"].astype(float).reshape(3, 3), _d5(vals["D1"]), size)
     right = Camera(vals["K2"].astype(float).reshape(3, 3), _d5(vals["D2"]), size)
-    return StereoRig(left, right, vals["R"].astype(float).reshape(3, 3),
-                     vals["T"].astype(float).reshape(3), extra)
+    return StereoRig(
+        left, right, vals["R"].astype(float).reshape(3, 3), vals["T"].astype(float).reshape(3), extra
+    )
 
 
 def _d5(d: NDArray) -> NDArray[np.float64]:

@@ -44,12 +44,14 @@ LAB6R_DH: tuple[DHRow, ...] = (
 def dh_transform(a: float, d: float, alpha: float, theta: float) -> NDArray[np.float64]:
     """``Rz(theta) Tz(d) Tx(a) Rx(alpha)`` as a 4x4 array."""
     ct, st, ca, sa = np.cos(theta), np.sin(theta), np.cos(alpha), np.sin(alpha)
-    return np.array([
-        [ct, -st * ca, st * sa, a * ct],
-        [st, ct * ca, -ct * sa, a * st],
-        [0.0, sa, ca, d],
-        [0.0, 0.0, 0.0, 1.0],
-    ])
+    return np.array(
+        [
+            [ct, -st * ca, st * sa, a * ct],
+            [st, ct * ca, -ct * sa, a * st],
+            [0.0, sa, ca, d],
+            [0.0, 0.0, 0.0, 1.0],
+        ]
+    )
 
 
 def dh_fk(rows: tuple[DHRow, ...], q: ArrayLike) -> NDArray[np.float64]:
@@ -69,8 +71,14 @@ def _cyl_along(axis: str, start: float, length: float, offset: NDArray) -> NDArr
     return make_T(Ry, offset + np.array([start + length / 2, 0.0, 0.0]))
 
 
-def write_dh_urdf(rows: tuple[DHRow, ...], path: str | Path, name: str = "dh_arm",
-                  trim: float = 0.05, velocity: float = 2.0, effort: float = 100.0) -> Path:
+def write_dh_urdf(
+    rows: tuple[DHRow, ...],
+    path: str | Path,
+    name: str = "dh_arm",
+    trim: float = 0.05,
+    velocity: float = 2.0,
+    effort: float = 100.0,
+) -> Path:
     """Write a URDF whose flange frame ``tool0`` reproduces :func:`dh_fk` exactly.
 
     Joint ``joint{i}`` rotates about the z axis of DH frame i-1; link ``link{i}`` carries cylinders
@@ -79,9 +87,18 @@ def write_dh_urdf(rows: tuple[DHRow, ...], path: str | Path, name: str = "dh_arm
     """
     import yourdfpy as u
 
-    links = [u.Link(name="base_link", collisions=[u.Collision(
-        name="base_link_c", origin=make_T(t=[0, 0, 0.05]),
-        geometry=u.Geometry(cylinder=u.Cylinder(radius=0.09, length=0.1)))])]
+    links = [
+        u.Link(
+            name="base_link",
+            collisions=[
+                u.Collision(
+                    name="base_link_c",
+                    origin=make_T(t=[0, 0, 0.05]),
+                    geometry=u.Geometry(cylinder=u.Cylinder(radius=0.09, length=0.1)),
+                )
+            ],
+        )
+    ]
     joints = []
     prev_tail = np.eye(4)  # Tz(d) Tx(a) Rx(alpha) of the previous row
     for i, r in enumerate(rows, start=1):
@@ -89,23 +106,47 @@ def write_dh_urdf(rows: tuple[DHRow, ...], path: str | Path, name: str = "dh_arm
         if r.d > 1e-9:
             start = 0.1 if i == 1 else (trim if i > 1 else 0.0)
             length = max(r.d - start, 1e-3)
-            cols.append(u.Collision(name=f"link{i}_d", origin=_cyl_along("z", start, length, np.zeros(3)),
-                                    geometry=u.Geometry(cylinder=u.Cylinder(radius=r.radius, length=length))))
+            cols.append(
+                u.Collision(
+                    name=f"link{i}_d",
+                    origin=_cyl_along("z", start, length, np.zeros(3)),
+                    geometry=u.Geometry(cylinder=u.Cylinder(radius=r.radius, length=length)),
+                )
+            )
         if r.a > 1e-9:
-            cols.append(u.Collision(name=f"link{i}_a",
-                                    origin=_cyl_along("x", 0.0, r.a, np.array([0.0, 0.0, r.d])),
-                                    geometry=u.Geometry(cylinder=u.Cylinder(radius=r.radius, length=r.a))))
+            cols.append(
+                u.Collision(
+                    name=f"link{i}_a",
+                    origin=_cyl_along("x", 0.0, r.a, np.array([0.0, 0.0, r.d])),
+                    geometry=u.Geometry(cylinder=u.Cylinder(radius=r.radius, length=r.a)),
+                )
+            )
         links.append(u.Link(name=f"link{i}", collisions=cols))
-        origin = prev_tail @ make_T(np.array([[np.cos(r.theta_offset), -np.sin(r.theta_offset), 0],
-                                               [np.sin(r.theta_offset), np.cos(r.theta_offset), 0],
-                                               [0, 0, 1]]))
-        joints.append(u.Joint(name=f"joint{i}", type="revolute", parent="base_link" if i == 1 else
-                              f"link{i - 1}", child=f"link{i}", origin=origin, axis=np.array([0.0, 0, 1]),
-                              limit=u.Limit(effort=effort, velocity=velocity, lower=r.lower, upper=r.upper)))
+        origin = prev_tail @ make_T(
+            np.array(
+                [
+                    [np.cos(r.theta_offset), -np.sin(r.theta_offset), 0],
+                    [np.sin(r.theta_offset), np.cos(r.theta_offset), 0],
+                    [0, 0, 1],
+                ]
+            )
+        )
+        joints.append(
+            u.Joint(
+                name=f"joint{i}",
+                type="revolute",
+                parent="base_link" if i == 1 else f"link{i - 1}",
+                child=f"link{i}",
+                origin=origin,
+                axis=np.array([0.0, 0, 1]),
+                limit=u.Limit(effort=effort, velocity=velocity, lower=r.lower, upper=r.upper),
+            )
+        )
         prev_tail = dh_transform(r.a, r.d, r.alpha, 0.0)
     links.append(u.Link(name="tool0"))
-    joints.append(u.Joint(name="flange", type="fixed", parent=f"link{len(rows)}", child="tool0",
-                          origin=prev_tail))
+    joints.append(
+        u.Joint(name="flange", type="fixed", parent=f"link{len(rows)}", child="tool0", origin=prev_tail)
+    )
     robot = u.Robot(name=name, links=links, joints=joints)
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)

@@ -117,9 +117,7 @@ def translation_error(T1: ArrayLike, T2: ArrayLike) -> float:
     return float(np.linalg.norm(np.asarray(T1, float)[:3, 3] - np.asarray(T2, float)[:3, 3]))
 
 
-def rigid_register(
-    src: ArrayLike, dst: ArrayLike, weights: ArrayLike | None = None
-) -> NDArray[np.float64]:
+def rigid_register(src: ArrayLike, dst: ArrayLike, weights: ArrayLike | None = None) -> NDArray[np.float64]:
     """Least-squares rigid transform ``T`` with ``dst ~ T @ src`` (Kabsch/Umeyama, no scale).
 
     Parameters

@@ -89,8 +89,14 @@ class Grasp:
     width_m: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
-        return {"name": self.name, "kind": self.kind, "T_obj_tool": self.T_obj_tool.tolist(),
-                "approach_m": self.approach_m, "lift_m": self.lift_m, "width_m": self.width_m}
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "T_obj_tool": self.T_obj_tool.tolist(),
+            "approach_m": self.approach_m,
+            "lift_m": self.lift_m,
+            "width_m": self.width_m,
+        }
 
 
 @dataclass(frozen=True)
@@ -116,10 +122,17 @@ class GraspPlan:
     lift_path: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 0)), repr=False)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"grasp": self.grasp.to_dict(), "T_base_pregrasp": self.T_base_pregrasp.tolist(),
-                "T_base_grasp": self.T_base_grasp.tolist(), "T_base_lift": self.T_base_lift.tolist(),
-                "q_pregrasp": self.q_pregrasp.tolist(), "q_grasp": self.q_grasp.tolist(),
-                "q_lift": self.q_lift.tolist(), "cost": self.cost, "notes": self.notes}
+        return {
+            "grasp": self.grasp.to_dict(),
+            "T_base_pregrasp": self.T_base_pregrasp.tolist(),
+            "T_base_grasp": self.T_base_grasp.tolist(),
+            "T_base_lift": self.T_base_lift.tolist(),
+            "q_pregrasp": self.q_pregrasp.tolist(),
+            "q_grasp": self.q_grasp.tolist(),
+            "q_lift": self.q_lift.tolist(),
+            "cost": self.cost,
+            "notes": self.notes,
+        }
 
 
 @dataclass(frozen=True)
@@ -144,11 +157,18 @@ class PlacePlan:
     retreat_path: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 0)), repr=False)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"grasp": self.grasp.to_dict(), "T_base_obj": self.T_base_obj.tolist(),
-                "T_base_preplace": self.T_base_preplace.tolist(), "T_base_place": self.T_base_place.tolist(),
-                "T_base_retreat": self.T_base_retreat.tolist(), "q_preplace": self.q_preplace.tolist(),
-                "q_place": self.q_place.tolist(), "q_retreat": self.q_retreat.tolist(), "cost": self.cost,
-                "notes": self.notes}
+        return {
+            "grasp": self.grasp.to_dict(),
+            "T_base_obj": self.T_base_obj.tolist(),
+            "T_base_preplace": self.T_base_preplace.tolist(),
+            "T_base_place": self.T_base_place.tolist(),
+            "T_base_retreat": self.T_base_retreat.tolist(),
+            "q_preplace": self.q_preplace.tolist(),
+            "q_place": self.q_place.tolist(),
+            "q_retreat": self.q_retreat.tolist(),
+            "cost": self.cost,
+            "notes": self.notes,
+        }
 
 
 @dataclass(frozen=True)
@@ -211,9 +231,15 @@ def _gripper(gripper: dict | None, clearance_m: float) -> tuple[float, float]:
     return opening - 2 * clearance_m, depth
 
 
-def grasp_candidates(obj: ObjectSpec, gripper: dict | None = None, approach_m: float = 0.10,
-                     lift_m: float = 0.10, n_yaw: int = 8, n_side: int = 8,
-                     clearance_m: float = 0.005) -> list[Grasp]:
+def grasp_candidates(
+    obj: ObjectSpec,
+    gripper: dict | None = None,
+    approach_m: float = 0.10,
+    lift_m: float = 0.10,
+    n_yaw: int = 8,
+    n_side: int = 8,
+    clearance_m: float = 0.005,
+) -> list[Grasp]:
     """Grasp candidates of a box or cylinder from its size (see the module docstring).
 
     Parameters
@@ -246,8 +272,16 @@ def grasp_candidates(obj: ObjectSpec, gripper: dict | None = None, approach_m: f
                     continue
                 for yaw_deg in (0, 180):
                     R = _frame(down, axes[a]) @ _rz(np.radians(yaw_deg))
-                    out.append(Grasp(f"top_{a}_yaw{yaw_deg}", "top", make_T(R, [0.0, 0.0, z_tcp]),
-                                     approach_m, lift_m, 2 * half[a]))
+                    out.append(
+                        Grasp(
+                            f"top_{a}_yaw{yaw_deg}",
+                            "top",
+                            make_T(R, [0.0, 0.0, z_tcp]),
+                            approach_m,
+                            lift_m,
+                            2 * half[a],
+                        )
+                    )
         if obj.grasp_side:
             for d_axis, across in (("x", "y"), ("y", "x")):
                 if 2 * half[across] > opening + 1e-12:
@@ -269,8 +303,16 @@ def grasp_candidates(obj: ObjectSpec, gripper: dict | None = None, approach_m: f
             for k in range(n_yaw):
                 yaw = 2 * np.pi * k / n_yaw
                 R = _rz(yaw) @ _frame(down, np.array([1.0, 0.0, 0.0]))
-                out.append(Grasp(f"top_yaw{round(np.degrees(yaw))}", "top", make_T(R, [0.0, 0.0, z_tcp]),
-                                 approach_m, lift_m, 2 * r))
+                out.append(
+                    Grasp(
+                        f"top_yaw{round(np.degrees(yaw))}",
+                        "top",
+                        make_T(R, [0.0, 0.0, z_tcp]),
+                        approach_m,
+                        lift_m,
+                        2 * r,
+                    )
+                )
         if obj.grasp_side:
             off = max(r - depth, 0.0)
             for k in range(n_side):
@@ -279,8 +321,16 @@ def grasp_candidates(obj: ObjectSpec, gripper: dict | None = None, approach_m: f
                 x = np.array([-np.sin(az), np.cos(az), 0.0])  # tangent: fingers close across the axis
                 for flip in (0, 180):
                     R = _frame(z, x) @ _rz(np.radians(flip))
-                    out.append(Grasp(f"side_az{round(np.degrees(az))}_flip{flip}", "side",
-                                     make_T(R, -z * off), approach_m, lift_m, 2 * r))
+                    out.append(
+                        Grasp(
+                            f"side_az{round(np.degrees(az))}_flip{flip}",
+                            "side",
+                            make_T(R, -z * off),
+                            approach_m,
+                            lift_m,
+                            2 * r,
+                        )
+                    )
     else:
         raise InputError(f"object '{obj.name}': no grasps for shape '{obj.shape}' (box, cylinder)")
     return out
@@ -315,8 +365,9 @@ def object_geometry(obj: ObjectSpec):
 
 
 @contextlib.contextmanager
-def attached_object(robot, obj: ObjectSpec, T_obj_tool: ArrayLike,
-                    name: str = ATTACHED_OBJECT_NAME) -> Iterator[None]:
+def attached_object(
+    robot, obj: ObjectSpec, T_obj_tool: ArrayLike, name: str = ATTACHED_OBJECT_NAME
+) -> Iterator[None]:
     """Attach the object's geometry to the tool for the ``with`` block (removed after, even on error)."""
     T_tool_obj = np.linalg.inv(np.asarray(T_obj_tool, dtype=float))
     robot.add_geometry(name, object_geometry(obj), T_tool_obj, parent="tool")
@@ -351,7 +402,8 @@ class _HeldObject:
         r = self.robot
         tf = r.model.frames[r.tool_frame_id]
         r.collision_model.geometryObjects[self.gid].placement = tf.placement * pin.SE3(
-            T_tool_obj[:3, :3].copy(), T_tool_obj[:3, 3].copy())
+            T_tool_obj[:3, :3].copy(), T_tool_obj[:3, 3].copy()
+        )
 
     def set(self, T_obj_tool: ArrayLike) -> None:
         """Hold the object with this grasp."""
@@ -408,9 +460,16 @@ def _interp(T0: NDArray, T1: NDArray, s: float) -> NDArray:
     return make_T(R, (1 - s) * T0[:3, 3] + s * T1[:3, 3])
 
 
-def cartesian_path(robot, T_start: ArrayLike, T_end: ArrayLike, q_start: ArrayLike, step_m: float = 0.01,
-                   max_joint_step_rad: float = 0.2, check: Callable[[NDArray, float], bool] | None = None,
-                   options: IKOptions | None = None) -> tuple[NDArray[np.float64] | None, str]:
+def cartesian_path(
+    robot,
+    T_start: ArrayLike,
+    T_end: ArrayLike,
+    q_start: ArrayLike,
+    step_m: float = 0.01,
+    max_joint_step_rad: float = 0.2,
+    check: Callable[[NDArray, float], bool] | None = None,
+    options: IKOptions | None = None,
+) -> tuple[NDArray[np.float64] | None, str]:
     """Follow a straight tool line from ``T_start`` (reached at ``q_start``) to ``T_end``.
 
     Each waypoint (every ``step_m`` of translation, at least 2 steps; rotation interpolated on the
@@ -440,14 +499,17 @@ def cartesian_path(robot, T_start: ArrayLike, T_end: ArrayLike, q_start: ArrayLi
         s = k / n
         q_new, pe, re = solve_ik_local(robot, _interp(T0, T1, s), q, o)
         if q_new is None:
-            return None, (f"IK from the previous waypoint fails at {100 * s:.0f} % of the line (left "
-                          f"{pe * 1000:.2f} mm, {re:.3f} deg: a joint limit or singularity)")
+            return None, (
+                f"IK from the previous waypoint fails at {100 * s:.0f} % of the line (left "
+                f"{pe * 1000:.2f} mm, {re:.3f} deg: a joint limit or singularity)"
+            )
         jump = np.abs(q_new - q)
         if jump.max() > max_joint_step_rad:
             j = int(np.argmax(jump))
             hint = " (a joint limit is in the way)" if abs(jump[j] - 2 * np.pi) < 0.3 else ""
-            return None, (f"{robot.joint_names[j]} jumps {jump[j]:.2f} rad at {100 * s:.0f} % of the "
-                          f"line{hint}")
+            return None, (
+                f"{robot.joint_names[j]} jumps {jump[j]:.2f} rad at {100 * s:.0f} % of the line{hint}"
+            )
         q = q_new
         if check is not None and not check(q, s):
             return None, f"collision at {100 * s:.0f} % of the line"
@@ -481,10 +543,16 @@ def _split(n: int, frac: float, from_end: bool) -> int:
 
 
 # ------------------------------------------------------------------------------------ selection
-def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_current: ArrayLike,
-                         obstacles_extra: Sequence[Obstacle] = (), approach_m: float = 0.10,
-                         lift_m: float = 0.10, options: GraspOptions | None = None,
-                         ) -> tuple[list[GraspPlan], list[tuple[str, str]]]:
+def select_grasps_report(
+    workcell,
+    obj: ObjectSpec,
+    T_base_obj: ArrayLike,
+    q_current: ArrayLike,
+    obstacles_extra: Sequence[Obstacle] = (),
+    approach_m: float = 0.10,
+    lift_m: float = 0.10,
+    options: GraspOptions | None = None,
+) -> tuple[list[GraspPlan], list[tuple[str, str]]]:
     """:func:`select_grasps`, also returning ``(grasp name, why rejected)`` for the others."""
     o = options or GraspOptions()
     robot = workcell.robot
@@ -505,10 +573,17 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
             T_grasp = T_obj @ g.T_obj_tool
             T_pre = T_grasp @ make_T(t=[0.0, 0.0, -approach_m])
             hit = gripper_collisions(robot, T_grasp, (held.name,)) or gripper_collisions(
-                robot, T_pre, (held.name,))
+                robot, T_pre, (held.name,)
+            )
             if hit:
-                rejected.append((g.name, "the gripper alone collides at the grasp or pre-grasp pose ("
-                                 + ", ".join(f"{a}-{b}" for a, b in hit[:3]) + ")"))
+                rejected.append(
+                    (
+                        g.name,
+                        "the gripper alone collides at the grasp or pre-grasp pose ("
+                        + ", ".join(f"{a}-{b}" for a, b in hit[:3])
+                        + ")",
+                    )
+                )
                 continue
             res = solve_ik(robot, T_pre, q_seed=q_cur, options=ik)
             if not res.success:
@@ -526,8 +601,9 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
             if appr is None or not _all_free(robot, appr):
                 rejected.append((g.name, f"approach: {why if appr is None else 'collision on the line'}"))
                 continue
-            lift, why = cartesian_path(robot, T_grasp, T_lift, appr[-1], o.step_m, o.max_joint_step_rad,
-                                       None, ik)
+            lift, why = cartesian_path(
+                robot, T_grasp, T_lift, appr[-1], o.step_m, o.max_joint_step_rad, None, ik
+            )
             if lift is None:
                 rejected.append((g.name, f"lift: {why}"))
                 continue
@@ -540,18 +616,38 @@ def select_grasps_report(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_cur
                 rejected.append((g.name, "lift: collision with the object in hand"))
                 continue
             cost = float(np.linalg.norm(appr[0] - q_cur)) + _path_len(appr) + _path_len(lift)
-            plans.append(GraspPlan(g, T_pre, T_grasp, T_lift, appr[0], appr[-1], lift[-1], cost,
-                                   f"{g.kind} grasp, width {g.width_m * 1000:.0f} mm, "
-                                   f"{len(appr) + len(lift) - 1} waypoints checked", appr, lift))
+            plans.append(
+                GraspPlan(
+                    g,
+                    T_pre,
+                    T_grasp,
+                    T_lift,
+                    appr[0],
+                    appr[-1],
+                    lift[-1],
+                    cost,
+                    f"{g.kind} grasp, width {g.width_m * 1000:.0f} mm, "
+                    f"{len(appr) + len(lift) - 1} waypoints checked",
+                    appr,
+                    lift,
+                )
+            )
     plans.sort(key=lambda p: p.cost)
     if o.max_plans:
-        plans = plans[:o.max_plans]
+        plans = plans[: o.max_plans]
     return plans, rejected
 
 
-def select_grasps(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_current: ArrayLike,
-                  obstacles_extra: Sequence[Obstacle] = (), approach_m: float = 0.10, lift_m: float = 0.10,
-                  options: GraspOptions | None = None) -> list[GraspPlan]:
+def select_grasps(
+    workcell,
+    obj: ObjectSpec,
+    T_base_obj: ArrayLike,
+    q_current: ArrayLike,
+    obstacles_extra: Sequence[Obstacle] = (),
+    approach_m: float = 0.10,
+    lift_m: float = 0.10,
+    options: GraspOptions | None = None,
+) -> list[GraspPlan]:
     """Feasible grasps of an object at ``T_base_obj``, best (lowest cost) first.
 
     Parameters
@@ -575,15 +671,22 @@ def select_grasps(workcell, obj: ObjectSpec, T_base_obj: ArrayLike, q_current: A
         Every configuration in it (and on its approach and lift waypoints) is within the limits and
         collision-free; empty when no candidate works (see :func:`select_grasps_report` for why).
     """
-    return select_grasps_report(workcell, obj, T_base_obj, q_current, obstacles_extra, approach_m, lift_m,
-                                options)[0]
+    return select_grasps_report(
+        workcell, obj, T_base_obj, q_current, obstacles_extra, approach_m, lift_m, options
+    )[0]
 
 
-def select_places_report(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSpec | ArrayLike,
-                         q_current: ArrayLike, obstacles_extra: Sequence[Obstacle] = (),
-                         approach_m: float = 0.10, retreat_m: float | None = None,
-                         options: GraspOptions | None = None,
-                         ) -> tuple[list[PlacePlan], list[tuple[str, str]]]:
+def select_places_report(
+    workcell,
+    obj: ObjectSpec,
+    grasp: Grasp,
+    place: PlaceSpec | ArrayLike,
+    q_current: ArrayLike,
+    obstacles_extra: Sequence[Obstacle] = (),
+    approach_m: float = 0.10,
+    retreat_m: float | None = None,
+    options: GraspOptions | None = None,
+) -> tuple[list[PlacePlan], list[tuple[str, str]]]:
     """:func:`select_places`, also returning ``(alternative, why rejected)`` for the others."""
     o = options or GraspOptions()
     robot = workcell.robot
@@ -604,11 +707,18 @@ def select_places_report(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSp
             label = f"yaw+{round(360 * k / len(alts))}"
             T_place = T_obj @ grasp.T_obj_tool
             T_pre = _translate(T_place, approach_m * up)
-            hit = (gripper_collisions(robot, T_place, (held.name,))
-                   or gripper_collisions(robot, T_pre, (held.name,)))
+            hit = gripper_collisions(robot, T_place, (held.name,)) or gripper_collisions(
+                robot, T_pre, (held.name,)
+            )
             if hit:
-                rejected.append((label, "the gripper alone collides at the place or pre-place pose ("
-                                 + ", ".join(f"{a}-{b}" for a, b in hit[:3]) + ")"))
+                rejected.append(
+                    (
+                        label,
+                        "the gripper alone collides at the place or pre-place pose ("
+                        + ", ".join(f"{a}-{b}" for a, b in hit[:3])
+                        + ")",
+                    )
+                )
                 continue
             res = solve_ik(robot, T_pre, q_seed=q_cur, options=ik)
             if not res.success:
@@ -634,24 +744,46 @@ def select_places_report(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSp
                 rejected.append((label, "descent: collision near the place pose"))
                 continue
             T_ret = T_place @ make_T(t=[0.0, 0.0, -retreat])
-            ret, why = cartesian_path(robot, T_place, T_ret, desc[-1], o.step_m, o.max_joint_step_rad,
-                                      None, ik)
+            ret, why = cartesian_path(
+                robot, T_place, T_ret, desc[-1], o.step_m, o.max_joint_step_rad, None, ik
+            )
             if ret is None or not _all_free(robot, ret):
                 rejected.append((label, f"retreat: {why if ret is None else 'collision on the line'}"))
                 continue
             cost = float(np.linalg.norm(desc[0] - q_cur)) + _path_len(desc) + _path_len(ret)
-            plans.append(PlacePlan(grasp, T_obj, T_pre, T_place, T_ret, desc[0], desc[-1], ret[-1], cost,
-                                   f"object {label} deg about the place z, {len(desc) + len(ret) - 1} "
-                                   "waypoints checked", desc, ret))
+            plans.append(
+                PlacePlan(
+                    grasp,
+                    T_obj,
+                    T_pre,
+                    T_place,
+                    T_ret,
+                    desc[0],
+                    desc[-1],
+                    ret[-1],
+                    cost,
+                    f"object {label} deg about the place z, {len(desc) + len(ret) - 1} waypoints checked",
+                    desc,
+                    ret,
+                )
+            )
     plans.sort(key=lambda p: p.cost)
     if o.max_plans:
-        plans = plans[:o.max_plans]
+        plans = plans[: o.max_plans]
     return plans, rejected
 
 
-def select_places(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSpec | ArrayLike, q_current: ArrayLike,
-                  obstacles_extra: Sequence[Obstacle] = (), approach_m: float = 0.10,
-                  retreat_m: float | None = None, options: GraspOptions | None = None) -> list[PlacePlan]:
+def select_places(
+    workcell,
+    obj: ObjectSpec,
+    grasp: Grasp,
+    place: PlaceSpec | ArrayLike,
+    q_current: ArrayLike,
+    obstacles_extra: Sequence[Obstacle] = (),
+    approach_m: float = 0.10,
+    retreat_m: float | None = None,
+    options: GraspOptions | None = None,
+) -> list[PlacePlan]:
     """Feasible placements of an object held with ``grasp`` at a place target, best first.
 
     The object is attached to the tool (``robot.add_geometry(..., parent="tool")``, removed after)
@@ -675,5 +807,6 @@ def select_places(workcell, obj: ObjectSpec, grasp: Grasp, place: PlaceSpec | Ar
     list of PlacePlan
         Every configuration collision-free (with the object attached where it is held).
     """
-    return select_places_report(workcell, obj, grasp, place, q_current, obstacles_extra, approach_m,
-                                retreat_m, options)[0]
+    return select_places_report(
+        workcell, obj, grasp, place, q_current, obstacles_extra, approach_m, retreat_m, options
+    )[0]

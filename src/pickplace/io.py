@@ -139,8 +139,12 @@ def provenance(inputs: dict[str, str | os.PathLike] | None = None) -> dict[str, 
 
     from pickplace import __version__
 
-    versions = {"pickplace": __version__, "python": platform.python_version(), "numpy": np.__version__,
-                "opencv": cv2.__version__}
+    versions = {
+        "pickplace": __version__,
+        "python": platform.python_version(),
+        "numpy": np.__version__,
+        "opencv": cv2.__version__,
+    }
     for mod in ("pinocchio", "ompl", "scipy"):
         with contextlib.suppress(Exception):
             m = __import__(mod)

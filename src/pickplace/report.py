@@ -20,8 +20,10 @@ __all__ = ["markdown_table", "save_figure", "plot_joint_paths", "plot_workcell_3
 
 def markdown_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
     """A GitHub-flavoured Markdown table; floats are printed as given (format them first)."""
-    out = ["| " + " | ".join(str(h) for h in headers) + " |",
-           "| " + " | ".join("---" for _ in headers) + " |"]
+    out = [
+        "| " + " | ".join(str(h) for h in headers) + " |",
+        "| " + " | ".join("---" for _ in headers) + " |",
+    ]
     out += ["| " + " | ".join(str(c) for c in r) + " |" for r in rows]
     return "\n".join(out)
 
@@ -49,8 +51,13 @@ def _plt():
     return plt
 
 
-def plot_joint_paths(times: NDArray, q: NDArray, joint_names: Sequence[str], path: str | Path,
-                     segment_bounds: Sequence[tuple[float, str]] = ()) -> Path:
+def plot_joint_paths(
+    times: NDArray,
+    q: NDArray,
+    joint_names: Sequence[str],
+    path: str | Path,
+    segment_bounds: Sequence[tuple[float, str]] = (),
+) -> Path:
     """Joint angles (deg) over time, one line per joint; segment starts marked and labelled.
 
     Parameters
@@ -82,9 +89,15 @@ def box_corners(size: Sequence[float], T: NDArray) -> NDArray[np.float64]:
 _EDGES = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4), (1, 5), (2, 6), (3, 7)]
 
 
-def plot_workcell_3d(workcell, path: str | Path, tool_path: NDArray | None = None,
-                     q_show: Sequence[NDArray] = (), objects: Sequence[tuple[Any, NDArray]] = (),
-                     T_base_cam: NDArray | None = None, title: str = "") -> Path:
+def plot_workcell_3d(
+    workcell,
+    path: str | Path,
+    tool_path: NDArray | None = None,
+    q_show: Sequence[NDArray] = (),
+    objects: Sequence[tuple[Any, NDArray]] = (),
+    T_base_cam: NDArray | None = None,
+    title: str = "",
+) -> Path:
     """A 3D view of the workcell (base frame): obstacles, the robot's joint chain at some
     configurations, objects, the camera, and a tool path (M, 3).
     """
@@ -103,8 +116,9 @@ def plot_workcell_3d(workcell, path: str | Path, tool_path: NDArray | None = Non
             r, h = o.size
             t = np.linspace(0, 2 * np.pi, 24)
             for z in (-h / 2, h / 2):
-                ring = transform_points(o.T_base_obs, np.column_stack([r * np.cos(t), r * np.sin(t),
-                                                                       np.full_like(t, z)]))
+                ring = transform_points(
+                    o.T_base_obs, np.column_stack([r * np.cos(t), r * np.sin(t), np.full_like(t, z)])
+                )
                 ax.plot(*ring.T, color="0.55", lw=0.6)
     for obj, T in objects:
         size = obj.size if obj.shape == "box" else (2 * obj.size[0], 2 * obj.size[0], obj.size[1])

@@ -67,8 +67,11 @@ class RobotSource:
 KNOWN_ROBOTS: dict[str, tuple[str, str, str | None, str, str | None]] = {
     "ur5": ("ur_description", "urdf/ur5_robot.urdf", "srdf/ur5.srdf", "tool0", None),
     "ur5_limited": (
-        "ur_description", "urdf/ur5_joint_limited_robot.urdf", "srdf/ur5_joint_limited_robot.srdf",
-        "tool0", None,
+        "ur_description",
+        "urdf/ur5_joint_limited_robot.urdf",
+        "srdf/ur5_joint_limited_robot.srdf",
+        "tool0",
+        None,
     ),
     "ur10": ("ur_description", "urdf/ur10_robot.urdf", None, "tool0", None),
     "ur3": ("ur_description", "urdf/ur3_robot.urdf", None, "tool0", None),
@@ -76,8 +79,9 @@ KNOWN_ROBOTS: dict[str, tuple[str, str, str | None, str, str | None]] = {
 }
 
 
-def resolve_robot(name_or_path: str, srdf: str | Path | None = None,
-                  package_dirs: tuple[str | Path, ...] = ()) -> RobotSource:
+def resolve_robot(
+    name_or_path: str, srdf: str | Path | None = None, package_dirs: tuple[str | Path, ...] = ()
+) -> RobotSource:
     """Find a robot's files from a known name (``ur5``, ``panda``, ``lab6r``, ...) or a URDF path."""
     if name_or_path in KNOWN_ROBOTS:
         folder, urdf, srdf_rel, tool, group = KNOWN_ROBOTS[name_or_path]
@@ -88,8 +92,12 @@ def resolve_robot(name_or_path: str, srdf: str | Path | None = None,
     shipped = _shipped_robots() / name_or_path
     if (shipped / f"{name_or_path}.urdf").is_file():
         s = shipped / f"{name_or_path}.srdf"
-        return RobotSource(shipped / f"{name_or_path}.urdf", Path(srdf) if srdf else
-                           (s if s.is_file() else None), (shipped, *map(Path, package_dirs)), "tool0")
+        return RobotSource(
+            shipped / f"{name_or_path}.urdf",
+            Path(srdf) if srdf else (s if s.is_file() else None),
+            (shipped, *map(Path, package_dirs)),
+            "tool0",
+        )
     p = Path(name_or_path)
     if p.suffix.lower() == ".urdf" or p.is_file():
         if not p.is_file():
@@ -135,8 +143,9 @@ def _parse_srdf(path: Path) -> tuple[list[tuple[str, str]], dict[str, list[str]]
         groups[g.get("name")] = items
     states = {}
     for s in root.iter("group_state"):
-        states[(s.get("group"), s.get("name"))] = {j.get("name"): float(j.get("value"))
-                                                  for j in s.findall("joint")}
+        states[(s.get("group"), s.get("name"))] = {
+            j.get("name"): float(j.get("value")) for j in s.findall("joint")
+        }
     return disabled, groups, states
 
 
@@ -160,10 +169,16 @@ class Robot:
         Only recorded: all of this class works in the robot base frame.
     """
 
-    def __init__(self, source: RobotSource, joints: list[str] | None = None,
-                 tool_link: str | None = None, T_link_tool: ArrayLike | None = None,
-                 locked: dict[str, float] | None = None, name: str | None = None,
-                 limits: dict[str, tuple[float, float]] | None = None) -> None:
+    def __init__(
+        self,
+        source: RobotSource,
+        joints: list[str] | None = None,
+        tool_link: str | None = None,
+        T_link_tool: ArrayLike | None = None,
+        locked: dict[str, float] | None = None,
+        name: str | None = None,
+        limits: dict[str, tuple[float, float]] | None = None,
+    ) -> None:
         self.source = source
         self.name = name or source.urdf.stem
         urdf = str(source.urdf)
@@ -202,8 +217,10 @@ class Robot:
             self.model, self.collision_model = full, gmodel
         for jid in range(1, self.model.njoints):
             if self.model.joints[jid].nq != 1:
-                raise InputError(f"{source.urdf}: joint '{self.model.names[jid]}' is not a 1-DoF "
-                                 "revolute/prismatic joint; only serial 1-DoF arms are supported")
+                raise InputError(
+                    f"{source.urdf}: joint '{self.model.names[jid]}' is not a 1-DoF "
+                    "revolute/prismatic joint; only serial 1-DoF arms are supported"
+                )
         self.joint_names: list[str] = [self.model.names[i] for i in range(1, self.model.njoints)]
         self.nq = self.model.nq
         lo, hi = self.model.lowerPositionLimit.copy(), self.model.upperPositionLimit.copy()
@@ -246,8 +263,11 @@ class Robot:
     @staticmethod
     def _group_joints(full: pin.Model, groups: dict[str, list], group: str | None) -> list[str]:
         names = [full.names[i] for i in range(1, full.njoints)]
-        order = ([group] if group in groups else []) + [
-            g for g in ("manipulator", "arm", "panda_arm") if g in groups] + list(groups)
+        order = (
+            ([group] if group in groups else [])
+            + [g for g in ("manipulator", "arm", "panda_arm") if g in groups]
+            + list(groups)
+        )
         for g in order:
             found: list[str] = []
             for item in groups[g]:
@@ -255,8 +275,9 @@ class Robot:
                     found.append(item[1])
                 elif item[0] == "chain" and full.existFrame(item[2]):
                     jid = full.frames[full.getFrameId(item[2])].parentJoint
-                    base_j = (full.frames[full.getFrameId(item[1])].parentJoint
-                              if full.existFrame(item[1]) else 0)
+                    base_j = (
+                        full.frames[full.getFrameId(item[1])].parentJoint if full.existFrame(item[1]) else 0
+                    )
                     chain = []
                     while jid > base_j:
                         chain.append(full.names[jid])
@@ -266,8 +287,11 @@ class Robot:
             if found:
                 return found
         # no usable group: every joint that is not a mimic/finger joint
-        return [n for n in names if full.joints[full.getJointId(n)].nq == 1
-                and "finger" not in n and "knuckle" not in n]
+        return [
+            n
+            for n in names
+            if full.joints[full.getJointId(n)].nq == 1 and "finger" not in n and "knuckle" not in n
+        ]
 
     def _last_link(self) -> str:
         last = self.model.njoints - 1
@@ -282,8 +306,9 @@ class Robot:
         """Validate a joint vector's shape; returns it as float64 (nq,)."""
         q = np.asarray(q, dtype=float).reshape(-1)
         if q.shape != (self.nq,):
-            raise InputError(f"robot {self.name} has {self.nq} joints {self.joint_names}, "
-                             f"got a vector of {q.size}")
+            raise InputError(
+                f"robot {self.name} has {self.nq} joints {self.joint_names}, got a vector of {q.size}"
+            )
         return q
 
     def within_limits(self, q: ArrayLike, tol: float = 1e-9) -> bool:
@@ -323,8 +348,15 @@ class Robot:
         return rng.uniform(self.lower, self.upper)
 
     # ------------------------------------------------------------------ collision world
-    def add_geometry(self, name: str, geometry, T_parent_geom: ArrayLike, parent: str = "world",
-                     touch_links: tuple[str, ...] = (), color=(0.5, 0.5, 0.5, 1.0)) -> None:
+    def add_geometry(
+        self,
+        name: str,
+        geometry,
+        T_parent_geom: ArrayLike,
+        parent: str = "world",
+        touch_links: tuple[str, ...] = (),
+        color=(0.5, 0.5, 0.5, 1.0),
+    ) -> None:
         """Add a collision geometry (a ``coal`` shape) to the world or attach it to the tool.
 
         Parameters
@@ -366,13 +398,19 @@ class Robot:
         self.rebuild_collision_pairs()
 
     def world_geometry_names(self) -> list[str]:
-        return [g.name for g in self.collision_model.geometryObjects
-                if g.name not in self._robot_geom_names and g.parentJoint == 0]
+        return [
+            g.name
+            for g in self.collision_model.geometryObjects
+            if g.name not in self._robot_geom_names and g.parentJoint == 0
+        ]
 
     def attached_geometry_names(self) -> list[str]:
         """Geometries attached to the tool (gripper bodies, grasped objects)."""
-        return [g.name for g in self.collision_model.geometryObjects
-                if g.name not in self._robot_geom_names and g.parentJoint != 0]
+        return [
+            g.name
+            for g in self.collision_model.geometryObjects
+            if g.name not in self._robot_geom_names and g.parentJoint != 0
+        ]
 
     def _link_of(self, g) -> str:
         return self.model.frames[g.parentFrame].name
@@ -422,8 +460,9 @@ class Robot:
     def in_collision(self, q: ArrayLike) -> bool:
         """True when any checked pair collides at ``q`` (limits not checked)."""
         q = self.check_q(q)
-        return bool(pin.computeCollisions(self.model, self.data, self.collision_model,
-                                          self.geom_data, q, True))
+        return bool(
+            pin.computeCollisions(self.model, self.data, self.collision_model, self.geom_data, q, True)
+        )
 
     def is_collision_free(self, q: ArrayLike) -> bool:
         """True when ``q`` is inside the joint limits and no checked pair collides."""
@@ -441,6 +480,8 @@ class Robot:
         return out
 
     def describe(self) -> str:
-        return (f"{self.name}: {self.nq} DoF, joints {self.joint_names}, tool frame on "
-                f"'{self.tool_link}', {self._n_robot_geoms} link geometries, "
-                f"{len(self.collision_model.collisionPairs)} collision pairs")
+        return (
+            f"{self.name}: {self.nq} DoF, joints {self.joint_names}, tool frame on "
+            f"'{self.tool_link}', {self._n_robot_geoms} link geometries, "
+            f"{len(self.collision_model.collisionPairs)} collision pairs"
+        )

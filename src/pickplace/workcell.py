@@ -71,8 +71,12 @@ class Obstacle:
     color_bgr: tuple[int, int, int] = (140, 140, 140)
 
     def to_dict(self) -> dict[str, Any]:
-        d = {"name": self.name, "type": self.type, "size": list(self.size),
-             "T_base_obs": self.T_base_obs.tolist()}
+        d = {
+            "name": self.name,
+            "type": self.type,
+            "size": list(self.size),
+            "T_base_obs": self.T_base_obs.tolist(),
+        }
         if self.mesh:
             d["mesh"] = str(self.mesh)
         return d
@@ -94,9 +98,10 @@ class Marker:
 
     def object_points(self) -> NDArray[np.float64]:
         """Inner-corner positions in the board frame (cols*rows, 3), row-major as OpenCV gives them."""
-        j, i = np.mgrid[0:self.rows, 0:self.cols]
-        return np.column_stack([i.ravel() * self.square_m, j.ravel() * self.square_m,
-                                np.zeros(i.size)]).astype(np.float64)
+        j, i = np.mgrid[0 : self.rows, 0 : self.cols]
+        return np.column_stack(
+            [i.ravel() * self.square_m, j.ravel() * self.square_m, np.zeros(i.size)]
+        ).astype(np.float64)
 
 
 @dataclass(frozen=True)
@@ -175,15 +180,19 @@ class Workcell:
         for o in self.objects:
             if o.name == name:
                 return o
-        raise InputError(f"workcell {self.name}: no object '{name}' "
-                         f"(objects: {', '.join(o.name for o in self.objects) or 'none'})")
+        raise InputError(
+            f"workcell {self.name}: no object '{name}' "
+            f"(objects: {', '.join(o.name for o in self.objects) or 'none'})"
+        )
 
     def place(self, name: str) -> PlaceSpec:
         for p in self.places:
             if p.name == name:
                 return p
-        raise InputError(f"workcell {self.name}: no place target '{name}' "
-                         f"(places: {', '.join(p.name for p in self.places) or 'none'})")
+        raise InputError(
+            f"workcell {self.name}: no place target '{name}' "
+            f"(places: {', '.join(p.name for p in self.places) or 'none'})"
+        )
 
     def replace_obstacles(self, obstacles: list[Obstacle]) -> None:
         """Swap the world obstacles (e.g. for a MoveIt scene), rebuilding the collision world."""
@@ -280,9 +289,11 @@ class _Ctx:
         if "look_at" in d:
             la = self.keys(d["look_at"], f"{where}.look_at", {"eye", "target", "up"}, {"eye", "target"})
             try:
-                return look_at(self.vec(la["eye"], f"{where}.look_at.eye", 3),
-                               self.vec(la["target"], f"{where}.look_at.target", 3),
-                               self.vec(la.get("up", [0, 0, 1]), f"{where}.look_at.up", 3))
+                return look_at(
+                    self.vec(la["eye"], f"{where}.look_at.eye", 3),
+                    self.vec(la["target"], f"{where}.look_at.target", 3),
+                    self.vec(la.get("up", [0, 0, 1]), f"{where}.look_at.up", 3),
+                )
             except ValueError as e:
                 raise self.err(where, str(e)) from None
         rot = [k for k in ("rpy_deg", "rpy", "quat_xyzw") if k in d]
@@ -319,8 +330,12 @@ def obstacle_geometry(o: Obstacle):
 
 
 def _parse_obstacle(ctx: _Ctx, d: Any, where: str, T_base_world: NDArray) -> Obstacle:
-    d = ctx.keys(d, where, {"name", "type", "size", "radius", "height", "file", "scale", "pose",
-                            "color_bgr"}, {"name", "type"})
+    d = ctx.keys(
+        d,
+        where,
+        {"name", "type", "size", "radius", "height", "file", "scale", "pose", "color_bgr"},
+        {"name", "type"},
+    )
     t = d["type"]
     mesh = None
     if t == "box":
@@ -337,8 +352,14 @@ def _parse_obstacle(ctx: _Ctx, d: Any, where: str, T_base_world: NDArray) -> Obs
     else:
         raise ctx.err(f"{where}.type", f"unknown obstacle type '{t}' (box, cylinder, sphere, mesh)")
     color = tuple(int(c) for c in ctx.vec(d.get("color_bgr", [140, 140, 140]), f"{where}.color_bgr", 3))
-    o = Obstacle(str(d["name"]), t, tuple(float(s) for s in size),
-                 T_base_world @ ctx.pose(d.get("pose"), f"{where}.pose"), mesh, color)
+    o = Obstacle(
+        str(d["name"]),
+        t,
+        tuple(float(s) for s in size),
+        T_base_world @ ctx.pose(d.get("pose"), f"{where}.pose"),
+        mesh,
+        color,
+    )
     if t == "mesh":
         try:
             obstacle_geometry(o)
@@ -350,14 +371,22 @@ def _parse_obstacle(ctx: _Ctx, d: Any, where: str, T_base_world: NDArray) -> Obs
 def _parse_camera(ctx: _Ctx, d: Any, where: str, size: tuple[int, int]) -> Camera:
     d = ctx.keys(d, where, {"fx", "fy", "cx", "cy", "dist"}, {"fx", "fy"})
     return Camera.from_intrinsics(
-        ctx.pos(d["fx"], f"{where}.fx"), ctx.pos(d["fy"], f"{where}.fy"),
-        float(d.get("cx", (size[0] - 1) / 2)), float(d.get("cy", (size[1] - 1) / 2)),
-        ctx.vec(d.get("dist", [0, 0, 0, 0, 0]), f"{where}.dist", 5), size)
+        ctx.pos(d["fx"], f"{where}.fx"),
+        ctx.pos(d["fy"], f"{where}.fy"),
+        float(d.get("cx", (size[0] - 1) / 2)),
+        float(d.get("cy", (size[1] - 1) / 2)),
+        ctx.vec(d.get("dist", [0, 0, 0, 0, 0]), f"{where}.dist", 5),
+        size,
+    )
 
 
 def _parse_stereo(ctx: _Ctx, d: Any, T_base_world: NDArray) -> tuple[StereoRig, NDArray]:
-    d = ctx.keys(d, "stereo", {"image_size", "left", "right", "baseline_m", "right_rpy_deg", "pose"},
-                 {"image_size", "left", "baseline_m", "pose"})
+    d = ctx.keys(
+        d,
+        "stereo",
+        {"image_size", "left", "right", "baseline_m", "right_rpy_deg", "pose"},
+        {"image_size", "left", "baseline_m", "pose"},
+    )
     sz = ctx.vec(d["image_size"], "stereo.image_size", 2)
     size = (int(sz[0]), int(sz[1]))
     left = _parse_camera(ctx, d["left"], "stereo.left", size)
@@ -371,8 +400,12 @@ def _parse_stereo(ctx: _Ctx, d: Any, T_base_world: NDArray) -> tuple[StereoRig, 
 
 
 def _parse_object(ctx: _Ctx, d: Any, where: str) -> ObjectSpec:
-    d = ctx.keys(d, where, {"name", "shape", "size", "radius", "height", "color_bgr", "hsv",
-                            "texture", "grasp"}, {"name", "shape", "color_bgr", "hsv"})
+    d = ctx.keys(
+        d,
+        where,
+        {"name", "shape", "size", "radius", "height", "color_bgr", "hsv", "texture", "grasp"},
+        {"name", "shape", "color_bgr", "hsv"},
+    )
     shape = d["shape"]
     if shape == "box":
         size = tuple(float(s) for s in ctx.vec(d.get("size"), f"{where}.size", 3))
@@ -397,8 +430,17 @@ def _parse_object(ctx: _Ctx, d: Any, where: str) -> ObjectSpec:
         tex = Texture(ctx.file(t["image"], f"{where}.texture.image"), (float(tsz[0]), float(tsz[1])))
     g = ctx.keys(d.get("grasp", {}) or {}, f"{where}.grasp", {"top", "side"})
     color = tuple(int(c) for c in ctx.vec(d["color_bgr"], f"{where}.color_bgr", 3))
-    return ObjectSpec(str(d["name"]), shape, size, color, lo, hi, tex,
-                      bool(g.get("top", True)), bool(g.get("side", shape == "cylinder")))
+    return ObjectSpec(
+        str(d["name"]),
+        shape,
+        size,
+        color,
+        lo,
+        hi,
+        tex,
+        bool(g.get("top", True)),
+        bool(g.get("side", shape == "cylinder")),
+    )
 
 
 def shipped_workcells() -> dict[str, Path]:
@@ -420,8 +462,12 @@ def resolve_workcell_path(name_or_path: str | Path | None) -> Path:
     raise InputError(f"{p}: workcell not found (shipped workcells: {', '.join(shipped)})")
 
 
-def load_workcell(name_or_path: str | Path | None = None, check_home: bool = True,
-                  robot_override: str | None = None, tool_link_override: str | None = None) -> Workcell:
+def load_workcell(
+    name_or_path: str | Path | None = None,
+    check_home: bool = True,
+    robot_override: str | None = None,
+    tool_link_override: str | None = None,
+) -> Workcell:
     """Load a workcell YAML (a shipped name or a path) into a :class:`Workcell`.
 
     Raises
@@ -435,11 +481,30 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
     raw = read_yaml(path)
     top = {"name", "robot", "obstacles", "stereo", "marker", "table", "objects", "places", "notes"}
     ctx.keys(raw, "top level", top, {"robot"})
-    r = ctx.keys(raw["robot"], "robot", {"name", "urdf", "srdf", "package_dirs", "joints", "base_pose",
-                                         "tool", "home", "gripper", "limits_deg"})
+    r = ctx.keys(
+        raw["robot"],
+        "robot",
+        {
+            "name",
+            "urdf",
+            "srdf",
+            "package_dirs",
+            "joints",
+            "base_pose",
+            "tool",
+            "home",
+            "gripper",
+            "limits_deg",
+        },
+    )
     limits = {}
-    for jn, v in (ctx.keys(r.get("limits_deg", {}) or {}, "robot.limits_deg",
-                           set(map(str, (r.get("limits_deg") or {}).keys())))).items():
+    for jn, v in (
+        ctx.keys(
+            r.get("limits_deg", {}) or {},
+            "robot.limits_deg",
+            set(map(str, (r.get("limits_deg") or {}).keys())),
+        )
+    ).items():
         lim = np.radians(ctx.vec(v, f"robot.limits_deg.{jn}", 2))
         limits[str(jn)] = (float(lim[0]), float(lim[1]))
     if ("name" in r) == ("urdf" in r) and robot_override is None:
@@ -462,9 +527,14 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
         # another robot: the workcell's tool, gripper geometry and limits belong to its own robot
         tool, T_link_tool, limits = {}, np.eye(4), {}
     try:
-        robot = Robot(src, joints=r.get("joints"), tool_link=tool_link_override or tool.get("link"),
-                      T_link_tool=T_link_tool, name=str(r.get("name", Path(src.urdf).stem)),
-                      limits=limits)
+        robot = Robot(
+            src,
+            joints=r.get("joints"),
+            tool_link=tool_link_override or tool.get("link"),
+            T_link_tool=T_link_tool,
+            name=str(r.get("name", Path(src.urdf).stem)),
+            limits=limits,
+        )
     except InputError as e:
         raise ctx.err("robot", str(e)) from None
     T_world_base = ctx.pose(r.get("base_pose"), "robot.base_pose")
@@ -480,8 +550,9 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
             home = ctx.vec(h, "robot.home", robot.nq)
     else:
         home = np.clip(np.zeros(robot.nq), robot.lower, robot.upper)
-    gripper = ctx.keys(r.get("gripper", {}) or {}, "robot.gripper",
-                       {"max_opening_m", "touch_links", "finger_depth_m"})
+    gripper = ctx.keys(
+        r.get("gripper", {}) or {}, "robot.gripper", {"max_opening_m", "touch_links", "finger_depth_m"}
+    )
     obstacles = []
     names: set[str] = set()
     for i, od in enumerate(raw.get("obstacles", []) or []):
@@ -495,14 +566,22 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
         stereo, T_base_cam = _parse_stereo(ctx, raw["stereo"], T_base_world)
     marker = None
     if raw.get("marker") is not None:
-        m = ctx.keys(raw["marker"], "marker", {"cols", "rows", "square_m", "T_tool_board", "margin_m"},
-                     {"cols", "rows", "square_m"})
+        m = ctx.keys(
+            raw["marker"],
+            "marker",
+            {"cols", "rows", "square_m", "T_tool_board", "margin_m"},
+            {"cols", "rows", "square_m"},
+        )
         cols, rows = int(m["cols"]), int(m["rows"])
         if cols < 3 or rows < 3:
             raise ctx.err("marker", "a chessboard needs at least 3x3 inner corners")
-        marker = Marker(cols, rows, ctx.pos(m["square_m"], "marker.square_m"),
-                        ctx.pose(m.get("T_tool_board"), "marker.T_tool_board"),
-                        float(m.get("margin_m", 0.02)))
+        marker = Marker(
+            cols,
+            rows,
+            ctx.pos(m["square_m"], "marker.square_m"),
+            ctx.pose(m.get("T_tool_board"), "marker.T_tool_board"),
+            float(m.get("margin_m", 0.02)),
+        )
     objects = []
     for i, od in enumerate(raw.get("objects", []) or []):
         ob = _parse_object(ctx, od, f"objects[{i}]")
@@ -529,10 +608,29 @@ def load_workcell(name_or_path: str | Path | None = None, check_home: bool = Tru
     for i, gd in enumerate(tool.get("collision", []) or []):
         # tool geometry (gripper body, fingers): poses in the tool frame, attached to the tool
         g = _parse_obstacle(ctx, {"name": f"tool_{i}", **gd}, f"robot.tool.collision[{i}]", np.eye(4))
-        robot.add_geometry(f"tool_{i}", obstacle_geometry(g), g.T_base_obs, parent="tool",
-                           touch_links=tuple(gripper.get("touch_links", [])))
-    wc = Workcell(str(raw.get("name", path.stem)), path, robot, T_world_base, home, [], stereo,
-                  T_base_cam, marker, objects, places, table, gripper, raw)
+        robot.add_geometry(
+            f"tool_{i}",
+            obstacle_geometry(g),
+            g.T_base_obs,
+            parent="tool",
+            touch_links=tuple(gripper.get("touch_links", [])),
+        )
+    wc = Workcell(
+        str(raw.get("name", path.stem)),
+        path,
+        robot,
+        T_world_base,
+        home,
+        [],
+        stereo,
+        T_base_cam,
+        marker,
+        objects,
+        places,
+        table,
+        gripper,
+        raw,
+    )
     for o in obstacles:
         wc.add_obstacle(o)
     if check_home:
@@ -559,8 +657,9 @@ def temporary_obstacles(robot: Robot, obstacles: Sequence[Obstacle]) -> Iterator
             robot.remove_geometry(n)
 
 
-def make_workcell(robot: Robot, obstacles: list[Obstacle] | None = None, name: str = "scene",
-                  home: NDArray | None = None) -> Workcell:
+def make_workcell(
+    robot: Robot, obstacles: list[Obstacle] | None = None, name: str = "scene", home: NDArray | None = None
+) -> Workcell:
     """A workcell from a robot and obstacles alone (no cameras, objects or places), e.g. for a
     MoveIt scene: ``make_workcell(Robot(resolve_robot(urdf)), load_moveit_scene(scene))``.
     """
@@ -615,8 +714,7 @@ def load_moveit_scene(path: str | Path, T_base_world: NDArray | None = None) -> 
             elif t == "sphere" and len(dims) >= 1:
                 out.append(Obstacle(name, "sphere", (dims[0],), T))
             else:
-                raise InputError(f"{path}: collision_objects[{i}] '{oid}': unsupported primitive "
-                                 f"{t} {dims}")
+                raise InputError(f"{path}: collision_objects[{i}] '{oid}': unsupported primitive {t} {dims}")
     return out
 
 
@@ -636,5 +734,7 @@ def load_moveit_request(path: str | Path, joint_names: list[str]) -> tuple[NDArr
     missing = [j for j in joint_names if j not in start_map or j not in goal_map]
     if missing:
         raise InputError(f"{path}: the request does not give joints {missing}")
-    return (np.array([float(start_map[j]) for j in joint_names]),
-            np.array([float(goal_map[j]) for j in joint_names]))
+    return (
+        np.array([float(start_map[j]) for j in joint_names]),
+        np.array([float(goal_map[j]) for j in joint_names]),
+    )

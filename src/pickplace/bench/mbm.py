@@ -25,8 +25,14 @@ from pickplace.bench.validate import DEFAULT_STEP_RAD, dense_check
 from pickplace.errors import InputError
 from pickplace.planning.planners import DEFAULT_RANGE_RAD
 
-__all__ = ["MbmBenchOptions", "MbmProblem", "MbmBenchResult", "find_problems", "robot_urdf_for",
-           "run_mbm_bench"]
+__all__ = [
+    "MbmBenchOptions",
+    "MbmProblem",
+    "MbmBenchResult",
+    "find_problems",
+    "robot_urdf_for",
+    "run_mbm_bench",
+]
 
 
 @dataclass(frozen=True)
@@ -50,8 +56,9 @@ class MbmBenchOptions:
 
         bad = [p for p in self.planners if p not in PLANNERS]
         if bad or not self.planners:
-            raise InputError(f"--planners: unknown planner '{bad[0] if bad else ''}' "
-                             f"(one of {', '.join(PLANNERS)})")
+            raise InputError(
+                f"--planners: unknown planner '{bad[0] if bad else ''}' (one of {', '.join(PLANNERS)})"
+            )
         if not self.time_s > 0:
             raise InputError(f"--time: must be positive, got {self.time_s}")
         if self.jobs < 1:
@@ -93,12 +100,15 @@ def robot_urdf_for(set_dir: Path, robot_dir: Path) -> Path:
         cand = robot_dir / n / f"{n}.urdf"
         if cand.is_file():
             return cand
-    raise InputError(f"--robot-dir {robot_dir}: no robot for set {set_dir.name} (looked for "
-                     f"{', '.join(str(robot_dir / n / (n + '.urdf')) for n in dict.fromkeys(names))})")
+    raise InputError(
+        f"--robot-dir {robot_dir}: no robot for set {set_dir.name} (looked for "
+        f"{', '.join(str(robot_dir / n / (n + '.urdf')) for n in dict.fromkeys(names))})"
+    )
 
 
-def find_problems(set_dirs: list[str | Path], robot_dir: str | Path,
-                  max_problems: int | None = None) -> list[MbmProblem]:
+def find_problems(
+    set_dirs: list[str | Path], robot_dir: str | Path, max_problems: int | None = None
+) -> list[MbmProblem]:
     """Every (scene, request) pair of the sets, in set order and problem number order."""
     robot_dir = Path(robot_dir)
     if not robot_dir.is_dir():
@@ -158,9 +168,21 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
     for pi, name in enumerate(o.planners):
         seed = task_seed(o.seed, zlib.crc32(p.set.encode()) & 0x7FFFFFFF, int(p.problem), pi)
         ou.RNG.setSeed(seed)
-        res = plan_joint_path(wc, start, goal, PlannerOptions(
-            planner=name, time_s=o.time_s, resolution_rad=o.resolution_rad, simplify=o.simplify,
-            simplify_time_s=o.simplify_time_s, seed=None, range_rad=o.range_rad), checker=checker)
+        res = plan_joint_path(
+            wc,
+            start,
+            goal,
+            PlannerOptions(
+                planner=name,
+                time_s=o.time_s,
+                resolution_rad=o.resolution_rad,
+                simplify=o.simplify,
+                simplify_time_s=o.simplify_time_s,
+                seed=None,
+                range_rad=o.range_rad,
+            ),
+            checker=checker,
+        )
         valid, msg = False, res.message
         W = np.asarray(res.waypoints, float)
         if res.solved:
@@ -168,17 +190,32 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
             valid = chk.valid
             if not valid:
                 msg = f"re-check: {chk.reason} on segment {chk.segment}"
-        run = MbmRun(p.set, p.problem, name, bool(res.solved), bool(valid), float(res.plan_s),
-                     float(res.simplify_s) if res.solved else float("nan"),
-                     float(res.length_rad) if res.solved else float("nan"),
-                     int(res.states_before_simplify) if res.solved else -1,
-                     int(len(W)) if res.solved else -1, int(res.collision_checks), seed, msg)
+        run = MbmRun(
+            p.set,
+            p.problem,
+            name,
+            bool(res.solved),
+            bool(valid),
+            float(res.plan_s),
+            float(res.simplify_s) if res.solved else float("nan"),
+            float(res.length_rad) if res.solved else float("nan"),
+            int(res.states_before_simplify) if res.solved else -1,
+            int(len(W)) if res.solved else -1,
+            int(res.collision_checks),
+            seed,
+            msg,
+        )
         out.append((run, W.tolist() if (res.solved and o.save_paths) else None))
     return out
 
 
-def run_mbm_bench(set_dirs: list[str | Path], robot_dir: str | Path, options: MbmBenchOptions,
-                  progress: bool | None = None, partial_csv: str | Path | None = None) -> MbmBenchResult:
+def run_mbm_bench(
+    set_dirs: list[str | Path],
+    robot_dir: str | Path,
+    options: MbmBenchOptions,
+    progress: bool | None = None,
+    partial_csv: str | Path | None = None,
+) -> MbmBenchResult:
     """Solve every problem of the sets with every planner and re-check every returned path.
 
     ``partial_csv``: rows are appended there as problems finish (in completion order), so an
@@ -198,8 +235,15 @@ def run_mbm_bench(set_dirs: list[str | Path], robot_dir: str | Path, options: Mb
             with open(partial, "a", encoding="utf-8") as f:
                 f.write(text)
 
-    out = map_tasks(_solve_problem, tasks, options.jobs, init=_init_worker, desc="bench mbm",
-                    progress=progress, on_result=on_result)
+    out = map_tasks(
+        _solve_problem,
+        tasks,
+        options.jobs,
+        init=_init_worker,
+        desc="bench mbm",
+        progress=progress,
+        on_result=on_result,
+    )
     runs: list[MbmRun] = []
     paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}
     names_by_urdf: dict[str, list[str]] = {}

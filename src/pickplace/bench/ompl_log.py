@@ -33,12 +33,31 @@ __all__ = [
     "ompl_planner_name",
 ]
 
-_OMPL_NAMES = {"prm": "PRM", "prmstar": "PRMstar", "lazyprm": "LazyPRM", "lazyprmstar": "LazyPRMstar",
-               "rrt": "RRT", "rrtconnect": "RRTConnect", "rrtstar": "RRTstar", "informedrrtstar":
-               "InformedRRTstar", "sorrtstar": "SORRTstar", "aorrtc": "AORRTC", "bitstar": "BITstar",
-               "kpiece": "KPIECE1", "bkpiece": "BKPIECE1", "lbkpiece": "LBKPIECE1", "est": "EST",
-               "biest": "BiEST", "sbl": "SBL", "stride": "STRIDE", "fmt": "FMT", "bfmt": "BFMT",
-               "trrt": "TRRT", "lbtrrt": "LBTRRT", "pdst": "PDST"}
+_OMPL_NAMES = {
+    "prm": "PRM",
+    "prmstar": "PRMstar",
+    "lazyprm": "LazyPRM",
+    "lazyprmstar": "LazyPRMstar",
+    "rrt": "RRT",
+    "rrtconnect": "RRTConnect",
+    "rrtstar": "RRTstar",
+    "informedrrtstar": "InformedRRTstar",
+    "sorrtstar": "SORRTstar",
+    "aorrtc": "AORRTC",
+    "bitstar": "BITstar",
+    "kpiece": "KPIECE1",
+    "bkpiece": "BKPIECE1",
+    "lbkpiece": "LBKPIECE1",
+    "est": "EST",
+    "biest": "BiEST",
+    "sbl": "SBL",
+    "stride": "STRIDE",
+    "fmt": "FMT",
+    "bfmt": "BFMT",
+    "trrt": "TRRT",
+    "lbtrrt": "LBTRRT",
+    "pdst": "PDST",
+}
 _TYPES = ("BOOLEAN", "INTEGER", "REAL")
 
 
@@ -138,8 +157,10 @@ def format_ompl_log(exp: LogExperiment) -> str:
         out.append(f"{len(p.runs)} runs")
         for row in p.runs:
             if len(row) != len(p.properties):
-                raise ValueError(f"OMPL log: planner {p.name}: a run has {len(row)} values for "
-                                 f"{len(p.properties)} properties")
+                raise ValueError(
+                    f"OMPL log: planner {p.name}: a run has {len(row)} values for "
+                    f"{len(p.properties)} properties"
+                )
             out.append("".join(f"{_value(v)}; " for v in row))
         out.append(".")
     return "\n".join(out) + "\n"
@@ -173,9 +194,16 @@ def _seg(states: int) -> int | None:
     return states - 1 if states > 0 else None
 
 
-def planners_experiment(runs: Sequence[QueryRun], name: str, time_limit_s: float, seed: int,
-                        total_time_s: float, settings: dict[str, Any], setup: str = "",
-                        properties: dict[str, tuple[str, Any]] | None = None) -> LogExperiment:
+def planners_experiment(
+    runs: Sequence[QueryRun],
+    name: str,
+    time_limit_s: float,
+    seed: int,
+    total_time_s: float,
+    settings: dict[str, Any],
+    setup: str = "",
+    properties: dict[str, tuple[str, Any]] | None = None,
+) -> LogExperiment:
     """The OMPL log experiment of ``bench planners``: one OMPL "run" per answered query.
 
     ``time`` is the query time (PRM: on the roadmap; RRT: the whole solve); the construction time and
@@ -198,11 +226,25 @@ def planners_experiment(runs: Sequence[QueryRun], name: str, time_limit_s: float
                     v = None
                 row.append(v)
             rows.append(tuple(row))
-        blocks.append(LogPlanner(ompl_planner_name(p), {"name": p, **settings},
-                                 tuple((n, t) for n, t, _ in _PLANNER_PROPS), tuple(rows)))
+        blocks.append(
+            LogPlanner(
+                ompl_planner_name(p),
+                {"name": p, **settings},
+                tuple((n, t) for n, t, _ in _PLANNER_PROPS),
+                tuple(rows),
+            )
+        )
     counts = [len(b.runs) for b in blocks]
-    return LogExperiment(name, tuple(blocks), time_limit_s, max(counts) if counts else 0, total_time_s,
-                         seed, setup, dict(properties or {}))
+    return LogExperiment(
+        name,
+        tuple(blocks),
+        time_limit_s,
+        max(counts) if counts else 0,
+        total_time_s,
+        seed,
+        setup,
+        dict(properties or {}),
+    )
 
 
 _MBM_PROPS: tuple[tuple[str, str, str], ...] = (
@@ -219,8 +261,15 @@ _MBM_PROPS: tuple[tuple[str, str, str], ...] = (
 )
 
 
-def mbm_experiment(runs: Sequence[MbmRun], set_name: str, time_limit_s: float, seed: int,
-                   total_time_s: float, settings: dict[str, Any], setup: str = "") -> LogExperiment:
+def mbm_experiment(
+    runs: Sequence[MbmRun],
+    set_name: str,
+    time_limit_s: float,
+    seed: int,
+    total_time_s: float,
+    settings: dict[str, Any],
+    setup: str = "",
+) -> LogExperiment:
     """The OMPL log experiment of one MotionBenchMaker set: one OMPL "run" per problem."""
     rs = [r for r in runs if r.set == set_name]
     blocks = []
@@ -242,8 +291,15 @@ def mbm_experiment(runs: Sequence[MbmRun], set_name: str, time_limit_s: float, s
                     v = None
                 row.append(v)
             rows.append(tuple(row))
-        blocks.append(LogPlanner(ompl_planner_name(p), {"name": p, **settings},
-                                 tuple((n, t) for n, t, _ in _MBM_PROPS), tuple(rows)))
+        blocks.append(
+            LogPlanner(
+                ompl_planner_name(p),
+                {"name": p, **settings},
+                tuple((n, t) for n, t, _ in _MBM_PROPS),
+                tuple(rows),
+            )
+        )
     counts = [len(b.runs) for b in blocks]
-    return LogExperiment(set_name, tuple(blocks), time_limit_s, max(counts) if counts else 0,
-                         total_time_s, seed, setup)
+    return LogExperiment(
+        set_name, tuple(blocks), time_limit_s, max(counts) if counts else 0, total_time_s, seed, setup
+    )

@@ -50,47 +50,92 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
     o = result.options
     summaries = summarize_planners(result.runs)
     k = o.queries
-    md = [f"# Planner benchmark: {result.workcell}", "",
-          f"{o.runs} runs per planner, each: construct, then {k + 1} queries (query 0 and {k} further "
-          f"queries). Time limit {o.time_s:g} s; PRM construction: "
-          + ("for a fixed time of the limit" if o.construct == "time" else "until it answers query 0")
-          + f"; queries on the roadmap: {o.query_time_s or o.time_s:g} s limit. Seed {o.seed}, "
-          f"{o.jobs} job(s), workcell hash {result.workcell_hash}.", "",
-          "Queries: random collision-free start/goal pairs whose straight joint line is blocked, the same "
-          "for every planner" + (", and home -> a pre-grasp pose above the table" if any(
-              q.label.startswith("home") for q in result.queries) else "") + f" ({len(result.queries)} "
-          "pairs, used cyclically)." + (
-              f" {result.extra['pairs_blocked']} of {result.extra['pairs_tried']} random free pairs drawn "
-              "had a blocked straight line (the others need no planner at all)."
-              if result.extra.get("pairs_tried") else ""), "",
-          planners_table_md(summaries), "",
-          "Cells are `median (IQR)`, IQR = q75 - q25. *creation*: roadmap construction (PRM family) or "
-          "the solve of query 0 (tree planners), one value per run. *query*: queries 1..K on the reused "
-          "roadmap (PRM) or solved from scratch (tree planners), solved queries only. *configurations*: "
-          "states on the path as the planner returned it; *after simplify*: after OMPL's path "
-          "simplification. *checks / query*: state validity decisions per solved query. *solved %*: all "
-          "queries; *valid %*: solved paths that passed the dense final check (0.5 deg joint steps, "
-          "exact meshes).", "",
-          "## Interpretation", "", *interpret_planners(summaries, result.options.range_rad), "",
-          f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.", ""]
+    md = [
+        f"# Planner benchmark: {result.workcell}",
+        "",
+        f"{o.runs} runs per planner, each: construct, then {k + 1} queries (query 0 and {k} further "
+        f"queries). Time limit {o.time_s:g} s; PRM construction: "
+        + ("for a fixed time of the limit" if o.construct == "time" else "until it answers query 0")
+        + f"; queries on the roadmap: {o.query_time_s or o.time_s:g} s limit. Seed {o.seed}, "
+        f"{o.jobs} job(s), workcell hash {result.workcell_hash}.",
+        "",
+        "Queries: random collision-free start/goal pairs whose straight joint line is blocked, the same "
+        "for every planner"
+        + (
+            ", and home -> a pre-grasp pose above the table"
+            if any(q.label.startswith("home") for q in result.queries)
+            else ""
+        )
+        + f" ({len(result.queries)} "
+        "pairs, used cyclically)."
+        + (
+            f" {result.extra['pairs_blocked']} of {result.extra['pairs_tried']} random free pairs drawn "
+            "had a blocked straight line (the others need no planner at all)."
+            if result.extra.get("pairs_tried")
+            else ""
+        ),
+        "",
+        planners_table_md(summaries),
+        "",
+        "Cells are `median (IQR)`, IQR = q75 - q25. *creation*: roadmap construction (PRM family) or "
+        "the solve of query 0 (tree planners), one value per run. *query*: queries 1..K on the reused "
+        "roadmap (PRM) or solved from scratch (tree planners), solved queries only. *configurations*: "
+        "states on the path as the planner returned it; *after simplify*: after OMPL's path "
+        "simplification. *checks / query*: state validity decisions per solved query. *solved %*: all "
+        "queries; *valid %*: solved paths that passed the dense final check (0.5 deg joint steps, "
+        "exact meshes).",
+        "",
+        "## Interpretation",
+        "",
+        *interpret_planners(summaries, result.options.range_rad),
+        "",
+        f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
+        "",
+    ]
     with atomic_output_dir(out) as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs)
-        atomic_write_json(tmp / "queries.json", {"queries": [q.to_dict() for q in result.queries],
-                                                 "joint_names": result.extra.get("joint_names", [])})
+        atomic_write_json(
+            tmp / "queries.json",
+            {
+                "queries": [q.to_dict() for q in result.queries],
+                "joint_names": result.extra.get("joint_names", []),
+            },
+        )
         atomic_write_text(tmp / "summary.md", "\n".join(md))
-        atomic_write_json(tmp / "summary.json", {
-            "workcell": result.workcell, "workcell_hash": result.workcell_hash, "options": o.to_dict(),
-            "total_s": result.total_s, "query_pairs": result.extra,
-            "summaries": [s.to_dict() for s in summaries],
-            "provenance": provenance(inputs)})
+        atomic_write_json(
+            tmp / "summary.json",
+            {
+                "workcell": result.workcell,
+                "workcell_hash": result.workcell_hash,
+                "options": o.to_dict(),
+                "total_s": result.total_s,
+                "query_pairs": result.extra,
+                "summaries": [s.to_dict() for s in summaries],
+                "provenance": provenance(inputs),
+            },
+        )
         planners_boxplots(result.runs, tmp / "boxplots.png")
-        settings = {"time_limit": o.time_s, "construct": o.construct, "queries": k,
-                    "resolution_rad": o.resolution_rad, "simplify": o.simplify}
-        write_ompl_log(tmp / "ompl" / f"{result.workcell}.log", planners_experiment(
-            result.runs, f"pickplace_{result.workcell}", o.time_s, o.seed, result.total_s, settings,
-            setup=f"pickplace bench planners\nworkcell {result.workcell} hash {result.workcell_hash}\n"
-                  f"options {o.to_dict()}",
-            properties={"runs": ("INTEGER", o.runs), "queries": ("INTEGER", k + 1)}))
+        settings = {
+            "time_limit": o.time_s,
+            "construct": o.construct,
+            "queries": k,
+            "resolution_rad": o.resolution_rad,
+            "simplify": o.simplify,
+        }
+        write_ompl_log(
+            tmp / "ompl" / f"{result.workcell}.log",
+            planners_experiment(
+                result.runs,
+                f"pickplace_{result.workcell}",
+                o.time_s,
+                o.seed,
+                result.total_s,
+                settings,
+                setup=f"pickplace bench planners\nworkcell {result.workcell} hash {result.workcell_hash}\n"
+                f"options {o.to_dict()}",
+                properties={"runs": ("INTEGER", o.runs), "queries": ("INTEGER", k + 1)},
+            ),
+        )
     return Path(out)
 
 
@@ -98,33 +143,60 @@ def write_mbm_output(result, out: str | Path, inputs: dict[str, Any] | None = No
     """Write the output folder of :func:`pickplace.bench.mbm.run_mbm_bench`."""
     o = result.options
     summaries = summarize_mbm(result.runs)
-    md = ["# MotionBenchMaker benchmark", "",
-          f"Planners {', '.join(o.planners)}; time limit {o.time_s:g} s per problem; simplification "
-          f"{'on' if o.simplify else 'off'}; seed {o.seed}; {o.jobs} job(s).", "",
-          mbm_table_md(summaries), "",
-          "*solved %*: all problems of the set; *valid %*: returned paths that passed the benchmark's own "
-          "dense re-check (every joint step <= 0.5 deg, exact meshes via `Robot.in_collision`, "
-          "independent of the planner's validator); times, lengths and checks over solved problems; "
-          "p95 = 95th percentile (numpy linear).", "",
-          f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.", ""]
+    md = [
+        "# MotionBenchMaker benchmark",
+        "",
+        f"Planners {', '.join(o.planners)}; time limit {o.time_s:g} s per problem; simplification "
+        f"{'on' if o.simplify else 'off'}; seed {o.seed}; {o.jobs} job(s).",
+        "",
+        mbm_table_md(summaries),
+        "",
+        "*solved %*: all problems of the set; *valid %*: returned paths that passed the benchmark's own "
+        "dense re-check (every joint step <= 0.5 deg, exact meshes via `Robot.in_collision`, "
+        "independent of the planner's validator); times, lengths and checks over solved problems; "
+        "p95 = 95th percentile (numpy linear).",
+        "",
+        f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
+        "",
+    ]
     bad = [r for r in result.runs if r.solved and not r.valid]
     if bad:
-        md += ["## Paths that failed the re-check", "",
-               *[f"- {r.set}/{r.problem} {r.planner}: {r.message}" for r in bad[:50]], ""]
+        md += [
+            "## Paths that failed the re-check",
+            "",
+            *[f"- {r.set}/{r.problem} {r.planner}: {r.message}" for r in bad[:50]],
+            "",
+        ]
     with atomic_output_dir(out) as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs, MbmRun)
         atomic_write_text(tmp / "summary.md", "\n".join(md))
-        atomic_write_json(tmp / "summary.json", {
-            "options": o.to_dict(), "total_s": result.total_s,
-            "summaries": [s.to_dict() for s in summaries], "provenance": provenance(inputs)})
+        atomic_write_json(
+            tmp / "summary.json",
+            {
+                "options": o.to_dict(),
+                "total_s": result.total_s,
+                "summaries": [s.to_dict() for s in summaries],
+                "provenance": provenance(inputs),
+            },
+        )
         mbm_boxplots(result.runs, tmp / "boxplots.png")
         settings = {"time_limit": o.time_s, "simplify": o.simplify}
         for s in dict.fromkeys(r.set for r in result.runs):
-            write_ompl_log(tmp / "ompl" / f"{s}.log", mbm_experiment(
-                result.runs, s, o.time_s, o.seed, result.total_s, settings,
-                setup=f"pickplace bench mbm\nset {s}\noptions {o.to_dict()}"))
+            write_ompl_log(
+                tmp / "ompl" / f"{s}.log",
+                mbm_experiment(
+                    result.runs,
+                    s,
+                    o.time_s,
+                    o.seed,
+                    result.total_s,
+                    settings,
+                    setup=f"pickplace bench mbm\nset {s}\noptions {o.to_dict()}",
+                ),
+            )
         for (s, problem, planner), (names, W) in result.paths.items():
-            atomic_write_json(tmp / "paths" / s / f"{problem}_{planner}.json",
-                              {"set": s, "problem": problem, "planner": planner, "joint_names": names,
-                               "waypoints": W})
+            atomic_write_json(
+                tmp / "paths" / s / f"{problem}_{planner}.json",
+                {"set": s, "problem": problem, "planner": planner, "joint_names": names, "waypoints": W},
+            )
     return Path(out)

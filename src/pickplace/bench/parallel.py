@@ -48,10 +48,16 @@ def _call(payload: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:
     return i, fn(task)
 
 
-def map_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], jobs: int = 1,
-              init: Callable[..., dict[str, Any]] | None = None, init_args: tuple = (),
-              desc: str = "bench", progress: bool | None = None,
-              on_result: Callable[[int, Any], None] | None = None) -> list[Any]:
+def map_tasks(
+    fn: Callable[[Any], Any],
+    tasks: Sequence[Any],
+    jobs: int = 1,
+    init: Callable[..., dict[str, Any]] | None = None,
+    init_args: tuple = (),
+    desc: str = "bench",
+    progress: bool | None = None,
+    on_result: Callable[[int, Any], None] | None = None,
+) -> list[Any]:
     """``[fn(t) for t in tasks]``, in ``jobs`` processes, results in task order.
 
     Parameters
@@ -71,8 +77,15 @@ def map_tasks(fn: Callable[[Any], Any], tasks: Sequence[Any], jobs: int = 1,
     """
     from tqdm import tqdm
 
-    bar = tqdm(total=len(tasks), desc=desc, file=sys.stderr, delay=2.0, unit="task",
-               disable=(None if progress is None else not progress), leave=False)
+    bar = tqdm(
+        total=len(tasks),
+        desc=desc,
+        file=sys.stderr,
+        delay=2.0,
+        unit="task",
+        disable=(None if progress is None else not progress),
+        leave=False,
+    )
     out: list[Any] = [None] * len(tasks)
     t_start = last = time.monotonic()
     done = 0

@@ -81,8 +81,7 @@ class PlannersBenchOptions:
 
         for p in self.planners:
             if p not in PLANNERS and p != "roadmap":
-                raise InputError(f"--planners: unknown planner '{p}' (one of roadmap, "
-                                 f"{', '.join(PLANNERS)})")
+                raise InputError(f"--planners: unknown planner '{p}' (one of roadmap, {', '.join(PLANNERS)})")
         if not self.planners:
             raise InputError("--planners: give at least one planner")
         if self.runs < 1 or self.queries < 0 or self.jobs < 1:
@@ -106,8 +105,12 @@ class QueryPair:
     direct_free: bool
 
     def to_dict(self) -> dict[str, Any]:
-        return {"label": self.label, "start": self.start.tolist(), "goal": self.goal.tolist(),
-                "direct_free": self.direct_free}
+        return {
+            "label": self.label,
+            "start": self.start.tolist(),
+            "goal": self.goal.tolist(),
+            "direct_free": self.direct_free,
+        }
 
 
 @dataclass(frozen=True)
@@ -149,8 +152,15 @@ def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
     return QueryPair("home->pregrasp", wc.home.copy(), q, bool(checker.edge_free(wc.home, q, _STEP)))
 
 
-def make_queries(wc, n: int, seed: int, checker=None, home_query: bool = True,
-                 max_tries: int = 200000, stats: dict | None = None) -> list[QueryPair]:
+def make_queries(
+    wc,
+    n: int,
+    seed: int,
+    checker=None,
+    home_query: bool = True,
+    max_tries: int = 200000,
+    stats: dict | None = None,
+) -> list[QueryPair]:
     """``n`` query pairs of a workcell, the same for a given seed.
 
     Random configurations inside the limits and collision-free (exact check), paired so that the
@@ -177,8 +187,10 @@ def make_queries(wc, n: int, seed: int, checker=None, home_query: bool = True,
             q = r.random_q(rng)
             if not checker.in_collision_exact(q):
                 return q
-        raise InputError(f"workcell {wc.name}: found no collision-free configuration in {max_tries} "
-                         "random samples — check the limits and obstacles")
+        raise InputError(
+            f"workcell {wc.name}: found no collision-free configuration in {max_tries} "
+            "random samples — check the limits and obstacles"
+        )
 
     tried = blocked = 0
     while len(out) < n:
@@ -258,16 +270,37 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
             pdef = planner.getProblemDefinition()
         c0 = checker.stats.states
         t0 = time.perf_counter()
-        planner.solve(ob.timedPlannerTerminationCondition(float(opt.time_s if j == 0 and
-                                                                  opt.construct == "first" else qtime)))
+        planner.solve(
+            ob.timedPlannerTerminationCondition(
+                float(opt.time_s if j == 0 and opt.construct == "first" else qtime)
+            )
+        )
         query_s = time.perf_counter() - t0
         checks = checker.stats.states - c0
         if j == 0 and opt.construct == "first":
             construct_s, construct_checks = query_s, checks
             milestones = int(planner.milestoneCount())
         solved = bool(pdef.hasExactSolution())
-        rows.append(_finish_path(name, run, j, seed, construct_s, query_s, solved, pdef, si, checker,
-                                 opt, checks, construct_checks, milestones, from_state, path_length))
+        rows.append(
+            _finish_path(
+                name,
+                run,
+                j,
+                seed,
+                construct_s,
+                query_s,
+                solved,
+                pdef,
+                si,
+                checker,
+                opt,
+                checks,
+                construct_checks,
+                milestones,
+                from_state,
+                path_length,
+            )
+        )
     if opt.construct == "time":
         rows = [_with_construct(r, construct_s) for r in rows]
     return rows
@@ -279,13 +312,45 @@ def _with_construct(r: QueryRun, construct_s: float) -> QueryRun:
     return QueryRun(**d)
 
 
-def _finish_path(name, run, j, seed, construct_s, query_s, solved, pdef, si, checker, opt, checks,
-                 construct_checks, milestones, from_state, path_length) -> QueryRun:
+def _finish_path(
+    name,
+    run,
+    j,
+    seed,
+    construct_s,
+    query_s,
+    solved,
+    pdef,
+    si,
+    checker,
+    opt,
+    checks,
+    construct_checks,
+    milestones,
+    from_state,
+    path_length,
+) -> QueryRun:
     from ompl import geometric as og
 
     if not solved:
-        return QueryRun(name, run, j, seed, construct_s, query_s, math.nan, False, False, -1, -1, math.nan,
-                        checks, construct_checks, milestones, "no solution")
+        return QueryRun(
+            name,
+            run,
+            j,
+            seed,
+            construct_s,
+            query_s,
+            math.nan,
+            False,
+            False,
+            -1,
+            -1,
+            math.nan,
+            checks,
+            construct_checks,
+            milestones,
+            "no solution",
+        )
     path = pdef.getSolutionPath()
     n_before = int(path.getStateCount())
     simplify_s = 0.0
@@ -297,9 +362,24 @@ def _finish_path(name, run, j, seed, construct_s, query_s, solved, pdef, si, che
     W = np.array([from_state(s, n) for s in path.getStates()])
     ok, _ = checker.path_free(W, _STEP)
     ok = bool(ok and all(checker.robot.within_limits(q) for q in W))
-    return QueryRun(name, run, j, seed, construct_s, query_s, simplify_s, True, ok, n_before, len(W),
-                    path_length(W), checks, construct_checks, milestones,
-                    "" if ok else "failed the dense final check")
+    return QueryRun(
+        name,
+        run,
+        j,
+        seed,
+        construct_s,
+        query_s,
+        simplify_s,
+        True,
+        ok,
+        n_before,
+        len(W),
+        path_length(W),
+        checks,
+        construct_checks,
+        milestones,
+        "" if ok else "failed the dense final check",
+    )
 
 
 def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
@@ -309,9 +389,15 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
     wc, checker = st["wc"], st["checker"]
     opt: PlannersBenchOptions = task["options"]
     name, run, seed = task["planner"], task["run"], task["seed"]
-    popt = PlannerOptions(planner=name, time_s=opt.time_s, resolution_rad=opt.resolution_rad,
-                          simplify=opt.simplify, simplify_time_s=opt.simplify_time_s, seed=None,
-                          range_rad=opt.range_rad)
+    popt = PlannerOptions(
+        planner=name,
+        time_s=opt.time_s,
+        resolution_rad=opt.resolution_rad,
+        simplify=opt.simplify,
+        simplify_time_s=opt.simplify_time_s,
+        seed=None,
+        range_rad=opt.range_rad,
+    )
     rows = []
     construct_s, construct_checks = math.nan, -1
     for j, p in enumerate(task["pairs"]):
@@ -319,12 +405,26 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
         res = plan_joint_path(wc, p.start, p.goal, popt, checker=checker)
         if j == 0:
             construct_s, construct_checks = res.plan_s, res.collision_checks
-        rows.append(QueryRun(name, run, j, seed, construct_s, res.plan_s,
-                             res.simplify_s if res.solved else math.nan, res.solved, res.valid,
-                             res.states_before_simplify if res.solved else -1,
-                             len(res.waypoints) if res.solved else -1,
-                             res.length_rad if res.solved else math.nan, res.collision_checks,
-                             construct_checks, -1, res.message))
+        rows.append(
+            QueryRun(
+                name,
+                run,
+                j,
+                seed,
+                construct_s,
+                res.plan_s,
+                res.simplify_s if res.solved else math.nan,
+                res.solved,
+                res.valid,
+                res.states_before_simplify if res.solved else -1,
+                len(res.waypoints) if res.solved else -1,
+                res.length_rad if res.solved else math.nan,
+                res.collision_checks,
+                construct_checks,
+                -1,
+                res.message,
+            )
+        )
     return rows
 
 
@@ -337,20 +437,35 @@ def _stored_roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     opt: PlannersBenchOptions = task["options"]
     name, run, seed = task["planner"], task["run"], task["seed"]
     t0 = time.perf_counter()
-    rm = build_roadmap(wc, time_s=opt.time_s, options=RoadmapOptions(resolution_rad=opt.resolution_rad,
-                                                                     seed=seed))
+    rm = build_roadmap(
+        wc, time_s=opt.time_s, options=RoadmapOptions(resolution_rad=opt.resolution_rad, seed=seed)
+    )
     construct_s = time.perf_counter() - t0
     construct_checks = int(rm.header.get("collision_states", -1))
     milestones = int(len(rm.vertices))
     rows = []
     for j, p in enumerate(task["pairs"]):
         res = rm.query(p.start, p.goal)
-        rows.append(QueryRun(name, run, j, seed, construct_s, res.plan_s,
-                             res.simplify_s if res.solved else math.nan, res.solved, res.valid,
-                             res.states_before_simplify if res.solved else -1,
-                             len(res.waypoints) if res.solved else -1,
-                             res.length_rad if res.solved else math.nan, res.collision_checks,
-                             construct_checks, milestones, res.message))
+        rows.append(
+            QueryRun(
+                name,
+                run,
+                j,
+                seed,
+                construct_s,
+                res.plan_s,
+                res.simplify_s if res.solved else math.nan,
+                res.solved,
+                res.valid,
+                res.states_before_simplify if res.solved else -1,
+                len(res.waypoints) if res.solved else -1,
+                res.length_rad if res.solved else math.nan,
+                res.collision_checks,
+                construct_checks,
+                milestones,
+                res.message,
+            )
+        )
     return rows
 
 
@@ -360,9 +475,12 @@ def _run_task(task: dict[str, Any]) -> list[QueryRun]:
     return (_roadmap_run if is_roadmap_planner(task["planner"]) else _tree_run)(task)
 
 
-def run_planners_bench(workcell: str | Path | None, options: PlannersBenchOptions,
-                       progress: bool | None = None,
-                       partial_csv: str | Path | None = None) -> PlannersBenchResult:
+def run_planners_bench(
+    workcell: str | Path | None,
+    options: PlannersBenchOptions,
+    progress: bool | None = None,
+    partial_csv: str | Path | None = None,
+) -> PlannersBenchResult:
     """Run ``bench planners``: every planner, ``options.runs`` runs of ``1 + options.queries`` queries.
 
     Run ``i`` of every planner uses the same query pairs (pool index ``(i * (K+1) + j) mod pool``) and
@@ -385,8 +503,15 @@ def run_planners_bench(workcell: str | Path | None, options: PlannersBenchOption
     for i in range(options.runs):
         for pi, p in enumerate(options.planners):
             sel = [pairs[(i * k1 + j) % len(pairs)] for j in range(k1)]
-            tasks.append({"planner": p, "run": i, "seed": task_seed(options.seed, i, pi),
-                          "pairs": sel, "options": options})
+            tasks.append(
+                {
+                    "planner": p,
+                    "run": i,
+                    "seed": task_seed(options.seed, i, pi),
+                    "pairs": sel,
+                    "options": options,
+                }
+            )
     on_result = None
     if partial_csv is not None:
         partial = Path(partial_csv)
@@ -397,10 +522,25 @@ def run_planners_bench(workcell: str | Path | None, options: PlannersBenchOption
             with open(partial, "a", encoding="utf-8") as f:
                 f.write(runs_to_csv(rows, QueryRun).split("\n", 1)[1])
 
-    out = map_tasks(_run_task, tasks, options.jobs, init=_init_worker, init_args=(path, None),
-                    desc="bench planners", progress=progress, on_result=on_result)
+    out = map_tasks(
+        _run_task,
+        tasks,
+        options.jobs,
+        init=_init_worker,
+        init_args=(path, None),
+        desc="bench planners",
+        progress=progress,
+        on_result=on_result,
+    )
     order = {p: k for k, p in enumerate(options.planners)}
     out = sorted(out, key=lambda rows: (order[rows[0].planner], rows[0].run))
     runs = [r for rows in out for r in rows]
-    return PlannersBenchResult(runs, pairs, options, wc.name, wc.hash(), time.perf_counter() - t0,
-                               {"joint_names": list(wc.robot.joint_names), **qstats})
+    return PlannersBenchResult(
+        runs,
+        pairs,
+        options,
+        wc.name,
+        wc.hash(),
+        time.perf_counter() - t0,
+        {"joint_names": list(wc.robot.joint_names), **qstats},
+    )

@@ -56,17 +56,35 @@ def planners_boxplots(runs: Sequence[QueryRun], path: str | Path) -> Path:
     def col(f, pred):
         return [[f(r) for r in runs if r.planner == p and pred(r)] for p in planners]
 
-    _box(ax[0], planners, col(lambda r: r.construct_s, lambda r: r.query == 0),
-         "creation (per run)", "s", True)
+    _box(
+        ax[0], planners, col(lambda r: r.construct_s, lambda r: r.query == 0), "creation (per run)", "s", True
+    )
     has_later = any(r.query >= 1 for r in runs)
-    _box(ax[1], planners, col(lambda r: r.query_s * 1000,
-                              lambda r: r.solved and (r.query >= 1 or not has_later)),
-         "query (reused roadmap / scratch)", "ms", True)
-    _box(ax[2], planners, col(lambda r: r.states_before, lambda r: r.solved),
-         "configurations before simplify", "states", False)
+    _box(
+        ax[1],
+        planners,
+        col(lambda r: r.query_s * 1000, lambda r: r.solved and (r.query >= 1 or not has_later)),
+        "query (reused roadmap / scratch)",
+        "ms",
+        True,
+    )
+    _box(
+        ax[2],
+        planners,
+        col(lambda r: r.states_before, lambda r: r.solved),
+        "configurations before simplify",
+        "states",
+        False,
+    )
     _box(ax[3], planners, col(lambda r: r.length_rad, lambda r: r.solved), "path length", "rad", False)
-    _box(ax[4], planners, col(lambda r: r.collision_checks, lambda r: r.solved and r.collision_checks >= 0),
-         "collision checks per query", "checks", True)
+    _box(
+        ax[4],
+        planners,
+        col(lambda r: r.collision_checks, lambda r: r.solved and r.collision_checks >= 0),
+        "collision checks per query",
+        "checks",
+        True,
+    )
     fig.tight_layout()
     return _save(fig, Path(path))
 
@@ -76,9 +94,21 @@ def mbm_boxplots(runs: Sequence[MbmRun], path: str | Path) -> Path:
     keys = list(dict.fromkeys((r.set, r.planner) for r in runs))
     labels = [f"{s}\n{p}" for s, p in keys]
     fig, ax = _figure(2, w=max(4.2, 0.9 * len(keys) + 1.5))
-    _box(ax[0], labels, [[r.plan_s * 1000 for r in runs if (r.set, r.planner) == k and r.solved]
-                         for k in keys], "planning time (solved)", "ms", True)
-    _box(ax[1], labels, [[r.length for r in runs if (r.set, r.planner) == k and r.solved]
-                         for k in keys], "path length (solved)", "rad", False)
+    _box(
+        ax[0],
+        labels,
+        [[r.plan_s * 1000 for r in runs if (r.set, r.planner) == k and r.solved] for k in keys],
+        "planning time (solved)",
+        "ms",
+        True,
+    )
+    _box(
+        ax[1],
+        labels,
+        [[r.length for r in runs if (r.set, r.planner) == k and r.solved] for k in keys],
+        "path length (solved)",
+        "rad",
+        False,
+    )
     fig.tight_layout()
     return _save(fig, Path(path))

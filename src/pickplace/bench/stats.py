@@ -48,8 +48,17 @@ def describe(values: Iterable[float]) -> Stats:
         nan = math.nan
         return Stats(0, nan, nan, nan, nan, nan, nan, nan, nan)
     q25, med, q75, p95 = np.percentile(a, [25, 50, 75, 95])
-    return Stats(int(a.size), float(med), float(q25), float(q75), float(q75 - q25), float(p95),
-                 float(a.mean()), float(a.min()), float(a.max()))
+    return Stats(
+        int(a.size),
+        float(med),
+        float(q25),
+        float(q75),
+        float(q75 - q25),
+        float(p95),
+        float(a.mean()),
+        float(a.min()),
+        float(a.max()),
+    )
 
 
 def percent(flags: Iterable[bool]) -> float:
@@ -64,6 +73,6 @@ def fmt_num(x: float, digits: int = 3) -> str:
         return "-"
     if x == 0:
         return "0"
-    if abs(x) >= 10 ** digits:
+    if abs(x) >= 10**digits:
         return f"{x:.0f}"
     return f"{x:.{digits}g}"

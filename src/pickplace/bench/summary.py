@@ -104,18 +104,22 @@ def summarize_planners(runs: Sequence[QueryRun]) -> list[PlannerSummary]:
             by_run.setdefault(r.run, r.construct_s)
         later = [r for r in rs if r.query >= 1] or [r for r in rs if r.query == 0]
         solved = [r for r in rs if r.solved]
-        out.append(PlannerSummary(
-            planner=p, runs=len(by_run), queries=len(rs),
-            construct=describe(by_run.values()),
-            query=describe(r.query_s for r in later if r.solved),
-            states_before=describe(r.states_before for r in solved),
-            states_after=describe(r.states_after for r in solved),
-            length=describe(r.length_rad for r in solved),
-            checks=describe(r.collision_checks for r in solved if r.collision_checks >= 0),
-            milestones=describe(r.milestones for r in rs if r.query == 0 and r.milestones >= 0),
-            solved_pct=percent(r.solved for r in rs),
-            valid_pct=percent(r.valid for r in solved),
-        ))
+        out.append(
+            PlannerSummary(
+                planner=p,
+                runs=len(by_run),
+                queries=len(rs),
+                construct=describe(by_run.values()),
+                query=describe(r.query_s for r in later if r.solved),
+                states_before=describe(r.states_before for r in solved),
+                states_after=describe(r.states_after for r in solved),
+                length=describe(r.length_rad for r in solved),
+                checks=describe(r.collision_checks for r in solved if r.collision_checks >= 0),
+                milestones=describe(r.milestones for r in rs if r.query == 0 and r.milestones >= 0),
+                solved_pct=percent(r.solved for r in rs),
+                valid_pct=percent(r.valid for r in solved),
+            )
+        )
     return out
 
 
@@ -126,15 +130,19 @@ def summarize_mbm(runs: Sequence[MbmRun]) -> list[MbmSummary]:
         for p in _ordered([r.planner for r in runs if r.set == s]):
             rs = [r for r in runs if r.set == s and r.planner == p]
             solved = [r for r in rs if r.solved]
-            out.append(MbmSummary(
-                set=s, planner=p, problems=len(rs),
-                solved_pct=percent(r.solved for r in rs),
-                valid_pct=percent(r.valid for r in solved),
-                plan=describe(r.plan_s for r in solved),
-                simplify=describe(r.simplify_s for r in solved),
-                length=describe(r.length for r in solved),
-                checks=describe(r.collision_checks for r in solved if r.collision_checks >= 0),
-            ))
+            out.append(
+                MbmSummary(
+                    set=s,
+                    planner=p,
+                    problems=len(rs),
+                    solved_pct=percent(r.solved for r in rs),
+                    valid_pct=percent(r.valid for r in solved),
+                    plan=describe(r.plan_s for r in solved),
+                    simplify=describe(r.simplify_s for r in solved),
+                    length=describe(r.length for r in solved),
+                    checks=describe(r.collision_checks for r in solved if r.collision_checks >= 0),
+                )
+            )
     return out
 
 
@@ -151,27 +159,71 @@ def _pct(x: float) -> str:
 
 def planners_table_md(summaries: Sequence[PlannerSummary]) -> str:
     """The classic comparison table: creation, query on the reused roadmap, configurations, success."""
-    headers = ["planner", "runs", "queries", "creation s", "query ms (reused roadmap / scratch)",
-               "configurations (before simplify)", "after simplify", "length rad", "checks / query",
-               "milestones", "solved %", "valid %"]
+    headers = [
+        "planner",
+        "runs",
+        "queries",
+        "creation s",
+        "query ms (reused roadmap / scratch)",
+        "configurations (before simplify)",
+        "after simplify",
+        "length rad",
+        "checks / query",
+        "milestones",
+        "solved %",
+        "valid %",
+    ]
     rows = []
     for s in summaries:
-        rows.append([s.planner, s.runs, s.queries, _mi(s.construct), _mi(s.query, 1000.0),
-                     _mi(s.states_before), _mi(s.states_after), _mi(s.length), _mi(s.checks),
-                     _mi(s.milestones), _pct(s.solved_pct), _pct(s.valid_pct)])
+        rows.append(
+            [
+                s.planner,
+                s.runs,
+                s.queries,
+                _mi(s.construct),
+                _mi(s.query, 1000.0),
+                _mi(s.states_before),
+                _mi(s.states_after),
+                _mi(s.length),
+                _mi(s.checks),
+                _mi(s.milestones),
+                _pct(s.solved_pct),
+                _pct(s.valid_pct),
+            ]
+        )
     return md_table(headers, rows)
 
 
 def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
     """Per set and planner: solved %, valid %, median and p95 planning time."""
-    headers = ["set", "planner", "problems", "solved %", "valid %", "median plan ms", "p95 plan ms",
-               "median simplify ms", "median length rad", "median checks"]
+    headers = [
+        "set",
+        "planner",
+        "problems",
+        "solved %",
+        "valid %",
+        "median plan ms",
+        "p95 plan ms",
+        "median simplify ms",
+        "median length rad",
+        "median checks",
+    ]
     rows = []
     for s in summaries:
-        rows.append([s.set, s.planner, s.problems, _pct(s.solved_pct), _pct(s.valid_pct),
-                     fmt_num(s.plan.median * 1000), fmt_num(s.plan.p95 * 1000),
-                     fmt_num(s.simplify.median * 1000), fmt_num(s.length.median),
-                     fmt_num(s.checks.median)])
+        rows.append(
+            [
+                s.set,
+                s.planner,
+                s.problems,
+                _pct(s.solved_pct),
+                _pct(s.valid_pct),
+                fmt_num(s.plan.median * 1000),
+                fmt_num(s.plan.p95 * 1000),
+                fmt_num(s.simplify.median * 1000),
+                fmt_num(s.length.median),
+                fmt_num(s.checks.median),
+            ]
+        )
     return md_table(headers, rows)
 
 
@@ -186,13 +238,15 @@ def interpret_planners(summaries: Sequence[PlannerSummary], range_rad: float | N
             f"{fmt_num(s.construct.iqr)} s, {fmt_num(s.milestones.median)} milestones); a new query on "
             f"the reused roadmap then took {fmt_num(s.query.median * 1000)} ms and its path had "
             f"{fmt_num(s.states_before.median)} configurations before simplification "
-            f"({_pct(s.solved_pct)} % of queries solved).")
+            f"({_pct(s.solved_pct)} % of queries solved)."
+        )
     for s in tree:
         lines.append(
             f"- {s.planner}: every query is a new search: {fmt_num(s.query.median * 1000)} ms (median, "
             f"IQR {fmt_num(s.query.iqr * 1000)} ms), {fmt_num(s.states_before.median)} configurations "
             f"before simplification, {fmt_num(s.states_after.median)} after "
-            f"({_pct(s.solved_pct)} % solved).")
+            f"({_pct(s.solved_pct)} % solved)."
+        )
     if prm and tree:
         p = min(prm, key=lambda s: s.query.median)
         t = min(tree, key=lambda s: s.query.median)
@@ -203,31 +257,43 @@ def interpret_planners(summaries: Sequence[PlannerSummary], range_rad: float | N
                 f"- Break-even: {p.planner}'s construction is repaid after about {n:.0f} queries against "
                 f"{t.planner} ({fmt_num(p.construct.median)} s / {fmt_num(gain * 1000)} ms saved per "
                 f"query; solved {_pct(p.solved_pct)} % vs {_pct(t.solved_pct)} %); below that, the tree "
-                "planner is cheaper.")
+                "planner is cheaper."
+            )
         else:
             lines.append(
                 f"- {t.planner} answers a query from scratch ({fmt_num(t.query.median * 1000)} ms, "
                 f"{_pct(t.solved_pct)} % solved) faster than {p.planner} on its reused roadmap "
                 f"({fmt_num(p.query.median * 1000)} ms, {_pct(p.solved_pct)} % solved): with roadmaps of "
                 f"this size (about {fmt_num(p.milestones.median)} milestones) a reused roadmap does not pay "
-                "here.")
+                "here."
+            )
     rrt = [s for s in tree if s.planner in ("rrt", "rrtconnect") and s.states_before.n]
     if prm or rrt:
         ours = []
         if prm:
             p = prm[0]
-            ours.append(f"{p.planner} creation {fmt_num(p.construct.median)} s, reused-roadmap query "
-                        f"{fmt_num(p.query.median)} s, {fmt_num(p.states_before.median)} configurations")
+            ours.append(
+                f"{p.planner} creation {fmt_num(p.construct.median)} s, reused-roadmap query "
+                f"{fmt_num(p.query.median)} s, {fmt_num(p.states_before.median)} configurations"
+            )
         for t in rrt:
-            ours.append(f"{t.planner} {fmt_num(t.query.median)} s, {fmt_num(t.states_before.median)} "
-                        "configurations")
-        lines.append("- The classic study: PRM creation ~5 s, reused-roadmap query ~0.9 s, ~4 "
-                     "configurations; RRT ~0.06 s, ~30 configurations. Here: " + "; ".join(ours) + ".")
+            ours.append(
+                f"{t.planner} {fmt_num(t.query.median)} s, {fmt_num(t.states_before.median)} configurations"
+            )
+        lines.append(
+            "- The classic study: PRM creation ~5 s, reused-roadmap query ~0.9 s, ~4 "
+            "configurations; RRT ~0.06 s, ~30 configurations. Here: " + "; ".join(ours) + "."
+        )
         few = [t for t in rrt if t.states_before.median < 15]
         if few:
-            step = (f"an extension range of {fmt_num(range_rad)} rad" if range_rad else
-                    "OMPL's default range (a fifth of the joint space's extent)")
-            lines.append(f"- The RRT paths have few configurations: with {step} each extension travels "
-                         "far (--range sets it); the classic ~30 came from small fixed steps. The "
-                         "configuration count measures the step rule, not path quality: compare the lengths.")
+            step = (
+                f"an extension range of {fmt_num(range_rad)} rad"
+                if range_rad
+                else "OMPL's default range (a fifth of the joint space's extent)"
+            )
+            lines.append(
+                f"- The RRT paths have few configurations: with {step} each extension travels "
+                "far (--range sets it); the classic ~30 came from small fixed steps. The "
+                "configuration count measures the step rule, not path quality: compare the lengths."
+            )
     return lines

@@ -32,9 +32,13 @@ class DenseCheck:
     first_bad: NDArray[np.float64] | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"valid": self.valid, "states_checked": self.states_checked, "segment": self.segment,
-                "reason": self.reason,
-                "first_bad": None if self.first_bad is None else self.first_bad.tolist()}
+        return {
+            "valid": self.valid,
+            "states_checked": self.states_checked,
+            "segment": self.segment,
+            "reason": self.reason,
+            "first_bad": None if self.first_bad is None else self.first_bad.tolist(),
+        }
 
 
 def dense_check(robot, waypoints: ArrayLike, max_step_rad: float = DEFAULT_STEP_RAD) -> DenseCheck:

@@ -122,8 +122,12 @@ class BoardDetection:
         return self.corners.reshape(rows, cols, 2)
 
     def to_dict(self) -> dict[str, Any]:
-        return {"corners": self.corners.tolist(), "pattern": list(self.pattern), "method": self.method,
-                "larger_pattern": None if self.larger_pattern is None else list(self.larger_pattern)}
+        return {
+            "corners": self.corners.tolist(),
+            "pattern": list(self.pattern),
+            "method": self.method,
+            "larger_pattern": None if self.larger_pattern is None else list(self.larger_pattern),
+        }
 
 
 def load_gray(image: str | Path | NDArray) -> NDArray[np.uint8]:
@@ -170,14 +174,17 @@ def board_symmetric(pattern: tuple[int, int]) -> bool:
 def _subpix_window(corners: NDArray[np.float64], pattern: tuple[int, int]) -> int:
     cols, rows = pattern
     g = corners.reshape(rows, cols, 2)
-    d = [np.linalg.norm(np.diff(g, axis=1), axis=2).ravel(),
-         np.linalg.norm(np.diff(g, axis=0), axis=2).ravel()]
+    d = [
+        np.linalg.norm(np.diff(g, axis=1), axis=2).ravel(),
+        np.linalg.norm(np.diff(g, axis=0), axis=2).ravel(),
+    ]
     spacing = float(np.min(np.concatenate(d))) if cols * rows > 1 else 20.0
     return int(np.clip(spacing * 0.4, 2, 11))
 
 
-def detect_board(image: str | Path | NDArray, pattern: tuple[int, int] | None,
-                 options: DetectOptions | None = None) -> BoardDetection | None:
+def detect_board(
+    image: str | Path | NDArray, pattern: tuple[int, int] | None, options: DetectOptions | None = None
+) -> BoardDetection | None:
     """Find a chessboard's inner corners.
 
     Parameters
@@ -236,17 +243,19 @@ def _sb(gray: NDArray[np.uint8], pattern: tuple[int, int], flags: int) -> NDArra
     return None
 
 
-def _subpix(gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int],
-            opt: DetectOptions) -> NDArray[np.float64]:
+def _subpix(
+    gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int], opt: DetectOptions
+) -> NDArray[np.float64]:
     w = opt.subpix_window or _subpix_window(c, pattern)
-    out = cv2.cornerSubPix(gray, c.astype(np.float32).reshape(-1, 1, 2), (w, w), (-1, -1),
-                           opt.subpix_criteria)
+    out = cv2.cornerSubPix(
+        gray, c.astype(np.float32).reshape(-1, 1, 2), (w, w), (-1, -1), opt.subpix_criteria
+    )
     return np.asarray(out, dtype=np.float64).reshape(-1, 2)
 
 
 def _square_brightness(gray: NDArray[np.uint8], g: NDArray[np.float64], r: int, c: int) -> float:
     """Mean gray level near the centre of the square between corners (r, c) and (r+1, c+1)."""
-    quad = g[r:r + 2, c:c + 2].reshape(-1, 2)
+    quad = g[r : r + 2, c : c + 2].reshape(-1, 2)
     centre = quad.mean(axis=0)
     half = max(1.0, 0.25 * float(np.min(np.linalg.norm(quad - centre, axis=1))))
     size = (int(2 * half) | 1, int(2 * half) | 1)
@@ -287,8 +296,9 @@ def _detect_auto(gray: NDArray[np.uint8], opt: DetectOptions) -> BoardDetection 
     return det
 
 
-def find_board_pattern(images: Iterable[str | Path | NDArray], min_fraction: float = 0.3,
-                       options: DetectOptions | None = None) -> tuple[int, int]:
+def find_board_pattern(
+    images: Iterable[str | Path | NDArray], min_fraction: float = 0.3, options: DetectOptions | None = None
+) -> tuple[int, int]:
     """The inner-corner grid ``(cols, rows)`` (``cols >= rows``) of the board shown in a set of images.
 
     Each image's biggest grid is found with ``CALIB_CB_LARGER``; partial views give smaller grids, so
@@ -309,8 +319,10 @@ def find_board_pattern(images: Iterable[str | Path | NDArray], min_fraction: flo
         if big is not None:
             seen[(max(big), min(big))] += 1
     if not seen:
-        raise InputError(f"--board auto: no chessboard found in any of {n} images — "
-                         "check the images or give --board COLSxROWS")
+        raise InputError(
+            f"--board auto: no chessboard found in any of {n} images — "
+            "check the images or give --board COLSxROWS"
+        )
     total = sum(seen.values())
     frequent = [p for p, k in seen.items() if k >= min_fraction * total]
     if frequent:
@@ -341,8 +353,9 @@ def _grid_axes(corners: NDArray[np.float64], pattern: tuple[int, int]) -> tuple[
     return ax_c / (np.linalg.norm(ax_c) + 1e-12), ax_r / (np.linalg.norm(ax_r) + 1e-12)
 
 
-def consistent_pair_order(det_left: BoardDetection, det_right: BoardDetection,
-                          F: ArrayLike | None = None) -> BoardDetection:
+def consistent_pair_order(
+    det_left: BoardDetection, det_right: BoardDetection, F: ArrayLike | None = None
+) -> BoardDetection:
     """Re-order the right detection so its corner ``k`` is the same board corner as the left one's.
 
     Parameters

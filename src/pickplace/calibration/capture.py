@@ -27,8 +27,17 @@ from pickplace.io import atomic_write_bytes, atomic_write_text
 
 __all__ = ["CaptureOptions", "CaptureRecord", "CaptureResult", "open_source", "capture_stereo"]
 
-_CSV_FIELDS = ["index", "left", "right", "t_s", "wall_time", "frame_left", "frame_right", "method_left",
-               "method_right"]
+_CSV_FIELDS = [
+    "index",
+    "left",
+    "right",
+    "t_s",
+    "wall_time",
+    "frame_left",
+    "frame_right",
+    "method_left",
+    "method_right",
+]
 
 
 @dataclass(frozen=True)
@@ -100,9 +109,13 @@ class CaptureResult:
     rejected: dict[str, int]
 
     def to_dict(self) -> dict[str, Any]:
-        return {"out_dir": str(self.out_dir), "records": [r.to_dict() for r in self.records],
-                "frames_read": self.frames_read, "frames_tried": self.frames_tried,
-                "rejected": dict(self.rejected)}
+        return {
+            "out_dir": str(self.out_dir),
+            "records": [r.to_dict() for r in self.records],
+            "frames_read": self.frames_read,
+            "frames_tried": self.frames_tried,
+            "rejected": dict(self.rejected),
+        }
 
 
 class _Source:
@@ -161,10 +174,15 @@ def _encode_png(im: np.ndarray) -> bytes:
     return buf.tobytes()
 
 
-def capture_stereo(left: str | int, right: str | int, out_dir: str | Path,
-                   options: CaptureOptions | None = None, trigger: Callable[[], bool] | None = None,
-                   log: Callable[[str], None] | None = None,
-                   clock: Callable[[], float] = time.monotonic) -> CaptureResult:
+def capture_stereo(
+    left: str | int,
+    right: str | int,
+    out_dir: str | Path,
+    options: CaptureOptions | None = None,
+    trigger: Callable[[], bool] | None = None,
+    log: Callable[[str], None] | None = None,
+    clock: Callable[[], float] = time.monotonic,
+) -> CaptureResult:
     """Capture stereo pairs with the board visible in both images.
 
     Parameters
@@ -199,10 +217,12 @@ def capture_stereo(left: str | int, right: str | int, out_dir: str | Path,
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
         raise InputError(f"--out {out}: exists and is not a folder")
-    if (out / "captures.csv").exists() or any((out / s).is_dir() and any((out / s).iterdir())
-                                              for s in ("left", "right")):
-        raise InputError(f"--out {out}: already holds a capture — choose a new folder "
-                         "(nothing is overwritten)")
+    if (out / "captures.csv").exists() or any(
+        (out / s).is_dir() and any((out / s).iterdir()) for s in ("left", "right")
+    ):
+        raise InputError(
+            f"--out {out}: already holds a capture — choose a new folder (nothing is overwritten)"
+        )
     log = log or (lambda s: None)
     src_l = _Source(left, "--left")
     try:
@@ -211,6 +231,7 @@ def capture_stereo(left: str | int, right: str | int, out_dir: str | Path,
         src_l.release()
         raise
     if trigger is None and opt.on_enter:
+
         def trigger() -> bool:
             try:
                 input("press Enter to capture a pair (Ctrl-D to stop) ")
@@ -249,10 +270,17 @@ def capture_stereo(left: str | int, right: str | int, out_dir: str | Path,
             name = f"{k:04d}.png"
             atomic_write_bytes(out / "left" / name, _encode_png(iml))
             atomic_write_bytes(out / "right" / name, _encode_png(imr))
-            rec = CaptureRecord(index=k, left=f"left/{name}", right=f"right/{name}", t_s=round(t, 6),
-                                wall_time=datetime.now(UTC).isoformat(timespec="milliseconds"),
-                                frame_left=src_l.frame, frame_right=src_r.frame, method_left=dl.method,
-                                method_right=dr.method)
+            rec = CaptureRecord(
+                index=k,
+                left=f"left/{name}",
+                right=f"right/{name}",
+                t_s=round(t, 6),
+                wall_time=datetime.now(UTC).isoformat(timespec="milliseconds"),
+                frame_left=src_l.frame,
+                frame_right=src_r.frame,
+                method_left=dl.method,
+                method_right=dr.method,
+            )
             records.append(rec)
             atomic_write_text(out / "captures.csv", _csv_text(records))
             last_t = t

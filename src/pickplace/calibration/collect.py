@@ -25,8 +25,15 @@ from numpy.typing import NDArray
 
 from pickplace.errors import InputError
 
-__all__ = ["parse_joint_line", "CollectResult", "collect_samples", "ensure_session", "camera_pairs",
-           "file_pairs", "FramePair"]
+__all__ = [
+    "parse_joint_line",
+    "CollectResult",
+    "collect_samples",
+    "ensure_session",
+    "camera_pairs",
+    "file_pairs",
+    "FramePair",
+]
 
 #: (left image, t_left, right image, t_right)
 FramePair = tuple[NDArray[np.uint8], float, NDArray[np.uint8], float]
@@ -51,8 +58,10 @@ def parse_joint_line(line: str, n: int) -> tuple[float | None, NDArray[np.float6
         return None, np.array(vals)
     if len(vals) == n + 1:
         return vals[0], np.array(vals[1:])
-    raise InputError(f"joint line '{line.strip()}': {len(vals)} numbers for {n} joints "
-                     f"(give q1..q{n}, or a timestamp then q1..q{n})")
+    raise InputError(
+        f"joint line '{line.strip()}': {len(vals)} numbers for {n} joints "
+        f"(give q1..q{n}, or a timestamp then q1..q{n})"
+    )
 
 
 @dataclass(frozen=True)
@@ -63,8 +72,10 @@ class CollectResult:
     refused: tuple[tuple[int, str], ...]
 
     def to_dict(self) -> dict[str, Any]:
-        return {"appended": list(self.appended),
-                "refused": [{"line": k, "reason": r} for k, r in self.refused]}
+        return {
+            "appended": list(self.appended),
+            "refused": [{"line": k, "reason": r} for k, r in self.refused],
+        }
 
 
 def ensure_session(folder: str | Path, workcell: Any, create: bool = True) -> Any:
@@ -77,15 +88,24 @@ def ensure_session(folder: str | Path, workcell: Any, create: bool = True) -> An
     if (folder / "session.yaml").is_file():
         s = read_session(folder, check_images=False)
         if len(s.joint_names) != workcell.robot.nq:
-            raise InputError(f"{folder}: the session has {len(s.joint_names)} joints {list(s.joint_names)}, "
-                             f"the workcell's robot {workcell.robot.nq} — use the session's workcell")
+            raise InputError(
+                f"{folder}: the session has {len(s.joint_names)} joints {list(s.joint_names)}, "
+                f"the workcell's robot {workcell.robot.nq} — use the session's workcell"
+            )
         return s
     m = workcell.marker
     if m is None:
         raise InputError(f"workcell {workcell.name}: no 'marker' section (the board a session records)")
     r = workcell.robot
-    s = CaptureSession(m.cols, m.rows, m.square_m, r.name, r.tool_link, tuple(r.joint_names),
-                       notes=f"recorded with pickplace collect (workcell {workcell.name})")
+    s = CaptureSession(
+        m.cols,
+        m.rows,
+        m.square_m,
+        r.name,
+        r.tool_link,
+        tuple(r.joint_names),
+        notes=f"recorded with pickplace collect (workcell {workcell.name})",
+    )
     if create:
         write_session(folder, s)
     return s
@@ -115,10 +135,14 @@ def camera_pairs(left: str, right: str, clock: Callable[[], float] = time.time) 
 
 def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair, bool]]:
     """Image pairs from two files, or two folders paired in sorted order; stamped by modification time."""
+
     def listing(p: Path) -> list[Path]:
         if p.is_dir():
-            return sorted(q for q in p.iterdir() if q.suffix.lower() in (".png", ".jpg", ".jpeg", ".bmp",
-                                                                         ".tif", ".tiff"))
+            return sorted(
+                q
+                for q in p.iterdir()
+                if q.suffix.lower() in (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff")
+            )
         if not p.is_file():
             raise InputError(f"{p}: image file or folder not found")
         return [p]
@@ -133,9 +157,14 @@ def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair,
         yield (ia, a.stat().st_mtime, ib, b.stat().st_mtime), True
 
 
-def collect_samples(folder: str | Path, workcell: Any, joint_lines: Iterable[str],
-                    frames: Callable[[], FramePair] | Iterator[tuple[FramePair, bool]],
-                    max_skew: float = 0.05, clock: Callable[[], float] = time.time) -> CollectResult:
+def collect_samples(
+    folder: str | Path,
+    workcell: Any,
+    joint_lines: Iterable[str],
+    frames: Callable[[], FramePair] | Iterator[tuple[FramePair, bool]],
+    max_skew: float = 0.05,
+    clock: Callable[[], float] = time.time,
+) -> CollectResult:
     """Append one sample per joint line, with the next image pair from ``frames``.
 
     Parameters
@@ -178,16 +207,19 @@ def collect_samples(folder: str | Path, workcell: Any, joint_lines: Iterable[str
             try:
                 (im_l, t_l, im_r, t_r), from_files = next(frames)
             except StopIteration:
-                raise InputError(f"joint line {k}: no image pair left for it (more joint lines than "
-                                 "images)") from None
+                raise InputError(
+                    f"joint line {k}: no image pair left for it (more joint lines than images)"
+                ) from None
         if t_q is None:
             t_q = 0.5 * (t_l + t_r) if from_files else t_read
         why = None
         if abs(t_l - t_r) > max_skew:
             why = f"left and right images {abs(t_l - t_r):.3f} s apart (> --max-skew {max_skew:g})"
         elif max(abs(t_l - t_q), abs(t_r - t_q)) > max_skew:
-            why = (f"images and joints {max(abs(t_l - t_q), abs(t_r - t_q)):.3f} s apart "
-                   f"(> --max-skew {max_skew:g})")
+            why = (
+                f"images and joints {max(abs(t_l - t_q), abs(t_r - t_q)):.3f} s apart "
+                f"(> --max-skew {max_skew:g})"
+            )
         else:
             for side, im in (("left", im_l), ("right", im_r)):
                 if detect_board(im, sess.pattern) is None:

@@ -267,8 +267,10 @@ def read_handeye(path: str | Path) -> HandEyeFile:
         except (TypeError, ValueError):
             raise InputError(f"{path}: {key} must be a 4x4 matrix (nested lists)") from None
         R = m[:3, :3]
-        if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or abs(np.linalg.det(R) - 1) > 1e-6 or not (
-            np.allclose(m[3], [0, 0, 0, 1])
+        if (
+            not np.allclose(R @ R.T, np.eye(3), atol=1e-6)
+            or abs(np.linalg.det(R) - 1) > 1e-6
+            or not (np.allclose(m[3], [0, 0, 0, 1]))
         ):
             raise InputError(f"{path}: {key} is not a rigid transform")
         return m
@@ -279,8 +281,9 @@ def read_handeye(path: str | Path) -> HandEyeFile:
 
 
 # ------------------------------------------------------------------------------------ observations
-def observations_from_session(session: Any, rig: StereoRig, pattern: tuple[int, int],
-                              joint_names: Sequence[str] | None = None) -> list[SampleObservation]:
+def observations_from_session(
+    session: Any, rig: StereoRig, pattern: tuple[int, int], joint_names: Sequence[str] | None = None
+) -> list[SampleObservation]:
     """Detect the board in every sample of a capture session.
 
     Parameters
@@ -308,9 +311,11 @@ def observations_from_session(session: Any, rig: StereoRig, pattern: tuple[int, 
     if session.samples:
         first = cv2.imread(str(session.samples[0].left_path), cv2.IMREAD_GRAYSCALE)
         if first is not None and (first.shape[1], first.shape[0]) != tuple(rig.image_size):
-            raise InputError(f"{session.samples[0].left_path}: image is {first.shape[1]}x{first.shape[0]} "
-                             f"but the stereo file is for {rig.image_size[0]}x{rig.image_size[1]} — use "
-                             "the stereo calibration of this camera at this resolution")
+            raise InputError(
+                f"{session.samples[0].left_path}: image is {first.shape[1]}x{first.shape[0]} "
+                f"but the stereo file is for {rig.image_size[0]}x{rig.image_size[1]} — use "
+                "the stereo calibration of this camera at this resolution"
+            )
 
     def detect(side: str, p: Path) -> tuple[Any, str | None]:
         img = cv2.imread(str(p), cv2.IMREAD_GRAYSCALE)
@@ -318,15 +323,19 @@ def observations_from_session(session: Any, rig: StereoRig, pattern: tuple[int, 
             return None, f"cannot read {side} image {p}"
         h, w = img.shape[:2]
         if (w, h) != tuple(rig.image_size):
-            return None, (f"{side} image is {w}x{h}, the stereo file is for "
-                          f"{rig.image_size[0]}x{rig.image_size[1]}")
+            return None, (
+                f"{side} image is {w}x{h}, the stereo file is for {rig.image_size[0]}x{rig.image_size[1]}"
+            )
         det = detect_board(img, pattern)
         return det, None if det is not None else f"board not found in {side} image"
 
     from concurrent.futures import ThreadPoolExecutor
 
-    jobs = [(side, p) for smp in session.samples for side, p in (("left", smp.left_path),
-                                                                 ("right", smp.right_path))]
+    jobs = [
+        (side, p)
+        for smp in session.samples
+        for side, p in (("left", smp.left_path), ("right", smp.right_path))
+    ]
     with ThreadPoolExecutor() as ex:  # OpenCV's detectors release the GIL
         found = list(ex.map(lambda a: detect(*a), jobs))
     out = []
@@ -350,25 +359,33 @@ def _joint_permutation(session: Any, joint_names: Sequence[str] | None) -> NDArr
     missing = [n for n in joint_names if n not in names]
     if missing or len(names) != len(joint_names):
         where = getattr(session, "path", "session")
-        raise InputError(f"{where}: session joints {names} do not match the robot's {list(joint_names)} "
-                         "— pass the robot the session was recorded with (--robot)")
+        raise InputError(
+            f"{where}: session joints {names} do not match the robot's {list(joint_names)} "
+            "— pass the robot the session was recorded with (--robot)"
+        )
     return np.array([names.index(n) for n in joint_names])
 
 
 # ------------------------------------------------------------------------------------ internals
 @dataclass
 class _Data:
-    index: NDArray[np.int64]           # (S,)
-    T_base_tool: NDArray[np.float64]   # (S, 4, 4)
-    uv_l: NDArray[np.float64]          # (S, N, 2)
-    uv_r: NDArray[np.float64]          # (S, N, 2)
-    P_cam: NDArray[np.float64]         # (S, N, 3) triangulated
-    obj: NDArray[np.float64]           # (N, 3)
+    index: NDArray[np.int64]  # (S,)
+    T_base_tool: NDArray[np.float64]  # (S, 4, 4)
+    uv_l: NDArray[np.float64]  # (S, N, 2)
+    uv_r: NDArray[np.float64]  # (S, N, 2)
+    P_cam: NDArray[np.float64]  # (S, N, 3) triangulated
+    obj: NDArray[np.float64]  # (N, 3)
 
     def reversed(self) -> _Data:
         """The same samples with every image's corner order reversed (a 180-degree turn of the grid)."""
-        return _Data(self.index, self.T_base_tool, self.uv_l[:, ::-1].copy(), self.uv_r[:, ::-1].copy(),
-                     self.P_cam[:, ::-1].copy(), self.obj)
+        return _Data(
+            self.index,
+            self.T_base_tool,
+            self.uv_l[:, ::-1].copy(),
+            self.uv_r[:, ::-1].copy(),
+            self.P_cam[:, ::-1].copy(),
+            self.obj,
+        )
 
     def sub(self, m: NDArray) -> _Data:
         return _Data(self.index[m], self.T_base_tool[m], self.uv_l[m], self.uv_r[m], self.P_cam[m], self.obj)
@@ -412,8 +429,10 @@ def board_poses_from_observations(d: _Data) -> NDArray[np.float64]:
 
 def _svd_known_mount(d: _Data, T_tool_board: NDArray, centroids: bool = False) -> NDArray:
     """Plain SVD registration of triangulated corners (or their centroids) to their base positions."""
-    P_base = np.einsum("sij,nj->sni", (d.T_base_tool @ T_tool_board)[:, :3, :3], d.obj) + (
-        d.T_base_tool @ T_tool_board)[:, None, :3, 3]
+    P_base = (
+        np.einsum("sij,nj->sni", (d.T_base_tool @ T_tool_board)[:, :3, :3], d.obj)
+        + (d.T_base_tool @ T_tool_board)[:, None, :3, 3]
+    )
     if centroids:
         return rigid_register(d.P_cam.mean(1), P_base.mean(1))
     return rigid_register(d.P_cam.reshape(-1, 3), P_base.reshape(-1, 3))
@@ -443,12 +462,15 @@ def _he(T_cam_board: NDArray, T_base_tool: NDArray, method: int) -> tuple[NDArra
     as the (chordal) mean of ``T_tool_base_i T_base_cam T_cam_board_i``.
     """
     Tgb = [invert(T) for T in T_base_tool]
-    R, t = cv2.calibrateHandEye([T[:3, :3] for T in Tgb], [T[:3, 3].reshape(3, 1) for T in Tgb],
-                                [T[:3, :3] for T in T_cam_board],
-                                [T[:3, 3].reshape(3, 1) for T in T_cam_board], method=method)
+    R, t = cv2.calibrateHandEye(
+        [T[:3, :3] for T in Tgb],
+        [T[:3, 3].reshape(3, 1) for T in Tgb],
+        [T[:3, :3] for T in T_cam_board],
+        [T[:3, 3].reshape(3, 1) for T in T_cam_board],
+        method=method,
+    )
     T_base_cam = make_T(R, t)
-    mounts = np.stack([invert(Tb) @ T_base_cam @ Tc for Tb, Tc in zip(T_base_tool, T_cam_board,
-                                                                      strict=True)])
+    mounts = np.stack([invert(Tb) @ T_base_cam @ Tc for Tb, Tc in zip(T_base_tool, T_cam_board, strict=True)])
     return T_base_cam, _mean_pose(mounts)
 
 
@@ -479,8 +501,16 @@ class _Fit:
     nfev: int
 
 
-def _refine(rig: StereoRig, d: _Data, T_bc0: NDArray, T_tb0: NDArray, mode: str, opts: HandEyeOptions,
-            T_tb_prior: NDArray | None = None, want_cov: bool = False) -> _Fit:
+def _refine(
+    rig: StereoRig,
+    d: _Data,
+    T_bc0: NDArray,
+    T_tb0: NDArray,
+    mode: str,
+    opts: HandEyeOptions,
+    T_tb_prior: NDArray | None = None,
+    want_cov: bool = False,
+) -> _Fit:
     """Minimise the reprojection error of the corners in both images over T_base_cam (and the mount).
 
     ``mode``: ``fixed`` (mount held), ``free`` (mount estimated), ``prior`` (mount estimated with a
@@ -512,22 +542,26 @@ def _refine(rig: StereoRig, d: _Data, T_bc0: NDArray, T_tb0: NDArray, mode: str,
     x0 = np.zeros(n)
     # MINPACK's LM (QR) for the plain loss: trf's SVD of the whole Jacobian per step costs more than
     # the residuals themselves
-    kw = {"method": "lm"} if opts.loss == "linear" else {"method": "trf", "loss": opts.loss,
-                                                         "f_scale": opts.f_scale_px}
-    sol = least_squares(fun, x0, x_scale="jac", jac="2-point", xtol=1e-12, ftol=1e-12, gtol=1e-12,
-                        max_nfev=60 * (n + 1), **kw)
+    kw = (
+        {"method": "lm"}
+        if opts.loss == "linear"
+        else {"method": "trf", "loss": opts.loss, "f_scale": opts.f_scale_px}
+    )
+    sol = least_squares(
+        fun, x0, x_scale="jac", jac="2-point", xtol=1e-12, ftol=1e-12, gtol=1e-12, max_nfev=60 * (n + 1), **kw
+    )
     Tbc, Ttb = unpack(sol.x)
     m = len(obs)
     r = sol.fun[:m]
     dof = max(m - n, 1)
-    sigma = float(np.sqrt(np.sum(r ** 2) / dof))
+    sigma = float(np.sqrt(np.sum(r**2) / dof))
     cov = None
     if want_cov:
         # central differences at a fixed step: least_squares' relative steps vanish near x = 0
         h = 1e-6
         J = np.stack([(fun(sol.x + h * e) - fun(sol.x - h * e)) / (2 * h) for e in np.eye(n)], 1)[:m]
         try:
-            cov = sigma ** 2 * np.linalg.inv(J.T @ J)
+            cov = sigma**2 * np.linalg.inv(J.T @ J)
         except np.linalg.LinAlgError:
             cov = None
     return _Fit(Tbc, Ttb, cov, sigma, int(sol.nfev))
@@ -547,8 +581,14 @@ def _rotation_spread(T_base_tool: NDArray) -> tuple[float, float]:
     return best, float(np.degrees(2 * s[1])) if len(s) > 1 else 0.0
 
 
-def _fit(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeOptions,
-         want_cov: bool = False, start: tuple[NDArray, NDArray] | None = None) -> _Fit:
+def _fit(
+    rig: StereoRig,
+    d: _Data,
+    T_tb_given: NDArray | None,
+    opts: HandEyeOptions,
+    want_cov: bool = False,
+    start: tuple[NDArray, NDArray] | None = None,
+) -> _Fit:
     """Closed form (unless ``start``) + refinement on the samples of ``d``."""
     if start is None:
         T_bc0, T_tb0 = _closed_form(d, None if opts.estimate_mount else T_tb_given)
@@ -600,8 +640,13 @@ def _ransac(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeO
     return best
 
 
-def _stack(obs: Sequence[SampleObservation], rig: StereoRig, robot: Any, obj: NDArray,
-           rejected: list[tuple[int, str]]) -> _Data:
+def _stack(
+    obs: Sequence[SampleObservation],
+    rig: StereoRig,
+    robot: Any,
+    obj: NDArray,
+    rejected: list[tuple[int, str]],
+) -> _Data:
     from pickplace.calibration.triangulate import triangulate
 
     keep = []
@@ -615,8 +660,10 @@ def _stack(obs: Sequence[SampleObservation], rig: StereoRig, robot: Any, obj: ND
             continue
         keep.append(o)
     if not keep:
-        raise InputError("no usable sample: the board was found in both images of none of "
-                         f"{len(obs)} samples ({_reasons(rejected)}) — check the board size and the images")
+        raise InputError(
+            "no usable sample: the board was found in both images of none of "
+            f"{len(obs)} samples ({_reasons(rejected)}) — check the board size and the images"
+        )
     q = [robot.check_q(o.q) for o in keep]
     T_bt = np.stack([robot.fk_tool(qi) for qi in q])
     uv_l = np.stack([np.asarray(o.uv_left, float) for o in keep])
@@ -656,8 +703,9 @@ def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDAr
     """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image."""
     Tcb = []
     for uv in d.uv_l:
-        ok, rv, tv = cv2.solvePnP(d.obj, uv.reshape(-1, 1, 2), rig.left.K, rig.left.D,
-                                  flags=cv2.SOLVEPNP_ITERATIVE)
+        ok, rv, tv = cv2.solvePnP(
+            d.obj, uv.reshape(-1, 1, 2), rig.left.K, rig.left.D, flags=cv2.SOLVEPNP_ITERATIVE
+        )
         Tcb.append(make_T(cv2.Rodrigues(rv)[0], tv.ravel()))
     Tcb = np.stack(Tcb)
     out = {}
@@ -670,8 +718,13 @@ def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDAr
 
 
 # ------------------------------------------------------------------------------------ entry point
-def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEyeOptions | None = None,
-                      T_tool_board: ArrayLike | None = None) -> HandEyeResult:
+def calibrate_handeye(
+    data: Any,
+    rig: StereoRig,
+    workcell: Any,
+    options: HandEyeOptions | None = None,
+    T_tool_board: ArrayLike | None = None,
+) -> HandEyeResult:
     """Estimate ``T_base_cam`` (eye-to-hand) from a capture session or per-sample observations.
 
     Parameters
@@ -712,14 +765,19 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
     d_all = _stack(obs, rig, robot, marker.object_points(), rejected)
     need = max(3, opts.min_samples)
     if len(d_all) < need:
-        raise InputError(f"only {len(d_all)} usable samples (need at least {need}; {_reasons(rejected)}) "
-                         "— capture more poses with the board visible in both images")
+        raise InputError(
+            f"only {len(d_all)} usable samples (need at least {need}; {_reasons(rejected)}) "
+            "— capture more poses with the board visible in both images"
+        )
     spread, second = _rotation_spread(d_all.T_base_tool)
-    if spread < opts.min_rotation_spread_deg or (opts.estimate_mount and second < opts.min_rotation_spread_deg
-                                                 / 4):
-        raise InputError(f"degenerate samples: the tool rotations span only {spread:.1f} deg (second axis "
-                         f"{second:.1f} deg) — T_base_cam is ill-determined; re-capture with the board "
-                         "tilted +-20-40 deg about different axes (pickplace calibrate plan-poses)")
+    if spread < opts.min_rotation_spread_deg or (
+        opts.estimate_mount and second < opts.min_rotation_spread_deg / 4
+    ):
+        raise InputError(
+            f"degenerate samples: the tool rotations span only {spread:.1f} deg (second axis "
+            f"{second:.1f} deg) — T_base_cam is ill-determined; re-capture with the board "
+            "tilted +-20-40 deg about different axes (pickplace calibrate plan-poses)"
+        )
 
     # robust: RANSAC over samples, then residual-based rejection on the refined fit; an asymmetric
     # board's detected corner order may start at either end of the grid (detectors and printed
@@ -736,10 +794,14 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
         score = float(np.median(_per_sample_px(rig, fit_t.T_base_cam, fit_t.T_tool_board, d_try)))
         # equal fits (estimated mount): the order whose mount is nearer the given one (pose distance,
         # rotation weighted by a 0.1 m lever), i.e. the given mount says where the board origin is
-        mount_dist = float(np.linalg.norm(fit_t.T_tool_board[:3, 3] - T_tb_given[:3, 3])
-                           + 0.1 * np.radians(rotation_error_deg(fit_t.T_tool_board, T_tb_given)))
-        key = (round(score / max(opts.corner_sigma_px, 1e-3), 0) if score > 2 * opts.corner_sigma_px else 0,
-               mount_dist)
+        mount_dist = float(
+            np.linalg.norm(fit_t.T_tool_board[:3, 3] - T_tb_given[:3, 3])
+            + 0.1 * np.radians(rotation_error_deg(fit_t.T_tool_board, T_tb_given))
+        )
+        key = (
+            round(score / max(opts.corner_sigma_px, 1e-3), 0) if score > 2 * opts.corner_sigma_px else 0,
+            mount_dist,
+        )
         if best is None or key < best[0]:
             best = (key, rev, d_try, inl_t, fit_t)
     _, reversed_order, d_all, inl, fit = best
@@ -757,14 +819,20 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
         fit = _fit(rig, d_all.sub(inl), T_tb_given, opts, start=(fit.T_base_cam, fit.T_tool_board))
     d = d_all.sub(inl)
     if len(d) < need:
-        raise InputError(f"only {len(d)} consistent samples (need {need}) — the samples disagree; check "
-                         "the pairing of images and joints and that the board did not move on the tool")
+        raise InputError(
+            f"only {len(d)} consistent samples (need {need}) — the samples disagree; check "
+            "the pairing of images and joints and that the board did not move on the tool"
+        )
     fit = _fit(rig, d, T_tb_given, opts, want_cov=True, start=(fit.T_base_cam, fit.T_tool_board))
     e_px = _per_sample_px(rig, fit.T_base_cam, fit.T_tool_board, d_all)
     e_mm = _per_sample_mm(fit.T_base_cam, fit.T_tool_board, d_all)
     for k in np.flatnonzero(~inl):
-        rejected.append((int(d_all.index[k]), f"residual {e_mm[k]:.1f} mm / {e_px[k]:.1f} px "
-                         "— probably mispaired or moved"))
+        rejected.append(
+            (
+                int(d_all.index[k]),
+                f"residual {e_mm[k]:.1f} mm / {e_px[k]:.1f} px — probably mispaired or moved",
+            )
+        )
     rejected.sort()
 
     loo_px = np.full(len(d_all), np.nan)
@@ -781,27 +849,38 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
 
     samples = []
     for k in range(len(d_all)):
-        samples.append({
-            "index": int(d_all.index[k]), "used": bool(inl[k]),
-            "residual_mm": round(float(e_mm[k]), 4), "residual_px": round(float(e_px[k]), 4),
-            "loo_mm": None if np.isnan(loo_mm[k]) else round(float(loo_mm[k]), 4),
-            "loo_px": None if np.isnan(loo_px[k]) else round(float(loo_px[k]), 4),
-        })
+        samples.append(
+            {
+                "index": int(d_all.index[k]),
+                "used": bool(inl[k]),
+                "residual_mm": round(float(e_mm[k]), 4),
+                "residual_px": round(float(e_px[k]), 4),
+                "loo_mm": None if np.isnan(loo_mm[k]) else round(float(loo_mm[k]), 4),
+                "loo_px": None if np.isnan(loo_px[k]) else round(float(loo_px[k]), 4),
+            }
+        )
     u = inl
 
     def rms(a: NDArray) -> float:
-        return float(round(np.sqrt(np.mean(a ** 2)), 5)) if a.size else float("nan")
+        return float(round(np.sqrt(np.mean(a**2)), 5)) if a.size else float("nan")
 
     stats = {
-        "n_used": int(u.sum()), "n_rejected": len(rejected),
-        "rms_px": rms(e_px[u]), "median_px": float(round(np.median(e_px[u]), 5)),
+        "n_used": int(u.sum()),
+        "n_rejected": len(rejected),
+        "rms_px": rms(e_px[u]),
+        "median_px": float(round(np.median(e_px[u]), 5)),
         "max_px": float(round(e_px[u].max(), 5)),
-        "rms_mm": rms(e_mm[u]), "median_mm": float(round(np.median(e_mm[u]), 5)),
+        "rms_mm": rms(e_mm[u]),
+        "median_mm": float(round(np.median(e_mm[u]), 5)),
         "max_mm": float(round(e_mm[u].max(), 5)),
         "reprojection_sigma_px": round(fit.sigma_px, 5),
         "rotation_spread_deg": round(spread, 3),
-        "corner_order": ("reversed: the detector's first corner is the board frame's last — its board "
-                         "origin convention differs from the mount's" if reversed_order else "as detected"),
+        "corner_order": (
+            "reversed: the detector's first corner is the board frame's last — its board "
+            "origin convention differs from the mount's"
+            if reversed_order
+            else "as detected"
+        ),
     }
     if np.any(~np.isnan(loo_px)):
         stats["loo_rms_px"] = rms(loo_px[~np.isnan(loo_px)])
@@ -811,8 +890,12 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
 
     def alt(name: str, Tbc: NDArray, Ttb: NDArray | None) -> None:
         dm, dd = _diff(Tbc, fit.T_base_cam)
-        rec: dict[str, Any] = {"T_base_cam": Tbc, "T_tool_board": Ttb, "d_mm": round(dm, 5),
-                               "d_deg": round(dd, 6)}
+        rec: dict[str, Any] = {
+            "T_base_cam": Tbc,
+            "T_tool_board": Ttb,
+            "d_mm": round(dm, 5),
+            "d_deg": round(dd, 6),
+        }
         if Ttb is not None:
             rec["rms_px"] = rms(_per_sample_px(rig, Tbc, Ttb, d))
             rec["rms_mm"] = rms(_per_sample_mm(Tbc, Ttb, d))
@@ -830,11 +913,14 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
         alt("refined_mount_estimated", free.T_base_cam, free.T_tool_board)
         um = _uncertainty(free.cov, True)
         dm_mm, dm_deg = _diff(free.T_tool_board, T_tb_given)
-        off = bool(um) and (dm_mm > 3 * um["mount_t_mm_norm"] + 0.05
-                            or dm_deg > 3 * um["mount_rot_deg_norm"] + 0.005)
+        off = bool(um) and (
+            dm_mm > 3 * um["mount_t_mm_norm"] + 0.05 or dm_deg > 3 * um["mount_rot_deg_norm"] + 0.005
+        )
         stats["mount_check"] = {
-            "estimated_minus_given_mm": round(dm_mm, 4), "estimated_minus_given_deg": round(dm_deg, 5),
-            "sigma_mm": um.get("mount_t_mm_norm"), "sigma_deg": um.get("mount_rot_deg_norm"),
+            "estimated_minus_given_mm": round(dm_mm, 4),
+            "estimated_minus_given_deg": round(dm_deg, 5),
+            "sigma_mm": um.get("mount_t_mm_norm"),
+            "sigma_deg": um.get("mount_rot_deg_norm"),
             "given_mount_inconsistent": off,
         }
     if opts.compare_opencv:
@@ -848,9 +934,14 @@ def calibrate_handeye(data: Any, rig: StereoRig, workcell: Any, options: HandEye
     else:
         method = "SVD registration of corners + reprojection refinement of T_base_cam (mount fixed)"
     return HandEyeResult(
-        T_base_cam=fit.T_base_cam, T_tool_board=fit.T_tool_board, method=method,
+        T_base_cam=fit.T_base_cam,
+        T_tool_board=fit.T_tool_board,
+        method=method,
         mount_estimated=bool(opts.estimate_mount or method.endswith("prior)")),
-        used=tuple(int(i) for i in d.index), rejected=tuple(rejected), samples=tuple(samples),
-        stats=stats, uncertainty=_uncertainty(fit.cov, fit.cov is not None and fit.cov.shape[0] == 12),
+        used=tuple(int(i) for i in d.index),
+        rejected=tuple(rejected),
+        samples=tuple(samples),
+        stats=stats,
+        uncertainty=_uncertainty(fit.cov, fit.cov is not None and fit.cov.shape[0] == 12),
         alternatives=alts,
     )

@@ -15,18 +15,25 @@ from pickplace.report import _plt, markdown_table, save_figure
 __all__ = ["write_handeye_report", "compare_to_truth"]
 
 
-def compare_to_truth(result: Any, T_base_cam_true: ArrayLike,
-                     T_tool_board_true: ArrayLike | None = None) -> dict[str, dict[str, float]]:
+def compare_to_truth(
+    result: Any, T_base_cam_true: ArrayLike, T_tool_board_true: ArrayLike | None = None
+) -> dict[str, dict[str, float]]:
     """Errors (mm, deg) of the result and of every alternative against ground truth."""
     Tt = np.asarray(T_base_cam_true, float)
-    out = {"ours": {"mm": 1000 * translation_error(result.T_base_cam, Tt),
-                    "deg": rotation_error_deg(result.T_base_cam, Tt)}}
+    out = {
+        "ours": {
+            "mm": 1000 * translation_error(result.T_base_cam, Tt),
+            "deg": rotation_error_deg(result.T_base_cam, Tt),
+        }
+    }
     if T_tool_board_true is not None:
         out["ours"]["mount_mm"] = 1000 * translation_error(result.T_tool_board, T_tool_board_true)
         out["ours"]["mount_deg"] = rotation_error_deg(result.T_tool_board, T_tool_board_true)
     for k, v in result.alternatives.items():
-        out[k] = {"mm": 1000 * translation_error(v["T_base_cam"], Tt),
-                  "deg": rotation_error_deg(v["T_base_cam"], Tt)}
+        out[k] = {
+            "mm": 1000 * translation_error(v["T_base_cam"], Tt),
+            "deg": rotation_error_deg(v["T_base_cam"], Tt),
+        }
     return out
 
 
@@ -38,8 +45,9 @@ def _fmt(v: Any, nd: int = 3) -> str:
     return str(v)
 
 
-def write_handeye_report(result: Any, path: str | Path, truth: dict[str, Any] | None = None,
-                         title: str = "Hand-eye calibration") -> Path:
+def write_handeye_report(
+    result: Any, path: str | Path, truth: dict[str, Any] | None = None, title: str = "Hand-eye calibration"
+) -> Path:
     """Write ``path`` (Markdown) and its figures ``<stem>_residuals.png``, ``<stem>_methods.png``.
 
     Parameters
@@ -57,53 +65,88 @@ def write_handeye_report(result: Any, path: str | Path, truth: dict[str, Any] | 
     rpy = np.degrees(R_to_rpy(result.T_base_cam[:3, :3]))
     u = result.uncertainty
     s = result.stats
-    lines = [f"# {title}", "", f"Method: {result.method}.", "",
-             f"- `T_base_cam`: position {np.round(1000 * xyz, 3).tolist()} mm, rpy "
-             f"{np.round(rpy, 4).tolist()} deg",
-             f"- samples used {s['n_used']}, rejected {s['n_rejected']}; tool rotation spread "
-             f"{s['rotation_spread_deg']:.1f} deg",
-             f"- residuals: RMS {_fmt(s.get('rms_px'))} px ({_fmt(s.get('rms_mm'))} mm), max "
-             f"{_fmt(s.get('max_px'))} px ({_fmt(s.get('max_mm'))} mm); leave-one-out RMS "
-             f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm). px: reprojection in both "
-             "images; mm: triangulated corners to predicted ones (mostly the triangulation's depth noise)"]
+    lines = [
+        f"# {title}",
+        "",
+        f"Method: {result.method}.",
+        "",
+        f"- `T_base_cam`: position {np.round(1000 * xyz, 3).tolist()} mm, rpy "
+        f"{np.round(rpy, 4).tolist()} deg",
+        f"- samples used {s['n_used']}, rejected {s['n_rejected']}; tool rotation spread "
+        f"{s['rotation_spread_deg']:.1f} deg",
+        f"- residuals: RMS {_fmt(s.get('rms_px'))} px ({_fmt(s.get('rms_mm'))} mm), max "
+        f"{_fmt(s.get('max_px'))} px ({_fmt(s.get('max_mm'))} mm); leave-one-out RMS "
+        f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm). px: reprojection in both "
+        "images; mm: triangulated corners to predicted ones (mostly the triangulation's depth noise)",
+    ]
     if u:
-        lines.append(f"- predicted 1-sigma of `T_base_cam`: {u['t_mm_norm']:.4f} mm (x, y, z: {u['t_mm']}), "
-                     f"{u['rot_deg_norm']:.5f} deg")
+        lines.append(
+            f"- predicted 1-sigma of `T_base_cam`: {u['t_mm_norm']:.4f} mm (x, y, z: {u['t_mm']}), "
+            f"{u['rot_deg_norm']:.5f} deg"
+        )
         if "mount_t_mm_norm" in u:
-            lines.append(f"- predicted 1-sigma of the mount: {u['mount_t_mm_norm']:.4f} mm, "
-                         f"{u['mount_rot_deg_norm']:.5f} deg")
+            lines.append(
+                f"- predicted 1-sigma of the mount: {u['mount_t_mm_norm']:.4f} mm, "
+                f"{u['mount_rot_deg_norm']:.5f} deg"
+            )
     if result.rejected:
-        lines += ["", "## Rejected samples", "",
-                  markdown_table(["sample", "reason"], [[i, r] for i, r in result.rejected])]
+        lines += [
+            "",
+            "## Rejected samples",
+            "",
+            markdown_table(["sample", "reason"], [[i, r] for i, r in result.rejected]),
+        ]
     errs = None
     if truth is not None:
         errs = compare_to_truth(result, truth["T_base_cam"], truth.get("T_tool_board"))
         o = errs["ours"]
-        lines += ["", "## Against ground truth", "",
-                  f"- `T_base_cam`: {o['mm']:.4f} mm, {o['deg']:.5f} deg"]
+        lines += ["", "## Against ground truth", "", f"- `T_base_cam`: {o['mm']:.4f} mm, {o['deg']:.5f} deg"]
         if "mount_mm" in o:
             lines.append(f"- `T_tool_board`: {o['mount_mm']:.4f} mm, {o['mount_deg']:.5f} deg")
-    rows = [["**ours** (refined)", "0", "0", _fmt(s.get("rms_px")), _fmt(s.get("rms_mm"))]
-            + ([f"{errs['ours']['mm']:.4f}", f"{errs['ours']['deg']:.5f}"] if errs else [])]
+    rows = [
+        ["**ours** (refined)", "0", "0", _fmt(s.get("rms_px")), _fmt(s.get("rms_mm"))]
+        + ([f"{errs['ours']['mm']:.4f}", f"{errs['ours']['deg']:.5f}"] if errs else [])
+    ]
     for k, v in result.alternatives.items():
-        rows.append([k, f"{v['d_mm']:.4f}", f"{v['d_deg']:.5f}", _fmt(v.get("rms_px")), _fmt(v.get("rms_mm"))]
-                    + ([f"{errs[k]['mm']:.4f}", f"{errs[k]['deg']:.5f}"] if errs else []))
+        rows.append(
+            [k, f"{v['d_mm']:.4f}", f"{v['d_deg']:.5f}", _fmt(v.get("rms_px")), _fmt(v.get("rms_mm"))]
+            + ([f"{errs[k]['mm']:.4f}", f"{errs[k]['deg']:.5f}"] if errs else [])
+        )
     hdr = ["estimator", "differs from ours (mm)", "(deg)", "RMS px", "RMS mm"]
     if errs:
         hdr += ["error vs truth (mm)", "(deg)"]
-    lines += ["", "## Estimators on the same samples", "",
-              "`svd_corners` is the plain SVD registration of all triangulated corners, `svd_centroids` "
-              "one point per sample; OpenCV methods use per-sample `solvePnP` board poses of the left "
-              "image (`rwhe` = `calibrateRobotWorldHandEye`, `he` = `calibrateHandEye` adapted to "
-              "eye-to-hand). RMS px is the reprojection error in both images with each estimate's "
-              "mount.", "", markdown_table(hdr, rows)]
-    lines += ["", "## Per sample", "",
-              markdown_table(["sample", "used", "residual px", "residual mm", "LOO px", "LOO mm"],
-                             [[p["index"], "yes" if p["used"] else "**no**", _fmt(p["residual_px"]),
-                               _fmt(p["residual_mm"]), _fmt(p["loo_px"]), _fmt(p["loo_mm"])]
-                              for p in result.samples])]
-    lines += ["", f"![residuals]({stem.name}_residuals.png)", "", f"![methods]({stem.name}_methods.png)",
-              ""]
+    lines += [
+        "",
+        "## Estimators on the same samples",
+        "",
+        "`svd_corners` is the plain SVD registration of all triangulated corners, `svd_centroids` "
+        "one point per sample; OpenCV methods use per-sample `solvePnP` board poses of the left "
+        "image (`rwhe` = `calibrateRobotWorldHandEye`, `he` = `calibrateHandEye` adapted to "
+        "eye-to-hand). RMS px is the reprojection error in both images with each estimate's "
+        "mount.",
+        "",
+        markdown_table(hdr, rows),
+    ]
+    lines += [
+        "",
+        "## Per sample",
+        "",
+        markdown_table(
+            ["sample", "used", "residual px", "residual mm", "LOO px", "LOO mm"],
+            [
+                [
+                    p["index"],
+                    "yes" if p["used"] else "**no**",
+                    _fmt(p["residual_px"]),
+                    _fmt(p["residual_mm"]),
+                    _fmt(p["loo_px"]),
+                    _fmt(p["loo_mm"]),
+                ]
+                for p in result.samples
+            ],
+        ),
+    ]
+    lines += ["", f"![residuals]({stem.name}_residuals.png)", "", f"![methods]({stem.name}_methods.png)", ""]
 
     # figures
     idx = np.array([p["index"] for p in result.samples])

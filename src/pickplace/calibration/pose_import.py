@@ -156,13 +156,16 @@ def _per_sample_mm(T_bc: NDArray, T_tm: NDArray, Tbt: NDArray, Tcm: NDArray, lev
     return 1000 * np.linalg.norm(r, axis=1)
 
 
-def _refine(T_bc0: NDArray, T_tm0: NDArray, Tbt: NDArray, Tcm: NDArray, lever: float,
-            want_cov: bool = False) -> tuple[NDArray, NDArray, NDArray | None]:
+def _refine(
+    T_bc0: NDArray, T_tm0: NDArray, Tbt: NDArray, Tcm: NDArray, lever: float, want_cov: bool = False
+) -> tuple[NDArray, NDArray, NDArray | None]:
     from pickplace.geometry import rotvec_to_R
 
     def unpack(x: NDArray) -> tuple[NDArray, NDArray]:
-        return (make_T(rotvec_to_R(x[:3]) @ T_bc0[:3, :3], T_bc0[:3, 3] + x[3:6]),
-                make_T(T_tm0[:3, :3] @ rotvec_to_R(x[6:9]), T_tm0[:3, 3] + x[9:12]))
+        return (
+            make_T(rotvec_to_R(x[:3]) @ T_bc0[:3, :3], T_bc0[:3, 3] + x[3:6]),
+            make_T(T_tm0[:3, :3] @ rotvec_to_R(x[6:9]), T_tm0[:3, 3] + x[9:12]),
+        )
 
     def fun(x: NDArray) -> NDArray:
         return _residuals(*unpack(x), Tbt, Tcm, lever).ravel()
@@ -174,7 +177,7 @@ def _refine(T_bc0: NDArray, T_tm0: NDArray, Tbt: NDArray, Tcm: NDArray, lever: f
         h = 1e-6
         J = np.stack([(fun(sol.x + h * e) - fun(sol.x - h * e)) / (2 * h) for e in np.eye(12)], 1)
         dof = max(J.shape[0] - 12, 1)
-        s2 = float(np.sum(sol.fun ** 2) / dof)
+        s2 = float(np.sum(sol.fun**2) / dof)
         try:
             cov = s2 * np.linalg.inv(J.T @ J)
         except np.linalg.LinAlgError:
@@ -182,9 +185,12 @@ def _refine(T_bc0: NDArray, T_tm0: NDArray, Tbt: NDArray, Tcm: NDArray, lever: f
     return T_bc, T_tm, cov
 
 
-def calibrate_from_pose_pairs(T_base_tool: ArrayLike, T_cam_marker: ArrayLike,
-                              options: PosePairOptions | None = None,
-                              indices: ArrayLike | None = None) -> Any:
+def calibrate_from_pose_pairs(
+    T_base_tool: ArrayLike,
+    T_cam_marker: ArrayLike,
+    options: PosePairOptions | None = None,
+    indices: ArrayLike | None = None,
+) -> Any:
     """``T_base_cam`` and the mount ``T_tool_marker`` from pose pairs (eye-to-hand).
 
     Parameters
@@ -219,8 +225,10 @@ def calibrate_from_pose_pairs(T_base_tool: ArrayLike, T_cam_marker: ArrayLike,
         raise InputError(f"only {S} pose pairs (need at least 3, about 15-25 is usual)")
     spread, second = _rotation_spread(Tbt)
     if spread < 10.0 or second < 2.5:
-        raise InputError(f"degenerate pose pairs: the tool rotations span only {spread:.1f} deg (second axis "
-                         f"{second:.1f} deg) — record poses tilted +-20-40 deg about different axes")
+        raise InputError(
+            f"degenerate pose pairs: the tool rotations span only {spread:.1f} deg (second axis "
+            f"{second:.1f} deg) — record poses tilted +-20-40 deg about different axes"
+        )
     lever = o.rotation_lever_m
     rng = np.random.default_rng(o.seed)
     best, best_n = np.ones(S, bool), -1
@@ -249,44 +257,67 @@ def calibrate_from_pose_pairs(T_base_tool: ArrayLike, T_cam_marker: ArrayLike,
         T_bc, T_tm, _ = _refine(T_bc, T_tm, Tbt[inl], Tcm[inl], lever)
     T_bc, T_tm, cov = _refine(T_bc, T_tm, Tbt[inl], Tcm[inl], lever, want_cov=True)
     e = _per_sample_mm(T_bc, T_tm, Tbt, Tcm, lever)
-    rejected = [(int(idx[k]), f"residual {e[k]:.1f} mm — probably mispaired or moved")
-                for k in np.flatnonzero(~inl)]
+    rejected = [
+        (int(idx[k]), f"residual {e[k]:.1f} mm — probably mispaired or moved") for k in np.flatnonzero(~inl)
+    ]
     loo = np.full(S, np.nan)
     if o.leave_one_out and inl.sum() > 3:
         for k in np.flatnonzero(inl):
             m = inl.copy()
             m[k] = False
             a, b, _ = _refine(T_bc, T_tm, Tbt[m], Tcm[m], lever)
-            loo[k] = _per_sample_mm(a, b, Tbt[k:k + 1], Tcm[k:k + 1], lever)[0]
-    samples = tuple({"index": int(idx[k]), "used": bool(inl[k]), "residual_mm": round(float(e[k]), 4),
-                     "residual_px": None, "loo_mm": None if np.isnan(loo[k]) else round(float(loo[k]), 4),
-                     "loo_px": None} for k in range(S))
+            loo[k] = _per_sample_mm(a, b, Tbt[k : k + 1], Tcm[k : k + 1], lever)[0]
+    samples = tuple(
+        {
+            "index": int(idx[k]),
+            "used": bool(inl[k]),
+            "residual_mm": round(float(e[k]), 4),
+            "residual_px": None,
+            "loo_mm": None if np.isnan(loo[k]) else round(float(loo[k]), 4),
+            "loo_px": None,
+        }
+        for k in range(S)
+    )
     stats: dict[str, Any] = {
-        "n_used": int(inl.sum()), "n_rejected": len(rejected),
+        "n_used": int(inl.sum()),
+        "n_rejected": len(rejected),
         "rms_mm": float(round(np.sqrt(np.mean(e[inl] ** 2)), 5)),
         "median_mm": float(round(np.median(e[inl]), 5)),
-        "max_mm": float(round(e[inl].max(), 5)), "rotation_spread_deg": round(spread, 3),
+        "max_mm": float(round(e[inl].max(), 5)),
+        "rotation_spread_deg": round(spread, 3),
         "rotation_lever_m": lever,
     }
     if np.any(~np.isnan(loo)):
-        stats["loo_rms_mm"] = float(round(np.sqrt(np.nanmean(loo ** 2)), 5))
+        stats["loo_rms_mm"] = float(round(np.sqrt(np.nanmean(loo**2)), 5))
     alts = {}
-    for name, fn, flag in (("opencv_rwhe_shah", _rwhe, cv2.CALIB_ROBOT_WORLD_HAND_EYE_SHAH),
-                           ("opencv_rwhe_li", _rwhe, cv2.CALIB_ROBOT_WORLD_HAND_EYE_LI),
-                           ("opencv_he_park", _he, cv2.CALIB_HAND_EYE_PARK),
-                           ("opencv_he_tsai", _he, cv2.CALIB_HAND_EYE_TSAI),
-                           ("opencv_he_daniilidis", _he, cv2.CALIB_HAND_EYE_DANIILIDIS)):
+    for name, fn, flag in (
+        ("opencv_rwhe_shah", _rwhe, cv2.CALIB_ROBOT_WORLD_HAND_EYE_SHAH),
+        ("opencv_rwhe_li", _rwhe, cv2.CALIB_ROBOT_WORLD_HAND_EYE_LI),
+        ("opencv_he_park", _he, cv2.CALIB_HAND_EYE_PARK),
+        ("opencv_he_tsai", _he, cv2.CALIB_HAND_EYE_TSAI),
+        ("opencv_he_daniilidis", _he, cv2.CALIB_HAND_EYE_DANIILIDIS),
+    ):
         try:
             a, b = fn(Tcm[inl], Tbt[inl], flag)
         except cv2.error:
             continue
         ea = _per_sample_mm(a, b, Tbt[inl], Tcm[inl], lever)
-        alts[name] = {"T_base_cam": a, "T_tool_board": b,
-                      "d_mm": round(1000 * float(np.linalg.norm(a[:3, 3] - T_bc[:3, 3])), 5),
-                      "d_deg": round(rotation_error_deg(a, T_bc), 6),
-                      "rms_mm": float(round(np.sqrt(np.mean(ea ** 2)), 5))}
+        alts[name] = {
+            "T_base_cam": a,
+            "T_tool_board": b,
+            "d_mm": round(1000 * float(np.linalg.norm(a[:3, 3] - T_bc[:3, 3])), 5),
+            "d_deg": round(rotation_error_deg(a, T_bc), 6),
+            "rms_mm": float(round(np.sqrt(np.mean(ea**2)), 5)),
+        }
     return HandEyeResult(
-        T_base_cam=T_bc, T_tool_board=T_tm,
+        T_base_cam=T_bc,
+        T_tool_board=T_tm,
         method="pose pairs: AX=ZB (Shah) + refinement of T_base_cam and mount on the pose residuals",
-        mount_estimated=True, used=tuple(int(i) for i in idx[inl]), rejected=tuple(rejected),
-        samples=samples, stats=stats, uncertainty=_uncertainty(cov, True), alternatives=alts)
+        mount_estimated=True,
+        used=tuple(int(i) for i in idx[inl]),
+        rejected=tuple(rejected),
+        samples=samples,
+        stats=stats,
+        uncertainty=_uncertainty(cov, True),
+        alternatives=alts,
+    )

@@ -24,8 +24,14 @@ from numpy.typing import NDArray
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rotation_error_deg, rotvec_to_R
 
-__all__ = ["PosePlanOptions", "PosePlan", "plan_calibration_poses", "write_poses_csv", "read_poses_csv",
-           "board_view_check"]
+__all__ = [
+    "PosePlanOptions",
+    "PosePlan",
+    "plan_calibration_poses",
+    "write_poses_csv",
+    "read_poses_csv",
+    "board_view_check",
+]
 
 
 @dataclass(frozen=True)
@@ -82,8 +88,14 @@ def _board_outline(marker: Any) -> NDArray[np.float64]:
     return np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=float)
 
 
-def board_view_check(workcell: Any, q: NDArray, margin_px: float, max_tilt_deg: float,
-                     T_base_cam: NDArray | None = None, rig: Any = None) -> str | None:
+def board_view_check(
+    workcell: Any,
+    q: NDArray,
+    margin_px: float,
+    max_tilt_deg: float,
+    T_base_cam: NDArray | None = None,
+    rig: Any = None,
+) -> str | None:
     """Why the board is not well seen by both nominal cameras at ``q`` (None when it is)."""
     rig = rig or workcell.stereo
     T_base_cam = workcell.T_base_cam if T_base_cam is None else T_base_cam
@@ -100,8 +112,12 @@ def board_view_check(workcell: Any, q: NDArray, margin_px: float, max_tilt_deg: 
         return f"board tilted {tilt:.0f} deg from the line of sight"
     w, h = rig.image_size
     for name, uv in zip(("left", "right"), rig.project(P), strict=True):
-        if np.any((uv[:, 0] < margin_px) | (uv[:, 0] > w - margin_px) | (uv[:, 1] < margin_px)
-                  | (uv[:, 1] > h - margin_px)):
+        if np.any(
+            (uv[:, 0] < margin_px)
+            | (uv[:, 0] > w - margin_px)
+            | (uv[:, 1] < margin_px)
+            | (uv[:, 1] > h - margin_px)
+        ):
             return f"board not fully inside the {name} image"
     return None
 
@@ -133,14 +149,15 @@ def _tour(qs: NDArray, start: NDArray) -> list[int]:
         improved = False
         for i in range(0, n - 1):
             for j in range(i + 1, n):
-                cand = order[:i] + order[i:j + 1][::-1] + order[j + 1:]
+                cand = order[:i] + order[i : j + 1][::-1] + order[j + 1 :]
                 if length(cand) < length(order) - 1e-12:
                     order, improved = cand, True
     return order
 
 
-def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
-                           options: PosePlanOptions | None = None) -> PosePlan:
+def plan_calibration_poses(
+    workcell: Any, n: int = 20, seed: int = 0, options: PosePlanOptions | None = None
+) -> PosePlan:
     """N reachable, collision-free joint configurations that show the board to both cameras.
 
     Parameters
@@ -169,8 +186,10 @@ def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
 
     o = options or PosePlanOptions()
     if workcell.stereo is None or workcell.T_base_cam is None or workcell.marker is None:
-        raise InputError(f"workcell {workcell.name}: plan-poses needs its 'stereo' (nominal rig and pose) "
-                         "and 'marker' sections")
+        raise InputError(
+            f"workcell {workcell.name}: plan-poses needs its 'stereo' (nominal rig and pose) "
+            "and 'marker' sections"
+        )
     if n < 3:
         raise InputError(f"--n {n}: a hand-eye calibration needs at least 3 poses (about 15-25 is usual)")
     rng = np.random.default_rng(seed)
@@ -183,8 +202,13 @@ def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
     size = outline.max(0) - outline.min(0)
     board_name = "_calibration_board"
     T_tool_boxc = m.T_tool_board @ make_T(None, [centre[0], centre[1], 0.004])
-    robot.add_geometry(board_name, coal.Box(float(size[0]), float(size[1]), 0.008), T_tool_boxc,
-                       parent="tool", touch_links=(robot.tool_link,))
+    robot.add_geometry(
+        board_name,
+        coal.Box(float(size[0]), float(size[1]), 0.008),
+        T_tool_boxc,
+        parent="tool",
+        touch_links=(robot.tool_link,),
+    )
     ik_opts = IKOptions(check_collision=True, time_limit_s=o.ik_time_s, diagnose_limits=False)
     cands: list[NDArray] = []
     tried = 0
@@ -220,9 +244,11 @@ def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
     finally:
         robot.remove_geometry(board_name)
     if len(cands) < n:
-        raise InputError(f"plan-poses: only {len(cands)} feasible poses found in {tried} tries (IK/"
-                         f"collision/view failures {fails}) — ask for fewer poses (--n) or move the "
-                         "cameras closer to the robot's workspace")
+        raise InputError(
+            f"plan-poses: only {len(cands)} feasible poses found in {tried} tries (IK/"
+            f"collision/view failures {fails}) — ask for fewer poses (--n) or move the "
+            "cameras closer to the robot's workspace"
+        )
     Q = np.stack(cands)
     T = np.stack([robot.fk_tool(q) for q in Q])
     # greedy max-min spread of the tool orientation (position as a tie-breaker)
@@ -232,7 +258,8 @@ def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
         last = T[chosen[-1]]
         for k in range(len(Q)):
             dk = _rot_dist(T[k, :3, :3], last[:3, :3]) + o.position_weight_rad_per_m * float(
-                np.linalg.norm(T[k, :3, 3] - last[:3, 3]))
+                np.linalg.norm(T[k, :3, 3] - last[:3, 3])
+            )
             dmin[k] = min(dmin[k], dk)
         dmin[chosen] = -1
         chosen.append(int(np.argmax(dmin)))
@@ -241,11 +268,18 @@ def plan_calibration_poses(workcell: Any, n: int = 20, seed: int = 0,
     Qs = Qs[order]
     Ts = T[chosen][order]
     spread = max(rotation_error_deg(a, b) for a in Ts for b in Ts)
-    path_len = float(np.linalg.norm(Qs[0] - workcell.home)
-                     + np.sum(np.linalg.norm(np.diff(Qs, axis=0), axis=1)))
-    info = {"seed": seed, "candidates": len(cands), "tried": tried, "failures": fails,
-            "rotation_spread_deg": round(float(spread), 2), "tour_length_rad": round(path_len, 3),
-            "options": asdict(o)}
+    path_len = float(
+        np.linalg.norm(Qs[0] - workcell.home) + np.sum(np.linalg.norm(np.diff(Qs, axis=0), axis=1))
+    )
+    info = {
+        "seed": seed,
+        "candidates": len(cands),
+        "tried": tried,
+        "failures": fails,
+        "rotation_spread_deg": round(float(spread), 2),
+        "tour_length_rad": round(path_len, 3),
+        "options": asdict(o),
+    }
     return PosePlan(Qs, tuple(robot.joint_names), info)
 
 

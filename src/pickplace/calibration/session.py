@@ -31,8 +31,15 @@ from numpy.typing import ArrayLike, NDArray
 from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, atomic_write_text, read_yaml
 
-__all__ = ["Sample", "CaptureSession", "read_session", "write_session", "append_sample",
-           "image_paths", "SAMPLE_COLUMNS"]
+__all__ = [
+    "Sample",
+    "CaptureSession",
+    "read_session",
+    "write_session",
+    "append_sample",
+    "image_paths",
+    "SAMPLE_COLUMNS",
+]
 
 SAMPLE_COLUMNS = ("index", "t_left", "t_right", "t_robot")
 
@@ -58,9 +65,15 @@ class Sample:
     right_path: Path
 
     def to_dict(self) -> dict[str, Any]:
-        return {"index": self.index, "t_left": self.t_left, "t_right": self.t_right,
-                "t_robot": self.t_robot, "q": np.asarray(self.q).tolist(),
-                "left_path": str(self.left_path), "right_path": str(self.right_path)}
+        return {
+            "index": self.index,
+            "t_left": self.t_left,
+            "t_right": self.t_right,
+            "t_robot": self.t_robot,
+            "q": np.asarray(self.q).tolist(),
+            "left_path": str(self.left_path),
+            "right_path": str(self.right_path),
+        }
 
 
 @dataclass(frozen=True)
@@ -105,17 +118,24 @@ class CaptureSession:
 
     def to_dict(self) -> dict[str, Any]:
         """The ``session.yaml`` content."""
-        return {"board": {"cols": self.cols, "rows": self.rows, "square_m": self.square_m},
-                "robot": self.robot, "tool_frame": self.tool_frame, "joint_names": list(self.joint_names),
-                "created": self.created, "notes": self.notes}
+        return {
+            "board": {"cols": self.cols, "rows": self.rows, "square_m": self.square_m},
+            "robot": self.robot,
+            "tool_frame": self.tool_frame,
+            "joint_names": list(self.joint_names),
+            "created": self.created,
+            "notes": self.notes,
+        }
 
 
 # ---------------------------------------------------------------------------------------------- read
 def _read_meta(folder: Path) -> dict[str, Any]:
     path = folder / "session.yaml"
     if not path.is_file():
-        raise InputError(f"{path}: session file not found — a capture session folder holds session.yaml, "
-                         "samples.csv, left/ and right/")
+        raise InputError(
+            f"{path}: session file not found — a capture session folder holds session.yaml, "
+            "samples.csv, left/ and right/"
+        )
     raw = read_yaml(path)
     if not isinstance(raw, dict):
         raise InputError(f"{path}: expected a mapping (board, robot, tool_frame, joint_names, ...)")
@@ -136,9 +156,16 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         raise InputError(f"{path}: joint_names: expected a list of joint names")
     if len(set(names)) != len(names):
         raise InputError(f"{path}: joint_names: duplicate names")
-    return {"cols": cols, "rows": rows, "square_m": sq, "robot": str(raw.get("robot", "")),
-            "tool_frame": str(raw.get("tool_frame", "")), "joint_names": tuple(names),
-            "created": str(raw.get("created", "")), "notes": str(raw.get("notes", "") or "")}
+    return {
+        "cols": cols,
+        "rows": rows,
+        "square_m": sq,
+        "robot": str(raw.get("robot", "")),
+        "tool_frame": str(raw.get("tool_frame", "")),
+        "joint_names": tuple(names),
+        "created": str(raw.get("created", "")),
+        "notes": str(raw.get("notes", "") or ""),
+    }
 
 
 def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool) -> tuple[Sample, ...]:
@@ -147,24 +174,29 @@ def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool
         raise InputError(f"{path}: samples file not found")
     lines = [ln for ln in path.read_text(encoding="utf-8").splitlines() if ln.strip()]
     if not lines:
-        raise InputError(f"{path}: empty — expected a header "
-                         f"{','.join(SAMPLE_COLUMNS)},<joint names> and one row per sample")
+        raise InputError(
+            f"{path}: empty — expected a header "
+            f"{','.join(SAMPLE_COLUMNS)},<joint names> and one row per sample"
+        )
     header = [c.strip() for c in next(csv.reader([lines[0]]))]
     want = list(SAMPLE_COLUMNS)
     if header[:4] != want:
         raise InputError(f"{path}: header must start with {','.join(want)}, got {','.join(header[:4])}")
     jn = header[4:]
     if sorted(jn) != sorted(joint_names) or len(jn) != len(joint_names):
-        raise InputError(f"{path}: header joints {jn} do not match session.yaml joint_names "
-                         f"{list(joint_names)}")
+        raise InputError(
+            f"{path}: header joints {jn} do not match session.yaml joint_names {list(joint_names)}"
+        )
     perm = [jn.index(n) for n in joint_names]
     samples: list[Sample] = []
     seen: set[int] = set()
     for k, ln in enumerate(lines[1:], start=2):
         cells = [c.strip() for c in next(csv.reader([ln]))]
         if len(cells) != len(header):
-            raise InputError(f"{path} (line {k}): {len(cells)} values for {len(header)} columns "
-                             f"({len(joint_names)} joints)")
+            raise InputError(
+                f"{path} (line {k}): {len(cells)} values for {len(header)} columns "
+                f"({len(joint_names)} joints)"
+            )
         try:
             idx_f = float(cells[0])
             vals = [float(c) for c in cells[1:]]
@@ -215,8 +247,9 @@ def _csv_text(joint_names: Sequence[str], samples: Sequence[Sample]) -> str:
         q = np.asarray(s.q, float).reshape(-1)
         if q.size != len(joint_names):
             raise InputError(f"sample {s.index}: {q.size} joint values for {len(joint_names)} joints")
-        w.writerow([s.index, f"{s.t_left:.6f}", f"{s.t_right:.6f}", f"{s.t_robot:.6f}",
-                    *(repr(float(v)) for v in q)])
+        w.writerow(
+            [s.index, f"{s.t_left:.6f}", f"{s.t_right:.6f}", f"{s.t_robot:.6f}", *(repr(float(v)) for v in q)]
+        )
     return buf.getvalue()
 
 
@@ -245,8 +278,13 @@ def _encode_png(img: NDArray, what: str) -> bytes:
     return buf.tobytes()
 
 
-def append_sample(folder: str | Path, images: tuple[NDArray, NDArray], q: ArrayLike,
-                  times: tuple[float, float, float], index: int | None = None) -> Sample:
+def append_sample(
+    folder: str | Path,
+    images: tuple[NDArray, NDArray],
+    q: ArrayLike,
+    times: tuple[float, float, float],
+    index: int | None = None,
+) -> Sample:
     """Append one sample to an existing session.
 
     Parameters
@@ -288,4 +326,3 @@ def append_sample(folder: str | Path, images: tuple[NDArray, NDArray], q: ArrayL
     s = Sample(idx, float(times[0]), float(times[1]), float(times[2]), qv, lp, rp)
     atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s]))
     return s
-

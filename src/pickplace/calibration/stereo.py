@@ -288,12 +288,19 @@ class StereoCalibration:
         from pickplace.io import to_builtin
 
         d = self.summary()
-        d.update({
-            "K1": self.rig.left.K, "D1": self.rig.left.D, "K2": self.rig.right.K, "D2": self.rig.right.D,
-            "R": self.rig.R, "T": self.rig.T,
-            "views": [v.to_dict() for v in self.views],
-            "warnings": list(self.warnings), "errors": list(self.errors),
-        })
+        d.update(
+            {
+                "K1": self.rig.left.K,
+                "D1": self.rig.left.D,
+                "K2": self.rig.right.K,
+                "D2": self.rig.right.D,
+                "R": self.rig.R,
+                "T": self.rig.T,
+                "views": [v.to_dict() for v in self.views],
+                "warnings": list(self.warnings),
+                "errors": list(self.errors),
+            }
+        )
         return to_builtin(d)
 
 
@@ -303,8 +310,10 @@ def _natural_key(s: str) -> list[Any]:
 
 
 def _images_in(d: Path) -> list[Path]:
-    return sorted((p for p in d.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_EXTENSIONS),
-                  key=lambda p: _natural_key(p.name))
+    return sorted(
+        (p for p in d.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_EXTENSIONS),
+        key=lambda p: _natural_key(p.name),
+    )
 
 
 def find_image_pairs(directory: str | Path) -> list[tuple[Path, Path]]:
@@ -325,8 +334,9 @@ def find_image_pairs(directory: str | Path) -> list[tuple[Path, Path]]:
     """
     d = Path(directory)
     if not d.is_dir():
-        raise InputError(f"{d}: not a folder (give --images DIR holding left/ and right/, or leftNN/rightNN "
-                         "images)")
+        raise InputError(
+            f"{d}: not a folder (give --images DIR holding left/ and right/, or leftNN/rightNN images)"
+        )
     if (d / "left").is_dir() and (d / "right").is_dir():
         left = {p.stem: p for p in _images_in(d / "left")}
         right = {p.stem: p for p in _images_in(d / "right")}
@@ -339,16 +349,20 @@ def find_image_pairs(directory: str | Path) -> list[tuple[Path, Path]]:
                 (left if m.group(1).lower() == "left" else right)[m.group(2)] = p
         where = (f"{d}/left*", f"{d}/right*")
     if not left and not right:
-        raise InputError(f"{d}: no stereo images found — expected {d}/left/* + {d}/right/* "
-                         f"or {d}/leftNN.* + {d}/rightNN.* ({', '.join(IMAGE_EXTENSIONS[:3])} ...)")
+        raise InputError(
+            f"{d}: no stereo images found — expected {d}/left/* + {d}/right/* "
+            f"or {d}/leftNN.* + {d}/rightNN.* ({', '.join(IMAGE_EXTENSIONS[:3])} ...)"
+        )
     only_l = sorted(set(left) - set(right), key=_natural_key)
     only_r = sorted(set(right) - set(left), key=_natural_key)
     if only_l or only_r:
         what = [f"{left[k].name} has no partner in {where[1]}" for k in only_l[:3]]
         what += [f"{right[k].name} has no partner in {where[0]}" for k in only_r[:3]]
         n = len(only_l) + len(only_r)
-        raise InputError(f"{d}: {n} unpaired image(s): {'; '.join(what)} — every left image needs a right "
-                         "image of the same name")
+        raise InputError(
+            f"{d}: {n} unpaired image(s): {'; '.join(what)} — every left image needs a right "
+            "image of the same name"
+        )
     return [(left[k], right[k]) for k in sorted(left, key=_natural_key)]
 
 
@@ -368,8 +382,10 @@ def _reject(errs: NDArray[np.float64], opt: StereoCalibOptions) -> tuple[list[in
     thr = max(med + opt.reject_k * mad, opt.reject_floor_px, opt.reject_ratio * med)
     bad = [int(i) for i in np.argsort(-errs) if errs[i] > thr]
     bad = bad[: int(opt.max_reject_fraction * len(errs))]
-    rule = (f"> {thr:.2f} px = max(median {med:.3f} + {opt.reject_k:g} x MAD {mad:.3f}, "
-            f"{opt.reject_floor_px:g} px floor, {opt.reject_ratio:g} x median)")
+    rule = (
+        f"> {thr:.2f} px = max(median {med:.3f} + {opt.reject_k:g} x MAD {mad:.3f}, "
+        f"{opt.reject_floor_px:g} px floor, {opt.reject_ratio:g} x median)"
+    )
     return bad, rule
 
 
@@ -377,7 +393,8 @@ def _calibrate_mono(obj: NDArray, pts: list[NDArray], size: tuple[int, int], fla
     o = [obj.astype(np.float32)] * len(pts)
     p = [c.astype(np.float32).reshape(-1, 1, 2) for c in pts]
     rms, K, D, _, _, std_i, _, per_view = cv2.calibrateCameraExtended(
-        o, p, size, None, None, flags=flags, criteria=_CALIB_CRITERIA)
+        o, p, size, None, None, flags=flags, criteria=_CALIB_CRITERIA
+    )
     per_view = np.asarray(per_view).reshape(-1)
     return float(rms), K, D.reshape(-1)[:5], per_view, np.asarray(std_i).reshape(-1)[:9]
 
@@ -404,8 +421,9 @@ def square_sizes(rig: StereoRig, ul: NDArray, ur: NDArray, pattern: tuple[int, i
     return np.concatenate([d1, d2])
 
 
-def coverage_grid(corners: Sequence[NDArray], image_size: tuple[int, int],
-                  cells: tuple[int, int] = (8, 6)) -> NDArray[np.int64]:
+def coverage_grid(
+    corners: Sequence[NDArray], image_size: tuple[int, int], cells: tuple[int, int] = (8, 6)
+) -> NDArray[np.int64]:
     """Corner counts per image cell.
 
     Returns
@@ -439,9 +457,12 @@ def _as_pairs(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]) -> li
     return out
 
 
-def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]],
-                     board: tuple[int, int] | None, square_m: float,
-                     options: StereoCalibOptions | None = None) -> StereoCalibration:
+def calibrate_stereo(
+    pairs: str | Path | Sequence[tuple[str | Path, str | Path]],
+    board: tuple[int, int] | None,
+    square_m: float,
+    options: StereoCalibOptions | None = None,
+) -> StereoCalibration:
     """Calibrate a stereo rig from chessboard image pairs.
 
     Parameters
@@ -476,8 +497,10 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
     for (a, b), gl, gr in zip(plist, grays_l, grays_r, strict=True):
         for p, g in ((a, gl), (b, gr)):
             if g.shape[:2] != (h0, w0):
-                raise InputError(f"{p}: image is {g.shape[1]}x{g.shape[0]} but {plist[0][0].name} is "
-                                 f"{w0}x{h0} — all images of a calibration must have one size")
+                raise InputError(
+                    f"{p}: image is {g.shape[1]}x{g.shape[0]} but {plist[0][0].name} is "
+                    f"{w0}x{h0} — all images of a calibration must have one size"
+                )
     size = (w0, h0)
     n = len(plist)
     if board is None:
@@ -492,25 +515,34 @@ def calibrate_stereo(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]
         first = [(g, o) for g, o in jobs if o is chk_opt]
         sample = list(ex.map(lambda go: detect_board(go[0], board, go[1]), first))
         _check_larger(board, sample, opt, final=False)
-        rest = list(ex.map(lambda go: detect_board(go[0], board, go[1]), [(g, o) for g, o in jobs
-                                                                             if o is not chk_opt]))
+        rest = list(
+            ex.map(
+                lambda go: detect_board(go[0], board, go[1]), [(g, o) for g, o in jobs if o is not chk_opt]
+            )
+        )
     it_s, it_r = iter(sample), iter(rest)
     dets = [next(it_s) if o is chk_opt else next(it_r) for _, o in jobs]
     dl: list[BoardDetection | None] = dets[:n]
     dr: list[BoardDetection | None] = dets[n:]
     if k and not any(d is not None for d in sample):
-        late = [(g, d) for g, d in zip(grays_l + grays_r, dl + dr, strict=True) if d is not None][:2 * k]
+        late = [(g, d) for g, d in zip(grays_l + grays_r, dl + dr, strict=True) if d is not None][: 2 * k]
         _check_larger(board, [detect_board(g, board, chk_opt) for g, _ in late], opt, final=True)
     names = [_pair_name(a, b) for a, b in plist]
-    return calibrate_from_detections(dl, dr, size, board, square, opt, names=names,
-                                     paths=[(str(a), str(b)) for a, b in plist])
+    return calibrate_from_detections(
+        dl, dr, size, board, square, opt, names=names, paths=[(str(a), str(b)) for a, b in plist]
+    )
 
 
-def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
-                              dets_right: Sequence[BoardDetection | None], image_size: tuple[int, int],
-                              board: tuple[int, int], square_m: float,
-                              options: StereoCalibOptions | None = None, names: Sequence[str] | None = None,
-                              paths: Sequence[tuple[str, str]] | None = None) -> StereoCalibration:
+def calibrate_from_detections(
+    dets_left: Sequence[BoardDetection | None],
+    dets_right: Sequence[BoardDetection | None],
+    image_size: tuple[int, int],
+    board: tuple[int, int],
+    square_m: float,
+    options: StereoCalibOptions | None = None,
+    names: Sequence[str] | None = None,
+    paths: Sequence[tuple[str, str]] | None = None,
+) -> StereoCalibration:
     """The calibration of :func:`calibrate_stereo` from corners already detected (or simulated).
 
     Parameters
@@ -548,9 +580,11 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     nr = sum(d is not None for d in dr)
     both = [i for i in range(n) if dl[i] is not None and dr[i] is not None]
     if len(both) < opt.min_pairs:
-        raise InputError(f"board {btxt} found in {nl}/{n} left images, {nr}/{n} right images and "
-                         f"{len(both)}/{n} pairs; at least {opt.min_pairs} pairs are needed — check "
-                         "--board (inner corners, COLSxROWS) or use --board auto, and the images")
+        raise InputError(
+            f"board {btxt} found in {nl}/{n} left images, {nr}/{n} right images and "
+            f"{len(both)}/{n} pairs; at least {opt.min_pairs} pairs are needed — check "
+            "--board (inner corners, COLSxROWS) or use --board auto, and the images"
+        )
     for i in both:
         dr[i] = consistent_pair_order(dl[i], dr[i])
 
@@ -568,17 +602,22 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
             for b in bad:
                 reasons[idx[b]].append(f"{side} view RMS {per_view[b]:.2f} px {rule}")
             keep = [i for j, i in enumerate(idx) if j not in set(bad)]
-            warnings.append(f"{side}: rejected {len(bad)} view(s) far above the rest "
-                            f"({', '.join(names[idx[b]] for b in bad)}): look at them (blur, wrong corners)")
-            rms, K, D, per_view, std = _calibrate_mono(obj, [dets[i].corners for i in keep], size,
-                                                      opt.calib_flags)
+            warnings.append(
+                f"{side}: rejected {len(bad)} view(s) far above the rest "
+                f"({', '.join(names[idx[b]] for b in bad)}): look at them (blur, wrong corners)"
+            )
+            rms, K, D, per_view, std = _calibrate_mono(
+                obj, [dets[i].corners for i in keep], size, opt.calib_flags
+            )
             idx = keep
         mono[side] = (rms, K, D, {i: float(e) for i, e in zip(idx, per_view, strict=True)}, std)
 
     used = [i for i in both if i in mono["left"][3] and i in mono["right"][3]]
     if len(used) < opt.min_pairs:
-        raise InputError(f"only {len(used)} pairs left after rejecting bad views (of {len(both)} with the "
-                         f"board {btxt} in both images); at least {opt.min_pairs} are needed")
+        raise InputError(
+            f"only {len(used)} pairs left after rejecting bad views (of {len(both)} with the "
+            f"board {btxt} in both images); at least {opt.min_pairs} are needed"
+        )
     rmsL, K1, D1, pvL, stdL = mono["left"]
     rmsR, K2, D2, pvR, stdR = mono["right"]
     cam_l = Camera(K1, D1, size)
@@ -592,12 +631,32 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
         T0 = np.zeros((3, 1)) if T0 is None else T0.reshape(3, 1)
         # the per-view-errors overload needs R and T positionally (and perViewErrors named, or the
         # first overload, without per-view errors, is picked)
-        out = cv2.stereoCalibrate(o, pl, pr, K1.copy(), D1.copy(), K2.copy(), D2.copy(), size,
-                                  R0.copy(), T0.copy(), perViewErrors=None, flags=flags,
-                                  criteria=_CALIB_CRITERIA)
+        out = cv2.stereoCalibrate(
+            o,
+            pl,
+            pr,
+            K1.copy(),
+            D1.copy(),
+            K2.copy(),
+            D2.copy(),
+            size,
+            R0.copy(),
+            T0.copy(),
+            perViewErrors=None,
+            flags=flags,
+            criteria=_CALIB_CRITERIA,
+        )
         rms, K1o, D1o, K2o, D2o, R, T, _E, _F, pv = out
-        return float(rms), K1o, D1o.reshape(-1)[:5], K2o, D2o.reshape(-1)[:5], R, T.reshape(3), \
-            np.asarray(pv).reshape(-1, 2)
+        return (
+            float(rms),
+            K1o,
+            D1o.reshape(-1)[:5],
+            K2o,
+            D2o.reshape(-1)[:5],
+            R,
+            T.reshape(3),
+            np.asarray(pv).reshape(-1, 2),
+        )
 
     rmsS, _, _, _, _, R, T, pvS = stereo(used, K1, D1, K2, D2, cv2.CALIB_FIX_INTRINSIC)
     rig = StereoRig(cam_l, cam_r, R, T)
@@ -616,14 +675,19 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     if opt.joint_refine:
         flags = cv2.CALIB_USE_INTRINSIC_GUESS | cv2.CALIB_USE_EXTRINSIC_GUESS
         rms_j, K1j, D1j, K2j, D2j, Rj, Tj, pvJ = stereo(used, K1, D1, K2, D2, flags, R, T)
-        jump = max(abs(K1j[0, 0] / K1[0, 0] - 1), abs(K2j[0, 0] / K2[0, 0] - 1),
-                   abs(np.linalg.norm(Tj) / np.linalg.norm(T) - 1))
+        jump = max(
+            abs(K1j[0, 0] / K1[0, 0] - 1),
+            abs(K2j[0, 0] / K2[0, 0] - 1),
+            abs(np.linalg.norm(Tj) / np.linalg.norm(T) - 1),
+        )
         if np.isfinite(rms_j) and rms_j <= rmsS * 1.001 and jump < 0.3:
             rms_joint, pvS = rms_j, pvJ
             rig = StereoRig(Camera(K1j, D1j, size), Camera(K2j, D2j, size), Rj, Tj)
         else:
-            warnings.append(f"joint refinement rejected (RMS {rms_j:.3f} px vs {rmsS:.3f} px fixed, focal "
-                            f"length or baseline moved {jump * 100:.1f} %); the mono intrinsics are kept")
+            warnings.append(
+                f"joint refinement rejected (RMS {rms_j:.3f} px vs {rmsS:.3f} px fixed, focal "
+                f"length or baseline moved {jump * 100:.1f} %); the mono intrinsics are kept"
+            )
 
     rect = rig.rectification(opt.alpha)
     ul = [dl[i].corners for i in used]
@@ -633,10 +697,12 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
     yl = undistort_pixels(rig.left, UL, P=rect.P1, R=rect.R1)[:, 1]
     yr = undistort_pixels(rig.right, UR, P=rect.P2, R=rect.R2)[:, 1]
     row_al = float(np.mean(np.abs(yl - yr)))
-    sq_nb = float(np.mean(np.concatenate([square_sizes(rig, dl[i].corners, dr[i].corners, board)
-                                          for i in used])))
-    sq_view = {i: _similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners)) * square
-               for i in used}
+    sq_nb = float(
+        np.mean(np.concatenate([square_sizes(rig, dl[i].corners, dr[i].corners, board) for i in used]))
+    )
+    sq_view = {
+        i: _similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners)) * square for i in used
+    }
     sq_mean = float(np.median(list(sq_view.values())))
     sq_rel = sq_mean / square - 1.0
     cov_l = coverage_grid(ul, size, opt.coverage_cells)
@@ -651,37 +717,72 @@ def calibrate_from_detections(dets_left: Sequence[BoardDetection | None],
             rs.append(f"board {btxt} not found in the left image")
         if dr[i] is None:
             rs.append(f"board {btxt} not found in the right image")
-        views.append(ViewRecord(
-            name=names[i], left=a, right=b, found_left=dl[i] is not None,
-            found_right=dr[i] is not None, used_left=i in pvL, used_right=i in pvR, used_stereo=i in pv_s,
-            rms_left=pvL.get(i, first_rms["left"].get(i)), rms_right=pvR.get(i, first_rms["right"].get(i)),
-            rms_stereo=pv_s.get(i),
-            square_rel_err=float(sq_view[i] / square - 1.0) if i in sq_view else None,
-            reason="; ".join(rs) or None))
+        views.append(
+            ViewRecord(
+                name=names[i],
+                left=a,
+                right=b,
+                found_left=dl[i] is not None,
+                found_right=dr[i] is not None,
+                used_left=i in pvL,
+                used_right=i in pvR,
+                used_stereo=i in pv_s,
+                rms_left=pvL.get(i, first_rms["left"].get(i)),
+                rms_right=pvR.get(i, first_rms["right"].get(i)),
+                rms_stereo=pv_s.get(i),
+                square_rel_err=float(sq_view[i] / square - 1.0) if i in sq_view else None,
+                reason="; ".join(rs) or None,
+            )
+        )
 
     errors: list[str] = []
     for label, v in (("left mono", rmsL), ("right mono", rmsR), ("stereo", rmsS)):
         if v > opt.rms_max_px:
-            errors.append(f"{label} RMS {v:.2f} px > {opt.rms_max_px:g} px — wrong --board, blurred images "
-                          "or corners detected in the wrong order; check the detections (--report)")
+            errors.append(
+                f"{label} RMS {v:.2f} px > {opt.rms_max_px:g} px — wrong --board, blurred images "
+                "or corners detected in the wrong order; check the detections (--report)"
+            )
     if abs(sq_rel) > opt.square_tol:
-        errors.append(f"triangulated square size {sq_mean:.5g} is {sq_rel * 100:+.1f} % off the nominal "
-                      f"{square:g} (limit {opt.square_tol * 100:g} %) — the calibration is inconsistent")
+        errors.append(
+            f"triangulated square size {sq_mean:.5g} is {sq_rel * 100:+.1f} % off the nominal "
+            f"{square:g} (limit {opt.square_tol * 100:g} %) — the calibration is inconsistent"
+        )
     if len(used) < opt.recommended_pairs:
-        warnings.append(f"only {len(used)} pairs used; {opt.recommended_pairs}-25 pairs with the board "
-                        "tilted and spread over the image give a reliable calibration")
+        warnings.append(
+            f"only {len(used)} pairs used; {opt.recommended_pairs}-25 pairs with the board "
+            "tilted and spread over the image give a reliable calibration"
+        )
     for side, f in (("left", fl), ("right", fr)):
         if f < opt.coverage_min:
-            warnings.append(f"corners cover only {f * 100:.0f} % of the {side} image "
-                            f"({opt.coverage_cells[0]}x{opt.coverage_cells[1]} cells) — add views with the "
-                            "board near the image edges and corners, where distortion is strongest")
+            warnings.append(
+                f"corners cover only {f * 100:.0f} % of the {side} image "
+                f"({opt.coverage_cells[0]}x{opt.coverage_cells[1]} cells) — add views with the "
+                "board near the image edges and corners, where distortion is strongest"
+            )
     return StereoCalibration(
-        rig=rig, board=board, square=float(square), rms_left=rmsL, rms_right=rmsR, rms_stereo=rmsS,
-        rms_stereo_joint=rms_joint, epipolar_px=epi, row_alignment_px=row_al, square_size=sq_mean,
-        square_rel_err=sq_rel, square_size_neighbours=sq_nb, coverage_left=fl, coverage_right=fr,
-        views=tuple(views), rectification=rect,
-        warnings=tuple(warnings), errors=tuple(errors), corners_left=tuple(ul), corners_right=tuple(ur),
-        std_left=stdL, std_right=stdR)
+        rig=rig,
+        board=board,
+        square=float(square),
+        rms_left=rmsL,
+        rms_right=rmsR,
+        rms_stereo=rmsS,
+        rms_stereo_joint=rms_joint,
+        epipolar_px=epi,
+        row_alignment_px=row_al,
+        square_size=sq_mean,
+        square_rel_err=sq_rel,
+        square_size_neighbours=sq_nb,
+        coverage_left=fl,
+        coverage_right=fr,
+        views=tuple(views),
+        rectification=rect,
+        warnings=tuple(warnings),
+        errors=tuple(errors),
+        corners_left=tuple(ul),
+        corners_right=tuple(ur),
+        std_left=stdL,
+        std_right=stdR,
+    )
 
 
 def _similarity_scale(src: NDArray[np.float64], dst: NDArray[np.float64]) -> float:
@@ -693,17 +794,20 @@ def _similarity_scale(src: NDArray[np.float64], dst: NDArray[np.float64]) -> flo
     return float((S[0] + S[1] + d * S[2]) / np.sum(a * a))
 
 
-def _check_larger(board: tuple[int, int], dets: Sequence[BoardDetection | None], opt: StereoCalibOptions,
-                  final: bool) -> None:
+def _check_larger(
+    board: tuple[int, int], dets: Sequence[BoardDetection | None], opt: StereoCalibOptions, final: bool
+) -> None:
     """InputError when most detections made with ``check_larger`` saw a grid bigger than ``board``."""
     found = [d for d in dets if d is not None]
     bigger = [d.larger_pattern for d in found if d.larger_pattern is not None]
     if found and len(bigger) * 2 > len(found):
         big = Counter((max(p), min(p)) for p in bigger).most_common(1)[0][0]
         txt = f"{big[0]}x{big[1]}"
-        raise InputError(f"--board {board[0]}x{board[1]}: the images show a bigger board ({txt} inner "
-                         f"corners in {len(bigger)}/{len(found)} checked images); findChessboardCornersSB "
-                         f"also 'finds' sub-grids of it — use --board {txt} or --board auto")
+        raise InputError(
+            f"--board {board[0]}x{board[1]}: the images show a bigger board ({txt} inner "
+            f"corners in {len(bigger)}/{len(found)} checked images); findChessboardCornersSB "
+            f"also 'finds' sub-grids of it — use --board {txt} or --board auto"
+        )
 
 
 # ------------------------------------------------------------------------------------------ output
@@ -715,15 +819,23 @@ def ros_camera_info(cam: Camera, rect_R: NDArray, P: NDArray, name: str) -> dict
         return {"rows": r, "cols": c, "data": [float(x) for x in np.asarray(a, dtype=float).ravel()]}
 
     return {
-        "image_width": int(w), "image_height": int(h), "camera_name": name,
-        "camera_matrix": mat(cam.K, 3, 3), "distortion_model": "plumb_bob",
+        "image_width": int(w),
+        "image_height": int(h),
+        "camera_name": name,
+        "camera_matrix": mat(cam.K, 3, 3),
+        "distortion_model": "plumb_bob",
         "distortion_coefficients": mat(cam.D.reshape(1, -1)[:, :5], 1, 5),
-        "rectification_matrix": mat(rect_R, 3, 3), "projection_matrix": mat(P, 3, 4),
+        "rectification_matrix": mat(rect_R, 3, 3),
+        "projection_matrix": mat(P, 3, 4),
     }
 
 
-def write_stereo_calibration(path: str | Path, calib: StereoCalibration, ros_dir: str | Path | None = None,
-                             inputs: dict[str, str | Path] | None = None) -> list[Path]:
+def write_stereo_calibration(
+    path: str | Path,
+    calib: StereoCalibration,
+    ros_dir: str | Path | None = None,
+    inputs: dict[str, str | Path] | None = None,
+) -> list[Path]:
     """Write ``stereo.yaml`` (OpenCV FileStorage YAML) and optionally ROS ``left.yaml``/``right.yaml``.
 
     The stereo file has the nodes of :func:`pickplace.camera.write_stereo_yaml` (``image_size, K1, D1,
@@ -742,8 +854,10 @@ def write_stereo_calibration(path: str | Path, calib: StereoCalibration, ros_dir
     ros_files: list[tuple[Path, dict]] = []
     if ros_dir is not None:
         rd = Path(ros_dir)
-        ros_files = [(rd / "left.yaml", ros_camera_info(calib.rig.left, rect.R1, rect.P1, "left")),
-                     (rd / "right.yaml", ros_camera_info(calib.rig.right, rect.R2, rect.P2, "right"))]
+        ros_files = [
+            (rd / "left.yaml", ros_camera_info(calib.rig.left, rect.R1, rect.P1, "left")),
+            (rd / "right.yaml", ros_camera_info(calib.rig.right, rect.R2, rect.P2, "right")),
+        ]
 
     def view(v: ViewRecord) -> dict[str, Any]:
         d: dict[str, Any] = {"name": v.name, "left": v.left, "right": v.right}
@@ -757,25 +871,31 @@ def write_stereo_calibration(path: str | Path, calib: StereoCalibration, ros_dir
         return d
 
     extra: dict[str, Any] = {
-        "rms_left": calib.rms_left, "rms_right": calib.rms_right, "rms_stereo": calib.rms_stereo,
+        "rms_left": calib.rms_left,
+        "rms_right": calib.rms_right,
+        "rms_stereo": calib.rms_stereo,
         "rms_stereo_note": "stereoCalibrate RMS with the mono intrinsics fixed (px)",
     }
     if calib.rms_stereo_joint is not None:
         extra["rms_stereo_joint"] = calib.rms_stereo_joint
-    extra.update({
-        "epipolar_px": calib.epipolar_px,
-        "epipolar_note": "mean distance of a corner to the epipolar line of its match, per image (px)",
-        "row_alignment_px": calib.row_alignment_px,
-        "square_size": calib.square_size, "square_rel_err": calib.square_rel_err,
-        "square_size_neighbours": calib.square_size_neighbours,
-        "board": {"cols": calib.board[0], "rows": calib.board[1], "square": calib.square},
-        "baseline": calib.rig.baseline,
-        "coverage": {"left": calib.coverage_left, "right": calib.coverage_right},
-        "views_used": [view(v) for v in calib.views_used()],
-        "views_rejected": [view(v) for v in calib.views_rejected()],
-        "warnings": list(calib.warnings), "errors": list(calib.errors),
-        "provenance": _fs_safe(provenance(inputs)),
-    })
+    extra.update(
+        {
+            "epipolar_px": calib.epipolar_px,
+            "epipolar_note": "mean distance of a corner to the epipolar line of its match, per image (px)",
+            "row_alignment_px": calib.row_alignment_px,
+            "square_size": calib.square_size,
+            "square_rel_err": calib.square_rel_err,
+            "square_size_neighbours": calib.square_size_neighbours,
+            "board": {"cols": calib.board[0], "rows": calib.board[1], "square": calib.square},
+            "baseline": calib.rig.baseline,
+            "coverage": {"left": calib.coverage_left, "right": calib.coverage_right},
+            "views_used": [view(v) for v in calib.views_used()],
+            "views_rejected": [view(v) for v in calib.views_rejected()],
+            "warnings": list(calib.warnings),
+            "errors": list(calib.errors),
+            "provenance": _fs_safe(provenance(inputs)),
+        }
+    )
     # the ROS files first: stereo.yaml, the main result, appears only once everything else is written
     out = [atomic_write_yaml(p, d) for p, d in ros_files]
     out.insert(0, write_stereo_yaml(path, calib.rig, extra=extra))

@@ -78,8 +78,9 @@ def _fig_coverage(calib: StereoCalibration, path: Path, cells: tuple[int, int] =
         ax.set_xlim(0, w)
         ax.set_ylim(h, 0)
         cov = np.mean(g > 0) * 100
-        ax.set_title(f"{name}: corners of {len(corners)} views; red = no corner ({cov:.0f} % covered)",
-                     fontsize=9)
+        ax.set_title(
+            f"{name}: corners of {len(corners)} views; red = no corner ({cov:.0f} % covered)", fontsize=9
+        )
         ax.set_aspect("equal")
     save_figure(fig, path)
 
@@ -102,20 +103,27 @@ def _fig_square(calib: StereoCalibration, path: Path) -> None:
     ax.plot(np.arange(len(used)), rel, "o", color="#4477aa", label="whole-board fit per pair")
     ax.axhline(0, color="k", lw=0.8)
     ax.axhline(calib.square_rel_err * 100, color="#4477aa", ls="--", lw=0.8, label="median (checked)")
-    ax.axhline((calib.square_size_neighbours / calib.square - 1) * 100, color="#228833", ls=":", lw=1.0,
-               label="mean neighbour distance (noise-biased)")
+    ax.axhline(
+        (calib.square_size_neighbours / calib.square - 1) * 100,
+        color="#228833",
+        ls=":",
+        lw=1.0,
+        label="mean neighbour distance (noise-biased)",
+    )
     lim = max(2.5, float(np.max(np.abs(rel))) * 1.2 if len(rel) else 2.5)
     ax.axhspan(-2, 2, color="#ccebc5", zorder=0, label="±2 % check")
     ax.set_ylim(-lim, lim)
-    ax.set_xticks(np.arange(len(used)), [v.name for v in used], fontsize=8,
-                  rotation=60 if len(used) > 12 else 0)
+    ax.set_xticks(
+        np.arange(len(used)), [v.name for v in used], fontsize=8, rotation=60 if len(used) > 12 else 0
+    )
     ax.set_ylabel("triangulated square size vs nominal (%)")
     ax.legend(fontsize=7)
     save_figure(fig, path)
 
 
-def write_stereo_report(path: str | Path, calib: StereoCalibration,
-                        title: str = "Stereo calibration") -> Path:
+def write_stereo_report(
+    path: str | Path, calib: StereoCalibration, title: str = "Stereo calibration"
+) -> Path:
     """Write the Markdown report and its PNG figures next to it.
 
     Parameters
@@ -147,52 +155,101 @@ def write_stereo_report(path: str | Path, calib: StereoCalibration,
         ["pairs used / total", f"{len(calib.views_used())} / {len(calib.views)}", "≥ 10 recommended"],
         ["mono RMS left / right", f"{calib.rms_left:.3f} / {calib.rms_right:.3f} px", "≤ 1 px (error above)"],
         ["stereo RMS (intrinsics fixed)", f"{calib.rms_stereo:.3f} px", "≤ 1 px (error above)"],
-        ["stereo RMS (joint refinement)",
-         "not run" if calib.rms_stereo_joint is None else f"{calib.rms_stereo_joint:.3f} px", "final rig"],
+        [
+            "stereo RMS (joint refinement)",
+            "not run" if calib.rms_stereo_joint is None else f"{calib.rms_stereo_joint:.3f} px",
+            "final rig",
+        ],
         ["epipolar error (mean per image)", f"{calib.epipolar_px:.3f} px", "point to epipolar line"],
-        ["rectified row alignment", f"{np.mean(np.abs(dy)):.3f} px mean, {np.max(np.abs(dy)):.3f} px max",
-         "mean abs(y_left - y_right)"],
-        ["triangulated square size", f"{calib.square_size:.6g} {unit} ({calib.square_rel_err * 100:+.3f} %)",
-         f"whole-board fit, nominal {s:g}; error above ±2 %"],
-        ["mean neighbour distance", f"{calib.square_size_neighbours:.6g} "
-         f"({(calib.square_size_neighbours / s - 1) * 100:+.3f} %)", "biased upwards by noise; not checked"],
-        ["corner coverage left / right",
-         f"{calib.coverage_left * 100:.0f} % / {calib.coverage_right * 100:.0f} %",
-         "of 8x6 image cells; warning below 50 %"],
+        [
+            "rectified row alignment",
+            f"{np.mean(np.abs(dy)):.3f} px mean, {np.max(np.abs(dy)):.3f} px max",
+            "mean abs(y_left - y_right)",
+        ],
+        [
+            "triangulated square size",
+            f"{calib.square_size:.6g} {unit} ({calib.square_rel_err * 100:+.3f} %)",
+            f"whole-board fit, nominal {s:g}; error above ±2 %",
+        ],
+        [
+            "mean neighbour distance",
+            f"{calib.square_size_neighbours:.6g} ({(calib.square_size_neighbours / s - 1) * 100:+.3f} %)",
+            "biased upwards by noise; not checked",
+        ],
+        [
+            "corner coverage left / right",
+            f"{calib.coverage_left * 100:.0f} % / {calib.coverage_right * 100:.0f} %",
+            "of 8x6 image cells; warning below 50 %",
+        ],
         ["baseline", f"{rig.baseline:.6g} {unit}", ""],
     ]
     cams = []
     for name, cam, std in (("left", rig.left, calib.std_left), ("right", rig.right, calib.std_right)):
         K, D = cam.K, cam.D
         sd = "" if std is None else f" (mono std {std[0]:.2f}, {std[1]:.2f}, {std[2]:.2f}, {std[3]:.2f})"
-        cams.append([name, f"{K[0, 0]:.2f}, {K[1, 1]:.2f}", f"{K[0, 2]:.2f}, {K[1, 2]:.2f}" + sd,
-                     ", ".join(f"{x:.4f}" for x in D)])
+        cams.append(
+            [
+                name,
+                f"{K[0, 0]:.2f}, {K[1, 1]:.2f}",
+                f"{K[0, 2]:.2f}, {K[1, 2]:.2f}" + sd,
+                ", ".join(f"{x:.4f}" for x in D),
+            ]
+        )
     views = []
     for v in calib.views:
+
         def f(x):
             return "–" if x is None else f"{x:.3f}"
-        views.append([v.name, "yes" if v.used_stereo else "**no**", f(v.rms_left), f(v.rms_right),
-                      "–" if v.rms_stereo is None else f"{v.rms_stereo[0]:.3f} / {v.rms_stereo[1]:.3f}",
-                      "–" if v.square_rel_err is None else f"{v.square_rel_err * 100:+.2f} %",
-                      v.reason or ""])
+
+        views.append(
+            [
+                v.name,
+                "yes" if v.used_stereo else "**no**",
+                f(v.rms_left),
+                f(v.rms_right),
+                "–" if v.rms_stereo is None else f"{v.rms_stereo[0]:.3f} / {v.rms_stereo[1]:.3f}",
+                "–" if v.square_rel_err is None else f"{v.square_rel_err * 100:+.2f} %",
+                v.reason or "",
+            ]
+        )
     w, h = calib.image_size
-    lines = [f"# {title}", "",
-             f"Board {calib.board[0]}x{calib.board[1]} inner corners, square {s:g}; images {w}x{h}.", ""]
+    lines = [
+        f"# {title}",
+        "",
+        f"Board {calib.board[0]}x{calib.board[1]} inner corners, square {s:g}; images {w}x{h}.",
+        "",
+    ]
     if calib.errors:
         lines += ["## Errors — do not use this calibration", ""] + [f"- {e}" for e in calib.errors] + [""]
     if calib.warnings:
         lines += ["## Warnings", ""] + [f"- {e}" for e in calib.warnings] + [""]
-    lines += ["## Figures", "", markdown_table(["figure", "value", "note"], rows), "",
-              "## Cameras", "", markdown_table(["camera", "fx, fy (px)", "cx, cy (px)", "k1, k2, p1, p2, k3"],
-                                                cams), "",
-              f"R (rotation vector, deg): {np.degrees(_rotvec(rig.R)).round(4).tolist()}; "
-              f"T: {np.round(rig.T, 6).tolist()} ({unit}).", "",
-              "## Views", "", markdown_table(["view", "used", "RMS left", "RMS right", "stereo L / R",
-                                              "square", "why not used / note"], views), "",
-              f"![per-view errors]({figs['views'].name})", "",
-              f"![corner coverage]({figs['coverage'].name})", "",
-              f"![rectified rows]({figs['rectified'].name})", "",
-              f"![square size]({figs['square'].name})", ""]
+    lines += [
+        "## Figures",
+        "",
+        markdown_table(["figure", "value", "note"], rows),
+        "",
+        "## Cameras",
+        "",
+        markdown_table(["camera", "fx, fy (px)", "cx, cy (px)", "k1, k2, p1, p2, k3"], cams),
+        "",
+        f"R (rotation vector, deg): {np.degrees(_rotvec(rig.R)).round(4).tolist()}; "
+        f"T: {np.round(rig.T, 6).tolist()} ({unit}).",
+        "",
+        "## Views",
+        "",
+        markdown_table(
+            ["view", "used", "RMS left", "RMS right", "stereo L / R", "square", "why not used / note"], views
+        ),
+        "",
+        f"![per-view errors]({figs['views'].name})",
+        "",
+        f"![corner coverage]({figs['coverage'].name})",
+        "",
+        f"![rectified rows]({figs['rectified'].name})",
+        "",
+        f"![square size]({figs['square'].name})",
+        "",
+    ]
     return atomic_write_text(path, "\n".join(lines))
 
 

@@ -43,8 +43,9 @@ def _pts2(uv: ArrayLike, name: str) -> NDArray[np.float64]:
     return a.reshape(-1, 2)
 
 
-def undistort_pixels(cam: Camera, uv: ArrayLike, P: ArrayLike | None = None,
-                     R: ArrayLike | None = None) -> NDArray[np.float64]:
+def undistort_pixels(
+    cam: Camera, uv: ArrayLike, P: ArrayLike | None = None, R: ArrayLike | None = None
+) -> NDArray[np.float64]:
     """Remove lens distortion from raw pixels.
 
     Parameters
@@ -76,8 +77,9 @@ def _fundamental_ideal(rig: StereoRig) -> NDArray[np.float64]:
     return rig.fundamental()
 
 
-def correct_matches(F: ArrayLike, x_left: ArrayLike, x_right: ArrayLike,
-                    method: str = "niter2") -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+def correct_matches(
+    F: ArrayLike, x_left: ArrayLike, x_right: ArrayLike, method: str = "niter2"
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
     """Move matched points onto their epipolar lines with the least squared pixel change.
 
     Parameters
@@ -124,8 +126,9 @@ def correct_matches(F: ArrayLike, x_left: ArrayLike, x_right: ArrayLike,
     return x1 - lam[:, None] * n_, x2 - lam[:, None] * n
 
 
-def triangulate(rig: StereoRig, uv_left: ArrayLike, uv_right: ArrayLike,
-                correct: bool = True, method: str = "niter2") -> NDArray[np.float64]:
+def triangulate(
+    rig: StereoRig, uv_left: ArrayLike, uv_right: ArrayLike, correct: bool = True, method: str = "niter2"
+) -> NDArray[np.float64]:
     """Triangulate matched raw pixels into the left camera's (unrectified) optical frame.
 
     Parameters
@@ -165,8 +168,13 @@ def triangulate(rig: StereoRig, uv_left: ArrayLike, uv_right: ArrayLike,
     return (Xh[:3] / Xh[3]).T.astype(np.float64)
 
 
-def triangulate_rectified(P1: ArrayLike, P2_or_Q: ArrayLike, uv_left_rect: ArrayLike,
-                          disparity: ArrayLike, R1: ArrayLike | None = None) -> NDArray[np.float64]:
+def triangulate_rectified(
+    P1: ArrayLike,
+    P2_or_Q: ArrayLike,
+    uv_left_rect: ArrayLike,
+    disparity: ArrayLike,
+    R1: ArrayLike | None = None,
+) -> NDArray[np.float64]:
     """Triangulate points of an already rectified pair from their disparity.
 
     Parameters
@@ -211,8 +219,9 @@ def triangulate_rectified(P1: ArrayLike, P2_or_Q: ArrayLike, uv_left_rect: Array
     return X
 
 
-def reprojection_errors(rig: StereoRig, X: ArrayLike, uv_left: ArrayLike,
-                        uv_right: ArrayLike) -> NDArray[np.float64]:
+def reprojection_errors(
+    rig: StereoRig, X: ArrayLike, uv_left: ArrayLike, uv_right: ArrayLike
+) -> NDArray[np.float64]:
     """Pixel distance between projected points and observed raw pixels.
 
     Parameters

@@ -10,6 +10,7 @@ from pickplace.errors import InputError
 
 __all__ = ["group", "add_workcell_arg", "parse_floats", "parse_board"]
 
+
 def group(sub: argparse._SubParsersAction, name: str, help: str) -> argparse._SubParsersAction:
     """The subparsers of a verb group (``calibrate``, ``simulate`` ...), created on first use.
 
@@ -26,8 +27,13 @@ def group(sub: argparse._SubParsersAction, name: str, help: str) -> argparse._Su
 
 
 def add_workcell_arg(p: argparse.ArgumentParser, required: bool = False) -> None:
-    p.add_argument("--workcell", "-w", default=None, required=required,
-                   help="workcell YAML path or shipped name (default: ur5_table)")
+    p.add_argument(
+        "--workcell",
+        "-w",
+        default=None,
+        required=required,
+        help="workcell YAML path or shipped name (default: ur5_table)",
+    )
 
 
 def parse_floats(text: str, what: str, n: int | None = None) -> np.ndarray:

@@ -25,9 +25,14 @@ def _progress(args: argparse.Namespace) -> bool | None:
 def _add_range(p: argparse.ArgumentParser) -> None:
     from pickplace.planning.planners import DEFAULT_RANGE_RAD
 
-    p.add_argument("--range", type=float, default=DEFAULT_RANGE_RAD, dest="range_rad",
-                   help=f"extension range of the tree planners, rad (default {DEFAULT_RANGE_RAD:g}; "
-                   "0: OMPL's own, 0.2 x the space extent)")
+    p.add_argument(
+        "--range",
+        type=float,
+        default=DEFAULT_RANGE_RAD,
+        dest="range_rad",
+        help=f"extension range of the tree planners, rad (default {DEFAULT_RANGE_RAD:g}; "
+        "0: OMPL's own, 0.2 x the space extent)",
+    )
 
 
 def _range(args: argparse.Namespace) -> float | None:
@@ -38,22 +43,41 @@ def _range(args: argparse.Namespace) -> float | None:
 
 def register(sub: argparse._SubParsersAction) -> None:
     g = group(sub, "bench", "benchmark planners (PRM vs RRT on a workcell; MotionBenchMaker sets)")
-    p = g.add_parser("planners", help="PRM vs RRT on a workcell: construction, reused-roadmap queries, "
-                     "configurations, success", description="Per run and planner: construct (PRM: a "
-                     "roadmap; RRT: the solve of query 0), then answer K further queries (PRM on the "
-                     "reused roadmap, RRT from scratch). Writes runs.csv, summary.md, summary.json, "
-                     "boxplots.png, queries.json and an OMPL benchmark log (ompl/<workcell>.log).")
+    p = g.add_parser(
+        "planners",
+        help="PRM vs RRT on a workcell: construction, reused-roadmap queries, configurations, success",
+        description="Per run and planner: construct (PRM: a "
+        "roadmap; RRT: the solve of query 0), then answer K further queries (PRM on the "
+        "reused roadmap, RRT from scratch). Writes runs.csv, summary.md, summary.json, "
+        "boxplots.png, queries.json and an OMPL benchmark log (ompl/<workcell>.log).",
+    )
     add_workcell_arg(p)
-    p.add_argument("--planners", default="prm,prmstar,rrt,rrtconnect",
-                   help="comma-separated planners (default: prm,prmstar,rrt,rrtconnect)")
+    p.add_argument(
+        "--planners",
+        default="prm,prmstar,rrt,rrtconnect",
+        help="comma-separated planners (default: prm,prmstar,rrt,rrtconnect)",
+    )
     p.add_argument("--runs", type=int, default=100, help="runs per planner (default 100)")
-    p.add_argument("--time", type=float, default=1.0, dest="time_s",
-                   help="PRM construction time and solve time limit, s (default 1)")
+    p.add_argument(
+        "--time",
+        type=float,
+        default=1.0,
+        dest="time_s",
+        help="PRM construction time and solve time limit, s (default 1)",
+    )
     p.add_argument("--queries", type=int, default=3, help="further queries per run, K (default 3)")
-    p.add_argument("--query-time", type=float, default=None,
-                   help="time limit of one query on the roadmap, s (default: --time)")
-    p.add_argument("--construct", choices=("time", "first"), default="time",
-                   help="PRM construction: for --time seconds, or until it answers query 0")
+    p.add_argument(
+        "--query-time",
+        type=float,
+        default=None,
+        help="time limit of one query on the roadmap, s (default: --time)",
+    )
+    p.add_argument(
+        "--construct",
+        choices=("time", "first"),
+        default="time",
+        help="PRM construction: for --time seconds, or until it answers query 0",
+    )
     p.add_argument("--no-simplify", action="store_true", help="skip path simplification")
     _add_range(p)
     p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
@@ -62,15 +86,21 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
     p.set_defaults(func=run_planners)
 
-    m = g.add_parser("mbm", help="MotionBenchMaker problem sets: solved %%, valid %%, median and p95 time",
-                     description="Solve every sceneNNNN.yaml + requestNNNN.yaml problem of the sets with "
-                     "every planner; every returned path is re-checked densely (<= 0.5 deg joint steps, "
-                     "exact meshes). Writes runs.csv, summary.md, summary.json, boxplots.png, one OMPL "
-                     "benchmark log per set (ompl/<set>.log) and with --save-paths paths/<set>/"
-                     "<problem>_<planner>.json.")
-    m.add_argument("--robot-dir", required=True,
-                   help="folder of robot folders (<name>/<name>.urdf + .srdf, chosen by the set's robot "
-                   "name), or one robot's folder")
+    m = g.add_parser(
+        "mbm",
+        help="MotionBenchMaker problem sets: solved %%, valid %%, median and p95 time",
+        description="Solve every sceneNNNN.yaml + requestNNNN.yaml problem of the sets with "
+        "every planner; every returned path is re-checked densely (<= 0.5 deg joint steps, "
+        "exact meshes). Writes runs.csv, summary.md, summary.json, boxplots.png, one OMPL "
+        "benchmark log per set (ompl/<set>.log) and with --save-paths paths/<set>/"
+        "<problem>_<planner>.json.",
+    )
+    m.add_argument(
+        "--robot-dir",
+        required=True,
+        help="folder of robot folders (<name>/<name>.urdf + .srdf, chosen by the set's robot "
+        "name), or one robot's folder",
+    )
     m.add_argument("--problems", nargs="+", required=True, metavar="SETDIR", help="problem set folders")
     m.add_argument("--planners", default="rrtconnect", help="comma-separated planners (default rrtconnect)")
     m.add_argument("--time", type=float, default=2.0, dest="time_s", help="time limit per problem, s")
@@ -82,8 +112,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
     m.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
-    m.epilog = ("While it runs, finished problems are appended to OUT.partial.csv (removed on success), "
-                "so an interrupted run keeps what it did.")
+    m.epilog = (
+        "While it runs, finished problems are appended to OUT.partial.csv (removed on success), "
+        "so an interrupted run keeps what it did."
+    )
     m.set_defaults(func=run_mbm)
 
 
@@ -93,10 +125,18 @@ def run_planners(args: argparse.Namespace) -> int:
     from pickplace.bench.summary import planners_table_md, summarize_planners
     from pickplace.workcell import resolve_workcell_path
 
-    opt = PlannersBenchOptions(planners=_planner_list(args.planners), runs=args.runs, time_s=args.time_s,
-                               queries=args.queries, seed=args.seed, jobs=args.jobs,
-                               construct=args.construct, query_time_s=args.query_time,
-                               simplify=not args.no_simplify, range_rad=_range(args))
+    opt = PlannersBenchOptions(
+        planners=_planner_list(args.planners),
+        runs=args.runs,
+        time_s=args.time_s,
+        queries=args.queries,
+        seed=args.seed,
+        jobs=args.jobs,
+        construct=args.construct,
+        query_time_s=args.query_time,
+        simplify=not args.no_simplify,
+        range_rad=_range(args),
+    )
     wpath = resolve_workcell_path(args.workcell)
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
@@ -112,14 +152,22 @@ def run_mbm(args: argparse.Namespace) -> int:
     from pickplace.bench.output import write_mbm_output
     from pickplace.bench.summary import mbm_table_md, summarize_mbm
 
-    opt = MbmBenchOptions(planners=_planner_list(args.planners), time_s=args.time_s, seed=args.seed,
-                          jobs=args.jobs, simplify=not args.no_simplify, save_paths=args.save_paths,
-                          max_problems=args.max_problems, range_rad=_range(args))
+    opt = MbmBenchOptions(
+        planners=_planner_list(args.planners),
+        time_s=args.time_s,
+        seed=args.seed,
+        jobs=args.jobs,
+        simplify=not args.no_simplify,
+        save_paths=args.save_paths,
+        max_problems=args.max_problems,
+        range_rad=_range(args),
+    )
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
     out = write_mbm_output(res, args.out)
     partial.unlink(missing_ok=True)
-    print(f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s "
-          f"-> {out}")
+    print(
+        f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {out}"
+    )
     print(mbm_table_md(summarize_mbm(res.runs)))
     return 0

@@ -15,38 +15,54 @@ ORDER = 31
 
 def register(sub: argparse._SubParsersAction) -> None:
     g = group(sub, "calibrate", "calibrate the stereo rig and the camera-to-robot transform")
-    p = g.add_parser("handeye", help="camera-to-base transform T_base_cam from a capture session",
-                     description="Eye-to-hand calibration: triangulate the board on the tool, register it "
-                     "to its forward-kinematics positions (SVD), reject bad samples, refine by the "
-                     "reprojection error in both images; OpenCV's methods are compared in the report.")
+    p = g.add_parser(
+        "handeye",
+        help="camera-to-base transform T_base_cam from a capture session",
+        description="Eye-to-hand calibration: triangulate the board on the tool, register it "
+        "to its forward-kinematics positions (SVD), reject bad samples, refine by the "
+        "reprojection error in both images; OpenCV's methods are compared in the report.",
+    )
     p.add_argument("--session", help="capture session folder (session.yaml, samples.csv, left/, right/)")
     p.add_argument("--stereo", help="stereo.yaml from 'pickplace calibrate stereo'")
-    p.add_argument("--pose-pairs", help="instead of a session: pose pairs of another hand-eye tool "
-                   "(camodocal T1_i/T2_i FileStorage, YAML pairs or CSV; see the README)")
+    p.add_argument(
+        "--pose-pairs",
+        help="instead of a session: pose pairs of another hand-eye tool "
+        "(camodocal T1_i/T2_i FileStorage, YAML pairs or CSV; see the README)",
+    )
     add_workcell_arg(p)
     p.add_argument("--out", required=True, help="output handeye.yaml")
     p.add_argument("--report", help="also write a Markdown report (PNG plots beside it)")
     p.add_argument("--robot", help="robot name or URDF replacing the workcell's")
     p.add_argument("--tool-frame", help="link the tool frame hangs from (overrides the workcell)")
     p.add_argument("--marker-in-tool", help="YAML with a 4x4 T_tool_board (overrides the workcell's mount)")
-    p.add_argument("--estimate-mount", action="store_true",
-                   help="estimate the board mount T_tool_board jointly (the workcell's is only a start)")
-    p.add_argument("--loss", default="linear", choices=["linear", "soft_l1", "huber", "cauchy"],
-                   help="loss of the reprojection refinement (default linear: bad samples are already "
-                   "rejected)")
+    p.add_argument(
+        "--estimate-mount",
+        action="store_true",
+        help="estimate the board mount T_tool_board jointly (the workcell's is only a start)",
+    )
+    p.add_argument(
+        "--loss",
+        default="linear",
+        choices=["linear", "soft_l1", "huber", "cauchy"],
+        help="loss of the reprojection refinement (default linear: bad samples are already rejected)",
+    )
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
     p.set_defaults(func=run_handeye)
 
-    q = g.add_parser("plan-poses", help="robot poses for a hand-eye capture session",
-                     description="N reachable, collision-free joint configurations showing the whole board "
-                     "to both nominal cameras, with a wide spread of orientations, ordered for a short tour.")
+    q = g.add_parser(
+        "plan-poses",
+        help="robot poses for a hand-eye capture session",
+        description="N reachable, collision-free joint configurations showing the whole board "
+        "to both nominal cameras, with a wide spread of orientations, ordered for a short tour.",
+    )
     add_workcell_arg(q)
     q.add_argument("--n", type=int, default=20, help="number of poses (default 20)")
     q.add_argument("--seed", type=int, default=0)
     q.add_argument("--out", required=True, help="output poses.csv (header of joint names, radians)")
-    q.add_argument("--max-tilt-deg", type=float, default=45.0,
-                   help="largest board tilt from the line of sight")
+    q.add_argument(
+        "--max-tilt-deg", type=float, default=45.0, help="largest board tilt from the line of sight"
+    )
     q.add_argument("--margin-px", type=float, default=20.0, help="board margin inside both images (px)")
     q.set_defaults(func=run_plan_poses)
 
@@ -60,11 +76,15 @@ def read_marker_in_tool(path: str | Path) -> np.ndarray:
     try:
         T = np.asarray(m, dtype=float).reshape(4, 4)
     except (TypeError, ValueError):
-        raise InputError(f"{path}: expected 'T_tool_board:' with a 4x4 matrix (nested lists, metres)"
-                         ) from None
+        raise InputError(
+            f"{path}: expected 'T_tool_board:' with a 4x4 matrix (nested lists, metres)"
+        ) from None
     R = T[:3, :3]
-    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or np.linalg.det(R) < 0 or not np.allclose(
-            T[3], [0, 0, 0, 1]):
+    if (
+        not np.allclose(R @ R.T, np.eye(3), atol=1e-6)
+        or np.linalg.det(R) < 0
+        or not np.allclose(T[3], [0, 0, 0, 1])
+    ):
         raise InputError(f"{path}: T_tool_board is not a rigid transform")
     return T
 
@@ -95,10 +115,12 @@ def run_handeye(args: argparse.Namespace) -> int:
     from pickplace.workcell import load_workcell, resolve_workcell_path
 
     if not args.pose_pairs and not (args.session and args.stereo):
-        raise InputError("calibrate handeye: give --session DIR and --stereo stereo.yaml "
-                         "(or --pose-pairs FILE)")
-    wc = load_workcell(args.workcell, check_home=False, robot_override=args.robot,
-                       tool_link_override=args.tool_frame)
+        raise InputError(
+            "calibrate handeye: give --session DIR and --stereo stereo.yaml (or --pose-pairs FILE)"
+        )
+    wc = load_workcell(
+        args.workcell, check_home=False, robot_override=args.robot, tool_link_override=args.tool_frame
+    )
     T_tb = read_marker_in_tool(args.marker_in_tool) if args.marker_in_tool else None
     inputs: dict[str, Path] = {"workcell": resolve_workcell_path(args.workcell)}
     extra = {}
@@ -119,8 +141,9 @@ def run_handeye(args: argparse.Namespace) -> int:
         if not session.is_dir():
             raise InputError(f"--session {session}: folder not found")
         rig = read_stereo_yaml(args.stereo)
-        opts = HandEyeOptions(estimate_mount=args.estimate_mount, seed=args.seed,
-                              leave_one_out=not args.no_loo, loss=args.loss)
+        opts = HandEyeOptions(
+            estimate_mount=args.estimate_mount, seed=args.seed, leave_one_out=not args.no_loo, loss=args.loss
+        )
         res = calibrate_handeye(session, rig, wc, opts, T_tool_board=T_tb)
         inputs["stereo"] = Path(args.stereo)
         inputs.update(_session_files(session))
@@ -130,8 +153,11 @@ def run_handeye(args: argparse.Namespace) -> int:
     prov = provenance({k: str(v) for k, v in inputs.items()})
     prov.update(extra)
     prov["workcell_hash"] = wc.hash()
-    prov["robot"] = {"name": wc.robot.name, "tool_link": wc.robot.tool_link,
-                     "joint_names": list(wc.robot.joint_names)}
+    prov["robot"] = {
+        "name": wc.robot.name,
+        "tool_link": wc.robot.tool_link,
+        "joint_names": list(wc.robot.joint_names),
+    }
     res = res.with_inputs(prov)
     if args.report:
         from pickplace.calibration.handeye_report import write_handeye_report
@@ -147,9 +173,11 @@ def run_handeye(args: argparse.Namespace) -> int:
         print(f"  rejected sample {i}: {why}")
     mc = s.get("mount_check")
     if mc and mc["given_mount_inconsistent"]:
-        print(f"  warning: the data put the board {mc['estimated_minus_given_mm']:.2f} mm / "
-              f"{mc['estimated_minus_given_deg']:.3f} deg from the given mount (1-sigma "
-              f"{mc['sigma_mm']:.3f} mm / {mc['sigma_deg']:.4f} deg) — rerun with --estimate-mount")
+        print(
+            f"  warning: the data put the board {mc['estimated_minus_given_mm']:.2f} mm / "
+            f"{mc['estimated_minus_given_deg']:.3f} deg from the given mount (1-sigma "
+            f"{mc['sigma_mm']:.3f} mm / {mc['sigma_deg']:.4f} deg) — rerun with --estimate-mount"
+        )
     if u:
         print(f"  predicted 1-sigma: {u['t_mm_norm']:.3f} mm, {u['rot_deg_norm']:.4f} deg")
     print(f"wrote {args.out}" + (f" and {args.report}" if args.report else ""))
@@ -161,11 +189,14 @@ def run_plan_poses(args: argparse.Namespace) -> int:
     from pickplace.workcell import load_workcell
 
     wc = load_workcell(args.workcell, check_home=False)
-    plan = plan_calibration_poses(wc, args.n, args.seed,
-                                  PosePlanOptions(max_tilt_deg=args.max_tilt_deg, margin_px=args.margin_px))
+    plan = plan_calibration_poses(
+        wc, args.n, args.seed, PosePlanOptions(max_tilt_deg=args.max_tilt_deg, margin_px=args.margin_px)
+    )
     write_poses_csv(args.out, plan)
     i = plan.info
-    print(f"{len(plan.q)} poses from {i['candidates']} feasible candidates ({i['tried']} tried); tool "
-          f"rotations span {i['rotation_spread_deg']:.0f} deg; tour {i['tour_length_rad']:.1f} rad")
+    print(
+        f"{len(plan.q)} poses from {i['candidates']} feasible candidates ({i['tried']} tried); tool "
+        f"rotations span {i['rotation_spread_deg']:.0f} deg; tour {i['tour_length_rad']:.1f} rad"
+    )
     print(f"wrote {args.out}")
     return 0

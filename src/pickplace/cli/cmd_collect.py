@@ -12,11 +12,14 @@ ORDER = 32
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("collect", help="append samples (stereo pair + joints) to a capture session",
-                       description="Append samples to a capture session, stamping capture times; a sample "
-                       "whose images and joints are more than --max-skew apart, or whose board is not "
-                       "visible in both images, is refused. Joint lines: 'q1,...,qn' or 't,q1,...,qn' "
-                       "(t = robot timestamp, s since the Unix epoch).")
+    p = sub.add_parser(
+        "collect",
+        help="append samples (stereo pair + joints) to a capture session",
+        description="Append samples to a capture session, stamping capture times; a sample "
+        "whose images and joints are more than --max-skew apart, or whose board is not "
+        "visible in both images, is refused. Joint lines: 'q1,...,qn' or 't,q1,...,qn' "
+        "(t = robot timestamp, s since the Unix epoch).",
+    )
     p.add_argument("--session", required=True, help="session folder (created from the workcell if needed)")
     add_workcell_arg(p)
     p.add_argument("--left", help="left camera: device index or stream URL (cv2.VideoCapture)")
@@ -25,8 +28,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--right-image", help="right image file, or a folder of images (sorted)")
     p.add_argument("--joints", help="one joint line: 'q1,...,qn' (radians) or 't,q1,...,qn'")
     p.add_argument("--joints-from", help="file with one joint line per sample, or - for stdin")
-    p.add_argument("--max-skew", type=float, default=0.05,
-                   help="largest time difference between images and joints, seconds (default 0.05)")
+    p.add_argument(
+        "--max-skew",
+        type=float,
+        default=0.05,
+        help="largest time difference between images and joints, seconds (default 0.05)",
+    )
     p.set_defaults(func=run_collect)
 
 
@@ -41,11 +48,13 @@ def run_collect(args: argparse.Namespace) -> int:
     if live == files:
         raise InputError("collect: give --left SRC --right SRC (cameras) or --left-image F --right-image F")
     if (live and (args.left is None or args.right is None)) or (
-            files and (args.left_image is None or args.right_image is None)):
-        raise InputError("collect: both cameras are needed (--left and --right, or --left-image and "
-                         "--right-image)")
+        files and (args.left_image is None or args.right_image is None)
+    ):
+        raise InputError(
+            "collect: both cameras are needed (--left and --right, or --left-image and --right-image)"
+        )
     if (args.joints is None) == (args.joints_from is None):
-        raise InputError("collect: give --joints \"q1,...,qn\" or --joints-from FILE|-")
+        raise InputError('collect: give --joints "q1,...,qn" or --joints-from FILE|-')
     if args.joints is not None:
         lines = [args.joints]
     elif args.joints_from == "-":
@@ -60,8 +69,10 @@ def run_collect(args: argparse.Namespace) -> int:
     res = collect_samples(args.session, wc, lines, frames, max_skew=args.max_skew)
     for k, why in res.refused:
         print(f"refused sample (joint line {k}): {why}")
-    print(f"appended {len(res.appended)} sample(s) to {args.session}"
-          + (f": {', '.join(map(str, res.appended))}" if res.appended else ""))
+    print(
+        f"appended {len(res.appended)} sample(s) to {args.session}"
+        + (f": {', '.join(map(str, res.appended))}" if res.appended else "")
+    )
     if res.refused:
         raise CheckFailed(f"{len(res.refused)} sample(s) refused (see above)")
     return 0

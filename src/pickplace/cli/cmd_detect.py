@@ -13,27 +13,48 @@ ORDER = 50
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    p = sub.add_parser("detect", help="detect the workcell's objects in a stereo pair: 6D poses, base frame",
-                       description="Detect the workcell's objects (HSV segmentation, ORB + FLANN-LSH "
-                       "template matching, stereo triangulation, pose refinement); write detections.json.")
-    p.add_argument("--left", required=True,
-                   help="left image (or, with --stream, a device index or video file)")
-    p.add_argument("--right", required=True,
-                   help="right image (or, with --stream, a device index or video file)")
-    p.add_argument("--stereo",
-                   help="stereo.yaml (pickplace calibrate stereo); default: the workcell's nominal rig")
-    p.add_argument("--handeye", help="handeye.yaml with T_base_cam (pickplace calibrate handeye); default: "
-                   "the workcell's nominal camera pose")
+    p = sub.add_parser(
+        "detect",
+        help="detect the workcell's objects in a stereo pair: 6D poses, base frame",
+        description="Detect the workcell's objects (HSV segmentation, ORB + FLANN-LSH "
+        "template matching, stereo triangulation, pose refinement); write detections.json.",
+    )
+    p.add_argument(
+        "--left", required=True, help="left image (or, with --stream, a device index or video file)"
+    )
+    p.add_argument(
+        "--right", required=True, help="right image (or, with --stream, a device index or video file)"
+    )
+    p.add_argument(
+        "--stereo", help="stereo.yaml (pickplace calibrate stereo); default: the workcell's nominal rig"
+    )
+    p.add_argument(
+        "--handeye",
+        help="handeye.yaml with T_base_cam (pickplace calibrate handeye); default: "
+        "the workcell's nominal camera pose",
+    )
     add_workcell_arg(p)
-    p.add_argument("--object", action="append", default=None, metavar="NAME",
-                   help="look only for this object (repeatable; default: all of the workcell's)")
-    p.add_argument("--out", help="detections.json to write (required without --stream); a sidecar "
-                   "<stem>.report.json holds every object with the reason it was accepted or rejected")
+    p.add_argument(
+        "--object",
+        action="append",
+        default=None,
+        metavar="NAME",
+        help="look only for this object (repeatable; default: all of the workcell's)",
+    )
+    p.add_argument(
+        "--out",
+        help="detections.json to write (required without --stream); a sidecar "
+        "<stem>.report.json holds every object with the reason it was accepted or rejected",
+    )
     p.add_argument("--overlay", help="PNG of the left image with masks, matched faces and axes")
-    p.add_argument("--stream", action="store_true",
-                   help="read frame pairs from two devices or video files; print one JSON line per pair")
-    p.add_argument("--max-frames", type=int, default=0,
-                   help="with --stream: stop after N pairs (0 = until the end)")
+    p.add_argument(
+        "--stream",
+        action="store_true",
+        help="read frame pairs from two devices or video files; print one JSON line per pair",
+    )
+    p.add_argument(
+        "--max-frames", type=int, default=0, help="with --stream: stop after N pairs (0 = until the end)"
+    )
     p.set_defaults(func=run_detect)
 
 
@@ -102,13 +123,17 @@ def run_detect(args: argparse.Namespace) -> int:
     for d in dets:
         if d.found:
             p, r = d.position_m * 1000, d.rpy_deg
-            print(f"{d.name}: found at ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) mm, rpy ({r[0]:.1f}, {r[1]:.1f}, "
-                  f"{r[2]:.1f}) deg, score {d.score:.2f}, inliers {d.inliers[0]}/{d.inliers[1]}, "
-                  f"reprojection {d.reproj_px:.2f} px")
+            print(
+                f"{d.name}: found at ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) mm, rpy ({r[0]:.1f}, {r[1]:.1f}, "
+                f"{r[2]:.1f}) deg, score {d.score:.2f}, inliers {d.inliers[0]}/{d.inliers[1]}, "
+                f"reprojection {d.reproj_px:.2f} px"
+            )
         else:
             print(f"{d.name}: not found — {d.reason}")
-    print(f"{sum(d.found for d in dets)}/{len(dets)} objects found in {1000 * det.timings['total_s']:.0f} ms "
-          f"-> {args.out}")
+    print(
+        f"{sum(d.found for d in dets)}/{len(dets)} objects found in {1000 * det.timings['total_s']:.0f} ms "
+        f"-> {args.out}"
+    )
     return 0
 
 
@@ -128,12 +153,17 @@ def _write(args: argparse.Namespace, det, dets, left) -> None:
         inputs["workcell"] = str(det.workcell.path)
     png = None
     if args.overlay:
-        ok, buf = cv2.imencode(".png", draw_overlay(left, dets, det.rig.left,
-                                                    segment_scale=det.options.segment_scale))
+        ok, buf = cv2.imencode(
+            ".png", draw_overlay(left, dets, det.rig.left, segment_scale=det.options.segment_scale)
+        )
         png = buf.tobytes() if ok else None
-    extra = {"provenance": provenance(inputs), "workcell": det.workcell.name,
-             "options": det.options.to_dict(), "timings_s": det.timings,
-             "T_base_cam": det.T_base_cam.tolist()}
+    extra = {
+        "provenance": provenance(inputs),
+        "workcell": det.workcell.name,
+        "options": det.options.to_dict(),
+        "timings_s": det.timings,
+        "T_base_cam": det.T_base_cam.tolist(),
+    }
     if args.out:
         write_detections(args.out, dets, extra)
     if png is not None:
@@ -172,9 +202,12 @@ def _run_stream(args: argparse.Namespace, det) -> int:
             if not (okl and okr):
                 break
             dets = det.detect(left, right)
-            rec = {"frame": n, "time_ms": round(1000 * det.timings["total_s"], 1),
-                   "detections": [d.to_dict() for d in dets if d.found],
-                   "not_found": {d.name: d.reason for d in dets if not d.found}}
+            rec = {
+                "frame": n,
+                "time_ms": round(1000 * det.timings["total_s"], 1),
+                "detections": [d.to_dict() for d in dets if d.found],
+                "not_found": {d.name: d.reason for d in dets if not d.found},
+            }
             print(json.dumps(rec), flush=True)
             last = (dets, left)
             n += 1

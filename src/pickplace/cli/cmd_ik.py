@@ -18,28 +18,41 @@ ORDER = 40
 
 def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser(
-        "ik", help="inverse kinematics of the workcell's robot for a tool (TCP) pose",
+        "ik",
+        help="inverse kinematics of the workcell's robot for a tool (TCP) pose",
         description="Solve the inverse kinematics of the workcell robot's tool (TCP) frame. The pose is "
         "'x y z roll pitch yaw': metres, and degrees unless --rad (URDF roll-pitch-yaw, "
         "R = Rz(yaw) Ry(pitch) Rx(roll)), in the robot base frame unless --frame world. Exit status: "
-        "0 solved, 1 no solution (the reason is printed), 2 bad input.")
+        "0 solved, 1 no solution (the reason is printed), 2 bad input.",
+    )
     add_workcell_arg(p)
     p.add_argument("--pose", required=True, help="'x y z roll pitch yaw' (m, deg)")
     units = p.add_mutually_exclusive_group()
     units.add_argument("--deg", dest="rad", action="store_false", help="pose angles in degrees (default)")
     units.add_argument("--rad", dest="rad", action="store_true", help="pose angles in radians")
     p.set_defaults(rad=False)
-    p.add_argument("--frame", choices=("base", "world"), default="base",
-                   help="frame the pose is given in (default: the robot base)")
-    p.add_argument("--seed-q", default="home",
-                   help="seed configuration, radians in joint order, or 'home' (default) or 'none'")
+    p.add_argument(
+        "--frame",
+        choices=("base", "world"),
+        default="base",
+        help="frame the pose is given in (default: the robot base)",
+    )
+    p.add_argument(
+        "--seed-q",
+        default="home",
+        help="seed configuration, radians in joint order, or 'home' (default) or 'none'",
+    )
     p.add_argument("--all", action="store_true", help="list every distinct solution found")
     p.add_argument("--position-only", action="store_true", help="solve for the position alone")
     p.add_argument("--tol-mm", type=float, default=0.1, help="position tolerance, mm (default 0.1)")
     p.add_argument("--tol-deg", type=float, default=0.01, help="orientation tolerance, deg (default 0.01)")
     p.add_argument("--no-collision", action="store_true", help="do not reject configurations in collision")
-    p.add_argument("--time", type=float, default=None,
-                   help="time limit, CPU s (default 0.03 for one solution, 0.3 with --all)")
+    p.add_argument(
+        "--time",
+        type=float,
+        default=None,
+        help="time limit, CPU s (default 0.03 for one solution, 0.3 with --all)",
+    )
     p.add_argument("--out", help="also write the result as JSON here (only when solved)")
     p.set_defaults(func=run_ik)
 
@@ -74,15 +87,26 @@ def run_ik(args: argparse.Namespace) -> int:
     if args.frame == "world":
         T = invert(wc.T_world_base) @ T
     seed = _seed(args.seed_q, wc)
-    opts = IKOptions(pos_tol_m=args.tol_mm / 1000.0, rot_tol_deg=args.tol_deg,
-                     position_only=args.position_only, check_collision=not args.no_collision,
-                     time_limit_s=args.time if (args.time and not args.all) else 0.03)
+    opts = IKOptions(
+        pos_tol_m=args.tol_mm / 1000.0,
+        rot_tol_deg=args.tol_deg,
+        position_only=args.position_only,
+        check_collision=not args.no_collision,
+        time_limit_s=args.time if (args.time and not args.all) else 0.03,
+    )
     print(f"robot {r.name}: {r.nq} joints {r.joint_names}, tool frame on '{r.tool_link}'")
-    print(f"target (base frame): xyz {np.round(T[:3, 3], 4).tolist()} m, rpy "
-          f"{np.round(np.degrees(R_to_rpy(T[:3, :3])), 3).tolist()} deg"
-          f"{' (position only)' if args.position_only else ''}")
-    record: dict = {"workcell": str(wc.path), "robot": r.name, "joint_names": r.joint_names,
-                    "T_base_tool": T, "options": opts.to_dict()}
+    print(
+        f"target (base frame): xyz {np.round(T[:3, 3], 4).tolist()} m, rpy "
+        f"{np.round(np.degrees(R_to_rpy(T[:3, :3])), 3).tolist()} deg"
+        f"{' (position only)' if args.position_only else ''}"
+    )
+    record: dict = {
+        "workcell": str(wc.path),
+        "robot": r.name,
+        "joint_names": r.joint_names,
+        "T_base_tool": T,
+        "options": opts.to_dict(),
+    }
     res = solve_ik(r, T, q_seed=seed, options=opts)
     record["result"] = res.to_dict()
     if args.all:
@@ -93,13 +117,17 @@ def run_ik(args: argparse.Namespace) -> int:
             sols.sort(key=lambda s: float(np.abs(s - seed).sum()))
         record["solutions"] = [s.tolist() for s in sols]
         if sols:
-            print(f"{len(sols)} distinct solution(s) found" + (", nearest the seed first" if seed is not None
-                                                               else ""))
+            print(
+                f"{len(sols)} distinct solution(s) found"
+                + (", nearest the seed first" if seed is not None else "")
+            )
             for i, s in enumerate(sols):
                 pe, re = pose_errors(r, s, T)
                 print(f"  [{i}] {_fmt_q(r.joint_names, s)}")
-                print(f"      error {pe * 1000:.4f} mm, {re:.4f} deg"
-                      + (f", {np.abs(s - seed).sum():.3f} rad from the seed" if seed is not None else ""))
+                print(
+                    f"      error {pe * 1000:.4f} mm, {re:.4f} deg"
+                    + (f", {np.abs(s - seed).sum():.3f} rad from the seed" if seed is not None else "")
+                )
     if not res.success and not (args.all and record.get("solutions")):
         print(f"no solution: {res.reason}: {res.message}")
         if args.out:
@@ -110,8 +138,10 @@ def run_ik(args: argparse.Namespace) -> int:
         atomic_write_json(args.out, record)
     if not args.all:
         pe, re = pose_errors(r, res.q, T)
-        print(f"solution ({res.iterations} iterations, {res.restarts_used} restarts, "
-              f"{res.time_s * 1000:.2f} ms): error {pe * 1000:.4f} mm, {re:.4f} deg")
+        print(
+            f"solution ({res.iterations} iterations, {res.restarts_used} restarts, "
+            f"{res.time_s * 1000:.2f} ms): error {pe * 1000:.4f} mm, {re:.4f} deg"
+        )
         for n, val in zip(r.joint_names, res.q, strict=True):
             print(f"  {n:24s} {val:+.6f} rad  {np.degrees(val):+9.3f} deg")
     return 0

@@ -17,8 +17,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--detections", required=True, help="detections.json (name, T_base_obj per object)")
     p.add_argument("--object", required=True, help="name of the object to pick")
     p.add_argument("--place", required=True, help="name of the place target (workcell places)")
-    p.add_argument("--planner", default=None, choices=sorted(PLANNERS),
-                   help="free-space planner (default: prm with --roadmap, else rrtconnect)")
+    p.add_argument(
+        "--planner",
+        default=None,
+        choices=sorted(PLANNERS),
+        help="free-space planner (default: prm with --roadmap, else rrtconnect)",
+    )
     p.add_argument("--roadmap", help="stored roadmap (pickplace roadmap build) for the prm planner")
     p.add_argument("--time", type=float, default=2.0, help="time limit per free-space segment (s)")
     p.add_argument("--seed", type=int, default=0)
@@ -39,11 +43,19 @@ def run_plan(args: argparse.Namespace) -> int:
     dets = load_detections(args.detections)
     roadmap = Roadmap.load(args.roadmap, wc) if args.roadmap else None
     planner = args.planner or ("prm" if roadmap is not None else "rrtconnect")
-    plan = plan_pick_place(wc, dets, args.object, args.place, planner, roadmap,
-                           TaskOptions(planner=planner, time_s=args.time, seed=args.seed))
+    plan = plan_pick_place(
+        wc,
+        dets,
+        args.object,
+        args.place,
+        planner,
+        roadmap,
+        TaskOptions(planner=planner, time_s=args.time, seed=args.seed),
+    )
     d = plan.to_dict()
-    d["provenance"] = provenance({"detections": args.detections, **({"roadmap": args.roadmap}
-                                                                    if args.roadmap else {})})
+    d["provenance"] = provenance(
+        {"detections": args.detections, **({"roadmap": args.roadmap} if args.roadmap else {})}
+    )
     d["workcell"] = {"name": wc.name, "hash": wc.hash()}
     # outputs only after every segment passed its dense check (plan_pick_place raises otherwise)
     if args.csv:
@@ -54,8 +66,10 @@ def run_plan(args: argparse.Namespace) -> int:
     if args.csv:
         atomic_write_text(args.csv, text)
     segs = ", ".join(f"{s.name} {len(s.waypoints)}" for s in plan.segments)
-    print(f"plan {args.object} -> {args.place}: grasp {plan.grasp['name']}, {len(plan.segments)} segments "
-          f"({segs}), {plan.length_rad:.2f} rad, planned in {plan.plan_s:.2f} s, trajectory "
-          f"{plan.duration_s:.1f} s at dt {plan.dt} s -> {args.out}")
+    print(
+        f"plan {args.object} -> {args.place}: grasp {plan.grasp['name']}, {len(plan.segments)} segments "
+        f"({segs}), {plan.length_rad:.2f} rad, planned in {plan.plan_s:.2f} s, trajectory "
+        f"{plan.duration_s:.1f} s at dt {plan.dt} s -> {args.out}"
+    )
     del np
     return 0

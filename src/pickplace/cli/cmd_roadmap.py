@@ -32,11 +32,14 @@ def run_build(args: argparse.Namespace) -> int:
     if args.k < 1:
         raise InputError(f"--k: must be at least 1, got {args.k}")
     wc = load_workcell(args.workcell)
-    rm = build_roadmap(wc, args.time, args.milestones,
-                       RoadmapOptions(k_neighbors=args.k, lazy=args.lazy, seed=args.seed))
+    rm = build_roadmap(
+        wc, args.time, args.milestones, RoadmapOptions(k_neighbors=args.k, lazy=args.lazy, seed=args.seed)
+    )
     rm.save(args.out)
     st = rm.stats()
-    print(f"roadmap of {wc.name}: {st['vertices']} milestones, {st['edges']} edges "
-          f"({st['edges_valid']} free, {st['edges_blocked']} blocked, {st['edges_uncertain']} unchecked) "
-          f"in {rm.header['build_s']:.2f} s -> {args.out}")
+    print(
+        f"roadmap of {wc.name}: {st['vertices']} milestones, {st['edges']} edges "
+        f"({st['edges_valid']} free, {st['edges_blocked']} blocked, {st['edges_uncertain']} unchecked) "
+        f"in {rm.header['build_s']:.2f} s -> {args.out}"
+    )
     return 0

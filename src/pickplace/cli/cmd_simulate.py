@@ -19,13 +19,22 @@ def _common(p: argparse.ArgumentParser, noise: float) -> None:
     add_workcell_arg(p)
     p.add_argument("--seed", type=int, default=0, help="random seed (poses and noise; default 0)")
     p.add_argument("--out", required=True, help="output folder (replaced atomically)")
-    p.add_argument("--noise", type=float, default=noise,
-                   help=f"sensor noise sigma, grey levels (default {noise})")
+    p.add_argument(
+        "--noise", type=float, default=noise, help=f"sensor noise sigma, grey levels (default {noise})"
+    )
     p.add_argument("--blur", type=float, default=0.0, help="Gaussian blur sigma, pixels (default 0)")
-    p.add_argument("--vignetting", type=float, default=0.0,
-                   help="relative darkening at the image corners, e.g. 0.3 (default 0)")
-    p.add_argument("--image-scale", type=float, default=1.0,
-                   help="render the rig scaled by this factor, e.g. 0.5 for small images (default 1)")
+    p.add_argument(
+        "--vignetting",
+        type=float,
+        default=0.0,
+        help="relative darkening at the image corners, e.g. 0.3 (default 0)",
+    )
+    p.add_argument(
+        "--image-scale",
+        type=float,
+        default=1.0,
+        help="render the rig scaled by this factor, e.g. 0.5 for small images (default 1)",
+    )
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -38,25 +47,41 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--square", type=float, help="square size of --board, metres")
     p.set_defaults(func=run_stereo)
 
-    p = g.add_parser("calibration",
-                     help="a capture session: the marker on the tool at N joint configurations")
+    p = g.add_parser(
+        "calibration", help="a capture session: the marker on the tool at N joint configurations"
+    )
     _common(p, 2.0)
     p.add_argument("--poses", type=int, default=20, help="number of samples (default 20)")
-    p.add_argument("--joint-noise-deg", type=float, default=0.0,
-                   help="encoder noise added to the recorded joints, degrees (default 0)")
-    p.add_argument("--mispaired", type=int, default=0,
-                   help="samples whose recorded joints belong to another sample's image (default 0)")
-    p.add_argument("--not-visible", type=int, default=0,
-                   help="samples where the board is not visible (default 0)")
-    p.add_argument("--joints-from", help="CSV of joint configurations (plan-poses output) to use as the "
-                   "poses instead of sampling them")
+    p.add_argument(
+        "--joint-noise-deg",
+        type=float,
+        default=0.0,
+        help="encoder noise added to the recorded joints, degrees (default 0)",
+    )
+    p.add_argument(
+        "--mispaired",
+        type=int,
+        default=0,
+        help="samples whose recorded joints belong to another sample's image (default 0)",
+    )
+    p.add_argument(
+        "--not-visible", type=int, default=0, help="samples where the board is not visible (default 0)"
+    )
+    p.add_argument(
+        "--joints-from",
+        help="CSV of joint configurations (plan-poses output) to use as the poses instead of sampling them",
+    )
     p.add_argument("--gray", action="store_true", help="single-channel images (default BGR)")
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
     _common(p, 2.0)
-    p.add_argument("--distractors", type=int, default=0,
-                   help="random boxes in colours no object's HSV range matches (default 0)")
+    p.add_argument(
+        "--distractors",
+        type=int,
+        default=0,
+        help="random boxes in colours no object's HSV range matches (default 0)",
+    )
     p.add_argument("--objects", help="comma-separated object names to place (default all)")
     p.set_defaults(func=run_scene)
 
@@ -98,9 +123,14 @@ def run_session(args: argparse.Namespace) -> int:
 
     wc = load_workcell(args.workcell)
     joints = read_joints_csv(args.joints_from, wc.robot.joint_names) if args.joints_from else None
-    opt = SessionSimOptions(image_scale=args.image_scale, render=_render(args, args.gray),
-                            joint_noise_rad=float(np.radians(args.joint_noise_deg)),
-                            n_mispaired=args.mispaired, n_not_visible=args.not_visible, joints=joints)
+    opt = SessionSimOptions(
+        image_scale=args.image_scale,
+        render=_render(args, args.gray),
+        joint_noise_rad=float(np.radians(args.joint_noise_deg)),
+        n_mispaired=args.mispaired,
+        n_not_visible=args.not_visible,
+        joints=joints,
+    )
     n = len(joints) if joints is not None else args.poses
     out = simulate_calibration_session(wc, n, args.seed, args.out, opt)
     print(f"wrote a capture session of {n} samples and ground_truth.yaml to {out}")
@@ -116,8 +146,12 @@ def run_scene(args: argparse.Namespace) -> int:
         names = tuple(n.strip() for n in args.objects.split(",") if n.strip())
         for n in names:
             wc.object(n)  # InputError naming the known objects
-    opt = SceneSimOptions(image_scale=args.image_scale, render=_render(args, False),
-                          n_distractors=args.distractors, objects=names)
+    opt = SceneSimOptions(
+        image_scale=args.image_scale,
+        render=_render(args, False),
+        n_distractors=args.distractors,
+        objects=names,
+    )
     out = simulate_scene(wc, args.seed, args.out, opt)
     print(f"wrote left.png, right.png and ground_truth.yaml to {out}")
     return 0

@@ -18,8 +18,10 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("workcell", nargs="?", default=None, help="workcell YAML or shipped name")
     p.add_argument("--scene", help="MoveIt planning-scene YAML: its objects replace the obstacles")
     p.add_argument("--request", help="MoveIt motion-plan request YAML: check its start and goal")
-    p.add_argument("--robot", help="robot name or URDF path replacing the workcell's robot "
-                   "(an SRDF beside the URDF is used)")
+    p.add_argument(
+        "--robot",
+        help="robot name or URDF path replacing the workcell's robot (an SRDF beside the URDF is used)",
+    )
     p.set_defaults(func=run_check)
 
 
@@ -28,19 +30,27 @@ def run_check(args: argparse.Namespace) -> int:
     r = wc.robot
     print(f"workcell {wc.name} ({wc.path})")
     print(f"  robot   {r.describe()}")
-    print("  limits  " + ", ".join(f"{n} [{lo:.3f}, {hi:.3f}]" for n, lo, hi in
-                                     zip(r.joint_names, r.lower, r.upper, strict=True)))
+    print(
+        "  limits  "
+        + ", ".join(
+            f"{n} [{lo:.3f}, {hi:.3f}]" for n, lo, hi in zip(r.joint_names, r.lower, r.upper, strict=True)
+        )
+    )
     if args.scene:
         wc.replace_obstacles(load_moveit_scene(args.scene, np.linalg.inv(wc.T_world_base)))
         print(f"  scene   {args.scene}: {len(wc.obstacles)} obstacles replace the workcell's own")
     print(f"  obstacles ({len(wc.obstacles)}): " + ", ".join(f"{o.name}:{o.type}" for o in wc.obstacles))
-    print(f"  objects ({len(wc.objects)}): " + ", ".join(
-        f"{o.name}:{o.shape}{'+texture' if o.texture else ''}" for o in wc.objects))
+    print(
+        f"  objects ({len(wc.objects)}): "
+        + ", ".join(f"{o.name}:{o.shape}{'+texture' if o.texture else ''}" for o in wc.objects)
+    )
     print(f"  places ({len(wc.places)}): " + ", ".join(p.name for p in wc.places))
     if wc.stereo is not None:
         w, h = wc.stereo.image_size
-        print(f"  stereo  {w}x{h}, baseline {wc.stereo.baseline * 1000:.1f} mm, left camera at "
-              f"{np.round(wc.T_base_cam[:3, 3], 3).tolist()} m")
+        print(
+            f"  stereo  {w}x{h}, baseline {wc.stereo.baseline * 1000:.1f} mm, left camera at "
+            f"{np.round(wc.T_base_cam[:3, 3], 3).tolist()} m"
+        )
     if wc.marker is not None:
         m = wc.marker
         print(f"  marker  chessboard {m.cols}x{m.rows} inner corners, {m.square_m * 1000:.1f} mm squares")

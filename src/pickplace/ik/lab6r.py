@@ -42,13 +42,25 @@ def check_lab6r_structure(dh: tuple[DHRow, ...]) -> None:
     if len(dh) != 6:
         raise InputError(f"lab6r IK needs 6 DH rows, got {len(dh)}")
     r = dh
-    ok = (abs(abs(r[0].alpha) - np.pi / 2) < 1e-9 and abs(r[1].alpha) < 1e-9 and abs(r[2].alpha) < 1e-9
-          and abs(r[1].d) < 1e-9 and abs(r[2].d) < 1e-9 and abs(r[3].d) < 1e-9
-          and abs(r[3].alpha - np.pi / 2) < 1e-9 and abs(r[4].alpha + np.pi / 2) < 1e-9
-          and abs(r[4].a) < 1e-9 and abs(r[4].d) < 1e-9 and abs(r[5].a) < 1e-9 and abs(r[5].alpha) < 1e-9)
+    ok = (
+        abs(abs(r[0].alpha) - np.pi / 2) < 1e-9
+        and abs(r[1].alpha) < 1e-9
+        and abs(r[2].alpha) < 1e-9
+        and abs(r[1].d) < 1e-9
+        and abs(r[2].d) < 1e-9
+        and abs(r[3].d) < 1e-9
+        and abs(r[3].alpha - np.pi / 2) < 1e-9
+        and abs(r[4].alpha + np.pi / 2) < 1e-9
+        and abs(r[4].a) < 1e-9
+        and abs(r[4].d) < 1e-9
+        and abs(r[5].a) < 1e-9
+        and abs(r[5].alpha) < 1e-9
+    )
     if not ok:
-        raise InputError("DH table does not have the lab6r structure (alpha1 = +-pi/2, joints 2-4 parallel "
-                         "with d = 0, alpha4 = pi/2, alpha5 = -pi/2, a5 = d5 = a6 = alpha6 = 0)")
+        raise InputError(
+            "DH table does not have the lab6r structure (alpha1 = +-pi/2, joints 2-4 parallel "
+            "with d = 0, alpha4 = pi/2, alpha5 = -pi/2, a5 = d5 = a6 = alpha6 = 0)"
+        )
 
 
 def lab6r_branches(T_0_6: ArrayLike, dh: tuple[DHRow, ...] = LAB6R_DH) -> list[NDArray[np.float64]]:
@@ -149,8 +161,11 @@ def _within(q: NDArray, dh: tuple[DHRow, ...], tol: float = 1e-9) -> bool:
     return bool(np.all(q >= lo - tol) and np.all(q <= hi + tol))
 
 
-def ik_lab6r(T_0_6: ArrayLike, dh: tuple[DHRow, ...] = LAB6R_DH, check_fk_m: float = 1e-6,
-             ) -> list[NDArray[np.float64]]:
+def ik_lab6r(
+    T_0_6: ArrayLike,
+    dh: tuple[DHRow, ...] = LAB6R_DH,
+    check_fk_m: float = 1e-6,
+) -> list[NDArray[np.float64]]:
     """Closed-form solutions of the flange pose ``T_0_6`` that are inside the DH table's joint limits.
 
     Every returned solution's forward kinematics is verified against the target (to ``check_fk_m``
@@ -173,8 +188,9 @@ def ik_lab6r(T_0_6: ArrayLike, dh: tuple[DHRow, ...] = LAB6R_DH, check_fk_m: flo
     return out
 
 
-def solve_ik_lab6r(robot, T_base_tool: ArrayLike, check_collision: bool = False,
-                   q_seed: ArrayLike | None = None) -> list[NDArray[np.float64]]:
+def solve_ik_lab6r(
+    robot, T_base_tool: ArrayLike, check_collision: bool = False, q_seed: ArrayLike | None = None
+) -> list[NDArray[np.float64]]:
     """Closed-form IK of a lab6r :class:`~pickplace.robot.Robot` for its tool (TCP) frame.
 
     The robot's tool frame is ``tool0 @ robot.T_link_tool`` (its tool link must be ``tool0``, the DH

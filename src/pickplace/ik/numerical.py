@@ -102,12 +102,19 @@ class IKOptions:
 
     def __post_init__(self) -> None:
         if not (self.pos_tol_m > 0 and self.rot_tol_deg > 0):
-            raise InputError(f"IK tolerances must be positive (got {self.pos_tol_m} m, "
-                             f"{self.rot_tol_deg} deg)")
-        if (self.time_limit_s <= 0 or self.wall_factor < 1 or self.max_iters < 1 or self.restarts < 0
-                or self.collect < 1):
-            raise InputError("IK options: time_limit_s > 0, wall_factor >= 1, max_iters >= 1, restarts >= 0, "
-                             "collect >= 1")
+            raise InputError(
+                f"IK tolerances must be positive (got {self.pos_tol_m} m, {self.rot_tol_deg} deg)"
+            )
+        if (
+            self.time_limit_s <= 0
+            or self.wall_factor < 1
+            or self.max_iters < 1
+            or self.restarts < 0
+            or self.collect < 1
+        ):
+            raise InputError(
+                "IK options: time_limit_s > 0, wall_factor >= 1, max_iters >= 1, restarts >= 0, collect >= 1"
+            )
 
     def to_dict(self) -> dict[str, Any]:
         return asdict(self)
@@ -150,10 +157,17 @@ class IKResult:
         def num(v: float) -> float | None:
             return float(v) if np.isfinite(v) else None
 
-        return {"success": self.success, "q": None if self.q is None else self.q.tolist(),
-                "pos_err_m": num(self.pos_err_m), "rot_err_deg": num(self.rot_err_deg),
-                "iterations": self.iterations, "restarts_used": self.restarts_used,
-                "reason": self.reason, "message": self.message, "time_s": self.time_s}
+        return {
+            "success": self.success,
+            "q": None if self.q is None else self.q.tolist(),
+            "pos_err_m": num(self.pos_err_m),
+            "rot_err_deg": num(self.rot_err_deg),
+            "iterations": self.iterations,
+            "restarts_used": self.restarts_used,
+            "reason": self.reason,
+            "message": self.message,
+            "time_s": self.time_s,
+        }
 
 
 # ------------------------------------------------------------------------------ per-robot cache
@@ -274,8 +288,11 @@ def _check_target(T: ArrayLike) -> NDArray[np.float64]:
     R = T[:3, :3]
     # orthonormal, and right-handed (det R = +1; the scalar triple product, numpy.cross is slow)
     a, b, c = R.tolist()
-    det = (a[0] * (b[1] * c[2] - b[2] * c[1]) - a[1] * (b[0] * c[2] - b[2] * c[0])
-           + a[2] * (b[0] * c[1] - b[1] * c[0]))
+    det = (
+        a[0] * (b[1] * c[2] - b[2] * c[1])
+        - a[1] * (b[0] * c[2] - b[2] * c[0])
+        + a[2] * (b[0] * c[1] - b[1] * c[0])
+    )
     if det < 0 or np.abs(R.T @ R - _EYE3).max() > 1e-6:
         raise InputError("IK target: the rotation part is not a rotation matrix")
     return T
@@ -351,8 +368,14 @@ class _Attempt:
         self.rot_tol = np.radians(opts.rot_tol_deg)
         self.eye = np.eye(3 if opts.position_only else 6)
 
-    def _polish(self, q: NDArray, J: NDArray, e: NDArray, pe: float, re: float,
-                ) -> tuple[NDArray, float, float]:
+    def _polish(
+        self,
+        q: NDArray,
+        J: NDArray,
+        e: NDArray,
+        pe: float,
+        re: float,
+    ) -> tuple[NDArray, float, float]:
         """One more Gauss–Newton step from a converged ``q`` (quadratic convergence: the error drops
         by orders of magnitude for one Jacobian); kept only if it stays inside the limits and helps.
         """
@@ -413,8 +436,9 @@ class _Attempt:
             if self.limits and ((qn > c.hi) | (qn < c.lo)).any():
                 # joints resting on a bound and pushed further out leave the problem for this step,
                 # so the others compensate (instead of the projection silently eating the step)
-                blocked = c.bounded & (((qn > c.hi) & (q >= c.hi - 1e-9))
-                                       | ((qn < c.lo) & (q <= c.lo + 1e-9)))
+                blocked = c.bounded & (
+                    ((qn > c.hi) & (q >= c.hi - 1e-9)) | ((qn < c.lo) & (q <= c.lo + 1e-9))
+                )
                 if blocked.any():
                     J = J.copy()
                     J[:, blocked] = 0.0
@@ -450,8 +474,13 @@ def _collision_message(robot, q: NDArray) -> str:
     return ", ".join(f"{a}-{b}" for a, b in pairs[:4]) or "collision"
 
 
-def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
-             options: IKOptions | None = None, rng: np.random.Generator | None = None) -> IKResult:
+def solve_ik(
+    robot,
+    T_base_target: ArrayLike,
+    q_seed: ArrayLike | None = None,
+    options: IKOptions | None = None,
+    rng: np.random.Generator | None = None,
+) -> IKResult:
     """Joint configuration that puts the robot's tool frame at ``T_base_target``.
 
     Parameters
@@ -482,9 +511,17 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
     seed = None if q_seed is None else _into_limits(c, robot.check_q(q_seed).copy())
     dist = float(np.linalg.norm(T[:3, 3] - c.center))
     if dist > c.reach + o.pos_tol_m:
-        return IKResult(False, None, dist - c.reach, np.inf, 0, 0, "out_of_reach",
-                        f"target is {dist:.3f} m from the first joint, beyond the arm's reach of "
-                        f"{c.reach:.3f} m", time.perf_counter() - t0)
+        return IKResult(
+            False,
+            None,
+            dist - c.reach,
+            np.inf,
+            0,
+            0,
+            "out_of_reach",
+            f"target is {dist:.3f} m from the first joint, beyond the arm's reach of {c.reach:.3f} m",
+            time.perf_counter() - t0,
+        )
     M = pin.SE3(T[:3, :3].copy(), T[:3, 3].copy())
     att = _Attempt(c, M, o, limits=True)
     deadline = _Budget(o.time_limit_s, o.wall_factor)
@@ -521,13 +558,30 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
             q, pe, re = min(cands, key=lambda s: float(np.abs(s[0] - ref).sum()))
         else:
             q, pe, re = found[0]
-        return IKResult(True, q, pe, float(np.degrees(re)), iters, restarts_used, "ok",
-                        f"solved in {iters} iterations, {restarts_used} restarts",
-                        time.perf_counter() - t0)
+        return IKResult(
+            True,
+            q,
+            pe,
+            float(np.degrees(re)),
+            iters,
+            restarts_used,
+            "ok",
+            f"solved in {iters} iterations, {restarts_used} restarts",
+            time.perf_counter() - t0,
+        )
     if n_colliding:
-        return IKResult(False, None, np.inf, np.inf, iters, restarts_used, "in_collision",
-                        f"{n_colliding} solution(s) found, all in collision (e.g. "
-                        f"{_collision_message(robot, collide_q)})", time.perf_counter() - t0)
+        return IKResult(
+            False,
+            None,
+            np.inf,
+            np.inf,
+            iters,
+            restarts_used,
+            "in_collision",
+            f"{n_colliding} solution(s) found, all in collision (e.g. "
+            f"{_collision_message(robot, collide_q)})",
+            time.perf_counter() - t0,
+        )
     # nothing within the limits: is there a solution outside them?
     if o.diagnose_limits:
         free = _Attempt(c, M, o, limits=False)
@@ -542,25 +596,62 @@ def solve_ik(robot, T_base_target: ArrayLike, q_seed: ArrayLike | None = None,
             if not bad:
                 # a solution inside the limits that the projected descent missed: take it
                 if o.check_collision and robot.in_collision(qw):
-                    return IKResult(False, None, np.inf, np.inf, iters, restarts_used, "in_collision",
-                                    f"solution found in collision ({_collision_message(robot, qw)})",
-                                    time.perf_counter() - t0)
+                    return IKResult(
+                        False,
+                        None,
+                        np.inf,
+                        np.inf,
+                        iters,
+                        restarts_used,
+                        "in_collision",
+                        f"solution found in collision ({_collision_message(robot, qw)})",
+                        time.perf_counter() - t0,
+                    )
                 if seed is not None:
                     qw = _nearest_equivalent(c, qw, seed)
-                return IKResult(True, qw, pe, float(np.degrees(re)), iters, restarts_used, "ok",
-                                "solved (unconstrained descent)", time.perf_counter() - t0)
-            return IKResult(False, None, best[0], float(np.degrees(best[1])), iters, restarts_used,
-                            "joint_limits", "the pose is reachable only outside the joint limits: "
-                            + "; ".join(bad[:3]), time.perf_counter() - t0)
-    return IKResult(False, None, best[0], float(np.degrees(best[1])), iters, restarts_used,
-                    "no_convergence", f"no solution within {o.pos_tol_m * 1000:g} mm / "
-                    f"{o.rot_tol_deg:g} deg after {attempts} attempts ({time.perf_counter() - t0:.3f} s); "
-                    f"best {best[0] * 1000:.2f} mm / {np.degrees(best[1]):.3f} deg",
-                    time.perf_counter() - t0)
+                return IKResult(
+                    True,
+                    qw,
+                    pe,
+                    float(np.degrees(re)),
+                    iters,
+                    restarts_used,
+                    "ok",
+                    "solved (unconstrained descent)",
+                    time.perf_counter() - t0,
+                )
+            return IKResult(
+                False,
+                None,
+                best[0],
+                float(np.degrees(best[1])),
+                iters,
+                restarts_used,
+                "joint_limits",
+                "the pose is reachable only outside the joint limits: " + "; ".join(bad[:3]),
+                time.perf_counter() - t0,
+            )
+    return IKResult(
+        False,
+        None,
+        best[0],
+        float(np.degrees(best[1])),
+        iters,
+        restarts_used,
+        "no_convergence",
+        f"no solution within {o.pos_tol_m * 1000:g} mm / "
+        f"{o.rot_tol_deg:g} deg after {attempts} attempts ({time.perf_counter() - t0:.3f} s); "
+        f"best {best[0] * 1000:.2f} mm / {np.degrees(best[1]):.3f} deg",
+        time.perf_counter() - t0,
+    )
 
 
-def solve_ik_local(robot, T_base_target: ArrayLike, q_seed: ArrayLike, options: IKOptions | None = None,
-                   ) -> tuple[NDArray[np.float64] | None, float, float]:
+def solve_ik_local(
+    robot,
+    T_base_target: ArrayLike,
+    q_seed: ArrayLike,
+    options: IKOptions | None = None,
+) -> tuple[NDArray[np.float64] | None, float, float]:
     """One descent from ``q_seed``, no restart, no collision check: for following a path.
 
     Used for Cartesian lines, where each waypoint is solved from the previous one so the path stays on
@@ -583,9 +674,17 @@ def solve_ik_local(robot, T_base_target: ArrayLike, q_seed: ArrayLike, options: 
     return _nearest_equivalent(c, q, q0), pe, float(np.degrees(re))
 
 
-def solve_ik_all(robot, T_base_target: ArrayLike, options: IKOptions | None = None, n_max: int = 16,
-                 rng: np.random.Generator | None = None, *, time_s: float | None = None,
-                 q_ref: ArrayLike | None = None, min_dist_rad: float = 1e-2) -> list[NDArray[np.float64]]:
+def solve_ik_all(
+    robot,
+    T_base_target: ArrayLike,
+    options: IKOptions | None = None,
+    n_max: int = 16,
+    rng: np.random.Generator | None = None,
+    *,
+    time_s: float | None = None,
+    q_ref: ArrayLike | None = None,
+    min_dist_rad: float = 1e-2,
+) -> list[NDArray[np.float64]]:
     """Distinct solutions for one pose, from random restarts (for ``--all`` and grasp ranking).
 
     Parameters

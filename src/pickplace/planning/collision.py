@@ -49,32 +49,38 @@ from pickplace.robot import Robot, disable_cached_gjk_guess
 __all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
 
 _SPHERE_CACHE: dict[tuple, tuple] = {}
-_TABLE_STEP = 0.06     # rad, grid step of the 1-D distance tables
-_TABLE_STEP_2D = 0.1   # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
+_TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
+_TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 # Spheres only pre-sort pairs (hull distances do the fine work): one per 10 cm of a geometry's extent
 # beat 10 per geometry (MBM, 0.5 rad range, RRT-Connect: table_pick UR5 30 problems median 48 -> 38 ms,
 # bookshelf_small UR5 20 problems 153 -> 121 ms; Panda table_pick 21 -> 20 ms), about as fast as 2 each
 _SPHERE_SIZE = 0.1
-_PIECES = 16        # convex pieces of a concave mesh (hulls of clusters of its triangles)
-_GJK_TOL = 1e-4     # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
+_PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
+_GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
 @dataclass
 class CheckStats:
     """Counters of a checker (mutable on purpose: they count)."""
 
-    states: int = 0          # states decided (sphere-proven or exact)
-    exact_pairs: int = 0     # exact pair tests run (collision or mesh distance)
-    hull_pairs: int = 0      # convex-hull distance queries
-    edges: int = 0           # edges validated
-    edge_states: int = 0     # states sampled on edges
-    covered: int = 0         # states at the asked resolution on the edges decided (what a plain
+    states: int = 0  # states decided (sphere-proven or exact)
+    exact_pairs: int = 0  # exact pair tests run (collision or mesh distance)
+    hull_pairs: int = 0  # convex-hull distance queries
+    edges: int = 0  # edges validated
+    edge_states: int = 0  # states sampled on edges
+    covered: int = 0  # states at the asked resolution on the edges decided (what a plain
     #                          state-by-state validator would have checked; a colliding edge counts
     #                          up to its end)
 
     def to_dict(self) -> dict:
-        return {"states": self.states, "exact_pairs": self.exact_pairs, "hull_pairs": self.hull_pairs,
-                "edges": self.edges, "edge_states": self.edge_states, "covered": self.covered}
+        return {
+            "states": self.states,
+            "exact_pairs": self.exact_pairs,
+            "hull_pairs": self.hull_pairs,
+            "edges": self.edges,
+            "edge_states": self.edge_states,
+            "covered": self.covered,
+        }
 
 
 def bisection_order(n: int) -> NDArray[np.int64]:
@@ -127,8 +133,9 @@ def interpolate_edge(q1: ArrayLike, q2: ArrayLike, max_step: float) -> NDArray[n
 def _triangles(geom) -> NDArray[np.float64]:
     """Triangles (T, 3, 3) of a BVH mesh, vertices in the geometry frame."""
     V = np.asarray(geom.vertices(), dtype=float)
-    idx = np.array([[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))],
-                   dtype=np.int64).reshape(-1, 3)
+    idx = np.array(
+        [[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))], dtype=np.int64
+    ).reshape(-1, 3)
     if idx.size == 0:
         return V[:, None, :].repeat(3, axis=1)
     return V[idx]
@@ -144,8 +151,14 @@ def _subdivide(tris: NDArray, max_edge: float) -> NDArray:
         b = tris[big]
         a, c, d = b[:, 0], b[:, 1], b[:, 2]
         ac, cd, da = (a + c) / 2, (c + d) / 2, (d + a) / 2
-        new = np.concatenate([np.stack([a, ac, da], 1), np.stack([ac, c, cd], 1),
-                              np.stack([da, cd, d], 1), np.stack([ac, cd, da], 1)])
+        new = np.concatenate(
+            [
+                np.stack([a, ac, da], 1),
+                np.stack([ac, c, cd], 1),
+                np.stack([da, cd, d], 1),
+                np.stack([ac, cd, da], 1),
+            ]
+        )
         tris = np.concatenate([tris[~big], new])
     return tris
 
@@ -240,8 +253,9 @@ def convex_pieces(geom, n: int = _PIECES, seed: int = 0, hull=None) -> list:
     V = np.asarray(geom.vertices(), dtype=float)
     if hull is geom or hull.num_points >= 0.9 * len(np.unique(V.round(9), axis=0)):
         return []
-    idx = np.array([[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))],
-                   dtype=np.int64)
+    idx = np.array(
+        [[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))], dtype=np.int64
+    )
     _, lab = kmeans2(V[idx].mean(axis=1), n, minit="++", seed=np.random.default_rng(seed))
     out = []
     for c in range(n):
@@ -302,8 +316,9 @@ class CollisionChecker:
         cheap 1-D table where the spheres are weak.
     """
 
-    def __init__(self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True,
-                 tables_2d: bool = False) -> None:
+    def __init__(
+        self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True, tables_2d: bool = False
+    ) -> None:
         self.robot = robot
         self.tables_2d = tables_2d
         self.spheres_per_geometry = spheres_per_geometry
@@ -352,8 +367,10 @@ class CollisionChecker:
             kinds.append(kind)
             axes.append(ax / np.linalg.norm(ax))
         self.kinds, self.axes = [""] + kinds, np.vstack([np.zeros(3)] + axes)
-        self._aligned = [-1] + [int(np.argmax(np.abs(a))) if np.isclose(np.max(np.abs(a)), 1.0)
-                                and np.max(a) > 0 else -1 for a in axes]
+        self._aligned = [-1] + [
+            int(np.argmax(np.abs(a))) if np.isclose(np.max(np.abs(a)), 1.0) and np.max(a) > 0 else -1
+            for a in axes
+        ]
         # ancestors of each joint (for the motion bound)
         self.chain = [[] for _ in range(nj)]
         for j in range(1, nj):
@@ -398,7 +415,7 @@ class CollisionChecker:
                 if self.kinds[j] == "P":
                     self.L[s, self.idx_q[j]] = 1.0
                 else:
-                    d = sum(tlen[k] for k in ch[a + 1:]) + np.linalg.norm(self.s_center[s])
+                    d = sum(tlen[k] for k in ch[a + 1 :]) + np.linalg.norm(self.s_center[s])
                     self.L[s, self.idx_q[j]] = d + self.s_radius[s]
         # pair tests. Static-vs-moving: every moving sphere against every static shape of a kind at
         # once (one matmul), then the smallest clearance per (geometry, shape). Moving-vs-moving: the
@@ -421,8 +438,9 @@ class CollisionChecker:
         # sphere centres then geometry centres, grouped by joint: (joint, rows, local points (3, n))
         pts_j = np.concatenate([self.s_joint, self.gb_joint])
         pts = np.vstack([self.s_center, self.gb_center])
-        self._point_groups = [(int(j), np.flatnonzero(pts_j == j), pts[pts_j == j].T.copy())
-                              for j in np.unique(pts_j)]
+        self._point_groups = [
+            (int(j), np.flatnonzero(pts_j == j), pts[pts_j == j].T.copy()) for j in np.unique(pts_j)
+        ]
         statics: dict[str, list] = {"box": [], "cyl": [], "sph": []}
         spairs: dict[str, list] = {"box": [], "cyl": [], "sph": []}  # (pair, geometry row, shape col)
         self_pairs = []
@@ -446,8 +464,8 @@ class CollisionChecker:
             if not statics[kind]:
                 continue
             Rt = np.concatenate([T[:3, :3].T for T, _ in statics[kind]], axis=1)  # (3, 3*O)
-            t = np.concatenate([T[:3, 3] for T, _ in statics[kind]])              # (3*O,)
-            par = np.stack([p for _, p in statics[kind]])                          # (O, 3)
+            t = np.concatenate([T[:3, 3] for T, _ in statics[kind]])  # (3*O,)
+            par = np.stack([p for _, p in statics[kind]])  # (O, 3)
             sp = np.asarray(spairs[kind], dtype=np.int64).reshape(-1, 3)
             Rk = np.stack([T[:3, :3] for T, _ in statics[kind]])
             tk = np.stack([T[:3, 3] for T, _ in statics[kind]])
@@ -485,11 +503,16 @@ class CollisionChecker:
             else:
                 ma, mb = qmask(ja), qmask(jb)
                 common = ma & mb
-                self.Wp[k] = (Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common))
+                self.Wp[k] = Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common)
         self._tables = self._distance_tables(objs) if self.use_spheres else []
-        self._always_exact = np.array([k for k, (a, b) in enumerate(self.pairs)
-                                       if objs[a].parentJoint == 0 and objs[b].parentJoint == 0],
-                                      dtype=np.int64)
+        self._always_exact = np.array(
+            [
+                k
+                for k, (a, b) in enumerate(self.pairs)
+                if objs[a].parentJoint == 0 and objs[b].parentJoint == 0
+            ],
+            dtype=np.int64,
+        )
 
     def _build_hulls(self) -> None:
         """A geometry model like the collision model (same objects, same pair order) with every mesh
@@ -508,14 +531,15 @@ class CollisionChecker:
                 if hkey is not None:
                     _SPHERE_CACHE[hkey] = (hull, pieces)
             self._pieces.append(pieces)
-            hm.addGeometryObject(pin.GeometryObject(g.name, g.parentJoint, g.parentFrame, g.placement,
-                                                    hull))
+            hm.addGeometryObject(pin.GeometryObject(g.name, g.parentJoint, g.parentFrame, g.placement, hull))
         for cp in self.cmodel.collisionPairs:
             hm.addCollisionPair(pin.CollisionPair(cp.first, cp.second))
         self.hmodel, self.hdata = hm, hm.createData()
         disable_cached_gjk_guess(self.hdata)
-        convex = [g.geometry is h.geometry or not hasattr(g.geometry, "buildConvexHull")
-                  for g, h in zip(self.cmodel.geometryObjects, hm.geometryObjects, strict=True)]
+        convex = [
+            g.geometry is h.geometry or not hasattr(g.geometry, "buildConvexHull")
+            for g, h in zip(self.cmodel.geometryObjects, hm.geometryObjects, strict=True)
+        ]
         # pairs whose hull distance is their exact distance (both shapes primitives or unhullable)
         self._hull_exact = [convex[cp.first] and convex[cp.second] for cp in self.cmodel.collisionPairs]
         # pieces of the geometry with the larger hull go against the other's hull first
@@ -565,8 +589,10 @@ class CollisionChecker:
                 if not pieces_b:
                     return 0.0
                 self.stats.hull_pairs += len(pieces_b)
-                d = min(coal.distance(x, tf[0], y, tf[1], req, coal.DistanceResult())
-                        for y in pieces_b) - _GJK_TOL
+                d = (
+                    min(coal.distance(x, tf[0], y, tf[1], req, coal.DistanceResult()) for y in pieces_b)
+                    - _GJK_TOL
+                )
                 if d <= 0.0:
                     return 0.0
             lb = min(lb, d)
@@ -593,11 +619,15 @@ class CollisionChecker:
             sel = np.zeros(self.n_pairs, bool)
             sel[[k for k in one if self.Wp[k, j] > 0]] = True
             weak |= sel & (mg < 0.05)
-        two = [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 2] \
-            if self.tables_2d else []
+        two = (
+            [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 2]
+            if self.tables_2d
+            else []
+        )
         for jj in sorted({tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) for k in two}):
-            g = np.meshgrid(*[np.linspace(self.robot.lower[j], self.robot.upper[j], 16) for j in jj],
-                            indexing="ij")
+            g = np.meshgrid(
+                *[np.linspace(self.robot.lower[j], self.robot.upper[j], 16) for j in jj], indexing="ij"
+            )
             Qg = np.repeat(q0[None], g[0].size, axis=0)
             for j, gj in zip(jj, g, strict=True):
                 Qg[:, j] = gj.ravel()
@@ -616,11 +646,16 @@ class CollisionChecker:
                 continue  # 2-D tables only for the robot's own (and its tool's) geometries
             key = None
             if not world:
-                key = ("table", str(self.robot.source.urdf), tuple(self.robot.joint_names),
-                       self._shape_key(ga), self._shape_key(gb),
-                       tuple(js.tolist()),
-                       ga.placement.homogeneous.round(12).tobytes(),
-                       gb.placement.homogeneous.round(12).tobytes())
+                key = (
+                    "table",
+                    str(self.robot.source.urdf),
+                    tuple(self.robot.joint_names),
+                    self._shape_key(ga),
+                    self._shape_key(gb),
+                    tuple(js.tolist()),
+                    ga.placement.homogeneous.round(12).tobytes(),
+                    gb.placement.homogeneous.round(12).tobytes(),
+                )
             if key is not None and key in _SPHERE_CACHE:
                 lo, h, tab = _SPHERE_CACHE[key]
             else:
@@ -658,8 +693,13 @@ class CollisionChecker:
             return ("sph", round(geo.radius, 12))
         if isinstance(geo, coal.Capsule):
             return ("cap", round(geo.radius, 12), round(geo.halfLength, 12))
-        return ("mesh", str(self.robot.source.urdf), g.name, int(getattr(geo, "num_vertices", 0)),
-                int(getattr(geo, "num_tris", 0)))
+        return (
+            "mesh",
+            str(self.robot.source.urdf),
+            g.name,
+            int(getattr(geo, "num_vertices", 0)),
+            int(getattr(geo, "num_tris", 0)),
+        )
 
     def _model_version(self):
         # Robot.rebuild_collision_pairs makes a new GeometryData on every change of the world
@@ -720,8 +760,7 @@ class CollisionChecker:
                     Rj[:, :, v] = c * Rp[:, :, v] - s * Rp[:, :, u]
                 else:
                     K = np.array([[0, -ax[2], ax[1]], [ax[2], 0, -ax[0]], [-ax[1], ax[0], 0]])
-                    Rq = (np.eye(3)[None] + s[:, :, None] * K[None]
-                          + (1 - c)[:, :, None] * (K @ K)[None])
+                    Rq = np.eye(3)[None] + s[:, :, None] * K[None] + (1 - c)[:, :, None] * (K @ K)[None]
                     R[:, j] = Rp @ Rq
                 p[:, j] = pp
             else:
@@ -731,7 +770,7 @@ class CollisionChecker:
 
     def sphere_centers(self, Q: NDArray) -> NDArray:
         """World centres (N, S, 3) of the moving spheres."""
-        return self._centers(*self.joint_frames(Q))[:, :len(self.s_radius)]
+        return self._centers(*self.joint_frames(Q))[:, : len(self.s_radius)]
 
     def _centers(self, R: NDArray, p: NDArray) -> NDArray:
         """World positions (N, S + G, 3) of the sphere centres, then of the geometries' centres."""
@@ -741,8 +780,9 @@ class CollisionChecker:
         return out
 
     # ------------------------------------------------------------------ sphere pass
-    def _pair_margins(self, Q: NDArray, inflate: NDArray | None = None,
-                      need: float | NDArray = 0.0) -> NDArray:
+    def _pair_margins(
+        self, Q: NDArray, inflate: NDArray | None = None, need: float | NDArray = 0.0
+    ) -> NDArray:
         """Lower bounds (N, P) on each pair's distance from the spheres (``+inf`` = not tested).
 
         < 0: not proven free. Bounds from the geometries' bounding spheres are refined with their
@@ -760,8 +800,11 @@ class CollisionChecker:
         Call = self._centers(R, p)
         C = Call[:, :S]
         rad = self.s_radius if inflate is None else self.s_radius + inflate
-        gr = self.gb_radius if inflate is None else self.gb_radius + np.maximum.reduceat(
-            inflate, self.g_starts)
+        gr = (
+            self.gb_radius
+            if inflate is None
+            else self.gb_radius + np.maximum.reduceat(inflate, self.g_starts)
+        )
         Cg = Call[:, S:]  # (N, G, 3)
         G = len(gr)
         for kind, (Rt, t, par, sp, Rk, tk) in self._st.items():
@@ -872,8 +915,9 @@ class CollisionChecker:
             return bool(pin.computeCollisions(self.model, self.data, self.cmodel, self.gdata, q, True))
         return bool(pin.computeCollisions(self.model, self.data, self._broadphase, q, True))
 
-    def states_in_collision(self, Q: ArrayLike, stop_at_first: bool = False,
-                            order: NDArray | None = None) -> NDArray[np.bool_]:
+    def states_in_collision(
+        self, Q: ArrayLike, stop_at_first: bool = False, order: NDArray | None = None
+    ) -> NDArray[np.bool_]:
         """Collision flag (N,) per state of ``Q`` (N, nq); with ``stop_at_first`` the states after
         the first collision found (in ``order``) are left False.
         """
@@ -892,8 +936,9 @@ class CollisionChecker:
                     break
         return res
 
-    def edge_free(self, q1: ArrayLike, q2: ArrayLike, resolution: float,
-                  coarse_inflation_m: float = 0.03) -> bool:
+    def edge_free(
+        self, q1: ArrayLike, q2: ArrayLike, resolution: float, coarse_inflation_m: float = 0.03
+    ) -> bool:
         """True when the straight joint-space edge ``q1 -> q2`` is collision-free.
 
         Adaptive and mostly continuous: the edge is cut into intervals; around each interval end a
@@ -946,7 +991,7 @@ class CollisionChecker:
         width = 1 << max(0, int(np.ceil(np.log2(n_fine / n))))
         ka = np.arange(0, n_fine, width, dtype=np.int64)
         kb = np.minimum(ka + width, n_fine)
-        marg: dict[int, NDArray] = {}       # point -> sphere lower bounds (P,)
+        marg: dict[int, NDArray] = {}  # point -> sphere lower bounds (P,)
         anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
         coll: dict[int, bool] = {}
         placed = [None]

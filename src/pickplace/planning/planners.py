@@ -44,10 +44,20 @@ FINAL_STEP_RAD = float(np.radians(0.5))
 DEFAULT_RANGE_RAD = 0.5
 
 PLANNERS = {
-    "prm": og.PRM, "prmstar": og.PRMstar, "rrt": og.RRT, "rrtconnect": og.RRTConnect,
-    "rrtstar": og.RRTstar, "bitstar": og.BITstar, "kpiece1": og.KPIECE1, "bkpiece1": og.BKPIECE1,
-    "lbkpiece1": og.LBKPIECE1, "fmt": og.FMT, "bfmt": og.BFMT, "aorrtc": og.AORRTC,
-    "informedrrtstar": og.InformedRRTstar, "sorrtstar": og.SORRTstar,
+    "prm": og.PRM,
+    "prmstar": og.PRMstar,
+    "rrt": og.RRT,
+    "rrtconnect": og.RRTConnect,
+    "rrtstar": og.RRTstar,
+    "bitstar": og.BITstar,
+    "kpiece1": og.KPIECE1,
+    "bkpiece1": og.BKPIECE1,
+    "lbkpiece1": og.LBKPIECE1,
+    "fmt": og.FMT,
+    "bfmt": og.BFMT,
+    "aorrtc": og.AORRTC,
+    "informedrrtstar": og.InformedRRTstar,
+    "sorrtstar": og.SORRTstar,
 }
 # asymptotically optimal planners: given a path-length objective, they use their whole time budget
 OPTIMIZING = {"prmstar", "rrtstar", "bitstar", "fmt", "bfmt", "aorrtc", "informedrrtstar", "sorrtstar"}
@@ -121,11 +131,21 @@ class PlanResult:
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
-        return {"solved": self.solved, "valid": self.valid, "planner": self.planner,
-                "plan_s": self.plan_s, "simplify_s": self.simplify_s, "check_s": self.check_s,
-                "length_rad": self.length_rad, "states_before_simplify": self.states_before_simplify,
-                "states": int(len(self.waypoints)), "collision_checks": self.collision_checks,
-                "message": self.message, "waypoints": self.waypoints.tolist(), **self.extra}
+        return {
+            "solved": self.solved,
+            "valid": self.valid,
+            "planner": self.planner,
+            "plan_s": self.plan_s,
+            "simplify_s": self.simplify_s,
+            "check_s": self.check_s,
+            "length_rad": self.length_rad,
+            "states_before_simplify": self.states_before_simplify,
+            "states": int(len(self.waypoints)),
+            "collision_checks": self.collision_checks,
+            "message": self.message,
+            "waypoints": self.waypoints.tolist(),
+            **self.extra,
+        }
 
 
 def path_length(waypoints: ArrayLike) -> float:
@@ -134,8 +154,7 @@ def path_length(waypoints: ArrayLike) -> float:
     return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
 
 
-def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_STEP_RAD
-               ) -> tuple[bool, int]:
+def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_STEP_RAD) -> tuple[bool, int]:
     """Independent dense check of a path with the robot's own exact collision check.
 
     Every segment is interpolated so that no joint moves more than ``max_step_rad`` between two
@@ -185,9 +204,13 @@ def _endpoint_problem(robot: Robot, checker: CollisionChecker, q: NDArray, what:
     return ""
 
 
-def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
-                    options: PlannerOptions | None = None,
-                    checker: CollisionChecker | None = None) -> PlanResult:
+def plan_joint_path(
+    workcell_or_robot,
+    q_start: ArrayLike,
+    q_goal: ArrayLike,
+    options: PlannerOptions | None = None,
+    checker: CollisionChecker | None = None,
+) -> PlanResult:
     """Plan a collision-free joint path from ``q_start`` to ``q_goal``.
 
     Parameters
@@ -236,11 +259,22 @@ def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
     t0 = time.perf_counter()
     status = planner.solve(float(opt.time_s))
     plan_s = time.perf_counter() - t0
-    exact = pdef.hasExactSolution() if hasattr(pdef, "hasExactSolution") else (
-        str(status) == "Exact solution")
+    exact = (
+        pdef.hasExactSolution() if hasattr(pdef, "hasExactSolution") else (str(status) == "Exact solution")
+    )
     if not exact:
-        return PlanResult(False, False, empty, name, plan_s, 0.0, 0.0, 0,
-                          checker.stats.states - checks0, f"no solution in {opt.time_s:g} s ({status})")
+        return PlanResult(
+            False,
+            False,
+            empty,
+            name,
+            plan_s,
+            0.0,
+            0.0,
+            0,
+            checker.stats.states - checks0,
+            f"no solution in {opt.time_s:g} s ({status})",
+        )
     path = pdef.getSolutionPath()
     n_before = path.getStateCount()
     W_raw = np.array([from_state(s, robot.nq) for s in path.getStates()])
@@ -262,19 +296,48 @@ def plan_joint_path(workcell_or_robot, q_start: ArrayLike, q_goal: ArrayLike,
 
     t1 = time.perf_counter()
     W2 = shortcut_path(checker, W_raw, opt.resolution_rad, 30, np.random.default_rng(opt.seed or 0))
-    raw = _finish(checker, W2, name, plan_s, simplify_s + time.perf_counter() - t1, n_before, checks0,
-                  opt, f"OMPL-simplified path failed the dense check ({res.message}); "
-                  "re-simplified with our own edge checks")
+    raw = _finish(
+        checker,
+        W2,
+        name,
+        plan_s,
+        simplify_s + time.perf_counter() - t1,
+        n_before,
+        checks0,
+        opt,
+        f"OMPL-simplified path failed the dense check ({res.message}); "
+        "re-simplified with our own edge checks",
+    )
     return raw if raw.valid else res
 
 
-def _finish(checker: CollisionChecker, W: NDArray, name: str, plan_s: float, simplify_s: float,
-            n_before: int, checks0: int, opt: PlannerOptions, note: str) -> PlanResult:
+def _finish(
+    checker: CollisionChecker,
+    W: NDArray,
+    name: str,
+    plan_s: float,
+    simplify_s: float,
+    n_before: int,
+    checks0: int,
+    opt: PlannerOptions,
+    note: str,
+) -> PlanResult:
     t = time.perf_counter()
     robot = checker.robot
     ok, bad = checker.path_free(W, opt.final_step_rad)
     ok = ok and all(robot.within_limits(q) for q in W)
     check_s = time.perf_counter() - t
     msg = note if ok else f"the path failed the dense final check at segment {bad}"
-    return PlanResult(True, ok, W, name, plan_s, simplify_s, path_length(W), n_before,
-                      checker.stats.states - checks0, msg, check_s)
+    return PlanResult(
+        True,
+        ok,
+        W,
+        name,
+        plan_s,
+        simplify_s,
+        path_length(W),
+        n_before,
+        checker.stats.states - checks0,
+        msg,
+        check_s,
+    )

@@ -16,8 +16,9 @@ def path_length(waypoints) -> float:
     return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
 
 
-def shortcut_path(checker: CollisionChecker, W: NDArray, resolution: float, iters: int,
-                  rng: np.random.Generator) -> NDArray:
+def shortcut_path(
+    checker: CollisionChecker, W: NDArray, resolution: float, iters: int, rng: np.random.Generator
+) -> NDArray:
     """Shortcut a path: drop intermediate waypoints whose neighbours connect directly (greedy from
     the start), then ``iters`` random shortcuts between points on segments.
     """
@@ -40,10 +41,14 @@ def shortcut_path(checker: CollisionChecker, W: NDArray, resolution: float, iter
         ta, tb = rng.random(2)
         pa = W[a] + ta * (W[a + 1] - W[a])
         pb = W[b] + tb * (W[b + 1] - W[b])
-        old = path_length(np.vstack([pa, W[a + 1:b + 1], pb]))
+        old = path_length(np.vstack([pa, W[a + 1 : b + 1], pb]))
         # the pieces W[a] -> pa and pb -> W[b+1] are checked too: a part of a checked segment is
         # sampled at other points than the segment was (a graze between its samples can land on one)
-        if (np.linalg.norm(pb - pa) < old - 1e-6 and checker.edge_free(pa, pb, resolution)
-                and checker.edge_free(W[a], pa, resolution) and checker.edge_free(pb, W[b + 1], resolution)):
-            W = np.vstack([W[:a + 1], pa, pb, W[b + 1:]])
+        if (
+            np.linalg.norm(pb - pa) < old - 1e-6
+            and checker.edge_free(pa, pb, resolution)
+            and checker.edge_free(W[a], pa, resolution)
+            and checker.edge_free(pb, W[b + 1], resolution)
+        ):
+            W = np.vstack([W[: a + 1], pa, pb, W[b + 1 :]])
     return W

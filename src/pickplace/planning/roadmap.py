@@ -78,10 +78,14 @@ class Roadmap:
     def save(self, path: str | Path) -> Path:
         """Write the roadmap atomically (``.npz``)."""
         buf = _io.BytesIO()
-        np.savez_compressed(buf, vertices=self.vertices, edges=self.edges.astype(np.int32),
-                            edge_valid=self.edge_valid.astype(np.int8),
-                            vertex_valid=self.vertex_valid.astype(np.int8),
-                            header=np.array(json.dumps(self.header)))
+        np.savez_compressed(
+            buf,
+            vertices=self.vertices,
+            edges=self.edges.astype(np.int32),
+            edge_valid=self.edge_valid.astype(np.int8),
+            vertex_valid=self.vertex_valid.astype(np.int8),
+            header=np.array(json.dumps(self.header)),
+        )
         return atomic_write_bytes(path, buf.getvalue())
 
     @classmethod
@@ -108,15 +112,20 @@ class Roadmap:
         if header.get("format") != FORMAT:
             raise InputError(f"{path}: not a pickplace roadmap (format {header.get('format')!r})")
         robot = workcell.robot
-        if header.get("robot_hash") != workcell.robot_hash() or header.get("joint_names") != \
-                robot.joint_names:
-            raise InputError(f"{path}: roadmap was built for another robot "
-                             f"({header.get('robot')}, joints {header.get('joint_names')}) — rebuild it "
-                             f"with 'pickplace roadmap build --workcell {workcell.name}'")
+        if (
+            header.get("robot_hash") != workcell.robot_hash()
+            or header.get("joint_names") != robot.joint_names
+        ):
+            raise InputError(
+                f"{path}: roadmap was built for another robot "
+                f"({header.get('robot')}, joints {header.get('joint_names')}) — rebuild it "
+                f"with 'pickplace roadmap build --workcell {workcell.name}'"
+            )
         if V.ndim != 2 or V.shape[1] != robot.nq or E.ndim != 2 or E.shape[1] != 2 or len(ev) != len(E):
             raise InputError(f"{path}: roadmap arrays have inconsistent shapes")
-        opt = options or RoadmapOptions(**{k: v for k, v in header.get("options", {}).items()
-                                           if k in RoadmapOptions.__dataclass_fields__})
+        opt = options or RoadmapOptions(
+            **{k: v for k, v in header.get("options", {}).items() if k in RoadmapOptions.__dataclass_fields__}
+        )
         rm = cls(V, E, ev, vv, header, workcell, None, opt)
         rm._built_world = robot.geom_data
         if header.get("workcell_hash") != workcell.hash():
@@ -176,16 +185,22 @@ class Roadmap:
     def _edge_ok(self, e: int) -> bool:
         if self._ev[e] == -1:
             a, b = self.edges[e]
-            ok = (self._vertex_ok(int(a)) and self._vertex_ok(int(b)) and
-                  self._chk().edge_free(self.vertices[a], self.vertices[b], self.options.resolution_rad))
+            ok = (
+                self._vertex_ok(int(a))
+                and self._vertex_ok(int(b))
+                and self._chk().edge_free(self.vertices[a], self.vertices[b], self.options.resolution_rad)
+            )
             self._ev[e] = 1 if ok else 0
         return self._ev[e] == 1
 
     def stats(self) -> dict:
-        return {"vertices": int(len(self.vertices)), "edges": int(len(self.edges)),
-                "edges_valid": int(np.sum(self.edge_valid == 1)),
-                "edges_blocked": int(np.sum(self.edge_valid == 0)),
-                "edges_uncertain": int(np.sum(self.edge_valid == -1))}
+        return {
+            "vertices": int(len(self.vertices)),
+            "edges": int(len(self.edges)),
+            "edges_valid": int(np.sum(self.edge_valid == 1)),
+            "edges_blocked": int(np.sum(self.edge_valid == 0)),
+            "edges_uncertain": int(np.sum(self.edge_valid == -1)),
+        }
 
     # ------------------------------------------------------------------ query
     def query(self, q_start: ArrayLike, q_goal: ArrayLike, max_researches: int = 50) -> PlanResult:
@@ -205,8 +220,18 @@ class Roadmap:
         empty = np.zeros((0, robot.nq))
         for q, what in ((qs, "start"), (qg, "goal")):
             if not robot.within_limits(q) or chk.in_collision_exact(q):
-                return PlanResult(False, False, empty, "prm-roadmap", 0.0, 0.0, 0.0, 0, 0,
-                                  f"{what} in collision or outside the joint limits")
+                return PlanResult(
+                    False,
+                    False,
+                    empty,
+                    "prm-roadmap",
+                    0.0,
+                    0.0,
+                    0.0,
+                    0,
+                    0,
+                    f"{what} in collision or outside the joint limits",
+                )
         res = self.options.resolution_rad
         if self.options.try_direct and chk.edge_free(qs, qg, res):
             W = np.vstack([qs, qg])
@@ -219,8 +244,9 @@ class Roadmap:
         links: dict[int, list[tuple[int, float]]] = {S: [], G: []}
         for q, vid in ((qs, S), (qg, G)):
             d, idx = tree.query(q, k=min(self.options.connect_k, nV))
-            links[vid] = [(int(v), float(dd)) for dd, v in zip(np.atleast_1d(d), np.atleast_1d(idx),
-                                                                 strict=True)]
+            links[vid] = [
+                (int(v), float(dd)) for dd, v in zip(np.atleast_1d(d), np.atleast_1d(idx), strict=True)
+            ]
         link_ok: dict[tuple[int, int], bool] = {}
 
         def link_free(vid: int, v: int) -> bool:
@@ -231,14 +257,32 @@ class Roadmap:
 
         for _ in range(max_researches):
             if not links[S] or not links[G]:
-                return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0,
-                                  0, chk.stats.states - checks0,
-                                  f"could not connect the {'start' if not links[S] else 'goal'} "
-                                  "to the roadmap")
+                return PlanResult(
+                    False,
+                    False,
+                    empty,
+                    "prm-roadmap",
+                    time.perf_counter() - t0,
+                    0.0,
+                    0.0,
+                    0,
+                    chk.stats.states - checks0,
+                    f"could not connect the {'start' if not links[S] else 'goal'} to the roadmap",
+                )
             path = self._astar(adj, links[S], {v: d for v, d in links[G]}, qg)
             if path is None:
-                return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0,
-                                  0, chk.stats.states - checks0, "no path through the roadmap")
+                return PlanResult(
+                    False,
+                    False,
+                    empty,
+                    "prm-roadmap",
+                    time.perf_counter() - t0,
+                    0.0,
+                    0.0,
+                    0,
+                    chk.stats.states - checks0,
+                    "no path through the roadmap",
+                )
             verts, edges = path
             ok = True
             if not link_free(S, verts[0]):
@@ -250,8 +294,18 @@ class Roadmap:
             if ok and all(self._edge_ok(e) for e in edges):
                 break
         else:
-            return PlanResult(False, False, empty, "prm-roadmap", time.perf_counter() - t0, 0.0, 0.0, 0,
-                              chk.stats.states - checks0, "too many blocked edges on the roadmap")
+            return PlanResult(
+                False,
+                False,
+                empty,
+                "prm-roadmap",
+                time.perf_counter() - t0,
+                0.0,
+                0.0,
+                0,
+                chk.stats.states - checks0,
+                "too many blocked edges on the roadmap",
+            )
         # edges known free in this world were checked at this resolution by this same check:
         # tell the checker, so that the final dense pass does not redo them
         for e in edges:
@@ -264,8 +318,9 @@ class Roadmap:
         t1 = time.perf_counter()
         n_before = len(W)
         if self.options.shortcut:
-            W = shortcut_path(chk, W, res, self.options.shortcut_iters,
-                              np.random.default_rng(self.options.seed))
+            W = shortcut_path(
+                chk, W, res, self.options.shortcut_iters, np.random.default_rng(self.options.seed)
+            )
         return self._finish(W, t0, time.perf_counter() - t1, n_before, checks0, "", plan_s)
 
     def _astar(self, adj, start_links, goal_nbrs: dict[int, float], qg: NDArray):
@@ -318,12 +373,27 @@ class Roadmap:
         ok, bad = chk.path_free(W, self.options.final_step_rad)
         check_s = time.perf_counter() - t
         msg = note if ok else f"the path failed the dense final check at segment {bad}"
-        return PlanResult(True, ok, W, "prm-roadmap", plan_s, simplify_s, path_length(W), n_before,
-                          chk.stats.states - checks0, msg, check_s)
+        return PlanResult(
+            True,
+            ok,
+            W,
+            "prm-roadmap",
+            plan_s,
+            simplify_s,
+            path_length(W),
+            n_before,
+            chk.stats.states - checks0,
+            msg,
+            check_s,
+        )
 
 
-def build_roadmap(workcell, time_s: float | None = None, milestones: int | None = None,
-                  options: RoadmapOptions | None = None) -> Roadmap:
+def build_roadmap(
+    workcell,
+    time_s: float | None = None,
+    milestones: int | None = None,
+    options: RoadmapOptions | None = None,
+) -> Roadmap:
     """Build a PRM roadmap of ``workcell``: until ``milestones`` collision-free milestones, or for
     ``time_s`` seconds (sampling and connecting in rounds), whichever is given (both: the first).
 
@@ -393,14 +463,23 @@ def build_roadmap(workcell, time_s: float | None = None, milestones: int | None 
     Varr = np.array(V).reshape(-1, robot.nq)
     E = np.array(edges, dtype=np.int32).reshape(-1, 2)
     header = {
-        "format": FORMAT, "workcell": workcell.name, "workcell_hash": workcell.hash(),
-        "robot_hash": workcell.robot_hash(), "robot": robot.name, "joint_names": robot.joint_names,
+        "format": FORMAT,
+        "workcell": workcell.name,
+        "workcell_hash": workcell.hash(),
+        "robot_hash": workcell.robot_hash(),
+        "robot": robot.name,
+        "joint_names": robot.joint_names,
         "options": {k: getattr(opt, k) for k in RoadmapOptions.__dataclass_fields__},
         "requested": {"time_s": time_s, "milestones": milestones},
-        "build_s": build_s, "samples": samples, "milestones": len(Varr), "edges": len(E),
-        "collision_states": chk.stats.states, "provenance": provenance(),
+        "build_s": build_s,
+        "samples": samples,
+        "milestones": len(Varr),
+        "edges": len(E),
+        "collision_states": chk.stats.states,
+        "provenance": provenance(),
     }
-    rm = Roadmap(Varr, E, np.array(valid, dtype=np.int8), np.ones(len(Varr), np.int8), header,
-                 workcell, chk, opt)
+    rm = Roadmap(
+        Varr, E, np.array(valid, dtype=np.int8), np.ones(len(Varr), np.int8), header, workcell, chk, opt
+    )
     rm._built_world = robot.geom_data
     return rm

@@ -15,15 +15,14 @@ from ompl import base as ob
 from pickplace.planning.collision import CollisionChecker
 from pickplace.robot import Robot
 
-__all__ = ["make_space_information", "JointValidityChecker", "EdgeMotionValidator", "to_state",
-           "from_state"]
+__all__ = ["make_space_information", "JointValidityChecker", "EdgeMotionValidator", "to_state", "from_state"]
 
 
 def to_state(si: ob.SpaceInformation, q: ArrayLike):
     """An OMPL state (allocated from ``si``) holding joint vector ``q``."""
     s = si.allocState()
     q = np.asarray(q, float)
-    s[0:len(q)] = q.tolist()
+    s[0 : len(q)] = q.tolist()
     return s
 
 
@@ -42,7 +41,7 @@ class JointValidityChecker(ob.StateValidityChecker):
         self.lo, self.hi = checker.robot.lower - 1e-9, checker.robot.upper + 1e-9
 
     def isValid(self, s) -> bool:  # noqa: N802 (OMPL's name)
-        q = np.asarray(s[0:self.n], dtype=float)
+        q = np.asarray(s[0 : self.n], dtype=float)
         if np.any(q < self.lo) or np.any(q > self.hi):
             return False
         return not self.checker.in_collision_exact(q)
@@ -58,13 +57,14 @@ class EdgeMotionValidator(ob.MotionValidator):
         self.resolution = float(resolution)
 
     def checkMotion(self, s1, s2) -> bool:  # noqa: N802 (OMPL's name)
-        q1 = np.asarray(s1[0:self.n], dtype=float)
-        q2 = np.asarray(s2[0:self.n], dtype=float)
+        q1 = np.asarray(s1[0 : self.n], dtype=float)
+        q2 = np.asarray(s2[0 : self.n], dtype=float)
         return self.checker.edge_free(q1, q2, self.resolution)
 
 
-def make_space_information(robot: Robot, checker: CollisionChecker, resolution: float
-                           ) -> tuple[ob.RealVectorStateSpace, ob.SpaceInformation]:
+def make_space_information(
+    robot: Robot, checker: CollisionChecker, resolution: float
+) -> tuple[ob.RealVectorStateSpace, ob.SpaceInformation]:
     """A RealVectorStateSpace over the planning joints (their limits as bounds) and its
     SpaceInformation with our validity checker and edge validator set up.
     """

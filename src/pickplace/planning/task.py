@@ -65,9 +65,15 @@ class Segment:
     attached: bool = False
 
     def to_dict(self) -> dict:
-        return {"name": self.name, "kind": self.kind, "planner": self.planner, "plan_s": self.plan_s,
-                "length_rad": self.length_rad, "attached_object": self.attached,
-                "waypoints": self.waypoints.tolist()}
+        return {
+            "name": self.name,
+            "kind": self.kind,
+            "planner": self.planner,
+            "plan_s": self.plan_s,
+            "length_rad": self.length_rad,
+            "attached_object": self.attached,
+            "waypoints": self.waypoints.tolist(),
+        }
 
 
 @dataclass(frozen=True)
@@ -119,15 +125,25 @@ class PickPlacePlan:
 
     def to_dict(self) -> dict:
         return {
-            "joint_names": self.joint_names, "object": self.object_name, "place": self.place_name,
-            "grasp": self.grasp, "place_pose": self.place,
+            "joint_names": self.joint_names,
+            "object": self.object_name,
+            "place": self.place_name,
+            "grasp": self.grasp,
+            "place_pose": self.place,
             "segments": [s.to_dict() for s in self.segments],
-            "totals": {"plan_s": self.plan_s, "length_rad": self.length_rad,
-                       "waypoints": int(sum(len(s.waypoints) for s in self.segments)),
-                       "duration_s": self.duration_s},
-            "trajectory": {"method": "trapezoidal per segment, joints synchronised, stop at waypoints",
-                           "dt": self.dt, "limits": self.limits, "t": self.t.tolist(),
-                           "q": self.q.tolist()},
+            "totals": {
+                "plan_s": self.plan_s,
+                "length_rad": self.length_rad,
+                "waypoints": int(sum(len(s.waypoints) for s in self.segments)),
+                "duration_s": self.duration_s,
+            },
+            "trajectory": {
+                "method": "trapezoidal per segment, joints synchronised, stop at waypoints",
+                "dt": self.dt,
+                "limits": self.limits,
+                "t": self.t.tolist(),
+                "q": self.q.tolist(),
+            },
         }
 
 
@@ -141,8 +157,9 @@ def load_detections(path: str | Path) -> list[Detection]:
     """
     from pickplace.vision.detect import read_detections
 
-    return [Detection(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0)))
-            for d in read_detections(path)]
+    return [
+        Detection(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
+    ]
 
 
 def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle | None:
@@ -154,11 +171,16 @@ def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obsta
     return Obstacle(name or f"object_{det.name}", typ, tuple(spec.size), det.T_base_obj)
 
 
-
-
-def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, object_name: str,
-                    place_name: str, planner: str | None = None, roadmap=None,
-                    options: TaskOptions | None = None, q_start: NDArray | None = None) -> PickPlacePlan:
+def plan_pick_place(
+    workcell,
+    detections: Sequence[Detection] | str | Path,
+    object_name: str,
+    place_name: str,
+    planner: str | None = None,
+    roadmap=None,
+    options: TaskOptions | None = None,
+    q_start: NDArray | None = None,
+) -> PickPlacePlan:
     """Plan the full pick-and-place of ``object_name`` to ``place_name``.
 
     Parameters
@@ -188,11 +210,14 @@ def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, obje
     place = workcell.place(place_name)
     target = [d for d in dets if d.name == object_name]
     if not target:
-        raise InputError(f"detections: object '{object_name}' was not detected "
-                         f"(detected: {', '.join(d.name for d in dets) or 'nothing'})")
+        raise InputError(
+            f"detections: object '{object_name}' was not detected "
+            f"(detected: {', '.join(d.name for d in dets) or 'nothing'})"
+        )
     det = max(target, key=lambda d: d.score)
-    others = [o for d in dets if d.name != object_name
-              for o in [_object_obstacle(workcell, d)] if o is not None]
+    others = [
+        o for d in dets if d.name != object_name for o in [_object_obstacle(workcell, d)] if o is not None
+    ]
     robot = workcell.robot
     home = robot.check_q(workcell.home if q_start is None else q_start)
     target_obs = _object_obstacle(workcell, det, f"object_{det.name}_target")
@@ -201,29 +226,31 @@ def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, obje
             raise InputError(f"start: outside the joint limits: {'; '.join(robot.limit_violations(home))}")
         if robot.in_collision(home):
             pairs = robot.colliding_pairs(home)
-            raise InputError("start: the start configuration is in collision: "
-                             + ", ".join(f"{a}-{b}" for a, b in pairs[:4]))
-    grasps, rejected = select_grasps_report(workcell, obj, det.T_base_obj, home, others, opt.approach_m,
-                                            opt.lift_m)
+            raise InputError(
+                "start: the start configuration is in collision: "
+                + ", ".join(f"{a}-{b}" for a, b in pairs[:4])
+            )
+    grasps, rejected = select_grasps_report(
+        workcell, obj, det.T_base_obj, home, others, opt.approach_m, opt.lift_m
+    )
     if not grasps:
         why = "; ".join(f"{g}: {r}" for g, r in rejected[:3])
         raise InputError(f"grasp: no grasp of '{object_name}' has a collision-free IK solution ({why})")
     checker = CollisionChecker(robot)
     if roadmap is not None and roadmap.checker is None:
         roadmap.checker = checker  # one checker: its caches serve both
-    popt = PlannerOptions(planner if planner != "prm" or roadmap is None else "rrtconnect",
-                          opt.time_s, seed=opt.seed)
+    popt = PlannerOptions(
+        planner if planner != "prm" or roadmap is None else "rrtconnect", opt.time_s, seed=opt.seed
+    )
     problems = []
     for gp in grasps[: opt.max_grasps]:
-        places, prej = select_places_report(workcell, obj, gp.grasp, place, gp.q_lift, others,
-                                            opt.approach_m)
+        places, prej = select_places_report(workcell, obj, gp.grasp, place, gp.q_lift, others, opt.approach_m)
         if not places:
             problems.append(f"grasp {gp.grasp.name}: no place pose ({prej[0][1] if prej else '?'})")
             continue
         pp = places[0]
         try:
-            segs = _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner, roadmap,
-                             popt)
+            segs = _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner, roadmap, popt)
         except _SegmentFailed as e:
             problems.append(f"grasp {gp.grasp.name}: {e}")
             continue
@@ -233,14 +260,30 @@ def plan_pick_place(workcell, detections: Sequence[Detection] | str | Path, obje
         W = np.vstack([segs[0].waypoints] + [s.waypoints[1:] for s in segs[1:]])
         t, q, dur = time_parameterize(W, vmax, amax, opt.dt)
         return PickPlacePlan(
-            robot.joint_names, object_name, place_name, segs,
-            {"name": gp.grasp.name, "kind": gp.grasp.kind, "T_obj_tool": gp.grasp.T_obj_tool.tolist(),
-             "T_base_grasp": gp.T_base_grasp.tolist(), "q_grasp": gp.q_grasp.tolist(), "cost": gp.cost},
+            robot.joint_names,
+            object_name,
+            place_name,
+            segs,
+            {
+                "name": gp.grasp.name,
+                "kind": gp.grasp.kind,
+                "T_obj_tool": gp.grasp.T_obj_tool.tolist(),
+                "T_base_grasp": gp.T_base_grasp.tolist(),
+                "q_grasp": gp.q_grasp.tolist(),
+                "cost": gp.cost,
+            },
             {"name": place_name, "T_base_obj": pp.T_base_obj.tolist(), "q_place": pp.q_place.tolist()},
-            plan_s, t, q, dur, opt.dt,
-            {"velocity_rad_s": vmax.tolist(), "acceleration_rad_s2": amax.tolist()})
-    raise InputError(f"plan: no pick-and-place plan of '{object_name}' to '{place_name}' passed the "
-                     f"checks: {'; '.join(problems[:3])}")
+            plan_s,
+            t,
+            q,
+            dur,
+            opt.dt,
+            {"velocity_rad_s": vmax.tolist(), "acceleration_rad_s2": amax.tolist()},
+        )
+    raise InputError(
+        f"plan: no pick-and-place plan of '{object_name}' to '{place_name}' passed the "
+        f"checks: {'; '.join(problems[:3])}"
+    )
 
 
 class _SegmentFailed(Exception):
@@ -262,13 +305,22 @@ def _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner,
             res = plan_joint_path(robot, qa, qb, popt, checker=checker)
         if not res.valid:
             raise _SegmentFailed(f"{name}: {res.message or 'no valid path'}")
-        segs.append(Segment(name, "free", res.waypoints, res.planner, time.perf_counter() - t,
-                            path_length(res.waypoints), attached))
+        segs.append(
+            Segment(
+                name,
+                "free",
+                res.waypoints,
+                res.planner,
+                time.perf_counter() - t,
+                path_length(res.waypoints),
+                attached,
+            )
+        )
 
     def line(name: str, W, attached: bool, contact_tail: int = 0, contact_head: int = 0) -> None:
         t = time.perf_counter()
         W = np.asarray(W, float)
-        part = W[contact_head: len(W) - contact_tail]
+        part = W[contact_head : len(W) - contact_tail]
         ok, bad = checker.path_free(part, FINAL_STEP_RAD) if len(part) else (True, -1)
         if not ok:
             raise _SegmentFailed(f"{name}: collision between line waypoints {bad} and {bad + 1}")

@@ -21,7 +21,7 @@ def segment_duration(dq: NDArray, vmax: NDArray, amax: NDArray) -> tuple[float, 
     if not np.any(a > 0):
         return 0.0, 0.0, 0.0
     nz = a > 0
-    v = float(np.min(vmax[nz] / a[nz]))   # ds/dt limit
+    v = float(np.min(vmax[nz] / a[nz]))  # ds/dt limit
     acc = float(np.min(amax[nz] / a[nz]))  # d2s/dt2 limit
     if v * v / acc >= 1.0:  # triangular: never reaches cruise speed
         t_a = np.sqrt(1.0 / acc)
@@ -35,13 +35,14 @@ def _s_of_t(t: NDArray, T: float, v: float, acc: float) -> NDArray:
     up, down = t < t_a, t > T - t_a
     mid = ~up & ~down
     s[up] = 0.5 * acc * t[up] ** 2
-    s[mid] = 0.5 * acc * t_a ** 2 + v * (t[mid] - t_a)
+    s[mid] = 0.5 * acc * t_a**2 + v * (t[mid] - t_a)
     s[down] = 1.0 - 0.5 * acc * (T - t[down]) ** 2
     return np.clip(s, 0.0, 1.0)
 
 
-def time_parameterize(waypoints: ArrayLike, vmax: ArrayLike, amax: ArrayLike, dt: float = 0.01
-                      ) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
+def time_parameterize(
+    waypoints: ArrayLike, vmax: ArrayLike, amax: ArrayLike, dt: float = 0.01
+) -> tuple[NDArray[np.float64], NDArray[np.float64], float]:
     """Sample a path (M, nq) in time under joint velocity ``vmax`` and acceleration ``amax`` (nq,).
 
     Returns

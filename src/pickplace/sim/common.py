@@ -39,8 +39,7 @@ def scaled_rig(rig: StereoRig, image_scale: float) -> StereoRig:
         raise InputError(f"image scale must be positive, got {image_scale}")
     if image_scale == 1.0:
         return rig
-    return StereoRig(rig.left.scaled(image_scale), rig.right.scaled(image_scale), rig.R.copy(),
-                     rig.T.copy())
+    return StereoRig(rig.left.scaled(image_scale), rig.right.scaled(image_scale), rig.R.copy(), rig.T.copy())
 
 
 def rig_truth(rig: StereoRig, T_base_cam: NDArray[np.float64]) -> dict[str, Any]:
@@ -67,12 +66,14 @@ def board_outline(m: Marker, n_per_edge: int = 12, with_margin: bool = False) ->
     e = m.margin_m if with_margin else 0.0
     x0, y0, x1, y1 = -sq - e, -sq - e, m.cols * sq + e, m.rows * sq + e
     t = np.linspace(0, 1, n_per_edge, endpoint=False)
-    pts = np.vstack([
-        np.column_stack([x0 + (x1 - x0) * t, np.full_like(t, y0)]),
-        np.column_stack([np.full_like(t, x1), y0 + (y1 - y0) * t]),
-        np.column_stack([x1 - (x1 - x0) * t, np.full_like(t, y1)]),
-        np.column_stack([np.full_like(t, x0), y1 - (y1 - y0) * t]),
-    ])
+    pts = np.vstack(
+        [
+            np.column_stack([x0 + (x1 - x0) * t, np.full_like(t, y0)]),
+            np.column_stack([np.full_like(t, x1), y0 + (y1 - y0) * t]),
+            np.column_stack([x1 - (x1 - x0) * t, np.full_like(t, y1)]),
+            np.column_stack([np.full_like(t, x0), y1 - (y1 - y0) * t]),
+        ]
+    )
     return np.column_stack([pts, np.zeros(len(pts))])
 
 
@@ -95,8 +96,13 @@ def working_distance(wc: Workcell) -> float:
 def points_in_image(uv: NDArray[np.float64], image_size: tuple[int, int], margin: float) -> bool:
     """True when every point (N, 2) lies inside the image with ``margin`` pixels to spare."""
     w, h = image_size
-    return bool(np.all(np.isfinite(uv)) and uv[:, 0].min() >= margin and uv[:, 1].min() >= margin
-                and uv[:, 0].max() <= w - 1 - margin and uv[:, 1].max() <= h - 1 - margin)
+    return bool(
+        np.all(np.isfinite(uv))
+        and uv[:, 0].min() >= margin
+        and uv[:, 1].min() >= margin
+        and uv[:, 0].max() <= w - 1 - margin
+        and uv[:, 1].max() <= h - 1 - margin
+    )
 
 
 def write_png(path: Path, img: NDArray[np.uint8]) -> None:

@@ -179,8 +179,14 @@ class _Face:
     n: NDArray[np.float64]
 
     def corners(self) -> NDArray[np.float64]:
-        return np.array([self.o, self.o + self.la * self.e1, self.o + self.la * self.e1 + self.lb * self.e2,
-                         self.o + self.lb * self.e2])
+        return np.array(
+            [
+                self.o,
+                self.o + self.la * self.e1,
+                self.o + self.la * self.e1 + self.lb * self.e2,
+                self.o + self.lb * self.e2,
+            ]
+        )
 
 
 def _box_faces(T_cam_obj: NDArray[np.float64], size: tuple[float, float, float]) -> list[_Face]:
@@ -205,8 +211,9 @@ def _distort(xy: NDArray[np.float64], D: NDArray) -> NDArray[np.float64]:
     x, y = xy[:, 0], xy[:, 1]
     r2 = x * x + y * y
     rad = 1 + r2 * (k1 + r2 * (k2 + r2 * k3))
-    return np.column_stack([x * rad + 2 * p1 * x * y + p2 * (r2 + 2 * x * x),
-                            y * rad + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y])
+    return np.column_stack(
+        [x * rad + 2 * p1 * x * y + p2 * (r2 + 2 * x * x), y * rad + p1 * (r2 + 2 * y * y) + 2 * p2 * x * y]
+    )
 
 
 def _newton_undistort(target: NDArray, xy: NDArray, D: NDArray, iters: int) -> NDArray[np.float64]:
@@ -296,8 +303,9 @@ class Renderer:
         bad = ~(res < 1e-12)
         if bad.any():
             crit = (cv2.TERM_CRITERIA_COUNT | cv2.TERM_CRITERIA_EPS, 100, 1e-15)
-            start = cv2.undistortPoints(pix[bad].reshape(-1, 1, 2), K, D, None, None,
-                                        criteria=crit).reshape(-1, 2)
+            start = cv2.undistortPoints(pix[bad].reshape(-1, 1, 2), K, D, None, None, criteria=crit).reshape(
+                -1, 2
+            )
             xy[bad] = _newton_undistort(target[bad], start, D, 5)
         return xy
 
@@ -308,8 +316,14 @@ class Renderer:
         q = p @ self.Ks.T
         return q[:, :2] / q[:, 2:3]
 
-    def render(self, prims: list, T_cam_ref: ArrayLike, options: RenderOptions | None = None,
-               rng: np.random.Generator | None = None, return_ids: bool = False):
+    def render(
+        self,
+        prims: list,
+        T_cam_ref: ArrayLike,
+        options: RenderOptions | None = None,
+        rng: np.random.Generator | None = None,
+        return_ids: bool = False,
+    ):
         """Render primitives seen from this camera.
 
         Parameters
@@ -556,8 +570,12 @@ class _Ctx:
         tw, th = p.texture_size_m if p.texture_size_m is not None else (1.0, 1.0)
         Ht, Wt = tex.shape[:2]
         # choose a texture resolution near the canvas pitch (minification without aliasing)
-        pitch = float(np.hypot(np.diff(ac, axis=1).mean() if ac.shape[1] > 1 else 0,
-                               np.diff(bc, axis=1).mean() if bc.shape[1] > 1 else 0))
+        pitch = float(
+            np.hypot(
+                np.diff(ac, axis=1).mean() if ac.shape[1] > 1 else 0,
+                np.diff(bc, axis=1).mean() if bc.shape[1] > 1 else 0,
+            )
+        )
         texel = tw / Wt
         if pitch > 1.5 * texel:
             f = texel / pitch

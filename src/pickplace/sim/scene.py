@@ -17,8 +17,18 @@ from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_ri
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
 
-__all__ = ["SceneSimOptions", "PlacedObject", "Scene", "sample_scene", "scene_prims", "obstacle_prims",
-           "object_prim", "render_scene", "simulate_scene", "distractor_color_ok"]
+__all__ = [
+    "SceneSimOptions",
+    "PlacedObject",
+    "Scene",
+    "sample_scene",
+    "scene_prims",
+    "obstacle_prims",
+    "object_prim",
+    "render_scene",
+    "simulate_scene",
+    "distractor_color_ok",
+]
 
 
 @dataclass(frozen=True)
@@ -64,8 +74,13 @@ class PlacedObject:
     spec: ObjectSpec | None = None
 
     def to_dict(self) -> dict[str, Any]:
-        return {"name": self.name, "shape": self.shape, "size": list(self.size),
-                "color_bgr": list(self.color_bgr), "T_base_obj": self.T_base_obj.tolist()}
+        return {
+            "name": self.name,
+            "shape": self.shape,
+            "size": list(self.size),
+            "color_bgr": list(self.color_bgr),
+            "T_base_obj": self.T_base_obj.tolist(),
+        }
 
 
 @dataclass(frozen=True)
@@ -106,8 +121,9 @@ def _raised_obstacles_xy(wc: Workcell) -> list[tuple[float, float, float, float]
     return out
 
 
-def distractor_color_ok(bgr: tuple[int, int, int], objects: list[ObjectSpec],
-                        shades: tuple[float, ...] = (0.45, 0.6, 0.8, 1.0)) -> bool:
+def distractor_color_ok(
+    bgr: tuple[int, int, int], objects: list[ObjectSpec], shades: tuple[float, ...] = (0.45, 0.6, 0.8, 1.0)
+) -> bool:
     """True when no shaded version of ``bgr`` falls inside any object's HSV range (with margin)."""
     for k in shades:
         c = np.clip(np.rint(np.asarray(bgr, float) * k), 0, 255).astype(np.uint8).reshape(1, 1, 3)
@@ -149,14 +165,18 @@ def sample_scene(wc: Workcell, rng: np.random.Generator, options: SceneSimOption
             if any(np.hypot(x - a, y - b) < r + rb + opt.clearance_m for a, b, rb in taken):
                 continue
             c = opt.clearance_m
-            if any(x + r + c > bx0 and x - r - c < bx1 and y + r + c > by0 and y - r - c < by1
-                   for bx0, bx1, by0, by1 in blocked):
+            if any(
+                x + r + c > bx0 and x - r - c < bx1 and y + r + c > by0 and y - r - c < by1
+                for bx0, bx1, by0, by1 in blocked
+            ):
                 continue
             taken.append((x, y, r))
             yaw = rng.uniform(-np.pi, np.pi)
             return make_T(rpy_to_R([0.0, 0.0, yaw]), [x, y, z_top + _height(shape, size) / 2])
-        raise InputError(f"workcell {wc.name}: no free place on the table for {what} after "
-                         f"{opt.max_attempts} tries — fewer distractors or a larger table region")
+        raise InputError(
+            f"workcell {wc.name}: no free place on the table for {what} after "
+            f"{opt.max_attempts} tries — fewer distractors or a larger table region"
+        )
 
     objs = []
     for o in rng.permutation(len(specs)):
@@ -173,8 +193,9 @@ def sample_scene(wc: Workcell, rng: np.random.Generator, options: SceneSimOption
                 g = int(rng.integers(40, 230))
                 col = (g, g, g)
             else:
-                hsv = np.array([[[rng.integers(0, 180), rng.integers(80, 256), rng.integers(90, 240)]]],
-                               np.uint8)
+                hsv = np.array(
+                    [[[rng.integers(0, 180), rng.integers(80, 256), rng.integers(90, 240)]]], np.uint8
+                )
                 col = tuple(int(v) for v in cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR).reshape(3))
             if distractor_color_ok(col, list(wc.objects)):
                 break
@@ -229,8 +250,15 @@ def scene_prims(wc: Workcell, scene: Scene) -> list:
     return prims
 
 
-def render_scene(wc: Workcell, scene: Scene, rig, renderers: tuple[Renderer, Renderer],
-                 options: RenderOptions, seed_seq: list[int], return_ids: bool = False):
+def render_scene(
+    wc: Workcell,
+    scene: Scene,
+    rig,
+    renderers: tuple[Renderer, Renderer],
+    options: RenderOptions,
+    seed_seq: list[int],
+    return_ids: bool = False,
+):
     """Left and right images (and id buffers) of a scene; ``rig`` is the (scaled) rig."""
     prims = scene_prims(wc, scene)
     T_cam_base = invert(wc.T_base_cam)
@@ -240,8 +268,9 @@ def render_scene(wc: Workcell, scene: Scene, rig, renderers: tuple[Renderer, Ren
     return out
 
 
-def simulate_scene(workcell: Workcell, seed: int, out_dir: str | Path,
-                   options: SceneSimOptions | None = None) -> Path:
+def simulate_scene(
+    workcell: Workcell, seed: int, out_dir: str | Path, options: SceneSimOptions | None = None
+) -> Path:
     """Write one stereo pair of the table with the workcell's objects at random poses, with ground truth.
 
     Output (atomic): ``left.png``, ``right.png`` (BGR) and ``ground_truth.yaml``: the rig (left/right
@@ -277,11 +306,14 @@ def simulate_scene(workcell: Workcell, seed: int, out_dir: str | Path,
         write_png(tmp / "right.png", ir)
         gt = rig_truth(rig, workcell.T_base_cam)
         n = len(scene.objects)
-        gt["objects"] = [{**p.to_dict(), "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())]}
-                         for k, p in enumerate(scene.objects)]
-        gt["distractors"] = [{**p.to_dict(), "pixels": [int((idl == n + 1 + k).sum()),
-                                                         int((idr == n + 1 + k).sum())]}
-                             for k, p in enumerate(scene.distractors)]
+        gt["objects"] = [
+            {**p.to_dict(), "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())]}
+            for k, p in enumerate(scene.objects)
+        ]
+        gt["distractors"] = [
+            {**p.to_dict(), "pixels": [int((idl == n + 1 + k).sum()), int((idr == n + 1 + k).sum())]}
+            for k, p in enumerate(scene.distractors)
+        ]
         gt["table_z_top"] = workcell.table.z_top
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)

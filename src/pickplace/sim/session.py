@@ -30,8 +30,15 @@ from pickplace.sim.scene import obstacle_prims
 from pickplace.sim.stereo import _facing_rotation, board_prim, view_ok
 from pickplace.workcell import Marker, Workcell
 
-__all__ = ["SessionSimOptions", "SessionPose", "sample_session_poses", "simulate_calibration_session",
-           "board_geometry_attached", "board_occluded", "read_joints_csv"]
+__all__ = [
+    "SessionSimOptions",
+    "SessionPose",
+    "sample_session_poses",
+    "simulate_calibration_session",
+    "board_geometry_attached",
+    "board_occluded",
+    "read_joints_csv",
+]
 
 _BOARD_GEOM = "sim_marker_board"
 _BOARD_THICKNESS = 0.005
@@ -112,24 +119,33 @@ class board_geometry_attached:  # noqa: N801 - used as a context manager, reads 
         r = self.wc.robot
         if _BOARD_GEOM in r.attached_geometry_names():
             r.remove_geometry(_BOARD_GEOM)
-        r.add_geometry(_BOARD_GEOM, coal.Box(la, lb, _BOARD_THICKNESS), T_tool_plate, parent="tool",
-                       touch_links=(r.tool_link,))
+        r.add_geometry(
+            _BOARD_GEOM,
+            coal.Box(la, lb, _BOARD_THICKNESS),
+            T_tool_plate,
+            parent="tool",
+            touch_links=(r.tool_link,),
+        )
         return self.wc
 
     def __exit__(self, *exc) -> None:
         self.wc.robot.remove_geometry(_BOARD_GEOM)
 
 
-def board_occluded(wc: Workcell, q: NDArray, cam_centres_base: list[NDArray], board_pts_base: NDArray,
-                   radius: float = 0.002) -> bool:
+def board_occluded(
+    wc: Workcell, q: NDArray, cam_centres_base: list[NDArray], board_pts_base: NDArray, radius: float = 0.002
+) -> bool:
     """True when a robot link or tool geometry cuts a line of sight from a camera centre to a board
     point (thin capsules checked with coal against the geometries placed at ``q``).
     """
     r = wc.robot
     pin.forwardKinematics(r.model, r.data, q)
     pin.updateGeometryPlacements(r.model, r.data, r.collision_model, r.geom_data)
-    geoms = [(g, r.geom_data.oMg[i]) for i, g in enumerate(r.collision_model.geometryObjects)
-             if g.name != _BOARD_GEOM and (g.name in r._robot_geom_names or g.parentJoint != 0)]
+    geoms = [
+        (g, r.geom_data.oMg[i])
+        for i, g in enumerate(r.collision_model.geometryObjects)
+        if g.name != _BOARD_GEOM and (g.name in r._robot_geom_names or g.parentJoint != 0)
+    ]
     req, res = coal.CollisionRequest(), coal.CollisionResult()
     for c in cam_centres_base:
         for p in board_pts_base:
@@ -166,8 +182,9 @@ def _visible(wc: Workcell, rig, q: NDArray, margin: float, check_occlusion: bool
     return not board_occluded(wc, q, [cl, cr], pts_base)
 
 
-def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
-                         options: SessionSimOptions | None = None) -> list[SessionPose]:
+def sample_session_poses(
+    wc: Workcell, rig, n: int, rng: np.random.Generator, options: SessionSimOptions | None = None
+) -> list[SessionPose]:
     """Collision-free configurations that show the whole board to both cameras, orientations spread.
 
     A board pose is sampled in the left camera's view (a distance, a point of the image, a tilt from
@@ -186,8 +203,9 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
     w, h = rig.left.image_size
     Kinv = np.linalg.inv(rig.left.K)
     # bounded by restarts, not by the clock (a time limit would make the result load-dependent)
-    ik_opt = IKOptions(restarts=12, max_iters=80, time_limit_s=60.0, check_collision=True,
-                       diagnose_limits=False)
+    ik_opt = IKOptions(
+        restarts=12, max_iters=80, time_limit_s=60.0, check_collision=True, diagnose_limits=False
+    )
     margin = opt.margin_px * rig.left.image_size[0] / wc.stereo.left.image_size[0]
     T_tool_board_inv = invert(m.T_tool_board)
     poses: list[SessionPose] = []
@@ -218,8 +236,9 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
             # tilt directions spread evenly over the samples, with jitter
             tilt_dir = 2 * np.pi * (k / max(n, 1)) + rng.uniform(-0.4, 0.4)
             tilt = np.radians(opt.max_tilt_deg) * np.sqrt(rng.uniform(0.1, 1.0))
-            R = _facing_rotation(centre, tilt, tilt_dir, np.radians(rng.uniform(-opt.max_roll_deg,
-                                                                                opt.max_roll_deg)))
+            R = _facing_rotation(
+                centre, tilt, tilt_dir, np.radians(rng.uniform(-opt.max_roll_deg, opt.max_roll_deg))
+            )
             T_cam_board = make_T(R, centre - R @ board_center(m))
             if not view_ok(rig, m, T_cam_board, margin, opt.max_tilt_deg + 5):
                 continue
@@ -234,9 +253,11 @@ def sample_session_poses(wc: Workcell, rig, n: int, rng: np.random.Generator,
                 found = SessionPose(res.q, _pose_of(wc, res.q), True)
                 break
         if found is None:
-            raise InputError(f"workcell {wc.name}: found only {len(poses)} of {n} reachable poses that show "
-                             "the board to both cameras — check the rig pose, the marker mount and the "
-                             "robot's reach")
+            raise InputError(
+                f"workcell {wc.name}: found only {len(poses)} of {n} reachable poses that show "
+                "the board to both cameras — check the rig pose, the marker mount and the "
+                "robot's reach"
+            )
         poses.append(found)
     return poses
 
@@ -260,8 +281,9 @@ def _hidden_pose(wc: Workcell, rig, rng: np.random.Generator, max_attempts: int)
     raise InputError(f"workcell {wc.name}: no collision-free configuration hides the board")
 
 
-def simulate_calibration_session(workcell: Workcell, poses: int, seed: int, out_dir: str | Path,
-                                 options: SessionSimOptions | None = None) -> Path:
+def simulate_calibration_session(
+    workcell: Workcell, poses: int, seed: int, out_dir: str | Path, options: SessionSimOptions | None = None
+) -> Path:
     """Write a capture session of the workcell's marker on the tool, with ground truth.
 
     Output (atomic): the session files (``session.yaml``, ``samples.csv``, ``left/NNNN.png``,
@@ -298,8 +320,14 @@ def simulate_calibration_session(workcell: Workcell, poses: int, seed: int, out_
         if opt.joints is not None:
             Q = np.asarray(opt.joints, float).reshape(-1, robot.nq)
             margin = opt.margin_px * opt.image_scale
-            good = [SessionPose(robot.check_q(q), _pose_of(workcell, q),
-                                _visible(workcell, rig, q, margin, opt.check_occlusion)) for q in Q]
+            good = [
+                SessionPose(
+                    robot.check_q(q),
+                    _pose_of(workcell, q),
+                    _visible(workcell, rig, q, margin, opt.check_occlusion),
+                )
+                for q in Q
+            ]
         else:
             if poses < 1:
                 raise InputError(f"--poses: need at least 1, got {poses}")
@@ -313,8 +341,11 @@ def simulate_calibration_session(workcell: Workcell, poses: int, seed: int, out_
         raise InputError("--mispaired needs at least 2 samples that show the board")
     if opt.n_mispaired > len(visible_idx):
         raise InputError(f"--mispaired {opt.n_mispaired}: only {len(visible_idx)} samples show the board")
-    mis = (sorted(int(i) for i in rng.choice(visible_idx, opt.n_mispaired, replace=False))
-           if opt.n_mispaired else [])
+    mis = (
+        sorted(int(i) for i in rng.choice(visible_idx, opt.n_mispaired, replace=False))
+        if opt.n_mispaired
+        else []
+    )
     q_rec = [s.q.copy() for s in samples]
     for i in mis:
         # the joints of another sample, the most different one among a few (a realistic slip)
@@ -324,8 +355,9 @@ def simulate_calibration_session(workcell: Workcell, poses: int, seed: int, out_
         q_rec[i] = samples[int(j)].q.copy()
     if opt.joint_noise_rad > 0:
         q_rec = [q + rng.normal(0.0, opt.joint_noise_rad, q.shape) for q in q_rec]
-    bad = ["not_visible" if not s.visible else ("mispaired" if i in mis else None)
-           for i, s in enumerate(samples)]
+    bad = [
+        "not_visible" if not s.visible else ("mispaired" if i in mis else None) for i, s in enumerate(samples)
+    ]
 
     s_ = opt.render.supersample
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
@@ -344,24 +376,46 @@ def simulate_calibration_session(workcell: Workcell, poses: int, seed: int, out_
                 img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = t0 + 4.0 * i
-            rec.append(Sample(i, t, t + 0.0004, t + float(rng.uniform(0.002, 0.012)), q_rec[i],
-                              *image_paths(out_dir, i)))
+            rec.append(
+                Sample(
+                    i, t, t + 0.0004, t + float(rng.uniform(0.002, 0.012)), q_rec[i], *image_paths(out_dir, i)
+                )
+            )
         sess = CaptureSession(
-            workcell.marker.cols, workcell.marker.rows, workcell.marker.square_m, robot.name,
-            robot.tool_link, tuple(robot.joint_names),
+            workcell.marker.cols,
+            workcell.marker.rows,
+            workcell.marker.square_m,
+            robot.name,
+            robot.tool_link,
+            tuple(robot.joint_names),
             created=datetime.now(UTC).isoformat(timespec="seconds"),
             notes=f"simulated by pickplace (seed {seed}, workcell {workcell.name}); T_tool_board is "
-                  "relative to the workcell's tool (TCP) frame", samples=tuple(rec))
+            "relative to the workcell's tool (TCP) frame",
+            samples=tuple(rec),
+        )
         write_session(tmp, sess)
         gt = rig_truth(rig, workcell.T_base_cam)
         gt["T_tool_board"] = workcell.marker.T_tool_board.tolist()
         m = workcell.marker
-        gt["board"] = {"cols": m.cols, "rows": m.rows, "square_m": m.square_m, "margin_m": m.margin_m,
-                       "origin_square": "white"}
+        gt["board"] = {
+            "cols": m.cols,
+            "rows": m.rows,
+            "square_m": m.square_m,
+            "margin_m": m.margin_m,
+            "origin_square": "white",
+        }
         gt["joint_names"] = list(robot.joint_names)
         gt["joint_noise_rad"] = opt.joint_noise_rad
-        gt["samples"] = [{"index": i, "T_cam_board": sp.T_cam_board.tolist(), "q_true": sp.q.tolist(),
-                          "q_recorded": q_rec[i].tolist(), "bad": bad[i]} for i, sp in enumerate(samples)]
+        gt["samples"] = [
+            {
+                "index": i,
+                "T_cam_board": sp.T_cam_board.tolist(),
+                "q_true": sp.q.tolist(),
+                "q_recorded": q_rec[i].tolist(),
+                "bad": bad[i],
+            }
+            for i, sp in enumerate(samples)
+        ]
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)
         gt["provenance"] = provenance({"workcell": workcell.path} if workcell.path else None)
@@ -376,4 +430,3 @@ def read_joints_csv(path: str | Path, joint_names: list[str]) -> NDArray[np.floa
     from pickplace.calibration.poses import read_poses_csv
 
     return read_poses_csv(path, list(joint_names))
-

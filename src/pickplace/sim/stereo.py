@@ -26,8 +26,7 @@ from pickplace.sim.common import (
 from pickplace.sim.render import BoardPrim, Renderer, RenderOptions
 from pickplace.workcell import Marker, Workcell
 
-__all__ = ["StereoSimOptions", "BoardView", "sample_board_views", "simulate_stereo_calibration",
-           "board_prim"]
+__all__ = ["StereoSimOptions", "BoardView", "sample_board_views", "simulate_stereo_calibration", "board_prim"]
 
 
 # light from behind the camera, slightly from the upper left (left camera frame)
@@ -96,8 +95,9 @@ def _facing_rotation(ray: NDArray, tilt: float, tilt_dir: float, roll: float) ->
     return rotvec_to_R(axis * tilt) @ R0
 
 
-def view_ok(rig: StereoRig, m: Marker, T_cam_board: NDArray, margin: float,
-            max_view_deg: float = 70.0) -> bool:
+def view_ok(
+    rig: StereoRig, m: Marker, T_cam_board: NDArray, margin: float, max_view_deg: float = 70.0
+) -> bool:
     """The whole grid of squares inside both images (``margin`` px) and its printed face towards both
     cameras at less than ``max_view_deg`` from the viewing ray.
     """
@@ -118,10 +118,17 @@ def view_ok(rig: StereoRig, m: Marker, T_cam_board: NDArray, margin: float,
     return True
 
 
-def sample_board_views(rig: StereoRig, board: Marker, n: int, rng: np.random.Generator,
-                       distance: tuple[float, float], max_tilt_deg: float = 45.0,
-                       max_roll_deg: float = 30.0, margin_px: float = 6.0,
-                       max_attempts: int = 4000) -> list[BoardView]:
+def sample_board_views(
+    rig: StereoRig,
+    board: Marker,
+    n: int,
+    rng: np.random.Generator,
+    distance: tuple[float, float],
+    max_tilt_deg: float = 45.0,
+    max_roll_deg: float = 30.0,
+    margin_px: float = 6.0,
+    max_attempts: int = 4000,
+) -> list[BoardView]:
     """Board poses in the left camera frame, fully visible in both images, spread over the image.
 
     Parameters
@@ -154,8 +161,9 @@ def sample_board_views(rig: StereoRig, board: Marker, n: int, rng: np.random.Gen
             d = rng.uniform(*distance)
             centre = ray / ray[2] * d
             tilt = np.radians(max_tilt_deg) * np.sqrt(rng.uniform())
-            R = _facing_rotation(centre, tilt, rng.uniform(0, 2 * np.pi),
-                                 np.radians(rng.uniform(-max_roll_deg, max_roll_deg)))
+            R = _facing_rotation(
+                centre, tilt, rng.uniform(0, 2 * np.pi), np.radians(rng.uniform(-max_roll_deg, max_roll_deg))
+            )
             T = make_T(R, centre - R @ board_center(board))
             if view_ok(rig, board, T, margin_px):
                 if (ci, cj) != (1, 1):
@@ -163,13 +171,24 @@ def sample_board_views(rig: StereoRig, board: Marker, n: int, rng: np.random.Gen
                 views.append(BoardView(k, T))
                 break
         else:
-            raise InputError(f"no board pose fits both images after {max_attempts} tries (view {k}): "
-                             "the rig's images overlap too little for this board at these distances")
+            raise InputError(
+                f"no board pose fits both images after {max_attempts} tries (view {k}): "
+                "the rig's images overlap too little for this board at these distances"
+            )
     return views
 
 
-def _slide_out(rig: StereoRig, board: Marker, T: NDArray, ui: float, vj: float, ci: int, cj: int,
-               d: float, margin_px: float) -> NDArray:
+def _slide_out(
+    rig: StereoRig,
+    board: Marker,
+    T: NDArray,
+    ui: float,
+    vj: float,
+    ci: int,
+    cj: int,
+    d: float,
+    margin_px: float,
+) -> NDArray:
     """Move a valid board pose (at constant depth) towards the image border of its cell as far as it
     stays valid, so that the corners reach the image corners and edges (binary search).
     """
@@ -197,8 +216,9 @@ def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
 
 
-def simulate_stereo_calibration(workcell: Workcell, views: int, seed: int, out_dir: str | Path,
-                                options: StereoSimOptions | None = None) -> Path:
+def simulate_stereo_calibration(
+    workcell: Workcell, views: int, seed: int, out_dir: str | Path, options: StereoSimOptions | None = None
+) -> Path:
     """Write ``views`` stereo pairs of a hand-held chessboard with ground truth.
 
     Output (atomic): ``out_dir/left/NNNN.png``, ``out_dir/right/NNNN.png`` and
@@ -231,9 +251,17 @@ def simulate_stereo_calibration(workcell: Workcell, views: int, seed: int, out_d
     rig = scaled_rig(base_rig, opt.image_scale)
     d0 = working_distance(workcell)
     rng = np.random.default_rng(seed)
-    vs = sample_board_views(rig, board, views, rng, (opt.distance_range[0] * d0, opt.distance_range[1] * d0),
-                            opt.max_tilt_deg, opt.max_roll_deg, opt.margin_px * opt.image_scale,
-                            opt.max_attempts)
+    vs = sample_board_views(
+        rig,
+        board,
+        views,
+        rng,
+        (opt.distance_range[0] * d0, opt.distance_range[1] * d0),
+        opt.max_tilt_deg,
+        opt.max_roll_deg,
+        opt.margin_px * opt.image_scale,
+        opt.max_attempts,
+    )
     s = opt.render.supersample
     rl, rr = Renderer(rig.left, s), Renderer(rig.right, s)
     T_rl = T_right_left(rig)
@@ -245,8 +273,13 @@ def simulate_stereo_calibration(workcell: Workcell, views: int, seed: int, out_d
                 img = r.render(prim, T, opt.render, np.random.default_rng([seed, v.index, side == "right"]))
                 write_png(tmp / side / f"{v.index:04d}.png", img)
         gt = rig_truth(rig, workcell.T_base_cam)
-        gt["board"] = {"cols": board.cols, "rows": board.rows, "square_m": board.square_m,
-                       "margin_m": board.margin_m, "origin_square": "white"}
+        gt["board"] = {
+            "cols": board.cols,
+            "rows": board.rows,
+            "square_m": board.square_m,
+            "margin_m": board.margin_m,
+            "origin_square": "white",
+        }
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)
         gt["views"] = [v.to_dict() for v in vs]

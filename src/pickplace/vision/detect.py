@@ -168,8 +168,11 @@ class DetectOptions:
     """
 
     segment_scale: float = 0.5
-    segment: SegmentOptions = field(default_factory=lambda: SegmentOptions(
-        open_px=3, close_px=7, min_area_px=60.0, min_solidity=0.5, max_aspect=5.0, max_blobs=3))
+    segment: SegmentOptions = field(
+        default_factory=lambda: SegmentOptions(
+            open_px=3, close_px=7, min_area_px=60.0, min_solidity=0.5, max_aspect=5.0, max_blobs=3
+        )
+    )
     max_candidates: int = 2
     roi_margin_px: int = 12
     roi_target_px: float = 300.0
@@ -210,6 +213,7 @@ class DetectOptions:
 
     def to_dict(self) -> dict[str, Any]:
         """Plain values (infinite limits as None, so that the JSON stays standard)."""
+
         def clean(v: Any) -> Any:
             if isinstance(v, dict):
                 return {k: clean(x) for k, x in v.items()}
@@ -281,25 +285,28 @@ class Detection:
         """The ``detections.json`` record (found objects) with the extra diagnostic keys."""
         d: dict[str, Any] = {"name": self.name}
         if self.found and self.T_base_obj is not None:
-            d.update({
-                "T_base_obj": self.T_base_obj.tolist(),
-                "position_m": self.position_m.tolist(),
-                "rpy_deg": self.rpy_deg.tolist(),
-                "score": round(float(self.score), 4),
-                "inliers": [int(self.inliers[0]), int(self.inliers[1])],
-                "reproj_px": round(float(self.reproj_px), 4),
-                "method": self.method,
-                "symmetric_axis": self.symmetric_axis,
-                "symmetry_deg": self.symmetry_deg,
-                "T_cam_obj": self.T_cam_obj.tolist() if self.T_cam_obj is not None else None,
-            })
+            d.update(
+                {
+                    "T_base_obj": self.T_base_obj.tolist(),
+                    "position_m": self.position_m.tolist(),
+                    "rpy_deg": self.rpy_deg.tolist(),
+                    "score": round(float(self.score), 4),
+                    "inliers": [int(self.inliers[0]), int(self.inliers[1])],
+                    "reproj_px": round(float(self.reproj_px), 4),
+                    "method": self.method,
+                    "symmetric_axis": self.symmetric_axis,
+                    "symmetry_deg": self.symmetry_deg,
+                    "T_cam_obj": self.T_cam_obj.tolist() if self.T_cam_obj is not None else None,
+                }
+            )
         d["found"] = bool(self.found)
         d["reason"] = self.reason
         return d
 
 
-def _not_found(name: str, reason: str, method: str = "", inliers: tuple[int, int] = (0, 0),
-               blobs: tuple | None = None) -> Detection:
+def _not_found(
+    name: str, reason: str, method: str = "", inliers: tuple[int, int] = (0, 0), blobs: tuple | None = None
+) -> Detection:
     return Detection(name, False, inliers=inliers, reason=reason, method=method, blobs=blobs)
 
 
@@ -353,8 +360,10 @@ class TemplateModel:
         if tex is None:
             raise InputError(f"object '{spec.name}': no texture to build a template from")
         if tex.size_m is None or len(tex.size_m) != 2 or min(tex.size_m) <= 0:
-            raise InputError(f"object '{spec.name}': texture {tex.image} has no physical size — "
-                             "give texture.size_m: [width, height] in the workcell")
+            raise InputError(
+                f"object '{spec.name}': texture {tex.image} has no physical size — "
+                "give texture.size_m: [width, height] in the workcell"
+            )
         img = cv2.imread(str(tex.image), cv2.IMREAD_COLOR)
         if img is None:
             raise InputError(f"{tex.image}: cannot read the texture image of object '{spec.name}'")
@@ -362,16 +371,30 @@ class TemplateModel:
         parts = []
         for s in opt.template_scales:
             small = gray if s == 1.0 else cv2.resize(gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA)
-            f = orb_features(small, None, opt.n_template_features, fast_threshold=opt.fast_threshold,
-                             edge_threshold=15, patch_size=31)
+            f = orb_features(
+                small,
+                None,
+                opt.n_template_features,
+                fast_threshold=opt.fast_threshold,
+                edge_threshold=15,
+                patch_size=31,
+            )
             # back to texture pixels: x_orig = (x_small + 0.5) / s - 0.5
             parts.append(f.transformed(1.0 / s, (0.5 / s - 0.5, 0.5 / s - 0.5)))
         feats = Features.concatenate(parts)
         if len(feats) < 8:
-            raise InputError(f"{tex.image}: only {len(feats)} ORB features in the texture of "
-                             f"'{spec.name}' — use a texture with more detail")
-        return TemplateModel(spec.name, gray, feats, DescriptorIndex(feats.descriptors),
-                             (float(tex.size_m[0]), float(tex.size_m[1])), spec.height / 2.0)
+            raise InputError(
+                f"{tex.image}: only {len(feats)} ORB features in the texture of "
+                f"'{spec.name}' — use a texture with more detail"
+            )
+        return TemplateModel(
+            spec.name,
+            gray,
+            feats,
+            DescriptorIndex(feats.descriptors),
+            (float(tex.size_m[0]), float(tex.size_m[1])),
+            spec.height / 2.0,
+        )
 
 
 # ------------------------------------------------------------------------------------------ helpers
@@ -390,8 +413,9 @@ def _scale_blob_box(b: Blob, s: float, margin: int, shape: tuple[int, int]) -> t
     return max(0, x0), max(0, y0), min(W, x1), min(H, y1)
 
 
-def _roi_features(gray: NDArray, blob_mask_small: NDArray, box: tuple[int, int, int, int], s_seg: float,
-                  opt: DetectOptions) -> Features:
+def _roi_features(
+    gray: NDArray, blob_mask_small: NDArray, box: tuple[int, int, int, int], s_seg: float, opt: DetectOptions
+) -> Features:
     """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels."""
     x0, y0, x1, y1 = box
     crop = gray[y0:y1, x0:x1]
@@ -409,10 +433,18 @@ def _roi_features(gray: NDArray, blob_mask_small: NDArray, box: tuple[int, int, 
     M = np.array([[s / fx, 0.0, (0.5 / fx + x0) * s - 0.5], [0.0, s / fy, (0.5 / fy + y0) * s - 0.5]])
     m = cv2.warpAffine(blob_mask_small, M, (ww, hh), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP)
     m = cv2.dilate(m, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9)))
-    feats = orb_features(crop, m, opt.n_roi_features, fast_threshold=opt.fast_threshold,
-                         edge_threshold=15, patch_size=31, n_levels=opt.n_levels)
-    pts = np.column_stack([(feats.points[:, 0] + 0.5) / fx - 0.5 + x0,
-                           (feats.points[:, 1] + 0.5) / fy - 0.5 + y0])
+    feats = orb_features(
+        crop,
+        m,
+        opt.n_roi_features,
+        fast_threshold=opt.fast_threshold,
+        edge_threshold=15,
+        patch_size=31,
+        n_levels=opt.n_levels,
+    )
+    pts = np.column_stack(
+        [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]
+    )
     return Features(pts, feats.descriptors, feats.sizes / fx, feats.angles)
 
 
@@ -466,8 +498,9 @@ class _IdealMap:
         w, h = cam.image_size
         self.margin = margin
         self.cam = cam
-        uu, vv = np.meshgrid(np.arange(-margin, w + margin, dtype=np.float64),
-                             np.arange(-margin, h + margin, dtype=np.float64))
+        uu, vv = np.meshgrid(
+            np.arange(-margin, w + margin, dtype=np.float64), np.arange(-margin, h + margin, dtype=np.float64)
+        )
         src = _distort(cam, np.column_stack([uu.ravel(), vv.ravel()]))
         self.mx = src[:, 0].reshape(uu.shape).astype(np.float32)
         self.my = src[:, 1].reshape(uu.shape).astype(np.float32)
@@ -493,9 +526,16 @@ class _IdealMap:
         return cv2.dilate(m, _ELL3)
 
 
-def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, opt: DetectOptions,
-                max_shift_px: float | None = None, bgr: NDArray | None = None,
-                spec: Any = None) -> tuple[NDArray | None, float]:
+def _ecc_refine(
+    gray: NDArray,
+    imap: _IdealMap,
+    tm: TemplateModel,
+    H: NDArray,
+    opt: DetectOptions,
+    max_shift_px: float | None = None,
+    bgr: NDArray | None = None,
+    spec: Any = None,
+) -> tuple[NDArray | None, float]:
     """Photometric (ECC) refinement of a texture -> *ideal* image pixel homography.
 
     Returns the refined H and its ECC correlation, or ``(None, corr)`` when ECC fails, correlates below
@@ -514,7 +554,7 @@ def _ecc_refine(gray: NDArray, imap: _IdealMap, tm: TemplateModel, H: NDArray, o
     # with the box's sides in the image)
     b = max(1, round(opt.ecc_border_px * s / np.sqrt(max(quad_area, 1.0) / (w * h))))
     S = np.array([[sx, 0, 0.5 * sx - 0.5 - b], [0, sy, 0.5 * sy - 0.5 - b], [0, 0, 1.0]])
-    tmpl = small[b:sh - b, b:sw - b].astype(np.float32)
+    tmpl = small[b : sh - b, b : sw - b].astype(np.float32)
     W0 = H @ np.linalg.inv(S)
     x0, y0 = np.floor(corners.min(axis=0)).astype(int) - 6
     x1, y1 = np.ceil(corners.max(axis=0)).astype(int) + 6
@@ -549,8 +589,9 @@ def _project_cam(rig: StereoRig, T_cam_obj: NDArray, p_obj: NDArray) -> tuple[ND
     return rig.project(transform_points(T_cam_obj, p_obj))
 
 
-def _refine_pose_stereo(rig: StereoRig, T0: NDArray, p_obj: NDArray, uv_l: NDArray, uv_r: NDArray,
-                        iterate: bool = True) -> tuple[NDArray, float, float]:
+def _refine_pose_stereo(
+    rig: StereoRig, T0: NDArray, p_obj: NDArray, uv_l: NDArray, uv_r: NDArray, iterate: bool = True
+) -> tuple[NDArray, float, float]:
     """Pose (4, 4) minimising the reprojection error of object points in both images; returns
     (T_cam_obj, rms_left, rms_right).
     """
@@ -584,9 +625,13 @@ def _skew(v: NDArray) -> NDArray:
     return np.array([[0, -v[2], v[1]], [v[2], 0, -v[0]], [-v[1], v[0], 0]])
 
 
-def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArray, int, int, NDArray]],
-                        cams: list[tuple[NDArray, NDArray, NDArray]], opt: DetectOptions
-                        ) -> tuple[NDArray, float]:
+def _photometric_refine(
+    tm: TemplateModel,
+    T0: NDArray,
+    crops: list[tuple[NDArray, int, int, NDArray]],
+    cams: list[tuple[NDArray, NDArray, NDArray]],
+    opt: DetectOptions,
+) -> tuple[NDArray, float]:
     """Refine a face pose by aligning the template with both ideal images at once (6 DoF + gain/bias
     per image, Gauss-Newton with Huber weights).
 
@@ -619,7 +664,7 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
     small = cv2.resize(tm.gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA).astype(np.float32)
     sh, sw = small.shape
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
-    jj, ii = np.mgrid[b:sh - b, b:sw - b]
+    jj, ii = np.mgrid[b : sh - b, b : sw - b]
     tvals = small[jj, ii].ravel().astype(np.float64)
     uv_t = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
     P = tm.to_object(uv_t)
@@ -637,8 +682,9 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
         Jtr = np.zeros(10)
         corrs = []
         X = transform_points(T, P)
-        for k, ((img, x0, y0, vmask), (K, Rk, tk), (gx, gy)) in enumerate(zip(crops, cams, grads,
-                                                                                strict=True)):
+        for k, ((img, x0, y0, vmask), (K, Rk, tk), (gx, gy)) in enumerate(
+            zip(crops, cams, grads, strict=True)
+        ):
             Xk = X @ Rk.T + tk
             Z = Xk[:, 2]
             iz = 1.0 / Z
@@ -646,8 +692,11 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
             v = K[1, 1] * Xk[:, 1] * iz + K[1, 2] - y0
             mx = u.astype(np.float32).reshape(-1, 1)
             my = v.astype(np.float32).reshape(-1, 1)
-            val = cv2.remap(img, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel().astype(
-                np.float64)
+            val = (
+                cv2.remap(img, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
+                .ravel()
+                .astype(np.float64)
+            )
             inside = (u >= 1) & (v >= 1) & (u < img.shape[1] - 2) & (v < img.shape[0] - 2)
             inside &= cv2.remap(vmask, mx, my, cv2.INTER_NEAREST).ravel() > 0
             if inside.sum() < 10:
@@ -690,7 +739,7 @@ def _photometric_refine(tm: TemplateModel, T0: NDArray, crops: list[tuple[NDArra
         dR = rotvec_to_R(d[3:6])
         T = make_T(dR @ T[:3, :3], T[:3, 3] + d[0:3])
         for k in range(len(crops)):
-            ab[k] = ab[k] + d[6 + 2 * k: 8 + 2 * k]
+            ab[k] = ab[k] + d[6 + 2 * k : 8 + 2 * k]
         if np.linalg.norm(d[0:3]) < 2e-6 and np.linalg.norm(d[3:6]) < 2e-5:
             # converged: one more pass computes the correlations
             opt = replace(opt, photo_iters=it + 1)
@@ -729,8 +778,9 @@ def _outline_points(spec: Any, n: int = 32) -> NDArray:
     r, h = spec.size[0], spec.size[1]
     t = np.linspace(0, 2 * np.pi, n, endpoint=False)
     ring = np.column_stack([r * np.cos(t), r * np.sin(t)])
-    return np.vstack([np.column_stack([ring, np.full(n, h / 2)]),
-                      np.column_stack([ring, np.full(n, -h / 2)])])
+    return np.vstack(
+        [np.column_stack([ring, np.full(n, h / 2)]), np.column_stack([ring, np.full(n, -h / 2)])]
+    )
 
 
 def _dist_to_polygon(p: NDArray, poly: NDArray) -> NDArray:
@@ -771,8 +821,14 @@ class Detector:
     options : DetectOptions, optional
     """
 
-    def __init__(self, rig: StereoRig, T_base_cam: ArrayLike, workcell: Any,
-                 names: list[str] | None = None, options: DetectOptions | None = None) -> None:
+    def __init__(
+        self,
+        rig: StereoRig,
+        T_base_cam: ArrayLike,
+        workcell: Any,
+        names: list[str] | None = None,
+        options: DetectOptions | None = None,
+    ) -> None:
         self.rig = rig
         self.T_base_cam = np.asarray(T_base_cam, dtype=float).reshape(4, 4)
         self.T_cam_base = invert(self.T_base_cam)
@@ -781,10 +837,10 @@ class Detector:
         specs = [workcell.object(n) for n in names] if names else list(workcell.objects)
         self.specs = specs
         self.templates: dict[str, TemplateModel] = {
-            s.name: TemplateModel.build(s, self.options) for s in specs if s.texture is not None}
+            s.name: TemplateModel.build(s, self.options) for s in specs if s.texture is not None
+        }
         self.table_normal_base, self.table_z = _table_frame(workcell)
-        self._imaps = ((_IdealMap(rig.left), _IdealMap(rig.right)) if self.templates
-                       else (None, None))
+        self._imaps = (_IdealMap(rig.left), _IdealMap(rig.right)) if self.templates else (None, None)
         self.timings: dict[str, float] = {}
 
     # -------------------------------------------------------------------------------------- API
@@ -800,25 +856,32 @@ class Detector:
         opt = self.options
         t0 = time.perf_counter()
         s = opt.segment_scale
-        small = [cv2.resize(im, None, fx=s, fy=s, interpolation=cv2.INTER_AREA) if s != 1 else im
-                 for im in (left, right)]
+        small = [
+            cv2.resize(im, None, fx=s, fy=s, interpolation=cv2.INTER_AREA) if s != 1 else im
+            for im in (left, right)
+        ]
         hsv = [cv2.cvtColor(im, cv2.COLOR_BGR2HSV) for im in small]
         gray = [_gray(left), _gray(right)]
         self.timings = {"prepare_s": time.perf_counter() - t0}
         out = []
         for spec in self.specs:
             t1 = time.perf_counter()
-            blobs = [segment(small[i], spec.hsv_lower, spec.hsv_upper, opt.segment, hsv=hsv[i])[1]
-                     for i in (0, 1)]
+            blobs = [
+                segment(small[i], spec.hsv_lower, spec.hsv_upper, opt.segment, hsv=hsv[i])[1] for i in (0, 1)
+            ]
             if not blobs[0] or not blobs[1]:
                 which = "left" if not blobs[0] else "right"
                 if not blobs[0] and not blobs[1]:
                     which = "either"
-                out.append(_not_found(spec.name, f"no region of the object's colour in the {which} image",
-                                      "texture" if spec.name in self.templates else "silhouette"))
+                out.append(
+                    _not_found(
+                        spec.name,
+                        f"no region of the object's colour in the {which} image",
+                        "texture" if spec.name in self.templates else "silhouette",
+                    )
+                )
             elif spec.name in self.templates:
-                out.append(self._detect_textured(spec, self.templates[spec.name], gray, (left, right),
-                                                 blobs))
+                out.append(self._detect_textured(spec, self.templates[spec.name], gray, (left, right), blobs))
             else:
                 out.append(self._detect_untextured(spec, left, right, blobs))
             self.timings[spec.name + "_s"] = time.perf_counter() - t1
@@ -828,20 +891,26 @@ class Detector:
     def _check_images(self, left: NDArray, right: NDArray) -> None:
         for nm, im in (("left", left), ("right", right)):
             if im is None or not hasattr(im, "shape") or im.ndim != 3 or im.shape[2] != 3:
-                raise InputError(f"{nm} image: a BGR colour image is needed, got "
-                                 f"{None if im is None else getattr(im, 'shape', type(im))}")
+                raise InputError(
+                    f"{nm} image: a BGR colour image is needed, got "
+                    f"{None if im is None else getattr(im, 'shape', type(im))}"
+                )
         if left.shape != right.shape:
-            raise InputError(f"left and right images differ in size: {left.shape[1]}x{left.shape[0]} vs "
-                             f"{right.shape[1]}x{right.shape[0]}")
+            raise InputError(
+                f"left and right images differ in size: {left.shape[1]}x{left.shape[0]} vs "
+                f"{right.shape[1]}x{right.shape[0]}"
+            )
         w, h = self.rig.image_size
         if (left.shape[1], left.shape[0]) != (w, h):
-            raise InputError(f"images are {left.shape[1]}x{left.shape[0]} but the stereo calibration is for "
-                             f"{w}x{h} — use the calibration of this camera and resolution")
+            raise InputError(
+                f"images are {left.shape[1]}x{left.shape[0]} but the stereo calibration is for "
+                f"{w}x{h} — use the calibration of this camera and resolution"
+            )
 
     # ------------------------------------------------------------------------------- textured
-    def _face_homography(self, tm: TemplateModel, gray: NDArray, k: int, bgr: NDArray, spec: Any,
-                         blobs: list[Blob]
-                         ) -> tuple[NDArray | None, int, float, Blob | None, str]:
+    def _face_homography(
+        self, tm: TemplateModel, gray: NDArray, k: int, bgr: NDArray, spec: Any, blobs: list[Blob]
+    ) -> tuple[NDArray | None, int, float, Blob | None, str]:
         """Best texture -> ideal-pixel homography over the candidate blobs of one image.
 
         Returns (H or None, RANSAC inliers, ECC correlation, blob, reason when None).
@@ -857,8 +926,9 @@ class Detector:
                     best = (None, 0, -1.0, b, f"{len(m)} template matches in the region")
                 continue
             dst = undistort_pixels(self.rig.left if k == 0 else self.rig.right, feats.points[m[:, 0]])
-            hr = find_homography(tm.features.points[m[:, 1]], dst, opt.ransac_px, opt.min_inliers,
-                                 method=opt.homography_method)
+            hr = find_homography(
+                tm.features.points[m[:, 1]], dst, opt.ransac_px, opt.min_inliers, method=opt.homography_method
+            )
             if not hr.found:
                 if best[0] is None and hr.n_inliers >= best[1]:
                     best = (None, hr.n_inliers, -1.0, b, hr.reason)
@@ -875,16 +945,26 @@ class Detector:
                 He, corr = _ecc_refine(gray, self._imaps[k], tm, hr.H, opt, None, bgr, spec)
                 if He is None:
                     if best[0] is None:
-                        best = (None, hr.n_inliers, corr, b, f"ECC alignment rejected (correlation "
-                                f"{corr:.2f}, or it moved the face too far)")
+                        best = (
+                            None,
+                            hr.n_inliers,
+                            corr,
+                            b,
+                            f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)",
+                        )
                     continue
                 H = He
             best = (H, hr.n_inliers, corr, b, "")
         return best
 
-    def _detect_textured(self, spec: Any, tm: TemplateModel, gray: list[NDArray],
-                         bgr: tuple[NDArray, NDArray],
-                         blobs: list[list[Blob]]) -> Detection:
+    def _detect_textured(
+        self,
+        spec: Any,
+        tm: TemplateModel,
+        gray: list[NDArray],
+        bgr: tuple[NDArray, NDArray],
+        blobs: list[list[Blob]],
+    ) -> Detection:
         opt = self.options
         rig = self.rig
         HL, nl, cl, bl, why_l = self._face_homography(tm, gray[0], 0, bgr[0], spec, blobs[0])
@@ -892,8 +972,16 @@ class Detector:
         nr, cr, br, why_r = 0, -1.0, None, ""
         how = "ORB in both images"
         if opt.stereo_transfer and HL is not None and opt.ecc:
-            HR, cr = _ecc_refine(gray[1], self._imaps[1], tm, self._transfer(tm, HL), opt,
-                                 opt.transfer_max_shift_px, bgr[1], spec)
+            HR, cr = _ecc_refine(
+                gray[1],
+                self._imaps[1],
+                tm,
+                self._transfer(tm, HL),
+                opt,
+                opt.transfer_max_shift_px,
+                bgr[1],
+                spec,
+            )
             how = "ORB left, predicted + ECC right"
         if HR is None:
             HR, nr, cr, br, why_r = self._face_homography(tm, gray[1], 1, bgr[1], spec, blobs[1])
@@ -902,8 +990,13 @@ class Detector:
         bb = (bl, br)
         if HL is None or HR is None:
             side = "left" if HL is None else "right"
-            return _not_found(spec.name, f"texture not found in the {side} image: "
-                              f"{why_l if HL is None else why_r}", "texture", inl, bb)
+            return _not_found(
+                spec.name,
+                f"texture not found in the {side} image: {why_l if HL is None else why_r}",
+                "texture",
+                inl,
+                bb,
+            )
         # homographies are in ideal pixels; the rig's functions take raw (distorted) pixels
         g = tm.grid_px(opt.grid)
         uv_l = _distort(rig.left, perspective_transform(HL, g))
@@ -911,8 +1004,9 @@ class Detector:
         p_obj = tm.to_object(g)
         X = triangulate(rig, uv_l, uv_r)
         if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):
-            return _not_found(spec.name, "triangulated face behind the camera (left/right mismatch)",
-                              "texture", inl, bb)
+            return _not_found(
+                spec.name, "triangulated face behind the camera (left/right mismatch)", "texture", inl, bb
+            )
         # physical size check before any model is imposed: face edge lengths from the corner points
         c_l = _distort(rig.left, perspective_transform(HL, tm.corners_px()))
         c_r = _distort(rig.right, perspective_transform(HR, tm.corners_px()))
@@ -921,43 +1015,72 @@ class Detector:
         expect = np.array([tm.size_m[0], tm.size_m[1], tm.size_m[0], tm.size_m[1]])
         size_err = float(np.max(np.abs(edges / expect - 1.0)))
         if size_err > opt.max_size_error:
-            return _not_found(spec.name, f"face size off by {100 * size_err:.0f}% (edges "
-                              f"{np.round(edges * 1000, 1).tolist()} mm, expected "
-                              f"{np.round(expect * 1000, 1).tolist()} mm): left/right mismatch or another "
-                              "object", "texture", inl, bb)
+            return _not_found(
+                spec.name,
+                f"face size off by {100 * size_err:.0f}% (edges "
+                f"{np.round(edges * 1000, 1).tolist()} mm, expected "
+                f"{np.round(expect * 1000, 1).tolist()} mm): left/right mismatch or another "
+                "object",
+                "texture",
+                inl,
+                bb,
+            )
         T0 = rigid_register(p_obj, X)
         reg_rms = float(np.sqrt(np.mean(np.sum((transform_points(T0, p_obj) - X) ** 2, axis=1))))
         if reg_rms > opt.max_register_rms_m:
-            return _not_found(spec.name, f"triangulated face not planar/rigid (RMS {reg_rms * 1000:.1f} mm)",
-                              "texture", inl, bb)
+            return _not_found(
+                spec.name,
+                f"triangulated face not planar/rigid (RMS {reg_rms * 1000:.1f} mm)",
+                "texture",
+                inl,
+                bb,
+            )
         T = T0
         if not opt.photometric:
             T, el, er = _refine_pose_stereo(rig, T0, p_obj, uv_l, uv_r)
         else:
             T, cp = self._photometric(tm, T, gray, bgr, spec)
             if cp < opt.ecc_min_corr:
-                return _not_found(spec.name, f"texture does not correlate at the stereo pose ({cp:.2f})",
-                                  "texture", inl, bb)
+                return _not_found(
+                    spec.name, f"texture does not correlate at the stereo pose ({cp:.2f})", "texture", inl, bb
+                )
             _, el, er = _refine_pose_stereo(rig, T, p_obj, uv_l, uv_r, iterate=False)
             cl, cr = cp, cp
         reproj = max(el, er)
         if reproj > opt.max_reproj_px:
-            return _not_found(spec.name, f"reprojection error {el:.2f} / {er:.2f} px (left/right) above "
-                              f"{opt.max_reproj_px} px", "texture", inl, bb)
+            return _not_found(
+                spec.name,
+                f"reprojection error {el:.2f} / {er:.2f} px (left/right) above {opt.max_reproj_px} px",
+                "texture",
+                inl,
+                bb,
+            )
         # the textured face must face the camera
         face_c = transform_points(T, [[0.0, 0.0, tm.z_top]])[0]
         if float(T[:3, 2] @ (-face_c)) <= 0:
             return _not_found(spec.name, "textured face points away from the camera", "texture", inl, bb)
-        score = float(min(cl, cr)) if opt.ecc and min(cl, cr) > 0 else float(
-            min(nl, nr) / max(nl, nr, 1))
+        score = float(min(cl, cr)) if opt.ecc and min(cl, cr) > 0 else float(min(nl, nr) / max(nl, nr, 1))
         T_base = self.T_base_cam @ T
-        return Detection(spec.name, True, T_base, T, score, inl, reproj,
-                         f"texture matched ({how}): {nl}/{nr} inliers, ECC {cl:.3f}/{cr:.3f}, face size "
-                         f"within {100 * size_err:.1f}%, reprojection {el:.2f}/{er:.2f} px", "texture",
-                         None, None, (c_l, c_r), bb)
+        return Detection(
+            spec.name,
+            True,
+            T_base,
+            T,
+            score,
+            inl,
+            reproj,
+            f"texture matched ({how}): {nl}/{nr} inliers, ECC {cl:.3f}/{cr:.3f}, face size "
+            f"within {100 * size_err:.1f}%, reprojection {el:.2f}/{er:.2f} px",
+            "texture",
+            None,
+            None,
+            (c_l, c_r),
+            bb,
+        )
 
-    def _photometric(self, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple[NDArray, NDArray],
-                     spec: Any) -> tuple[NDArray, float]:
+    def _photometric(
+        self, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple[NDArray, NDArray], spec: Any
+    ) -> tuple[NDArray, float]:
         rig = self.rig
         crops = []
         cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
@@ -967,8 +1090,9 @@ class Detector:
             uv = q[:, :2] / q[:, 2:3]
             x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
             x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
-            crops.append((imap.crop(g, x0, y0, x1, y1), int(x0), int(y0),
-                          imap.color_mask(im, spec, x0, y0, x1, y1)))
+            crops.append(
+                (imap.crop(g, x0, y0, x1, y1), int(x0), int(y0), imap.color_mask(im, spec, x0, y0, x1, y1))
+            )
         return _photometric_refine(tm, T, crops, cams, self.options)
 
     def _transfer(self, tm: TemplateModel, H_left: NDArray) -> NDArray:
@@ -988,8 +1112,9 @@ class Detector:
         return H if H is not None else H_left
 
     # ----------------------------------------------------------------------------- untextured
-    def _detect_untextured(self, spec: Any, left: NDArray, right: NDArray,
-                           blobs: list[list[Blob]]) -> Detection:
+    def _detect_untextured(
+        self, spec: Any, left: NDArray, right: NDArray, blobs: list[list[Blob]]
+    ) -> Detection:
         opt = self.options
         s = opt.segment_scale
         rig = self.rig
@@ -1010,8 +1135,9 @@ class Detector:
         bb = (bl, br)
         X0 = triangulate(rig, cl.reshape(1, 2), cr.reshape(1, 2))[0]
         if not np.all(np.isfinite(X0)) or X0[2] <= 0:
-            return _not_found(spec.name, "blob centroids do not triangulate in front of the camera",
-                              "silhouette", blobs=bb)
+            return _not_found(
+                spec.name, "blob centroids do not triangulate in front of the camera", "silhouette", blobs=bb
+            )
         # full-resolution contours of both blobs (the downscaled ones are coarse)
         contours = []
         areas = []
@@ -1019,9 +1145,20 @@ class Detector:
             box = _scale_blob_box(b, s, 6, im.shape[:2])
             x0, y0, x1, y1 = box
             hsv = cv2.cvtColor(im[y0:y1, x0:x1], cv2.COLOR_BGR2HSV)
-            _, fb = segment(im[y0:y1, x0:x1], spec.hsv_lower, spec.hsv_upper,
-                            SegmentOptions(open_px=3, close_px=9, min_area_px=4 * opt.segment.min_area_px,
-                                           min_solidity=0.0, max_aspect=100.0, max_blobs=1), hsv=hsv)
+            _, fb = segment(
+                im[y0:y1, x0:x1],
+                spec.hsv_lower,
+                spec.hsv_upper,
+                SegmentOptions(
+                    open_px=3,
+                    close_px=9,
+                    min_area_px=4 * opt.segment.min_area_px,
+                    min_solidity=0.0,
+                    max_aspect=100.0,
+                    max_blobs=1,
+                ),
+                hsv=hsv,
+            )
             if not fb:
                 return _not_found(spec.name, "region lost at full resolution", "silhouette", blobs=bb)
             c = fb[0].contour + np.array([x0, y0], float)
@@ -1048,12 +1185,23 @@ class Detector:
             T_cam = self.T_cam_base @ pose(x)
             pl, pr = _project_cam(rig, T_cam, outline)
             # boundary pixels' centres lie about half a pixel inside the true outline
-            return np.concatenate([_dist_to_polygon(contours[0], _hull(pl)),
-                                   _dist_to_polygon(contours[1], _hull(pr))]) + opt.contour_offset_px
+            return (
+                np.concatenate(
+                    [_dist_to_polygon(contours[0], _hull(pl)), _dist_to_polygon(contours[1], _hull(pr))]
+                )
+                + opt.contour_offset_px
+            )
 
         x0 = np.concatenate([p_base0, [] if sym else [yaw0]])
-        res = least_squares(resid, x0, loss="soft_l1", f_scale=1.5, x_scale=np.r_[[0.01] * 3,
-                            [] if sym else [0.1]], diff_step=1e-4, max_nfev=opt.silhouette_max_nfev)
+        res = least_squares(
+            resid,
+            x0,
+            loss="soft_l1",
+            f_scale=1.5,
+            x_scale=np.r_[[0.01] * 3, [] if sym else [0.1]],
+            diff_step=1e-4,
+            max_nfev=opt.silhouette_max_nfev,
+        )
         T_base = pose(res.x)
         T_cam = self.T_cam_base @ T_base
         r = resid(res.x)
@@ -1065,22 +1213,45 @@ class Detector:
         ratios = [a / max(pa, 1e-9) for a, pa in zip(areas, pred_area, strict=True)]
         reproj = max(el, er)
         if reproj > opt.max_silhouette_rms_px:
-            return _not_found(spec.name, f"silhouette does not fit the {spec.shape} model (RMS {el:.2f} / "
-                              f"{er:.2f} px)", "silhouette", blobs=bb)
+            return _not_found(
+                spec.name,
+                f"silhouette does not fit the {spec.shape} model (RMS {el:.2f} / {er:.2f} px)",
+                "silhouette",
+                blobs=bb,
+            )
         if any(rt > opt.max_area_ratio or rt < 1 / opt.max_area_ratio for rt in ratios):
-            return _not_found(spec.name, f"region area {ratios[0]:.2f} / {ratios[1]:.2f} x the model's "
-                              "silhouette: wrong size", "silhouette", blobs=bb)
+            return _not_found(
+                spec.name,
+                f"region area {ratios[0]:.2f} / {ratios[1]:.2f} x the model's silhouette: wrong size",
+                "silhouette",
+                blobs=bb,
+            )
         score = float(max(0.0, 1.0 - max(abs(1 - r_) for r_ in ratios)))
-        return Detection(spec.name, True, T_base, T_cam, score, (0, 0), reproj,
-                         f"silhouette fit {el:.2f} / {er:.2f} px RMS, area ratio {ratios[0]:.2f} / "
-                         f"{ratios[1]:.2f}", "silhouette", "z", 0.0 if sym else 180.0, None, bb)
+        return Detection(
+            spec.name,
+            True,
+            T_base,
+            T_cam,
+            score,
+            (0, 0),
+            reproj,
+            f"silhouette fit {el:.2f} / {er:.2f} px RMS, area ratio {ratios[0]:.2f} / {ratios[1]:.2f}",
+            "silhouette",
+            "z",
+            0.0 if sym else 180.0,
+            None,
+            bb,
+        )
 
     def _yaw_from_rect(self, b: Blob, s: float, n: NDArray, p_base: NDArray) -> float:
         """Yaw of a box's long side from the min-area rectangle, back-projected onto the table plane."""
         corners = (b.rect_corners() + 0.5) / s - 0.5
-        e = corners[1] - corners[0] if np.linalg.norm(corners[1] - corners[0]) >= np.linalg.norm(
-            corners[2] - corners[1]) else corners[2] - corners[1]
-        c = (corners.mean(axis=0))
+        e = (
+            corners[1] - corners[0]
+            if np.linalg.norm(corners[1] - corners[0]) >= np.linalg.norm(corners[2] - corners[1])
+            else corners[2] - corners[1]
+        )
+        c = corners.mean(axis=0)
         pts = np.array([c - e / 2, c + e / 2])
         # rays through the two points intersected with the plane through p_base with normal n
         K = self.rig.left.K
@@ -1096,8 +1267,15 @@ class Detector:
         return float(np.arctan2(d @ x_ref[:, 1], d @ x_ref[:, 0]))
 
 
-def detect_objects(left: NDArray, right: NDArray, rig: StereoRig, T_base_cam: ArrayLike, workcell: Any,
-                   names: list[str] | None = None, options: DetectOptions | None = None) -> list[Detection]:
+def detect_objects(
+    left: NDArray,
+    right: NDArray,
+    rig: StereoRig,
+    T_base_cam: ArrayLike,
+    workcell: Any,
+    names: list[str] | None = None,
+    options: DetectOptions | None = None,
+) -> list[Detection]:
     """Detect the workcell's objects in one stereo pair (builds a :class:`Detector` each call; keep a
     Detector for a stream of pairs).
 
@@ -1122,16 +1300,19 @@ def detect_objects(left: NDArray, right: NDArray, rig: StereoRig, T_base_cam: Ar
 # ------------------------------------------------------------------------------------------ files
 def detections_report(detections: list[Detection], extra: dict[str, Any] | None = None) -> dict[str, Any]:
     """Every object (found or not) with its reason, as written to the sidecar report."""
-    rep: dict[str, Any] = {"objects": [d.to_dict() for d in detections],
-                           "found": [d.name for d in detections if d.found],
-                           "not_found": {d.name: d.reason for d in detections if not d.found}}
+    rep: dict[str, Any] = {
+        "objects": [d.to_dict() for d in detections],
+        "found": [d.name for d in detections if d.found],
+        "not_found": {d.name: d.reason for d in detections if not d.found},
+    }
     if extra:
         rep.update(extra)
     return rep
 
 
-def write_detections(path: str | Path, detections: list[Detection],
-                     report_extra: dict[str, Any] | None = None) -> tuple[Path, Path]:
+def write_detections(
+    path: str | Path, detections: list[Detection], report_extra: dict[str, Any] | None = None
+) -> tuple[Path, Path]:
     """Write ``detections.json`` (found objects only) and ``<stem>.report.json`` (all, with reasons).
 
     ``detections.json`` is a JSON list of ``{name, T_base_obj, position_m, rpy_deg, score,

@@ -79,9 +79,12 @@ class Features:
         parts = [p for p in parts if len(p)]
         if not parts:
             return Features.empty()
-        return Features(np.vstack([p.points for p in parts]),
-                        np.ascontiguousarray(np.vstack([p.descriptors for p in parts])),
-                        np.concatenate([p.sizes for p in parts]), np.concatenate([p.angles for p in parts]))
+        return Features(
+            np.vstack([p.points for p in parts]),
+            np.ascontiguousarray(np.vstack([p.descriptors for p in parts])),
+            np.concatenate([p.sizes for p in parts]),
+            np.concatenate([p.angles for p in parts]),
+        )
 
 
 @dataclass(frozen=True)
@@ -109,8 +112,11 @@ class HomographyResult:
         return self.H is not None
 
     def to_dict(self) -> dict:
-        return {"H": None if self.H is None else self.H.tolist(), "n_inliers": self.n_inliers,
-                "reason": self.reason}
+        return {
+            "H": None if self.H is None else self.H.tolist(),
+            "n_inliers": self.n_inliers,
+            "reason": self.reason,
+        }
 
 
 def _gray(image: NDArray) -> NDArray[np.uint8]:
@@ -122,9 +128,17 @@ def _gray(image: NDArray) -> NDArray[np.uint8]:
     return img
 
 
-def orb_features(image: NDArray, mask: NDArray | None = None, n: int = 1000, *,
-                 scale_factor: float = 1.2, n_levels: int = 8, edge_threshold: int = 31,
-                 fast_threshold: int = 20, patch_size: int = 31) -> Features:
+def orb_features(
+    image: NDArray,
+    mask: NDArray | None = None,
+    n: int = 1000,
+    *,
+    scale_factor: float = 1.2,
+    n_levels: int = 8,
+    edge_threshold: int = 31,
+    fast_threshold: int = 20,
+    patch_size: int = 31,
+) -> Features:
     """ORB keypoints and descriptors.
 
     Parameters
@@ -152,8 +166,14 @@ def orb_features(image: NDArray, mask: NDArray | None = None, n: int = 1000, *,
         m = (m > 0).astype(np.uint8) * 255
         if not m.any():
             return Features.empty()
-    orb = cv2.ORB_create(nfeatures=int(n), scaleFactor=scale_factor, nlevels=n_levels,
-                         edgeThreshold=edge_threshold, fastThreshold=fast_threshold, patchSize=patch_size)
+    orb = cv2.ORB_create(
+        nfeatures=int(n),
+        scaleFactor=scale_factor,
+        nlevels=n_levels,
+        edgeThreshold=edge_threshold,
+        fastThreshold=fast_threshold,
+        patchSize=patch_size,
+    )
     kps, desc = orb.detectAndCompute(gray, m)
     if desc is None or not kps:
         return Features.empty()
@@ -163,11 +183,16 @@ def orb_features(image: NDArray, mask: NDArray | None = None, n: int = 1000, *,
     return Features(pts, np.ascontiguousarray(desc, dtype=np.uint8), sizes, angles)
 
 
-def make_matcher(table_number: int = 6, key_size: int = 12, multi_probe_level: int = 1,
-                 checks: int = 50) -> cv2.FlannBasedMatcher:
+def make_matcher(
+    table_number: int = 6, key_size: int = 12, multi_probe_level: int = 1, checks: int = 50
+) -> cv2.FlannBasedMatcher:
     """A FLANN matcher with an LSH index for binary descriptors."""
-    index = {"algorithm": FLANN_INDEX_LSH, "table_number": table_number, "key_size": key_size,
-             "multi_probe_level": multi_probe_level}
+    index = {
+        "algorithm": FLANN_INDEX_LSH,
+        "table_number": table_number,
+        "key_size": key_size,
+        "multi_probe_level": multi_probe_level,
+    }
     return cv2.FlannBasedMatcher(index, {"checks": checks})
 
 
@@ -182,8 +207,13 @@ def _as_desc(d: ArrayLike | None) -> NDArray[np.uint8]:
     return np.ascontiguousarray(a.reshape(len(a), -1))
 
 
-def match(desc_query: ArrayLike | None, desc_train: ArrayLike | None, ratio: float = 0.75,
-          matcher: cv2.DescriptorMatcher | None = None, one_to_one: bool = False) -> NDArray[np.intp]:
+def match(
+    desc_query: ArrayLike | None,
+    desc_train: ArrayLike | None,
+    ratio: float = 0.75,
+    matcher: cv2.DescriptorMatcher | None = None,
+    one_to_one: bool = False,
+) -> NDArray[np.intp]:
     """Match binary descriptors with FLANN-LSH and Lowe's ratio test.
 
     Parameters
@@ -250,8 +280,14 @@ class DescriptorIndex:
         the same descriptors give the same matches; None leaves the RNG alone.
     """
 
-    def __init__(self, descriptors: ArrayLike | None, table_number: int = 6, key_size: int = 12,
-                 multi_probe_level: int = 1, seed: int | None = 0) -> None:
+    def __init__(
+        self,
+        descriptors: ArrayLike | None,
+        table_number: int = 6,
+        key_size: int = 12,
+        multi_probe_level: int = 1,
+        seed: int | None = 0,
+    ) -> None:
         self.descriptors = _as_desc(descriptors)
         self._matcher = make_matcher(table_number, key_size, multi_probe_level)
         if len(self.descriptors) >= 2:
@@ -263,8 +299,9 @@ class DescriptorIndex:
     def __len__(self) -> int:
         return len(self.descriptors)
 
-    def match(self, desc_query: ArrayLike | None, ratio: float = 0.75,
-              one_to_one: bool = False) -> NDArray[np.intp]:
+    def match(
+        self, desc_query: ArrayLike | None, ratio: float = 0.75, one_to_one: bool = False
+    ) -> NDArray[np.intp]:
         """Ratio-test matches ``[query_index, train_index]`` (M, 2) of query descriptors to the index."""
         q = _as_desc(desc_query)
         if len(q) == 0 or len(self.descriptors) < 2:
@@ -276,9 +313,15 @@ class DescriptorIndex:
         return _ratio_filter(knn, ratio, one_to_one)
 
 
-def find_homography(src: ArrayLike, dst: ArrayLike, threshold_px: float = 3.0, min_matches: int = 8,
-                    max_iters: int = 2000, confidence: float = 0.995,
-                    method: int = cv2.RANSAC) -> HomographyResult:
+def find_homography(
+    src: ArrayLike,
+    dst: ArrayLike,
+    threshold_px: float = 3.0,
+    min_matches: int = 8,
+    max_iters: int = 2000,
+    confidence: float = 0.995,
+    method: int = cv2.RANSAC,
+) -> HomographyResult:
     """RANSAC homography ``dst ~ H @ src``.
 
     Parameters
@@ -305,8 +348,14 @@ def find_homography(src: ArrayLike, dst: ArrayLike, threshold_px: float = 3.0, m
     if n < max(4, min_matches):
         return HomographyResult(None, none, 0, f"{n} matches, need {max(4, min_matches)}")
     try:
-        H, mask = cv2.findHomography(s.reshape(-1, 1, 2), d.reshape(-1, 1, 2), method, threshold_px,
-                                     maxIters=max_iters, confidence=confidence)
+        H, mask = cv2.findHomography(
+            s.reshape(-1, 1, 2),
+            d.reshape(-1, 1, 2),
+            method,
+            threshold_px,
+            maxIters=max_iters,
+            confidence=confidence,
+        )
     except cv2.error as e:
         return HomographyResult(None, none, 0, f"findHomography failed: {e.err}")
     if H is None or mask is None or not np.all(np.isfinite(H)):

@@ -14,8 +14,15 @@ from pickplace.geometry import transform_points
 __all__ = ["draw_overlay"]
 
 
-def draw_overlay(image: NDArray, detections: list, camera: Camera | None = None, *,
-                 segment_scale: float = 0.5, axis_m: float = 0.04, alpha: float = 0.35) -> NDArray[np.uint8]:
+def draw_overlay(
+    image: NDArray,
+    detections: list,
+    camera: Camera | None = None,
+    *,
+    segment_scale: float = 0.5,
+    axis_m: float = 0.04,
+    alpha: float = 0.35,
+) -> NDArray[np.uint8]:
     """Draw detections on the left image.
 
     Parameters
@@ -54,8 +61,9 @@ def draw_overlay(image: NDArray, detections: list, camera: Camera | None = None,
             cv2.polylines(img, [q], True, (255, 255, 0), 1, cv2.LINE_AA, shift=4)
             label_at = d.quads[0].min(axis=0)
         if d.found and camera is not None and d.T_cam_obj is not None:
-            pts = transform_points(d.T_cam_obj, np.array([[0, 0, 0], [axis_m, 0, 0], [0, axis_m, 0],
-                                                           [0, 0, axis_m]], float))
+            pts = transform_points(
+                d.T_cam_obj, np.array([[0, 0, 0], [axis_m, 0, 0], [0, axis_m, 0], [0, 0, axis_m]], float)
+            )
             if np.all(pts[:, 2] > 0):
                 uv = camera.project(pts)
                 o = tuple(np.round(uv[0]).astype(int))

@@ -89,19 +89,28 @@ class Blob:
 
     def rect_corners(self) -> NDArray[np.float64]:
         """Corners of the min-area rectangle (4, 2)."""
-        r = ((float(self.rect_center[0]), float(self.rect_center[1])),
-             (float(self.rect_size[0]), float(self.rect_size[1])), self.rect_angle_deg)
+        r = (
+            (float(self.rect_center[0]), float(self.rect_center[1])),
+            (float(self.rect_size[0]), float(self.rect_size[1])),
+            self.rect_angle_deg,
+        )
         return cv2.boxPoints(r).astype(np.float64).reshape(4, 2)
 
     def to_dict(self) -> dict:
-        return {"area": self.area, "centroid": self.centroid.tolist(),
-                "rect_center": self.rect_center.tolist(), "rect_size": self.rect_size.tolist(),
-                "rect_angle_deg": self.rect_angle_deg,
-                "solidity": self.solidity, "bbox": list(self.bbox)}
+        return {
+            "area": self.area,
+            "centroid": self.centroid.tolist(),
+            "rect_center": self.rect_center.tolist(),
+            "rect_size": self.rect_size.tolist(),
+            "rect_angle_deg": self.rect_angle_deg,
+            "solidity": self.solidity,
+            "bbox": list(self.bbox),
+        }
 
 
-def hsv_mask(image_bgr: NDArray, lower: ArrayLike, upper: ArrayLike, *,
-             hsv: NDArray | None = None) -> NDArray[np.uint8]:
+def hsv_mask(
+    image_bgr: NDArray, lower: ArrayLike, upper: ArrayLike, *, hsv: NDArray | None = None
+) -> NDArray[np.uint8]:
     """Pixels inside an HSV range (255) with hue wrap-around.
 
     Parameters
@@ -183,16 +192,35 @@ def find_blobs(mask: NDArray, options: SegmentOptions | None = None) -> list[Blo
             cv2.drawContours(bm, [c], -1, 1, thickness=cv2.FILLED)
             bm = (bm & m) * 255
         mom = cv2.moments(c)
-        cen = (np.array([mom["m10"] / mom["m00"], mom["m01"] / mom["m00"]]) if mom["m00"] > 0
-               else np.asarray(rc, dtype=float))
-        out.append(Blob(c.reshape(-1, 2).astype(np.float64), area, cen, np.asarray(rc, dtype=float),
-                        np.asarray(rs, dtype=float), float(ang), solidity, tuple(int(v) for v in
-                                                                                  cv2.boundingRect(c)), bm))
+        cen = (
+            np.array([mom["m10"] / mom["m00"], mom["m01"] / mom["m00"]])
+            if mom["m00"] > 0
+            else np.asarray(rc, dtype=float)
+        )
+        out.append(
+            Blob(
+                c.reshape(-1, 2).astype(np.float64),
+                area,
+                cen,
+                np.asarray(rc, dtype=float),
+                np.asarray(rs, dtype=float),
+                float(ang),
+                solidity,
+                tuple(int(v) for v in cv2.boundingRect(c)),
+                bm,
+            )
+        )
     return out
 
 
-def segment(image_bgr: NDArray, lower: ArrayLike, upper: ArrayLike, options: SegmentOptions | None = None,
-            *, hsv: NDArray | None = None) -> tuple[NDArray[np.uint8], list[Blob]]:
+def segment(
+    image_bgr: NDArray,
+    lower: ArrayLike,
+    upper: ArrayLike,
+    options: SegmentOptions | None = None,
+    *,
+    hsv: NDArray | None = None,
+) -> tuple[NDArray[np.uint8], list[Blob]]:
     """HSV threshold + morphology + contour filtering for one colour range.
 
     Parameters

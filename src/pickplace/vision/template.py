@@ -34,8 +34,11 @@ class TemplateResult:
     n_features: int
 
     def to_dict(self) -> dict:
-        return {"size_px": [int(self.image.shape[1]), int(self.image.shape[0])],
-                "size_m": list(self.size_m), "n_features": self.n_features}
+        return {
+            "size_px": [int(self.image.shape[1]), int(self.image.shape[0])],
+            "size_m": list(self.size_m),
+            "n_features": self.n_features,
+        }
 
 
 def parse_corners(text: str) -> NDArray[np.float64]:
@@ -49,8 +52,13 @@ def parse_corners(text: str) -> NDArray[np.float64]:
     return np.asarray(pts, dtype=np.float64)
 
 
-def rectify_template(photo: NDArray, corners: ArrayLike, size_m: tuple[float, float],
-                     px_per_m: float | None = None, max_width_px: int = 400) -> TemplateResult:
+def rectify_template(
+    photo: NDArray,
+    corners: ArrayLike,
+    size_m: tuple[float, float],
+    px_per_m: float | None = None,
+    max_width_px: int = 400,
+) -> TemplateResult:
     """Rectify the face given by four corners of a photo into an upright template.
 
     Parameters
@@ -85,8 +93,10 @@ def rectify_template(photo: NDArray, corners: ArrayLike, size_m: tuple[float, fl
     if np.any(c < -0.5) or np.any(c[:, 0] > W - 0.5) or np.any(c[:, 1] > H - 0.5):
         raise InputError(f"--corners: {c.tolist()} lie outside the {W}x{H} photo")
     if not is_convex_quad(c, min_area=16.0):
-        raise InputError("--corners: the four corners must form a convex quadrilateral, in the order "
-                         "top-left, top-right, bottom-right, bottom-left")
+        raise InputError(
+            "--corners: the four corners must form a convex quadrilateral, in the order "
+            "top-left, top-right, bottom-right, bottom-left"
+        )
     if px_per_m is None:
         edge = max(np.linalg.norm(c[1] - c[0]), np.linalg.norm(c[2] - c[3]))
         px_per_m = min(edge / w_m, max_width_px / w_m)
@@ -102,5 +112,7 @@ def rectify_template(photo: NDArray, corners: ArrayLike, size_m: tuple[float, fl
 
 def template_yaml_snippet(name: str, image_path: str | Path, size_m: tuple[float, float]) -> str:
     """The workcell YAML lines that attach a texture to object ``name``."""
-    return (f"# in the workcell's objects list, under '- name: {name}':\n"
-            f"    texture: {{image: {image_path}, size_m: [{size_m[0]:.4f}, {size_m[1]:.4f}]}}  # top face\n")
+    return (
+        f"# in the workcell's objects list, under '- name: {name}':\n"
+        f"    texture: {{image: {image_path}, size_m: [{size_m[0]:.4f}, {size_m[1]:.4f}]}}  # top face\n"
+    )
