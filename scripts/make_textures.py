@@ -1,4 +1,4 @@
-"""Regenerate the object texture images shipped in src/pickplace/workcells/textures/.
+"""Regenerate the object texture images shipped in workcells/textures/.
 
 Each texture keeps one hue (so HSV segmentation still finds the object) and varies saturation and
 value with random shapes and text, which gives ORB many distinctive corners. Deterministic.
@@ -9,7 +9,7 @@ from pathlib import Path
 import cv2
 import numpy as np
 
-OUT = Path(__file__).resolve().parents[1] / "src/pickplace/workcells/textures"
+OUT = Path(__file__).resolve().parents[1] / "workcells/textures"
 
 
 def texture(hue: int, seed: int, w: int = 320, h: int = 240) -> np.ndarray:

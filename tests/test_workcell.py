@@ -125,3 +125,30 @@ def test_moveit_cylinder_dimensions_are_height_radius(tmp_path):
     (o,) = load_moveit_scene(p)
     assert o.size == (0.1, 0.5)  # radius, height
     np.testing.assert_allclose(o.T_base_obs[:3, 3], [1, 0, 0.25])
+
+
+def test_copy_workcell_gives_an_editable_copy_that_loads(tmp_path):
+    from pickplace.workcell import copy_workcell, load_workcell
+
+    out = copy_workcell("ur5_table", tmp_path / "cell")
+    assert out == tmp_path / "cell" / "ur5_table.yaml"
+    original = load_workcell("ur5_table")
+    assert out.read_text() == original.path.read_text()  # comments kept
+    copy = load_workcell(out)
+    assert copy.hash() == original.hash()
+    for o in copy.objects:
+        if o.texture is not None:
+            assert o.texture.image.is_relative_to(tmp_path / "cell")
+    with pytest.raises(InputError, match="exists already"):
+        copy_workcell("ur5_table", tmp_path / "cell")
+
+
+def test_cli_workcell_copy(tmp_path, capsys):
+    from pickplace.cli import main
+
+    assert main(["workcell", "copy", "lab6r_bench", str(tmp_path / "mine.yaml")]) == 0
+    assert (tmp_path / "mine.yaml").is_file()
+    assert (tmp_path / "textures" / "red_box.png").is_file()
+    assert main(["workcell", "copy", "lab6r_bench", str(tmp_path / "mine.yaml")]) == 2
+    assert "exists already" in capsys.readouterr().err
+    assert main(["workcell", "copy", "no_such_cell", str(tmp_path / "x")]) == 2

@@ -49,7 +49,7 @@ def example_robot_data_share() -> Path:
 
 
 def _shipped_robots() -> Path:
-    return Path(str(resources.files("pickplace") / "robots"))
+    return Path(str(resources.files("pickplace.robots")))
 
 
 @dataclass(frozen=True)

@@ -16,6 +16,7 @@ from __future__ import annotations
 import contextlib
 import hashlib
 import json
+import shutil
 from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
@@ -29,7 +30,7 @@ from numpy.typing import NDArray
 from pickplace.camera import Camera, StereoRig
 from pickplace.errors import InputError
 from pickplace.geometry import invert, look_at, make_T, quat_xyzw_to_R, rpy_to_R
-from pickplace.io import read_yaml
+from pickplace.io import atomic_write_bytes, read_yaml
 from pickplace.robot import Robot, resolve_robot
 
 __all__ = [
@@ -43,6 +44,7 @@ __all__ = [
     "load_workcell",
     "resolve_workcell_path",
     "shipped_workcells",
+    "copy_workcell",
     "load_moveit_scene",
     "load_moveit_request",
     "make_workcell",
@@ -445,7 +447,7 @@ def _parse_object(ctx: _Ctx, d: Any, where: str) -> ObjectSpec:
 
 def shipped_workcells() -> dict[str, Path]:
     """Workcells shipped with pickplace, by name."""
-    root = Path(str(resources.files("pickplace") / "workcells"))
+    root = Path(str(resources.files("pickplace.workcells")))
     return {p.stem: p for p in sorted(root.glob("*.yaml"))}
 
 
@@ -738,3 +740,62 @@ def load_moveit_request(path: str | Path, joint_names: list[str]) -> tuple[NDArr
         np.array([float(start_map[j]) for j in joint_names]),
         np.array([float(goal_map[j]) for j in joint_names]),
     )
+
+
+def _relative_references(raw: Any) -> list[str]:
+    """The relative file and folder paths a workcell YAML refers to (textures, meshes, robot files)."""
+    refs: list[str] = []
+    robot = raw.get("robot") if isinstance(raw, dict) else None
+    if isinstance(robot, dict):
+        refs += [str(robot[k]) for k in ("urdf", "srdf") if robot.get(k)]
+        refs += [str(p) for p in robot.get("package_dirs") or []]
+    for o in (raw.get("obstacles") or []) if isinstance(raw, dict) else []:
+        if isinstance(o, dict) and o.get("file"):
+            refs.append(str(o["file"]))
+    for o in (raw.get("objects") or []) if isinstance(raw, dict) else []:
+        tex = o.get("texture") if isinstance(o, dict) else None
+        if isinstance(tex, dict) and tex.get("image"):
+            refs.append(str(tex["image"]))
+    return [r for r in refs if not Path(r).is_absolute()]
+
+
+def copy_workcell(name_or_path: str | Path, dest: str | Path, overwrite: bool = False) -> Path:
+    """Copy a workcell (a shipped name or a path) and the files it refers to, for editing.
+
+    Parameters
+    ----------
+    name_or_path : str or Path
+        A shipped workcell name (``ur5_table``) or a workcell YAML path.
+    dest : str or Path
+        A folder (the YAML keeps its file name there) or a ``.yaml`` path.
+    overwrite : bool
+        Replace files that already exist at the destination; by default that is an error.
+
+    Returns
+    -------
+    Path
+        The copied YAML, checked by loading it. Its comments are kept (the text is copied as it is), and
+        relative references (textures, meshes, robot files) are copied beside it at the same relative paths.
+    """
+    src = resolve_workcell_path(name_or_path)
+    raw = read_yaml(src)
+    dest = Path(dest)
+    out = dest if dest.suffix in (".yaml", ".yml") else dest / src.name
+    copies: list[tuple[Path, Path]] = [(src, out)]
+    for ref in _relative_references(raw):
+        s, d = (src.parent / ref).resolve(), (out.parent / ref).resolve()
+        if not s.exists():
+            raise InputError(f"{src}: refers to '{ref}', which does not exist")
+        if not d.is_relative_to(out.parent.resolve()):
+            raise InputError(f"{src}: '{ref}' lies outside the workcell's folder; copy it by hand")
+        copies.append((s, d))
+    clashes = [str(d) for _, d in copies if d.exists()]
+    if clashes and not overwrite:
+        raise InputError(f"{clashes[0]} exists already: choose another destination or pass overwrite")
+    for s, d in copies:
+        if s.is_dir():
+            shutil.copytree(s, d, dirs_exist_ok=True)
+        else:
+            atomic_write_bytes(d, s.read_bytes())
+    load_workcell(out, check_home=False)
+    return out

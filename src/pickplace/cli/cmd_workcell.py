@@ -1,4 +1,4 @@
-"""``pickplace workcell check``: load a workcell (or a MoveIt scene) and check it."""
+"""``pickplace workcell check|copy``: check a workcell (or a MoveIt scene); copy a shipped one to edit."""
 
 from __future__ import annotations
 
@@ -7,7 +7,13 @@ import argparse
 import numpy as np
 
 from pickplace.cli._common import group
-from pickplace.workcell import load_moveit_request, load_moveit_scene, load_workcell
+from pickplace.workcell import (
+    copy_workcell,
+    load_moveit_request,
+    load_moveit_scene,
+    load_workcell,
+    shipped_workcells,
+)
 
 ORDER = 10
 
@@ -23,6 +29,17 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="robot name or URDF path replacing the workcell's robot (an SRDF beside the URDF is used)",
     )
     p.set_defaults(func=run_check)
+    p = g.add_parser("copy", help="copy a shipped workcell (and its textures) to edit it as your own")
+    p.add_argument("name", help=f"shipped name ({', '.join(shipped_workcells())}) or a workcell YAML")
+    p.add_argument("dest", help="destination folder, or a .yaml path")
+    p.add_argument("--force", action="store_true", help="replace files that exist at the destination")
+    p.set_defaults(func=run_copy)
+
+
+def run_copy(args: argparse.Namespace) -> int:
+    out = copy_workcell(args.name, args.dest, overwrite=args.force)
+    print(f"wrote {out} (check it with: pickplace workcell check {out})")
+    return 0
 
 
 def run_check(args: argparse.Namespace) -> int:

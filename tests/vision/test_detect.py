@@ -23,7 +23,7 @@ from pickplace.geometry import (
 from pickplace.vision import detect as D
 from pickplace.vision.detect import DetectOptions, Detector, read_detections, write_detections
 
-ROOT = Path(__file__).resolve().parents[1]
+ROOT = Path(__file__).resolve().parents[2]
 
 
 @pytest.fixture(scope="module")

@@ -1,0 +1,1 @@
+"""URDF robots that pickplace owns (shipped in the wheel as ``pickplace.robots``)."""
