@@ -107,8 +107,11 @@ class Roadmap:
                 header = json.loads(str(z["header"]))
                 V, E = z["vertices"].astype(float), z["edges"].astype(np.int32)
                 ev, vv = z["edge_valid"].astype(np.int8), z["vertex_valid"].astype(np.int8)
-        except (OSError, ValueError, KeyError, json.JSONDecodeError) as e:
-            raise InputError(f"{path}: not a pickplace roadmap ({e})") from None
+        except Exception as e:  # truncated, bit-flipped, not an npz: zipfile, zlib, numpy, json errors
+            raise InputError(
+                f"{path}: not a readable pickplace roadmap ({type(e).__name__}); rebuild it with "
+                f"'pickplace roadmap build'"
+            ) from None
         if header.get("format") != FORMAT:
             raise InputError(f"{path}: not a pickplace roadmap (format {header.get('format')!r})")
         robot = workcell.robot
@@ -370,9 +373,14 @@ class Roadmap:
         chk = self._chk()
         plan_s = time.perf_counter() - t0 if plan_s is None else plan_s
         t = time.perf_counter()
-        ok, bad = chk.path_free(W, self.options.final_step_rad)
+        robot = self.workcell.robot
+        outside = [i for i, q in enumerate(W) if not robot.within_limits(q)]
+        ok, bad = (False, None) if outside else chk.path_free(W, self.options.final_step_rad)
         check_s = time.perf_counter() - t
-        msg = note if ok else f"the path failed the dense final check at segment {bad}"
+        if outside:
+            msg = f"waypoint {outside[0]} is outside the joint limits (a roadmap built with other limits?)"
+        else:
+            msg = note if ok else f"the path failed the dense final check at segment {bad}"
         return PlanResult(
             True,
             ok,
