@@ -45,6 +45,10 @@ def test_demo_writes_every_stage_file_and_report(demo):
     assert "pickplace calibrate handeye --session session" in report  # rerun commands are printed
     assert "![joint paths](joint_paths.png)" in report
     assert any(line.startswith("  hand-eye") for line in lines)
+    # each stage file records the command of that stage, not "pickplace demo"
+    assert json.loads((root / "plan.json").read_text())["provenance"]["command"].startswith("pickplace plan ")
+    gt = (root / "scene" / "ground_truth.yaml").read_text()
+    assert "command: pickplace simulate scene" in gt
 
 
 def test_demo_numbers_against_ground_truth(demo):

@@ -17,7 +17,8 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pickplace.errors import InputError
-from pickplace.geometry import make_T
+from pickplace.geometry import as_rotation, make_T
+from pickplace.io import atomic_write_bytes, excerpt
 
 __all__ = ["Camera", "StereoRig", "Rectification", "read_stereo_yaml", "write_stereo_yaml"]
 
@@ -145,38 +146,30 @@ def write_stereo_yaml(path: str | Path, rig: StereoRig, extra: dict[str, Any] | 
     Nodes: ``image_size, K1, D1, K2, D2, R, T, E, F, R1, R2, P1, P2, Q``, then every entry of
     ``extra`` (numbers, strings, arrays, or lists/dicts of those). Written atomically.
     """
-    from pickplace.io import atomic_write_bytes
-
     path = Path(path)
     rect = rig.rectification()
-    tmp = path.parent / f".{path.name}.fs.tmp.yaml"
-    path.parent.mkdir(parents=True, exist_ok=True)
-    fs = cv2.FileStorage(str(tmp), cv2.FILE_STORAGE_WRITE)
-    try:
-        fs.write("image_size", np.array(rig.image_size, dtype=np.int32).reshape(1, 2))
-        for name, val in (
-            ("K1", rig.left.K),
-            ("D1", rig.left.D.reshape(1, -1)),
-            ("K2", rig.right.K),
-            ("D2", rig.right.D.reshape(1, -1)),
-            ("R", rig.R),
-            ("T", rig.T.reshape(3, 1)),
-            ("E", rig.essential()),
-            ("F", rig.fundamental()),
-            ("R1", rect.R1),
-            ("R2", rect.R2),
-            ("P1", rect.P1),
-            ("P2", rect.P2),
-            ("Q", rect.Q),
-        ):
-            fs.write(name, np.asarray(val, dtype=np.float64))
-        for k, v in (extra or {}).items():
-            _fs_write(fs, k, v)
-    finally:
-        fs.release()
-    data = tmp.read_bytes()
-    tmp.unlink()
-    return atomic_write_bytes(path, data)
+    # FileStorage writes into memory: a file written by OpenCV itself would fail silently on a full disk
+    fs = cv2.FileStorage(".yaml", cv2.FILE_STORAGE_WRITE | cv2.FILE_STORAGE_MEMORY)
+    fs.write("image_size", np.array(rig.image_size, dtype=np.int32).reshape(1, 2))
+    for name, val in (
+        ("K1", rig.left.K),
+        ("D1", rig.left.D.reshape(1, -1)),
+        ("K2", rig.right.K),
+        ("D2", rig.right.D.reshape(1, -1)),
+        ("R", rig.R),
+        ("T", rig.T.reshape(3, 1)),
+        ("E", rig.essential()),
+        ("F", rig.fundamental()),
+        ("R1", rect.R1),
+        ("R2", rect.R2),
+        ("P1", rect.P1),
+        ("P2", rect.P2),
+        ("Q", rect.Q),
+    ):
+        fs.write(name, np.asarray(val, dtype=np.float64))
+    for k, v in (extra or {}).items():
+        _fs_write(fs, k, v)
+    return atomic_write_bytes(path, fs.releaseAndGetString().encode("utf-8"))
 
 
 def _fs_write(fs: cv2.FileStorage, key: str, v: Any) -> None:
@@ -229,8 +222,11 @@ def read_stereo_yaml(path: str | Path) -> StereoRig:
         raise InputError(f"{path}: stereo file not found (run 'pickplace calibrate stereo' first)")
     try:
         fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
-    except cv2.error as e:
-        raise InputError(f"{path}: not an OpenCV FileStorage file: {e.err}") from None
+    except Exception as e:  # cv2.error, or SystemError for a truncated file
+        err = getattr(e, "err", None) or type(e).__name__
+        raise InputError(
+            f"{path}: not a readable OpenCV FileStorage file ({err}); is it truncated?"
+        ) from None
     try:
         if not fs.isOpened():
             raise InputError(f"{path}: cannot open as OpenCV FileStorage YAML")
@@ -250,12 +246,52 @@ def read_stereo_yaml(path: str | Path) -> StereoRig:
                 extra[k] = _fs_read(root.getNode(k))
     finally:
         fs.release()
-    size = tuple(int(x) for x in np.asarray(vals["image_size"]).reshape(-1)[:2])
-    left = Camera(vals["K1"].astype(float).reshape(3, 3), _d5(vals["D1"]), size)
-    right = Camera(vals["K2"].astype(float).reshape(3, 3), _d5(vals["D2"]), size)
-    return StereoRig(
-        left, right, vals["R"].astype(float).reshape(3, 3), vals["T"].astype(float).reshape(3), extra
-    )
+    size = _image_size(vals["image_size"], path)
+    left = Camera(_camera_matrix(vals["K1"], path, "K1"), _distortion(vals["D1"], path, "D1"), size)
+    right = Camera(_camera_matrix(vals["K2"], path, "K2"), _distortion(vals["D2"], path, "D2"), size)
+    try:
+        R = np.asarray(vals["R"], dtype=float)
+        R = as_rotation(R.reshape(3, 3) if R.size == 9 else R, "R")
+    except ValueError as e:
+        raise InputError(f"{path}: node {e}; the rotation between the cameras is damaged") from None
+    T = np.asarray(vals["T"], dtype=float).reshape(-1)
+    if T.size != 3 or not np.isfinite(T).all() or np.linalg.norm(T) < 1e-6:
+        raise InputError(
+            f"{path}: node T must be 3 finite numbers, not all zero (the baseline); got {excerpt(T.tolist())}"
+        )
+    return StereoRig(left, right, R, T, extra)
+
+
+def _image_size(v: Any, path: Path) -> tuple[int, int]:
+    a = np.asarray(v, dtype=float).reshape(-1)
+    if a.size != 2 or not np.isfinite(a).all() or (a < 1).any() or (a != np.round(a)).any():
+        raise InputError(
+            f"{path}: node image_size must be [width, height] in whole pixels >= 1, got {excerpt(a.tolist())}"
+        )
+    return int(a[0]), int(a[1])
+
+
+def _camera_matrix(v: Any, path: Path, name: str) -> NDArray[np.float64]:
+    K = np.asarray(v, dtype=float)
+    if K.size != 9:
+        raise InputError(f"{path}: node {name} must be a 3x3 camera matrix, got {K.size} numbers")
+    K = K.reshape(3, 3)
+    if not np.isfinite(K).all():
+        raise InputError(f"{path}: node {name} is not finite (NaN or inf)")
+    if K[0, 0] <= 0 or K[1, 1] <= 0:
+        raise InputError(
+            f"{path}: node {name}: focal lengths must be positive, got fx={K[0, 0]:g}, fy={K[1, 1]:g}"
+        )
+    if np.abs(K[2] - [0, 0, 1]).max() > 1e-9 or abs(K[1, 0]) > 1e-9:
+        raise InputError(f"{path}: node {name} is not a camera matrix (last row must be 0 0 1)")
+    return K
+
+
+def _distortion(v: Any, path: Path, name: str) -> NDArray[np.float64]:
+    d = np.asarray(v, dtype=float).reshape(-1)
+    if not np.isfinite(d).all():
+        raise InputError(f"{path}: node {name} (distortion) is not finite (NaN or inf)")
+    return _d5(d)
 
 
 def _d5(d: NDArray) -> NDArray[np.float64]:

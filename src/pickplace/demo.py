@@ -30,7 +30,7 @@ import numpy as np
 
 from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import rotation_error_deg, translation_error
-from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, read_yaml
+from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, read_yaml, recording_command
 
 __all__ = ["DemoOptions", "DemoStage", "DemoResult", "demo_stages", "run_demo", "evaluate_demo"]
 
@@ -264,7 +264,11 @@ def _run_stage(stage: DemoStage, log: Callable[[str], None]) -> str:
     from pickplace.cli import main
 
     buf_out, buf_err = io.StringIO(), io.StringIO()
-    with contextlib.redirect_stdout(buf_out), contextlib.redirect_stderr(buf_err):
+    with (
+        contextlib.redirect_stdout(buf_out),
+        contextlib.redirect_stderr(buf_err),
+        recording_command(stage.command),
+    ):
         try:
             rc = main(list(stage.argv))
         except SystemExit as e:  # argparse rejected the arguments
@@ -302,7 +306,7 @@ def run_demo(
     t_all = time.perf_counter()
     stage_s: dict[str, float] = {}
     outputs: dict[str, str] = {}
-    with atomic_output_dir(out_dir) as tmp, _cwd(tmp):
+    with atomic_output_dir(out_dir, [wc.path], kind="demo") as tmp, _cwd(tmp):
         for k, st in enumerate(stages, start=1):
             log(f"[{k}/{len(stages) + 1}] {st.title} ...")
             t0 = time.perf_counter()

@@ -5,7 +5,7 @@ as one line and exits with status 2. :class:`CheckFailed` is a check that ran an
 (exit status 1).
 """
 
-__all__ = ["PickplaceError", "InputError", "CheckFailed"]
+__all__ = ["PickplaceError", "InputError", "OutputError", "CheckFailed"]
 
 
 class PickplaceError(Exception):
@@ -16,6 +16,13 @@ class InputError(PickplaceError):
     """Bad input: a missing or malformed file, an unknown name, a value out of range.
 
     The message names the file (or flag) and says what to fix.
+    """
+
+
+class OutputError(InputError):
+    """An output that cannot be written where it was asked for: a folder in the way, no permission, a
+    full disk, or a destination that would destroy something pickplace did not write. Nothing was
+    replaced; the earlier file or folder is as it was.
     """
 
 

@@ -28,7 +28,60 @@ __all__ = [
     "rigid_register",
     "look_at",
     "rotvec_to_R",
+    "as_rotation",
+    "as_transform",
 ]
+
+RIGID_TOL = 1e-4
+"""How far R^T R may be from I (max abs entry) for a matrix read from a file to count as a rotation.
+
+Loose enough for a matrix written with 5 decimals, tight enough to refuse a rotation scaled by 1.0001."""
+
+
+def as_rotation(R: ArrayLike, what: str = "R") -> NDArray[np.float64]:
+    """Validate a rotation matrix read from outside: shape (3, 3), finite, orthonormal, det +1.
+
+    Raises
+    ------
+    ValueError
+        Naming ``what`` and what is wrong (a scaled matrix, a reflection, NaN ...).
+    """
+    try:
+        R = np.asarray(R, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what}: expected a 3x3 matrix of numbers") from None
+    if R.shape != (3, 3):
+        raise ValueError(f"{what}: expected a 3x3 rotation, got shape {R.shape}")
+    if not np.isfinite(R).all():
+        raise ValueError(f"{what}: not finite (NaN or inf)")
+    err = float(np.abs(R.T @ R - np.eye(3)).max())
+    if err > RIGID_TOL:
+        raise ValueError(f"{what}: not a rotation (R^T R differs from I by {err:.2g}; scaled or sheared?)")
+    if np.linalg.det(R) < 0:
+        raise ValueError(f"{what}: a reflection (det = -1), not a rotation")
+    return R
+
+
+def as_transform(T: ArrayLike, what: str = "T") -> NDArray[np.float64]:
+    """Validate a rigid transform read from outside: (4, 4), finite, rotation block, last row 0 0 0 1.
+
+    Raises
+    ------
+    ValueError
+        Naming ``what`` and what is wrong.
+    """
+    try:
+        T = np.asarray(T, dtype=float)
+    except (TypeError, ValueError):
+        raise ValueError(f"{what}: expected a 4x4 matrix of numbers") from None
+    if T.shape != (4, 4):
+        raise ValueError(f"{what}: expected a 4x4 transform, got shape {T.shape}")
+    if not np.isfinite(T).all():
+        raise ValueError(f"{what}: not finite (NaN or inf)")
+    if np.abs(T[3] - [0, 0, 0, 1]).max() > 1e-9:
+        raise ValueError(f"{what}: the last row must be 0 0 0 1, got {np.round(T[3], 6).tolist()}")
+    as_rotation(T[:3, :3], f"{what} (rotation part)")
+    return T
 
 
 def make_T(R: ArrayLike | None = None, t: ArrayLike | None = None) -> NDArray[np.float64]:

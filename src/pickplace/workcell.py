@@ -29,8 +29,8 @@ from numpy.typing import NDArray
 
 from pickplace.camera import Camera, StereoRig
 from pickplace.errors import InputError
-from pickplace.geometry import invert, look_at, make_T, quat_xyzw_to_R, rpy_to_R
-from pickplace.io import atomic_write_bytes, read_yaml
+from pickplace.geometry import as_transform, invert, look_at, make_T, quat_xyzw_to_R, rpy_to_R
+from pickplace.io import atomic_write_bytes, excerpt, read_yaml
 from pickplace.robot import Robot, resolve_robot
 
 __all__ = [
@@ -209,15 +209,25 @@ class Workcell:
         self.obstacles.append(o)
 
     def hash(self) -> str:
-        """A hash of what planning depends on: robot files, joints, tool and the obstacle set."""
-        h = hashlib.sha256()
-        src = self.robot.source
-        h.update(Path(src.urdf).read_bytes())
-        if src.srdf:
-            h.update(Path(src.srdf).read_bytes())
-        h.update(json.dumps(self.robot.joint_names).encode())
-        h.update(np.round(self.robot.T_link_tool, 9).tobytes())
-        h.update(self.robot.tool_link.encode())
+        """A hash of everything that decides whether a configuration or a motion is valid.
+
+        Robot files, planning joints, joint limits, tool frame, every collision geometry in the model
+        (links, tool and gripper geometry, attached objects, obstacles: shape, size, placement, parent)
+        and the set of pairs checked (SRDF-disabled pairs, touch links). A roadmap whose hash differs
+        is re-checked before any of its answers is used.
+        """
+        h = hashlib.sha256(self.robot_hash().encode())
+        r = self.robot
+        h.update(np.round(np.concatenate([r.lower, r.upper]), 9).tobytes())
+        cm = r.collision_model
+        for go in cm.geometryObjects:
+            h.update(json.dumps([go.name, int(go.parentJoint), int(go.parentFrame)]).encode())
+            h.update(np.round(go.placement.homogeneous, 9).tobytes())
+            h.update(_geometry_signature(go).encode())
+        names = [g.name for g in cm.geometryObjects]
+        pairs = sorted(sorted((names[p.first], names[p.second])) for p in cm.collisionPairs)
+        h.update(json.dumps(pairs).encode())
+        h.update(json.dumps(self.gripper, sort_keys=True, default=str).encode())  # touch links
         for o in sorted(self.obstacles, key=lambda o: o.name):
             h.update(json.dumps([o.name, o.type, [round(s, 9) for s in o.size]]).encode())
             h.update(np.round(o.T_base_obs, 9).tobytes())
@@ -231,6 +241,21 @@ class Workcell:
         h.update(json.dumps(self.robot.joint_names).encode())
         h.update(np.round(self.robot.T_link_tool, 9).tobytes())
         return h.hexdigest()[:16]
+
+
+def _geometry_signature(go: Any) -> str:
+    """Shape and size of one collision geometry, as text (primitives by their parameters, meshes by
+    file, scale and size).
+    """
+    g = go.geometry
+    parts = [type(g).__name__]
+    for attr in ("halfSide", "radius", "halfLength", "num_vertices", "num_tris"):
+        v = getattr(g, attr, None)
+        if v is not None:
+            parts.append(f"{attr}={np.round(np.asarray(v, dtype=float), 9).tolist()}")
+    if getattr(go, "meshPath", ""):
+        parts.append(f"mesh={go.meshPath}@{np.round(np.asarray(go.meshScale, dtype=float), 9).tolist()}")
+    return ";".join(parts)
 
 
 # ----------------------------------------------------------------------------- parsing helpers
@@ -257,12 +282,26 @@ class _Ctx:
         try:
             a = np.asarray(v, dtype=float).reshape(-1)
         except (TypeError, ValueError):
-            raise self.err(where, f"expected a list of numbers, got {v!r}") from None
+            raise self.err(where, f"expected a list of numbers, got {excerpt(v)}") from None
         if n is not None and a.size != n:
             raise self.err(where, f"expected {n} numbers, got {a.size}")
         if not np.all(np.isfinite(a)):
             raise self.err(where, "numbers must be finite")
         return a
+
+    def transform(self, v: Any, where: str) -> NDArray[np.float64]:
+        try:
+            return as_transform(self.vec(v, where, 16).reshape(4, 4), "the matrix")
+        except ValueError as e:
+            raise self.err(where, f"{e}; write a rigid transform (or use xyz + rpy_deg)") from None
+
+    def whole(self, v: Any, where: str, lo: int = 1) -> int:
+        """A whole number >= ``lo`` (``8.5`` or ``"eight"`` is an error, not 8)."""
+        if isinstance(v, bool) or not isinstance(v, int | float) or v != int(v) or not np.isfinite(v):
+            raise self.err(where, f"expected a whole number, got {excerpt(v)}")
+        if int(v) < lo:
+            raise self.err(where, f"must be at least {lo}, got {int(v)}")
+        return int(v)
 
     def pos(self, v: Any, where: str) -> float:
         a = self.vec([v], where, 1)[0]
@@ -283,11 +322,12 @@ class _Ctx:
         if d is None:
             return np.eye(4)
         if isinstance(d, list):
-            m = self.vec(d, where, 16).reshape(4, 4)
-            return m
-        self.keys(d, where, {"xyz", "rpy_deg", "rpy", "quat_xyzw", "matrix", "look_at"})
+            return self.transform(d, where)
+        if "rpy" in d:
+            raise self.err(f"{where}.rpy", "write the angles in degrees as rpy_deg: [roll, pitch, yaw]")
+        self.keys(d, where, {"xyz", "rpy_deg", "quat_xyzw", "matrix", "look_at"})
         if "matrix" in d:
-            return self.vec(d["matrix"], f"{where}.matrix", 16).reshape(4, 4)
+            return self.transform(d["matrix"], f"{where}.matrix")
         if "look_at" in d:
             la = self.keys(d["look_at"], f"{where}.look_at", {"eye", "target", "up"}, {"eye", "target"})
             try:
@@ -298,14 +338,12 @@ class _Ctx:
                 )
             except ValueError as e:
                 raise self.err(where, str(e)) from None
-        rot = [k for k in ("rpy_deg", "rpy", "quat_xyzw") if k in d]
+        rot = [k for k in ("rpy_deg", "quat_xyzw") if k in d]
         if len(rot) > 1:
-            raise self.err(where, f"give one of rpy_deg, rpy, quat_xyzw, not {rot}")
+            raise self.err(where, f"give one of rpy_deg, quat_xyzw, not {rot}")
         R = np.eye(3)
         if "rpy_deg" in d:
             R = rpy_to_R(np.radians(self.vec(d["rpy_deg"], f"{where}.rpy_deg", 3)))
-        elif "rpy" in d:
-            R = rpy_to_R(self.vec(d["rpy"], f"{where}.rpy", 3))
         elif "quat_xyzw" in d:
             try:
                 R = quat_xyzw_to_R(self.vec(d["quat_xyzw"], f"{where}.quat_xyzw", 4))
@@ -389,8 +427,14 @@ def _parse_stereo(ctx: _Ctx, d: Any, T_base_world: NDArray) -> tuple[StereoRig, 
         {"image_size", "left", "right", "baseline_m", "right_rpy_deg", "pose"},
         {"image_size", "left", "baseline_m", "pose"},
     )
-    sz = ctx.vec(d["image_size"], "stereo.image_size", 2)
-    size = (int(sz[0]), int(sz[1]))
+    if not isinstance(d["image_size"], list) or len(d["image_size"]) != 2:
+        raise ctx.err(
+            "stereo.image_size", f"expected [width, height] in pixels, got {excerpt(d['image_size'])}"
+        )
+    size = (
+        ctx.whole(d["image_size"][0], "stereo.image_size"),
+        ctx.whole(d["image_size"][1], "stereo.image_size"),
+    )
     left = _parse_camera(ctx, d["left"], "stereo.left", size)
     right = _parse_camera(ctx, d.get("right", d["left"]), "stereo.right", size)
     b = ctx.pos(d["baseline_m"], "stereo.baseline_m")
@@ -574,15 +618,13 @@ def load_workcell(
             {"cols", "rows", "square_m", "T_tool_board", "margin_m"},
             {"cols", "rows", "square_m"},
         )
-        cols, rows = int(m["cols"]), int(m["rows"])
-        if cols < 3 or rows < 3:
-            raise ctx.err("marker", "a chessboard needs at least 3x3 inner corners")
+        cols, rows = ctx.whole(m["cols"], "marker.cols", 3), ctx.whole(m["rows"], "marker.rows", 3)
         marker = Marker(
             cols,
             rows,
             ctx.pos(m["square_m"], "marker.square_m"),
             ctx.pose(m.get("T_tool_board"), "marker.T_tool_board"),
-            float(m.get("margin_m", 0.02)),
+            float(ctx.vec([m.get("margin_m", 0.02)], "marker.margin_m", 1)[0]),
         )
     objects = []
     for i, od in enumerate(raw.get("objects", []) or []):
@@ -688,16 +730,33 @@ def load_moveit_scene(path: str | Path, T_base_world: NDArray | None = None) -> 
     except AttributeError:
         raise InputError(f"{path}: not a MoveIt planning scene (no world.collision_objects)") from None
 
-    def pose(p: dict, where: str) -> NDArray:
+    def numbers(v: Any, where: str, n: int | None = None) -> list[float]:
         try:
-            pos = np.asarray(p.get("position", [0, 0, 0]), dtype=float)
-            q = np.asarray(p.get("orientation", [0, 0, 0, 1]), dtype=float)
+            a = np.asarray(v, dtype=float).reshape(-1)
+        except (TypeError, ValueError):
+            raise InputError(f"{path}: {where}: expected numbers, got {excerpt(v)}") from None
+        if n is not None and a.size != n:
+            raise InputError(f"{path}: {where}: expected {n} numbers, got {a.size}")
+        if not np.isfinite(a).all():
+            raise InputError(f"{path}: {where}: numbers must be finite, got {excerpt(a.tolist())}")
+        return a.tolist()
+
+    def pose(p: Any, where: str) -> NDArray:
+        if not isinstance(p, dict):
+            raise InputError(f"{path}: {where}: expected a pose mapping, got {excerpt(p)}")
+        pos = numbers(p.get("position", [0, 0, 0]), f"{where}.position", 3)
+        q = numbers(p.get("orientation", [0, 0, 0, 1]), f"{where}.orientation", 4)
+        try:
             return make_T(quat_xyzw_to_R(q), pos)
-        except (ValueError, TypeError, AttributeError) as e:
-            raise InputError(f"{path}: {where}: bad pose: {e}") from None
+        except ValueError as e:
+            raise InputError(f"{path}: {where}: bad orientation: {e}") from None
 
     out = []
+    if not isinstance(objs, list):
+        raise InputError(f"{path}: world.collision_objects must be a list")
     for i, o in enumerate(objs):
+        if not isinstance(o, dict):
+            raise InputError(f"{path}: collision_objects[{i}]: expected a mapping, got {excerpt(o)}")
         oid = str(o.get("id", f"object{i}"))
         T_obj = pose(o.get("pose", {}) or {}, f"collision_objects[{i}].pose")
         prims = o.get("primitives", []) or []
@@ -706,7 +765,13 @@ def load_moveit_scene(path: str | Path, T_base_world: NDArray | None = None) -> 
             raise InputError(f"{path}: collision_objects[{i}] '{oid}': mesh objects are not supported")
         for k, (pr, pp) in enumerate(zip(prims, pposes, strict=False)):
             t = str(pr.get("type", "")).lower()
-            dims = [float(v) for v in pr.get("dimensions", [])]
+            if not isinstance(pr, dict):
+                raise InputError(f"{path}: collision_objects[{i}].primitives[{k}]: expected a mapping")
+            dims = numbers(pr.get("dimensions", []), f"collision_objects[{i}].primitives[{k}].dimensions")
+            if any(v <= 0 for v in dims):
+                raise InputError(
+                    f"{path}: collision_objects[{i}] '{oid}': dimensions must be positive, got {dims}"
+                )
             T = T_bw @ T_obj @ pose(pp, f"collision_objects[{i}].primitive_poses[{k}]")
             name = oid if len(prims) == 1 else f"{oid}_{k}"
             if t == "box" and len(dims) == 3:

@@ -349,3 +349,41 @@ def test_rendered_pairs_full_size_done_when(tmp_path):
         assert c.ok, c.errors
         f, pp, b, rot = _sim_errors(out, c.rig)
         assert f < 0.002 and pp < 1.0 and b < 0.003 and rot < 0.05, (seed, f, pp, b, rot)
+
+
+def test_copies_of_one_view_are_an_error():
+    """12 captures of a board that never moved (independent 0.2 px noise each): the RMS is fine, the
+    calibration is not (seen: focal 15 % off, baseline direction wrong, exit 0)."""
+    truth, dl, dr = _simulated(3, n_views=1)
+    rng = np.random.default_rng(0)
+    copies_l = [
+        BoardDetection(dl[0].corners + rng.normal(0, 0.2, dl[0].corners.shape), (9, 6), "sb")
+        for _ in range(12)
+    ]
+    copies_r = [
+        BoardDetection(dr[0].corners + rng.normal(0, 0.2, dr[0].corners.shape), (9, 6), "sb")
+        for _ in range(12)
+    ]
+    c = calibrate_from_detections(copies_l, copies_r, truth.image_size, (9, 6), 0.06)
+    assert not c.ok
+    assert any("1 distinct views among 12" in e for e in c.errors), c.errors
+
+
+def test_boards_in_parallel_planes_are_an_error():
+    rig = ur5_like_rig()
+    rng = np.random.default_rng(2)
+    dl, dr = [], []
+    for T in board_poses(400, 4, (9, 6), 0.06, z_range=(0.5, 1.2), tilt_deg=0, spread=(0.5, 0.35)):
+        ul, ur, inside = project_board(rig, T, (9, 6), 0.06)
+        if inside:
+            dl.append(BoardDetection(ul + rng.normal(0, 0.2, ul.shape), (9, 6), "sb"))
+            dr.append(BoardDetection(ur + rng.normal(0, 0.2, ur.shape), (9, 6), "sb"))
+        if len(dl) == 12:
+            break
+    from pickplace.calibration.board import board_points
+    from pickplace.calibration.stereo import view_diversity
+
+    distinct, spread = view_diversity(board_points((9, 6), 0.06), [d.corners for d in dl], rig.left)
+    assert distinct == 12 and spread < 2.0
+    c = calibrate_from_detections(dl, dr, rig.image_size, (9, 6), 0.06)
+    assert any("never tilted" in e for e in c.errors), c.errors

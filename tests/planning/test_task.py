@@ -142,3 +142,21 @@ def test_bad_detections_file(tmp_path):
     p.write_text('[{"name": "x"}]')
     with pytest.raises(InputError, match="T_base_obj"):
         load_detections(p)
+
+
+def test_every_detection_is_an_obstacle(setup):
+    """A second instance of the target sitting in the place target, or an object the workcell does not
+    describe, must never be ignored (the held box would be placed into the other one)."""
+    wc, _ = setup
+    dets = detections(wc)
+    place = wc.place("bin_a")
+    occupied = [*dets, {"name": "red_box", "T_base_obj": place.T_base_place.tolist()}]
+    blocked = [{**d, "T_base_obj": np.asarray(d["T_base_obj"])} for d in occupied]
+    from pickplace.planning.task import Detection
+
+    with pytest.raises(InputError):
+        plan_pick_place(wc, [Detection(d["name"], d["T_base_obj"]) for d in blocked], "red_box", "bin_a")
+    unknown = [Detection(d["name"], np.asarray(d["T_base_obj"])) for d in dets]
+    unknown.append(Detection("mystery_mug", make_T(np.eye(3), [0.4, 0.1, wc.table.z_top + 0.05])))
+    with pytest.raises(InputError, match="mystery_mug"):
+        plan_pick_place(wc, unknown, "red_box", "bin_a")

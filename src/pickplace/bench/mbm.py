@@ -150,6 +150,15 @@ def _workcell(urdf: Path):
     return cache[key]
 
 
+SKIPPED = "skipped: "
+"""Message prefix of the rows of a problem that could not be read; summaries leave them out and list them."""
+
+
+def _skipped_run(p: MbmProblem, planner: str, why: str) -> MbmRun:
+    nan = float("nan")
+    return MbmRun(p.set, p.problem, planner, False, False, nan, nan, nan, -1, -1, -1, -1, SKIPPED + why)
+
+
 def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]] | None]]:
     from ompl import util as ou
 
@@ -160,9 +169,16 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
     p: MbmProblem = task["problem"]
     o: MbmBenchOptions = task["options"]
     wc = _workcell(p.urdf)
-    wc.replace_obstacles(load_moveit_scene(p.scene))
     robot = wc.robot
-    start, goal = load_moveit_request(p.request, robot.joint_names)
+    try:  # one bad problem among thousands is skipped and reported, never the end of the run
+        wc.replace_obstacles(load_moveit_scene(p.scene))
+        start, goal = load_moveit_request(p.request, robot.joint_names)
+        for q, what in ((start, "start"), (goal, "goal")):
+            bad = robot.limit_violations(q)
+            if bad:
+                raise InputError(f"{p.request}: the {what} is outside the joint limits: {bad[0]}")
+    except InputError as e:
+        return [(_skipped_run(p, name, str(e)), None) for name in o.planners]
     checker = CollisionChecker(robot)
     out = []
     for pi, name in enumerate(o.planners):

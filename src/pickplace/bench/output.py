@@ -92,7 +92,7 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
         f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
         "",
     ]
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, list((inputs or {}).values()), kind="bench") as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs)
         atomic_write_json(
             tmp / "queries.json",
@@ -159,6 +159,14 @@ def write_mbm_output(result, out: str | Path, inputs: dict[str, Any] | None = No
         f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
         "",
     ]
+    skipped = {(r.set, r.problem): r.message for r in result.runs if r.message.startswith("skipped: ")}
+    if skipped:
+        md += [
+            f"## Problems skipped ({len(skipped)}; left out of every figure above)",
+            "",
+            *[f"- {s}/{p}: {m.removeprefix('skipped: ')}" for (s, p), m in skipped.items()],
+            "",
+        ]
     bad = [r for r in result.runs if r.solved and not r.valid]
     if bad:
         md += [
@@ -167,7 +175,7 @@ def write_mbm_output(result, out: str | Path, inputs: dict[str, Any] | None = No
             *[f"- {r.set}/{r.problem} {r.planner}: {r.message}" for r in bad[:50]],
             "",
         ]
-    with atomic_output_dir(out) as tmp:
+    with atomic_output_dir(out, list((inputs or {}).values()), kind="bench") as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs, MbmRun)
         atomic_write_text(tmp / "summary.md", "\n".join(md))
         atomic_write_json(

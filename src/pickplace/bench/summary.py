@@ -128,7 +128,7 @@ def summarize_mbm(runs: Sequence[MbmRun]) -> list[MbmSummary]:
     out = []
     for s in _ordered([r.set for r in runs]):
         for p in _ordered([r.planner for r in runs if r.set == s]):
-            rs = [r for r in runs if r.set == s and r.planner == p]
+            rs = [r for r in runs if r.set == s and r.planner == p and not r.message.startswith("skipped: ")]
             solved = [r for r in rs if r.solved]
             out.append(
                 MbmSummary(

@@ -108,6 +108,14 @@ class StereoCalibOptions:
         Fraction of image cells (``coverage_cells``) holding a corner below this gives a warning.
     coverage_cells : tuple of int
         ``(nx, ny)`` cells of the coverage grid.
+    min_distinct_views : int
+        Fewer views that differ (mean corner shift >= ``same_view_px``) is an error: copies of one
+        view constrain nothing (12 copies gave a focal length 15 % off, the baseline direction wrong).
+    same_view_px : float
+        Two views whose left corners differ by less than this (mean, px) count as one.
+    min_tilt_spread_deg : float
+        The largest angle between two views' board normals below this is an error: boards in parallel
+        planes leave the focal length unobservable (Zhang's method needs tilted views).
     alpha : float
         ``stereoRectify`` free scaling (0: only valid pixels, 1: all source pixels).
     workers : int
@@ -128,6 +136,9 @@ class StereoCalibOptions:
     square_tol: float = 0.02
     coverage_min: float = 0.5
     coverage_cells: tuple[int, int] = (8, 6)
+    min_distinct_views: int = 4
+    same_view_px: float = 2.0
+    min_tilt_spread_deg: float = 10.0
     alpha: float = 0.0
     workers: int = 4
 
@@ -747,6 +758,17 @@ def calibrate_from_detections(
             f"triangulated square size {sq_mean:.5g} is {sq_rel * 100:+.1f} % off the nominal "
             f"{square:g} (limit {opt.square_tol * 100:g} %) — the calibration is inconsistent"
         )
+    distinct, spread = view_diversity(obj, ul, rig.left, opt.same_view_px)
+    if distinct < opt.min_distinct_views:
+        errors.append(
+            f"only {distinct} distinct views among {len(used)} pairs (the others repeat one of them within "
+            f"{opt.same_view_px:g} px) — move the board between captures: near, far, tilted, in the corners"
+        )
+    elif spread < opt.min_tilt_spread_deg:
+        errors.append(
+            f"the board was never tilted: its planes differ by at most {spread:.1f} deg (need "
+            f"{opt.min_tilt_spread_deg:g}): the focal length is unobservable — add views tilted by 20-40 deg"
+        )
     if len(used) < opt.recommended_pairs:
         warnings.append(
             f"only {len(used)} pairs used; {opt.recommended_pairs}-25 pairs with the board "
@@ -783,6 +805,44 @@ def calibrate_from_detections(
         std_left=stdL,
         std_right=stdR,
     )
+
+
+def view_diversity(
+    obj: NDArray[np.float64], corners: Sequence[NDArray[np.float64]], cam: Camera, same_px: float = 2.0
+) -> tuple[int, float]:
+    """How much a set of board views constrains a calibration.
+
+    Parameters
+    ----------
+    obj : ndarray, shape (N, 3)
+        Board corners in the board frame.
+    corners : sequence of ndarray, shape (N, 2)
+        The detected corners of each view (one camera).
+    cam : Camera
+        The calibrated camera (for the board poses).
+    same_px : float
+        Views whose corners differ by less than this (mean, px) count as one.
+
+    Returns
+    -------
+    tuple of (int, float)
+        The number of distinct views, and the largest angle (deg) between two views' board normals.
+    """
+    reps: list[NDArray[np.float64]] = []
+    for c in corners:
+        if all(float(np.mean(np.linalg.norm(c - r, axis=1))) >= same_px for r in reps):
+            reps.append(c)
+    normals = []
+    for c in reps:
+        ok, rvec, _ = cv2.solvePnP(obj, c.reshape(-1, 1, 2), cam.K, cam.D)
+        if ok:
+            normals.append(cv2.Rodrigues(rvec)[0][:, 2])
+    spread = 0.0
+    if len(normals) > 1:
+        N = np.array(normals)
+        cos = np.clip(np.abs(N @ N.T), -1.0, 1.0)
+        spread = float(np.degrees(np.arccos(cos.min())))
+    return len(reps), spread
 
 
 def _similarity_scale(src: NDArray[np.float64], dst: NDArray[np.float64]) -> float:

@@ -63,6 +63,10 @@ def main(argv: Sequence[str] | None = None) -> int:
         return 2
     except BrokenPipeError:  # output piped into head & co.
         return 0
+    except OSError as e:  # a file the library read or wrote without a checked wrapper
+        where = e.filename or "a file"
+        print(f"pickplace: error: {where}: {e.strerror or e}", file=sys.stderr)
+        return 2
     except KeyboardInterrupt:
         print("pickplace: interrupted", file=sys.stderr)
         return 130

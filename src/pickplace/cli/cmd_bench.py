@@ -137,7 +137,10 @@ def run_planners(args: argparse.Namespace) -> int:
         simplify=not args.no_simplify,
         range_rad=_range(args),
     )
+    from pickplace.io import check_output_path
+
     wpath = resolve_workcell_path(args.workcell)
+    check_output_path(args.out, [wpath], folder=True)  # before the run, not after it
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
     out = write_planners_output(res, args.out, {"workcell": wpath})
@@ -162,9 +165,13 @@ def run_mbm(args: argparse.Namespace) -> int:
         max_problems=args.max_problems,
         range_rad=_range(args),
     )
+    from pickplace.io import check_output_path
+
+    inputs = {f"problems_{i}": p for i, p in enumerate(args.problems)} | {"robot_dir": args.robot_dir}
+    check_output_path(args.out, list(inputs.values()), folder=True)  # before the run, not after it
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
-    out = write_mbm_output(res, args.out)
+    out = write_mbm_output(res, args.out, inputs)
     partial.unlink(missing_ok=True)
     print(
         f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {out}"

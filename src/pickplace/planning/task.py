@@ -162,11 +162,8 @@ def load_detections(path: str | Path) -> list[Detection]:
     ]
 
 
-def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle | None:
-    try:
-        spec = workcell.object(det.name)
-    except InputError:
-        return None  # detected something the workcell does not describe: no geometry to add
+def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle:
+    spec = workcell.object(det.name)
     typ = "box" if spec.shape == "box" else "cylinder"
     return Obstacle(name or f"object_{det.name}", typ, tuple(spec.size), det.T_base_obj)
 
@@ -215,8 +212,16 @@ def plan_pick_place(
             f"(detected: {', '.join(d.name for d in dets) or 'nothing'})"
         )
     det = max(target, key=lambda d: d.score)
+    known = {o.name for o in workcell.objects}
+    unknown = sorted({d.name for d in dets} - known)
+    if unknown:
+        raise InputError(
+            f"detections: '{unknown[0]}' is not an object of workcell {workcell.name}: its shape is unknown, "
+            "so the plan could not avoid it; describe it under the workcell's objects or remove it"
+        )
+    # every other detection is an obstacle, a second instance of the target included
     others = [
-        o for d in dets if d.name != object_name for o in [_object_obstacle(workcell, d)] if o is not None
+        _object_obstacle(workcell, d, f"object_{d.name}_{k}") for k, d in enumerate(dets) if d is not det
     ]
     robot = workcell.robot
     home = robot.check_q(workcell.home if q_start is None else q_start)

@@ -12,7 +12,7 @@ from numpy.typing import NDArray
 
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rpy_to_R
-from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
+from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
 from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_rig, write_png
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
@@ -290,6 +290,7 @@ def simulate_scene(
     Path
         ``out_dir``.
     """
+    out_dir = check_output_path(out_dir, [workcell.path], folder=True)  # before rendering, not after
     opt = options or SceneSimOptions()
     base_rig = require_rig(workcell, "simulate scene")
     if opt.n_distractors < 0:
@@ -300,8 +301,7 @@ def simulate_scene(
     s = opt.render.supersample
     rends = (Renderer(rig.left, s), Renderer(rig.right, s))
     (il, idl), (ir, idr) = render_scene(workcell, scene, rig, rends, opt.render, [int(seed)], return_ids=True)
-    out_dir = Path(out_dir)
-    with atomic_output_dir(out_dir) as tmp:
+    with atomic_output_dir(out_dir, [workcell.path], kind="simulate scene") as tmp:
         write_png(tmp / "left.png", il)
         write_png(tmp / "right.png", ir)
         gt = rig_truth(rig, workcell.T_base_cam)

@@ -14,7 +14,7 @@ from numpy.typing import NDArray
 from pickplace.calibration.session import CaptureSession, Sample, image_paths, write_session
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rotation_error_deg
-from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
+from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
 from pickplace.sim.common import (
     T_right_left,
     board_center,
@@ -307,6 +307,7 @@ def simulate_calibration_session(
     Path
         ``out_dir``.
     """
+    out_dir = check_output_path(out_dir, [workcell.path], folder=True)  # before rendering, not after
     opt = options or SessionSimOptions()
     base_rig = require_rig(workcell, "simulate calibration")
     if workcell.marker is None:
@@ -364,10 +365,9 @@ def simulate_calibration_session(
     static = obstacle_prims(workcell)
     T_cam_base = invert(workcell.T_base_cam)
     T_views = (T_cam_base, T_right_left(rig) @ T_cam_base)
-    out_dir = Path(out_dir)
     t0 = 1000.0
     rec = []
-    with atomic_output_dir(out_dir) as tmp:
+    with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, sp in enumerate(samples):
             T_base_board = robot.fk_tool(sp.q) @ workcell.marker.T_tool_board
             prims = [*static, board_prim(workcell.marker, T_base_board)]

@@ -11,7 +11,7 @@ from numpy.typing import NDArray
 from pickplace.camera import StereoRig
 from pickplace.errors import InputError
 from pickplace.geometry import make_T, rotvec_to_R
-from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
+from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
 from pickplace.sim.common import (
     T_right_left,
     board_center,
@@ -241,6 +241,7 @@ def simulate_stereo_calibration(
     Path
         ``out_dir``.
     """
+    out_dir = check_output_path(out_dir, [workcell.path], folder=True)  # before rendering, not after
     opt = options or StereoSimOptions()
     if views < 1:
         raise InputError(f"--views: need at least 1 view, got {views}")
@@ -265,8 +266,7 @@ def simulate_stereo_calibration(
     s = opt.render.supersample
     rl, rr = Renderer(rig.left, s), Renderer(rig.right, s)
     T_rl = T_right_left(rig)
-    out_dir = Path(out_dir)
-    with atomic_output_dir(out_dir) as tmp:
+    with atomic_output_dir(out_dir, [workcell.path], kind="simulate stereo") as tmp:
         for v in vs:
             prim = [board_prim(board, v.T_cam_board)]
             for side, r, T in (("left", rl, np.eye(4)), ("right", rr, T_rl)):
