@@ -23,7 +23,7 @@ from ompl import util as ou
 from pickplace.geometry import make_T, rpy_to_R
 from pickplace.planning.collision import CollisionChecker, interpolate_edge
 from pickplace.planning.roadmap import Roadmap, RoadmapOptions, build_roadmap
-from pickplace.planning.task import Detection, plan_pick_place
+from pickplace.planning.task import ObjectPose, plan_pick_place
 from pickplace.workcell import load_workcell
 
 STEP = np.radians(0.5)
@@ -115,9 +115,9 @@ def main() -> None:
     if wc.table is not None and wc.objects:
         z = wc.table.z_top
         dets = [
-            Detection("red_box", make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])),
-            Detection("green_box", make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025])),
-            Detection("blue_can", make_T(np.eye(3), [0.35, -0.32, z + 0.05])),
+            ObjectPose("red_box", make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])),
+            ObjectPose("green_box", make_T(rpy_to_R([0, 0, -0.5]), [0.52, 0.02, z + 0.025])),
+            ObjectPose("blue_can", make_T(np.eye(3), [0.35, -0.32, z + 0.05])),
         ]
         tt = []
         for _ in range(3):

@@ -8,7 +8,7 @@ import pytest
 from conftest import shared_data
 from pickplace.calibration.board import (
     BoardDetection,
-    DetectOptions,
+    BoardDetectOptions,
     board_points,
     board_symmetric,
     consistent_pair_order,
@@ -48,12 +48,12 @@ def test_detects_all_opencv_pairs(opencv_dets):
 def test_classic_and_sb_agree_on_order(opencv_dets):
     d, _ = opencv_dets
     for k in ("01", "05", "13"):
-        sb = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_classic=False))
-        cl = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_sb=False))
+        sb = detect_board(d / f"right{k}.jpg", (9, 6), BoardDetectOptions(use_classic=False))
+        cl = detect_board(d / f"right{k}.jpg", (9, 6), BoardDetectOptions(use_sb=False))
         diff = np.linalg.norm(sb.corners - cl.corners, axis=1)
         # without the canonical order the classic detector starts at the opposite corner (~300 px)
         assert diff.max() < 5.0, k
-        raw = detect_board(d / f"right{k}.jpg", (9, 6), DetectOptions(use_sb=False, canonical=False))
+        raw = detect_board(d / f"right{k}.jpg", (9, 6), BoardDetectOptions(use_sb=False, canonical=False))
         assert np.linalg.norm(raw.corners[::-1] - sb.corners, axis=1).max() < 5.0
 
 
@@ -73,10 +73,10 @@ def test_auto_pattern_and_wrong_size(opencv_dets):
     imgs = [d / f"left{k}.jpg" for k in PAIRS[:5]]
     assert find_board_pattern(imgs) == (9, 6)
     # too small a pattern: SB "succeeds" on a sub-grid; check_larger reports the real board
-    sub = detect_board(d / "left01.jpg", (6, 5), DetectOptions(check_larger=True))
+    sub = detect_board(d / "left01.jpg", (6, 5), BoardDetectOptions(check_larger=True))
     assert sub is not None and sub.corners.shape == (30, 2)
     assert sub.larger_pattern is not None and sorted(sub.larger_pattern) == [6, 9]
-    full = detect_board(d / "left01.jpg", (9, 6), DetectOptions(check_larger=True))
+    full = detect_board(d / "left01.jpg", (9, 6), BoardDetectOptions(check_larger=True))
     assert full.larger_pattern is None
 
 
@@ -155,7 +155,7 @@ def test_canonical_order_is_the_simulator_board_frame():
             if not inside:
                 continue
             im = r.render([sim.BoardPrim(np.eye(4), pattern[0], pattern[1], 0.04)], T, opts)
-            for opt in (DetectOptions(use_classic=False), DetectOptions(use_sb=False)):
+            for opt in (BoardDetectOptions(use_classic=False), BoardDetectOptions(use_sb=False)):
                 det = detect_board(im, pattern, opt)
                 assert det is not None
                 assert np.abs(det.corners - ul).max() < 0.5, (pattern, opt.use_sb)

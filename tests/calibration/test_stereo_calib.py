@@ -11,7 +11,7 @@ import pytest
 import yaml
 
 from conftest import shared_data
-from pickplace.calibration.board import BoardDetection, DetectOptions, grid_orders
+from pickplace.calibration.board import BoardDetection, BoardDetectOptions, grid_orders
 from pickplace.calibration.stereo import (
     StereoCalibOptions,
     calibrate_from_detections,
@@ -25,7 +25,7 @@ from pickplace.geometry import rotation_angle
 from stereo_synth import board_poses, project_board, ur5_like_rig
 
 # OpenCV's C++ stereo_calib sample settings: classic detector, cornerSubPix 11x11, (COUNT+EPS, 30, 0.01)
-REFERENCE_DETECT = DetectOptions(
+REFERENCE_DETECT = BoardDetectOptions(
     use_sb=False,
     subpix_window=11,
     subpix_criteria=(cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 30, 0.01),
@@ -120,7 +120,9 @@ def test_wrong_board_fails_loudly():
     with pytest.raises(InputError, match=r"bigger board \(9x6|board 6x5"):
         calibrate_stereo(d, (6, 5), 1.0)
     # without the sub-grid check the sanity checks still refuse the result (7 pairs: a quicker test)
-    opt = StereoCalibOptions(larger_checks=0, joint_refine=False, detect=DetectOptions(use_classic=False))
+    opt = StereoCalibOptions(
+        larger_checks=0, joint_refine=False, detect=BoardDetectOptions(use_classic=False)
+    )
     # (which sub-grid SB picks varies with OpenCV's thread count: the view rejection may then leave
     # too few pairs, another loud failure)
     try:

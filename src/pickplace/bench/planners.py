@@ -228,7 +228,7 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     from ompl import base as ob
     from ompl import geometric as og
 
-    from pickplace.planning.planners import path_length
+    from pickplace.planning.postprocess import path_length
     from pickplace.planning.space import from_state, make_space_information, to_state
 
     st = worker_state()

@@ -7,7 +7,7 @@ corner, x along the columns, y along the rows, z into the board).
 Two traps handled here:
 
 - ``findChessboardCornersSB`` given a pattern *smaller* than the printed board "succeeds" on a sub-grid.
-  With ``DetectOptions(check_larger=True)`` the detection also runs the detector with
+  With ``BoardDetectOptions(check_larger=True)`` the detection also runs the detector with
   ``CALIB_CB_LARGER`` and records the bigger grid it sees in ``BoardDetection.larger_pattern``.
 - A board whose inner-corner counts have the same parity (e.g. 8x6 or 9x7) looks the same after a
   180-degree turn, so the left and right detection of one pair can start at opposite corners.
@@ -30,7 +30,7 @@ from pickplace.errors import InputError
 
 __all__ = [
     "BoardDetection",
-    "DetectOptions",
+    "BoardDetectOptions",
     "detect_board",
     "board_points",
     "board_symmetric",
@@ -46,7 +46,7 @@ _CLASSIC_FLAGS = cv2.CALIB_CB_ADAPTIVE_THRESH | cv2.CALIB_CB_NORMALIZE_IMAGE
 
 
 @dataclass(frozen=True)
-class DetectOptions:
+class BoardDetectOptions:
     """Options of :func:`detect_board`.
 
     Attributes
@@ -183,7 +183,7 @@ def _subpix_window(corners: NDArray[np.float64], pattern: tuple[int, int]) -> in
 
 
 def detect_board(
-    image: str | Path | NDArray, pattern: tuple[int, int] | None, options: DetectOptions | None = None
+    image: str | Path | NDArray, pattern: tuple[int, int] | None, options: BoardDetectOptions | None = None
 ) -> BoardDetection | None:
     """Find a chessboard's inner corners.
 
@@ -194,14 +194,14 @@ def detect_board(
     pattern : tuple of int or None
         ``(cols, rows)`` inner corners; ``None`` finds the biggest grid in the image (SB detector with
         ``CALIB_CB_LARGER``; the grid comes back as ``(max, min)`` when it can be transposed).
-    options : DetectOptions, optional
+    options : BoardDetectOptions, optional
 
     Returns
     -------
     BoardDetection or None
         None when no detector finds the board.
     """
-    opt = options or DetectOptions()
+    opt = options or BoardDetectOptions()
     gray = load_gray(image)
     if pattern is None:
         return _detect_auto(gray, opt)
@@ -244,7 +244,7 @@ def _sb(gray: NDArray[np.uint8], pattern: tuple[int, int], flags: int) -> NDArra
 
 
 def _subpix(
-    gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int], opt: DetectOptions
+    gray: NDArray[np.uint8], c: NDArray[np.float64], pattern: tuple[int, int], opt: BoardDetectOptions
 ) -> NDArray[np.float64]:
     w = opt.subpix_window or _subpix_window(c, pattern)
     out = cv2.cornerSubPix(
@@ -287,7 +287,7 @@ def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -
     return int(cols), int(rows)
 
 
-def _detect_auto(gray: NDArray[np.uint8], opt: DetectOptions) -> BoardDetection | None:
+def _detect_auto(gray: NDArray[np.uint8], opt: BoardDetectOptions) -> BoardDetection | None:
     big = _largest_grid(gray, (3, 3), opt.sb_flags)
     if big is None:
         return None
@@ -297,7 +297,9 @@ def _detect_auto(gray: NDArray[np.uint8], opt: DetectOptions) -> BoardDetection 
 
 
 def find_board_pattern(
-    images: Iterable[str | Path | NDArray], min_fraction: float = 0.3, options: DetectOptions | None = None
+    images: Iterable[str | Path | NDArray],
+    min_fraction: float = 0.3,
+    options: BoardDetectOptions | None = None,
 ) -> tuple[int, int]:
     """The inner-corner grid ``(cols, rows)`` (``cols >= rows``) of the board shown in a set of images.
 
@@ -310,7 +312,7 @@ def find_board_pattern(
     InputError
         When no chessboard is found in any image.
     """
-    opt = options or DetectOptions()
+    opt = options or BoardDetectOptions()
     seen: Counter[tuple[int, int]] = Counter()
     n = 0
     for im in images:

@@ -21,7 +21,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pickplace.calibration.board import DetectOptions, detect_board
+from pickplace.calibration.board import BoardDetectOptions, detect_board
 from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, atomic_write_text
 
@@ -56,7 +56,7 @@ class CaptureOptions:
         Take a pair each time ``trigger`` returns instead of on a timer.
     max_frames : int or None
         Stop after reading this many frame pairs (None: until the sources end or ``count``).
-    detect : DetectOptions
+    detect : BoardDetectOptions
     """
 
     board: tuple[int, int] | None = (9, 6)
@@ -64,7 +64,7 @@ class CaptureOptions:
     every_s: float = 1.0
     on_enter: bool = False
     max_frames: int | None = None
-    detect: DetectOptions = field(default_factory=DetectOptions)
+    detect: BoardDetectOptions = field(default_factory=BoardDetectOptions)
 
 
 @dataclass(frozen=True)

@@ -39,7 +39,7 @@ from numpy.typing import NDArray
 
 from pickplace.calibration.board import (
     BoardDetection,
-    DetectOptions,
+    BoardDetectOptions,
     board_points,
     board_symmetric,
     consistent_pair_order,
@@ -75,7 +75,7 @@ class StereoCalibOptions:
 
     Attributes
     ----------
-    detect : DetectOptions
+    detect : BoardDetectOptions
         Chessboard detection.
     min_pairs : int
         Fewer pairs with the board in both images is an InputError.
@@ -114,7 +114,7 @@ class StereoCalibOptions:
         Threads for the board detection.
     """
 
-    detect: DetectOptions = field(default_factory=DetectOptions)
+    detect: BoardDetectOptions = field(default_factory=BoardDetectOptions)
     min_pairs: int = 5
     recommended_pairs: int = 10
     reject_k: float = 5.0

@@ -19,6 +19,7 @@ from ompl import util as ou
 
 from pickplace.errors import InputError
 from pickplace.planning.collision import CollisionChecker, interpolate_edge
+from pickplace.planning.postprocess import path_length
 from pickplace.planning.space import from_state, make_space_information, to_state
 from pickplace.robot import Robot
 
@@ -30,7 +31,6 @@ __all__ = [
     "OPTIMIZING",
     "plan_joint_path",
     "check_path",
-    "path_length",
     "make_planner",
     "seed_ompl",
     "FINAL_STEP_RAD",
@@ -146,12 +146,6 @@ class PlanResult:
             "waypoints": self.waypoints.tolist(),
             **self.extra,
         }
-
-
-def path_length(waypoints: ArrayLike) -> float:
-    """Joint-space length (sum of Euclidean segment lengths, rad) of a path (M, nq)."""
-    W = np.atleast_2d(np.asarray(waypoints, float))
-    return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
 
 
 def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_STEP_RAD) -> tuple[bool, int]:

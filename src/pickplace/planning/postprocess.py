@@ -3,15 +3,26 @@
 from __future__ import annotations
 
 import numpy as np
-from numpy.typing import NDArray
+from numpy.typing import ArrayLike, NDArray
 
 from pickplace.planning.collision import CollisionChecker
 
 __all__ = ["shortcut_path", "path_length"]
 
 
-def path_length(waypoints) -> float:
-    """Joint-space length (sum of Euclidean segment lengths, rad) of a path (M, nq)."""
+def path_length(waypoints: ArrayLike) -> float:
+    """Joint-space length of a path: the sum of its Euclidean segment lengths.
+
+    Parameters
+    ----------
+    waypoints : array-like, shape (M, nq)
+        Joint configurations along the path (rad).
+
+    Returns
+    -------
+    float
+        Length in rad; 0 for fewer than two waypoints.
+    """
     W = np.atleast_2d(np.asarray(waypoints, float))
     return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
 

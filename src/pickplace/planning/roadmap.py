@@ -29,8 +29,8 @@ from scipy.spatial import cKDTree
 from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, provenance
 from pickplace.planning.collision import CollisionChecker
-from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult, path_length
-from pickplace.planning.postprocess import shortcut_path
+from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult
+from pickplace.planning.postprocess import path_length, shortcut_path
 
 __all__ = ["RoadmapOptions", "Roadmap", "build_roadmap", "shortcut_path"]
 

@@ -34,18 +34,22 @@ from pickplace.planning.planners import (
     FINAL_STEP_RAD,
     PlannerOptions,
     PlanResult,
-    path_length,
     plan_joint_path,
 )
+from pickplace.planning.postprocess import path_length
 from pickplace.planning.timing import time_parameterize
 from pickplace.workcell import Obstacle, temporary_obstacles
 
-__all__ = ["Detection", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
+__all__ = ["ObjectPose", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
 
 
 @dataclass(frozen=True)
-class Detection:
-    """One detected object: name and pose ``T_base_obj`` (4, 4)."""
+class ObjectPose:
+    """A planning input: an object's name and pose ``T_base_obj`` (4, 4), e.g. from ``detections.json``.
+
+    Not :class:`pickplace.vision.detect.Detection` (the detector's full result, found or not, with its
+    diagnostics): this is only what planning needs, and can be written by hand.
+    """
 
     name: str
     T_base_obj: NDArray[np.float64]
@@ -147,7 +151,7 @@ class PickPlacePlan:
         }
 
 
-def load_detections(path: str | Path) -> list[Detection]:
+def load_detections(path: str | Path) -> list[ObjectPose]:
     """Read ``detections.json`` (:func:`pickplace.vision.detect.read_detections`) as planning inputs.
 
     Raises
@@ -158,11 +162,11 @@ def load_detections(path: str | Path) -> list[Detection]:
     from pickplace.vision.detect import read_detections
 
     return [
-        Detection(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
+        ObjectPose(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
     ]
 
 
-def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle | None:
+def _object_obstacle(workcell, det: ObjectPose, name: str | None = None) -> Obstacle | None:
     try:
         spec = workcell.object(det.name)
     except InputError:
@@ -173,7 +177,7 @@ def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obsta
 
 def plan_pick_place(
     workcell,
-    detections: Sequence[Detection] | str | Path,
+    detections: Sequence[ObjectPose] | str | Path,
     object_name: str,
     place_name: str,
     planner: str | None = None,
@@ -186,7 +190,7 @@ def plan_pick_place(
     Parameters
     ----------
     workcell : Workcell
-    detections : list of Detection, or a path to ``detections.json``
+    detections : list of ObjectPose, or a path to ``detections.json``
     object_name, place_name : str
     planner : str, optional
         Overrides ``options.planner``. ``prm`` with a ``roadmap`` queries the roadmap.
