@@ -470,7 +470,7 @@ def _write_report(
         if hit.size:
             k += int(hit[0])
             bounds.append((float(t[k]), g["name"]))
-    plot_joint_paths(t, q, plan["joint_names"], root / "joint_paths.png", bounds)
+    plot_joint_paths(root / "joint_paths.png", t, q, plan["joint_names"], bounds)
     robot = wc.robot
     tool = np.array([robot.fk_tool(qi)[:3, 3] for qi in q[:: max(1, len(q) // 400)]])
     dets = json.loads((root / "detections.json").read_text())
@@ -483,8 +483,8 @@ def _write_report(
     wps = np.vstack([np.asarray(g["waypoints"], float) for g in plan["segments"]])
     show = [wps[0], *[np.asarray(g["waypoints"], float)[-1] for g in plan["segments"][:3]]]
     plot_workcell_3d(
-        wc,
         root / "workcell_3d.png",
+        wc,
         tool_path=tool,
         q_show=show,
         objects=objs,

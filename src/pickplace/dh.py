@@ -72,8 +72,8 @@ def _cyl_along(axis: str, start: float, length: float, offset: NDArray) -> NDArr
 
 
 def write_dh_urdf(
-    rows: tuple[DHRow, ...],
     path: str | Path,
+    rows: tuple[DHRow, ...],
     name: str = "dh_arm",
     trim: float = 0.05,
     velocity: float = 2.0,

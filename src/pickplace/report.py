@@ -28,7 +28,7 @@ def markdown_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str
     return "\n".join(out)
 
 
-def save_figure(fig, path: str | Path, dpi: int = 110) -> Path:
+def save_figure(path: str | Path, fig, dpi: int = 110) -> Path:
     """Save a matplotlib figure atomically as PNG and close it."""
     import io
 
@@ -52,16 +52,18 @@ def _plt():
 
 
 def plot_joint_paths(
+    path: str | Path,
     times: NDArray,
     q: NDArray,
     joint_names: Sequence[str],
-    path: str | Path,
     segment_bounds: Sequence[tuple[float, str]] = (),
 ) -> Path:
     """Joint angles (deg) over time, one line per joint; segment starts marked and labelled.
 
     Parameters
     ----------
+    path : str or Path
+        The PNG written.
     times : ndarray, shape (M,)
     q : ndarray, shape (M, nq), radians
     """
@@ -76,7 +78,7 @@ def plot_joint_paths(
     ax.set_ylabel("joint angle (deg)")
     ax.grid(alpha=0.3)
     ax.legend(fontsize=7, ncol=min(len(joint_names), 4), loc="lower right")
-    return save_figure(fig, path)
+    return save_figure(path, fig)
 
 
 def box_corners(size: Sequence[float], T: NDArray) -> NDArray[np.float64]:
@@ -90,8 +92,8 @@ _EDGES = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4)
 
 
 def plot_workcell_3d(
-    workcell,
     path: str | Path,
+    workcell,
     tool_path: NDArray | None = None,
     q_show: Sequence[NDArray] = (),
     objects: Sequence[tuple[Any, NDArray]] = (),
@@ -162,4 +164,4 @@ def plot_workcell_3d(
         ax.set_title(title)
     if tool_path is not None:
         ax.legend(loc="upper left", fontsize=8)
-    return save_figure(fig, path)
+    return save_figure(path, fig)

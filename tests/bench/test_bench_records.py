@@ -250,8 +250,8 @@ def test_map_tasks_same_results_for_any_job_count():
 def test_boxplots_write_png(tmp_path):
     from pickplace.bench.plots import mbm_boxplots, planners_boxplots
 
-    p = planners_boxplots(tiny_runs(), tmp_path / "boxplots.png")
+    p = planners_boxplots(tmp_path / "boxplots.png", tiny_runs())
     one = [MbmRun("box", "0001", "rrt", True, True, 0.1, 0.0, 1.0, 3, 2, 10, 1)]
-    m = mbm_boxplots(one, tmp_path / "m.png")
+    m = mbm_boxplots(tmp_path / "m.png", one)
     for f in (p, m):
         assert f.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n" and f.stat().st_size > 5000

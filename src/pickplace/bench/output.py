@@ -10,7 +10,7 @@ from __future__ import annotations
 import platform
 import subprocess
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 from pickplace.bench.ompl_log import mbm_experiment, planners_experiment, write_ompl_log
 from pickplace.bench.plots import mbm_boxplots, planners_boxplots
@@ -23,6 +23,10 @@ from pickplace.bench.summary import (
     summarize_planners,
 )
 from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, provenance
+
+if TYPE_CHECKING:
+    from pickplace.bench.mbm import MbmBenchResult
+    from pickplace.bench.planners import PlannersBenchResult
 
 __all__ = ["write_planners_output", "write_mbm_output", "machine_load"]
 
@@ -45,7 +49,9 @@ def _uptime() -> str:
         return machine_load()
 
 
-def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None = None) -> Path:
+def write_planners_output(
+    out: str | Path, result: PlannersBenchResult, inputs: dict[str, Any] | None = None
+) -> Path:
     """Write the output folder of :func:`pickplace.bench.planners.run_planners_bench`."""
     o = result.options
     summaries = summarize_planners(result.runs)
@@ -114,7 +120,7 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
                 "provenance": provenance(inputs),
             },
         )
-        planners_boxplots(result.runs, tmp / "boxplots.png")
+        planners_boxplots(tmp / "boxplots.png", result.runs)
         settings = {
             "time_limit": o.time_s,
             "construct": o.construct,
@@ -139,7 +145,7 @@ def write_planners_output(result, out: str | Path, inputs: dict[str, Any] | None
     return Path(out)
 
 
-def write_mbm_output(result, out: str | Path, inputs: dict[str, Any] | None = None) -> Path:
+def write_mbm_output(out: str | Path, result: MbmBenchResult, inputs: dict[str, Any] | None = None) -> Path:
     """Write the output folder of :func:`pickplace.bench.mbm.run_mbm_bench`."""
     o = result.options
     summaries = summarize_mbm(result.runs)
@@ -179,7 +185,7 @@ def write_mbm_output(result, out: str | Path, inputs: dict[str, Any] | None = No
                 "provenance": provenance(inputs),
             },
         )
-        mbm_boxplots(result.runs, tmp / "boxplots.png")
+        mbm_boxplots(tmp / "boxplots.png", result.runs)
         settings = {"time_limit": o.time_s, "simplify": o.simplify}
         for s in dict.fromkeys(r.set for r in result.runs):
             write_ompl_log(

@@ -24,7 +24,7 @@ def _figure(ncols: int, nrows: int = 1, w: float = 4.2, h: float = 3.6):
     return fig, axes.ravel()
 
 
-def _save(fig, path: Path) -> Path:
+def _save(path: Path, fig) -> Path:
     import matplotlib.pyplot as plt
 
     buf = io.BytesIO()
@@ -48,7 +48,7 @@ def _box(ax, labels: list[str], data: list[list[float]], title: str, ylabel: str
     ax.grid(True, axis="y", alpha=0.3)
 
 
-def planners_boxplots(runs: Sequence[QueryRun], path: str | Path) -> Path:
+def planners_boxplots(path: str | Path, runs: Sequence[QueryRun]) -> Path:
     """One PNG with box plots per planner: creation time, query time, configurations, length, checks."""
     planners = list(dict.fromkeys(r.planner for r in runs))
     fig, ax = _figure(5)
@@ -86,10 +86,10 @@ def planners_boxplots(runs: Sequence[QueryRun], path: str | Path) -> Path:
         True,
     )
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return _save(Path(path), fig)
 
 
-def mbm_boxplots(runs: Sequence[MbmRun], path: str | Path) -> Path:
+def mbm_boxplots(path: str | Path, runs: Sequence[MbmRun]) -> Path:
     """One PNG: planning time per (set, planner) of solved problems, and path length."""
     keys = list(dict.fromkeys((r.set, r.planner) for r in runs))
     labels = [f"{s}\n{p}" for s, p in keys]
@@ -111,4 +111,4 @@ def mbm_boxplots(runs: Sequence[MbmRun], path: str | Path) -> Path:
         False,
     )
     fig.tight_layout()
-    return _save(fig, Path(path))
+    return _save(Path(path), fig)

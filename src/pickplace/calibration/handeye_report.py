@@ -46,15 +46,15 @@ def _fmt(v: Any, nd: int = 3) -> str:
 
 
 def write_handeye_report(
-    result: Any, path: str | Path, truth: dict[str, Any] | None = None, title: str = "Hand-eye calibration"
+    path: str | Path, result: Any, truth: dict[str, Any] | None = None, title: str = "Hand-eye calibration"
 ) -> Path:
     """Write ``path`` (Markdown) and its figures ``<stem>_residuals.png``, ``<stem>_methods.png``.
 
     Parameters
     ----------
-    result : HandEyeResult
-    path : path
+    path : str or Path
         The Markdown file; the PNGs go beside it.
+    result : HandEyeResult
     truth : dict, optional
         ``{"T_base_cam": (4, 4), "T_tool_board": (4, 4)}``: add errors against ground truth.
     """
@@ -163,7 +163,7 @@ def write_handeye_report(
     ax.set_ylabel("RMS reprojection error (px)" if unit == "px" else "pose residual (mm)")
     ax.legend(fontsize=8)
     ax.set_title("Residual per sample" + (" (both images)" if unit == "px" else ""))
-    save_figure(fig, f"{stem}_residuals.png")
+    save_figure(f"{stem}_residuals.png", fig)
     names = ["ours"] + list(result.alternatives)
     fig, ax = plt.subplots(figsize=(8, 3.2))
     if errs:
@@ -177,5 +177,5 @@ def write_handeye_report(
     ax.set_yscale("log")
     ax.set_xticks(range(len(names)), names, rotation=35, ha="right", fontsize=8)
     ax.set_title("Estimators on the same samples")
-    save_figure(fig, f"{stem}_methods.png")
+    save_figure(f"{stem}_methods.png", fig)
     return atomic_write_text(path, "\n".join(lines))

@@ -63,7 +63,7 @@ def _fig_views(calib: StereoCalibration, path: Path) -> None:
     ax.set_ylabel("per-view RMS (px)")
     ax.set_title("Per-view reprojection error (grey: not used in the stereo calibration)")
     ax.legend(fontsize=8)
-    save_figure(fig, path)
+    save_figure(path, fig)
 
 
 def _fig_coverage(calib: StereoCalibration, path: Path, cells: tuple[int, int] = (8, 6)) -> None:
@@ -82,7 +82,7 @@ def _fig_coverage(calib: StereoCalibration, path: Path, cells: tuple[int, int] =
             f"{name}: corners of {len(corners)} views; red = no corner ({cov:.0f} % covered)", fontsize=9
         )
         ax.set_aspect("equal")
-    save_figure(fig, path)
+    save_figure(path, fig)
 
 
 def _fig_rectified(dy: np.ndarray, path: Path) -> None:
@@ -92,7 +92,7 @@ def _fig_rectified(dy: np.ndarray, path: Path) -> None:
     ax.set_xlabel("y_left - y_right after rectification (px)")
     ax.set_ylabel("corners")
     ax.set_title(f"Rectified row alignment: mean |dy| = {np.mean(np.abs(dy)):.3f} px")
-    save_figure(fig, path)
+    save_figure(path, fig)
 
 
 def _fig_square(calib: StereoCalibration, path: Path) -> None:
@@ -118,7 +118,7 @@ def _fig_square(calib: StereoCalibration, path: Path) -> None:
     )
     ax.set_ylabel("triangulated square size vs nominal (%)")
     ax.legend(fontsize=7)
-    save_figure(fig, path)
+    save_figure(path, fig)
 
 
 def write_stereo_report(

@@ -140,7 +140,7 @@ def run_planners(args: argparse.Namespace) -> int:
     wpath = resolve_workcell_path(args.workcell)
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
-    out = write_planners_output(res, args.out, {"workcell": wpath})
+    out = write_planners_output(args.out, res, {"workcell": wpath})
     partial.unlink(missing_ok=True)
     print(f"bench planners: {len(res.runs)} queries in {res.total_s:.1f} s -> {out}")
     print(planners_table_md(summarize_planners(res.runs)))
@@ -164,7 +164,7 @@ def run_mbm(args: argparse.Namespace) -> int:
     )
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
-    out = write_mbm_output(res, args.out)
+    out = write_mbm_output(args.out, res)
     partial.unlink(missing_ok=True)
     print(
         f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {out}"

@@ -162,7 +162,7 @@ def run_handeye(args: argparse.Namespace) -> int:
     if args.report:
         from pickplace.calibration.handeye_report import write_handeye_report
 
-        write_handeye_report(res, args.report)
+        write_handeye_report(args.report, res)
     res.write(args.out)
     s, u = res.stats, res.uncertainty
     xyz = np.round(res.T_base_cam[:3, 3], 4).tolist()
