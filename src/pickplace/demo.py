@@ -24,13 +24,16 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
 from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import rotation_error_deg, translation_error
 from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, read_yaml
+
+if TYPE_CHECKING:
+    from pickplace.workcell import ObjectSpec, Workcell
 
 __all__ = ["DemoOptions", "DemoStage", "DemoResult", "demo_stages", "run_demo", "evaluate_demo"]
 
@@ -353,7 +356,7 @@ def _stereo_errors(stereo_path: Path, gt: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec) -> dict[str, float]:
+def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec: ObjectSpec | None) -> dict[str, float]:
     T = np.asarray(det["T_base_obj"], float)
     pos_mm = 1000 * translation_error(T, T_gt)
     if spec is not None and spec.shape == "cylinder":  # free yaw: only the axis direction counts
@@ -365,7 +368,7 @@ def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec) -> dict[str, flo
     return {"position_mm": float(pos_mm), "rotation_deg": rot}
 
 
-def evaluate_demo(root: Path, wc, object_name: str) -> dict[str, Any]:
+def evaluate_demo(root: Path, wc: Workcell, object_name: str) -> dict[str, Any]:
     """Compare the stage outputs under ``root`` with the simulator's ground truth."""
     from pickplace.calibration.handeye import read_handeye
 
@@ -449,7 +452,7 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
 # ---------------------------------------------------------------------------------------------- report
 def _write_report(
     root: Path,
-    wc,
+    wc: Workcell,
     stages: list[DemoStage],
     s: dict[str, Any],
     outputs: dict[str, str],

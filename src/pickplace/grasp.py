@@ -29,7 +29,7 @@ from __future__ import annotations
 import contextlib
 from collections.abc import Callable, Iterator, Sequence
 from dataclasses import dataclass, field
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import coal
 import numpy as np
@@ -40,6 +40,10 @@ from pickplace.errors import InputError
 from pickplace.geometry import make_T
 from pickplace.ik import IKOptions, solve_ik, solve_ik_local
 from pickplace.workcell import ObjectSpec, Obstacle, PlaceSpec, temporary_obstacles
+
+if TYPE_CHECKING:
+    from pickplace.robot import Robot
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "Grasp",
@@ -366,7 +370,7 @@ def object_geometry(obj: ObjectSpec):
 
 @contextlib.contextmanager
 def attached_object(
-    robot, obj: ObjectSpec, T_obj_tool: ArrayLike, name: str = ATTACHED_OBJECT_NAME
+    robot: Robot, obj: ObjectSpec, T_obj_tool: ArrayLike, name: str = ATTACHED_OBJECT_NAME
 ) -> Iterator[None]:
     """Attach the object's geometry to the tool for the ``with`` block (removed after, even on error)."""
     T_tool_obj = np.linalg.inv(np.asarray(T_obj_tool, dtype=float))
@@ -388,7 +392,9 @@ class _HeldObject:
 
     _PARK = make_T(t=[0.0, 0.0, 1000.0])
 
-    def __init__(self, robot, obj: ObjectSpec, name: str = f"{ATTACHED_OBJECT_NAME}_selection") -> None:
+    def __init__(
+        self, robot: Robot, obj: ObjectSpec, name: str = f"{ATTACHED_OBJECT_NAME}_selection"
+    ) -> None:
         # its own name: a caller may hold an object attached under ATTACHED_OBJECT_NAME meanwhile
         self.robot, self.obj, self.name = robot, obj, name
         self.gid: int | None = None
@@ -419,7 +425,9 @@ class _HeldObject:
             self.gid = None
 
 
-def gripper_collisions(robot, T_base_tool: ArrayLike, skip: tuple[str, ...] = ()) -> list[tuple[str, str]]:
+def gripper_collisions(
+    robot: Robot, T_base_tool: ArrayLike, skip: tuple[str, ...] = ()
+) -> list[tuple[str, str]]:
     """Pairs (tool geometry, world obstacle) that collide with the tool alone placed at ``T_base_tool``.
 
     The geometries attached to the tool (gripper body and fingers, from the workcell's
@@ -461,7 +469,7 @@ def _interp(T0: NDArray, T1: NDArray, s: float) -> NDArray:
 
 
 def cartesian_path(
-    robot,
+    robot: Robot,
     T_start: ArrayLike,
     T_end: ArrayLike,
     q_start: ArrayLike,
@@ -521,7 +529,7 @@ def _path_len(p: NDArray) -> float:
     return float(np.linalg.norm(np.diff(p, axis=0), axis=1).sum()) if len(p) > 1 else 0.0
 
 
-def _up(workcell) -> NDArray:
+def _up(workcell: Workcell) -> NDArray:
     """World up (+z) expressed in the robot base frame."""
     return np.asarray(workcell.T_world_base, float)[:3, :3].T @ np.array([0.0, 0.0, 1.0])
 
@@ -532,7 +540,7 @@ def _translate(T: NDArray, d: NDArray) -> NDArray:
     return out
 
 
-def _all_free(robot, qs: NDArray) -> bool:
+def _all_free(robot: Robot, qs: NDArray) -> bool:
     return not any(robot.in_collision(q) for q in qs)
 
 
@@ -544,7 +552,7 @@ def _split(n: int, frac: float, from_end: bool) -> int:
 
 # ------------------------------------------------------------------------------------ selection
 def select_grasps_report(
-    workcell,
+    workcell: Workcell,
     obj: ObjectSpec,
     T_base_obj: ArrayLike,
     q_current: ArrayLike,
@@ -639,7 +647,7 @@ def select_grasps_report(
 
 
 def select_grasps(
-    workcell,
+    workcell: Workcell,
     obj: ObjectSpec,
     T_base_obj: ArrayLike,
     q_current: ArrayLike,
@@ -677,7 +685,7 @@ def select_grasps(
 
 
 def select_places_report(
-    workcell,
+    workcell: Workcell,
     obj: ObjectSpec,
     grasp: Grasp,
     place: PlaceSpec | ArrayLike,
@@ -774,7 +782,7 @@ def select_places_report(
 
 
 def select_places(
-    workcell,
+    workcell: Workcell,
     obj: ObjectSpec,
     grasp: Grasp,
     place: PlaceSpec | ArrayLike,

@@ -8,12 +8,15 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.geometry import transform_points
+
+if TYPE_CHECKING:
+    from pickplace.workcell import ObjectSpec, Workcell
 
 __all__ = ["markdown_table", "save_figure", "plot_joint_paths", "plot_workcell_3d", "box_corners"]
 
@@ -93,10 +96,10 @@ _EDGES = [(0, 1), (2, 3), (4, 5), (6, 7), (0, 2), (1, 3), (4, 6), (5, 7), (0, 4)
 
 def plot_workcell_3d(
     path: str | Path,
-    workcell,
+    workcell: Workcell,
     tool_path: NDArray | None = None,
     q_show: Sequence[NDArray] = (),
-    objects: Sequence[tuple[Any, NDArray]] = (),
+    objects: Sequence[tuple[ObjectSpec, NDArray]] = (),
     T_base_cam: NDArray | None = None,
     title: str = "",
 ) -> Path:

@@ -23,7 +23,7 @@ import math
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,6 +33,10 @@ from pickplace.bench.records import PLANNER_COLUMNS, QueryRun, runs_to_csv
 from pickplace.bench.summary import is_roadmap_planner
 from pickplace.errors import InputError
 from pickplace.planning.planners import DEFAULT_RANGE_RAD
+
+if TYPE_CHECKING:
+    from pickplace.planning.collision import CollisionChecker
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "PlannersBenchOptions",
@@ -126,7 +130,7 @@ class PlannersBenchResult:
     extra: dict[str, Any] = field(default_factory=dict)
 
 
-def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
+def _pick_pose_query(wc: Workcell, checker: CollisionChecker, rng: np.random.Generator) -> QueryPair | None:
     """Query home -> a top-down pre-grasp 10 cm above the middle of the table region, when IK finds one."""
     if wc.table is None:
         return None
@@ -153,10 +157,10 @@ def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
 
 
 def make_queries(
-    wc,
+    wc: Workcell,
     n: int,
     seed: int,
-    checker=None,
+    checker: CollisionChecker | None = None,
     home_query: bool = True,
     max_tries: int = 200000,
     stats: dict | None = None,
@@ -322,7 +326,7 @@ def _finish_path(
     solved,
     pdef,
     si,
-    checker,
+    checker: CollisionChecker,
     opt,
     checks,
     construct_checks,

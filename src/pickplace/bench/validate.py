@@ -11,10 +11,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from pickplace.robot import Robot
 
 __all__ = ["DenseCheck", "dense_check", "DEFAULT_STEP_RAD"]
 
@@ -41,7 +44,7 @@ class DenseCheck:
         }
 
 
-def dense_check(robot, waypoints: ArrayLike, max_step_rad: float = DEFAULT_STEP_RAD) -> DenseCheck:
+def dense_check(robot: Robot, waypoints: ArrayLike, max_step_rad: float = DEFAULT_STEP_RAD) -> DenseCheck:
     """Check a joint path densely with the exact collision model.
 
     Parameters

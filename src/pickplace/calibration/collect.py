@@ -17,13 +17,17 @@ import time
 from collections.abc import Callable, Iterable, Iterator
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.errors import InputError
+
+if TYPE_CHECKING:
+    from pickplace.calibration.session import CaptureSession
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "parse_joint_line",
@@ -78,7 +82,7 @@ class CollectResult:
         }
 
 
-def ensure_session(folder: str | Path, workcell: Any, create: bool = True) -> Any:
+def ensure_session(folder: str | Path, workcell: Workcell, create: bool = True) -> CaptureSession:
     """The session in ``folder``; made from the workcell when there is none (and written, with an empty
     ``samples.csv``, when ``create``). An existing session must have as many joints as the robot.
     """
@@ -159,7 +163,7 @@ def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair,
 
 def collect_samples(
     folder: str | Path,
-    workcell: Any,
+    workcell: Workcell,
     joint_lines: Iterable[str],
     frames: Callable[[], FramePair] | Iterator[tuple[FramePair, bool]],
     max_skew: float = 0.05,

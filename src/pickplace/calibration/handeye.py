@@ -30,7 +30,7 @@ import dataclasses
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -40,6 +40,11 @@ from scipy.optimize import least_squares
 from pickplace.camera import StereoRig
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rigid_register, rotation_error_deg, rotvec_to_R
+
+if TYPE_CHECKING:
+    from pickplace.calibration.session import CaptureSession
+    from pickplace.robot import Robot
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "HandEyeOptions",
@@ -282,7 +287,10 @@ def read_handeye(path: str | Path) -> HandEyeFile:
 
 # ------------------------------------------------------------------------------------ observations
 def observations_from_session(
-    session: Any, rig: StereoRig, pattern: tuple[int, int], joint_names: Sequence[str] | None = None
+    session: CaptureSession | str | Path,
+    rig: StereoRig,
+    pattern: tuple[int, int],
+    joint_names: Sequence[str] | None = None,
 ) -> list[SampleObservation]:
     """Detect the board in every sample of a capture session.
 
@@ -352,7 +360,7 @@ def observations_from_session(
     return out
 
 
-def _joint_permutation(session: Any, joint_names: Sequence[str] | None) -> NDArray[np.int64]:
+def _joint_permutation(session: CaptureSession, joint_names: Sequence[str] | None) -> NDArray[np.int64]:
     names = list(getattr(session, "joint_names", None) or [])
     if joint_names is None or not names:
         return np.arange(len(session.samples[0].q) if session.samples else 0)
@@ -643,7 +651,7 @@ def _ransac(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeO
 def _stack(
     obs: Sequence[SampleObservation],
     rig: StereoRig,
-    robot: Any,
+    robot: Robot,
     obj: NDArray,
     rejected: list[tuple[int, str]],
 ) -> _Data:
@@ -719,9 +727,9 @@ def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDAr
 
 # ------------------------------------------------------------------------------------ entry point
 def calibrate_handeye(
-    data: Any,
+    data: CaptureSession | str | Path | Sequence[SampleObservation],
     rig: StereoRig,
-    workcell: Any,
+    workcell: Workcell,
     options: HandEyeOptions | None = None,
     T_tool_board: ArrayLike | None = None,
 ) -> HandEyeResult:

@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import ArrayLike
@@ -12,11 +12,14 @@ from pickplace.geometry import R_to_rpy, rotation_error_deg, translation_error
 from pickplace.io import atomic_write_text
 from pickplace.report import _plt, markdown_table, save_figure
 
+if TYPE_CHECKING:
+    from pickplace.calibration.handeye import HandEyeResult
+
 __all__ = ["write_handeye_report", "compare_to_truth"]
 
 
 def compare_to_truth(
-    result: Any, T_base_cam_true: ArrayLike, T_tool_board_true: ArrayLike | None = None
+    result: HandEyeResult, T_base_cam_true: ArrayLike, T_tool_board_true: ArrayLike | None = None
 ) -> dict[str, dict[str, float]]:
     """Errors (mm, deg) of the result and of every alternative against ground truth."""
     Tt = np.asarray(T_base_cam_true, float)
@@ -46,7 +49,10 @@ def _fmt(v: Any, nd: int = 3) -> str:
 
 
 def write_handeye_report(
-    path: str | Path, result: Any, truth: dict[str, Any] | None = None, title: str = "Hand-eye calibration"
+    path: str | Path,
+    result: HandEyeResult,
+    truth: dict[str, Any] | None = None,
+    title: str = "Hand-eye calibration",
 ) -> Path:
     """Write ``path`` (Markdown) and its figures ``<stem>_residuals.png``, ``<stem>_methods.png``.
 

@@ -21,7 +21,7 @@ from __future__ import annotations
 import csv
 from dataclasses import dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -30,6 +30,9 @@ from scipy.optimize import least_squares
 
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, quat_xyzw_to_R, rotation_error_deg
+
+if TYPE_CHECKING:
+    from pickplace.calibration.handeye import HandEyeResult
 
 __all__ = ["PosePairOptions", "read_pose_pairs", "calibrate_from_pose_pairs"]
 
@@ -190,7 +193,7 @@ def calibrate_from_pose_pairs(
     T_cam_marker: ArrayLike,
     options: PosePairOptions | None = None,
     indices: ArrayLike | None = None,
-) -> Any:
+) -> HandEyeResult:
     """``T_base_cam`` and the mount ``T_tool_marker`` from pose pairs (eye-to-hand).
 
     Parameters

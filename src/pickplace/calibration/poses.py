@@ -16,13 +16,17 @@ from __future__ import annotations
 
 from dataclasses import asdict, dataclass
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rotation_error_deg, rotvec_to_R
+
+if TYPE_CHECKING:
+    from pickplace.camera import StereoRig
+    from pickplace.workcell import Marker, Workcell
 
 __all__ = [
     "PosePlanOptions",
@@ -80,7 +84,7 @@ class PosePlan:
         return {"joint_names": list(self.joint_names), "q": self.q.tolist(), "info": self.info}
 
 
-def _board_outline(marker: Any) -> NDArray[np.float64]:
+def _board_outline(marker: Marker) -> NDArray[np.float64]:
     """The board's outer corners (4, 3) in the board frame, white margin included."""
     m, s = marker.margin_m, marker.square_m
     x0, y0 = -s - m, -s - m
@@ -89,12 +93,12 @@ def _board_outline(marker: Any) -> NDArray[np.float64]:
 
 
 def board_view_check(
-    workcell: Any,
+    workcell: Workcell,
     q: NDArray,
     margin_px: float,
     max_tilt_deg: float,
     T_base_cam: NDArray | None = None,
-    rig: Any = None,
+    rig: StereoRig | None = None,
 ) -> str | None:
     """Why the board is not well seen by both nominal cameras at ``q`` (None when it is)."""
     rig = rig or workcell.stereo
@@ -156,7 +160,7 @@ def _tour(qs: NDArray, start: NDArray) -> list[int]:
 
 
 def plan_calibration_poses(
-    workcell: Any, n: int = 20, seed: int = 0, options: PosePlanOptions | None = None
+    workcell: Workcell, n: int = 20, seed: int = 0, options: PosePlanOptions | None = None
 ) -> PosePlan:
     """N reachable, collision-free joint configurations that show the board to both cameras.
 

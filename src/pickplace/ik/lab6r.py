@@ -21,12 +21,17 @@ line from the shoulder to the wrist point).
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pickplace.dh import LAB6R_DH, DHRow, dh_fk
 from pickplace.errors import InputError
 from pickplace.geometry import invert
+
+if TYPE_CHECKING:
+    from pickplace.robot import Robot
 
 __all__ = ["ik_lab6r", "lab6r_branches", "solve_ik_lab6r", "check_lab6r_structure"]
 
@@ -189,7 +194,7 @@ def ik_lab6r(
 
 
 def solve_ik_lab6r(
-    robot, T_base_tool: ArrayLike, check_collision: bool = False, q_seed: ArrayLike | None = None
+    robot: Robot, T_base_tool: ArrayLike, check_collision: bool = False, q_seed: ArrayLike | None = None
 ) -> list[NDArray[np.float64]]:
     """Closed-form IK of a lab6r :class:`~pickplace.robot.Robot` for its tool (TCP) frame.
 

@@ -22,7 +22,7 @@ from __future__ import annotations
 import time
 import weakref
 from dataclasses import asdict, dataclass
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 import pinocchio as pin
@@ -30,6 +30,9 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.linalg import lapack
 
 from pickplace.errors import InputError
+
+if TYPE_CHECKING:
+    from pickplace.robot import Robot
 
 __all__ = [
     "IKOptions",
@@ -174,7 +177,7 @@ class IKResult:
 class _Chain:
     """What the solver needs of a robot, computed once: limits, wrap mask, reach bound."""
 
-    def __init__(self, robot) -> None:
+    def __init__(self, robot: Robot) -> None:
         m = robot.model
         self.model = m
         self.data = m.createData()  # own data: never disturb the robot's FK/collision buffers
@@ -194,7 +197,7 @@ class _Chain:
 _CHAINS: weakref.WeakKeyDictionary = weakref.WeakKeyDictionary()
 
 
-def _chain(robot) -> _Chain:
+def _chain(robot: Robot) -> _Chain:
     c = _CHAINS.get(robot)
     if c is None or c.model is not robot.model:
         c = _Chain(robot)
@@ -256,7 +259,7 @@ def _max_reach(c: _Chain, starts: int = 24, iters: int = 60) -> float:
     return best
 
 
-def reach_bound(robot, estimated: bool = False) -> tuple[NDArray[np.float64], float]:
+def reach_bound(robot: Robot, estimated: bool = False) -> tuple[NDArray[np.float64], float]:
     """``(centre (3,), radius)``: no tool position farther than ``radius`` from ``centre`` is reachable.
 
     The default radius is guaranteed (sum of the chain's offsets); ``estimated=True`` gives the
@@ -268,7 +271,7 @@ def reach_bound(robot, estimated: bool = False) -> tuple[NDArray[np.float64], fl
     return c.center.copy(), (c.reach if estimated else c.bound)
 
 
-def pose_errors(robot, q: ArrayLike, T_base_target: ArrayLike) -> tuple[float, float]:
+def pose_errors(robot: Robot, q: ArrayLike, T_base_target: ArrayLike) -> tuple[float, float]:
     """Position (m) and orientation (deg) errors of the tool at ``q`` from a target pose."""
     T = robot.fk_tool(q)
     Tt = np.asarray(T_base_target, dtype=float)
@@ -469,13 +472,13 @@ def _dls(J: NDArray, e: NDArray, lam: float, eye: NDArray) -> NDArray:
     return J.T @ y
 
 
-def _collision_message(robot, q: NDArray) -> str:
+def _collision_message(robot: Robot, q: NDArray) -> str:
     pairs = robot.colliding_pairs(q)
     return ", ".join(f"{a}-{b}" for a, b in pairs[:4]) or "collision"
 
 
 def solve_ik(
-    robot,
+    robot: Robot,
     T_base_target: ArrayLike,
     q_seed: ArrayLike | None = None,
     options: IKOptions | None = None,
@@ -647,7 +650,7 @@ def solve_ik(
 
 
 def solve_ik_local(
-    robot,
+    robot: Robot,
     T_base_target: ArrayLike,
     q_seed: ArrayLike,
     options: IKOptions | None = None,
@@ -675,7 +678,7 @@ def solve_ik_local(
 
 
 def solve_ik_all(
-    robot,
+    robot: Robot,
     T_base_target: ArrayLike,
     options: IKOptions | None = None,
     n_max: int = 16,

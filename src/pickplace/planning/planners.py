@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -22,6 +23,9 @@ from pickplace.planning.collision import CollisionChecker, interpolate_edge
 from pickplace.planning.postprocess import path_length
 from pickplace.planning.space import from_state, make_space_information, to_state
 from pickplace.robot import Robot
+
+if TYPE_CHECKING:
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "DEFAULT_RANGE_RAD",
@@ -184,7 +188,7 @@ def make_planner(name: str, si: ob.SpaceInformation, range_rad: float | None = N
     return p
 
 
-def _robot_of(obj) -> Robot:
+def _robot_of(obj: Robot | Workcell) -> Robot:
     return obj if isinstance(obj, Robot) else obj.robot
 
 

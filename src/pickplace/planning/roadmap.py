@@ -21,6 +21,7 @@ import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -31,6 +32,9 @@ from pickplace.io import atomic_write_bytes, provenance
 from pickplace.planning.collision import CollisionChecker
 from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult
 from pickplace.planning.postprocess import path_length, shortcut_path
+
+if TYPE_CHECKING:
+    from pickplace.workcell import Workcell
 
 __all__ = ["RoadmapOptions", "Roadmap", "build_roadmap", "shortcut_path"]
 
@@ -89,7 +93,7 @@ class Roadmap:
         return atomic_write_bytes(path, buf.getvalue())
 
     @classmethod
-    def load(cls, path: str | Path, workcell, options: RoadmapOptions | None = None) -> Roadmap:
+    def load(cls, path: str | Path, workcell: Workcell, options: RoadmapOptions | None = None) -> Roadmap:
         """Load a roadmap for ``workcell``.
 
         Raises
@@ -389,7 +393,7 @@ class Roadmap:
 
 
 def build_roadmap(
-    workcell,
+    workcell: Workcell,
     time_s: float | None = None,
     milestones: int | None = None,
     options: RoadmapOptions | None = None,

@@ -23,12 +23,13 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.errors import InputError
-from pickplace.grasp import attached_object, select_grasps_report, select_places_report
+from pickplace.grasp import GraspPlan, PlacePlan, attached_object, select_grasps_report, select_places_report
 from pickplace.planning.collision import CollisionChecker
 from pickplace.planning.planners import (
     FINAL_STEP_RAD,
@@ -38,7 +39,10 @@ from pickplace.planning.planners import (
 )
 from pickplace.planning.postprocess import path_length
 from pickplace.planning.timing import time_parameterize
-from pickplace.workcell import Obstacle, temporary_obstacles
+from pickplace.workcell import ObjectSpec, Obstacle, Workcell, temporary_obstacles
+
+if TYPE_CHECKING:
+    from pickplace.planning.roadmap import Roadmap
 
 __all__ = ["ObjectPose", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
 
@@ -166,7 +170,7 @@ def load_detections(path: str | Path) -> list[ObjectPose]:
     ]
 
 
-def _object_obstacle(workcell, det: ObjectPose, name: str | None = None) -> Obstacle | None:
+def _object_obstacle(workcell: Workcell, det: ObjectPose, name: str | None = None) -> Obstacle | None:
     try:
         spec = workcell.object(det.name)
     except InputError:
@@ -176,12 +180,12 @@ def _object_obstacle(workcell, det: ObjectPose, name: str | None = None) -> Obst
 
 
 def plan_pick_place(
-    workcell,
+    workcell: Workcell,
     detections: Sequence[ObjectPose] | str | Path,
     object_name: str,
     place_name: str,
     planner: str | None = None,
-    roadmap=None,
+    roadmap: Roadmap | None = None,
     options: TaskOptions | None = None,
     q_start: NDArray | None = None,
 ) -> PickPlacePlan:
@@ -294,7 +298,19 @@ class _SegmentFailed(Exception):
     pass
 
 
-def _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner, roadmap, popt):
+def _segments(
+    workcell: Workcell,
+    checker: CollisionChecker,
+    obj: ObjectSpec,
+    gp: GraspPlan,
+    pp: PlacePlan,
+    home: NDArray,
+    others: list[Obstacle],
+    target_obs: Obstacle,
+    planner: str,
+    roadmap: Roadmap | None,
+    popt: PlannerOptions,
+) -> list[Segment]:
     robot = workcell.robot
     placed = Obstacle(f"object_{obj.name}_placed", target_obs.type, target_obs.size, pp.T_base_obj)
     segs: list[Segment] = []

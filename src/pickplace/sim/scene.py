@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -16,6 +16,9 @@ from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
 from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_rig, write_png
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
+
+if TYPE_CHECKING:
+    from pickplace.camera import StereoRig
 
 __all__ = [
     "SceneSimOptions",
@@ -253,7 +256,7 @@ def scene_prims(wc: Workcell, scene: Scene) -> list:
 def render_scene(
     wc: Workcell,
     scene: Scene,
-    rig,
+    rig: StereoRig,
     renderers: tuple[Renderer, Renderer],
     options: RenderOptions,
     seed_seq: list[int],

@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import coal
 import numpy as np
@@ -29,6 +30,9 @@ from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import obstacle_prims
 from pickplace.sim.stereo import _facing_rotation, board_prim, view_ok
 from pickplace.workcell import Marker, Workcell
+
+if TYPE_CHECKING:
+    from pickplace.camera import StereoRig
 
 __all__ = [
     "SessionSimOptions",
@@ -169,7 +173,7 @@ def _pose_of(wc: Workcell, q: NDArray) -> NDArray:
     return invert(wc.T_base_cam) @ wc.robot.fk_tool(q) @ wc.marker.T_tool_board
 
 
-def _visible(wc: Workcell, rig, q: NDArray, margin: float, check_occlusion: bool) -> bool:
+def _visible(wc: Workcell, rig: StereoRig, q: NDArray, margin: float, check_occlusion: bool) -> bool:
     T = _pose_of(wc, q)
     if not view_ok(rig, wc.marker, T, margin, 70.0):
         return False
@@ -183,7 +187,7 @@ def _visible(wc: Workcell, rig, q: NDArray, margin: float, check_occlusion: bool
 
 
 def sample_session_poses(
-    wc: Workcell, rig, n: int, rng: np.random.Generator, options: SessionSimOptions | None = None
+    wc: Workcell, rig: StereoRig, n: int, rng: np.random.Generator, options: SessionSimOptions | None = None
 ) -> list[SessionPose]:
     """Collision-free configurations that show the whole board to both cameras, orientations spread.
 
@@ -262,7 +266,7 @@ def sample_session_poses(
     return poses
 
 
-def _hidden_pose(wc: Workcell, rig, rng: np.random.Generator, max_attempts: int) -> SessionPose:
+def _hidden_pose(wc: Workcell, rig: StereoRig, rng: np.random.Generator, max_attempts: int) -> SessionPose:
     """A collision-free configuration where the board is not visible (turned away or out of view)."""
     for _ in range(max_attempts):
         q = wc.robot.random_q(rng)

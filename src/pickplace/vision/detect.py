@@ -37,7 +37,7 @@ import json
 import time
 from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -45,7 +45,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from pickplace.calibration.triangulate import triangulate, undistort_pixels
-from pickplace.camera import StereoRig
+from pickplace.camera import Camera, StereoRig
 from pickplace.errors import InputError
 from pickplace.geometry import R_to_rpy, invert, make_T, rigid_register, rotvec_to_R, transform_points
 from pickplace.io import atomic_write_json
@@ -58,6 +58,9 @@ from pickplace.vision.features import (
     perspective_transform,
 )
 from pickplace.vision.segment import Blob, SegmentOptions, hsv_mask, segment
+
+if TYPE_CHECKING:
+    from pickplace.workcell import ObjectSpec, Workcell
 
 __all__ = [
     "DetectOptions",
@@ -353,7 +356,7 @@ class TemplateModel:
         return np.column_stack([x, y, np.full(len(uv), self.z_top)])
 
     @staticmethod
-    def build(spec: Any, options: DetectOptions | None = None) -> TemplateModel:
+    def build(spec: ObjectSpec, options: DetectOptions | None = None) -> TemplateModel:
         """Template of an ``ObjectSpec`` with a texture (features at ``options.template_scales``)."""
         opt = options or DetectOptions()
         tex = spec.texture
@@ -448,7 +451,7 @@ def _roi_features(
     return Features(pts, feats.descriptors, feats.sizes / fx, feats.angles)
 
 
-def _distort(cam: Any, uv_ideal: NDArray) -> NDArray:
+def _distort(cam: Camera, uv_ideal: NDArray) -> NDArray:
     """Ideal (undistorted) pixels (N, 2) of a camera -> its raw (distorted) pixels (N, 2).
 
     OpenCV's 5-coefficient model evaluated in numpy (``cv2.projectPoints`` gives the same to 1e-9 px
@@ -473,7 +476,7 @@ def _distort(cam: Any, uv_ideal: NDArray) -> NDArray:
     return np.column_stack([K[0, 0] * xd + K[0, 1] * yd + K[0, 2], K[1, 1] * yd + K[1, 2]])
 
 
-def _ideal_crop(gray: NDArray, cam: Any, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
+def _ideal_crop(gray: NDArray, cam: Camera, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
     """The region ``[x0, x1) x [y0, y1)`` of the *ideal* (distortion-free) image of a raw image.
 
     Homographies are exact only without lens distortion, so photometric alignment runs on this crop.
@@ -494,7 +497,7 @@ class _IdealMap:
     image plus a margin (so that faces near the border still have their ideal crop). Built once.
     """
 
-    def __init__(self, cam: Any, margin: int = 64) -> None:
+    def __init__(self, cam: Camera, margin: int = 64) -> None:
         w, h = cam.image_size
         self.margin = margin
         self.cam = cam
@@ -516,7 +519,9 @@ class _IdealMap:
         out = cv2.remap(img, self.mx[sl], self.my[sl], cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
         return out.astype(np.float32) if as_float else out
 
-    def color_mask(self, bgr: NDArray, spec: Any, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.uint8]:
+    def color_mask(
+        self, bgr: NDArray, spec: ObjectSpec, x0: int, y0: int, x1: int, y1: int
+    ) -> NDArray[np.uint8]:
         """Where the ideal crop shows the object's colour (255), closed over dark texture strokes and
         slightly dilated: pixels outside are other things (an occluder) and are not compared.
         """
@@ -534,7 +539,7 @@ def _ecc_refine(
     opt: DetectOptions,
     max_shift_px: float | None = None,
     bgr: NDArray | None = None,
-    spec: Any = None,
+    spec: ObjectSpec | None = None,
 ) -> tuple[NDArray | None, float]:
     """Photometric (ECC) refinement of a texture -> *ideal* image pixel homography.
 
@@ -746,7 +751,7 @@ def _photometric_refine(
     return T, corr
 
 
-def _table_frame(workcell: Any) -> tuple[NDArray, float | None]:
+def _table_frame(workcell: Workcell) -> tuple[NDArray, float | None]:
     """The table normal in the base frame and its top height (None when the workcell has no table)."""
     if getattr(workcell, "table", None) is None:
         return np.array([0.0, 0.0, 1.0]), None
@@ -768,7 +773,7 @@ def _frame_from_normal(n: NDArray, yaw: float) -> NDArray:
     return R0 @ np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]])
 
 
-def _outline_points(spec: Any, n: int = 32) -> NDArray:
+def _outline_points(spec: ObjectSpec, n: int = 32) -> NDArray:
     """Points (M, 3) on the outline of the shape in its frame: the silhouette is their projections'
     convex hull (exact for a box, to 1 - cos(pi/n) of the radius for a cylinder).
     """
@@ -825,7 +830,7 @@ class Detector:
         self,
         rig: StereoRig,
         T_base_cam: ArrayLike,
-        workcell: Any,
+        workcell: Workcell,
         names: list[str] | None = None,
         options: DetectOptions | None = None,
     ) -> None:
@@ -909,7 +914,7 @@ class Detector:
 
     # ------------------------------------------------------------------------------- textured
     def _face_homography(
-        self, tm: TemplateModel, gray: NDArray, k: int, bgr: NDArray, spec: Any, blobs: list[Blob]
+        self, tm: TemplateModel, gray: NDArray, k: int, bgr: NDArray, spec: ObjectSpec, blobs: list[Blob]
     ) -> tuple[NDArray | None, int, float, Blob | None, str]:
         """Best texture -> ideal-pixel homography over the candidate blobs of one image.
 
@@ -959,7 +964,7 @@ class Detector:
 
     def _detect_textured(
         self,
-        spec: Any,
+        spec: ObjectSpec,
         tm: TemplateModel,
         gray: list[NDArray],
         bgr: tuple[NDArray, NDArray],
@@ -1079,7 +1084,12 @@ class Detector:
         )
 
     def _photometric(
-        self, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple[NDArray, NDArray], spec: Any
+        self,
+        tm: TemplateModel,
+        T: NDArray,
+        gray: list[NDArray],
+        bgr: tuple[NDArray, NDArray],
+        spec: ObjectSpec,
     ) -> tuple[NDArray, float]:
         rig = self.rig
         crops = []
@@ -1113,7 +1123,7 @@ class Detector:
 
     # ----------------------------------------------------------------------------- untextured
     def _detect_untextured(
-        self, spec: Any, left: NDArray, right: NDArray, blobs: list[list[Blob]]
+        self, spec: ObjectSpec, left: NDArray, right: NDArray, blobs: list[list[Blob]]
     ) -> Detection:
         opt = self.options
         s = opt.segment_scale
@@ -1272,7 +1282,7 @@ def detect_objects(
     right: NDArray,
     rig: StereoRig,
     T_base_cam: ArrayLike,
-    workcell: Any,
+    workcell: Workcell,
     names: list[str] | None = None,
     options: DetectOptions | None = None,
 ) -> list[Detection]:
