@@ -35,7 +35,15 @@ from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text
 if TYPE_CHECKING:
     from pickplace.workcell import ObjectSpec, Workcell
 
-__all__ = ["DemoOptions", "DemoStage", "DemoResult", "demo_stages", "run_demo", "evaluate_demo"]
+__all__ = [
+    "DemoOptions",
+    "DemoStage",
+    "DemoResult",
+    "demo_stages",
+    "run_demo",
+    "evaluate_demo",
+    "summary_lines",
+]
 
 
 @dataclass(frozen=True)

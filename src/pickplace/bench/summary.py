@@ -14,6 +14,7 @@ from typing import Any
 
 from pickplace.bench.records import MbmRun, QueryRun
 from pickplace.bench.stats import Stats, describe, fmt_num, percent
+from pickplace.report import markdown_table
 
 __all__ = [
     "PlannerSummary",
@@ -23,8 +24,8 @@ __all__ = [
     "planners_table_md",
     "mbm_table_md",
     "interpret_planners",
-    "md_table",
     "is_roadmap_planner",
+    "ROADMAP_PLANNERS",
 ]
 
 ROADMAP_PLANNERS = ("roadmap", "prm", "prmstar", "lazyprm", "lazyprmstar")
@@ -33,13 +34,6 @@ ROADMAP_PLANNERS = ("roadmap", "prm", "prmstar", "lazyprm", "lazyprmstar")
 def is_roadmap_planner(name: str) -> bool:
     """True for planners whose construction (a roadmap) is reused by later queries."""
     return name.lower() in ROADMAP_PLANNERS
-
-
-def md_table(headers: Sequence[str], rows: Sequence[Sequence[Any]]) -> str:
-    """A GitHub-flavoured Markdown table."""
-    out = ["| " + " | ".join(map(str, headers)) + " |", "|" + "---|" * len(headers)]
-    out += ["| " + " | ".join(map(str, r)) + " |" for r in rows]
-    return "\n".join(out)
 
 
 @dataclass(frozen=True)
@@ -191,7 +185,7 @@ def planners_table_md(summaries: Sequence[PlannerSummary]) -> str:
                 _pct(s.valid_pct),
             ]
         )
-    return md_table(headers, rows)
+    return markdown_table(headers, rows)
 
 
 def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
@@ -224,7 +218,7 @@ def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
                 fmt_num(s.checks.median),
             ]
         )
-    return md_table(headers, rows)
+    return markdown_table(headers, rows)
 
 
 def interpret_planners(summaries: Sequence[PlannerSummary], range_rad: float | None = None) -> list[str]:

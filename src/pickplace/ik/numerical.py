@@ -48,7 +48,7 @@ __all__ = [
 IK_REASONS = ("ok", "out_of_reach", "in_collision", "joint_limits", "no_convergence")
 _TWO_PI = 2.0 * np.pi
 _REACH_MARGIN = 1.02
-STALL_ITERS = 4  # steps without a 10 % drop of |e|^2 before a restart (measured: 4-15 give the same
+_STALL_ITERS = 4  # steps without a 10 % drop of |e|^2 before a restart (measured: 4-15 give the same
 # success per attempt on UR5, Panda and lab6r; 4 wastes the fewest iterations)
 
 
@@ -431,7 +431,7 @@ class _Attempt:
                 stall = 0
             else:
                 stall += 1
-                if stall >= STALL_ITERS:
+                if stall >= _STALL_ITERS:
                     break
             lam = o.damping + o.lm_weight * err2
             dq = _dls(J, e, lam, self.eye)

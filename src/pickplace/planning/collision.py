@@ -46,7 +46,15 @@ from scipy.cluster.vq import kmeans2
 
 from pickplace.robot import Robot, disable_cached_gjk_guess
 
-__all__ = ["CollisionChecker", "CheckStats", "interpolate_edge", "bisection_order", "cover_spheres"]
+__all__ = [
+    "CollisionChecker",
+    "CheckStats",
+    "interpolate_edge",
+    "bisection_order",
+    "cover_spheres",
+    "convex_hull",
+    "convex_pieces",
+]
 
 _SPHERE_CACHE: dict[tuple, tuple] = {}
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables

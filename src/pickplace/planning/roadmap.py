@@ -36,9 +36,9 @@ from pickplace.planning.postprocess import path_length, shortcut_path
 if TYPE_CHECKING:
     from pickplace.workcell import Workcell
 
-__all__ = ["RoadmapOptions", "Roadmap", "build_roadmap", "shortcut_path"]
+__all__ = ["RoadmapOptions", "Roadmap", "build_roadmap"]
 
-FORMAT = "pickplace-roadmap-1"
+_FORMAT = "pickplace-roadmap-1"
 
 
 @dataclass(frozen=True)
@@ -113,7 +113,7 @@ class Roadmap:
                 ev, vv = z["edge_valid"].astype(np.int8), z["vertex_valid"].astype(np.int8)
         except (OSError, ValueError, KeyError, json.JSONDecodeError) as e:
             raise InputError(f"{path}: not a pickplace roadmap ({e})") from None
-        if header.get("format") != FORMAT:
+        if header.get("format") != _FORMAT:
             raise InputError(f"{path}: not a pickplace roadmap (format {header.get('format')!r})")
         robot = workcell.robot
         if (
@@ -467,7 +467,7 @@ def build_roadmap(
     Varr = np.array(V).reshape(-1, robot.nq)
     E = np.array(edges, dtype=np.int32).reshape(-1, 2)
     header = {
-        "format": FORMAT,
+        "format": _FORMAT,
         "workcell": workcell.name,
         "workcell_hash": workcell.hash(),
         "robot_hash": workcell.robot_hash(),

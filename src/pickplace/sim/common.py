@@ -11,7 +11,6 @@ from numpy.typing import NDArray
 
 from pickplace.camera import StereoRig
 from pickplace.errors import InputError
-from pickplace.geometry import make_T
 from pickplace.workcell import Marker, Workcell
 
 __all__ = [
@@ -109,7 +108,3 @@ def write_png(path: Path, img: NDArray[np.uint8]) -> None:
     path.parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(path), img):
         raise OSError(f"{path}: cannot write image")
-
-
-def T_right_left(rig: StereoRig) -> NDArray[np.float64]:
-    return make_T(rig.R, rig.T)

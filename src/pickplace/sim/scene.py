@@ -13,7 +13,7 @@ from numpy.typing import NDArray
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rpy_to_R
 from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
-from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_rig, write_png
+from pickplace.sim.common import require_rig, rig_truth, scaled_rig, write_png
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
 
@@ -266,7 +266,7 @@ def render_scene(
     prims = scene_prims(wc, scene)
     T_cam_base = invert(wc.T_base_cam)
     out = []
-    for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], T_right_left(rig) @ T_cam_base))):
+    for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], rig.T_right_left @ T_cam_base))):
         out.append(r.render(prims, T, options, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
     return out
 

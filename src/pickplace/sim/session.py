@@ -17,7 +17,6 @@ from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rotation_error_deg
 from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
 from pickplace.sim.common import (
-    T_right_left,
     board_center,
     board_outline,
     require_rig,
@@ -182,7 +181,7 @@ def _visible(wc: Workcell, rig: StereoRig, q: NDArray, margin: float, check_occl
     pts_cam = np.vstack([board_outline(wc.marker, 2), board_center(wc.marker)[None]])
     pts_base = (pts_cam @ T[:3, :3].T + T[:3, 3]) @ wc.T_base_cam[:3, :3].T + wc.T_base_cam[:3, 3]
     cl = wc.T_base_cam[:3, 3]
-    cr = (wc.T_base_cam @ invert(T_right_left(rig)))[:3, 3]
+    cr = (wc.T_base_cam @ invert(rig.T_right_left))[:3, 3]
     return not board_occluded(wc, q, [cl, cr], pts_base)
 
 
@@ -367,7 +366,7 @@ def simulate_calibration_session(
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
     static = obstacle_prims(workcell)
     T_cam_base = invert(workcell.T_base_cam)
-    T_views = (T_cam_base, T_right_left(rig) @ T_cam_base)
+    T_views = (T_cam_base, rig.T_right_left @ T_cam_base)
     out_dir = Path(out_dir)
     t0 = 1000.0
     rec = []

@@ -13,7 +13,6 @@ from pickplace.errors import InputError
 from pickplace.geometry import make_T, rotvec_to_R
 from pickplace.io import atomic_output_dir, atomic_write_yaml, provenance
 from pickplace.sim.common import (
-    T_right_left,
     board_center,
     board_outline,
     points_in_image,
@@ -26,7 +25,14 @@ from pickplace.sim.common import (
 from pickplace.sim.render import BoardPrim, Renderer, RenderOptions
 from pickplace.workcell import Marker, Workcell
 
-__all__ = ["StereoSimOptions", "BoardView", "sample_board_views", "simulate_stereo_calibration", "board_prim"]
+__all__ = [
+    "StereoSimOptions",
+    "BoardView",
+    "sample_board_views",
+    "simulate_stereo_calibration",
+    "board_prim",
+    "view_ok",
+]
 
 
 # light from behind the camera, slightly from the upper left (left camera frame)
@@ -105,7 +111,7 @@ def view_ok(
     c = T_cam_board[:3, :3] @ board_center(m) + T_cam_board[:3, 3]
     n = -T_cam_board[:3, 2]
     cos_max = np.cos(np.radians(max_view_deg))
-    for cam, T in ((rig.left, np.eye(4)), (rig.right, T_right_left(rig))):
+    for cam, T in ((rig.left, np.eye(4)), (rig.right, rig.T_right_left)):
         p = out @ T[:3, :3].T + T[:3, 3]
         if np.any(p[:, 2] < 0.05):
             return False
@@ -264,7 +270,7 @@ def simulate_stereo_calibration(
     )
     s = opt.render.supersample
     rl, rr = Renderer(rig.left, s), Renderer(rig.right, s)
-    T_rl = T_right_left(rig)
+    T_rl = rig.T_right_left
     out_dir = Path(out_dir)
     with atomic_output_dir(out_dir) as tmp:
         for v in vs:
