@@ -1,55 +1,144 @@
 """Planner benchmarks: PRM vs RRT on a workcell (``bench planners``) and MotionBenchMaker (``bench mbm``).
 
-Records (:mod:`.records`) become ``runs.csv``; :mod:`.summary` computes the per-planner tables of
-``summary.md`` (median and IQR, solved %, valid %, p95); :mod:`.plots` draws the box plots;
-:mod:`.ompl_log` writes OMPL benchmark logs for ``ompl_benchmark_statistics.py`` / Planner Arena;
-:mod:`.parallel` runs tasks in processes with seeds that do not depend on the job count;
-:mod:`.validate` re-checks every returned path densely with the exact collision model.
+The entry points: :func:`run_planners_bench` / :func:`run_mbm_bench` run a benchmark and
+:func:`write_planners_output` / :func:`write_mbm_output` write its folder. Beneath them, records
+(``records``) become ``runs.csv``; ``summary`` computes the per-planner tables of ``summary.md``
+(median and IQR, solved %, valid %, p95); ``plots`` draws the box plots; ``ompl_log`` writes OMPL
+benchmark logs for ``ompl_benchmark_statistics.py`` / Planner Arena; ``parallel`` runs tasks in
+processes with seeds that do not depend on the job count; ``validate`` re-checks every returned path
+densely with the exact collision model.
+
+Every public name of these modules is re-exported here.
 """
 
-from pickplace.bench.ompl_log import LogExperiment, LogPlanner, format_ompl_log, write_ompl_log
-from pickplace.bench.parallel import map_tasks, task_seed
+from pickplace.bench.mbm import (
+    MbmBenchOptions,
+    MbmBenchResult,
+    MbmProblem,
+    find_problems,
+    robot_urdf_for,
+    run_mbm_bench,
+)
+from pickplace.bench.ompl_log import (
+    LogExperiment,
+    LogPlanner,
+    format_ompl_log,
+    mbm_experiment,
+    ompl_planner_name,
+    planners_experiment,
+    write_ompl_log,
+)
+from pickplace.bench.output import (
+    machine_load,
+    write_mbm_output,
+    write_planners_output,
+)
+from pickplace.bench.parallel import (
+    map_tasks,
+    task_seed,
+    worker_state,
+)
+from pickplace.bench.planners import (
+    PlannersBenchOptions,
+    PlannersBenchResult,
+    QueryPair,
+    make_queries,
+    run_planners_bench,
+)
+from pickplace.bench.plots import (
+    mbm_boxplots,
+    planners_boxplots,
+)
 from pickplace.bench.records import (
     MBM_COLUMNS,
     PLANNER_COLUMNS,
     MbmRun,
     QueryRun,
     read_runs_csv,
+    runs_to_csv,
     write_runs_csv,
 )
-from pickplace.bench.stats import Stats, describe, percent
+from pickplace.bench.stats import (
+    Stats,
+    describe,
+    fmt_num,
+    percent,
+)
 from pickplace.bench.summary import (
+    ROADMAP_PLANNERS,
     MbmSummary,
     PlannerSummary,
+    interpret_planners,
+    is_roadmap_planner,
     mbm_table_md,
     planners_table_md,
     summarize_mbm,
     summarize_planners,
 )
-from pickplace.bench.validate import DenseCheck, dense_check
+from pickplace.bench.validate import (
+    DEFAULT_STEP_RAD,
+    DenseCheck,
+    dense_check,
+)
 
 __all__ = [
+    # planners
+    "PlannersBenchOptions",
+    "QueryPair",
+    "PlannersBenchResult",
+    "make_queries",
+    "run_planners_bench",
+    # mbm
+    "MbmBenchOptions",
+    "MbmProblem",
+    "MbmBenchResult",
+    "find_problems",
+    "robot_urdf_for",
+    "run_mbm_bench",
+    # output
+    "write_planners_output",
+    "write_mbm_output",
+    "machine_load",
+    # records
     "QueryRun",
     "MbmRun",
     "PLANNER_COLUMNS",
     "MBM_COLUMNS",
-    "read_runs_csv",
+    "runs_to_csv",
     "write_runs_csv",
+    "read_runs_csv",
+    # stats
     "Stats",
     "describe",
     "percent",
+    "fmt_num",
+    # summary
     "PlannerSummary",
     "MbmSummary",
     "summarize_planners",
     "summarize_mbm",
     "planners_table_md",
     "mbm_table_md",
-    "LogExperiment",
+    "interpret_planners",
+    "is_roadmap_planner",
+    "ROADMAP_PLANNERS",
+    # plots
+    "planners_boxplots",
+    "mbm_boxplots",
+    # ompl_log
     "LogPlanner",
+    "LogExperiment",
     "format_ompl_log",
     "write_ompl_log",
-    "map_tasks",
+    "planners_experiment",
+    "mbm_experiment",
+    "ompl_planner_name",
+    # parallel
     "task_seed",
+    "map_tasks",
+    "worker_state",
+    # validate
     "DenseCheck",
     "dense_check",
+    "DEFAULT_STEP_RAD",
 ]

@@ -3,25 +3,102 @@
 ``collision`` (exact checks accelerated by conservative spheres, whole-edge validation),
 ``space`` (the OMPL joint space and validators), ``planners`` (``plan_joint_path`` with PRM, RRT,
 RRT-Connect, RRT* and the other bound OMPL planners; ``check_path``, the independent dense check),
-``roadmap`` (PRM roadmaps kept in our own file, re-queried and revalidated), ``task``
-(``plan_pick_place``), ``timing`` (trapezoidal time parameterisation), ``postprocess`` (shortcuts).
+``postprocess`` (shortcuts, ``path_length``), ``roadmap`` (PRM roadmaps kept in our own file,
+re-queried and revalidated), ``timing`` (trapezoidal time parameterisation, ``time_parameterize``),
+``task`` (``plan_pick_place``).
+
+Every public name of these modules is re-exported here.
 """
 
-from pickplace.planning.collision import CollisionChecker
-from pickplace.planning.planners import PLANNERS, PlannerOptions, PlanResult, check_path, plan_joint_path
-from pickplace.planning.roadmap import Roadmap, RoadmapOptions, build_roadmap
-from pickplace.planning.task import PickPlacePlan, TaskOptions, load_detections, plan_pick_place
+from pickplace.planning.collision import (
+    CheckStats,
+    CollisionChecker,
+    bisection_order,
+    convex_hull,
+    convex_pieces,
+    cover_spheres,
+    interpolate_edge,
+)
+from pickplace.planning.planners import (
+    DEFAULT_RANGE_RAD,
+    FINAL_STEP_RAD,
+    OPTIMIZING,
+    PLANNERS,
+    PlannerOptions,
+    PlanResult,
+    check_path,
+    make_planner,
+    plan_joint_path,
+    seed_ompl,
+)
+from pickplace.planning.postprocess import (
+    path_length,
+    shortcut_path,
+)
+from pickplace.planning.roadmap import (
+    Roadmap,
+    RoadmapOptions,
+    build_roadmap,
+)
+from pickplace.planning.space import (
+    EdgeMotionValidator,
+    JointValidityChecker,
+    from_state,
+    make_space_information,
+    to_state,
+)
+from pickplace.planning.task import (
+    ObjectPose,
+    PickPlacePlan,
+    Segment,
+    TaskOptions,
+    load_detections,
+    plan_pick_place,
+)
+from pickplace.planning.timing import (
+    segment_duration,
+    time_parameterize,
+)
 
 __all__ = [
+    # collision
     "CollisionChecker",
-    "PLANNERS",
+    "CheckStats",
+    "interpolate_edge",
+    "bisection_order",
+    "cover_spheres",
+    "convex_hull",
+    "convex_pieces",
+    # space
+    "make_space_information",
+    "JointValidityChecker",
+    "EdgeMotionValidator",
+    "to_state",
+    "from_state",
+    # planners
+    "DEFAULT_RANGE_RAD",
     "PlannerOptions",
     "PlanResult",
+    "PLANNERS",
+    "OPTIMIZING",
     "plan_joint_path",
     "check_path",
-    "Roadmap",
+    "make_planner",
+    "seed_ompl",
+    "FINAL_STEP_RAD",
+    # postprocess
+    "shortcut_path",
+    "path_length",
+    # roadmap
     "RoadmapOptions",
+    "Roadmap",
     "build_roadmap",
+    # timing
+    "segment_duration",
+    "time_parameterize",
+    # task
+    "ObjectPose",
+    "Segment",
     "PickPlacePlan",
     "TaskOptions",
     "load_detections",

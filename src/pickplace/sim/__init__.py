@@ -3,21 +3,100 @@
 ``simulate_stereo_calibration`` (hand-held chessboard pairs), ``simulate_calibration_session`` (the
 marker on the robot's tool, a capture session) and ``simulate_scene`` (objects on the table) write
 folders with PNG images and ``ground_truth.yaml``; :class:`Renderer` is the ray-casting renderer
-behind them (OpenCV's pinhole + distortion model).
+behind them (OpenCV's pinhole + distortion model); ``common`` holds the pieces they share.
+
+Every public name of these modules is re-exported here.
 """
 
-from pickplace.sim.render import Renderer, RenderOptions
-from pickplace.sim.scene import SceneSimOptions, simulate_scene
-from pickplace.sim.session import SessionSimOptions, simulate_calibration_session
-from pickplace.sim.stereo import StereoSimOptions, simulate_stereo_calibration
+from pickplace.sim.common import (
+    board_center,
+    board_outline,
+    points_in_image,
+    require_rig,
+    rig_truth,
+    scaled_rig,
+    working_distance,
+    write_png,
+)
+from pickplace.sim.render import (
+    BoardPrim,
+    BoxPrim,
+    CylinderPrim,
+    Renderer,
+    RenderOptions,
+    board_square_is_black,
+)
+from pickplace.sim.scene import (
+    PlacedObject,
+    Scene,
+    SceneSimOptions,
+    distractor_color_ok,
+    object_prim,
+    obstacle_prims,
+    render_scene,
+    sample_scene,
+    scene_prims,
+    simulate_scene,
+)
+from pickplace.sim.session import (
+    SessionPose,
+    SessionSimOptions,
+    board_geometry_attached,
+    board_occluded,
+    read_joints_csv,
+    sample_session_poses,
+    simulate_calibration_session,
+)
+from pickplace.sim.stereo import (
+    BoardView,
+    StereoSimOptions,
+    board_prim,
+    sample_board_views,
+    simulate_stereo_calibration,
+    view_ok,
+)
 
 __all__ = [
-    "simulate_stereo_calibration",
-    "StereoSimOptions",
-    "simulate_calibration_session",
-    "SessionSimOptions",
-    "simulate_scene",
-    "SceneSimOptions",
-    "Renderer",
+    # render
     "RenderOptions",
+    "BoxPrim",
+    "CylinderPrim",
+    "BoardPrim",
+    "Renderer",
+    "board_square_is_black",
+    # common
+    "scaled_rig",
+    "rig_truth",
+    "board_outline",
+    "board_center",
+    "working_distance",
+    "points_in_image",
+    "write_png",
+    "require_rig",
+    # stereo
+    "StereoSimOptions",
+    "BoardView",
+    "sample_board_views",
+    "simulate_stereo_calibration",
+    "board_prim",
+    "view_ok",
+    # session
+    "SessionSimOptions",
+    "SessionPose",
+    "sample_session_poses",
+    "simulate_calibration_session",
+    "board_geometry_attached",
+    "board_occluded",
+    "read_joints_csv",
+    # scene
+    "SceneSimOptions",
+    "PlacedObject",
+    "Scene",
+    "sample_scene",
+    "scene_prims",
+    "obstacle_prims",
+    "object_prim",
+    "render_scene",
+    "simulate_scene",
+    "distractor_color_ok",
 ]
