@@ -6,14 +6,208 @@ A fixed stereo camera watches a robot arm (eye-to-hand). The stages, each a libr
 calibrate stereo -> calibrate handeye -> detect -> plan (with PRM roadmaps) -> bench; ``simulate``
 renders synthetic rigs with ground truth, and ``demo`` chains all of it on a simulated workcell.
 
+The main entry points are offered here (``pickplace.load_workcell``, ``pickplace.calibrate_stereo``,
+``pickplace.detect_objects``, ``pickplace.plan_pick_place`` ...); each is imported on first use, so
+``import pickplace`` stays fast (no OpenCV, Pinocchio, OMPL, SciPy or matplotlib until a stage needs
+them). Everything else lives in the subpackages (``pickplace.calibration``, ``pickplace.vision``,
+``pickplace.ik``, ``pickplace.planning``, ``pickplace.bench``, ``pickplace.sim``).
+
 Conventions: ``T_a_b`` is the pose of frame b in frame a (4x4 float64), metres and radians inside.
 """
 
+from __future__ import annotations
+
+import importlib
 from importlib.metadata import PackageNotFoundError, version
+from typing import TYPE_CHECKING, Any
 
 try:
     __version__ = version("pickplace")
 except PackageNotFoundError:  # pragma: no cover - running from a source tree without install
     __version__ = "0.0.0+unknown"
 
-__all__ = ["__version__"]
+# name -> module that defines it; keep in step with the TYPE_CHECKING block below
+# (tests/test_public_api.py checks that the two agree)
+_LAZY: dict[str, str] = {
+    # errors
+    "PickplaceError": "pickplace.errors",
+    "InputError": "pickplace.errors",
+    "CheckFailed": "pickplace.errors",
+    # workcell, robot, cameras
+    "Workcell": "pickplace.workcell",
+    "load_workcell": "pickplace.workcell",
+    "Robot": "pickplace.robot",
+    "resolve_robot": "pickplace.robot",
+    "Camera": "pickplace.camera",
+    "StereoRig": "pickplace.camera",
+    "read_stereo_yaml": "pickplace.camera",
+    "write_stereo_yaml": "pickplace.camera",
+    # calibration
+    "StereoCalibOptions": "pickplace.calibration.stereo",
+    "StereoCalibration": "pickplace.calibration.stereo",
+    "calibrate_stereo": "pickplace.calibration.stereo",
+    "write_stereo_calibration": "pickplace.calibration.stereo",
+    "capture_stereo": "pickplace.calibration.capture",
+    "collect_samples": "pickplace.calibration.collect",
+    "read_session": "pickplace.calibration.session",
+    "plan_calibration_poses": "pickplace.calibration.poses",
+    "HandEyeOptions": "pickplace.calibration.handeye",
+    "HandEyeResult": "pickplace.calibration.handeye",
+    "calibrate_handeye": "pickplace.calibration.handeye",
+    "read_handeye": "pickplace.calibration.handeye",
+    "PosePairOptions": "pickplace.calibration.pose_import",
+    "read_pose_pairs": "pickplace.calibration.pose_import",
+    "calibrate_from_pose_pairs": "pickplace.calibration.pose_import",
+    # detection
+    "DetectOptions": "pickplace.vision.detect",
+    "Detection": "pickplace.vision.detect",
+    "Detector": "pickplace.vision.detect",
+    "detect_objects": "pickplace.vision.detect",
+    "read_detections": "pickplace.vision.detect",
+    "write_detections": "pickplace.vision.detect",
+    # inverse kinematics and planning
+    "IKOptions": "pickplace.ik.numerical",
+    "solve_ik": "pickplace.ik.numerical",
+    "PlannerOptions": "pickplace.planning.planners",
+    "plan_joint_path": "pickplace.planning.planners",
+    "RoadmapOptions": "pickplace.planning.roadmap",
+    "Roadmap": "pickplace.planning.roadmap",
+    "build_roadmap": "pickplace.planning.roadmap",
+    "ObjectPose": "pickplace.planning.task",
+    "TaskOptions": "pickplace.planning.task",
+    "PickPlacePlan": "pickplace.planning.task",
+    "load_detections": "pickplace.planning.task",
+    "plan_pick_place": "pickplace.planning.task",
+    # benchmarks
+    "PlannersBenchOptions": "pickplace.bench.planners",
+    "run_planners_bench": "pickplace.bench.planners",
+    "MbmBenchOptions": "pickplace.bench.mbm",
+    "run_mbm_bench": "pickplace.bench.mbm",
+    "write_planners_output": "pickplace.bench.output",
+    "write_mbm_output": "pickplace.bench.output",
+    # simulator
+    "simulate_stereo_calibration": "pickplace.sim.stereo",
+    "simulate_calibration_session": "pickplace.sim.session",
+    "simulate_scene": "pickplace.sim.scene",
+    # demo
+    "DemoOptions": "pickplace.demo",
+    "run_demo": "pickplace.demo",
+}
+
+if TYPE_CHECKING:
+    from pickplace.bench.mbm import MbmBenchOptions, run_mbm_bench
+    from pickplace.bench.output import write_mbm_output, write_planners_output
+    from pickplace.bench.planners import PlannersBenchOptions, run_planners_bench
+    from pickplace.calibration.capture import capture_stereo
+    from pickplace.calibration.collect import collect_samples
+    from pickplace.calibration.handeye import HandEyeOptions, HandEyeResult, calibrate_handeye, read_handeye
+    from pickplace.calibration.pose_import import PosePairOptions, calibrate_from_pose_pairs, read_pose_pairs
+    from pickplace.calibration.poses import plan_calibration_poses
+    from pickplace.calibration.session import read_session
+    from pickplace.calibration.stereo import (
+        StereoCalibOptions,
+        StereoCalibration,
+        calibrate_stereo,
+        write_stereo_calibration,
+    )
+    from pickplace.camera import Camera, StereoRig, read_stereo_yaml, write_stereo_yaml
+    from pickplace.demo import DemoOptions, run_demo
+    from pickplace.errors import CheckFailed, InputError, PickplaceError
+    from pickplace.ik.numerical import IKOptions, solve_ik
+    from pickplace.planning.planners import PlannerOptions, plan_joint_path
+    from pickplace.planning.roadmap import Roadmap, RoadmapOptions, build_roadmap
+    from pickplace.planning.task import (
+        ObjectPose,
+        PickPlacePlan,
+        TaskOptions,
+        load_detections,
+        plan_pick_place,
+    )
+    from pickplace.robot import Robot, resolve_robot
+    from pickplace.sim.scene import simulate_scene
+    from pickplace.sim.session import simulate_calibration_session
+    from pickplace.sim.stereo import simulate_stereo_calibration
+    from pickplace.vision.detect import (
+        Detection,
+        DetectOptions,
+        Detector,
+        detect_objects,
+        read_detections,
+        write_detections,
+    )
+    from pickplace.workcell import Workcell, load_workcell
+
+# the names after __version__ are made by __getattr__ on first use
+__all__ = [
+    "__version__",
+    "PickplaceError",
+    "InputError",
+    "CheckFailed",
+    "Workcell",
+    "load_workcell",
+    "Robot",
+    "resolve_robot",
+    "Camera",
+    "StereoRig",
+    "read_stereo_yaml",
+    "write_stereo_yaml",
+    "StereoCalibOptions",
+    "StereoCalibration",
+    "calibrate_stereo",
+    "write_stereo_calibration",
+    "capture_stereo",
+    "collect_samples",
+    "read_session",
+    "plan_calibration_poses",
+    "HandEyeOptions",
+    "HandEyeResult",
+    "calibrate_handeye",
+    "read_handeye",
+    "PosePairOptions",
+    "read_pose_pairs",
+    "calibrate_from_pose_pairs",
+    "DetectOptions",
+    "Detection",
+    "Detector",
+    "detect_objects",
+    "read_detections",
+    "write_detections",
+    "IKOptions",
+    "solve_ik",
+    "PlannerOptions",
+    "plan_joint_path",
+    "RoadmapOptions",
+    "Roadmap",
+    "build_roadmap",
+    "ObjectPose",
+    "TaskOptions",
+    "PickPlacePlan",
+    "load_detections",
+    "plan_pick_place",
+    "PlannersBenchOptions",
+    "run_planners_bench",
+    "MbmBenchOptions",
+    "run_mbm_bench",
+    "write_planners_output",
+    "write_mbm_output",
+    "simulate_stereo_calibration",
+    "simulate_calibration_session",
+    "simulate_scene",
+    "DemoOptions",
+    "run_demo",
+]
+
+
+def __getattr__(name: str) -> Any:
+    """Import the module behind a top-level name on first use (PEP 562) and cache the name."""
+    module = _LAZY.get(name)
+    if module is None:
+        raise AttributeError(f"module 'pickplace' has no attribute '{name}'")
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value
+    return value
+
+
+def __dir__() -> list[str]:
+    """The module's names, the lazy ones included (for ``dir()`` and tab completion)."""
+    return sorted(set(globals()) | set(_LAZY))
