@@ -48,6 +48,17 @@ class Camera:
         dist: ArrayLike = (0, 0, 0, 0, 0),
         image_size: tuple[int, int] = (1280, 720),
     ) -> Camera:
+        """A camera from its focal lengths, principal point and distortion.
+
+        Parameters
+        ----------
+        fx, fy, cx, cy : float
+            Pinhole intrinsics in pixels.
+        dist : array-like, shape (<= 5,)
+            ``[k1, k2, p1, p2, k3]``; missing coefficients are zero.
+        image_size : tuple of int
+            ``(width, height)`` in pixels.
+        """
         K = np.array([[fx, 0.0, cx], [0.0, fy, cy], [0.0, 0.0, 1.0]])
         D = np.zeros(5)
         d = np.asarray(dist, dtype=float).reshape(-1)
@@ -71,6 +82,7 @@ class Camera:
         return uv.reshape(-1, 2)
 
     def to_dict(self) -> dict[str, Any]:
+        """The camera as plain data: ``K`` (3, 3) and ``D`` (5,) as lists, ``image_size`` (width, height)."""
         return {"K": self.K.tolist(), "D": self.D.tolist(), "image_size": list(self.image_size)}
 
 
@@ -107,6 +119,7 @@ class StereoRig:
 
     @property
     def image_size(self) -> tuple[int, int]:
+        """``(width, height)`` of both cameras' images in pixels (the left camera's)."""
         return self.left.image_size
 
     def rectification(self, alpha: float = 0.0) -> Rectification:
@@ -125,11 +138,16 @@ class StereoRig:
         return Rectification(R1, R2, P1, P2, Q)
 
     def essential(self) -> NDArray[np.float64]:
+        """Essential matrix (3, 3), ``E = [T]x R``: ``x_right^T E x_left = 0`` for normalised image points."""
         t = self.T.reshape(3)
         tx = np.array([[0, -t[2], t[1]], [t[2], 0, -t[0]], [-t[1], t[0], 0]])
         return tx @ self.R
 
     def fundamental(self) -> NDArray[np.float64]:
+        """Fundamental matrix (3, 3), scaled so that ``F[2, 2] = 1`` when it is not zero.
+
+        ``u_right^T F u_left = 0`` for homogeneous, undistorted pixel coordinates.
+        """
         F = np.linalg.inv(self.right.K).T @ self.essential() @ np.linalg.inv(self.left.K)
         return F / F[2, 2] if abs(F[2, 2]) > 1e-15 else F
 

@@ -71,6 +71,7 @@ class DemoStage:
 
     @property
     def command(self) -> str:
+        """The stage as the shell command that runs it (``pickplace ...``, arguments quoted)."""
         return "pickplace " + " ".join(shlex.quote(a) for a in self.argv)
 
 

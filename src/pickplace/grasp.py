@@ -93,6 +93,7 @@ class Grasp:
     width_m: float = 0.0
 
     def to_dict(self) -> dict[str, Any]:
+        """The grasp as plain data (``T_obj_tool`` (4, 4) as nested lists)."""
         return {
             "name": self.name,
             "kind": self.kind,
@@ -126,6 +127,7 @@ class GraspPlan:
     lift_path: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 0)), repr=False)
 
     def to_dict(self) -> dict[str, Any]:
+        """The grasp plan as plain data (poses (4, 4) and joint vectors (nq,) as lists)."""
         return {
             "grasp": self.grasp.to_dict(),
             "T_base_pregrasp": self.T_base_pregrasp.tolist(),
@@ -161,6 +163,7 @@ class PlacePlan:
     retreat_path: NDArray[np.float64] = field(default_factory=lambda: np.zeros((0, 0)), repr=False)
 
     def to_dict(self) -> dict[str, Any]:
+        """The place plan as plain data (poses (4, 4) and joint vectors (nq,) as lists)."""
         return {
             "grasp": self.grasp.to_dict(),
             "T_base_obj": self.T_base_obj.tolist(),

@@ -341,6 +341,7 @@ class Robot:
         return pin.updateFramePlacement(self.model, self.data, self.tool_frame_id).homogeneous
 
     def frame_names(self) -> list[str]:
+        """Names of every frame of the Pinocchio model (links, joints, the tool frame)."""
         return [f.name for f in self.model.frames]
 
     def random_q(self, rng: np.random.Generator) -> NDArray[np.float64]:
@@ -398,6 +399,7 @@ class Robot:
         self.rebuild_collision_pairs()
 
     def world_geometry_names(self) -> list[str]:
+        """Names of the geometries fixed to the world (obstacles), not to a robot link."""
         return [
             g.name
             for g in self.collision_model.geometryObjects
@@ -480,6 +482,7 @@ class Robot:
         return out
 
     def describe(self) -> str:
+        """One line: DoF, joint names, tool link, number of link geometries and of collision pairs."""
         return (
             f"{self.name}: {self.nq} DoF, joints {self.joint_names}, tool frame on "
             f"'{self.tool_link}', {self._n_robot_geoms} link geometries, "

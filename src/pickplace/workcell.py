@@ -73,6 +73,7 @@ class Obstacle:
     color_bgr: tuple[int, int, int] = (140, 140, 140)
 
     def to_dict(self) -> dict[str, Any]:
+        """The obstacle as plain data (``T_base_obs`` (4, 4) as nested lists)."""
         d = {
             "name": self.name,
             "type": self.type,
@@ -138,6 +139,7 @@ class ObjectSpec:
 
     @property
     def height(self) -> float:
+        """Extent along the object's z axis (m): a box's ``size[2]``, a cylinder's ``size[1]``."""
         return float(self.size[2] if self.shape == "box" else self.size[1])
 
 
@@ -179,6 +181,7 @@ class Workcell:
     raw: dict[str, Any] = field(default_factory=dict, repr=False)
 
     def object(self, name: str) -> ObjectSpec:
+        """The object named ``name``; InputError (listing the known ones) when there is none."""
         for o in self.objects:
             if o.name == name:
                 return o
@@ -188,6 +191,7 @@ class Workcell:
         )
 
     def place(self, name: str) -> PlaceSpec:
+        """The place target named ``name``; InputError (listing the known ones) when there is none."""
         for p in self.places:
             if p.name == name:
                 return p
@@ -205,6 +209,7 @@ class Workcell:
             self.add_obstacle(o)
 
     def add_obstacle(self, o: Obstacle) -> None:
+        """Add an obstacle to the workcell and to its robot's collision world."""
         self.robot.add_geometry(o.name, obstacle_geometry(o), o.T_base_obs)
         self.obstacles.append(o)
 

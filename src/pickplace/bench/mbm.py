@@ -67,6 +67,7 @@ class MbmBenchOptions:
             raise InputError("check step must be in (0, 0.5 deg]")
 
     def to_dict(self) -> dict[str, Any]:
+        """The options as a plain dict (for ``summary.json``)."""
         return asdict(self)
 
 
@@ -83,6 +84,23 @@ class MbmProblem:
 
 @dataclass(frozen=True)
 class MbmBenchResult:
+    """Outcome of :func:`run_mbm_bench`.
+
+    Attributes
+    ----------
+    runs : list of MbmRun
+        One row per (problem, planner).
+    options : MbmBenchOptions
+        The options the benchmark ran with.
+    problems : int
+        Number of problems run (those :func:`find_problems` found).
+    total_s : float
+        Wall time of the whole benchmark (s).
+    paths : dict
+        ``(set, problem, planner) -> (joint names, waypoints)`` of the returned paths, waypoints a list
+        of M joint vectors (rad).
+    """
+
     runs: list[MbmRun]
     options: MbmBenchOptions
     problems: int

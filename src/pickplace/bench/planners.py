@@ -96,6 +96,7 @@ class PlannersBenchOptions:
             raise InputError(f"--construct: 'time' or 'first', got '{self.construct}'")
 
     def to_dict(self) -> dict[str, Any]:
+        """The options as a plain dict (for ``summary.json``)."""
         return asdict(self)
 
 
@@ -109,6 +110,7 @@ class QueryPair:
     direct_free: bool
 
     def to_dict(self) -> dict[str, Any]:
+        """The query as plain data (``queries.json``): label, start and goal (nq,) as lists, direct_free."""
         return {
             "label": self.label,
             "start": self.start.tolist(),

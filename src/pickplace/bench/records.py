@@ -75,6 +75,7 @@ class QueryRun:
     message: str = ""
 
     def to_dict(self) -> dict[str, Any]:
+        """The run as a dict keyed by :data:`PLANNER_COLUMNS` (one ``runs.csv`` row)."""
         return asdict(self)
 
 
@@ -97,6 +98,7 @@ class MbmRun:
     message: str = ""
 
     def to_dict(self) -> dict[str, Any]:
+        """The run as a dict keyed by :data:`MBM_COLUMNS` (one ``runs.csv`` row)."""
         return asdict(self)
 
 

@@ -31,6 +31,7 @@ class Stats:
     max: float
 
     def to_dict(self) -> dict[str, Any]:
+        """The statistics as a plain dict."""
         return asdict(self)
 
 

@@ -59,6 +59,7 @@ class PlannerSummary:
     valid_pct: float
 
     def to_dict(self) -> dict[str, Any]:
+        """The summary as a plain dict, each :class:`Stats` field as its own dict (``summary.json``)."""
         return {k: (v.to_dict() if isinstance(v, Stats) else v) for k, v in self.__dict__.items()}
 
 
@@ -77,6 +78,7 @@ class MbmSummary:
     checks: Stats
 
     def to_dict(self) -> dict[str, Any]:
+        """The summary as a plain dict, each :class:`Stats` field as its own dict (``summary.json``)."""
         return {k: (v.to_dict() if isinstance(v, Stats) else v) for k, v in self.__dict__.items()}
 
 

@@ -35,6 +35,7 @@ class DenseCheck:
     first_bad: NDArray[np.float64] | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        """The check as a plain dict (``first_bad``, shape (nq,), as a list or None)."""
         return {
             "valid": self.valid,
             "states_checked": self.states_checked,

@@ -122,6 +122,7 @@ class BoardDetection:
         return self.corners.reshape(rows, cols, 2)
 
     def to_dict(self) -> dict[str, Any]:
+        """The detection as plain data: ``corners`` (N, 2) as lists, pattern, method, larger_pattern."""
         return {
             "corners": self.corners.tolist(),
             "pattern": list(self.pattern),

@@ -82,6 +82,7 @@ class CaptureRecord:
     method_right: str
 
     def to_dict(self) -> dict[str, Any]:
+        """The record as a plain dict (one row of ``captures.csv``)."""
         return dict(self.__dict__)
 
 
@@ -109,6 +110,7 @@ class CaptureResult:
     rejected: dict[str, int]
 
     def to_dict(self) -> dict[str, Any]:
+        """The result as plain data (paths as strings, records as dicts)."""
         return {
             "out_dir": str(self.out_dir),
             "records": [r.to_dict() for r in self.records],

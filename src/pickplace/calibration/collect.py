@@ -76,6 +76,7 @@ class CollectResult:
     refused: tuple[tuple[int, str], ...]
 
     def to_dict(self) -> dict[str, Any]:
+        """The result as plain data: appended sample indices and ``{line, reason}`` per refused line."""
         return {
             "appended": list(self.appended),
             "refused": [{"line": k, "reason": r} for k, r in self.refused],

@@ -205,6 +205,13 @@ class HandEyeResult:
     inputs: dict[str, Any] = field(default_factory=dict)
 
     def to_dict(self) -> dict[str, Any]:
+        """The result as plain data, the body of ``handeye.yaml``.
+
+        Transforms (4, 4) become nested lists (rounded to 1e-12); the keys are ``T_base_cam, T_tool_board,
+        method, mount_estimated, samples_used, samples_rejected, residuals, uncertainty, per_sample,
+        alternatives, inputs``.
+        """
+
         def T(a: NDArray) -> list:
             return [[float(round(v, 12)) for v in row] for row in np.asarray(a)]
 

@@ -81,6 +81,7 @@ class PosePlan:
     info: dict[str, Any]
 
     def to_dict(self) -> dict[str, Any]:
+        """The plan as plain data: joint names, ``q`` (N, nq) as nested lists (rad), info."""
         return {"joint_names": list(self.joint_names), "q": self.q.tolist(), "info": self.info}
 
 

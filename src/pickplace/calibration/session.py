@@ -65,6 +65,7 @@ class Sample:
     right_path: Path
 
     def to_dict(self) -> dict[str, Any]:
+        """The sample as plain data (one row of ``samples.csv``; ``q`` (nq,) as a list, rad)."""
         return {
             "index": self.index,
             "t_left": self.t_left,

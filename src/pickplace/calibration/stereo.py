@@ -171,6 +171,7 @@ class ViewRecord:
     reason: str | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        """The view record as a plain dict (``rms_stereo`` as a list or None)."""
         d = dict(self.__dict__)
         d["rms_stereo"] = None if self.rms_stereo is None else list(self.rms_stereo)
         return d
@@ -246,16 +247,20 @@ class StereoCalibration:
 
     @property
     def ok(self) -> bool:
+        """True when no check failed (``errors`` is empty)."""
         return not self.errors
 
     @property
     def image_size(self) -> tuple[int, int]:
+        """``(width, height)`` of the calibrated images in pixels."""
         return self.rig.image_size
 
     def views_used(self) -> list[ViewRecord]:
+        """The views that went into the stereo calibration."""
         return [v for v in self.views if v.used_stereo]
 
     def views_rejected(self) -> list[ViewRecord]:
+        """The views left out of the stereo calibration (each with its ``reason``)."""
         return [v for v in self.views if not v.used_stereo]
 
     def check(self) -> None:
@@ -285,6 +290,7 @@ class StereoCalibration:
         }
 
     def to_dict(self) -> dict[str, Any]:
+        """The :meth:`summary` plus the matrices (K1, D1, K2, D2, R, T) and every view, as plain data."""
         from pickplace.io import to_builtin
 
         d = self.summary()

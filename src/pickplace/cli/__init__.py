@@ -22,6 +22,7 @@ __all__ = ["main", "build_parser"]
 
 
 def build_parser() -> argparse.ArgumentParser:
+    """The ``pickplace`` argument parser, with the verbs of every ``cmd_*`` module registered."""
     parser = argparse.ArgumentParser(
         prog="pickplace",
         description="Stereo camera + robot arm cell toolkit: calibrate, detect, plan, benchmark.",

@@ -120,6 +120,7 @@ class IKOptions:
             )
 
     def to_dict(self) -> dict[str, Any]:
+        """The options as a plain dict."""
         return asdict(self)
 
 

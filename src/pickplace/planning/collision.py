@@ -81,6 +81,7 @@ class CheckStats:
     #                          up to its end)
 
     def to_dict(self) -> dict:
+        """The counters as a plain dict."""
         return {
             "states": self.states,
             "exact_pairs": self.exact_pairs,

@@ -135,6 +135,7 @@ class PlanResult:
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
+        """The result as plain data; ``waypoints`` (M, nq) as nested lists, ``extra`` merged in."""
         return {
             "solved": self.solved,
             "valid": self.valid,

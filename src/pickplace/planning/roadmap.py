@@ -198,6 +198,7 @@ class Roadmap:
         return self._ev[e] == 1
 
     def stats(self) -> dict:
+        """Vertex and edge counts; edges split into valid, blocked and not yet checked (uncertain)."""
         return {
             "vertices": int(len(self.vertices)),
             "edges": int(len(self.edges)),

@@ -41,6 +41,7 @@ class JointValidityChecker(ob.StateValidityChecker):
         self.lo, self.hi = checker.robot.lower - 1e-9, checker.robot.upper + 1e-9
 
     def isValid(self, s) -> bool:  # noqa: N802 (OMPL's name)
+        """OMPL's callback: the state's joints lie within the bounds and the exact model is collision-free."""
         q = np.asarray(s[0 : self.n], dtype=float)
         if np.any(q < self.lo) or np.any(q > self.hi):
             return False
@@ -57,6 +58,7 @@ class EdgeMotionValidator(ob.MotionValidator):
         self.resolution = float(resolution)
 
     def checkMotion(self, s1, s2) -> bool:  # noqa: N802 (OMPL's name)
+        """OMPL's callback: the whole edge ``s1 -> s2`` is collision-free (states at ``resolution``)."""
         q1 = np.asarray(s1[0 : self.n], dtype=float)
         q2 = np.asarray(s2[0 : self.n], dtype=float)
         return self.checker.edge_free(q1, q2, self.resolution)

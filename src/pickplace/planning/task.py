@@ -73,6 +73,7 @@ class Segment:
     attached: bool = False
 
     def to_dict(self) -> dict:
+        """The segment as plain data (``waypoints`` (M, nq) as nested lists, rad)."""
         return {
             "name": self.name,
             "kind": self.kind,
@@ -124,6 +125,7 @@ class PickPlacePlan:
 
     @property
     def length_rad(self) -> float:
+        """Joint-space length of all segments together (rad)."""
         return float(sum(s.length_rad for s in self.segments))
 
     def waypoints(self) -> NDArray[np.float64]:
@@ -132,6 +134,7 @@ class PickPlacePlan:
         return np.vstack(parts)
 
     def to_dict(self) -> dict:
+        """The plan as plain data, the body of ``plan.json`` (segments, totals, timed trajectory)."""
         return {
             "joint_names": self.joint_names,
             "object": self.object_name,

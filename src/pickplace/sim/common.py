@@ -105,6 +105,19 @@ def points_in_image(uv: NDArray[np.float64], image_size: tuple[int, int], margin
 
 
 def write_png(path: Path, img: NDArray[np.uint8]) -> None:
+    """Write an image as PNG, making the parent folders.
+
+    Parameters
+    ----------
+    path : Path
+    img : ndarray, shape (H, W) or (H, W, 3), uint8
+        Gray or BGR.
+
+    Raises
+    ------
+    OSError
+        When OpenCV cannot write the file.
+    """
     path.parent.mkdir(parents=True, exist_ok=True)
     if not cv2.imwrite(str(path), img):
         raise OSError(f"{path}: cannot write image")

@@ -77,6 +77,7 @@ class PlacedObject:
     spec: ObjectSpec | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        """The object as plain data (``T_base_obj`` (4, 4) as nested lists), as in ``ground_truth.yaml``."""
         return {
             "name": self.name,
             "shape": self.shape,

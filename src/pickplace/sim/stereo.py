@@ -80,6 +80,7 @@ class BoardView:
     T_cam_board: NDArray[np.float64]
 
     def to_dict(self) -> dict:
+        """The view as plain data (``T_cam_board`` (4, 4) as nested lists)."""
         return {"index": self.index, "T_cam_board": self.T_cam_board.tolist()}
 
 
@@ -219,6 +220,17 @@ def _slide_out(
 
 
 def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
+    """The renderer's primitive of the calibration board ``m`` at ``T_ref_board``.
+
+    Parameters
+    ----------
+    m : Marker
+        The workcell's board (squares, margin).
+    T_ref_board : array-like, shape (4, 4)
+        Board pose in the frame the renderer draws in.
+    ident : int
+        Identifier of the primitive in the renderer's hit buffer.
+    """
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
 
 

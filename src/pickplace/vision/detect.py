@@ -278,10 +278,12 @@ class Detection:
 
     @property
     def position_m(self) -> NDArray[np.float64] | None:
+        """``T_base_obj[:3, 3]`` (3,) in metres; None when not found."""
         return None if self.T_base_obj is None else self.T_base_obj[:3, 3].copy()
 
     @property
     def rpy_deg(self) -> NDArray[np.float64] | None:
+        """Roll, pitch, yaw (3,) of ``T_base_obj`` in degrees (URDF convention); None when not found."""
         return None if self.T_base_obj is None else np.degrees(R_to_rpy(self.T_base_obj[:3, :3]))
 
     def to_dict(self) -> dict[str, Any]:
@@ -332,6 +334,7 @@ class TemplateModel:
 
     @property
     def size_px(self) -> tuple[int, int]:
+        """``(width, height)`` of the texture image in pixels."""
         return int(self.gray.shape[1]), int(self.gray.shape[0])
 
     def corners_px(self) -> NDArray[np.float64]:

@@ -67,6 +67,7 @@ class Features:
 
     @staticmethod
     def empty() -> Features:
+        """No features: arrays of length 0 with the shapes and dtypes of real ones."""
         return Features(np.zeros((0, 2)), np.zeros((0, _DESC_BYTES), np.uint8), np.zeros(0), np.zeros(0))
 
     def transformed(self, scale: float = 1.0, offset: ArrayLike = (0.0, 0.0)) -> Features:
@@ -76,6 +77,7 @@ class Features:
 
     @staticmethod
     def concatenate(parts: list[Features]) -> Features:
+        """The features of several parts (e.g. regions of interest) as one set; empty parts are skipped."""
         parts = [p for p in parts if len(p)]
         if not parts:
             return Features.empty()
@@ -109,9 +111,11 @@ class HomographyResult:
 
     @property
     def found(self) -> bool:
+        """True when a homography was accepted."""
         return self.H is not None
 
     def to_dict(self) -> dict:
+        """The result as plain data (``H`` (3, 3) as nested lists or None)."""
         return {
             "H": None if self.H is None else self.H.tolist(),
             "n_inliers": self.n_inliers,

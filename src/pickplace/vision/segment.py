@@ -84,6 +84,7 @@ class Blob:
 
     @property
     def aspect(self) -> float:
+        """Long side over short side of the min-area rectangle (>= 1)."""
         s = np.sort(self.rect_size)
         return float(s[1] / max(s[0], 1e-9))
 
@@ -97,6 +98,7 @@ class Blob:
         return cv2.boxPoints(r).astype(np.float64).reshape(4, 2)
 
     def to_dict(self) -> dict:
+        """The blob as plain data (arrays as lists)."""
         return {
             "area": self.area,
             "centroid": self.centroid.tolist(),

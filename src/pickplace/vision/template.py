@@ -34,6 +34,7 @@ class TemplateResult:
     n_features: int
 
     def to_dict(self) -> dict:
+        """Size of the template (pixels and metres) and its feature count, as plain data."""
         return {
             "size_px": [int(self.image.shape[1]), int(self.image.shape[0])],
             "size_m": list(self.size_m),
