@@ -24,7 +24,7 @@ import time
 from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
@@ -32,7 +32,18 @@ from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import rotation_error_deg, translation_error
 from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, read_yaml, recording_command
 
-__all__ = ["DemoOptions", "DemoStage", "DemoResult", "demo_stages", "run_demo", "evaluate_demo"]
+if TYPE_CHECKING:
+    from pickplace.workcell import ObjectSpec, Workcell
+
+__all__ = [
+    "DemoOptions",
+    "DemoStage",
+    "DemoResult",
+    "demo_stages",
+    "run_demo",
+    "evaluate_demo",
+    "summary_lines",
+]
 
 
 @dataclass(frozen=True)
@@ -60,6 +71,7 @@ class DemoStage:
 
     @property
     def command(self) -> str:
+        """The stage as the shell command that runs it (``pickplace ...``, arguments quoted)."""
         return "pickplace " + " ".join(shlex.quote(a) for a in self.argv)
 
 
@@ -357,7 +369,7 @@ def _stereo_errors(stereo_path: Path, gt: dict[str, Any]) -> dict[str, Any]:
     return out
 
 
-def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec) -> dict[str, float]:
+def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec: ObjectSpec | None) -> dict[str, float]:
     T = np.asarray(det["T_base_obj"], float)
     pos_mm = 1000 * translation_error(T, T_gt)
     if spec is not None and spec.shape == "cylinder":  # free yaw: only the axis direction counts
@@ -369,7 +381,7 @@ def _object_errors(det: dict[str, Any], T_gt: np.ndarray, spec) -> dict[str, flo
     return {"position_mm": float(pos_mm), "rotation_deg": rot}
 
 
-def evaluate_demo(root: Path, wc, object_name: str) -> dict[str, Any]:
+def evaluate_demo(root: Path, wc: Workcell, object_name: str) -> dict[str, Any]:
     """Compare the stage outputs under ``root`` with the simulator's ground truth."""
     from pickplace.calibration.handeye import read_handeye
 
@@ -453,7 +465,7 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
 # ---------------------------------------------------------------------------------------------- report
 def _write_report(
     root: Path,
-    wc,
+    wc: Workcell,
     stages: list[DemoStage],
     s: dict[str, Any],
     outputs: dict[str, str],
@@ -474,7 +486,7 @@ def _write_report(
         if hit.size:
             k += int(hit[0])
             bounds.append((float(t[k]), g["name"]))
-    plot_joint_paths(t, q, plan["joint_names"], root / "joint_paths.png", bounds)
+    plot_joint_paths(root / "joint_paths.png", t, q, plan["joint_names"], bounds)
     robot = wc.robot
     tool = np.array([robot.fk_tool(qi)[:3, 3] for qi in q[:: max(1, len(q) // 400)]])
     dets = json.loads((root / "detections.json").read_text())
@@ -487,8 +499,8 @@ def _write_report(
     wps = np.vstack([np.asarray(g["waypoints"], float) for g in plan["segments"]])
     show = [wps[0], *[np.asarray(g["waypoints"], float)[-1] for g in plan["segments"][:3]]]
     plot_workcell_3d(
-        wc,
         root / "workcell_3d.png",
+        wc,
         tool_path=tool,
         q_show=show,
         objects=objs,

@@ -23,7 +23,7 @@ import math
 import time
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import numpy as np
 from numpy.typing import NDArray
@@ -33,6 +33,10 @@ from pickplace.bench.records import PLANNER_COLUMNS, QueryRun, runs_to_csv
 from pickplace.bench.summary import is_roadmap_planner
 from pickplace.errors import InputError
 from pickplace.planning.planners import DEFAULT_RANGE_RAD
+
+if TYPE_CHECKING:
+    from pickplace.planning.collision import CollisionChecker
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "PlannersBenchOptions",
@@ -92,6 +96,7 @@ class PlannersBenchOptions:
             raise InputError(f"--construct: 'time' or 'first', got '{self.construct}'")
 
     def to_dict(self) -> dict[str, Any]:
+        """The options as a plain dict (for ``summary.json``)."""
         return asdict(self)
 
 
@@ -105,6 +110,7 @@ class QueryPair:
     direct_free: bool
 
     def to_dict(self) -> dict[str, Any]:
+        """The query as plain data (``queries.json``): label, start and goal (nq,) as lists, direct_free."""
         return {
             "label": self.label,
             "start": self.start.tolist(),
@@ -126,7 +132,7 @@ class PlannersBenchResult:
     extra: dict[str, Any] = field(default_factory=dict)
 
 
-def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
+def _pick_pose_query(wc: Workcell, checker: CollisionChecker, rng: np.random.Generator) -> QueryPair | None:
     """Query home -> a top-down pre-grasp 10 cm above the middle of the table region, when IK finds one."""
     if wc.table is None:
         return None
@@ -153,10 +159,10 @@ def _pick_pose_query(wc, checker, rng: np.random.Generator) -> QueryPair | None:
 
 
 def make_queries(
-    wc,
+    wc: Workcell,
     n: int,
     seed: int,
-    checker=None,
+    checker: CollisionChecker | None = None,
     home_query: bool = True,
     max_tries: int = 200000,
     stats: dict | None = None,
@@ -228,7 +234,7 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     from ompl import base as ob
     from ompl import geometric as og
 
-    from pickplace.planning.planners import path_length
+    from pickplace.planning.postprocess import path_length
     from pickplace.planning.space import from_state, make_space_information, to_state
 
     st = worker_state()
@@ -322,7 +328,7 @@ def _finish_path(
     solved,
     pdef,
     si,
-    checker,
+    checker: CollisionChecker,
     opt,
     checks,
     construct_checks,

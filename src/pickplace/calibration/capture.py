@@ -21,7 +21,7 @@ from typing import Any
 import cv2
 import numpy as np
 
-from pickplace.calibration.board import DetectOptions, detect_board
+from pickplace.calibration.board import BoardDetectOptions, detect_board
 from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, atomic_write_text
 
@@ -56,7 +56,7 @@ class CaptureOptions:
         Take a pair each time ``trigger`` returns instead of on a timer.
     max_frames : int or None
         Stop after reading this many frame pairs (None: until the sources end or ``count``).
-    detect : DetectOptions
+    detect : BoardDetectOptions
     """
 
     board: tuple[int, int] | None = (9, 6)
@@ -64,7 +64,7 @@ class CaptureOptions:
     every_s: float = 1.0
     on_enter: bool = False
     max_frames: int | None = None
-    detect: DetectOptions = field(default_factory=DetectOptions)
+    detect: BoardDetectOptions = field(default_factory=BoardDetectOptions)
 
 
 @dataclass(frozen=True)
@@ -82,6 +82,7 @@ class CaptureRecord:
     method_right: str
 
     def to_dict(self) -> dict[str, Any]:
+        """The record as a plain dict (one row of ``captures.csv``)."""
         return dict(self.__dict__)
 
 
@@ -109,6 +110,7 @@ class CaptureResult:
     rejected: dict[str, int]
 
     def to_dict(self) -> dict[str, Any]:
+        """The result as plain data (paths as strings, records as dicts)."""
         return {
             "out_dir": str(self.out_dir),
             "records": [r.to_dict() for r in self.records],

@@ -143,7 +143,7 @@ def run_planners(args: argparse.Namespace) -> int:
     check_output_path(args.out, [wpath], folder=True)  # before the run, not after it
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
-    out = write_planners_output(res, args.out, {"workcell": wpath})
+    out = write_planners_output(args.out, res, {"workcell": wpath})
     partial.unlink(missing_ok=True)
     print(f"bench planners: {len(res.runs)} queries in {res.total_s:.1f} s -> {out}")
     print(planners_table_md(summarize_planners(res.runs)))
@@ -171,7 +171,7 @@ def run_mbm(args: argparse.Namespace) -> int:
     check_output_path(args.out, list(inputs.values()), folder=True)  # before the run, not after it
     partial = Path(str(args.out).rstrip("/") + ".partial.csv")
     res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
-    out = write_mbm_output(res, args.out, inputs)
+    out = write_mbm_output(args.out, res, inputs)
     partial.unlink(missing_ok=True)
     print(
         f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {out}"

@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import time
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -19,8 +20,12 @@ from ompl import util as ou
 
 from pickplace.errors import InputError
 from pickplace.planning.collision import CollisionChecker, interpolate_edge
+from pickplace.planning.postprocess import path_length
 from pickplace.planning.space import from_state, make_space_information, to_state
 from pickplace.robot import Robot
+
+if TYPE_CHECKING:
+    from pickplace.workcell import Workcell
 
 __all__ = [
     "DEFAULT_RANGE_RAD",
@@ -30,7 +35,6 @@ __all__ = [
     "OPTIMIZING",
     "plan_joint_path",
     "check_path",
-    "path_length",
     "make_planner",
     "seed_ompl",
     "FINAL_STEP_RAD",
@@ -131,6 +135,7 @@ class PlanResult:
     extra: dict = field(default_factory=dict)
 
     def to_dict(self) -> dict:
+        """The result as plain data; ``waypoints`` (M, nq) as nested lists, ``extra`` merged in."""
         return {
             "solved": self.solved,
             "valid": self.valid,
@@ -146,12 +151,6 @@ class PlanResult:
             "waypoints": self.waypoints.tolist(),
             **self.extra,
         }
-
-
-def path_length(waypoints: ArrayLike) -> float:
-    """Joint-space length (sum of Euclidean segment lengths, rad) of a path (M, nq)."""
-    W = np.atleast_2d(np.asarray(waypoints, float))
-    return float(np.sum(np.linalg.norm(np.diff(W, axis=0), axis=1))) if len(W) > 1 else 0.0
 
 
 def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_STEP_RAD) -> tuple[bool, int]:
@@ -190,7 +189,7 @@ def make_planner(name: str, si: ob.SpaceInformation, range_rad: float | None = N
     return p
 
 
-def _robot_of(obj) -> Robot:
+def _robot_of(obj: Robot | Workcell) -> Robot:
     return obj if isinstance(obj, Robot) else obj.robot
 
 

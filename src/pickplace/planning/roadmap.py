@@ -21,6 +21,7 @@ import json
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
@@ -29,12 +30,15 @@ from scipy.spatial import cKDTree
 from pickplace.errors import InputError
 from pickplace.io import atomic_write_bytes, provenance
 from pickplace.planning.collision import CollisionChecker
-from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult, path_length
-from pickplace.planning.postprocess import shortcut_path
+from pickplace.planning.planners import FINAL_STEP_RAD, PlanResult
+from pickplace.planning.postprocess import path_length, shortcut_path
 
-__all__ = ["RoadmapOptions", "Roadmap", "build_roadmap", "shortcut_path"]
+if TYPE_CHECKING:
+    from pickplace.workcell import Workcell
 
-FORMAT = "pickplace-roadmap-1"
+__all__ = ["RoadmapOptions", "Roadmap", "build_roadmap"]
+
+_FORMAT = "pickplace-roadmap-1"
 
 
 @dataclass(frozen=True)
@@ -89,7 +93,7 @@ class Roadmap:
         return atomic_write_bytes(path, buf.getvalue())
 
     @classmethod
-    def load(cls, path: str | Path, workcell, options: RoadmapOptions | None = None) -> Roadmap:
+    def load(cls, path: str | Path, workcell: Workcell, options: RoadmapOptions | None = None) -> Roadmap:
         """Load a roadmap for ``workcell``.
 
         Raises
@@ -112,7 +116,7 @@ class Roadmap:
                 f"{path}: not a readable pickplace roadmap ({type(e).__name__}); rebuild it with "
                 f"'pickplace roadmap build'"
             ) from None
-        if header.get("format") != FORMAT:
+        if header.get("format") != _FORMAT:
             raise InputError(f"{path}: not a pickplace roadmap (format {header.get('format')!r})")
         robot = workcell.robot
         if (
@@ -197,6 +201,7 @@ class Roadmap:
         return self._ev[e] == 1
 
     def stats(self) -> dict:
+        """Vertex and edge counts; edges split into valid, blocked and not yet checked (uncertain)."""
         return {
             "vertices": int(len(self.vertices)),
             "edges": int(len(self.edges)),
@@ -397,7 +402,7 @@ class Roadmap:
 
 
 def build_roadmap(
-    workcell,
+    workcell: Workcell,
     time_s: float | None = None,
     milestones: int | None = None,
     options: RoadmapOptions | None = None,
@@ -471,7 +476,7 @@ def build_roadmap(
     Varr = np.array(V).reshape(-1, robot.nq)
     E = np.array(edges, dtype=np.int32).reshape(-1, 2)
     header = {
-        "format": FORMAT,
+        "format": _FORMAT,
         "workcell": workcell.name,
         "workcell_hash": workcell.hash(),
         "robot_hash": workcell.robot_hash(),

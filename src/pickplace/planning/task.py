@@ -23,29 +23,37 @@ import time
 from collections.abc import Sequence
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
 from numpy.typing import NDArray
 
 from pickplace.errors import InputError
-from pickplace.grasp import attached_object, select_grasps_report, select_places_report
+from pickplace.grasp import GraspPlan, PlacePlan, attached_object, select_grasps_report, select_places_report
 from pickplace.planning.collision import CollisionChecker
 from pickplace.planning.planners import (
     FINAL_STEP_RAD,
     PlannerOptions,
     PlanResult,
-    path_length,
     plan_joint_path,
 )
+from pickplace.planning.postprocess import path_length
 from pickplace.planning.timing import time_parameterize
-from pickplace.workcell import Obstacle, temporary_obstacles
+from pickplace.workcell import ObjectSpec, Obstacle, Workcell, temporary_obstacles
 
-__all__ = ["Detection", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
+if TYPE_CHECKING:
+    from pickplace.planning.roadmap import Roadmap
+
+__all__ = ["ObjectPose", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
 
 
 @dataclass(frozen=True)
-class Detection:
-    """One detected object: name and pose ``T_base_obj`` (4, 4)."""
+class ObjectPose:
+    """A planning input: an object's name and pose ``T_base_obj`` (4, 4), e.g. from ``detections.json``.
+
+    Not :class:`pickplace.vision.detect.Detection` (the detector's full result, found or not, with its
+    diagnostics): this is only what planning needs, and can be written by hand.
+    """
 
     name: str
     T_base_obj: NDArray[np.float64]
@@ -65,6 +73,7 @@ class Segment:
     attached: bool = False
 
     def to_dict(self) -> dict:
+        """The segment as plain data (``waypoints`` (M, nq) as nested lists, rad)."""
         return {
             "name": self.name,
             "kind": self.kind,
@@ -116,6 +125,7 @@ class PickPlacePlan:
 
     @property
     def length_rad(self) -> float:
+        """Joint-space length of all segments together (rad)."""
         return float(sum(s.length_rad for s in self.segments))
 
     def waypoints(self) -> NDArray[np.float64]:
@@ -124,6 +134,7 @@ class PickPlacePlan:
         return np.vstack(parts)
 
     def to_dict(self) -> dict:
+        """The plan as plain data, the body of ``plan.json`` (segments, totals, timed trajectory)."""
         return {
             "joint_names": self.joint_names,
             "object": self.object_name,
@@ -147,7 +158,7 @@ class PickPlacePlan:
         }
 
 
-def load_detections(path: str | Path) -> list[Detection]:
+def load_detections(path: str | Path) -> list[ObjectPose]:
     """Read ``detections.json`` (:func:`pickplace.vision.detect.read_detections`) as planning inputs.
 
     Raises
@@ -158,23 +169,23 @@ def load_detections(path: str | Path) -> list[Detection]:
     from pickplace.vision.detect import read_detections
 
     return [
-        Detection(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
+        ObjectPose(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
     ]
 
 
-def _object_obstacle(workcell, det: Detection, name: str | None = None) -> Obstacle:
+def _object_obstacle(workcell: Workcell, det: ObjectPose, name: str | None = None) -> Obstacle:
     spec = workcell.object(det.name)
     typ = "box" if spec.shape == "box" else "cylinder"
     return Obstacle(name or f"object_{det.name}", typ, tuple(spec.size), det.T_base_obj)
 
 
 def plan_pick_place(
-    workcell,
-    detections: Sequence[Detection] | str | Path,
+    workcell: Workcell,
+    detections: Sequence[ObjectPose] | str | Path,
     object_name: str,
     place_name: str,
     planner: str | None = None,
-    roadmap=None,
+    roadmap: Roadmap | None = None,
     options: TaskOptions | None = None,
     q_start: NDArray | None = None,
 ) -> PickPlacePlan:
@@ -183,7 +194,7 @@ def plan_pick_place(
     Parameters
     ----------
     workcell : Workcell
-    detections : list of Detection, or a path to ``detections.json``
+    detections : list of ObjectPose, or a path to ``detections.json``
     object_name, place_name : str
     planner : str, optional
         Overrides ``options.planner``. ``prm`` with a ``roadmap`` queries the roadmap.
@@ -295,7 +306,19 @@ class _SegmentFailed(Exception):
     pass
 
 
-def _segments(workcell, checker, obj, gp, pp, home, others, target_obs, planner, roadmap, popt):
+def _segments(
+    workcell: Workcell,
+    checker: CollisionChecker,
+    obj: ObjectSpec,
+    gp: GraspPlan,
+    pp: PlacePlan,
+    home: NDArray,
+    others: list[Obstacle],
+    target_obs: Obstacle,
+    planner: str,
+    roadmap: Roadmap | None,
+    popt: PlannerOptions,
+) -> list[Segment]:
     robot = workcell.robot
     placed = Obstacle(f"object_{obj.name}_placed", target_obs.type, target_obs.size, pp.T_base_obj)
     segs: list[Segment] = []

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -13,9 +13,12 @@ from numpy.typing import NDArray
 from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rpy_to_R
 from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
-from pickplace.sim.common import T_right_left, require_rig, rig_truth, scaled_rig, write_png
+from pickplace.sim.common import require_rig, rig_truth, scaled_rig, write_png
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
+
+if TYPE_CHECKING:
+    from pickplace.camera import StereoRig
 
 __all__ = [
     "SceneSimOptions",
@@ -74,6 +77,7 @@ class PlacedObject:
     spec: ObjectSpec | None = None
 
     def to_dict(self) -> dict[str, Any]:
+        """The object as plain data (``T_base_obj`` (4, 4) as nested lists), as in ``ground_truth.yaml``."""
         return {
             "name": self.name,
             "shape": self.shape,
@@ -253,7 +257,7 @@ def scene_prims(wc: Workcell, scene: Scene) -> list:
 def render_scene(
     wc: Workcell,
     scene: Scene,
-    rig,
+    rig: StereoRig,
     renderers: tuple[Renderer, Renderer],
     options: RenderOptions,
     seed_seq: list[int],
@@ -263,7 +267,7 @@ def render_scene(
     prims = scene_prims(wc, scene)
     T_cam_base = invert(wc.T_base_cam)
     out = []
-    for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], T_right_left(rig) @ T_cam_base))):
+    for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], rig.T_right_left @ T_cam_base))):
         out.append(r.render(prims, T, options, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
     return out
 

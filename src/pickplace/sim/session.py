@@ -5,6 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import coal
 import numpy as np
@@ -16,7 +17,6 @@ from pickplace.errors import InputError
 from pickplace.geometry import invert, make_T, rotation_error_deg
 from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
 from pickplace.sim.common import (
-    T_right_left,
     board_center,
     board_outline,
     require_rig,
@@ -29,6 +29,9 @@ from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import obstacle_prims
 from pickplace.sim.stereo import _facing_rotation, board_prim, view_ok
 from pickplace.workcell import Marker, Workcell
+
+if TYPE_CHECKING:
+    from pickplace.camera import StereoRig
 
 __all__ = [
     "SessionSimOptions",
@@ -169,7 +172,7 @@ def _pose_of(wc: Workcell, q: NDArray) -> NDArray:
     return invert(wc.T_base_cam) @ wc.robot.fk_tool(q) @ wc.marker.T_tool_board
 
 
-def _visible(wc: Workcell, rig, q: NDArray, margin: float, check_occlusion: bool) -> bool:
+def _visible(wc: Workcell, rig: StereoRig, q: NDArray, margin: float, check_occlusion: bool) -> bool:
     T = _pose_of(wc, q)
     if not view_ok(rig, wc.marker, T, margin, 70.0):
         return False
@@ -178,12 +181,12 @@ def _visible(wc: Workcell, rig, q: NDArray, margin: float, check_occlusion: bool
     pts_cam = np.vstack([board_outline(wc.marker, 2), board_center(wc.marker)[None]])
     pts_base = (pts_cam @ T[:3, :3].T + T[:3, 3]) @ wc.T_base_cam[:3, :3].T + wc.T_base_cam[:3, 3]
     cl = wc.T_base_cam[:3, 3]
-    cr = (wc.T_base_cam @ invert(T_right_left(rig)))[:3, 3]
+    cr = (wc.T_base_cam @ invert(rig.T_right_left))[:3, 3]
     return not board_occluded(wc, q, [cl, cr], pts_base)
 
 
 def sample_session_poses(
-    wc: Workcell, rig, n: int, rng: np.random.Generator, options: SessionSimOptions | None = None
+    wc: Workcell, rig: StereoRig, n: int, rng: np.random.Generator, options: SessionSimOptions | None = None
 ) -> list[SessionPose]:
     """Collision-free configurations that show the whole board to both cameras, orientations spread.
 
@@ -262,7 +265,7 @@ def sample_session_poses(
     return poses
 
 
-def _hidden_pose(wc: Workcell, rig, rng: np.random.Generator, max_attempts: int) -> SessionPose:
+def _hidden_pose(wc: Workcell, rig: StereoRig, rng: np.random.Generator, max_attempts: int) -> SessionPose:
     """A collision-free configuration where the board is not visible (turned away or out of view)."""
     for _ in range(max_attempts):
         q = wc.robot.random_q(rng)
@@ -364,7 +367,7 @@ def simulate_calibration_session(
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
     static = obstacle_prims(workcell)
     T_cam_base = invert(workcell.T_base_cam)
-    T_views = (T_cam_base, T_right_left(rig) @ T_cam_base)
+    T_views = (T_cam_base, rig.T_right_left @ T_cam_base)
     t0 = 1000.0
     rec = []
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:

@@ -13,7 +13,6 @@ from pickplace.errors import InputError
 from pickplace.geometry import make_T, rotvec_to_R
 from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path, provenance
 from pickplace.sim.common import (
-    T_right_left,
     board_center,
     board_outline,
     points_in_image,
@@ -26,7 +25,14 @@ from pickplace.sim.common import (
 from pickplace.sim.render import BoardPrim, Renderer, RenderOptions
 from pickplace.workcell import Marker, Workcell
 
-__all__ = ["StereoSimOptions", "BoardView", "sample_board_views", "simulate_stereo_calibration", "board_prim"]
+__all__ = [
+    "StereoSimOptions",
+    "BoardView",
+    "sample_board_views",
+    "simulate_stereo_calibration",
+    "board_prim",
+    "view_ok",
+]
 
 
 # light from behind the camera, slightly from the upper left (left camera frame)
@@ -74,6 +80,7 @@ class BoardView:
     T_cam_board: NDArray[np.float64]
 
     def to_dict(self) -> dict:
+        """The view as plain data (``T_cam_board`` (4, 4) as nested lists)."""
         return {"index": self.index, "T_cam_board": self.T_cam_board.tolist()}
 
 
@@ -105,7 +112,7 @@ def view_ok(
     c = T_cam_board[:3, :3] @ board_center(m) + T_cam_board[:3, 3]
     n = -T_cam_board[:3, 2]
     cos_max = np.cos(np.radians(max_view_deg))
-    for cam, T in ((rig.left, np.eye(4)), (rig.right, T_right_left(rig))):
+    for cam, T in ((rig.left, np.eye(4)), (rig.right, rig.T_right_left)):
         p = out @ T[:3, :3].T + T[:3, 3]
         if np.any(p[:, 2] < 0.05):
             return False
@@ -213,6 +220,17 @@ def _slide_out(
 
 
 def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
+    """The renderer's primitive of the calibration board ``m`` at ``T_ref_board``.
+
+    Parameters
+    ----------
+    m : Marker
+        The workcell's board (squares, margin).
+    T_ref_board : array-like, shape (4, 4)
+        Board pose in the frame the renderer draws in.
+    ident : int
+        Identifier of the primitive in the renderer's hit buffer.
+    """
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
 
 
@@ -265,7 +283,7 @@ def simulate_stereo_calibration(
     )
     s = opt.render.supersample
     rl, rr = Renderer(rig.left, s), Renderer(rig.right, s)
-    T_rl = T_right_left(rig)
+    T_rl = rig.T_right_left
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate stereo") as tmp:
         for v in vs:
             prim = [board_prim(board, v.T_cam_board)]
