@@ -6,7 +6,7 @@ pose; the calibration marker (chessboard) and its mount on the tool; the objects
 the place targets. Every pose in the file is given in the **world** frame; on loading, everything is
 converted into the robot **base** frame, which the whole library works in.
 
-The format is documented in the README and by the commented ``workcells/ur5_table.yaml``.
+The format is documented in docs/workcell.md and by the commented ``workcells/ur5_table.yaml``.
 MoveIt planning-scene YAML (e.g. MotionBenchMaker scenes) can be imported as obstacles with
 :func:`load_moveit_scene`.
 """

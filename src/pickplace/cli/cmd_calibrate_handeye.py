@@ -27,7 +27,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--pose-pairs",
         help="instead of a session: pose pairs of another hand-eye tool "
-        "(camodocal T1_i/T2_i FileStorage, YAML pairs or CSV; see the README)",
+        "(camodocal T1_i/T2_i FileStorage, YAML pairs or CSV; see docs/formats.md)",
     )
     add_workcell_arg(p)
     p.add_argument("--out", required=True, help="output handeye.yaml")
