@@ -1,15 +1,63 @@
+import argparse
+import re
 import subprocess
 import sys
 
-from pickplace.cli import main
+import pytest
+
+import pickplace
+from pickplace.cli import build_parser, main
+
+
+def _lists(help_text: str, verb: str) -> bool:
+    """The help text has a line for ``verb`` among its commands."""
+    return re.search(rf"^    {re.escape(verb)}(\s|$)", help_text, re.M) is not None
+
+
+def _verbs(parser: argparse.ArgumentParser, prefix: tuple[str, ...] = ()) -> list[tuple[str, ...]]:
+    """Every verb and group of the parser, as the words that name it (``("calibrate", "stereo")``)."""
+    out = []
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                out += [(*prefix, name), *_verbs(sub, (*prefix, name))]
+    return out
+
+
+VERBS = _verbs(build_parser())
 
 
 def test_version_and_help(capsys):
-    try:
+    with pytest.raises(SystemExit) as e:
         main(["--version"])
-    except SystemExit as e:
-        assert e.code == 0
-    assert "pickplace" in capsys.readouterr().out
+    assert e.value.code == 0
+    assert capsys.readouterr().out.strip() == f"pickplace {pickplace.__version__}"
+    with pytest.raises(SystemExit) as e:
+        main(["--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: pickplace ")
+    for name in VERBS:
+        if len(name) == 1:
+            assert _lists(out, name[0]), f"{name[0]} missing from the top-level help"
+
+
+def test_verb_walk_sees_groups_and_their_verbs():
+    assert ("calibrate",) in VERBS and ("calibrate", "stereo") in VERBS and ("demo",) in VERBS
+    assert len(VERBS) >= 20
+
+
+@pytest.mark.parametrize("words", VERBS, ids=" ".join)
+def test_every_verb_and_group_has_help(words, capsys):
+    with pytest.raises(SystemExit) as e:
+        main([*words, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: pickplace {' '.join(words)}"), out[:200]
+    # a group's help lists its verbs
+    for sub in VERBS:
+        if len(sub) == len(words) + 1 and sub[: len(words)] == words:
+            assert _lists(out, sub[-1]), sub
 
 
 def test_workcell_check_default_ok(capsys):
