@@ -111,6 +111,7 @@ def test_summary_arithmetic_on_hand_made_runs():
 
 
 def test_mbm_summary_p95_and_rates():
+    # problem i: plan 10 (i + 1) ms, length 1 + i rad, 100 (i + 1) checks; 3 unsolved, 3 and 4 invalid
     runs = [
         MbmRun(
             "box",
@@ -120,21 +121,27 @@ def test_mbm_summary_p95_and_rates():
             i not in (3, 4),
             0.01 * (i + 1),
             0.001,
-            2.0,
+            1.0 + i,
             10,
             3,
-            500,
+            100 * (i + 1),
             1,
         )
         for i in range(10)
     ]
     (s,) = summarize_mbm(runs)
+    assert (s.set, s.planner) == ("box", "rrtconnect")
     assert s.problems == 10 and s.solved_pct == 90.0
-    assert s.valid_pct == pytest.approx(800 / 9)
-    solved_t = [0.01 * (i + 1) for i in range(10) if i != 3]
-    assert s.plan.median == pytest.approx(0.06)  # [.01 .02 .03 .05 .06 .07 .08 .09 .10]
+    assert s.valid_pct == pytest.approx(800 / 9)  # of the 9 solved, problem 4 is invalid
+    # solved only (problem 3 left out): [.01 .02 .03 .05 .06 .07 .08 .09 .10], n = 9
+    assert s.plan.n == 9
+    assert s.plan.median == pytest.approx(0.06)  # position 4
+    assert s.plan.q25 == pytest.approx(0.03) and s.plan.q75 == pytest.approx(0.08)  # positions 2, 6
     assert s.plan.p95 == pytest.approx(0.096)  # position 7.6 -> 0.09 + 0.6 * 0.01
-    assert s.plan.n == len(solved_t)
+    assert s.simplify.n == 9 and s.simplify.median == pytest.approx(0.001) and s.simplify.iqr == 0
+    # lengths [1 2 3 5 6 7 8 9 10], checks [100 200 300 500 ...]: 5.5 and 550 if problem 3 counted
+    assert s.length.median == pytest.approx(6.0) and s.length.iqr == pytest.approx(5.0)
+    assert s.checks.median == pytest.approx(600.0) and s.checks.n == 9
     assert "| box | rrtconnect | 10 | 90.0 | 88.9 | 60 | 96 |" in mbm_table_md([s])
 
 
@@ -242,9 +249,9 @@ def _square(x):
 
 def test_map_tasks_same_results_for_any_job_count():
     tasks = list(range(7))
-    one = map_tasks(_square, tasks, jobs=1, progress=False)
-    two = map_tasks(_square, tasks, jobs=2, progress=False)
-    assert one == two and len(one) == 7
+    expected = [x * x + int(np.random.default_rng(task_seed(0, x)).integers(1000)) for x in tasks]
+    assert map_tasks(_square, tasks, jobs=1, progress=False) == expected
+    assert map_tasks(_square, tasks, jobs=2, progress=False) == expected  # in task order, not finish order
 
 
 def test_boxplots_write_png(tmp_path):
