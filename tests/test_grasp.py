@@ -235,5 +235,6 @@ def test_lab6r_workcell_grasps():
     for p in plans:
         _check_plan(p, ref, obj, ())
     pl = select_places(wc6, obj, plans[0].grasp, wc6.places[0], plans[0].q_lift)
+    assert pl, "no place plan for the lab6r bench"
     for p in pl:
         _assert_free(ref.robot, p.retreat_path, "lab6r retreat")
