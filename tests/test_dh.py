@@ -1,7 +1,7 @@
 import numpy as np
 import pytest
 
-from pickplace.dh import LAB6R_DH, dh_fk
+from pickplace.dh import LAB6R_DH, dh_fk, write_dh_urdf
 from pickplace.robot import Robot, resolve_robot
 
 
@@ -56,3 +56,56 @@ def test_lab6r_flange_pose_by_hand(q_deg, R, p):
     T_urdf = Robot(resolve_robot("lab6r")).fk(np.radians(q_deg), "tool0")
     np.testing.assert_allclose(T_urdf[:3, :3], R, atol=1e-9)
     np.testing.assert_allclose(T_urdf[:3, 3], p, atol=1e-9)
+
+
+def _urdf_contents(path) -> list[tuple[str, object]]:
+    """The kinematics and collision model of a URDF as (what, value) rows: joints with their origins,
+    axes and limits, links with their collision shapes and placements."""
+    import yourdfpy
+
+    u = yourdfpy.URDF.load(
+        str(path),
+        build_scene_graph=False,
+        build_collision_scene_graph=False,
+        load_meshes=False,
+        load_collision_meshes=False,
+    )
+    rows: list[tuple[str, object]] = [("robot", u.robot.name)]
+    for j in u.robot.joints:
+        rows += [(f"joint {j.name}", (j.type, j.parent, j.child)), (f"joint {j.name} origin", j.origin)]
+        if j.axis is not None:
+            rows.append((f"joint {j.name} axis", j.axis))
+        if j.limit is not None:
+            lim = j.limit
+            rows.append((f"joint {j.name} limit", np.array([lim.lower, lim.upper, lim.velocity, lim.effort])))
+    for link in u.robot.links:
+        rows.append((f"link {link.name}", len(link.collisions)))
+        for c in link.collisions:
+            g = c.geometry
+            shape = (
+                ("cylinder", np.array([g.cylinder.radius, g.cylinder.length]))
+                if g.cylinder is not None
+                else ("box", np.asarray(g.box.size))
+                if g.box is not None
+                else ("sphere", np.array([g.sphere.radius]))
+            )
+            rows += [(f"collision {c.name} {shape[0]}", shape[1]), (f"collision {c.name} origin", c.origin)]
+    return rows
+
+
+def test_shipped_lab6r_urdf_is_the_dh_table_written_out(tmp_path):
+    from importlib import resources
+
+    shipped = resources.files("pickplace.robots") / "lab6r" / "lab6r.urdf"
+    made = write_dh_urdf(LAB6R_DH, tmp_path / "lab6r.urdf", name="lab6r")
+    a, b = _urdf_contents(made), _urdf_contents(shipped)
+    assert [k for k, _ in a] == [k for k, _ in b]  # same joints, links and collision shapes, in order
+    for (what, va), (_, vb) in zip(a, b, strict=True):
+        if isinstance(va, np.ndarray):
+            np.testing.assert_allclose(va, vb, atol=1e-12, err_msg=what)
+        else:
+            assert va == vb, what
+    # and byte for byte: the shipped file is regenerated, never edited by hand
+    assert made.read_text() == shipped.read_text(), (
+        "robots/lab6r/lab6r.urdf differs from write_dh_urdf(LAB6R_DH, ..., name='lab6r'): regenerate it"
+    )
