@@ -3,6 +3,7 @@ import re
 import subprocess
 import sys
 
+import numpy as np
 import pytest
 
 import pickplace
@@ -134,3 +135,32 @@ def test_verb_groups_belong_to_their_parser():
         assert group(sub, "calibrate", "calibrate things") is g
         g.add_parser("stereo")
         del sub, g
+
+
+def test_roadmap_build_writes_the_milestones_asked_for(tmp_path, capsys, ur5_table):
+    from pickplace.planning.roadmap import Roadmap
+
+    out = tmp_path / "rm.npz"
+    argv = ["roadmap", "build", "--milestones", "15", "--k", "4", "--seed", "7", "--out", str(out)]
+    assert main(argv) == 0
+    assert "15 milestones" in capsys.readouterr().out
+    rm = Roadmap.load(out, ur5_table)  # the default workcell; refused if built for another robot
+    r = ur5_table.robot
+    assert rm.vertices.shape == (15, r.nq) and rm.header["milestones"] == 15
+    assert not rm.header.get("revalidate")  # built for exactly this workcell
+    assert rm.header["options"]["k_neighbors"] == 4 and rm.header["options"]["seed"] == 7
+    assert all(not r.limit_violations(v) and not r.in_collision(v) for v in rm.vertices)
+    st = rm.stats()
+    assert 15 <= st["edges"] <= 15 * 4 and st["edges_uncertain"] == 0 and st["edges_valid"] > 0
+    # same seed, --lazy: the same milestones, the edges stored unchecked
+    lazy = tmp_path / "lazy.npz"
+    assert main([*argv[:-1], str(lazy), "--lazy"]) == 0
+    rl = Roadmap.load(lazy, ur5_table)
+    np.testing.assert_array_equal(rl.vertices, rm.vertices)
+    assert rl.stats()["edges_uncertain"] == len(rl.edges) > 0
+
+
+def test_roadmap_build_needs_a_size(tmp_path, capsys):
+    assert main(["roadmap", "build", "--out", str(tmp_path / "rm.npz")]) == 2
+    assert "--time SEC or --milestones N" in capsys.readouterr().err
+    assert not (tmp_path / "rm.npz").exists()
