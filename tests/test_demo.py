@@ -1,26 +1,89 @@
-"""The demo at reduced size: every stage runs through its verb, the report and its numbers check out."""
+"""The demo at reduced size, run as ``pickplace demo``: every stage runs through its verb, the flags
+reach the stages, the report and its numbers check out."""
 
+import contextlib
+import io
 import json
 
+import cv2
+import numpy as np
 import pytest
 
+import pickplace.demo
+from pickplace.cli import main
 from pickplace.demo import DemoOptions, run_demo
+from pickplace.workcell import load_workcell
+
+SIZE = dict(seed=3, stereo_views=10, handeye_poses=10, image_scale=0.5, roadmap_milestones=120)
 
 
 @pytest.fixture(scope="module")
 def demo(tmp_path_factory):
+    # one run serves every test: through the CLI (flags -> DemoOptions -> run_demo), keeping what
+    # run_demo was given and returned beside what the command printed
     out = tmp_path_factory.mktemp("demo") / "run"
-    lines: list[str] = []
-    res = run_demo(
-        out,
-        DemoOptions(seed=3, stereo_views=10, handeye_poses=10, image_scale=0.5, roadmap_milestones=120),
-        log=lines.append,
+    real, calls = pickplace.demo.run_demo, []
+
+    def keep(out_dir, options=None, log=print):
+        calls.append((options, real(out_dir, options, log=log)))
+        return calls[-1][1]
+
+    argv = ["demo", "--out", str(out), "--seed", "3", "--views", "10", "--poses", "10"]
+    argv += ["--image-scale", "0.5", "--milestones", "120"]
+    printed = io.StringIO()
+    with pytest.MonkeyPatch.context() as mp, contextlib.redirect_stdout(printed):
+        mp.setattr(pickplace.demo, "run_demo", keep)
+        assert main(argv) == 0
+    assert len(calls) == 1
+    opts, res = calls[0]
+    return res, printed.getvalue().splitlines(), opts
+
+
+def test_demo_flags_reach_the_stages(demo):
+    res, lines, opts = demo
+    assert opts == DemoOptions(**SIZE)
+    root = res.out_dir
+    for side in ("left", "right"):
+        assert len(list((root / "stereo_images" / side).glob("*.png"))) == 10  # --views
+    samples = (root / "session" / "samples.csv").read_text().strip().splitlines()
+    assert len(samples) == 1 + 10  # header + --poses
+    w, h = load_workcell().stereo.image_size
+    assert cv2.imread(str(root / "scene" / "left.png")).shape[:2] == (round(h * 0.5), round(w * 0.5))
+    with np.load(root / "roadmap.npz") as z:
+        assert z["vertices"].shape[0] == 120  # --milestones
+    # what the command printed: the stages, then the summary against ground truth and the report path
+    assert lines[0].startswith("[1/") and any(line.startswith("  stereo    focal") for line in lines)
+    assert lines[-1] == f"report: {root / 'report.md'}"
+
+
+def test_every_demo_flag_maps_to_its_option(monkeypatch, tmp_path):
+    # distinct values, so that two flags swapped show (the run above has 10 views and 10 poses)
+    got = []
+    monkeypatch.setattr(
+        pickplace.demo, "run_demo", lambda out, options=None, log=print: got.append((out, options))
     )
-    return res, lines
+    argv = ["demo", "-w", "lab6r_bench", "--seed", "5", "--out", str(tmp_path / "d"), "--views", "7"]
+    argv += ["--poses", "9", "--image-scale", "0.3", "--milestones", "33", "--object", "o", "--place", "p"]
+    assert main(argv) == 0
+    assert got == [
+        (
+            str(tmp_path / "d"),
+            DemoOptions(
+                workcell="lab6r_bench",
+                seed=5,
+                stereo_views=7,
+                handeye_poses=9,
+                image_scale=0.3,
+                roadmap_milestones=33,
+                object="o",
+                place="p",
+            ),
+        )
+    ]
 
 
 def test_demo_writes_every_stage_file_and_report(demo):
-    res, lines = demo
+    res, lines, _ = demo
     root = res.out_dir
     for f in (
         "stereo_images/ground_truth.yaml",
@@ -48,7 +111,7 @@ def test_demo_writes_every_stage_file_and_report(demo):
 
 
 def test_demo_numbers_against_ground_truth(demo):
-    res, _ = demo
+    res, _, _ = demo
     s = json.loads((res.out_dir / "summary.json").read_text())
     assert s == json.loads(json.dumps(res.summary))  # the file holds what the run returned
     # Half-size images, 10 views, 10 samples: far looser than the full-size targets (measured at
@@ -68,7 +131,7 @@ def test_demo_numbers_against_ground_truth(demo):
 
 
 def test_failed_demo_keeps_the_earlier_result(demo, tmp_path):
-    res, _ = demo
+    res, _, _ = demo
     out = tmp_path / "keep"
     out.mkdir()
     (out / "old.txt").write_text("earlier result")
