@@ -3,12 +3,54 @@
 from __future__ import annotations
 
 import argparse
-
-import numpy as np
+from importlib import resources
+from typing import TYPE_CHECKING
 
 from pickplace.errors import InputError
 
-__all__ = ["group", "add_workcell_arg", "parse_floats", "parse_board"]
+if TYPE_CHECKING:
+    import numpy as np
+
+__all__ = [
+    "group",
+    "add_workcell_arg",
+    "parse_floats",
+    "parse_board",
+    "PLANNER_NAMES",
+    "DEFAULT_RANGE_RAD",
+    "shipped_workcell_names",
+]
+
+# What the parser shows (choices, defaults, help) without importing the library: building it must not
+# load OMPL, Pinocchio or OpenCV (a second or more before --help answers). tests/cli/test_startup.py checks
+# these against pickplace.planning.planners (PLANNERS, DEFAULT_RANGE_RAD) and
+# pickplace.workcell.shipped_workcells.
+PLANNER_NAMES: tuple[str, ...] = (
+    "aorrtc",
+    "bfmt",
+    "bitstar",
+    "bkpiece1",
+    "fmt",
+    "informedrrtstar",
+    "kpiece1",
+    "lbkpiece1",
+    "prm",
+    "prmstar",
+    "rrt",
+    "rrtconnect",
+    "rrtstar",
+    "sorrtstar",
+)
+DEFAULT_RANGE_RAD = 0.5
+
+
+def shipped_workcell_names() -> list[str]:
+    """Names of the shipped workcells (``pickplace.workcells/*.yaml``), sorted."""
+    return sorted(
+        p.name[: -len(".yaml")]
+        for p in resources.files("pickplace.workcells").iterdir()
+        if p.name.endswith(".yaml")
+    )
 
 
 def group(sub: argparse._SubParsersAction, name: str, help: str) -> argparse._SubParsersAction:
@@ -38,6 +80,8 @@ def add_workcell_arg(p: argparse.ArgumentParser, required: bool = False) -> None
 
 def parse_floats(text: str, what: str, n: int | None = None) -> np.ndarray:
     """Parse ``"1 2 3"`` or ``"1,2,3"`` into floats, with a one-line error naming the flag."""
+    import numpy as np
+
     try:
         vals = np.array([float(t) for t in text.replace(",", " ").split()], dtype=float)
     except ValueError:

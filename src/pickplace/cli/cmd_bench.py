@@ -23,7 +23,7 @@ def _progress(args: argparse.Namespace) -> bool | None:
 
 
 def _add_range(p: argparse.ArgumentParser) -> None:
-    from pickplace.planning.planners import DEFAULT_RANGE_RAD
+    from pickplace.cli._common import DEFAULT_RANGE_RAD
 
     p.add_argument(
         "--range",

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import argparse
 from pathlib import Path
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from pickplace.cli._common import add_workcell_arg, group
 from pickplace.errors import InputError
+
+if TYPE_CHECKING:
+    import numpy as np
 
 ORDER = 31
 
@@ -69,6 +71,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 def read_marker_in_tool(path: str | Path) -> np.ndarray:
     """A 4x4 ``T_tool_board`` from a YAML file (``T_tool_board:`` nested lists or 16 numbers)."""
+    import numpy as np
+
     from pickplace.io import read_yaml
 
     d = read_yaml(path)
@@ -110,6 +114,8 @@ def _images_digest(session: Path) -> str:
 
 
 def run_handeye(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from pickplace.calibration.handeye import HandEyeOptions, calibrate_handeye
     from pickplace.io import provenance
     from pickplace.workcell import load_workcell, resolve_workcell_path

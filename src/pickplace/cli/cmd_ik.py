@@ -3,15 +3,13 @@
 from __future__ import annotations
 
 import argparse
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from pickplace.cli._common import add_workcell_arg, parse_floats
 from pickplace.errors import InputError
-from pickplace.geometry import R_to_rpy, invert, pose_to_T
-from pickplace.ik import IKOptions, pose_errors, solve_ik, solve_ik_all
-from pickplace.io import atomic_write_json, provenance
-from pickplace.workcell import load_workcell
+
+if TYPE_CHECKING:
+    import numpy as np
 
 ORDER = 40
 
@@ -71,10 +69,19 @@ def _seed(text: str, wc) -> np.ndarray | None:
 
 
 def _fmt_q(names: list[str], q: np.ndarray) -> str:
+    import numpy as np
+
     return "  ".join(f"{n}={v:+.5f} rad ({np.degrees(v):+.2f} deg)" for n, v in zip(names, q, strict=True))
 
 
 def run_ik(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from pickplace.geometry import R_to_rpy, invert, pose_to_T
+    from pickplace.ik import IKOptions, pose_errors, solve_ik, solve_ik_all
+    from pickplace.io import atomic_write_json, provenance
+    from pickplace.workcell import load_workcell
+
     if not (args.tol_mm > 0 and args.tol_deg > 0):
         raise InputError("--tol-mm and --tol-deg must be positive")
     if args.time is not None and args.time <= 0:

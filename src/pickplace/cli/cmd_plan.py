@@ -10,7 +10,7 @@ ORDER = 61
 
 
 def register(sub: argparse._SubParsersAction) -> None:
-    from pickplace.planning.planners import PLANNERS
+    from pickplace.cli._common import PLANNER_NAMES
 
     p = sub.add_parser("plan", help="plan a pick-and-place (home, grasp, lift, place, home) from detections")
     add_workcell_arg(p)
@@ -20,7 +20,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--planner",
         default=None,
-        choices=sorted(PLANNERS),
+        choices=sorted(PLANNER_NAMES),
         help="free-space planner (default: prm with --roadmap, else rrtconnect)",
     )
     p.add_argument("--roadmap", help="stored roadmap (pickplace roadmap build) for the prm planner")

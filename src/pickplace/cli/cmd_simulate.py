@@ -4,13 +4,13 @@ from __future__ import annotations
 
 import argparse
 from dataclasses import replace
-
-import numpy as np
+from typing import TYPE_CHECKING
 
 from pickplace.cli._common import add_workcell_arg, group, parse_board
 from pickplace.errors import InputError
-from pickplace.sim.render import RenderOptions
-from pickplace.workcell import Marker, load_workcell
+
+if TYPE_CHECKING:
+    from pickplace.sim.render import RenderOptions
 
 ORDER = 15
 
@@ -87,6 +87,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def _render(args: argparse.Namespace, gray: bool) -> RenderOptions:
+    from pickplace.sim.render import RenderOptions
+
     for flag, v in (("--noise", args.noise), ("--blur", args.blur)):
         if v < 0:
             raise InputError(f"{flag}: must be >= 0, got {v}")
@@ -98,7 +100,10 @@ def _render(args: argparse.Namespace, gray: bool) -> RenderOptions:
 
 
 def run_stereo(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from pickplace.sim.stereo import StereoSimOptions, simulate_stereo_calibration
+    from pickplace.workcell import Marker, load_workcell
 
     wc = load_workcell(args.workcell)
     board = None
@@ -119,7 +124,10 @@ def run_stereo(args: argparse.Namespace) -> int:
 
 
 def run_session(args: argparse.Namespace) -> int:
+    import numpy as np
+
     from pickplace.sim.session import SessionSimOptions, read_joints_csv, simulate_calibration_session
+    from pickplace.workcell import load_workcell
 
     wc = load_workcell(args.workcell)
     joints = read_joints_csv(args.joints_from, wc.robot.joint_names) if args.joints_from else None
@@ -139,6 +147,7 @@ def run_session(args: argparse.Namespace) -> int:
 
 def run_scene(args: argparse.Namespace) -> int:
     from pickplace.sim.scene import SceneSimOptions, simulate_scene
+    from pickplace.workcell import load_workcell
 
     wc = load_workcell(args.workcell)
     names = None

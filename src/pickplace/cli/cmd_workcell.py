@@ -4,16 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-import numpy as np
-
-from pickplace.cli._common import group
-from pickplace.workcell import (
-    copy_workcell,
-    load_moveit_request,
-    load_moveit_scene,
-    load_workcell,
-    shipped_workcells,
-)
+from pickplace.cli._common import group, shipped_workcell_names
 
 ORDER = 10
 
@@ -30,19 +21,25 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=run_check)
     p = g.add_parser("copy", help="copy a shipped workcell (and its textures) to edit it as your own")
-    p.add_argument("name", help=f"shipped name ({', '.join(shipped_workcells())}) or a workcell YAML")
+    p.add_argument("name", help=f"shipped name ({', '.join(shipped_workcell_names())}) or a workcell YAML")
     p.add_argument("dest", help="destination folder, or a .yaml path")
     p.add_argument("--force", action="store_true", help="replace files that exist at the destination")
     p.set_defaults(func=run_copy)
 
 
 def run_copy(args: argparse.Namespace) -> int:
+    from pickplace.workcell import copy_workcell
+
     out = copy_workcell(args.name, args.dest, overwrite=args.force)
     print(f"wrote {out} (check it with: pickplace workcell check {out})")
     return 0
 
 
 def run_check(args: argparse.Namespace) -> int:
+    import numpy as np
+
+    from pickplace.workcell import load_moveit_request, load_moveit_scene, load_workcell
+
     wc = load_workcell(args.workcell, check_home=False, robot_override=args.robot)
     r = wc.robot
     print(f"workcell {wc.name} ({wc.path})")
