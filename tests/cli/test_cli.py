@@ -1,15 +1,64 @@
+import argparse
+import re
 import subprocess
 import sys
 
-from pickplace.cli import main
+import numpy as np
+import pytest
+
+import pickplace
+from pickplace.cli import build_parser, main
+
+
+def _lists(help_text: str, verb: str) -> bool:
+    """The help text has a line for ``verb`` among its commands."""
+    return re.search(rf"^    {re.escape(verb)}(\s|$)", help_text, re.M) is not None
+
+
+def _verbs(parser: argparse.ArgumentParser, prefix: tuple[str, ...] = ()) -> list[tuple[str, ...]]:
+    """Every verb and group of the parser, as the words that name it (``("calibrate", "stereo")``)."""
+    out = []
+    for action in parser._actions:
+        if isinstance(action, argparse._SubParsersAction):
+            for name, sub in action.choices.items():
+                out += [(*prefix, name), *_verbs(sub, (*prefix, name))]
+    return out
+
+
+VERBS = _verbs(build_parser())
 
 
 def test_version_and_help(capsys):
-    try:
+    with pytest.raises(SystemExit) as e:
         main(["--version"])
-    except SystemExit as e:
-        assert e.code == 0
-    assert "pickplace" in capsys.readouterr().out
+    assert e.value.code == 0
+    assert capsys.readouterr().out.strip() == f"pickplace {pickplace.__version__}"
+    with pytest.raises(SystemExit) as e:
+        main(["--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith("usage: pickplace ")
+    for name in VERBS:
+        if len(name) == 1:
+            assert _lists(out, name[0]), f"{name[0]} missing from the top-level help"
+
+
+def test_verb_walk_sees_groups_and_their_verbs():
+    assert ("calibrate",) in VERBS and ("calibrate", "stereo") in VERBS and ("demo",) in VERBS
+    assert len(VERBS) >= 20
+
+
+@pytest.mark.parametrize("words", VERBS, ids=" ".join)
+def test_every_verb_and_group_has_help(words, capsys):
+    with pytest.raises(SystemExit) as e:
+        main([*words, "--help"])
+    assert e.value.code == 0
+    out = capsys.readouterr().out
+    assert out.startswith(f"usage: pickplace {' '.join(words)}"), out[:200]
+    # a group's help lists its verbs
+    for sub in VERBS:
+        if len(sub) == len(words) + 1 and sub[: len(words)] == words:
+            assert _lists(out, sub[-1]), sub
 
 
 def test_workcell_check_default_ok(capsys):
@@ -86,3 +135,32 @@ def test_verb_groups_belong_to_their_parser():
         assert group(sub, "calibrate", "calibrate things") is g
         g.add_parser("stereo")
         del sub, g
+
+
+def test_roadmap_build_writes_the_milestones_asked_for(tmp_path, capsys, ur5_table):
+    from pickplace.planning.roadmap import Roadmap
+
+    out = tmp_path / "rm.npz"
+    argv = ["roadmap", "build", "--milestones", "15", "--k", "4", "--seed", "7", "--out", str(out)]
+    assert main(argv) == 0
+    assert "15 milestones" in capsys.readouterr().out
+    rm = Roadmap.load(out, ur5_table)  # the default workcell; refused if built for another robot
+    r = ur5_table.robot
+    assert rm.vertices.shape == (15, r.nq) and rm.header["milestones"] == 15
+    assert not rm.header.get("revalidate")  # built for exactly this workcell
+    assert rm.header["options"]["k_neighbors"] == 4 and rm.header["options"]["seed"] == 7
+    assert all(not r.limit_violations(v) and not r.in_collision(v) for v in rm.vertices)
+    st = rm.stats()
+    assert 15 <= st["edges"] <= 15 * 4 and st["edges_uncertain"] == 0 and st["edges_valid"] > 0
+    # same seed, --lazy: the same milestones, the edges stored unchecked
+    lazy = tmp_path / "lazy.npz"
+    assert main([*argv[:-1], str(lazy), "--lazy"]) == 0
+    rl = Roadmap.load(lazy, ur5_table)
+    np.testing.assert_array_equal(rl.vertices, rm.vertices)
+    assert rl.stats()["edges_uncertain"] == len(rl.edges) > 0
+
+
+def test_roadmap_build_needs_a_size(tmp_path, capsys):
+    assert main(["roadmap", "build", "--out", str(tmp_path / "rm.npz")]) == 2
+    assert "--time SEC or --milestones N" in capsys.readouterr().err
+    assert not (tmp_path / "rm.npz").exists()
