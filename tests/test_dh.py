@@ -97,7 +97,7 @@ def test_shipped_lab6r_urdf_is_the_dh_table_written_out(tmp_path):
     from importlib import resources
 
     shipped = resources.files("pickplace.robots") / "lab6r" / "lab6r.urdf"
-    made = write_dh_urdf(LAB6R_DH, tmp_path / "lab6r.urdf", name="lab6r")
+    made = write_dh_urdf(tmp_path / "lab6r.urdf", LAB6R_DH, name="lab6r")
     a, b = _urdf_contents(made), _urdf_contents(shipped)
     assert [k for k, _ in a] == [k for k, _ in b]  # same joints, links and collision shapes, in order
     for (what, va), (_, vb) in zip(a, b, strict=True):
@@ -107,5 +107,5 @@ def test_shipped_lab6r_urdf_is_the_dh_table_written_out(tmp_path):
             assert va == vb, what
     # and byte for byte: the shipped file is regenerated, never edited by hand
     assert made.read_text() == shipped.read_text(), (
-        "robots/lab6r/lab6r.urdf differs from write_dh_urdf(LAB6R_DH, ..., name='lab6r'): regenerate it"
+        "robots/lab6r/lab6r.urdf differs from write_dh_urdf(..., LAB6R_DH, name='lab6r'): regenerate it"
     )
