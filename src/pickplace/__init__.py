@@ -7,7 +7,9 @@ calibrate stereo -> calibrate handeye -> detect -> plan (with PRM roadmaps) -> b
 renders synthetic rigs with ground truth, and ``demo`` chains all of it on a simulated workcell.
 
 The main entry points are offered here (``pickplace.load_workcell``, ``pickplace.calibrate_stereo``,
-``pickplace.detect_objects``, ``pickplace.plan_pick_place`` ...); each is imported on first use, so
+``pickplace.detect_objects``, ``pickplace.plan_pick_place`` ...), and the stage function of each verb
+(``pickplace.calibrate_stereo_stage`` ...: files in, files out, as the CLI writes them; see
+:mod:`pickplace.stages`); each is imported on first use, so
 ``import pickplace`` stays fast (no OpenCV, Pinocchio, OMPL, SciPy or matplotlib until a stage needs
 them). Everything else lives in the subpackages (``pickplace.calibration``, ``pickplace.vision``,
 ``pickplace.ik``, ``pickplace.planning``, ``pickplace.bench``, ``pickplace.sim``).
@@ -89,6 +91,21 @@ _LAZY: dict[str, str] = {
     "simulate_stereo_calibration": "pickplace.sim.stereo",
     "simulate_calibration_session": "pickplace.sim.session",
     "simulate_scene": "pickplace.sim.scene",
+    # stages: one function per verb, files in, files out (what the CLI and the demo call)
+    "StageResult": "pickplace.stages",
+    "simulate_stereo_stage": "pickplace.stages",
+    "simulate_session_stage": "pickplace.stages",
+    "simulate_scene_stage": "pickplace.stages",
+    "calibrate_stereo_stage": "pickplace.stages",
+    "plan_poses_stage": "pickplace.stages",
+    "calibrate_handeye_stage": "pickplace.stages",
+    "detect_stage": "pickplace.stages",
+    "detect_stream": "pickplace.stages",
+    "roadmap_build_stage": "pickplace.stages",
+    "plan_stage": "pickplace.stages",
+    "workcell_check_stage": "pickplace.stages",
+    "workcell_copy_stage": "pickplace.stages",
+    "ik_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -127,6 +144,22 @@ if TYPE_CHECKING:
     from pickplace.sim.scene import simulate_scene
     from pickplace.sim.session import simulate_calibration_session
     from pickplace.sim.stereo import simulate_stereo_calibration
+    from pickplace.stages import (
+        StageResult,
+        calibrate_handeye_stage,
+        calibrate_stereo_stage,
+        detect_stage,
+        detect_stream,
+        ik_stage,
+        plan_poses_stage,
+        plan_stage,
+        roadmap_build_stage,
+        simulate_scene_stage,
+        simulate_session_stage,
+        simulate_stereo_stage,
+        workcell_check_stage,
+        workcell_copy_stage,
+    )
     from pickplace.vision.detect import (
         Detection,
         DetectOptions,
@@ -193,6 +226,20 @@ __all__ = [
     "simulate_stereo_calibration",
     "simulate_calibration_session",
     "simulate_scene",
+    "StageResult",
+    "simulate_stereo_stage",
+    "simulate_session_stage",
+    "simulate_scene_stage",
+    "calibrate_stereo_stage",
+    "plan_poses_stage",
+    "calibrate_handeye_stage",
+    "detect_stage",
+    "detect_stream",
+    "roadmap_build_stage",
+    "plan_stage",
+    "workcell_check_stage",
+    "workcell_copy_stage",
+    "ik_stage",
     "DemoOptions",
     "run_demo",
 ]

@@ -1,8 +1,9 @@
 """``pickplace demo``: the whole pipeline on a simulated workcell, with a report.
 
-The demo runs the same ``pickplace`` verbs a user runs by hand, in-process and in order, inside the
-output folder, so that every arrow of the pipeline is a file on disk and each stage can be re-run
-alone with the command the report prints:
+The demo calls the stage functions of the ``pickplace`` verbs (:mod:`pickplace.stages`, the same
+functions the CLI calls), in order, inside the output folder, so that every arrow of the pipeline is a
+file on disk and each stage can be re-run alone with the command the report prints (and that its files
+record as their command):
 
 simulate stereo-calibration -> calibrate stereo -> calibrate plan-poses -> simulate calibration ->
 calibrate handeye -> simulate scene -> detect -> roadmap build -> plan -> report.
@@ -16,7 +17,6 @@ earlier one.
 from __future__ import annotations
 
 import contextlib
-import io
 import json
 import os
 import shlex
@@ -28,11 +28,12 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from pickplace.errors import CheckFailed, InputError
+from pickplace.errors import CheckFailed, InputError, PickplaceError
 from pickplace.geometry import rotation_error_deg, translation_error
 from pickplace.io import atomic_output_dir, atomic_write_json, atomic_write_text, read_yaml, recording_command
 
 if TYPE_CHECKING:
+    from pickplace.stages import StageResult
     from pickplace.workcell import ObjectSpec, Workcell
 
 __all__ = [
@@ -63,11 +64,14 @@ class DemoOptions:
 
 @dataclass(frozen=True)
 class DemoStage:
-    """One stage: a title and the ``pickplace`` arguments that run it (paths relative to the output)."""
+    """One stage: a title, the ``pickplace`` arguments that run it alone (paths relative to the output),
+    the files it writes, and the stage function call (:mod:`pickplace.stages`) the demo makes.
+    """
 
     title: str
     argv: tuple[str, ...]
     outputs: tuple[str, ...]
+    call: Callable[[], StageResult] | None = field(default=None, compare=False, repr=False)
 
     @property
     def command(self) -> str:
@@ -100,163 +104,107 @@ def _workcell_arg(workcell: str | None) -> str:
 def demo_stages(
     opts: DemoOptions, object_name: str, place_name: str, board: str, square_m: float
 ) -> list[DemoStage]:
-    """The stages of the demo as ``pickplace`` command lines."""
+    """The stages of the demo: each its ``pickplace`` command line and the stage function call that
+    does the same (paths relative to the output folder).
+    """
+    from pickplace import stages as S
+
     w = _workcell_arg(opts.workcell)
     s = str(opts.seed)
     scale = ["--image-scale", f"{opts.image_scale:g}"] if opts.image_scale != 1.0 else []
+    look = {"image_scale": opts.image_scale}
+    cols, rows = (int(v) for v in board.split("x"))
     return [
         DemoStage(
             "simulate stereo-calibration images",
-            (
-                "simulate",
-                "stereo-calibration",
-                "--workcell",
-                w,
-                "--views",
-                str(opts.stereo_views),
-                "--seed",
-                s,
-                "--out",
-                "stereo_images",
-                *scale,
-            ),
+            ("simulate", "stereo-calibration", "--workcell", w, "--views", str(opts.stereo_views))
+            + ("--seed", s, "--out", "stereo_images", *scale),
             ("stereo_images",),
+            lambda: S.simulate_stereo_stage("stereo_images", w, opts.stereo_views, opts.seed, **look),
         ),
         DemoStage(
             "calibrate stereo",
-            (
-                "calibrate",
-                "stereo",
-                "--images",
-                "stereo_images",
-                "--board",
-                board,
-                "--square",
-                f"{square_m:g}",
-                "--out",
-                "stereo.yaml",
-                "--report",
-                "stereo_report.md",
-            ),
+            ("calibrate", "stereo", "--images", "stereo_images", "--board", board)
+            + ("--square", f"{square_m:g}", "--out", "stereo.yaml", "--report", "stereo_report.md"),
             ("stereo.yaml", "stereo_report.md"),
+            lambda: S.calibrate_stereo_stage(
+                "stereo_images",
+                float(f"{square_m:g}"),
+                "stereo.yaml",
+                (cols, rows),
+                report="stereo_report.md",
+            ),
         ),
         DemoStage(
             "plan calibration poses",
-            (
-                "calibrate",
-                "plan-poses",
-                "--workcell",
-                w,
-                "--n",
-                str(opts.handeye_poses),
-                "--seed",
-                s,
-                "--out",
-                "poses.csv",
-            ),
+            ("calibrate", "plan-poses", "--workcell", w, "--n", str(opts.handeye_poses))
+            + ("--seed", s, "--out", "poses.csv"),
             ("poses.csv",),
+            lambda: S.plan_poses_stage("poses.csv", w, opts.handeye_poses, opts.seed),
         ),
         DemoStage(
             "simulate the capture session",
-            (
-                "simulate",
-                "calibration",
-                "--workcell",
-                w,
-                "--poses",
-                str(opts.handeye_poses),
-                "--joints-from",
-                "poses.csv",
-                "--seed",
-                s,
-                "--out",
-                "session",
-                *scale,
-            ),
+            ("simulate", "calibration", "--workcell", w, "--poses", str(opts.handeye_poses))
+            + ("--joints-from", "poses.csv", "--seed", s, "--out", "session", *scale),
             ("session",),
+            lambda: S.simulate_session_stage(
+                "session", w, opts.handeye_poses, opts.seed, joints_from="poses.csv", **look
+            ),
         ),
         DemoStage(
             "calibrate hand-eye",
-            (
-                "calibrate",
-                "handeye",
-                "--session",
-                "session",
-                "--stereo",
-                "stereo.yaml",
-                "--workcell",
-                w,
-                "--out",
-                "handeye.yaml",
-                "--report",
-                "handeye_report.md",
-            ),
+            ("calibrate", "handeye", "--session", "session", "--stereo", "stereo.yaml", "--workcell", w)
+            + ("--out", "handeye.yaml", "--report", "handeye_report.md"),
             ("handeye.yaml", "handeye_report.md"),
+            lambda: S.calibrate_handeye_stage(
+                "handeye.yaml", "session", "stereo.yaml", w, report="handeye_report.md"
+            ),
         ),
         DemoStage(
             "simulate a scene",
             ("simulate", "scene", "--workcell", w, "--seed", s, "--out", "scene", *scale),
             ("scene",),
+            lambda: S.simulate_scene_stage("scene", w, opts.seed, **look),
         ),
         DemoStage(
             "detect the objects",
-            (
-                "detect",
-                "--left",
-                "scene/left.png",
-                "--right",
-                "scene/right.png",
-                "--stereo",
-                "stereo.yaml",
-                "--handeye",
-                "handeye.yaml",
-                "--workcell",
-                w,
-                "--out",
-                "detections.json",
-                "--overlay",
-                "overlay.png",
-            ),
+            ("detect", "--left", "scene/left.png", "--right", "scene/right.png", "--stereo", "stereo.yaml")
+            + ("--handeye", "handeye.yaml", "--workcell", w, "--out", "detections.json")
+            + ("--overlay", "overlay.png"),
             ("detections.json", "overlay.png"),
+            lambda: S.detect_stage(
+                "scene/left.png",
+                "scene/right.png",
+                "detections.json",
+                w,
+                "stereo.yaml",
+                "handeye.yaml",
+                overlay="overlay.png",
+            ),
         ),
         DemoStage(
             "build the PRM roadmap",
-            (
-                "roadmap",
-                "build",
-                "--workcell",
-                w,
-                "--milestones",
-                str(opts.roadmap_milestones),
-                "--seed",
-                s,
-                "--out",
-                "roadmap.npz",
-            ),
+            ("roadmap", "build", "--workcell", w, "--milestones", str(opts.roadmap_milestones))
+            + ("--seed", s, "--out", "roadmap.npz"),
             ("roadmap.npz",),
+            lambda: S.roadmap_build_stage("roadmap.npz", w, None, opts.roadmap_milestones, seed=opts.seed),
         ),
         DemoStage(
             f"plan pick-and-place of {object_name} to {place_name}",
-            (
-                "plan",
-                "--workcell",
-                w,
-                "--detections",
-                "detections.json",
-                "--object",
-                object_name,
-                "--place",
-                place_name,
-                "--planner",
-                opts.planner,
-                "--roadmap",
-                "roadmap.npz",
-                "--out",
-                "plan.json",
-                "--csv",
-                "plan.csv",
-            ),
+            ("plan", "--workcell", w, "--detections", "detections.json", "--object", object_name)
+            + ("--place", place_name, "--planner", opts.planner, "--roadmap", "roadmap.npz")
+            + ("--out", "plan.json", "--csv", "plan.csv"),
             ("plan.json", "plan.csv"),
+            lambda: S.plan_stage(
+                "detections.json",
+                object_name,
+                place_name,
+                "plan.json",
+                w,
+                planner=opts.planner,
+                roadmap="roadmap.npz",
+                csv="plan.csv",
+            ),
         ),
     ]
 
@@ -271,27 +219,21 @@ def _cwd(path: Path):
         os.chdir(old)
 
 
-def _run_stage(stage: DemoStage, log: Callable[[str], None]) -> str:
-    """Run one verb in-process; its output is captured (and returned) so the demo prints one line."""
-    from pickplace.cli import main
-
-    buf_out, buf_err = io.StringIO(), io.StringIO()
-    with (
-        contextlib.redirect_stdout(buf_out),
-        contextlib.redirect_stderr(buf_err),
-        recording_command(stage.command),
-    ):
+def _run_stage(stage: DemoStage) -> str:
+    """Run one stage's function, recording the stage's own command; the last line it has to say."""
+    if stage.call is None:
+        raise InputError(f"demo stage '{stage.title}' has no stage function to call")
+    rerun = f"rerun it alone: {stage.command}"
+    with recording_command(stage.command):
         try:
-            rc = main(list(stage.argv))
-        except SystemExit as e:  # argparse rejected the arguments
-            rc = e.code if isinstance(e.code, int) else 2
-    out = buf_out.getvalue() + buf_err.getvalue()
-    if rc != 0:
-        last = (buf_err.getvalue().strip() or buf_out.getvalue().strip()).splitlines()[-1:] or ["?"]
-        raise (CheckFailed if rc == 1 else InputError)(
-            f"demo stage '{stage.title}' failed (exit {rc}): {last[0]} — rerun it alone: {stage.command}"
-        )
-    return out
+            res = stage.call()
+        except PickplaceError as e:
+            kind = CheckFailed if isinstance(e, CheckFailed) else InputError
+            raise kind(f"demo stage '{stage.title}' failed: {e} — {rerun}") from e
+    said = [*res.lines, *(f"  warning: {w}" for w in res.warnings)]
+    if not res.ok:
+        raise CheckFailed(f"demo stage '{stage.title}' failed: {said[-1] if said else '?'} — {rerun}")
+    return said[-1] if said else ""
 
 
 def run_demo(
@@ -322,9 +264,8 @@ def run_demo(
         for k, st in enumerate(stages, start=1):
             log(f"[{k}/{len(stages) + 1}] {st.title} ...")
             t0 = time.perf_counter()
-            out = _run_stage(st, log)
+            outputs[st.title] = _run_stage(st)
             stage_s[st.title] = time.perf_counter() - t0
-            outputs[st.title] = out.strip().splitlines()[-1] if out.strip() else ""
             log(f"      {stage_s[st.title]:.1f} s  {outputs[st.title][:150]}")
         log(f"[{len(stages) + 1}/{len(stages) + 1}] evaluate against ground truth and write the report ...")
         t0 = time.perf_counter()

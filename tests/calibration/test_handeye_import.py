@@ -128,7 +128,7 @@ def test_cli_pose_pairs(tmp_path, pairs, ur5_table, capsys):
 
 
 def test_cli_overrides_and_marker_file(tmp_path, pairs, capsys):
-    from pickplace.cli.cmd_calibrate_handeye import read_marker_in_tool
+    from pickplace.stages import read_marker_in_tool
 
     A, B = pairs
     write_camodocal(tmp_path / "pairs.yml", A, B)

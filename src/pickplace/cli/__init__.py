@@ -2,7 +2,9 @@
 
 Each module in this package named ``cmd_*.py`` defines ``register(sub)`` that adds its verbs to the
 top-level subparsers (shared groups such as ``calibrate`` through :func:`group`). A verb's handler
-reads files, calls library functions and writes files; algorithm code lives in the library.
+parses its arguments, calls the verb's stage function (:mod:`pickplace.stages`: files in, files out)
+and prints what it returns; algorithm code lives in the library. Library messages name parameters in
+backticks; :func:`pickplace.cli._common.flags` shows the flags instead.
 
 Exit status: 0 success, 1 a check ran and failed, 2 bad input (one line on stderr, no traceback).
 """
@@ -51,16 +53,21 @@ def main(argv: Sequence[str] | None = None) -> int:
         # a group without its verb: show that group's help
         (getattr(args, "_group_parser", None) or parser).print_help()
         return 2
+    from pickplace.cli._common import emit, flags
+
     try:
         rc = func(args)
     except CheckFailed as e:
-        print(f"pickplace: check failed: {e}", file=sys.stderr)
+        partial = getattr(e, "partial", None)  # a stage's lines up to the failed check
+        if partial is not None:
+            emit(partial)
+        print(f"pickplace: check failed: {flags(str(e))}", file=sys.stderr)
         return 1
     except InputError as e:
-        print(f"pickplace: error: {e}", file=sys.stderr)
+        print(f"pickplace: error: {flags(str(e))}", file=sys.stderr)
         return 2
     except PickplaceError as e:
-        print(f"pickplace: error: {e}", file=sys.stderr)
+        print(f"pickplace: error: {flags(str(e))}", file=sys.stderr)
         return 2
     except BrokenPipeError:  # output piped into head & co.
         return 0

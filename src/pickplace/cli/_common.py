@@ -3,8 +3,10 @@
 from __future__ import annotations
 
 import argparse
+import re
+import sys
 from importlib import resources
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from pickplace.errors import InputError
 
@@ -19,7 +21,34 @@ __all__ = [
     "PLANNER_NAMES",
     "DEFAULT_RANGE_RAD",
     "shipped_workcell_names",
+    "PARAM_FLAGS",
+    "flags",
+    "emit",
 ]
+
+# Library messages name parameters in backticks (`time_s`); the CLI shows the flag. A parameter not
+# listed here is its own flag with dashes (`estimate_mount` -> --estimate-mount).
+PARAM_FLAGS: dict[str, str] = {
+    "time_s": "--time",
+    "object_name": "--object",
+    "all_solutions": "--all",
+}
+_PARAM = re.compile(r"`([a-z][a-z0-9_]*)`")
+
+
+def flags(text: str) -> str:
+    """A library message with its `parameter` names replaced by the CLI's flags."""
+    return _PARAM.sub(lambda m: PARAM_FLAGS.get(m.group(1), "--" + m.group(1).replace("_", "-")), text)
+
+
+def emit(result: Any) -> int:
+    """Print a :class:`pickplace.stages.StageResult` as the CLI does; the exit status (0, or 1 if not ok)."""
+    for line in result.lines:
+        print(flags(line))
+    for w in result.warnings:
+        print(f"  warning: {flags(w)}", file=sys.stderr)
+    return 0 if result.ok else 1
+
 
 # What the parser shows (choices, defaults, help) without importing the library: building it must not
 # load OMPL, Pinocchio or OpenCV (a second or more before --help answers). tests/cli/test_startup.py checks

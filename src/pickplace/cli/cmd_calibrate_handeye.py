@@ -3,14 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
-from typing import TYPE_CHECKING
 
-from pickplace.cli._common import add_workcell_arg, group
+from pickplace.cli._common import add_workcell_arg, emit, group
 from pickplace.errors import InputError
-
-if TYPE_CHECKING:
-    import numpy as np
 
 ORDER = 31
 
@@ -69,140 +64,35 @@ def register(sub: argparse._SubParsersAction) -> None:
     q.set_defaults(func=run_plan_poses)
 
 
-def read_marker_in_tool(path: str | Path) -> np.ndarray:
-    """A 4x4 ``T_tool_board`` from a YAML file (``T_tool_board:`` nested lists or 16 numbers)."""
-    import numpy as np
-
-    from pickplace.io import read_yaml
-
-    d = read_yaml(path)
-    m = d.get("T_tool_board") if isinstance(d, dict) else d
-    try:
-        T = np.asarray(m, dtype=float).reshape(4, 4)
-    except (TypeError, ValueError):
-        raise InputError(
-            f"{path}: expected 'T_tool_board:' with a 4x4 matrix (nested lists, metres)"
-        ) from None
-    R = T[:3, :3]
-    if (
-        not np.allclose(R @ R.T, np.eye(3), atol=1e-6)
-        or np.linalg.det(R) < 0
-        or not np.allclose(T[3], [0, 0, 0, 1])
-    ):
-        raise InputError(f"{path}: T_tool_board is not a rigid transform")
-    return T
-
-
-def _session_files(session: Path) -> dict[str, Path]:
-    files = {}
-    for name in ("session.yaml", "samples.csv"):
-        if (session / name).is_file():
-            files[f"session_{name.split('.')[0]}"] = session / name
-    return files
-
-
-def _images_digest(session: Path) -> str:
-    import hashlib
-
-    from pickplace.io import file_sha256
-
-    h = hashlib.sha256()
-    for p in sorted([*session.glob("left/*.png"), *session.glob("right/*.png")]):
-        h.update(p.relative_to(session).as_posix().encode())
-        h.update(file_sha256(p).encode())
-    return h.hexdigest()
-
-
 def run_handeye(args: argparse.Namespace) -> int:
-    import numpy as np
-
-    from pickplace.calibration.handeye import HandEyeOptions, calibrate_handeye
-    from pickplace.io import provenance
-    from pickplace.workcell import load_workcell, resolve_workcell_path
+    from pickplace.stages import calibrate_handeye_stage
 
     if not args.pose_pairs and not (args.session and args.stereo):
         raise InputError(
             "calibrate handeye: give --session DIR and --stereo stereo.yaml (or --pose-pairs FILE)"
         )
-    wc = load_workcell(
-        args.workcell, check_home=False, robot_override=args.robot, tool_link_override=args.tool_frame
+    res = calibrate_handeye_stage(
+        args.out,
+        args.session,
+        args.stereo,
+        args.workcell,
+        pose_pairs=args.pose_pairs,
+        report=args.report,
+        robot=args.robot,
+        tool_frame=args.tool_frame,
+        marker_in_tool=args.marker_in_tool,
+        estimate_mount=args.estimate_mount,
+        loss=args.loss,
+        leave_one_out=not args.no_loo,
+        seed=args.seed,
     )
-    T_tb = read_marker_in_tool(args.marker_in_tool) if args.marker_in_tool else None
-    inputs: dict[str, Path] = {"workcell": resolve_workcell_path(args.workcell)}
-    extra = {}
-    if args.pose_pairs:
-        from pickplace.calibration.pose_import import (
-            PosePairOptions,
-            calibrate_from_pose_pairs,
-            read_pose_pairs,
-        )
-
-        A, B = read_pose_pairs(args.pose_pairs)
-        res = calibrate_from_pose_pairs(A, B, PosePairOptions(seed=args.seed, leave_one_out=not args.no_loo))
-        inputs["pose_pairs"] = Path(args.pose_pairs)
-    else:
-        from pickplace.camera import read_stereo_yaml
-
-        session = Path(args.session)
-        if not session.is_dir():
-            raise InputError(f"--session {session}: folder not found")
-        rig = read_stereo_yaml(args.stereo)
-        opts = HandEyeOptions(
-            estimate_mount=args.estimate_mount, seed=args.seed, leave_one_out=not args.no_loo, loss=args.loss
-        )
-        res = calibrate_handeye(session, rig, wc, opts, T_tool_board=T_tb)
-        inputs["stereo"] = Path(args.stereo)
-        inputs.update(_session_files(session))
-        extra["session_images_sha256"] = _images_digest(session)
-    if args.marker_in_tool:
-        inputs["marker_in_tool"] = Path(args.marker_in_tool)
-    prov = provenance({k: str(v) for k, v in inputs.items()})
-    prov.update(extra)
-    prov["workcell_hash"] = wc.hash()
-    prov["robot"] = {
-        "name": wc.robot.name,
-        "tool_link": wc.robot.tool_link,
-        "joint_names": list(wc.robot.joint_names),
-    }
-    res = res.with_inputs(prov)
-    if args.report:
-        from pickplace.calibration.handeye_report import write_handeye_report
-
-        write_handeye_report(args.report, res)
-    res.write(args.out)
-    s, u = res.stats, res.uncertainty
-    xyz = np.round(res.T_base_cam[:3, 3], 4).tolist()
-    print(f"T_base_cam: camera at {xyz} m in the base frame ({res.method})")
-    px = f"{s['rms_px']:.3f} px, " if "rms_px" in s else ""
-    print(f"  samples used {s['n_used']}, rejected {s['n_rejected']}; residual RMS {px}{s['rms_mm']:.3f} mm")
-    for i, why in res.rejected:
-        print(f"  rejected sample {i}: {why}")
-    mc = s.get("mount_check")
-    if mc and mc["given_mount_inconsistent"]:
-        print(
-            f"  warning: the data put the board {mc['estimated_minus_given_mm']:.2f} mm / "
-            f"{mc['estimated_minus_given_deg']:.3f} deg from the given mount (1-sigma "
-            f"{mc['sigma_mm']:.3f} mm / {mc['sigma_deg']:.4f} deg) — rerun with --estimate-mount"
-        )
-    if u:
-        print(f"  predicted 1-sigma: {u['t_mm_norm']:.3f} mm, {u['rot_deg_norm']:.4f} deg")
-    print(f"wrote {args.out}" + (f" and {args.report}" if args.report else ""))
-    return 0
+    return emit(res)
 
 
 def run_plan_poses(args: argparse.Namespace) -> int:
-    from pickplace.calibration.poses import PosePlanOptions, plan_calibration_poses, write_poses_csv
-    from pickplace.workcell import load_workcell
+    from pickplace.stages import plan_poses_stage
 
-    wc = load_workcell(args.workcell, check_home=False)
-    plan = plan_calibration_poses(
-        wc, args.n, args.seed, PosePlanOptions(max_tilt_deg=args.max_tilt_deg, margin_px=args.margin_px)
+    res = plan_poses_stage(
+        args.out, args.workcell, args.n, args.seed, max_tilt_deg=args.max_tilt_deg, margin_px=args.margin_px
     )
-    write_poses_csv(args.out, plan)
-    i = plan.info
-    print(
-        f"{len(plan.q)} poses from {i['candidates']} feasible candidates ({i['tried']} tried); tool "
-        f"rotations span {i['rotation_spread_deg']:.0f} deg; tour {i['tour_length_rad']:.1f} rad"
-    )
-    print(f"wrote {args.out}")
-    return 0
+    return emit(res)

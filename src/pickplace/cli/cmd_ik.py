@@ -3,13 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from typing import TYPE_CHECKING
 
-from pickplace.cli._common import add_workcell_arg, parse_floats
-from pickplace.errors import InputError
-
-if TYPE_CHECKING:
-    import numpy as np
+from pickplace.cli._common import add_workcell_arg, emit, parse_floats
 
 ORDER = 40
 
@@ -55,100 +50,23 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_ik)
 
 
-def _seed(text: str, wc) -> np.ndarray | None:
-    t = text.strip().lower()
-    if t == "home":
-        return wc.home.copy()
-    if t == "none":
-        return None
-    q = parse_floats(text, "--seed-q", wc.robot.nq)
-    bad = wc.robot.limit_violations(q)
-    if bad:
-        raise InputError(f"--seed-q: outside the joint limits: {'; '.join(bad)}")
-    return q
-
-
-def _fmt_q(names: list[str], q: np.ndarray) -> str:
-    import numpy as np
-
-    return "  ".join(f"{n}={v:+.5f} rad ({np.degrees(v):+.2f} deg)" for n, v in zip(names, q, strict=True))
-
-
 def run_ik(args: argparse.Namespace) -> int:
-    import numpy as np
+    from pickplace.stages import ik_stage
 
-    from pickplace.geometry import R_to_rpy, invert, pose_to_T
-    from pickplace.ik import IKOptions, pose_errors, solve_ik, solve_ik_all
-    from pickplace.io import atomic_write_json, provenance
-    from pickplace.workcell import load_workcell
-
-    if not (args.tol_mm > 0 and args.tol_deg > 0):
-        raise InputError("--tol-mm and --tol-deg must be positive")
-    if args.time is not None and args.time <= 0:
-        raise InputError("--time must be positive")
-    wc = load_workcell(args.workcell)
-    r = wc.robot
-    v = parse_floats(args.pose, "--pose", 6)
-    rpy = v[3:] if args.rad else np.radians(v[3:])
-    T = pose_to_T(v[:3], rpy)
-    if args.frame == "world":
-        T = invert(wc.T_world_base) @ T
-    seed = _seed(args.seed_q, wc)
-    opts = IKOptions(
-        pos_tol_m=args.tol_mm / 1000.0,
-        rot_tol_deg=args.tol_deg,
+    t = args.seed_q.strip().lower()
+    seed_q = t if t in ("home", "none") else parse_floats(args.seed_q, "--seed-q")
+    res = ik_stage(
+        parse_floats(args.pose, "--pose", 6),
+        args.workcell,
+        degrees=not args.rad,
+        frame=args.frame,
+        seed_q=seed_q,
+        all_solutions=args.all,
         position_only=args.position_only,
-        check_collision=not args.no_collision,
-        time_limit_s=args.time if (args.time and not args.all) else 0.03,
+        tol_mm=args.tol_mm,
+        tol_deg=args.tol_deg,
+        collision=not args.no_collision,
+        time_s=args.time,
+        out=args.out,
     )
-    print(f"robot {r.name}: {r.nq} joints {r.joint_names}, tool frame on '{r.tool_link}'")
-    print(
-        f"target (base frame): xyz {np.round(T[:3, 3], 4).tolist()} m, rpy "
-        f"{np.round(np.degrees(R_to_rpy(T[:3, :3])), 3).tolist()} deg"
-        f"{' (position only)' if args.position_only else ''}"
-    )
-    record: dict = {
-        "workcell": str(wc.path),
-        "robot": r.name,
-        "joint_names": r.joint_names,
-        "T_base_tool": T,
-        "options": opts.to_dict(),
-    }
-    res = solve_ik(r, T, q_seed=seed, options=opts)
-    record["result"] = res.to_dict()
-    if args.all:
-        sols = solve_ik_all(r, T, options=opts, q_ref=seed, time_s=args.time or 0.3)
-        if res.success and not any(np.abs(res.q - s).max() < 1e-2 for s in sols):
-            sols.insert(0, res.q)
-        if seed is not None:
-            sols.sort(key=lambda s: float(np.abs(s - seed).sum()))
-        record["solutions"] = [s.tolist() for s in sols]
-        if sols:
-            print(
-                f"{len(sols)} distinct solution(s) found"
-                + (", nearest the seed first" if seed is not None else "")
-            )
-            for i, s in enumerate(sols):
-                pe, re = pose_errors(r, s, T)
-                print(f"  [{i}] {_fmt_q(r.joint_names, s)}")
-                print(
-                    f"      error {pe * 1000:.4f} mm, {re:.4f} deg"
-                    + (f", {np.abs(s - seed).sum():.3f} rad from the seed" if seed is not None else "")
-                )
-    if not res.success and not (args.all and record.get("solutions")):
-        print(f"no solution: {res.reason}: {res.message}")
-        if args.out:
-            print(f"{args.out} not written (no solution)")
-        return 1
-    if args.out:  # only a solved run writes: a failure never replaces an earlier result
-        record["provenance"] = provenance({"workcell": wc.path} if wc.path else None)
-        atomic_write_json(args.out, record)
-    if not args.all:
-        pe, re = pose_errors(r, res.q, T)
-        print(
-            f"solution ({res.iterations} iterations, {res.restarts_used} restarts, "
-            f"{res.time_s * 1000:.2f} ms): error {pe * 1000:.4f} mm, {re:.4f} deg"
-        )
-        for n, val in zip(r.joint_names, res.q, strict=True):
-            print(f"  {n:24s} {val:+.6f} rad  {np.degrees(val):+9.3f} deg")
-    return 0
+    return emit(res)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg
+from pickplace.cli._common import add_workcell_arg, emit
 
 ORDER = 61
 
@@ -32,44 +32,18 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_plan(args: argparse.Namespace) -> int:
-    import numpy as np
+    from pickplace.stages import plan_stage
 
-    from pickplace.io import atomic_write_json, atomic_write_text, provenance
-    from pickplace.planning.roadmap import Roadmap
-    from pickplace.planning.task import TaskOptions, load_detections, plan_pick_place
-    from pickplace.workcell import load_workcell
-
-    wc = load_workcell(args.workcell)
-    dets = load_detections(args.detections)
-    roadmap = Roadmap.load(args.roadmap, wc) if args.roadmap else None
-    planner = args.planner or ("prm" if roadmap is not None else "rrtconnect")
-    plan = plan_pick_place(
-        wc,
-        dets,
+    res = plan_stage(
+        args.detections,
         args.object,
         args.place,
-        planner,
-        roadmap,
-        TaskOptions(planner=planner, time_s=args.time, seed=args.seed),
+        args.out,
+        args.workcell,
+        planner=args.planner,
+        roadmap=args.roadmap,
+        time_s=args.time,
+        seed=args.seed,
+        csv=args.csv,
     )
-    d = plan.to_dict()
-    d["provenance"] = provenance(
-        {"detections": args.detections, **({"roadmap": args.roadmap} if args.roadmap else {})}
-    )
-    d["workcell"] = {"name": wc.name, "hash": wc.hash()}
-    # outputs only after every segment passed its dense check (plan_pick_place raises otherwise)
-    if args.csv:
-        rows = ["t," + ",".join(plan.joint_names)]
-        rows += [f"{t:.4f}," + ",".join(f"{v:.6f}" for v in q) for t, q in zip(plan.t, plan.q, strict=True)]
-        text = "\n".join(rows) + "\n"
-    atomic_write_json(args.out, d)
-    if args.csv:
-        atomic_write_text(args.csv, text)
-    segs = ", ".join(f"{s.name} {len(s.waypoints)}" for s in plan.segments)
-    print(
-        f"plan {args.object} -> {args.place}: grasp {plan.grasp['name']}, {len(plan.segments)} segments "
-        f"({segs}), {plan.length_rad:.2f} rad, planned in {plan.plan_s:.2f} s, trajectory "
-        f"{plan.duration_s:.1f} s at dt {plan.dt} s -> {args.out}"
-    )
-    del np
-    return 0
+    return emit(res)

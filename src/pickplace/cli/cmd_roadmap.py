@@ -4,8 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg, group
-from pickplace.errors import InputError
+from pickplace.cli._common import add_workcell_arg, emit, group
 
 ORDER = 60
 
@@ -24,22 +23,9 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_build(args: argparse.Namespace) -> int:
-    from pickplace.planning.roadmap import RoadmapOptions, build_roadmap
-    from pickplace.workcell import load_workcell
+    from pickplace.stages import roadmap_build_stage
 
-    if args.time is None and args.milestones is None:
-        raise InputError("roadmap build: give --time SEC or --milestones N")
-    if args.k < 1:
-        raise InputError(f"--k: must be at least 1, got {args.k}")
-    wc = load_workcell(args.workcell)
-    rm = build_roadmap(
-        wc, args.time, args.milestones, RoadmapOptions(k_neighbors=args.k, lazy=args.lazy, seed=args.seed)
+    res = roadmap_build_stage(
+        args.out, args.workcell, args.time, args.milestones, k=args.k, lazy=args.lazy, seed=args.seed
     )
-    rm.save(args.out)
-    st = rm.stats()
-    print(
-        f"roadmap of {wc.name}: {st['vertices']} milestones, {st['edges']} edges "
-        f"({st['edges_valid']} free, {st['edges_blocked']} blocked, {st['edges_uncertain']} unchecked) "
-        f"in {rm.header['build_s']:.2f} s -> {args.out}"
-    )
-    return 0
+    return emit(res)

@@ -3,14 +3,9 @@
 from __future__ import annotations
 
 import argparse
-from dataclasses import replace
-from typing import TYPE_CHECKING
 
-from pickplace.cli._common import add_workcell_arg, group, parse_board
+from pickplace.cli._common import add_workcell_arg, emit, group, parse_board
 from pickplace.errors import InputError
-
-if TYPE_CHECKING:
-    from pickplace.sim.render import RenderOptions
 
 ORDER = 15
 
@@ -86,81 +81,58 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(func=run_scene)
 
 
-def _render(args: argparse.Namespace, gray: bool) -> RenderOptions:
-    from pickplace.sim.render import RenderOptions
-
-    for flag, v in (("--noise", args.noise), ("--blur", args.blur)):
-        if v < 0:
-            raise InputError(f"{flag}: must be >= 0, got {v}")
-    if not 0 <= args.vignetting < 1:
-        raise InputError(f"--vignetting: must be in [0, 1), got {args.vignetting}")
-    if not args.image_scale > 0:
-        raise InputError(f"--image-scale: must be positive, got {args.image_scale}")
-    return RenderOptions(noise_sigma=args.noise, blur_sigma=args.blur, vignetting=args.vignetting, gray=gray)
+def _look(args: argparse.Namespace) -> dict:
+    return dict(noise=args.noise, blur=args.blur, vignetting=args.vignetting, image_scale=args.image_scale)
 
 
 def run_stereo(args: argparse.Namespace) -> int:
-    import numpy as np
+    from pickplace.stages import simulate_stereo_stage
 
-    from pickplace.sim.stereo import StereoSimOptions, simulate_stereo_calibration
-    from pickplace.workcell import Marker, load_workcell
-
-    wc = load_workcell(args.workcell)
     board = None
     if args.board or args.square:
         if not (args.board and args.square):
             raise InputError("--board and --square go together (e.g. --board 9x6 --square 0.03)")
-        if not args.square > 0:
-            raise InputError(f"--square: must be positive, got {args.square}")
-        cols, rows = parse_board(args.board) or (0, 0)
-        if cols == 0:
+        board = parse_board(args.board)
+        if board is None:
             raise InputError("--board: give COLSxROWS, not 'auto'")
-        board = Marker(cols, rows, args.square, np.eye(4), margin_m=args.square)
-    rend = replace(_render(args, not args.color), light_dir=StereoSimOptions().render.light_dir)
-    opt = StereoSimOptions(image_scale=args.image_scale, render=rend, board=board)
-    out = simulate_stereo_calibration(wc, args.views, args.seed, args.out, opt)
-    print(f"wrote {args.views} stereo pairs and ground_truth.yaml to {out}")
-    return 0
+    res = simulate_stereo_stage(
+        args.out,
+        args.workcell,
+        args.views,
+        args.seed,
+        color=args.color,
+        board=board,
+        square=args.square if board else None,
+        **_look(args),
+    )
+    return emit(res)
 
 
 def run_session(args: argparse.Namespace) -> int:
-    import numpy as np
+    from pickplace.stages import simulate_session_stage
 
-    from pickplace.sim.session import SessionSimOptions, read_joints_csv, simulate_calibration_session
-    from pickplace.workcell import load_workcell
-
-    wc = load_workcell(args.workcell)
-    joints = read_joints_csv(args.joints_from, wc.robot.joint_names) if args.joints_from else None
-    opt = SessionSimOptions(
-        image_scale=args.image_scale,
-        render=_render(args, args.gray),
-        joint_noise_rad=float(np.radians(args.joint_noise_deg)),
-        n_mispaired=args.mispaired,
-        n_not_visible=args.not_visible,
-        joints=joints,
+    res = simulate_session_stage(
+        args.out,
+        args.workcell,
+        args.poses,
+        args.seed,
+        joints_from=args.joints_from,
+        joint_noise_deg=args.joint_noise_deg,
+        mispaired=args.mispaired,
+        not_visible=args.not_visible,
+        gray=args.gray,
+        **_look(args),
     )
-    n = len(joints) if joints is not None else args.poses
-    out = simulate_calibration_session(wc, n, args.seed, args.out, opt)
-    print(f"wrote a capture session of {n} samples and ground_truth.yaml to {out}")
-    return 0
+    return emit(res)
 
 
 def run_scene(args: argparse.Namespace) -> int:
-    from pickplace.sim.scene import SceneSimOptions, simulate_scene
-    from pickplace.workcell import load_workcell
+    from pickplace.stages import simulate_scene_stage
 
-    wc = load_workcell(args.workcell)
     names = None
     if args.objects:
         names = tuple(n.strip() for n in args.objects.split(",") if n.strip())
-        for n in names:
-            wc.object(n)  # InputError naming the known objects
-    opt = SceneSimOptions(
-        image_scale=args.image_scale,
-        render=_render(args, False),
-        n_distractors=args.distractors,
-        objects=names,
+    res = simulate_scene_stage(
+        args.out, args.workcell, args.seed, objects=names, distractors=args.distractors, **_look(args)
     )
-    out = simulate_scene(wc, args.seed, args.out, opt)
-    print(f"wrote left.png, right.png and ground_truth.yaml to {out}")
-    return 0
+    return emit(res)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import group, shipped_workcell_names
+from pickplace.cli._common import emit, group, shipped_workcell_names
 
 ORDER = 10
 
@@ -28,66 +28,12 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_copy(args: argparse.Namespace) -> int:
-    from pickplace.workcell import copy_workcell
+    from pickplace.stages import workcell_copy_stage
 
-    out = copy_workcell(args.name, args.dest, overwrite=args.force)
-    print(f"wrote {out} (check it with: pickplace workcell check {out})")
-    return 0
+    return emit(workcell_copy_stage(args.name, args.dest, force=args.force))
 
 
 def run_check(args: argparse.Namespace) -> int:
-    import numpy as np
+    from pickplace.stages import workcell_check_stage
 
-    from pickplace.workcell import load_moveit_request, load_moveit_scene, load_workcell
-
-    wc = load_workcell(args.workcell, check_home=False, robot_override=args.robot)
-    r = wc.robot
-    print(f"workcell {wc.name} ({wc.path})")
-    print(f"  robot   {r.describe()}")
-    print(
-        "  limits  "
-        + ", ".join(
-            f"{n} [{lo:.3f}, {hi:.3f}]" for n, lo, hi in zip(r.joint_names, r.lower, r.upper, strict=True)
-        )
-    )
-    if args.scene:
-        wc.replace_obstacles(load_moveit_scene(args.scene, np.linalg.inv(wc.T_world_base)))
-        print(f"  scene   {args.scene}: {len(wc.obstacles)} obstacles replace the workcell's own")
-    print(f"  obstacles ({len(wc.obstacles)}): " + ", ".join(f"{o.name}:{o.type}" for o in wc.obstacles))
-    print(
-        f"  objects ({len(wc.objects)}): "
-        + ", ".join(f"{o.name}:{o.shape}{'+texture' if o.texture else ''}" for o in wc.objects)
-    )
-    print(f"  places ({len(wc.places)}): " + ", ".join(p.name for p in wc.places))
-    if wc.stereo is not None:
-        w, h = wc.stereo.image_size
-        print(
-            f"  stereo  {w}x{h}, baseline {wc.stereo.baseline * 1000:.1f} mm, left camera at "
-            f"{np.round(wc.T_base_cam[:3, 3], 3).tolist()} m"
-        )
-    if wc.marker is not None:
-        m = wc.marker
-        print(f"  marker  chessboard {m.cols}x{m.rows} inner corners, {m.square_m * 1000:.1f} mm squares")
-    ok = True
-
-    def check(label: str, q: np.ndarray) -> None:
-        nonlocal ok
-        bad = r.limit_violations(q)
-        pairs = r.colliding_pairs(q)
-        if bad:
-            ok = False
-            print(f"  FAIL {label}: outside limits: {'; '.join(bad)}")
-        if pairs:
-            ok = False
-            print(f"  FAIL {label}: in collision: " + ", ".join(f"{a}-{b}" for a, b in pairs[:6]))
-        if not bad and not pairs:
-            print(f"  ok   {label}: within limits and collision-free")
-
-    if args.request:
-        start, goal = load_moveit_request(args.request, r.joint_names)
-        check("request start", start)
-        check("request goal", goal)
-    else:
-        check("home", wc.home)
-    print(f"  hash    {wc.hash()}")
-    return 0 if ok else 1
+    return emit(workcell_check_stage(args.workcell, scene=args.scene, request=args.request, robot=args.robot))

@@ -1,0 +1,356 @@
+"""The ``calibrate`` stages: stereo rig, calibration poses and hand-eye, from files to files."""
+
+from __future__ import annotations
+
+import hashlib
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from pickplace.errors import InputError
+from pickplace.stages._common import PathLike, WorkcellArg, guard_output, load, need_dir, positive
+from pickplace.stages._result import StageCheckFailed, StageResult
+
+if TYPE_CHECKING:
+    import numpy as np
+
+    from pickplace.calibration.stereo import StereoCalibOptions
+
+__all__ = [
+    "calibrate_stereo_stage",
+    "plan_poses_stage",
+    "calibrate_handeye_stage",
+    "read_marker_in_tool",
+    "session_images_digest",
+]
+
+
+def calibrate_stereo_stage(
+    images: PathLike,
+    square: float,
+    out: PathLike,
+    board: tuple[int, int] | None = None,
+    *,
+    report: PathLike | None = None,
+    ros: PathLike | None = None,
+    options: StereoCalibOptions | None = None,
+    force: bool = False,
+) -> StageResult:
+    """``calibrate stereo``: chessboard image pairs -> ``stereo.yaml`` (+ report, ROS camera_info).
+
+    Parameters
+    ----------
+    images : path
+        Folder of image pairs (``left/*`` + ``right/*`` by name, or ``leftNN.*`` + ``rightNN.*``).
+    square : float
+        Square size, metres.
+    out : path
+        The ``stereo.yaml`` to write; refused up front when it is the image folder or lies inside it.
+    board : (int, int), optional
+        Inner corners (cols, rows); None finds it.
+    report : path, optional
+        Also write a Markdown report (PNG figures beside it).
+    ros : path, optional
+        Also write ROS camera_info files ``ros/left.yaml``, ``ros/right.yaml``.
+    options : StereoCalibOptions, optional
+    force : bool
+        Write ``stereo.yaml`` even when a check fails (the result then has ``ok`` False).
+
+    Returns
+    -------
+    StageResult
+        ``outputs``: ``stereo`` (+ ``report``, ``ros_left``, ``ros_right``); ``result``: the
+        :class:`~pickplace.calibration.stereo.StereoCalibration`.
+
+    Raises
+    ------
+    CheckFailed
+        A check failed and ``force`` is False; nothing but the report is written.
+    """
+    from pickplace.calibration.stereo import calibrate_stereo, write_stereo_calibration
+    from pickplace.calibration.stereo_report import write_stereo_report
+
+    positive("square", square)
+    images = need_dir("images", images)
+    out = guard_output(out, [images])
+    if report is not None:
+        guard_output(report, [images, out])
+    if ros is not None:
+        guard_output(Path(ros) / "left.yaml", [images, out])
+    s = calibrate_stereo(images, board, square, options)
+    w, h = s.image_size
+    lines = [
+        f"board {s.board[0]}x{s.board[1]}, {w}x{h} images, {len(s.views_used())}/{len(s.views)} pairs used",
+        f"  mono RMS  left {s.rms_left:.3f} px, right {s.rms_right:.3f} px",
+    ]
+    joint = "" if s.rms_stereo_joint is None else f"; joint refinement {s.rms_stereo_joint:.3f} px"
+    lines += [
+        f"  stereo RMS (intrinsics fixed) {s.rms_stereo:.3f} px{joint}",
+        f"  epipolar {s.epipolar_px:.3f} px per image, rectified rows {s.row_alignment_px:.3f} px",
+        f"  square size {s.square_size:.6g} ({s.square_rel_err * 100:+.3f} % of {s.square:g}), "
+        f"baseline {s.rig.baseline:.6g}",
+    ]
+    lines += [f"  not used: {v.name}: {v.reason}" for v in s.views_rejected()]
+    outputs: dict[str, Path] = {}
+    if report is not None:
+        outputs["report"] = rp = write_stereo_report(report, s)
+        lines.append(f"report    {rp}")
+    if s.errors and not force:
+        raise StageCheckFailed(
+            f"{'; '.join(s.errors)} — {out} not written (`force` writes it anyway)",
+            StageResult(outputs, tuple(lines), tuple(s.warnings), s, ok=False),
+        )
+    files = write_stereo_calibration(out, s, ros_dir=ros, inputs={"images": str(images)})
+    for role, f in zip(("stereo", "ros_left", "ros_right"), files, strict=False):
+        outputs[role] = Path(f)
+    lines += [f"wrote     {f}" for f in files]
+    return StageResult(outputs, tuple(lines), tuple(s.warnings), s, ok=not s.errors)
+
+
+def plan_poses_stage(
+    out: PathLike,
+    workcell: WorkcellArg = None,
+    n: int = 20,
+    seed: int = 0,
+    *,
+    max_tilt_deg: float = 45.0,
+    margin_px: float = 20.0,
+) -> StageResult:
+    """``calibrate plan-poses``: robot poses for a hand-eye capture session -> ``poses.csv``.
+
+    Parameters
+    ----------
+    out : path
+        The CSV to write (a header of joint names, radians).
+    workcell : str or path, optional
+        Workcell YAML or shipped name.
+    n : int
+        Number of poses.
+    seed : int
+        Random seed.
+    max_tilt_deg : float
+        Largest board tilt from the line of sight.
+    margin_px : float
+        Board margin inside both images, pixels.
+
+    Returns
+    -------
+    StageResult
+        ``outputs["poses"]``; ``result``: the :class:`~pickplace.calibration.poses.PosePlan`.
+    """
+    from pickplace.calibration.poses import PosePlanOptions, plan_calibration_poses, write_poses_csv
+    from pickplace.stages._common import workcell_input
+
+    wc = load(workcell, check_home=False)
+    out = guard_output(out, workcell_input(wc))
+    plan = plan_calibration_poses(
+        wc, n, seed, PosePlanOptions(max_tilt_deg=max_tilt_deg, margin_px=margin_px)
+    )
+    path = write_poses_csv(out, plan)
+    i = plan.info
+    lines = (
+        f"{len(plan.q)} poses from {i['candidates']} feasible candidates ({i['tried']} tried); tool "
+        f"rotations span {i['rotation_spread_deg']:.0f} deg; tour {i['tour_length_rad']:.1f} rad",
+        f"wrote {out}",
+    )
+    return StageResult({"poses": Path(path)}, lines, (), plan)
+
+
+def read_marker_in_tool(path: PathLike) -> np.ndarray:
+    """A 4x4 ``T_tool_board`` from a YAML file (``T_tool_board:`` nested lists or 16 numbers).
+
+    Parameters
+    ----------
+    path : path
+        The YAML file.
+
+    Returns
+    -------
+    ndarray, shape (4, 4)
+        A rigid transform (rotation block orthonormal with det +1, last row 0 0 0 1).
+
+    Raises
+    ------
+    InputError
+        Naming the file, when the matrix is missing, of the wrong size or not rigid.
+    """
+    import numpy as np
+
+    from pickplace.io import read_yaml
+
+    d = read_yaml(path)
+    m = d.get("T_tool_board") if isinstance(d, dict) else d
+    try:
+        T = np.asarray(m, dtype=float).reshape(4, 4)
+    except (TypeError, ValueError):
+        raise InputError(
+            f"{path}: expected 'T_tool_board:' with a 4x4 matrix (nested lists, metres)"
+        ) from None
+    R = T[:3, :3]
+    if (
+        not np.isfinite(T).all()
+        or not np.allclose(R @ R.T, np.eye(3), atol=1e-6)
+        or np.linalg.det(R) < 0
+        or not np.allclose(T[3], [0, 0, 0, 1])
+    ):
+        raise InputError(f"{path}: T_tool_board is not a rigid transform")
+    return T
+
+
+def _session_files(session: Path) -> dict[str, Path]:
+    files = {}
+    for name in ("session.yaml", "samples.csv"):
+        if (session / name).is_file():
+            files[f"session_{name.split('.')[0]}"] = session / name
+    return files
+
+
+def session_images_digest(session: PathLike) -> str:
+    """One SHA-256 over a session's images (``left/*.png``, ``right/*.png``: names and contents).
+
+    Parameters
+    ----------
+    session : path
+        The session folder.
+
+    Returns
+    -------
+    str
+        Hex digest; recorded in ``handeye.yaml`` so that a changed image shows.
+    """
+    from pickplace.io import file_sha256
+
+    session = Path(session)
+    h = hashlib.sha256()
+    for p in sorted([*session.glob("left/*.png"), *session.glob("right/*.png")]):
+        h.update(p.relative_to(session).as_posix().encode())
+        h.update(file_sha256(p).encode())
+    return h.hexdigest()
+
+
+def calibrate_handeye_stage(
+    out: PathLike,
+    session: PathLike | None = None,
+    stereo: PathLike | None = None,
+    workcell: WorkcellArg = None,
+    *,
+    pose_pairs: PathLike | None = None,
+    report: PathLike | None = None,
+    robot: str | None = None,
+    tool_frame: str | None = None,
+    marker_in_tool: PathLike | None = None,
+    estimate_mount: bool = False,
+    loss: str = "linear",
+    leave_one_out: bool = True,
+    seed: int = 0,
+) -> StageResult:
+    """``calibrate handeye``: a capture session + ``stereo.yaml`` (or pose pairs) -> ``handeye.yaml``.
+
+    Parameters
+    ----------
+    out : path
+        The ``handeye.yaml`` to write; refused up front when it is one of the inputs.
+    session : path, optional
+        Capture session folder (``session.yaml``, ``samples.csv``, ``left/``, ``right/``).
+    stereo : path, optional
+        ``stereo.yaml`` of the rig (with ``session``).
+    workcell : str or path, optional
+        Workcell YAML or shipped name.
+    pose_pairs : path, optional
+        Instead of a session: pose pairs of another hand-eye tool.
+    report : path, optional
+        Also write a Markdown report (PNG plots beside it).
+    robot, tool_frame : str, optional
+        Replace the workcell's robot, or the link its tool frame hangs from.
+    marker_in_tool : path, optional
+        YAML with a 4x4 ``T_tool_board`` replacing the workcell's mount.
+    estimate_mount : bool
+        Estimate the board mount jointly.
+    loss : str
+        Loss of the reprojection refinement (``linear``, ``soft_l1``, ``huber``, ``cauchy``).
+    leave_one_out : bool
+        Run the leave-one-out validation.
+    seed : int
+        RANSAC seed.
+
+    Returns
+    -------
+    StageResult
+        ``outputs``: ``handeye`` (+ ``report``); ``result``: the
+        :class:`~pickplace.calibration.handeye.HandEyeResult`.
+    """
+    import numpy as np
+
+    from pickplace.calibration.handeye import HandEyeOptions, calibrate_handeye
+    from pickplace.io import provenance
+    from pickplace.workcell import resolve_workcell_path
+
+    if not pose_pairs and not (session and stereo):
+        raise InputError("calibrate handeye: give `session` and `stereo` (or `pose_pairs`)")
+    wc = load(workcell, check_home=False, robot_override=robot, tool_link_override=tool_frame)
+    T_tb = read_marker_in_tool(marker_in_tool) if marker_in_tool else None
+    inputs: dict[str, Path] = {"workcell": resolve_workcell_path(None if workcell is None else str(workcell))}
+    extra = {}
+    if pose_pairs:
+        inputs["pose_pairs"] = Path(pose_pairs)
+    else:
+        session = need_dir("session", session)
+        inputs["stereo"] = Path(stereo)
+        inputs.update(_session_files(session))
+    if marker_in_tool:
+        inputs["marker_in_tool"] = Path(marker_in_tool)
+    guarded = [*inputs.values(), *([session] if session and not pose_pairs else [])]
+    out = guard_output(out, guarded)
+    if report is not None:
+        guard_output(report, [*guarded, out])
+    if pose_pairs:
+        from pickplace.calibration.pose_import import (
+            PosePairOptions,
+            calibrate_from_pose_pairs,
+            read_pose_pairs,
+        )
+
+        A, B = read_pose_pairs(pose_pairs)
+        res = calibrate_from_pose_pairs(A, B, PosePairOptions(seed=seed, leave_one_out=leave_one_out))
+    else:
+        from pickplace.camera import read_stereo_yaml
+
+        rig = read_stereo_yaml(stereo)
+        opts = HandEyeOptions(
+            estimate_mount=estimate_mount, seed=seed, leave_one_out=leave_one_out, loss=loss
+        )
+        res = calibrate_handeye(session, rig, wc, opts, T_tool_board=T_tb)
+        extra["session_images_sha256"] = session_images_digest(session)
+    prov = provenance({k: str(v) for k, v in inputs.items()})
+    prov.update(extra)
+    prov["workcell_hash"] = wc.hash()
+    prov["robot"] = {
+        "name": wc.robot.name,
+        "tool_link": wc.robot.tool_link,
+        "joint_names": list(wc.robot.joint_names),
+    }
+    res = res.with_inputs(prov)
+    outputs: dict[str, Path] = {}
+    if report is not None:
+        from pickplace.calibration.handeye_report import write_handeye_report
+
+        outputs["report"] = Path(write_handeye_report(report, res))
+    outputs["handeye"] = Path(res.write(out))
+    s, u = res.stats, res.uncertainty
+    xyz = np.round(res.T_base_cam[:3, 3], 4).tolist()
+    lines = [f"T_base_cam: camera at {xyz} m in the base frame ({res.method})"]
+    px = f"{s['rms_px']:.3f} px, " if "rms_px" in s else ""
+    lines.append(
+        f"  samples used {s['n_used']}, rejected {s['n_rejected']}; residual RMS {px}{s['rms_mm']:.3f} mm"
+    )
+    lines += [f"  rejected sample {i}: {why}" for i, why in res.rejected]
+    mc = s.get("mount_check")
+    if mc and mc["given_mount_inconsistent"]:
+        lines.append(
+            f"  warning: the data put the board {mc['estimated_minus_given_mm']:.2f} mm / "
+            f"{mc['estimated_minus_given_deg']:.3f} deg from the given mount (1-sigma "
+            f"{mc['sigma_mm']:.3f} mm / {mc['sigma_deg']:.4f} deg) — rerun with `estimate_mount`"
+        )
+    if u:
+        lines.append(f"  predicted 1-sigma: {u['t_mm_norm']:.3f} mm, {u['rot_deg_norm']:.4f} deg")
+    lines.append(f"wrote {out}" + (f" and {report}" if report is not None else ""))
+    return StageResult(outputs, tuple(lines), (), res)

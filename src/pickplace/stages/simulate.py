@@ -1,0 +1,238 @@
+"""The ``simulate`` stages: synthetic stereo images of a workcell with exact ground truth.
+
+Each function renders into an output folder that is built aside and moved into place only when
+complete (:func:`pickplace.io.atomic_output_dir`, called by the simulators), and refuses an ``out``
+that is an input or a folder pickplace did not write before it renders anything.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+from typing import TYPE_CHECKING
+
+from pickplace.errors import InputError
+from pickplace.stages._common import PathLike, WorkcellArg, load, non_negative, positive
+from pickplace.stages._result import StageResult
+
+if TYPE_CHECKING:
+    from pickplace.sim.render import RenderOptions
+
+__all__ = ["render_options", "simulate_stereo_stage", "simulate_session_stage", "simulate_scene_stage"]
+
+
+def render_options(
+    noise: float = 2.0, blur: float = 0.0, vignetting: float = 0.0, gray: bool = False
+) -> RenderOptions:
+    """The look of simulated images, with each parameter checked.
+
+    Parameters
+    ----------
+    noise : float
+        Sensor noise sigma, grey levels, >= 0.
+    blur : float
+        Gaussian blur sigma, pixels, >= 0.
+    vignetting : float
+        Relative darkening at the image corners, in [0, 1).
+    gray : bool
+        Single-channel images.
+
+    Returns
+    -------
+    RenderOptions
+    """
+    from pickplace.sim.render import RenderOptions
+
+    non_negative("noise", noise)
+    non_negative("blur", blur)
+    if not 0 <= vignetting < 1:
+        raise InputError(f"`vignetting`: must be in [0, 1), got {vignetting}")
+    return RenderOptions(noise_sigma=noise, blur_sigma=blur, vignetting=vignetting, gray=gray)
+
+
+def simulate_stereo_stage(
+    out: PathLike,
+    workcell: WorkcellArg = None,
+    views: int = 20,
+    seed: int = 0,
+    *,
+    noise: float = 2.0,
+    blur: float = 0.0,
+    vignetting: float = 0.0,
+    image_scale: float = 1.0,
+    color: bool = False,
+    board: tuple[int, int] | None = None,
+    square: float | None = None,
+) -> StageResult:
+    """``simulate stereo-calibration``: stereo pairs of a hand-held chessboard, with ground truth.
+
+    Parameters
+    ----------
+    out : path
+        Output folder: ``left/NNNN.png``, ``right/NNNN.png``, ``ground_truth.yaml``.
+    workcell : str or path, optional
+        Workcell YAML or shipped name (default ``ur5_table``).
+    views : int
+        Number of stereo pairs, >= 1.
+    seed : int
+        Random seed of the poses and the noise.
+    noise, blur, vignetting : float
+        Look of the images (see :func:`render_options`).
+    image_scale : float
+        Render the rig scaled by this factor.
+    color : bool
+        BGR images (default gray).
+    board : (int, int), optional
+        Chessboard inner corners (cols, rows); default the workcell's marker. Goes with ``square``.
+    square : float, optional
+        Square size of ``board``, metres.
+
+    Returns
+    -------
+    StageResult
+        ``outputs["images"]``: the folder.
+    """
+    import numpy as np
+
+    from pickplace.sim.stereo import StereoSimOptions, simulate_stereo_calibration
+    from pickplace.workcell import Marker
+
+    wc = load(workcell)
+    marker = None
+    if board is not None or square is not None:
+        if board is None or square is None:
+            raise InputError("`board` and `square` go together (e.g. 9x6 and 0.03 m)")
+        positive("square", square)
+        marker = Marker(board[0], board[1], square, np.eye(4), margin_m=square)
+    positive("image_scale", image_scale)
+    rend = replace(
+        render_options(noise, blur, vignetting, gray=not color), light_dir=StereoSimOptions().render.light_dir
+    )
+    opt = StereoSimOptions(image_scale=image_scale, render=rend, board=marker)
+    path = simulate_stereo_calibration(wc, views, seed, out, opt)
+    return StageResult(
+        outputs={"images": Path(path)},
+        lines=(f"wrote {views} stereo pairs and ground_truth.yaml to {path}",),
+    )
+
+
+def simulate_session_stage(
+    out: PathLike,
+    workcell: WorkcellArg = None,
+    poses: int = 20,
+    seed: int = 0,
+    *,
+    joints_from: PathLike | None = None,
+    joint_noise_deg: float = 0.0,
+    mispaired: int = 0,
+    not_visible: int = 0,
+    noise: float = 2.0,
+    blur: float = 0.0,
+    vignetting: float = 0.0,
+    image_scale: float = 1.0,
+    gray: bool = False,
+) -> StageResult:
+    """``simulate calibration``: a capture session of the marker on the tool, with ground truth.
+
+    Parameters
+    ----------
+    out : path
+        Output session folder (``session.yaml``, ``samples.csv``, ``left/``, ``right/``,
+        ``ground_truth.yaml``).
+    workcell : str or path, optional
+        Workcell YAML or shipped name.
+    poses : int
+        Samples showing the board (ignored with ``joints_from``).
+    seed : int
+        Random seed.
+    joints_from : path, optional
+        CSV of joint configurations (``calibrate plan-poses`` output) used as the poses.
+    joint_noise_deg : float
+        Encoder noise added to the recorded joints, degrees.
+    mispaired, not_visible : int
+        Samples with another sample's joints; samples where the board is not visible.
+    noise, blur, vignetting, image_scale, gray
+        Look of the images (see :func:`render_options`).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["session"]``: the folder.
+    """
+    import numpy as np
+
+    from pickplace.sim.session import SessionSimOptions, read_joints_csv, simulate_calibration_session
+
+    wc = load(workcell)
+    joints = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
+    positive("image_scale", image_scale)
+    opt = SessionSimOptions(
+        image_scale=image_scale,
+        render=render_options(noise, blur, vignetting, gray),
+        joint_noise_rad=float(np.radians(joint_noise_deg)),
+        n_mispaired=mispaired,
+        n_not_visible=not_visible,
+        joints=joints,
+    )
+    n = len(joints) if joints is not None else poses
+    path = simulate_calibration_session(wc, n, seed, out, opt)
+    return StageResult(
+        outputs={"session": Path(path)},
+        lines=(f"wrote a capture session of {n} samples and ground_truth.yaml to {path}",),
+    )
+
+
+def simulate_scene_stage(
+    out: PathLike,
+    workcell: WorkcellArg = None,
+    seed: int = 0,
+    *,
+    objects: Sequence[str] | None = None,
+    distractors: int = 0,
+    noise: float = 2.0,
+    blur: float = 0.0,
+    vignetting: float = 0.0,
+    image_scale: float = 1.0,
+) -> StageResult:
+    """``simulate scene``: one stereo pair of the table with the workcell's objects, with ground truth.
+
+    Parameters
+    ----------
+    out : path
+        Output folder: ``left.png``, ``right.png``, ``ground_truth.yaml``.
+    workcell : str or path, optional
+        Workcell YAML or shipped name.
+    seed : int
+        Random seed of the object poses and the noise.
+    objects : sequence of str, optional
+        Names of the objects to place (default all of the workcell's).
+    distractors : int
+        Random boxes in colours no object's HSV range matches.
+    noise, blur, vignetting, image_scale
+        Look of the images (see :func:`render_options`).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["scene"]``: the folder.
+    """
+    from pickplace.sim.scene import SceneSimOptions, simulate_scene
+
+    wc = load(workcell)
+    names = None
+    if objects:
+        names = tuple(objects)
+        for n in names:
+            wc.object(n)  # InputError naming the known objects
+    positive("image_scale", image_scale)
+    opt = SceneSimOptions(
+        image_scale=image_scale,
+        render=render_options(noise, blur, vignetting),
+        n_distractors=distractors,
+        objects=names,
+    )
+    path = simulate_scene(wc, seed, out, opt)
+    return StageResult(
+        outputs={"scene": Path(path)}, lines=(f"wrote left.png, right.png and ground_truth.yaml to {path}",)
+    )
