@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from pickplace.cli._common import add_workcell_arg, group
+from pickplace.cli._common import add_workcell_arg, emit, group
 from pickplace.errors import InputError
 
 ORDER = 80
@@ -120,10 +119,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_planners(args: argparse.Namespace) -> int:
-    from pickplace.bench.output import write_planners_output
-    from pickplace.bench.planners import PlannersBenchOptions, run_planners_bench
-    from pickplace.bench.summary import planners_table_md, summarize_planners
-    from pickplace.workcell import resolve_workcell_path
+    from pickplace.bench.planners import PlannersBenchOptions
+    from pickplace.stages import bench_planners_stage
 
     opt = PlannersBenchOptions(
         planners=_planner_list(args.planners),
@@ -137,23 +134,12 @@ def run_planners(args: argparse.Namespace) -> int:
         simplify=not args.no_simplify,
         range_rad=_range(args),
     )
-    from pickplace.io import check_output_path
-
-    wpath = resolve_workcell_path(args.workcell)
-    check_output_path(args.out, [wpath], folder=True)  # before the run, not after it
-    partial = Path(str(args.out).rstrip("/") + ".partial.csv")
-    res = run_planners_bench(wpath, opt, progress=_progress(args), partial_csv=partial)
-    out = write_planners_output(args.out, res, {"workcell": wpath})
-    partial.unlink(missing_ok=True)
-    print(f"bench planners: {len(res.runs)} queries in {res.total_s:.1f} s -> {out}")
-    print(planners_table_md(summarize_planners(res.runs)))
-    return 0
+    return emit(bench_planners_stage(args.out, args.workcell, opt, progress=_progress(args)))
 
 
 def run_mbm(args: argparse.Namespace) -> int:
-    from pickplace.bench.mbm import MbmBenchOptions, run_mbm_bench
-    from pickplace.bench.output import write_mbm_output
-    from pickplace.bench.summary import mbm_table_md, summarize_mbm
+    from pickplace.bench.mbm import MbmBenchOptions
+    from pickplace.stages import bench_mbm_stage
 
     opt = MbmBenchOptions(
         planners=_planner_list(args.planners),
@@ -165,16 +151,5 @@ def run_mbm(args: argparse.Namespace) -> int:
         max_problems=args.max_problems,
         range_rad=_range(args),
     )
-    from pickplace.io import check_output_path
-
-    inputs = {f"problems_{i}": p for i, p in enumerate(args.problems)} | {"robot_dir": args.robot_dir}
-    check_output_path(args.out, list(inputs.values()), folder=True)  # before the run, not after it
-    partial = Path(str(args.out).rstrip("/") + ".partial.csv")
-    res = run_mbm_bench(args.problems, args.robot_dir, opt, progress=_progress(args), partial_csv=partial)
-    out = write_mbm_output(args.out, res, inputs)
-    partial.unlink(missing_ok=True)
-    print(
-        f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {out}"
-    )
-    print(mbm_table_md(summarize_mbm(res.runs)))
-    return 0
+    res = bench_mbm_stage(args.out, args.problems, args.robot_dir, opt, progress=_progress(args))
+    return emit(res)

@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pickplace.cli._common import group, parse_board
+from pickplace.cli._common import emit, group, parse_board
 
 ORDER = 19
 
@@ -42,7 +42,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_capture(args: argparse.Namespace) -> int:
-    from pickplace.calibration.capture import CaptureOptions, capture_stereo
+    from pickplace.calibration.capture import CaptureOptions
+    from pickplace.stages import capture_stereo_stage
 
     opt = CaptureOptions(
         board=parse_board(args.board),
@@ -51,15 +52,5 @@ def run_capture(args: argparse.Namespace) -> int:
         on_enter=args.on_enter,
         max_frames=args.max_frames,
     )
-    res = capture_stereo(args.left, args.right, args.out, opt, log=lambda s: print(s, file=sys.stderr))
-    print(
-        f"saved {len(res.records)} pairs in {res.out_dir} ({res.frames_read} frames read, "
-        f"{res.frames_tried} tried, board missing: left {res.rejected['left']}, "
-        f"right {res.rejected['right']})"
-    )
-    if len(res.records) < opt.count:
-        print(
-            f"warning: {len(res.records)} of {opt.count} pairs (the sources ended or were stopped)",
-            file=sys.stderr,
-        )
-    return 0
+    res = capture_stereo_stage(args.left, args.right, args.out, opt, log=lambda s: print(s, file=sys.stderr))
+    return emit(res)

@@ -5,8 +5,8 @@ from __future__ import annotations
 import argparse
 import sys
 
-from pickplace.cli._common import add_workcell_arg
-from pickplace.errors import CheckFailed, InputError
+from pickplace.cli._common import add_workcell_arg, emit
+from pickplace.errors import InputError
 
 ORDER = 32
 
@@ -40,19 +40,8 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_collect(args: argparse.Namespace) -> int:
     from pathlib import Path
 
-    from pickplace.calibration.collect import camera_pairs, collect_samples, file_pairs
-    from pickplace.workcell import load_workcell
+    from pickplace.stages import collect_stage
 
-    live = args.left is not None or args.right is not None
-    files = args.left_image is not None or args.right_image is not None
-    if live == files:
-        raise InputError("collect: give --left SRC --right SRC (cameras) or --left-image F --right-image F")
-    if (live and (args.left is None or args.right is None)) or (
-        files and (args.left_image is None or args.right_image is None)
-    ):
-        raise InputError(
-            "collect: both cameras are needed (--left and --right, or --left-image and --right-image)"
-        )
     if (args.joints is None) == (args.joints_from is None):
         raise InputError('collect: give --joints "q1,...,qn" or --joints-from FILE|-')
     if args.joints is not None:
@@ -64,15 +53,14 @@ def run_collect(args: argparse.Namespace) -> int:
         if not jf.is_file():
             raise InputError(f"--joints-from {jf}: file not found")
         lines = jf.read_text().splitlines()
-    wc = load_workcell(args.workcell, check_home=False)
-    frames = camera_pairs(args.left, args.right) if live else file_pairs(args.left_image, args.right_image)
-    res = collect_samples(args.session, wc, lines, frames, max_skew=args.max_skew)
-    for k, why in res.refused:
-        print(f"refused sample (joint line {k}): {why}")
-    print(
-        f"appended {len(res.appended)} sample(s) to {args.session}"
-        + (f": {', '.join(map(str, res.appended))}" if res.appended else "")
+    res = collect_stage(
+        args.session,
+        lines,
+        args.workcell,
+        left=args.left,
+        right=args.right,
+        left_image=args.left_image,
+        right_image=args.right_image,
+        max_skew=args.max_skew,
     )
-    if res.refused:
-        raise CheckFailed(f"{len(res.refused)} sample(s) refused (see above)")
-    return 0
+    return emit(res)

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg, group
+from pickplace.cli._common import add_workcell_arg, emit, group
 
 ORDER = 51
 
@@ -37,52 +37,15 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_add_template(args: argparse.Namespace) -> int:
-    from pathlib import Path
+    from pickplace.stages import object_template_stage
 
-    import cv2
-
-    from pickplace.errors import InputError
-    from pickplace.io import atomic_write_bytes
-    from pickplace.vision.template import parse_corners, rectify_template, template_yaml_snippet
-    from pickplace.workcell import load_workcell
-
-    wc = load_workcell(args.workcell, check_home=False)
-    spec = wc.object(args.object)
-    if args.size_mm is not None:
-        size_m = (args.size_mm[0] / 1000.0, args.size_mm[1] / 1000.0)
-    elif spec.shape == "box":
-        size_m = (spec.size[0], spec.size[1])
-    else:
-        raise InputError(
-            f"--size-mm: object '{spec.name}' is a {spec.shape}; give the template's physical size"
-        )
-    if min(size_m) <= 0:
-        raise InputError(f"--size-mm: the template needs a positive physical size, got {args.size_mm}")
-    photo = cv2.imread(str(args.image), cv2.IMREAD_COLOR)
-    if photo is None:
-        raise InputError(f"--image {args.image}: cannot read as an image")
-    res = rectify_template(
-        photo,
-        parse_corners(args.corners),
-        size_m,
-        None if args.px_per_mm is None else args.px_per_mm * 1000.0,
+    res = object_template_stage(
+        args.image,
+        args.object,
+        args.corners,
+        args.out,
+        args.workcell,
+        size_mm=None if args.size_mm is None else tuple(args.size_mm),
+        px_per_mm=args.px_per_mm,
     )
-    if res.n_features < 30:
-        print(
-            f"warning: only {res.n_features} ORB features in the template; matching needs texture "
-            "(>= ~100 features is comfortable)"
-        )
-    ok, buf = cv2.imencode(".png", res.image)
-    if not ok:
-        raise InputError(f"--out {args.out}: cannot encode a PNG")
-    atomic_write_bytes(args.out, buf.tobytes())
-    h, w = res.image.shape[:2]
-    print(f"template {w}x{h} px, {res.n_features} ORB features -> {args.out}")
-    rel = Path(args.out)
-    if wc.path is not None:
-        try:
-            rel = Path(args.out).resolve().relative_to(Path(wc.path).resolve().parent)
-        except ValueError:
-            rel = Path(args.out).resolve()
-    print(template_yaml_snippet(spec.name, rel, size_m), end="")
-    return 0
+    return emit(res)

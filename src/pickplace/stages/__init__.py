@@ -15,6 +15,7 @@ backticks (`` `square` ``); the CLI shows the matching flag (``--square``) inste
 from __future__ import annotations
 
 from pickplace.stages._result import StageCheckFailed, StageResult
+from pickplace.stages.bench import bench_mbm_stage, bench_planners_stage
 from pickplace.stages.calibrate import (
     calibrate_handeye_stage,
     calibrate_stereo_stage,
@@ -22,6 +23,7 @@ from pickplace.stages.calibrate import (
     read_marker_in_tool,
     session_images_digest,
 )
+from pickplace.stages.collect import capture_stereo_stage, collect_stage
 from pickplace.stages.detect import (
     StreamFrame,
     detect_stage,
@@ -30,6 +32,7 @@ from pickplace.stages.detect import (
     write_detect_outputs,
 )
 from pickplace.stages.ik import ik_stage, merge_ik_solutions
+from pickplace.stages.object import object_template_stage
 from pickplace.stages.plan import plan_csv_text, plan_stage
 from pickplace.stages.roadmap import roadmap_build_stage
 from pickplace.stages.simulate import (
@@ -71,4 +74,9 @@ __all__ = [
     "describe_workcell",
     "ik_stage",
     "merge_ik_solutions",
+    "collect_stage",
+    "capture_stereo_stage",
+    "object_template_stage",
+    "bench_planners_stage",
+    "bench_mbm_stage",
 ]
