@@ -223,3 +223,28 @@ def test_flag_mapping():
         flags("`time_s` and `estimate_mount` and `object_name`") == "--time and --estimate-mount and --object"
     )
     assert flags("no parameter here") == "no parameter here"
+
+
+def test_every_demo_stage_calls_a_stage_function_and_its_command_parses():
+    from pickplace.cli import build_parser
+    from pickplace.demo import DemoOptions, demo_stages
+
+    parser = build_parser()
+    for st in demo_stages(DemoOptions(image_scale=0.5), "red_box", "bin_a", "9x6", 0.025):
+        assert callable(st.call), st.title
+        args = parser.parse_args(list(st.argv))  # the "rerun this stage alone" line is a valid command
+        assert callable(args.func), st.title
+        assert st.command.startswith("pickplace ") and "demo" not in st.command.split()[1]
+
+
+def test_demo_stage_failure_names_the_stage_and_its_command(monkeypatch):
+    from pickplace.demo import DemoStage, _run_stage
+
+    def boom():
+        raise InputError("`square`: must be positive, got -1")
+
+    st = DemoStage("calibrate stereo", ("calibrate", "stereo", "--square", "-1"), ("stereo.yaml",), boom)
+    with pytest.raises(
+        InputError, match="demo stage 'calibrate stereo' failed: .*rerun it alone: pickplace calib"
+    ):
+        _run_stage(st)

@@ -60,9 +60,9 @@ class MbmBenchOptions:
                 f"--planners: unknown planner '{bad[0] if bad else ''}' (one of {', '.join(PLANNERS)})"
             )
         if not self.time_s > 0:
-            raise InputError(f"--time: must be positive, got {self.time_s}")
+            raise InputError(f"`time_s`: must be positive, got {self.time_s}")
         if self.jobs < 1:
-            raise InputError("--jobs: must be >= 1")
+            raise InputError("`jobs`: must be >= 1")
         if not 0 < self.check_step_rad <= DEFAULT_STEP_RAD + 1e-12:
             raise InputError("check step must be in (0, 0.5 deg]")
 
@@ -119,7 +119,7 @@ def robot_urdf_for(set_dir: Path, robot_dir: Path) -> Path:
         if cand.is_file():
             return cand
     raise InputError(
-        f"--robot-dir {robot_dir}: no robot for set {set_dir.name} (looked for "
+        f"`robot_dir` {robot_dir}: no robot for set {set_dir.name} (looked for "
         f"{', '.join(str(robot_dir / n / (n + '.urdf')) for n in dict.fromkeys(names))})"
     )
 
@@ -130,11 +130,11 @@ def find_problems(
     """Every (scene, request) pair of the sets, in set order and problem number order."""
     robot_dir = Path(robot_dir)
     if not robot_dir.is_dir():
-        raise InputError(f"--robot-dir {robot_dir}: not a folder")
+        raise InputError(f"`robot_dir` {robot_dir}: not a folder")
     out = []
     for sd in map(Path, set_dirs):
         if not sd.is_dir():
-            raise InputError(f"--problems {sd}: not a folder")
+            raise InputError(f"`problems` {sd}: not a folder")
         urdf = robot_urdf_for(sd, robot_dir)
         probs = []
         for scene in sorted(sd.glob("scene*.yaml")):
@@ -145,7 +145,7 @@ def find_problems(
             if req.is_file():
                 probs.append(MbmProblem(sd.name, m.group(1), scene, req, urdf))
         if not probs:
-            raise InputError(f"--problems {sd}: no sceneNNNN.yaml + requestNNNN.yaml pairs")
+            raise InputError(f"`problems` {sd}: no sceneNNNN.yaml + requestNNNN.yaml pairs")
         out += probs[:max_problems] if max_problems else probs
     return out
 

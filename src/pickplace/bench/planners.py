@@ -85,15 +85,15 @@ class PlannersBenchOptions:
 
         for p in self.planners:
             if p not in PLANNERS and p != "roadmap":
-                raise InputError(f"--planners: unknown planner '{p}' (one of roadmap, {', '.join(PLANNERS)})")
+                raise InputError(f"`planners`: unknown planner '{p}' (one of roadmap, {', '.join(PLANNERS)})")
         if not self.planners:
-            raise InputError("--planners: give at least one planner")
+            raise InputError("`planners`: give at least one planner")
         if self.runs < 1 or self.queries < 0 or self.jobs < 1:
-            raise InputError("--runs and --jobs must be >= 1, --queries >= 0")
+            raise InputError("`runs` and `jobs` must be >= 1, `queries` >= 0")
         if not self.time_s > 0:
-            raise InputError(f"--time: must be positive, got {self.time_s}")
+            raise InputError(f"`time_s`: must be positive, got {self.time_s}")
         if self.construct not in ("time", "first"):
-            raise InputError(f"--construct: 'time' or 'first', got '{self.construct}'")
+            raise InputError(f"`construct`: 'time' or 'first', got '{self.construct}'")
 
     def to_dict(self) -> dict[str, Any]:
         """The options as a plain dict (for ``summary.json``)."""

@@ -32,6 +32,11 @@ PARAM_FLAGS: dict[str, str] = {
     "time_s": "--time",
     "object_name": "--object",
     "all_solutions": "--all",
+    "n_distractors": "--distractors",
+    "n_not_visible": "--not-visible",
+    "n_mispaired": "--mispaired",
+    "joint_noise_rad": "--joint-noise-deg",
+    "size_m": "--size-mm",
 }
 _PARAM = re.compile(r"`([a-z][a-z0-9_]*)`")
 

@@ -298,7 +298,7 @@ def simulate_scene(
     opt = options or SceneSimOptions()
     base_rig = require_rig(workcell, "simulate scene")
     if opt.n_distractors < 0:
-        raise InputError(f"--distractors: must be >= 0, got {opt.n_distractors}")
+        raise InputError(f"`n_distractors`: must be >= 0, got {opt.n_distractors}")
     rig = scaled_rig(base_rig, opt.image_scale)
     rng = np.random.default_rng(seed)
     scene = sample_scene(workcell, rng, opt)

@@ -316,7 +316,7 @@ def simulate_calibration_session(
     if workcell.marker is None:
         raise InputError(f"workcell {workcell.name}: no 'marker' (the chessboard on the tool)")
     if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0:
-        raise InputError("--not-visible, --mispaired and --joint-noise-deg must be >= 0")
+        raise InputError("`n_not_visible`, `n_mispaired` and `joint_noise_rad` must be >= 0")
     rig = scaled_rig(base_rig, opt.image_scale)
     rng = np.random.default_rng(seed)
     robot = workcell.robot
@@ -334,7 +334,7 @@ def simulate_calibration_session(
             ]
         else:
             if poses < 1:
-                raise InputError(f"--poses: need at least 1, got {poses}")
+                raise InputError(f"`poses`: need at least 1, got {poses}")
             good = sample_session_poses(workcell, rig, poses, rng, opt)
         hidden = [_hidden_pose(workcell, rig, rng, 20000) for _ in range(opt.n_not_visible)]
     samples = list(good)
@@ -342,9 +342,9 @@ def simulate_calibration_session(
         samples.insert(int(rng.integers(0, len(samples) + 1)), hp)
     visible_idx = [i for i, s in enumerate(samples) if s.visible]
     if opt.n_mispaired > 0 and len(visible_idx) < 2:
-        raise InputError("--mispaired needs at least 2 samples that show the board")
+        raise InputError("`n_mispaired` needs at least 2 samples that show the board")
     if opt.n_mispaired > len(visible_idx):
-        raise InputError(f"--mispaired {opt.n_mispaired}: only {len(visible_idx)} samples show the board")
+        raise InputError(f"`n_mispaired` {opt.n_mispaired}: only {len(visible_idx)} samples show the board")
     mis = (
         sorted(int(i) for i in rng.choice(visible_idx, opt.n_mispaired, replace=False))
         if opt.n_mispaired

@@ -262,7 +262,7 @@ def simulate_stereo_calibration(
     out_dir = check_output_path(out_dir, [workcell.path], folder=True)  # before rendering, not after
     opt = options or StereoSimOptions()
     if views < 1:
-        raise InputError(f"--views: need at least 1 view, got {views}")
+        raise InputError(f"`views`: need at least 1 view, got {views}")
     base_rig = require_rig(workcell, "simulate stereo-calibration")
     board = opt.board or workcell.marker
     if board is None:

@@ -47,9 +47,9 @@ def parse_corners(text: str) -> NDArray[np.float64]:
     try:
         pts = [tuple(float(v) for v in p.split(",")) for p in text.replace(";", " ").split()]
     except ValueError:
-        raise InputError(f"--corners: expected 'x1,y1 x2,y2 x3,y3 x4,y4', got '{text}'") from None
+        raise InputError(f"`corners`: expected 'x1,y1 x2,y2 x3,y3 x4,y4', got '{text}'") from None
     if len(pts) != 4 or any(len(p) != 2 for p in pts):
-        raise InputError(f"--corners: expected four 'x,y' pairs separated by spaces, got '{text}'")
+        raise InputError(f"`corners`: expected four 'x,y' pairs separated by spaces, got '{text}'")
     return np.asarray(pts, dtype=np.float64)
 
 
@@ -86,13 +86,13 @@ def rectify_template(
     """
     c = np.asarray(corners, dtype=np.float64).reshape(-1, 2)
     if c.shape != (4, 2):
-        raise InputError(f"--corners: need 4 corners, got {len(c)}")
+        raise InputError(f"`corners`: need 4 corners, got {len(c)}")
     w_m, h_m = (float(v) for v in size_m)
     if not (w_m > 0 and h_m > 0):
-        raise InputError(f"--size-mm: the template needs a positive physical size, got {size_m}")
+        raise InputError(f"`size_m`: the template needs a positive physical size, got {size_m}")
     H, W = photo.shape[:2]
     if np.any(c < -0.5) or np.any(c[:, 0] > W - 0.5) or np.any(c[:, 1] > H - 0.5):
-        raise InputError(f"--corners: {c.tolist()} lie outside the {W}x{H} photo")
+        raise InputError(f"`corners`: {c.tolist()} lie outside the {W}x{H} photo")
     if not is_convex_quad(c, min_area=16.0):
         raise InputError(
             "--corners: the four corners must form a convex quadrilateral, in the order "
