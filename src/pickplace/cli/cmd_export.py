@@ -3,9 +3,8 @@
 from __future__ import annotations
 
 import argparse
-from pathlib import Path
 
-from pickplace.cli._common import add_workcell_arg, group
+from pickplace.cli._common import add_workcell_arg, emit, group
 
 ORDER = 75
 
@@ -36,33 +35,18 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_handeye(args: argparse.Namespace) -> int:
-    from pickplace.calibration.handeye import read_handeye
-    from pickplace.io import check_output_path
-    from pickplace.ros import static_transform, write_easy_handeye, write_static_transform
+    from pickplace.stages import export_handeye_stage
 
-    out = check_output_path(args.out, [args.handeye], folder=True)
-    tf = static_transform(read_handeye(args.handeye).T_base_cam, args.parent, args.child)
-    launch = write_static_transform(out / "handeye.launch.xml", tf)
-    easy = write_easy_handeye(out / "easy_handeye.yaml", tf)
-    print(f"wrote {launch} and {easy}")
-    print(f"ROS 2: ros2 run tf2_ros static_transform_publisher {tf.ros2_args()}")
-    print(f"ROS 1: rosrun tf2_ros static_transform_publisher {tf.ros1_args()}")
-    return 0
+    return emit(export_handeye_stage(args.handeye, args.out, args.parent, args.child))
 
 
 def run_scene(args: argparse.Namespace) -> int:
-    from pickplace.ros import write_moveit_scene
-    from pickplace.workcell import load_workcell
+    from pickplace.stages import export_scene_stage
 
-    wc = load_workcell(args.workcell)
-    out = write_moveit_scene(args.out, wc)
-    print(f"wrote {out}: {len(wc.obstacles)} collision objects in the world frame")
-    return 0
+    return emit(export_scene_stage(args.out, args.workcell))
 
 
 def run_trajectory(args: argparse.Namespace) -> int:
-    from pickplace.ros import write_joint_trajectory
+    from pickplace.stages import export_trajectory_stage
 
-    out = write_joint_trajectory(args.out, Path(args.plan))
-    print(f"wrote {out}")
-    return 0
+    return emit(export_trajectory_stage(args.plan, args.out))
