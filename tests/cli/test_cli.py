@@ -164,3 +164,11 @@ def test_roadmap_build_needs_a_size(tmp_path, capsys):
     assert main(["roadmap", "build", "--out", str(tmp_path / "rm.npz")]) == 2
     assert "--time SEC or --milestones N" in capsys.readouterr().err
     assert not (tmp_path / "rm.npz").exists()
+
+
+def test_negative_number_lists_are_values_not_options(capsys):
+    """``--seed-q -0.1,-1.5,...`` was rejected by argparse ('expected one argument')."""
+    pose = "0.45 -0.1 0.2 180 0 0"
+    rc = main(["ik", "--pose", pose, "--seed-q", "-0.1,-1.5,1.5,-1.5,-1.5,0"])
+    assert rc == 0
+    assert "wrist_3_joint" in capsys.readouterr().out

@@ -14,6 +14,7 @@ from __future__ import annotations
 import argparse
 import importlib
 import pkgutil
+import re
 import sys
 from collections.abc import Sequence
 
@@ -44,10 +45,26 @@ class _ArgumentParserError(Exception):
     pass
 
 
+_NEGATIVE_LIST = re.compile(r"^-\.?\d[\d.eE+-]*([ ,]+-?\.?\d[\d.eE+-]*)*$")
+
+
+def _glue_negative_values(argv: Sequence[str]) -> list[str]:
+    """``--joints -2.4,0.1`` -> ``--joints=-2.4,0.1``: argparse takes a value that starts with ``-``
+    and is not a plain number for an option of its own and rejects the command line.
+    """
+    out: list[str] = []
+    for tok in argv:
+        if out and out[-1].startswith("--") and "=" not in out[-1] and _NEGATIVE_LIST.match(tok):
+            out[-1] = f"{out[-1]}={tok}"
+        else:
+            out.append(tok)
+    return out
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Entry point of the ``pickplace`` console script."""
     parser = build_parser()
-    args = parser.parse_args(argv)
+    args = parser.parse_args(_glue_negative_values(sys.argv[1:] if argv is None else argv))
     func = getattr(args, "func", None)
     if func is None:
         # a group without its verb: show that group's help
