@@ -144,3 +144,25 @@ def test_collect_bad_input(tmp_path, capsys):
         == 2
     )
     assert not s.exists()
+
+
+@pytest.mark.parametrize(
+    ("line", "joint"),
+    [
+        ("6, -69, 75, -80, 86, 34", "shoulder_pan_joint = 6"),  # degrees (6 is beyond +-pi)
+        ("0.1, 1.2, 1.3, -1.4, 1.5, 0.6", "shoulder_lift_joint = 1.2"),  # outside [-pi, 0]
+        ("0.1, -1.2, 1.3, -1.4, 1.5, 90", "wrist_3_joint = 90"),
+    ],
+)
+def test_collect_refuses_degrees_and_out_of_limit_joints(tmp_path, ur5_table, line, joint):
+    from pickplace.calibration.collect import collect_samples, file_pairs
+
+    t = 1.7e9
+    left, right = board_image(tmp_path, "l.png", t), board_image(tmp_path, "r.png", t)
+    s = tmp_path / "session"
+    with pytest.raises(InputError) as e:
+        collect_samples(s, ur5_table, ["# header", line], file_pairs(left, right))
+    msg = str(e.value)
+    assert "joint line 2" in msg and "degrees? the file must hold radians" in msg
+    assert joint.split(" = ")[0] in msg
+    assert not (s / "samples.csv").exists()

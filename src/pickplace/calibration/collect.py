@@ -14,7 +14,7 @@ measured then). A sample is refused when its two images or its images and joints
 from __future__ import annotations
 
 import time
-from collections.abc import Callable, Iterable, Iterator
+from collections.abc import Callable, Iterable, Iterator, Sequence
 from dataclasses import dataclass
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
@@ -27,6 +27,7 @@ from pickplace.errors import InputError
 
 if TYPE_CHECKING:
     from pickplace.calibration.session import CaptureSession
+    from pickplace.robot import Robot
     from pickplace.workcell import Workcell
 
 __all__ = [
@@ -162,6 +163,22 @@ def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair,
         yield (ia, a.stat().st_mtime, ib, b.stat().st_mtime), True
 
 
+def _check_joint_line(k: int, q: NDArray[np.float64], names: Sequence[str], robot: Robot) -> None:
+    """InputError for a joint value beyond +-2 pi or outside the robot's limits (degrees, most likely)."""
+    order = list(names)
+    for name, v in zip(order, q, strict=True):
+        lim = None
+        if name in robot.joint_names:
+            j = list(robot.joint_names).index(name)
+            lim = (float(robot.lower[j]), float(robot.upper[j]))
+        if abs(v) > 2 * np.pi + 1e-6 or (lim is not None and not lim[0] - 1e-6 <= v <= lim[1] + 1e-6):
+            where = f"limits [{lim[0]:.4f}, {lim[1]:.4f}] rad" if lim else "+-2 pi"
+            raise InputError(
+                f"joint line {k}: joint {name} = {v:g} is outside the {where} of robot {robot.name} "
+                "— degrees? the file must hold radians"
+            )
+
+
 def collect_samples(
     folder: str | Path,
     workcell: Workcell,
@@ -188,6 +205,12 @@ def collect_samples(
     Returns
     -------
     CollectResult
+
+    Raises
+    ------
+    InputError
+        A joint line with the wrong count of numbers, or a joint value outside the robot's limits or
+        beyond +-2 pi ("degrees? the file must hold radians"), before its images are read.
     """
     from pickplace.calibration.board import detect_board
     from pickplace.calibration.session import append_sample
@@ -204,6 +227,7 @@ def collect_samples(
         if parsed is None:
             continue
         t_q, q = parsed
+        _check_joint_line(k, q, sess.joint_names, workcell.robot)
         t_read = clock()
         if live:
             im_l, t_l, im_r, t_r = frames()

@@ -43,6 +43,10 @@ __all__ = [
 
 SAMPLE_COLUMNS = ("index", "t_left", "t_right", "t_robot")
 
+#: Joint values beyond this (rad) are refused: no arm's joint turns more than a full turn each way, and
+#: degrees (30, 90, ...) land here.
+_MAX_ABS_RAD = 2 * math.pi + 1e-6
+
 
 def image_paths(folder: str | Path, index: int) -> tuple[Path, Path]:
     """``folder/left/NNNN.png`` and ``folder/right/NNNN.png`` of a sample."""
@@ -211,6 +215,12 @@ def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool
         seen.add(idx)
         if not all(math.isfinite(v) for v in vals):
             raise InputError(f"{path} (line {k}): values must be finite")
+        for name, v in zip(jn, vals[3:], strict=True):
+            if abs(v) > _MAX_ABS_RAD:
+                raise InputError(
+                    f"{path} (line {k}, sample {idx}): joint {name} = {v:g} is beyond +-2 pi "
+                    "— degrees? the file must hold radians"
+                )
         q = np.array(vals[3:], dtype=float)[perm]
         lp, rp = image_paths(folder, idx)
         if check_images:
@@ -229,7 +239,8 @@ def read_session(folder: str | Path, check_images: bool = True) -> CaptureSessio
     InputError
         For a missing folder or file, a bad ``session.yaml``, a ``samples.csv`` header that does not
         start with ``index,t_left,t_right,t_robot`` or whose joints differ from ``joint_names``, a row
-        with the wrong number of values, a duplicate index, or a missing image.
+        with the wrong number of values, a duplicate index, a joint value beyond +-2 pi (degrees), or
+        a missing image.
     """
     folder = Path(folder)
     if not folder.is_dir():
