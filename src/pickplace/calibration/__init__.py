@@ -47,6 +47,8 @@ from pickplace.calibration.handeye import (
     SampleObservation,
     board_poses_from_observations,
     calibrate_handeye,
+    check_session_board,
+    check_session_joints,
     observations_from_session,
     read_handeye,
 )
@@ -172,6 +174,8 @@ __all__ = [
     "SampleObservation",
     "HandEyeResult",
     "calibrate_handeye",
+    "check_session_board",
+    "check_session_joints",
     "observations_from_session",
     "read_handeye",
     "HandEyeFile",

@@ -38,7 +38,7 @@ from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
 from pickplace.camera import StereoRig
-from pickplace.errors import InputError
+from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import invert, make_T, rigid_register, rotation_error_deg, rotvec_to_R
 
 if TYPE_CHECKING:
@@ -56,6 +56,8 @@ __all__ = [
     "HandEyeFile",
     "board_poses_from_observations",
     "OPENCV_METHODS",
+    "check_session_board",
+    "check_session_joints",
 ]
 
 #: OpenCV solvers compared in the report: name -> (function kind, method flag).
@@ -112,6 +114,31 @@ class HandEyeOptions:
         mount also the second rotation axis) are rejected as degenerate.
     seed : int
         Seed of the RANSAC sampling.
+    gate_max_rms_px : float
+        Default 2.5 px. The result is refused (:class:`~pickplace.errors.CheckFailed`) when the RMS
+        reprojection error of the used samples (both images) is above this. Measured on simulated sessions
+        (``tests/_handeye_synth.py``, 20 samples, seeds 0-1): 0.28 px at 0.2 px corner noise, 1.41 px at 1.0
+        px noise, 0.06 px on the rendered 640x360 session, 0.6-0.8 px with a CAD mount 1 mm off; a stereo
+        baseline 5 % off gave 3.5-4.0 px (12-20 mm error), a focal length 10 % off 4.7-10 px, R turned by 2
+        deg or a baseline 20-25 % off 15-19 px, all samples mispaired 144-183 px.
+    gate_max_rms_mm : float
+        Default 20 mm. Refused when the RMS distance of triangulated to predicted corners (used samples) is
+        above this (mm). Measured: 1.2 mm at 0.2 px noise, 6.2 mm at 1.0 px, 0.8 mm rendered; 19-28 mm with a
+        baseline 5 % off or a focal length 10 % off, 75-140 mm for the larger errors above, 150-680 mm
+        mispaired. (It grows with the camera distance: the triangulation's depth noise.)
+    gate_min_inlier_fraction : float
+        Default 0.5. Refused when RANSAC's best hypothesis explains fewer than this fraction of the usable
+        samples, or fewer than this fraction are used in the end. Measured: 1.0 on good sessions, 0.82 on the
+        rendered one with 2 mispaired samples; 0 with all samples mispaired; 0.25 with a focal length 10 % off
+        and the mount estimated.
+    gate_max_sigma_mm, gate_max_sigma_deg : float
+        Defaults 5 mm, 0.25 deg. Refused when the predicted 1-sigma of ``T_base_cam`` (translation norm,
+        rotation norm) is above these: an ill-conditioned or inconsistent problem. Measured: 0.03-0.5 mm /
+        0.002-0.03 deg on good sessions (0.2-1.0 px noise); 1.0-1.3 mm with a baseline 5 % off, 3.7-110 mm for
+        the larger errors above.
+    force : bool
+        Return the result even when a gate above fails; the failed checks are then listed in
+        ``HandEyeResult.stats["checks_failed"]`` (the CLI's ``--force``).
     """
 
     estimate_mount: bool = False
@@ -130,6 +157,12 @@ class HandEyeOptions:
     min_rotation_spread_deg: float = 10.0
     try_reversed_order: bool = True
     seed: int = 0
+    gate_max_rms_px: float = 2.5
+    gate_max_rms_mm: float = 20.0
+    gate_min_inlier_fraction: float = 0.5
+    gate_max_sigma_mm: float = 5.0
+    gate_max_sigma_deg: float = 0.25
+    force: bool = False
 
     def __post_init__(self) -> None:
         if self.loss not in ("linear", "soft_l1", "huber", "cauchy", "arctan"):
@@ -187,7 +220,8 @@ class HandEyeResult:
     alternatives : dict
         Other estimators on the same samples (``svd_corners``, ``svd_centroids``, OpenCV methods): each
         with ``T_base_cam``, ``T_tool_board``, ``rms_px``, ``rms_mm`` and the difference from this
-        result (``d_mm``, ``d_deg``).
+        result (``d_mm``, ``d_deg``); a method that failed (e.g. returned a reflection) has
+        ``T_base_cam: None`` and ``failed`` (the reason) instead.
     inputs : dict
         Input file hashes and provenance (filled in by the caller writing the file).
     """
@@ -710,12 +744,56 @@ def _uncertainty(cov: NDArray | None, mount: bool) -> dict[str, Any]:
     return out
 
 
+def _gate(stats: dict[str, Any], unc: dict[str, Any], opts: HandEyeOptions) -> list[str]:
+    """The result's own checks (see ``HandEyeOptions.gate_*``): the reasons it is wrong, if any."""
+    out = []
+    if not stats["rms_px"] <= opts.gate_max_rms_px:
+        out.append(
+            f"reprojection RMS {stats['rms_px']:.2f} px (max {stats['max_px']:.2f} px) is above "
+            f"{opts.gate_max_rms_px:g} px"
+        )
+    if not stats["rms_mm"] <= opts.gate_max_rms_mm:
+        out.append(f"corner residual RMS {stats['rms_mm']:.1f} mm is above {opts.gate_max_rms_mm:g} mm")
+    n = stats["n_usable"]
+    frac = opts.gate_min_inlier_fraction
+    if stats["ransac_inliers"] < frac * n:
+        out.append(f"RANSAC found only {stats['ransac_inliers']} of {n} samples consistent")
+    elif stats["n_used"] < frac * n:
+        out.append(f"only {stats['n_used']} of {n} samples used")
+    if unc and not (
+        unc["t_mm_norm"] <= opts.gate_max_sigma_mm and unc["rot_deg_norm"] <= opts.gate_max_sigma_deg
+    ):
+        out.append(
+            f"predicted 1-sigma {unc['t_mm_norm']:.2f} mm / {unc['rot_deg_norm']:.3f} deg is above "
+            f"{opts.gate_max_sigma_mm:g} mm / {opts.gate_max_sigma_deg:g} deg (ill-conditioned)"
+        )
+    return out
+
+
 def _diff(A: NDArray, B: NDArray) -> tuple[float, float]:
     return float(1000 * np.linalg.norm(A[:3, 3] - B[:3, 3])), rotation_error_deg(A, B)
 
 
-def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDArray]]:
-    """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image."""
+def _not_rigid(T: NDArray) -> str | None:
+    """Why ``T`` is not a rigid transform (a reflection, non-finite, not orthonormal), or None."""
+    T = np.asarray(T, dtype=float)
+    if T.shape != (4, 4) or not np.all(np.isfinite(T)):
+        return "non-finite result"
+    R = T[:3, :3]
+    det = float(np.linalg.det(R))
+    if det < 0:
+        return f"returned a reflection (det R = {det:.3g})"
+    if not np.allclose(R @ R.T, np.eye(3), atol=1e-6) or abs(det - 1) > 1e-6:
+        return f"returned a non-rotation (det R = {det:.3g})"
+    return None
+
+
+def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDArray] | str]:
+    """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image.
+
+    A method that fails (an OpenCV error, or a reflection: ``calibrateRobotWorldHandEye`` can return
+    ``det(R) = -1`` on bad input) gives the reason instead of the transforms.
+    """
     Tcb = []
     for uv in d.uv_l:
         ok, rv, tv = cv2.solvePnP(
@@ -726,16 +804,97 @@ def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDAr
     out = {}
     for name, (kind, flag) in OPENCV_METHODS.items():
         try:
-            out[name] = (_rwhe if kind == "rwhe" else _he)(Tcb, d.T_base_tool, flag)
-        except cv2.error:
+            with np.errstate(all="ignore"):
+                Tbc, Ttb = (_rwhe if kind == "rwhe" else _he)(Tcb, d.T_base_tool, flag)
+        except (cv2.error, np.linalg.LinAlgError, ValueError) as e:
+            out[name] = f"failed: {type(e).__name__}"
             continue
+        why = _not_rigid(Tbc) or _not_rigid(Ttb)
+        out[name] = f"failed: {why}" if why else (Tbc, Ttb)
     return out
+
+
+# ------------------------------------------------------------------------------- session's facts
+def _session_file(session: CaptureSession, name: str) -> str:
+    return str(session.path / name) if session.path is not None else f"the session's {name}"
+
+
+def check_session_board(
+    session: CaptureSession,
+    workcell: Workcell,
+    rig: StereoRig | None = None,
+    stereo_name: str = "the stereo file",
+) -> None:
+    """Refuse a session whose board differs from the workcell's marker or from the stereo file's board.
+
+    Parameters
+    ----------
+    session : CaptureSession
+        Its ``session.yaml`` records the board (cols, rows, square_m) the images show.
+    workcell : Workcell
+        Its ``marker`` gives the mount; its board must be the session's.
+    rig : StereoRig, optional
+        When its file records the calibration board (``board: {cols, rows, square}``, as
+        :func:`pickplace.calibration.stereo.write_stereo_calibration` writes it), the square sizes must
+        agree to 0.5 %: the baseline, so every triangulated distance, is in the unit of that square.
+    stereo_name : str
+        The stereo file's name for the message.
+
+    Raises
+    ------
+    InputError
+        Naming both files and both values.
+    """
+    sfile = _session_file(session, "session.yaml")
+    m = workcell.marker
+    if m is not None and (
+        (m.cols, m.rows) != session.pattern or abs(m.square_m - session.square_m) > 1e-3 * session.square_m
+    ):
+        wfile = workcell.path or f"workcell {workcell.name}"
+        raise InputError(
+            f"{sfile}: board {session.cols}x{session.rows}, square {session.square_m:g} m, but {wfile} "
+            f"has marker {m.cols}x{m.rows}, square {m.square_m:g} m — the session was recorded with "
+            "another board: use the session's workcell or correct its marker section"
+        )
+    board = (rig.extra.get("board") if rig is not None else None) or {}
+    sq = board.get("square") if isinstance(board, dict) else None
+    if isinstance(sq, int | float) and sq > 0 and abs(sq - session.square_m) > 5e-3 * session.square_m:
+        raise InputError(
+            f"{stereo_name}: calibrated with square {sq:g} (board: square) but {sfile} records "
+            f"square_m {session.square_m:g} m — the stereo baseline is in the unit of its square: "
+            "recalibrate the stereo rig with the board's square size in metres"
+        )
+
+
+def check_session_joints(session: CaptureSession, robot: Robot) -> None:
+    """Refuse joint values outside the robot's limits (or beyond 2 pi: degrees) in a session.
+
+    Raises
+    ------
+    InputError
+        Naming ``samples.csv``, the sample, the joint and its value, with "degrees? the file must hold
+        radians".
+    """
+    names = list(session.joint_names)
+    if sorted(names) != sorted(robot.joint_names):
+        return  # reported by observations_from_session, with the robot to use
+    perm = [names.index(n) for n in robot.joint_names]
+    tol = 1e-6
+    for k, smp in enumerate(session.samples):
+        q = np.asarray(smp.q, dtype=float)[perm]
+        for j, (v, lo, hi) in enumerate(zip(q, robot.lower, robot.upper, strict=True)):
+            if v < lo - tol or v > hi + tol:
+                raise InputError(
+                    f"{_session_file(session, 'samples.csv')} (row {k + 1}, sample {smp.index}): joint "
+                    f"{robot.joint_names[j]} = {v:g} is outside the limits [{lo:.4f}, {hi:.4f}] rad of "
+                    f"robot {robot.name} — degrees? the file must hold radians"
+                )
 
 
 # ------------------------------------------------------------------------------------ entry point
 def calibrate_handeye(
     data: CaptureSession | str | Path | Sequence[SampleObservation],
-    rig: StereoRig,
+    rig: StereoRig | str | Path,
     workcell: Workcell,
     options: HandEyeOptions | None = None,
     T_tool_board: ArrayLike | None = None,
@@ -746,8 +905,8 @@ def calibrate_handeye(
     ----------
     data : CaptureSession, path or sequence of SampleObservation
         A session (its images are searched for the board) or observations made elsewhere.
-    rig : StereoRig
-        The calibrated stereo rig (``stereo.yaml``).
+    rig : StereoRig or path
+        The calibrated stereo rig (or its ``stereo.yaml``, then named in messages).
     workcell : Workcell
         Gives the robot (FK, tool frame) and the marker (board geometry, nominal mount).
     options : HandEyeOptions, optional
@@ -762,9 +921,22 @@ def calibrate_handeye(
     ------
     InputError
         No usable sample, fewer than ``options.min_samples``, degenerate rotations, images of another
-        size than the stereo file, joint names that do not match the robot.
+        size than the stereo file, joint names that do not match the robot; for a session also a board
+        that differs from the workcell's marker or a square size that differs from the stereo file's
+        (:func:`check_session_board`), joints outside the robot's limits (:func:`check_session_joints`).
+    CheckFailed
+        The result's own residuals or conditioning say it is wrong (``HandEyeOptions.gate_*``), unless
+        ``options.force``.
     """
+    from pickplace.calibration.board import board_points
+    from pickplace.calibration.session import read_session
+
     opts = options or HandEyeOptions()
+    stereo_name = "the stereo file"
+    if isinstance(rig, str | Path):
+        from pickplace.camera import read_stereo_yaml
+
+        stereo_name, rig = str(rig), read_stereo_yaml(rig)
     marker = workcell.marker
     if marker is None:
         raise InputError(f"workcell {workcell.name}: no 'marker' section (board size and mount needed)")
@@ -773,11 +945,17 @@ def calibrate_handeye(
     if T_tb_given.shape != (4, 4):
         raise InputError("T_tool_board must be a 4x4 matrix")
     if isinstance(data, str | Path) or hasattr(data, "samples"):
-        obs = observations_from_session(data, rig, (marker.cols, marker.rows), robot.joint_names)
+        session = read_session(data) if isinstance(data, str | Path) else data
+        # the session's own facts, checked before the (slow) detection
+        check_session_board(session, workcell, rig, stereo_name)
+        check_session_joints(session, robot)
+        pattern, obj = session.pattern, board_points(session.pattern, session.square_m)
+        obs = observations_from_session(session, rig, pattern, robot.joint_names)
     else:
         obs = list(data)
+        obj = marker.object_points()
     rejected: list[tuple[int, str]] = []
-    d_all = _stack(obs, rig, robot, marker.object_points(), rejected)
+    d_all = _stack(obs, rig, robot, obj, rejected)
     need = max(3, opts.min_samples)
     if len(d_all) < need:
         raise InputError(
@@ -803,6 +981,7 @@ def calibrate_handeye(
     best = None
     for rev, d_try in starts:
         inl_t = _ransac(rig, d_try, T_tb_given, opts)
+        n_ransac = int(inl_t.sum())
         if inl_t.sum() < need:
             inl_t = np.ones(len(d_try), bool)
         fit_t = _fit(rig, d_try.sub(inl_t), T_tb_given, opts)
@@ -818,8 +997,8 @@ def calibrate_handeye(
             mount_dist,
         )
         if best is None or key < best[0]:
-            best = (key, rev, d_try, inl_t, fit_t)
-    _, reversed_order, d_all, inl, fit = best
+            best = (key, rev, d_try, inl_t, fit_t, n_ransac)
+    _, reversed_order, d_all, inl, fit, n_ransac = best
     for _ in range(6):
         e = _per_sample_px(rig, fit.T_base_cam, fit.T_tool_board, d_all)
         med = float(np.median(e[inl]))
@@ -881,6 +1060,8 @@ def calibrate_handeye(
 
     stats = {
         "n_used": int(u.sum()),
+        "n_usable": len(d_all),
+        "ransac_inliers": n_ransac,
         "n_rejected": len(rejected),
         "rms_px": rms(e_px[u]),
         "median_px": float(round(np.median(e_px[u]), 5)),
@@ -939,9 +1120,22 @@ def calibrate_handeye(
             "given_mount_inconsistent": off,
         }
     if opts.compare_opencv:
-        for name, (Tbc, Ttb) in _opencv_solutions(rig, d).items():
-            alt(name, Tbc, Ttb)
+        for name, sol in _opencv_solutions(rig, d).items():
+            if isinstance(sol, str):
+                alts[name] = {"T_base_cam": None, "T_tool_board": None, "failed": sol}
+            else:
+                alt(name, *sol)
 
+    uncertainty = _uncertainty(fit.cov, fit.cov is not None and fit.cov.shape[0] == 12)
+    failed = _gate(stats, uncertainty, opts)
+    if failed:
+        if not opts.force:
+            raise CheckFailed(
+                "hand-eye result refused: " + "; ".join(failed) + " — check the pairing of images and "
+                "joints, the stereo file (square size, calibration of this rig) and the board size; "
+                "force=True keeps the result"
+            )
+        stats["checks_failed"] = failed
     if opts.estimate_mount:
         method = "AX=ZB (Shah, triangulated board poses) + reprojection refinement of T_base_cam and mount"
     elif opts.mount_prior_sigma_m is not None or opts.mount_prior_sigma_deg is not None:
@@ -957,6 +1151,6 @@ def calibrate_handeye(
         rejected=tuple(rejected),
         samples=tuple(samples),
         stats=stats,
-        uncertainty=_uncertainty(fit.cov, fit.cov is not None and fit.cov.shape[0] == 12),
+        uncertainty=uncertainty,
         alternatives=alts,
     )

@@ -21,7 +21,11 @@ __all__ = ["write_handeye_report", "compare_to_truth"]
 def compare_to_truth(
     result: HandEyeResult, T_base_cam_true: ArrayLike, T_tool_board_true: ArrayLike | None = None
 ) -> dict[str, dict[str, float]]:
-    """Errors (mm, deg) of the result and of every alternative against ground truth."""
+    """Errors (mm, deg) of the result and of every alternative against ground truth.
+
+    An alternative that failed (``T_base_cam`` None, e.g. an OpenCV method that returned a reflection)
+    gets NaN errors and its ``failed`` reason.
+    """
     Tt = np.asarray(T_base_cam_true, float)
     out = {
         "ours": {
@@ -33,6 +37,9 @@ def compare_to_truth(
         out["ours"]["mount_mm"] = 1000 * translation_error(result.T_tool_board, T_tool_board_true)
         out["ours"]["mount_deg"] = rotation_error_deg(result.T_tool_board, T_tool_board_true)
     for k, v in result.alternatives.items():
+        if v.get("T_base_cam") is None:  # a method that failed (e.g. returned a reflection)
+            out[k] = {"mm": float("nan"), "deg": float("nan"), "failed": v.get("failed", "failed")}
+            continue
         out[k] = {
             "mm": 1000 * translation_error(v["T_base_cam"], Tt),
             "deg": rotation_error_deg(v["T_base_cam"], Tt),
@@ -114,6 +121,9 @@ def write_handeye_report(
         + ([f"{errs['ours']['mm']:.4f}", f"{errs['ours']['deg']:.5f}"] if errs else [])
     ]
     for k, v in result.alternatives.items():
+        if v.get("T_base_cam") is None:
+            rows.append([k, v.get("failed", "failed"), "-", "-", "-"] + (["-", "-"] if errs else []))
+            continue
         rows.append(
             [k, f"{v['d_mm']:.4f}", f"{v['d_deg']:.5f}", _fmt(v.get("rms_px")), _fmt(v.get("rms_mm"))]
             + ([f"{errs[k]['mm']:.4f}", f"{errs[k]['deg']:.5f}"] if errs else [])
