@@ -159,3 +159,43 @@ def test_canonical_order_is_the_simulator_board_frame():
                 det = detect_board(im, pattern, opt)
                 assert det is not None
                 assert np.abs(det.corners - ul).max() < 0.5, (pattern, opt.use_sb)
+
+
+@pytest.fixture(scope="module")
+def large_board_images():
+    """A 28x17 board (inner corners) rendered far and tilted (10-13 px squares), noisy, unevenly lit: SB's
+    CALIB_CB_LARGER alone returned 8x3, 12x3, 14x3 or a broken 29x3 grid on such views (run to run)."""
+    from pickplace.geometry import make_T, rpy_to_R
+    from stereo_synth import BoardRenderer, ur5_like_rig
+
+    pattern, sq = (28, 17), 0.02
+    br = BoardRenderer(ur5_like_rig((1280, 720)).left, pattern, sq, px_per_square=24)
+    centre = np.array([(pattern[0] - 1) * sq / 2, (pattern[1] - 1) * sq / 2, 0.0])
+    rng = np.random.default_rng(0)
+    out = []
+    for k in range(7):
+        rx, ry = rng.uniform(-0.6, 0.6, 2)
+        z = rng.uniform(0.9, 1.8)
+        R = rpy_to_R([rx, ry, rng.uniform(-0.4, 0.4)])
+        t = np.array([rng.uniform(-0.1, 0.1), rng.uniform(-0.05, 0.05), z]) - R @ centre
+        img = br.render(make_T(R, t), noise_sigma=6.0, rng=np.random.default_rng(k))
+        light = np.linspace(0.55, 1.1, img.shape[1])[None, :]
+        if k in (2, 6):  # views where CALIB_CB_LARGER alone stopped early
+            out.append(np.clip(img * light, 0, 255).astype(np.uint8))
+    return out
+
+
+def test_auto_finds_the_whole_large_board(large_board_images):
+    for img in large_board_images:
+        det = detect_board(img, None)
+        assert det is not None and det.pattern == (28, 17)
+    assert find_board_pattern(large_board_images) == (28, 17)
+
+
+def test_auto_says_when_it_cannot_tell_the_size(opencv_dets, large_board_images):
+    d, _ = opencv_dets
+    imgs = [large_board_images[0], d / "left01.jpg"]  # a 28x17 board and a 9x6 one: no answer
+    with pytest.raises(
+        InputError, match=r"cannot tell the board's size .*28x17 in 1, 9x6 in 1.*give the size"
+    ):
+        find_board_pattern(imgs)

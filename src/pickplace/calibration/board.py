@@ -277,7 +277,15 @@ def _canonical_order(gray: NDArray[np.uint8], det: BoardDetection) -> BoardDetec
 
 
 def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -> tuple[int, int] | None:
-    """``(cols, rows)`` of the grid found by SB with ``CALIB_CB_LARGER`` (meta is rows x cols)."""
+    """``(cols, rows)`` of the whole grid around the one SB finds with ``CALIB_CB_LARGER``.
+
+    SB with ``CALIB_CB_LARGER`` alone stops early on large boards with small squares: on a rendered
+    28x17 board with 12 px squares it returned 8x3, 14x3 or a broken 29x3 grid (and differs from run to
+    run), as on a real 28x17 board (3x3, 17x4). Its grid is only the seed: a regular 2x2 block of it
+    whose corners are all chessboard saddles (else of a plain SB sub-grid) is grown row by row and
+    column by column (extrapolate, ``cornerSubPix``, saddle test) until the next row in every direction
+    is no longer a row of inner corners (the outer squares' edge and the white margin are not saddles).
+    """
     try:
         ok, c, meta = cv2.findChessboardCornersSBWithMeta(gray, start, flags=flags | cv2.CALIB_CB_LARGER)
     except cv2.error:
@@ -285,7 +293,170 @@ def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -
     if not ok or c is None or meta is None:
         return None
     rows, cols = meta.shape[:2]
-    return int(cols), int(rows)
+    g = np.asarray(c, dtype=np.float64).reshape(rows, cols, 2)
+    if _mostly_saddles(gray, g):  # SB's grid is sound: grow it (usually by nothing)
+        g = _grow_grid(gray, g)
+        return int(g.shape[1]), int(g.shape[0])
+    block = _seed_block(gray, g)
+    for pat in ((4, 4), (3, 3)):  # no usable block: a plain SB sub-grid (the trap, used as a seed)
+        if block is not None:
+            break
+        sub = _sb(gray, pat, flags)
+        if sub is not None:
+            block = _seed_block(gray, sub.reshape(pat[1], pat[0], 2))
+    if block is None:
+        return None
+    g = _grow_grid(gray, block)
+    return int(g.shape[1]), int(g.shape[0])
+
+
+def _quadrant_means(gray: NDArray[np.uint8], p: NDArray, u: NDArray, v: NDArray, half: int) -> list[float]:
+    """Mean gray levels at the centres of the four squares around ``p`` (steps ``u``, ``v``):
+    (+u+v, -u-v, +u-v, -u+v).
+    """
+    size = (2 * half + 1, 2 * half + 1)
+    out = []
+    for su, sv in ((1, 1), (-1, -1), (1, -1), (-1, 1)):
+        q = p + 0.5 * su * u + 0.5 * sv * v
+        out.append(float(np.mean(cv2.getRectSubPix(gray, size, (float(q[0]), float(q[1]))))))
+    return out
+
+
+def _is_saddle(gray: NDArray[np.uint8], p: NDArray, u: NDArray, v: NDArray) -> bool:
+    """Whether ``p`` is an inner chessboard corner: the diagonal squares alike, the others opposite."""
+    h, w = gray.shape[:2]
+    step = float(min(np.linalg.norm(u), np.linalg.norm(v)))
+    if step < 3 or not (step <= p[0] < w - step and step <= p[1] < h - step):
+        return False
+    a, b, c, d = _quadrant_means(gray, p, u, v, max(1, int(0.15 * step)))
+    lo, hi = min(a, b, c, d), max(a, b, c, d)
+    if hi - lo < 30.0:
+        return False
+    m = 0.3 * (hi - lo)
+    return min(a, b) > max(c, d) + m or min(c, d) > max(a, b) + m
+
+
+def _adjacent(gray: NDArray[np.uint8], p: NDArray, q: NDArray, w: NDArray) -> bool:
+    """Whether corners ``p`` and ``q`` are neighbours: the edge between them separates a black and a white
+    square (across the step ``w``); corners two squares apart have a corner between them instead.
+    """
+    m = 0.5 * (p + q)
+    step = float(np.linalg.norm(q - p))
+    half = max(1, int(0.15 * step))
+    a, b = (
+        float(np.mean(cv2.getRectSubPix(gray, (2 * half + 1, 2 * half + 1), (float(x[0]), float(x[1])))))
+        for x in (m + 0.5 * w, m - 0.5 * w)
+    )
+    return abs(a - b) > 30.0
+
+
+def _saddle_mask(gray: NDArray[np.uint8], g: NDArray[np.float64]) -> NDArray[np.bool_]:
+    """Which corners of grid ``g`` (rows, cols, 2) are chessboard saddles (rows, cols)."""
+    rows, cols = g.shape[:2]
+    gu, gv = np.gradient(g, axis=1), np.gradient(g, axis=0)
+    return np.array(
+        [[_is_saddle(gray, g[r, k], gu[r, k], gv[r, k]) for k in range(cols)] for r in range(rows)]
+    )
+
+
+def _mostly_saddles(gray: NDArray[np.uint8], g: NDArray[np.float64]) -> bool:
+    """Whether grid ``g`` is a sound grid of inner corners: 90 % saddles, every column and row step
+    between neighbours (no skipped rows).
+    """
+    rows, cols = g.shape[:2]
+    if rows < 2 or cols < 2 or _saddle_mask(gray, g).mean() < 0.9:
+        return False
+    r, k = rows // 2, cols // 2
+    r0, k0 = min(r, rows - 2), min(k, cols - 2)
+    u, v = g[r0, k0 + 1] - g[r0, k0], g[r0 + 1, k0] - g[r0, k0]
+    return _adjacent(gray, g[r0, k0], g[r0, k0 + 1], v) and _adjacent(gray, g[r0, k0], g[r0 + 1, k0], u)
+
+
+def _seed_block(gray: NDArray[np.uint8], g: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """A 2x2 block of grid ``g`` (rows, cols, 2), nearest its centre, of saddle corners forming a
+    parallelogram (SB's larger grids can skip every other row: such a lattice fails the saddle test).
+    """
+    rows, cols = g.shape[:2]
+    if rows < 2 or cols < 2:
+        return None
+    ok = _saddle_mask(gray, g)
+    best, best_d = None, np.inf
+    for r in range(rows - 1):
+        for k in range(cols - 1):
+            b = g[r : r + 2, k : k + 2]
+            if not ok[r : r + 2, k : k + 2].all():
+                continue
+            u, v = b[0, 1] - b[0, 0], b[1, 0] - b[0, 0]
+            step = min(np.linalg.norm(u), np.linalg.norm(v))
+            if step < 3 or np.linalg.norm(b[0, 0] + b[1, 1] - b[0, 1] - b[1, 0]) > 0.25 * step:
+                continue
+            if not all(
+                _adjacent(gray, p, q, w)
+                for p, q, w in (
+                    (b[0, 0], b[0, 1], v),
+                    (b[1, 0], b[1, 1], v),
+                    (b[0, 0], b[1, 0], u),
+                    (b[0, 1], b[1, 1], u),
+                )
+            ):
+                continue
+            dist = abs(r + 0.5 - (rows - 1) / 2) + abs(k + 0.5 - (cols - 1) / 2)
+            if dist < best_d:
+                best, best_d = b.copy(), dist
+    return best
+
+
+def _grow_right(gray: NDArray[np.uint8], g: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """``g`` (rows, cols, 2) with one more column on its right, or None when that is not a column of
+    inner corners (fewer than 90 % saddles).
+    """
+    u = g[:, -1] - g[:, -2]
+    new = g[:, -1] + u
+    step = float(np.median(np.linalg.norm(u, axis=1)))
+    h, w = gray.shape[:2]
+    if step < 3 or not np.all((new > -step) & (new < np.array([w, h]) + step)):
+        return None
+    win = int(np.clip(0.3 * step, 2, 10))
+    crit = (cv2.TERM_CRITERIA_EPS + cv2.TERM_CRITERIA_COUNT, 30, 1e-2)
+    inside = np.all((new >= win + 1) & (new < np.array([w, h]) - win - 1), axis=1)
+    ref = new.copy()
+    if inside.any():
+        pts = new[inside].astype(np.float32).reshape(-1, 1, 2)
+        ref[inside] = cv2.cornerSubPix(gray, pts, (win, win), (-1, -1), crit).reshape(-1, 2)
+    v = np.gradient(ref, axis=0) if len(ref) > 1 else g[1:2, -1] - g[0:1, -1]
+    good = np.array(
+        [
+            inside[i]
+            and np.linalg.norm(ref[i] - new[i]) < 0.35 * step
+            and _is_saddle(gray, ref[i], u[i], v[i])
+            and _adjacent(gray, g[i, -1], ref[i], v[i])
+            for i in range(len(new))
+        ]
+    )
+    if good.mean() < 0.9:
+        return None
+    col = np.where(good[:, None], ref, new)
+    return np.concatenate([g, col[:, None]], axis=1)
+
+
+def _grow_grid(gray: NDArray[np.uint8], g: NDArray[np.float64], max_side: int = 100) -> NDArray[np.float64]:
+    """Grow grid ``g`` (rows, cols, 2) in all four directions while the next row or column is one of
+    inner corners.
+    """
+    views = [  # to the grid's own orientation and back, for growing right, left, down, up
+        (lambda a: a, lambda a: a),
+        (lambda a: a[:, ::-1], lambda a: a[:, ::-1]),
+        (lambda a: a.transpose(1, 0, 2), lambda a: a.transpose(1, 0, 2)),
+        (lambda a: a.transpose(1, 0, 2)[:, ::-1], lambda a: a[:, ::-1].transpose(1, 0, 2)),
+    ]
+    grown = True
+    while grown and max(g.shape[:2]) < max_side:
+        grown = False
+        for fwd, back in views:
+            nxt = _grow_right(gray, np.ascontiguousarray(fwd(g)))
+            if nxt is not None:
+                g, grown = np.ascontiguousarray(back(nxt)), True
+    return g
 
 
 def _detect_auto(gray: NDArray[np.uint8], opt: BoardDetectOptions) -> BoardDetection | None:
@@ -304,14 +475,15 @@ def find_board_pattern(
 ) -> tuple[int, int]:
     """The inner-corner grid ``(cols, rows)`` (``cols >= rows``) of the board shown in a set of images.
 
-    Each image's biggest grid is found with ``CALIB_CB_LARGER``; partial views give smaller grids, so
-    the answer is the biggest grid seen in at least ``min_fraction`` of the images where a grid was seen
-    (falling back to the most frequent one).
+    Each image's biggest grid is found with ``CALIB_CB_LARGER`` and grown to the whole board (see
+    :func:`_largest_grid`); partial views give smaller grids, so the answer is the biggest grid seen in
+    at least ``min_fraction`` of the images where a grid was seen, and in two of them.
 
     Raises
     ------
     InputError
-        When no chessboard is found in any image.
+        When no chessboard is found in any image, or when no grid is seen in two images (and
+        ``min_fraction`` of them): the size cannot be told, give it.
     """
     opt = options or BoardDetectOptions()
     seen: Counter[tuple[int, int]] = Counter()
@@ -327,10 +499,16 @@ def find_board_pattern(
             "check the images or give --board COLSxROWS"
         )
     total = sum(seen.values())
-    frequent = [p for p, k in seen.items() if k >= min_fraction * total]
-    if frequent:
-        return max(frequent, key=lambda p: (p[0] * p[1], seen[p]))
-    return seen.most_common(1)[0][0]
+    if total == 1:
+        return next(iter(seen))
+    frequent = [p for p, k in seen.items() if k >= max(2, min_fraction * total)]
+    if not frequent:
+        saw = ", ".join(f"{c}x{r} in {k}" for (c, r), k in seen.most_common())
+        raise InputError(
+            f"board auto: cannot tell the board's size — the biggest grids of {total} images disagree "
+            f"({saw}); give the size (board=(cols, rows), --board COLSxROWS inner corners)"
+        )
+    return max(frequent, key=lambda p: (p[0] * p[1], seen[p]))
 
 
 def grid_orders(pattern: tuple[int, int]) -> list[NDArray[np.intp]]:
