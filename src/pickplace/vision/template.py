@@ -14,6 +14,10 @@ from pickplace.vision.features import is_convex_quad, orb_features
 
 __all__ = ["TemplateResult", "rectify_template", "parse_corners", "template_yaml_snippet"]
 
+#: Largest template :func:`rectify_template` makes: pixels a side, and pixels in all.
+_MAX_SIDE_PX = 4096
+_MAX_PIXELS = 16_000_000
+
 
 @dataclass(frozen=True)
 class TemplateResult:
@@ -82,7 +86,9 @@ def rectify_template(
     Raises
     ------
     InputError
-        Corners that are not a convex quadrilateral inside the photo, a non-positive size.
+        Corners that are not a convex quadrilateral inside the photo, a non-positive size, a
+        ``px_per_m`` that is not positive or would make a template above 4096 px a side or 16 Mpx in
+        all (the message gives the size it would make).
     """
     c = np.asarray(corners, dtype=np.float64).reshape(-1, 2)
     if c.shape != (4, 2):
@@ -101,8 +107,19 @@ def rectify_template(
     if px_per_m is None:
         edge = max(np.linalg.norm(c[1] - c[0]), np.linalg.norm(c[2] - c[3]))
         px_per_m = min(edge / w_m, max_width_px / w_m)
-    tw = max(8, round(w_m * px_per_m))
-    th = max(8, round(h_m * px_per_m))
+    px_per_m = float(px_per_m)
+    if not (np.isfinite(px_per_m) and px_per_m > 0):
+        raise InputError(f"px_per_m: the template resolution must be a positive number, got {px_per_m}")
+    # bound the image before allocating it: --px-per-mm 1000 on a 30 cm face asked for 300,000 px a side
+    tw_f, th_f = w_m * px_per_m, h_m * px_per_m
+    if max(tw_f, th_f) > _MAX_SIDE_PX or tw_f * th_f > _MAX_PIXELS:
+        raise InputError(
+            f"px_per_m {px_per_m:g} ({px_per_m / 1000:g} px/mm) would make a {tw_f:.0f}x{th_f:.0f} px "
+            f"template for a {w_m * 1000:g}x{h_m * 1000:g} mm face; at most {_MAX_SIDE_PX} px a side and "
+            f"{_MAX_PIXELS // 1_000_000} Mpx — lower the resolution (a few px per mm is plenty)"
+        )
+    tw = max(8, round(tw_f))
+    th = max(8, round(th_f))
     dst = np.array([[-0.5, -0.5], [tw - 0.5, -0.5], [tw - 0.5, th - 0.5], [-0.5, th - 0.5]], np.float32)
     M = cv2.getPerspectiveTransform(c.astype(np.float32), dst)
     img = photo if photo.ndim == 3 else cv2.cvtColor(photo, cv2.COLOR_GRAY2BGR)
