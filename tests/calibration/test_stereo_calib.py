@@ -162,7 +162,8 @@ def test_pairing_layouts_and_bad_input(tmp_path):
     (a / "left" / "04.jpg").unlink()
     small = cv2.resize(cv2.imread(str(src / "right03.jpg")), (320, 240))
     cv2.imwrite(str(a / "right" / "03.jpg"), small)
-    with pytest.raises(InputError, match="one size"):
+    # a pair of two sizes is dropped and named (here leaving too few pairs)
+    with pytest.raises(InputError, match=r"at least 5 pairs.*pair 03 dropped: .*320x240"):
         calibrate_stereo(a, (9, 6), 1.0)
     with pytest.raises(InputError, match="no stereo images"):
         find_image_pairs(tmp_path / "a" / "left")
@@ -389,3 +390,42 @@ def test_boards_in_parallel_planes_are_an_error():
     assert distinct == 12 and spread < 2.0
     c = calibrate_from_detections(dl, dr, rig.image_size, (9, 6), 0.06)
     assert any("never tilted" in e for e in c.errors), c.errors
+
+
+def _copy_pairs(src, dst, keys):
+    (dst / "left").mkdir(parents=True)
+    (dst / "right").mkdir()
+    for k in keys:
+        shutil.copy(src / f"left{k}.jpg", dst / "left" / f"{k}.jpg")
+        shutil.copy(src / f"right{k}.jpg", dst / "right" / f"{k}.jpg")
+
+
+def test_one_bad_pair_is_dropped_and_named(tmp_path):
+    src = shared_data("opencv_stereo")
+    d = tmp_path / "set"
+    _copy_pairs(src, d, ("01", "02", "03", "04", "05", "06", "07", "08"))
+    corrupt = d / "left" / "03.jpg"
+    corrupt.write_bytes(corrupt.read_bytes()[:200])  # truncated: not decodable
+    small = d / "right" / "05.jpg"
+    cv2.imwrite(str(small), cv2.resize(cv2.imread(str(small)), (320, 240)))
+    opt = StereoCalibOptions(joint_refine=False, larger_checks=0)
+    c = calibrate_stereo(d, (9, 6), 1.0, opt)
+    dropped = [w for w in c.warnings if "dropped" in w]
+    assert len(dropped) == 2, c.warnings
+    assert str(corrupt) in dropped[0] and "cannot read" in dropped[0]
+    assert str(small) in dropped[1] and "320x240" in dropped[1] and "640x480" in dropped[1]
+    assert len(c.views_used()) + len(c.views_rejected()) == 6 and c.image_size == (640, 480)
+
+
+def test_a_set_of_two_sizes_names_a_file_of_each(tmp_path):
+    src = shared_data("opencv_stereo")
+    d = tmp_path / "set"
+    _copy_pairs(src, d, ("01", "02", "03", "04", "05", "06"))
+    for side in ("left", "right"):
+        p = d / side / "04.jpg"
+        cv2.imwrite(str(p), cv2.resize(cv2.imread(str(p)), (320, 240)))
+    with pytest.raises(InputError) as e:
+        calibrate_stereo(d, (9, 6), 1.0)
+    msg = str(e.value)
+    assert str(d / "left" / "04.jpg") in msg and "320x240" in msg
+    assert str(d / "left" / "01.jpg") in msg and "640x480" in msg

@@ -500,24 +500,17 @@ def calibrate_stereo(
     Raises
     ------
     InputError
-        Unreadable or unpaired images, images of different sizes, a board found in fewer than
-        ``min_pairs`` pairs, a ``board`` smaller than the printed one.
+        Unpaired images, pairs of two sizes (naming a file of each), a board found in fewer than
+        ``min_pairs`` pairs, a ``board`` smaller than the printed one. A pair with an unreadable image
+        or whose two images differ in size is dropped and named in ``warnings`` instead; the
+        calibration goes on with the rest.
     """
     opt = options or StereoCalibOptions()
     square = float(square_m)
     if not square > 0:
         raise InputError(f"--square: must be a positive size, got {square}")
-    plist = _as_pairs(pairs)
-    grays_l = [load_gray(a) for a, _ in plist]
-    grays_r = [load_gray(b) for _, b in plist]
+    plist, grays_l, grays_r, dropped = _load_pairs(_as_pairs(pairs))
     h0, w0 = grays_l[0].shape[:2]
-    for (a, b), gl, gr in zip(plist, grays_l, grays_r, strict=True):
-        for p, g in ((a, gl), (b, gr)):
-            if g.shape[:2] != (h0, w0):
-                raise InputError(
-                    f"{p}: image is {g.shape[1]}x{g.shape[0]} but {plist[0][0].name} is "
-                    f"{w0}x{h0} — all images of a calibration must have one size"
-                )
     size = (w0, h0)
     n = len(plist)
     if board is None:
@@ -545,9 +538,55 @@ def calibrate_stereo(
         late = [(g, d) for g, d in zip(grays_l + grays_r, dl + dr, strict=True) if d is not None][: 2 * k]
         _check_larger(board, [detect_board(g, board, chk_opt) for g, _ in late], opt, final=True)
     names = [_pair_name(a, b) for a, b in plist]
-    return calibrate_from_detections(
-        dl, dr, size, board, square, opt, names=names, paths=[(str(a), str(b)) for a, b in plist]
-    )
+    try:
+        calib = calibrate_from_detections(
+            dl, dr, size, board, square, opt, names=names, paths=[(str(a), str(b)) for a, b in plist]
+        )
+    except InputError as e:
+        if not dropped:
+            raise
+        raise InputError(f"{e}; besides, {'; '.join(dropped[:3])}") from None
+    return replace(calib, warnings=(*dropped, *calib.warnings)) if dropped else calib
+
+
+def _load_pairs(
+    plist: list[tuple[Path, Path]],
+) -> tuple[list[tuple[Path, Path]], list[NDArray[np.uint8]], list[NDArray[np.uint8]], list[str]]:
+    """Read every pair; drop (and name) a pair with an unreadable image or with two image sizes.
+
+    Returns the kept pairs, their left and right gray images, and one warning per dropped pair.
+    InputError when nothing is left, or when whole pairs come in two sizes (two cameras' sets mixed).
+    """
+    kept, gl, gr, dropped = [], [], [], []
+    for a, b in plist:
+        try:
+            im_a, im_b = load_gray(a), load_gray(b)
+        except InputError as e:
+            dropped.append(f"pair {_pair_name(a, b)} dropped: {e}")
+            continue
+        if im_a.shape[:2] != im_b.shape[:2]:
+            dropped.append(
+                f"pair {_pair_name(a, b)} dropped: {a} is {im_a.shape[1]}x{im_a.shape[0]} but {b} is "
+                f"{im_b.shape[1]}x{im_b.shape[0]}"
+            )
+            continue
+        kept.append((a, b))
+        gl.append(im_a)
+        gr.append(im_b)
+    if not kept:
+        raise InputError(
+            f"no readable image pair among {len(plist)} ({'; '.join(dropped[:3])}) — check the images"
+        )
+    sizes: dict[tuple[int, int], Path] = {}
+    for (a, _), g in zip(kept, gl, strict=True):
+        sizes.setdefault((g.shape[1], g.shape[0]), a)
+    if len(sizes) > 1:
+        (s0, p0), (s1, p1) = list(sizes.items())[:2]
+        raise InputError(
+            f"{p1}: image is {s1[0]}x{s1[1]} but {p0} is {s0[0]}x{s0[1]} — all images of a calibration "
+            "must have one size (images of another camera or resolution mixed in?)"
+        )
+    return kept, gl, gr, dropped
 
 
 def calibrate_from_detections(
