@@ -275,3 +275,24 @@ def test_calibrated_stereo_end_to_end(tmp_path, session, ur5_table):
     )
     assert dt < 2.0 and dr < 0.5, (dt, dr)
     assert np.sqrt(np.mean(e**2)) < 1.0 and e.max() < 3.0
+
+
+def test_cli_gate_and_force(tmp_path, session, capsys):
+    """A stereo file whose baseline is 20 % off: exit 1, nothing written (an earlier handeye.yaml stays
+    byte-identical); with --force the file is written, records the failed check, and the exit is still 1."""
+    from dataclasses import replace
+
+    d, gt, rig = session
+    bad = write_stereo_yaml(tmp_path / "stereo.yaml", replace(rig, T=rig.T * 1.2))
+    out = tmp_path / "handeye.yaml"
+    out.write_text("earlier: result\n")
+    argv = ["calibrate", "handeye", "--session", str(d), "--stereo", str(bad), "--out", str(out), "--no-loo"]
+    capsys.readouterr()
+    assert main(argv) == 1
+    err = capsys.readouterr().err
+    assert "check failed" in err and "px" in err
+    assert out.read_text() == "earlier: result\n"
+    assert main([*argv, "--force"]) == 1
+    assert "written despite a failed check" in capsys.readouterr().err
+    f = read_handeye(out)
+    assert f.data.get("checks_failed") or f.data["residuals"].get("checks_failed")

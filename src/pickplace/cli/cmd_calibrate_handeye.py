@@ -45,6 +45,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
+    p.add_argument(
+        "--force",
+        action="store_true",
+        help="write handeye.yaml even when its own residuals say it is wrong (exit 1; the failed checks "
+        "are recorded in the file)",
+    )
     p.set_defaults(func=run_handeye)
 
     q = g.add_parser(
@@ -84,6 +90,7 @@ def run_handeye(args: argparse.Namespace) -> int:
         estimate_mount=args.estimate_mount,
         loss=args.loss,
         leave_one_out=not args.no_loo,
+        force=args.force,
         seed=args.seed,
     )
     return emit(res)

@@ -242,6 +242,7 @@ def calibrate_handeye_stage(
     loss: str = "linear",
     leave_one_out: bool = True,
     seed: int = 0,
+    force: bool = False,
 ) -> StageResult:
     """``calibrate handeye``: a capture session + ``stereo.yaml`` (or pose pairs) -> ``handeye.yaml``.
 
@@ -271,6 +272,10 @@ def calibrate_handeye_stage(
         Run the leave-one-out validation.
     seed : int
         RANSAC seed.
+    force : bool
+        Write ``handeye.yaml`` even when the result's own residuals say it is wrong (the failed checks
+        are recorded in it as ``checks_failed`` and the stage's ``ok`` is False); without it such a
+        result raises :class:`~pickplace.errors.CheckFailed` and nothing is written.
 
     Returns
     -------
@@ -314,11 +319,11 @@ def calibrate_handeye_stage(
     else:
         from pickplace.camera import read_stereo_yaml
 
-        rig = read_stereo_yaml(stereo)
+        read_stereo_yaml(stereo)  # validated here: a damaged file is one line naming it
         opts = HandEyeOptions(
-            estimate_mount=estimate_mount, seed=seed, leave_one_out=leave_one_out, loss=loss
+            estimate_mount=estimate_mount, seed=seed, leave_one_out=leave_one_out, loss=loss, force=force
         )
-        res = calibrate_handeye(session, rig, wc, opts, T_tool_board=T_tb)
+        res = calibrate_handeye(session, Path(stereo), wc, opts, T_tool_board=T_tb)
         extra["session_images_sha256"] = session_images_digest(session)
     prov = provenance({k: str(v) for k, v in inputs.items()})
     prov.update(extra)
@@ -353,4 +358,6 @@ def calibrate_handeye_stage(
     if u:
         lines.append(f"  predicted 1-sigma: {u['t_mm_norm']:.3f} mm, {u['rot_deg_norm']:.4f} deg")
     lines.append(f"wrote {out}" + (f" and {report}" if report is not None else ""))
-    return StageResult(outputs, tuple(lines), (), res)
+    failed = tuple(s.get("checks_failed") or ())
+    warnings = tuple(f"written despite a failed check (`force`): {why}" for why in failed)
+    return StageResult(outputs, tuple(lines), warnings, res, ok=not failed)
