@@ -457,3 +457,83 @@ def test_bench_mbm_skips_and_reports_a_bad_problem(tmp_path, capsys):
 
     (summary,) = json.loads((out / "summary.json").read_text())["summaries"]
     assert summary["problems"] == 1 and summary["solved_pct"] == 100
+
+
+# ------------------------------------------------------------------ single-file outputs, every verb
+def _detections(tmp_path: Path) -> Path:
+    import json
+
+    from pickplace.geometry import make_T, rpy_to_R
+    from pickplace.workcell import load_workcell
+
+    z = load_workcell("ur5_table").table.z_top
+    p = tmp_path / "detections.json"
+    T = make_T(rpy_to_R([0, 0, 0.3]), [0.45, -0.2, z + 0.02])  # red_box resting on the table
+    p.write_text(json.dumps([{"name": "red_box", "T_base_obj": T.tolist()}]))
+    return p
+
+
+def _pairs(tmp_path: Path) -> Path:
+    import cv2
+
+    d = tmp_path / "pairs"
+    d.mkdir()
+    for k in ("01", "02"):
+        for side in ("left", "right"):
+            cv2.imwrite(str(d / f"{side}{k}.png"), np.zeros((48, 64), np.uint8))
+    return d
+
+
+FILE_VERBS = {
+    "calibrate plan-poses": lambda t, out: ["calibrate", "plan-poses", "--n", "3", "--out", out],
+    "calibrate stereo": lambda t, out: [
+        "calibrate",
+        "stereo",
+        "--images",
+        _pairs(t),
+        "--square",
+        "0.02",
+        "--out",
+        out,
+    ],
+    "ik": lambda t, out: ["ik", "--pose", "0.45 -0.1 0.2 180 0 0", "--out", out],
+    "roadmap build": lambda t, out: ["roadmap", "build", "--milestones", "5", "--out", out],
+    "plan": lambda t, out: [
+        *("plan", "--detections", _detections(t), "--object", "red_box", "--place", "bin_a"),
+        *("--out", out),
+    ],
+    "export scene": lambda t, out: ["export", "scene", "--out", out],
+    "workcell copy": lambda t, out: ["workcell", "copy", "ur5_table", out],
+}
+
+
+@pytest.mark.parametrize("verb", list(FILE_VERBS))
+def test_file_output_that_is_a_users_folder(tmp_path, capsys, verb):
+    folder = tmp_path / "out.yaml"
+    folder.mkdir()
+    (folder / "keep.txt").write_text("mine")
+    before = snapshot(tmp_path)
+    rc, _, err = run_cli(FILE_VERBS[verb](tmp_path, folder), capsys)
+    assert rc == 2
+    assert_one_line(err, folder)
+    assert {k: v for k, v in snapshot(tmp_path).items() if k in before} == before
+
+
+@pytest.mark.parametrize("verb", [v for v in FILE_VERBS if v != "calibrate stereo"])  # (its write: above)
+def test_file_output_without_write_permission(tmp_path, capsys, monkeypatch, verb):
+    """Root ignores permission bits, so 'read-only' is the error a writer gets: EACCES / EROFS."""
+    out = tmp_path / "result.out"
+    if verb == "workcell copy":
+        out = tmp_path / "copy" / "cell.yaml"
+    for code, text in ((errno.EACCES, "Permission denied"), (errno.EROFS, "Read-only file system")):
+
+        def refuse(fd, data, code=code, text=text):
+            raise OSError(code, text)
+
+        monkeypatch.setattr(pio, "_write_all", refuse)
+        (tmp_path / str(code)).mkdir()
+        rc, _, err = run_cli(FILE_VERBS[verb](tmp_path / str(code), out), capsys)
+        assert rc == 2, err
+        assert text in assert_one_line(err, out)
+        assert not out.exists()
+        assert not [p for p in tmp_path.rglob("*.tmp")]
