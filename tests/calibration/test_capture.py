@@ -92,10 +92,10 @@ def test_on_enter_trigger(videos, tmp_path):
 
 def test_bad_sources(tmp_path, videos):
     d, _ = videos
-    with pytest.raises(InputError, match="--left"):
+    with pytest.raises(InputError, match="`left`"):
         capture_stereo(tmp_path / "missing.avi", d / "right.avi", tmp_path / "x")
     (tmp_path / "junk.avi").write_bytes(b"not a video")
-    with pytest.raises(InputError, match="--right"):
+    with pytest.raises(InputError, match="`right`"):
         capture_stereo(d / "left.avi", tmp_path / "junk.avi", tmp_path / "y")
     assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
 

@@ -495,8 +495,8 @@ def find_board_pattern(
             seen[(max(big), min(big))] += 1
     if not seen:
         raise InputError(
-            f"--board auto: no chessboard found in any of {n} images — "
-            "check the images or give --board COLSxROWS"
+            f"`board` auto: no chessboard found in any of {n} images — "
+            "check the images or give `board` COLSxROWS"
         )
     total = sum(seen.values())
     if total == 1:
@@ -506,7 +506,7 @@ def find_board_pattern(
         saw = ", ".join(f"{c}x{r} in {k}" for (c, r), k in seen.most_common())
         raise InputError(
             f"board auto: cannot tell the board's size — the biggest grids of {total} images disagree "
-            f"({saw}); give the size (board=(cols, rows), --board COLSxROWS inner corners)"
+            f"({saw}); give the size (board=(cols, rows), `board` COLSxROWS inner corners)"
         )
     return max(frequent, key=lambda p: (p[0] * p[1], seen[p]))
 

@@ -155,7 +155,7 @@ class _Source:
         self.cap.release()
 
 
-def open_source(spec: str | int, flag: str = "--left") -> cv2.VideoCapture:
+def open_source(spec: str | int, flag: str = "`left`") -> cv2.VideoCapture:
     """Open a device index (``"0"``) or a video file as ``cv2.VideoCapture``; InputError if it fails."""
     return _Source(spec, flag).cap
 
@@ -213,22 +213,22 @@ def capture_stereo(
     """
     opt = options or CaptureOptions()
     if opt.count < 1:
-        raise InputError(f"--count: must be at least 1, got {opt.count}")
+        raise InputError(f"`count`: must be at least 1, got {opt.count}")
     if opt.every_s < 0:
-        raise InputError(f"--every: must be >= 0 seconds, got {opt.every_s}")
+        raise InputError(f"`every_s`: must be >= 0 seconds, got {opt.every_s}")
     out = Path(out_dir)
     if out.exists() and not out.is_dir():
-        raise InputError(f"--out {out}: exists and is not a folder")
+        raise InputError(f"`out` {out}: exists and is not a folder")
     if (out / "captures.csv").exists() or any(
         (out / s).is_dir() and any((out / s).iterdir()) for s in ("left", "right")
     ):
         raise InputError(
-            f"--out {out}: already holds a capture — choose a new folder (nothing is overwritten)"
+            f"`out` {out}: already holds a capture — choose a new folder (nothing is overwritten)"
         )
     log = log or (lambda s: None)
-    src_l = _Source(left, "--left")
+    src_l = _Source(left, "`left`")
     try:
-        src_r = _Source(right, "--right")
+        src_r = _Source(right, "`right`")
     except InputError:
         src_l.release()
         raise

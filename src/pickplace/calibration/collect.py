@@ -120,7 +120,7 @@ def ensure_session(folder: str | Path, workcell: Workcell, create: bool = True) 
 def camera_pairs(left: str, right: str, clock: Callable[[], float] = time.time) -> Callable[[], FramePair]:
     """A function grabbing one stereo pair from two ``cv2.VideoCapture`` sources (index or URL)."""
     caps = []
-    for side, src in (("--left", left), ("--right", right)):
+    for side, src in (("`left`", left), ("`right`", right)):
         cap = cv2.VideoCapture(int(src) if str(src).isdigit() else str(src))
         if not cap.isOpened():
             raise InputError(f"{side} {src}: cannot open the camera or stream")
@@ -216,7 +216,7 @@ def collect_samples(
     from pickplace.calibration.session import append_sample
 
     if not max_skew > 0:
-        raise InputError(f"--max-skew {max_skew}: must be positive (seconds)")
+        raise InputError(f"`max_skew` {max_skew}: must be positive (seconds)")
     # the folder is written only with the first accepted sample: bad input leaves nothing behind
     sess = ensure_session(folder, workcell, create=False)
     n = len(sess.joint_names)
@@ -243,11 +243,11 @@ def collect_samples(
             t_q = 0.5 * (t_l + t_r) if from_files else t_read
         why = None
         if abs(t_l - t_r) > max_skew:
-            why = f"left and right images {abs(t_l - t_r):.3f} s apart (> --max-skew {max_skew:g})"
+            why = f"left and right images {abs(t_l - t_r):.3f} s apart (> `max_skew` {max_skew:g})"
         elif max(abs(t_l - t_q), abs(t_r - t_q)) > max_skew:
             why = (
                 f"images and joints {max(abs(t_l - t_q), abs(t_r - t_q)):.3f} s apart "
-                f"(> --max-skew {max_skew:g})"
+                f"(> `max_skew` {max_skew:g})"
             )
         else:
             for side, im in (("left", im_l), ("right", im_r)):

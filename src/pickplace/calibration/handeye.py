@@ -410,7 +410,7 @@ def _joint_permutation(session: CaptureSession, joint_names: Sequence[str] | Non
         where = getattr(session, "path", "session")
         raise InputError(
             f"{where}: session joints {names} do not match the robot's {list(joint_names)} "
-            "— pass the robot the session was recorded with (--robot)"
+            "— pass the robot the session was recorded with (`robot`)"
         )
     return np.array([names.index(n) for n in joint_names])
 

@@ -196,7 +196,7 @@ def plan_calibration_poses(
             "and 'marker' sections"
         )
     if n < 3:
-        raise InputError(f"--n {n}: a hand-eye calibration needs at least 3 poses (about 15-25 is usual)")
+        raise InputError(f"`n` {n}: a hand-eye calibration needs at least 3 poses (about 15-25 is usual)")
     rng = np.random.default_rng(seed)
     robot, m, rig = workcell.robot, workcell.marker, workcell.stereo
     T_base_cam = workcell.T_base_cam
@@ -251,7 +251,7 @@ def plan_calibration_poses(
     if len(cands) < n:
         raise InputError(
             f"plan-poses: only {len(cands)} feasible poses found in {tried} tries (IK/"
-            f"collision/view failures {fails}) — ask for fewer poses (--n) or move the "
+            f"collision/view failures {fails}) — ask for fewer poses (`n`) or move the "
             "cameras closer to the robot's workspace"
         )
     Q = np.stack(cands)

@@ -352,7 +352,7 @@ def find_image_pairs(directory: str | Path) -> list[tuple[Path, Path]]:
     d = Path(directory)
     if not d.is_dir():
         raise InputError(
-            f"{d}: not a folder (give --images DIR holding left/ and right/, or leftNN/rightNN images)"
+            f"{d}: not a folder (give `images` DIR holding left/ and right/, or leftNN/rightNN images)"
         )
     if (d / "left").is_dir() and (d / "right").is_dir():
         left = {p.stem: p for p in _images_in(d / "left")}
@@ -508,7 +508,7 @@ def calibrate_stereo(
     opt = options or StereoCalibOptions()
     square = float(square_m)
     if not square > 0:
-        raise InputError(f"--square: must be a positive size, got {square}")
+        raise InputError(f"`square`: must be a positive size, got {square}")
     plist, grays_l, grays_r, dropped = _load_pairs(_as_pairs(pairs))
     h0, w0 = grays_l[0].shape[:2]
     size = (w0, h0)
@@ -639,7 +639,7 @@ def calibrate_from_detections(
         raise InputError(
             f"board {btxt} found in {nl}/{n} left images, {nr}/{n} right images and "
             f"{len(both)}/{n} pairs; at least {opt.min_pairs} pairs are needed — check "
-            "--board (inner corners, COLSxROWS) or use --board auto, and the images"
+            "`board` (inner corners, COLSxROWS) or use `board` auto, and the images"
         )
     for i in both:
         dr[i] = consistent_pair_order(dl[i], dr[i])
@@ -795,8 +795,8 @@ def calibrate_from_detections(
     for label, v in (("left mono", rmsL), ("right mono", rmsR), ("stereo", rmsS)):
         if v > opt.rms_max_px:
             errors.append(
-                f"{label} RMS {v:.2f} px > {opt.rms_max_px:g} px — wrong --board, blurred images "
-                "or corners detected in the wrong order; check the detections (--report)"
+                f"{label} RMS {v:.2f} px > {opt.rms_max_px:g} px — wrong `board`, blurred images "
+                "or corners detected in the wrong order; check the detections (`report`)"
             )
     if abs(sq_rel) > opt.square_tol:
         errors.append(
@@ -909,9 +909,9 @@ def _check_larger(
         big = Counter((max(p), min(p)) for p in bigger).most_common(1)[0][0]
         txt = f"{big[0]}x{big[1]}"
         raise InputError(
-            f"--board {board[0]}x{board[1]}: the images show a bigger board ({txt} inner "
+            f"`board` {board[0]}x{board[1]}: the images show a bigger board ({txt} inner "
             f"corners in {len(bigger)}/{len(found)} checked images); findChessboardCornersSB "
-            f"also 'finds' sub-grids of it — use --board {txt} or --board auto"
+            f"also 'finds' sub-grids of it — use `board` {txt} or `board` auto"
         )
 
 

@@ -37,6 +37,8 @@ PARAM_FLAGS: dict[str, str] = {
     "n_mispaired": "--mispaired",
     "joint_noise_rad": "--joint-noise-deg",
     "size_m": "--size-mm",
+    "range_rad": "--range",
+    "every_s": "--every",
 }
 _PARAM = re.compile(r"`([a-z][a-z0-9_]*)`")
 

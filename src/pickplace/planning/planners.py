@@ -108,11 +108,11 @@ class PlannerOptions:
 
     def __post_init__(self) -> None:
         if self.range_rad is not None and not self.range_rad > 0:
-            raise InputError(f"--range: must be positive (or omitted), got {self.range_rad}")
+            raise InputError(f"`range_rad`: must be positive (or omitted), got {self.range_rad}")
         if self.planner.lower() not in PLANNERS:
-            raise InputError(f"--planner: unknown planner '{self.planner}' (one of {', '.join(PLANNERS)})")
+            raise InputError(f"`planner`: unknown planner '{self.planner}' (one of {', '.join(PLANNERS)})")
         if not self.time_s > 0:
-            raise InputError(f"--time: must be positive, got {self.time_s}")
+            raise InputError(f"`time_s`: must be positive, got {self.time_s}")
         if not 0 < self.final_step_rad <= FINAL_STEP_RAD + 1e-12:
             raise InputError("final_step_rad must be in (0, 0.5 deg]")
 
@@ -182,7 +182,7 @@ def make_planner(name: str, si: ob.SpaceInformation, range_rad: float | None = N
     """An OMPL planner by our lower-case name."""
     name = name.lower()
     if name not in PLANNERS:
-        raise InputError(f"--planner: unknown planner '{name}' (one of {', '.join(PLANNERS)})")
+        raise InputError(f"`planner`: unknown planner '{name}' (one of {', '.join(PLANNERS)})")
     p = PLANNERS[name](si)
     if range_rad is not None and hasattr(p, "setRange"):
         p.setRange(float(range_rad))
