@@ -537,3 +537,131 @@ def test_file_output_without_write_permission(tmp_path, capsys, monkeypatch, ver
         assert text in assert_one_line(err, out)
         assert not out.exists()
         assert not [p for p in tmp_path.rglob("*.tmp")]
+
+
+# ------------------------------------------------------------------ every YAML reader × bad values
+def _session(tmp_path: Path, yaml_text: str | None = None, csv_row: str | None = None) -> Path:
+    d = tmp_path / "session"
+    (d / "left").mkdir(parents=True)
+    (d / "right").mkdir()
+    names = (
+        "shoulder_pan_joint, shoulder_lift_joint, elbow_joint, wrist_1_joint, wrist_2_joint, wrist_3_joint"
+    )
+    (d / "session.yaml").write_text(
+        yaml_text or f"board: {{cols: 8, rows: 5, square_m: 0.02}}\nrobot: ur5\njoint_names: [{names}]\n"
+    )
+    row = csv_row or "0,1.0,1.0,1.0,0.1,-1.2,1.3,-1.5,-1.5,0.2"
+    (d / "samples.csv").write_text(
+        "index,t_left,t_right,t_robot," + names.replace(" ", "") + "\n" + row + "\n"
+    )
+    return d
+
+
+def _read_session(p):
+    from pickplace.calibration.session import read_session
+
+    return read_session(p, check_images=False)
+
+
+def _read_handeye(p):
+    from pickplace.calibration.handeye import read_handeye
+
+    return read_handeye(p)
+
+
+def _read_request(p):
+    from pickplace.workcell import load_moveit_request
+
+    return load_moveit_request(p, ["a", "b"])
+
+
+def _read_marker(p):
+    from pickplace.stages.calibrate import read_marker_in_tool
+
+    return read_marker_in_tool(p)
+
+
+ROT = "[[1, 0, 0, 0], [0, 1, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]]"
+REQUEST = "start_state: {joint_state: {name: [a, b], position: START}}\ngoal_constraints:\n" + (
+    "  - joint_constraints: [{joint_name: a, position: 0.1}, {joint_name: b, position: 0.2}]\n"
+)
+READERS = {
+    # reader, file name, good text, {bad class: text}
+    "handeye.yaml": (
+        _read_handeye,
+        "handeye.yaml",
+        f"T_base_cam: {ROT}\n",
+        {
+            "wrong type": "T_base_cam: eight\n",
+            "non-finite": f"T_base_cam: {ROT.replace('[0, 0, 0, 1]', '[0, 0, .nan, 1]')}\n",
+            "not rigid": f"T_base_cam: {ROT.replace('[1, 0, 0, 0]', '[1.02, 0, 0, 0]', 1)}\n",
+            "wrong size": "T_base_cam: [[1, 0], [0, 1]]\n",
+            "aliases": ALIAS_BOMB + "T_base_cam: *b8\n",
+        },
+    ),
+    "marker_in_tool.yaml": (
+        _read_marker,
+        "mount.yaml",
+        f"T_tool_board: {ROT}\n",
+        {
+            "wrong type": "T_tool_board: {a: 1}\n",
+            "non-finite": f"T_tool_board: {ROT.replace('[0, 0, 1, 0]', '[0, 0, 1, .inf]')}\n",
+            "not rigid": f"T_tool_board: {ROT.replace('[0, 1, 0, 0]', '[0, 0.5, 0, 0]')}\n",
+            "aliases": ALIAS_BOMB + "T_tool_board: *b8\n",
+        },
+    ),
+    "MoveIt request": (
+        _read_request,
+        "request.yaml",
+        REQUEST.replace("START", "[0.0, 0.0]"),
+        {
+            "wrong type": REQUEST.replace("START", '["x", "y"]'),
+            "non-finite": REQUEST.replace("START", "[.nan, 0.0]"),
+            "wrong size": REQUEST.replace("START", "[0.0]"),
+            "aliases": ALIAS_BOMB + REQUEST.replace("START", "*b8"),
+        },
+    ),
+}
+
+
+@pytest.mark.parametrize(
+    "reader, case", [(r, c) for r, (_, _, _, bad) in READERS.items() for c in ["good", *bad]]
+)
+def test_every_yaml_reader_refuses_bad_values(tmp_path, reader, case):
+    from pickplace.errors import InputError
+
+    fn, name, good, bad = READERS[reader]
+    p = tmp_path / name
+    p.write_text(good if case == "good" else bad[case])
+    if case == "good":
+        fn(p)  # the reader itself works, so each bad case fails for its own reason
+        return
+    t = time.perf_counter()
+    with pytest.raises(InputError) as e:
+        fn(p)
+    msg = str(e.value)
+    assert str(p) in msg and "\n" not in msg and len(msg) < 400
+    assert time.perf_counter() - t < 5
+
+
+SESSION_CASES = {
+    "joints in degrees": (None, "0,1.0,1.0,1.0,10,-70,75,-90,-90,12", "degrees"),
+    "non-finite joint": (None, "0,1.0,1.0,1.0,nan,-1.2,1.3,-1.5,-1.5,0.2", "samples.csv"),
+    "text joint": (None, "0,1.0,1.0,1.0,abc,-1.2,1.3,-1.5,-1.5,0.2", "samples.csv"),
+    "missing column": (None, "0,1.0,1.0,1.0,0.1,-1.2", "samples.csv"),
+    "board cols text": ("board: {cols: eight, rows: 5, square_m: 0.02}\nrobot: ur5\n", None, "session.yaml"),
+    "aliases": (ALIAS_BOMB + "board: *b8\nrobot: ur5\n", None, "session.yaml"),
+}
+
+
+@pytest.mark.parametrize("case", list(SESSION_CASES))
+def test_session_reader_refuses_bad_values(tmp_path, case):
+    from pickplace.errors import InputError
+
+    yaml_text, row, named = SESSION_CASES[case]
+    _read_session(_session(tmp_path / "good"))
+    d = _session(tmp_path / "bad", yaml_text, row)
+    with pytest.raises(InputError) as e:
+        _read_session(d)
+    msg = str(e.value)
+    assert named in msg and "\n" not in msg and len(msg) < 400

@@ -806,10 +806,16 @@ def load_moveit_request(path: str | Path, joint_names: list[str]) -> tuple[NDArr
     missing = [j for j in joint_names if j not in start_map or j not in goal_map]
     if missing:
         raise InputError(f"{path}: the request does not give joints {missing}")
-    return (
-        np.array([float(start_map[j]) for j in joint_names]),
-        np.array([float(goal_map[j]) for j in joint_names]),
-    )
+    out = []
+    for what, m in (("start_state", start_map), ("goal_constraints", goal_map)):
+        try:
+            q = np.array([float(m[j]) for j in joint_names])
+        except (TypeError, ValueError):
+            raise InputError(f"{path}: {what}: joint positions must be numbers, got {excerpt(m)}") from None
+        if not np.isfinite(q).all():
+            raise InputError(f"{path}: {what}: joint positions must be finite, got {excerpt(q.tolist())}")
+        out.append(q)
+    return out[0], out[1]
 
 
 def _relative_references(raw: Any) -> list[str]:
