@@ -114,6 +114,7 @@ _LAZY: dict[str, str] = {
     "export_trajectory_stage": "pickplace.stages",
     "bench_planners_stage": "pickplace.stages",
     "bench_mbm_stage": "pickplace.stages",
+    "bench_merge_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -155,6 +156,7 @@ if TYPE_CHECKING:
     from pickplace.stages import (
         StageResult,
         bench_mbm_stage,
+        bench_merge_stage,
         bench_planners_stage,
         calibrate_handeye_stage,
         calibrate_stereo_stage,
@@ -264,6 +266,7 @@ __all__ = [
     "export_trajectory_stage",
     "bench_planners_stage",
     "bench_mbm_stage",
+    "bench_merge_stage",
     "DemoOptions",
     "run_demo",
 ]

@@ -19,6 +19,12 @@ from pickplace.bench.mbm import (
     robot_urdf_for,
     run_mbm_bench,
 )
+from pickplace.bench.merge import (
+    MERGE_FREE_OPTIONS,
+    BenchOutput,
+    merge_bench_outputs,
+    read_bench_output,
+)
 from pickplace.bench.ompl_log import (
     LogExperiment,
     LogPlanner,
@@ -82,6 +88,10 @@ from pickplace.bench.validate import (
 )
 
 __all__ = [
+    "MERGE_FREE_OPTIONS",
+    "BenchOutput",
+    "merge_bench_outputs",
+    "read_bench_output",
     # planners
     "PlannersBenchOptions",
     "QueryPair",

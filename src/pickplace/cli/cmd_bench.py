@@ -116,6 +116,17 @@ def register(sub: argparse._SubParsersAction) -> None:
         "so an interrupted run keeps what it did."
     )
     m.set_defaults(func=run_mbm)
+    g2 = g.add_parser(
+        "merge",
+        help="merge output folders of runs made on other machines or days into one",
+        description="Joins the runs.csv rows of several bench planners (or bench mbm) output folders and "
+        "writes one folder with the same files as a single run (summary, plots, OMPL log). Refuses other "
+        "settings or package versions unless --force, and a task that two folders both hold.",
+    )
+    g2.add_argument("folders", nargs="+", help="bench output folders")
+    g2.add_argument("--out", required=True, help="the merged output folder")
+    g2.add_argument("--force", action="store_true", help="merge runs with other settings or versions")
+    g2.set_defaults(func=run_merge)
 
 
 def run_planners(args: argparse.Namespace) -> int:
@@ -153,3 +164,9 @@ def run_mbm(args: argparse.Namespace) -> int:
     )
     res = bench_mbm_stage(args.out, args.problems, args.robot_dir, opt, progress=_progress(args))
     return emit(res)
+
+
+def run_merge(args: argparse.Namespace) -> int:
+    from pickplace.stages import bench_merge_stage
+
+    return emit(bench_merge_stage(args.folders, args.out, args.force))

@@ -13,7 +13,7 @@ if TYPE_CHECKING:
     from pickplace.bench.mbm import MbmBenchOptions
     from pickplace.bench.planners import PlannersBenchOptions
 
-__all__ = ["bench_planners_stage", "bench_mbm_stage"]
+__all__ = ["bench_planners_stage", "bench_mbm_stage", "bench_merge_stage"]
 
 
 def _partial(out: PathLike) -> Path:
@@ -112,3 +112,32 @@ def bench_mbm_stage(
         *mbm_table_md(summarize_mbm(res.runs)).splitlines(),
     )
     return StageResult({"bench": Path(path)}, lines, (), res)
+
+
+def bench_merge_stage(folders: Sequence[PathLike], out: PathLike, force: bool = False) -> StageResult:
+    """``bench merge``: benchmark output folders of other machines or days -> one folder.
+
+    Parameters
+    ----------
+    folders : sequence of path
+        ``bench planners`` (or ``bench mbm``) output folders.
+    out : path
+        The merged folder (refused when it is, contains or lies inside an input).
+    force : bool
+        Merge runs with other settings or package versions.
+
+    Returns
+    -------
+    StageResult
+        ``outputs["bench"]``; ``lines``: the merged summary table.
+    """
+    from pickplace.bench.merge import merge_bench_outputs, read_bench_output
+    from pickplace.bench.summary import mbm_table_md, planners_table_md, summarize_mbm, summarize_planners
+
+    path = merge_bench_outputs(list(folders), out, force)
+    merged = read_bench_output(path)
+    table = mbm_table_md(summarize_mbm(merged.runs)) if merged.kind == "mbm" else None
+    if table is None:
+        table = planners_table_md(summarize_planners(merged.runs))
+    head = f"bench merge: {len(merged.runs)} rows from {len(folders)} folders -> {path}"
+    return StageResult({"bench": path}, (head, *table.splitlines()), result=merged)
