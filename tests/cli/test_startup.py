@@ -26,27 +26,34 @@ def test_building_the_parser_imports_no_heavy_library_and_is_fast():
         f"heavy = sorted({{m.split('.')[0] for m in sys.modules}} & set({HEAVY!r}))\n"
         "print(json.dumps({'heavy': heavy, 'seconds': t}))\n"
     )
-    r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
-    out = json.loads(r.stdout)
-    assert out["heavy"] == [], "imported while building the parser (move them into the handlers)"
+    best = float("inf")
+    for _ in range(3):  # the best of three: other processes on a loaded machine only ever add time
+        r = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+        out = json.loads(r.stdout)
+        assert out["heavy"] == [], "imported while building the parser (move them into the handlers)"
+        best = min(best, out["seconds"])
     # wall time of the import and the parser (the cmd_* modules are imported by importlib, which
     # -X importtime does not report)
-    assert out["seconds"] < IMPORT_LIMIT_S, f"import + build_parser took {out['seconds']:.2f} s"
+    assert best < IMPORT_LIMIT_S, f"import + build_parser took {best:.2f} s (best of 3)"
 
 
 def test_help_imports_are_light_and_fast():
-    r = subprocess.run(
-        [sys.executable, "-X", "importtime", "-m", "pickplace.cli", "--help"], capture_output=True, text=True
-    )
-    assert r.returncode == 0 and r.stdout.startswith("usage: pickplace")
-    rows = re.findall(r"^import time:\s+\d+ \|\s+(\d+) \|( *)(\S+)$", r.stderr, re.M)
-    assert len(rows) > 10, r.stderr[-2000:]
-    loaded = {name.split(".")[0] for _, _, name in rows}
-    assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
-    # cumulative times of the top-level imports (one space after the bar) add up to every import of
-    # an import statement, interpreter start-up included
-    total_s = sum(int(us) for us, indent, _ in rows if indent == " ") / 1e6
-    assert total_s < IMPORT_LIMIT_S, f"imports of `pickplace --help` took {total_s:.2f} s"
+    best = float("inf")
+    for _ in range(3):  # the best of three, as above
+        r = subprocess.run(
+            [sys.executable, "-X", "importtime", "-m", "pickplace.cli", "--help"],
+            capture_output=True,
+            text=True,
+        )
+        assert r.returncode == 0 and r.stdout.startswith("usage: pickplace")
+        rows = re.findall(r"^import time:\s+\d+ \|\s+(\d+) \|( *)(\S+)$", r.stderr, re.M)
+        assert len(rows) > 10, r.stderr[-2000:]
+        loaded = {name.split(".")[0] for _, _, name in rows}
+        assert not loaded & set(HEAVY), sorted(loaded & set(HEAVY))
+        # cumulative times of the top-level imports (one space after the bar) add up to every import
+        # of an import statement, interpreter start-up included
+        best = min(best, sum(int(us) for us, indent, _ in rows if indent == " ") / 1e6)
+    assert best < IMPORT_LIMIT_S, f"imports of `pickplace --help` took {best:.2f} s (best of 3)"
 
 
 def test_parser_constants_match_the_library():

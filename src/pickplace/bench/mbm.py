@@ -37,7 +37,9 @@ __all__ = [
 
 @dataclass(frozen=True)
 class MbmBenchOptions:
-    """Settings of ``bench mbm``; ``max_problems`` keeps the first N problems of each set."""
+    """Settings of ``bench mbm``; ``max_problems`` keeps the first N problems of each set; ``executor``
+    and ``address`` say where the problems are solved (:func:`pickplace.bench.parallel.map_tasks`).
+    """
 
     planners: tuple[str, ...] = ("rrtconnect",)
     time_s: float = 2.0
@@ -50,6 +52,8 @@ class MbmBenchOptions:
     check_step_rad: float = DEFAULT_STEP_RAD
     save_paths: bool = False
     max_problems: int | None = None
+    executor: str = "local"
+    address: str | None = None
 
     def __post_init__(self) -> None:
         from pickplace.planning.planners import PLANNERS
@@ -277,6 +281,8 @@ def run_mbm_bench(
         desc="bench mbm",
         progress=progress,
         on_result=on_result,
+        executor=options.executor,
+        address=options.address,
     )
     runs: list[MbmRun] = []
     paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}

@@ -19,7 +19,9 @@ from pickplace.errors import InputError
 
 __all__ = ["BenchOutput", "read_bench_output", "merge_bench_outputs", "MERGE_FREE_OPTIONS"]
 
-MERGE_FREE_OPTIONS = frozenset({"seed", "jobs", "max_problems", "save_paths", "runs", "pairs"})
+MERGE_FREE_OPTIONS = frozenset(
+    {"seed", "jobs", "max_problems", "save_paths", "runs", "pairs", "executor", "address"}
+)
 """Options in which merged runs may differ: they choose which tasks ran and where, not how."""
 
 

@@ -17,7 +17,10 @@ from typing import Any
 
 import numpy as np
 
-__all__ = ["task_seed", "map_tasks", "worker_state"]
+__all__ = ["task_seed", "map_tasks", "worker_state", "EXECUTORS"]
+
+EXECUTORS = ("local", "dask")
+"""Where ``map_tasks`` runs: this machine's process pool, or a Dask distributed cluster."""
 
 _STATE: dict[str, Any] = {}
 
@@ -48,6 +51,59 @@ def _call(payload: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:
     return i, fn(task)
 
 
+def _cluster_call(
+    fn: Callable[[Any], Any], init: Callable[..., dict[str, Any]] | None, init_args: tuple, task: Any
+):
+    """One task on a cluster worker: the worker's state is built on its first task (and again only
+    when another benchmark's ``init`` comes along), then reused, as the local pool's initializer does.
+    """
+    key = (getattr(init, "__module__", None), getattr(init, "__qualname__", None), repr(init_args))
+    if _STATE.get("__init_key__") != key:
+        _init(init, init_args)
+        _STATE["__init_key__"] = key
+    return fn(task)
+
+
+def _dask_client(jobs: int, address: str | None):
+    """A Dask client: to the scheduler at ``address``, or to a local cluster of ``jobs`` worker
+    processes on 127.0.0.1 (started here, closed with the client).
+    """
+    try:
+        from distributed import Client, LocalCluster
+    except ImportError:
+        from pickplace.errors import InputError
+
+        raise InputError("`executor` dask needs Dask distributed: pip install 'pickplace[dask]'") from None
+    if address:
+        return Client(address, timeout="30s"), None
+    cluster = LocalCluster(
+        n_workers=max(1, jobs), threads_per_worker=1, processes=True, host="127.0.0.1", dashboard_address=None
+    )
+    return Client(cluster), cluster
+
+
+def _run_on_dask(fn, tasks, jobs, init, init_args, address, finished) -> None:
+    from distributed import as_completed
+
+    client, cluster = _dask_client(jobs, address)
+    try:
+        futures = client.map(
+            _cluster_call,
+            [fn] * len(tasks),
+            [init] * len(tasks),
+            [init_args] * len(tasks),
+            list(tasks),
+            pure=False,
+        )
+        index = {f.key: i for i, f in enumerate(futures)}
+        for fut, r in as_completed(futures, with_results=True):
+            finished(index[fut.key], r)
+    finally:
+        client.close()
+        if cluster is not None:
+            cluster.close()
+
+
 def map_tasks(
     fn: Callable[[Any], Any],
     tasks: Sequence[Any],
@@ -57,8 +113,10 @@ def map_tasks(
     desc: str = "bench",
     progress: bool | None = None,
     on_result: Callable[[int, Any], None] | None = None,
+    executor: str = "local",
+    address: str | None = None,
 ) -> list[Any]:
-    """``[fn(t) for t in tasks]``, in ``jobs`` processes, results in task order.
+    """``[fn(t) for t in tasks]``, in ``jobs`` processes or on a Dask cluster, results in task order.
 
     Parameters
     ----------
@@ -74,7 +132,20 @@ def map_tasks(
     on_result : callable, optional
         Called as ``on_result(index, result)`` in the parent as each task finishes (e.g. to append
         to a partial CSV that survives an interrupted run).
+    executor : str
+        ``"local"`` (this machine: in-process for ``jobs == 1``, else a spawn pool) or ``"dask"``: the
+        tasks go to the Dask scheduler at ``address``, or, without one, to a local cluster of ``jobs``
+        worker processes on 127.0.0.1 started and stopped here. Each worker builds ``init``'s state on
+        its first task and reuses it; a task of a lost worker is run again elsewhere (Dask's
+        rescheduling); every task carries its own seed, so the results equal the local executor's
+        wherever the planner is deterministic.
+    address : str, optional
+        The scheduler of an existing Dask cluster (``tcp://host:8786``), with ``executor="dask"``.
     """
+    if executor not in EXECUTORS:
+        from pickplace.errors import InputError
+
+        raise InputError(f"`executor`: unknown executor '{executor}' (one of {', '.join(EXECUTORS)})")
     from tqdm import tqdm
 
     bar = tqdm(
@@ -103,7 +174,9 @@ def map_tasks(
             print(f"{desc}: {done}/{len(tasks)} tasks, {now - t_start:.0f} s", file=sys.stderr, flush=True)
 
     try:
-        if jobs <= 1 or len(tasks) <= 1:
+        if executor == "dask":
+            _run_on_dask(fn, tasks, jobs, init, init_args, address, finished)
+        elif jobs <= 1 or len(tasks) <= 1:
             _init(init, init_args)
             for i, t in enumerate(tasks):
                 finished(i, fn(t))

@@ -63,6 +63,8 @@ class PlannersBenchOptions:
         uses pairs ``i*(K+1) .. i*(K+1)+K`` of the pool, cyclically).
     range_rad : extension range of the tree planners, rad (None: OMPL's default, 0.2 x the space
         extent).
+    executor, address : where the runs go (:func:`pickplace.bench.parallel.map_tasks`): ``local``
+        processes, or ``dask`` (the scheduler at ``address``, or a local cluster of ``jobs`` workers).
     """
 
     planners: tuple[str, ...] = ("prm", "prmstar", "rrt", "rrtconnect")
@@ -79,6 +81,8 @@ class PlannersBenchOptions:
     pairs: int | None = None
     home_query: bool = True
     range_rad: float | None = DEFAULT_RANGE_RAD
+    executor: str = "local"
+    address: str | None = None
 
     def __post_init__(self) -> None:
         from pickplace.planning.planners import PLANNERS
@@ -537,6 +541,8 @@ def run_planners_bench(
         desc="bench planners",
         progress=progress,
         on_result=on_result,
+        executor=options.executor,
+        address=options.address,
     )
     order = {p: k for k, p in enumerate(options.planners)}
     out = sorted(out, key=lambda rows: (order[rows[0].planner], rows[0].run))

@@ -80,6 +80,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--no-simplify", action="store_true", help="skip path simplification")
     _add_range(p)
     p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
+    p.add_argument(
+        "--executor",
+        choices=("local", "dask"),
+        default="local",
+        help="local: --jobs processes here; dask: a Dask cluster (--address, or a local one of --jobs)",
+    )
+    p.add_argument("--address", help="scheduler of an existing Dask cluster, e.g. tcp://scheduler:8786")
     p.add_argument("--seed", type=int, default=0, help="seed of the queries and of every run")
     p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
@@ -107,6 +114,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--no-simplify", action="store_true", help="skip path simplification")
     _add_range(m)
     m.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
+    m.add_argument(
+        "--executor",
+        choices=("local", "dask"),
+        default="local",
+        help="local: --jobs processes here; dask: a Dask cluster (--address, or a local one of --jobs)",
+    )
+    m.add_argument("--address", help="scheduler of an existing Dask cluster, e.g. tcp://scheduler:8786")
     m.add_argument("--seed", type=int, default=0)
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
     m.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
@@ -140,6 +154,8 @@ def run_planners(args: argparse.Namespace) -> int:
         queries=args.queries,
         seed=args.seed,
         jobs=args.jobs,
+        executor=args.executor,
+        address=args.address,
         construct=args.construct,
         query_time_s=args.query_time,
         simplify=not args.no_simplify,
@@ -157,6 +173,8 @@ def run_mbm(args: argparse.Namespace) -> int:
         time_s=args.time_s,
         seed=args.seed,
         jobs=args.jobs,
+        executor=args.executor,
+        address=args.address,
         simplify=not args.no_simplify,
         save_paths=args.save_paths,
         max_problems=args.max_problems,
