@@ -85,3 +85,45 @@ def test_merge_refuses_what_must_not_mix(runs, tmp_path, capsys):
     (tmp_path / "notes").mkdir()
     with pytest.raises(InputError, match="not a benchmark output"):
         merge_bench_outputs([a, tmp_path / "notes"], tmp_path / "m4")
+
+
+def test_resume_redoes_only_the_unfinished_problems(tmp_path, capsys, monkeypatch):
+    """An interrupted run (2 of 4 problems in OUT.partial.csv) resumed: the 2 finished problems are not
+    solved again, and the result equals an uninterrupted run on the deterministic columns and paths."""
+    import pickplace.bench.mbm as mbm
+
+    sets = _set(tmp_path / "s", [1, 2, 3, 4])
+    out = tmp_path / "out"
+    argv = ["bench", "mbm", "--robot-dir", str(shared_data("mbm", "robots")), "--problems", str(sets)]
+    argv += ["--time", "30", "--no-simplify", "--seed", "3", "--save-paths", "--no-progress"]
+    real = mbm._solve_problem
+    calls: list[str] = []
+
+    def interrupted(task):
+        if len(calls) == 2:
+            raise KeyboardInterrupt
+        calls.append(task["problem"].problem)
+        return real(task)
+
+    monkeypatch.setattr(mbm, "_solve_problem", interrupted)
+    assert main([*argv, "--out", str(out)]) == 130
+    assert not out.exists() and len((tmp_path / "out.partial.csv").read_text().splitlines()) == 3
+    calls.clear()
+    monkeypatch.setattr(
+        mbm, "_solve_problem", lambda task: calls.append(task["problem"].problem) or real(task)
+    )
+    assert main([*argv, "--resume", str(out)]) == 0
+    assert sorted(calls) == ["0003", "0004"]
+    whole = tmp_path / "whole"
+    monkeypatch.setattr(mbm, "_solve_problem", real)
+    assert main([*argv, "--out", str(whole)]) == 0
+    assert _rows(out) == _rows(whole)
+    assert sorted(p.name for p in (out / "paths" / "table_pick_panda").iterdir()) == sorted(
+        p.name for p in (whole / "paths" / "table_pick_panda").iterdir()
+    )
+    assert not (tmp_path / "out.partial.csv").exists()
+    # rows of another seed are not this run's
+    (tmp_path / "again.partial.csv").write_text((tmp_path / "whole" / "runs.csv").read_text())
+    capsys.readouterr()
+    assert main([*argv[:-5], "--seed", "4", "--no-progress", "--resume", str(tmp_path / "again")]) == 2
+    assert "seed" in capsys.readouterr().err

@@ -10,6 +10,7 @@ every set. Each worker loads each robot once and swaps the scene's obstacles per
 
 from __future__ import annotations
 
+import json
 import re
 import time
 import zlib
@@ -181,6 +182,54 @@ def _skipped_run(p: MbmProblem, planner: str, why: str) -> MbmRun:
     return MbmRun(p.set, p.problem, planner, False, False, nan, nan, nan, -1, -1, -1, -1, SKIPPED + why)
 
 
+def _run_seed(o: MbmBenchOptions, p: MbmProblem, planner_index: int) -> int:
+    """The seed of one (problem, planner) run: from the benchmark seed, the set name and the problem."""
+    return task_seed(o.seed, zlib.crc32(p.set.encode()) & 0x7FFFFFFF, int(p.problem), planner_index)
+
+
+def _finished_problems(
+    partial: Path, paths_log: Path, problems: list[MbmProblem], o: MbmBenchOptions
+) -> dict[tuple[str, str], list[tuple[MbmRun, list[list[float]] | None]]]:
+    """The problems an interrupted run finished (every planner's row in ``partial``), with their saved
+    paths; refuses rows made with another seed or planner list (they would not be this run's).
+    """
+    from pickplace.bench.records import read_runs_csv
+
+    rows = read_runs_csv(partial, MbmRun)
+    saved: dict[tuple[str, str, str], list[list[float]]] = {}
+    if paths_log.is_file():
+        for line in paths_log.read_text(encoding="utf-8").splitlines():
+            if line.strip():  # a line cut by the interruption is not valid JSON: that path is redone
+                try:
+                    d = json.loads(line)
+                except json.JSONDecodeError:
+                    continue
+                saved[(d["set"], d["problem"], d["planner"])] = d["waypoints"]
+    by_key = {(p.set, p.problem): p for p in problems}
+    done: dict[tuple[str, str], list[tuple[MbmRun, list[list[float]] | None]]] = {}
+    for r in rows:
+        p = by_key.get((r.set, r.problem))
+        if (
+            p is None
+            or r.planner not in o.planners
+            or r.seed not in (-1, _run_seed(o, p, o.planners.index(r.planner)))
+        ):
+            raise InputError(
+                f"{partial}: row {r.set}/{r.problem} {r.planner} was made with other problems, planners or "
+                "seed than this run; rerun with the same options, or without resuming"
+            )
+        W = saved.get((r.set, r.problem, r.planner))
+        if o.save_paths and r.solved and W is None:
+            continue  # its path was not saved before the interruption: solve that problem again
+        done.setdefault((r.set, r.problem), []).append((r, W if o.save_paths else None))
+    order = {name: k for k, name in enumerate(o.planners)}
+    return {
+        k: sorted(v, key=lambda rw: order[rw[0].planner])
+        for k, v in done.items()
+        if {r.planner for r, _ in v} == set(o.planners)
+    }
+
+
 def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]] | None]]:
     from ompl import util as ou
 
@@ -204,7 +253,7 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
     checker = CollisionChecker(robot)
     out = []
     for pi, name in enumerate(o.planners):
-        seed = task_seed(o.seed, zlib.crc32(p.set.encode()) & 0x7FFFFFFF, int(p.problem), pi)
+        seed = _run_seed(o, p, pi)
         ou.RNG.setSeed(seed)
         res = plan_joint_path(
             wc,
@@ -253,29 +302,52 @@ def run_mbm_bench(
     options: MbmBenchOptions,
     progress: bool | None = None,
     partial_csv: str | Path | None = None,
+    resume: bool = False,
 ) -> MbmBenchResult:
     """Solve every problem of the sets with every planner and re-check every returned path.
 
-    ``partial_csv``: rows are appended there as problems finish (in completion order), so an
-    interrupted run leaves what it finished; the file is removed when the run completes.
+    ``partial_csv``: rows are appended there as problems finish (in completion order), and the saved
+    paths (``save_paths``) beside it (``.paths.jsonl``), so an interrupted run leaves what it finished.
+    ``resume``: keep what an interrupted run with the same options left in ``partial_csv`` and solve
+    only the problems it did not finish (its rows carry their seeds: rows of another seed or planner
+    list are refused).
     """
     t0 = time.perf_counter()
     problems = find_problems(set_dirs, robot_dir, options.max_problems)
     tasks = [{"problem": p, "options": options} for p in problems]
     on_result = None
+    done: dict[tuple[str, str], list[tuple[MbmRun, list[list[float]] | None]]] = {}
     if partial_csv is not None:
         partial = Path(partial_csv)
+        paths_log = partial.with_suffix(".paths.jsonl")
         partial.parent.mkdir(parents=True, exist_ok=True)
-        partial.write_text(",".join(MBM_COLUMNS) + "\n")
+        if resume and partial.is_file():
+            done = _finished_problems(partial, paths_log, problems, options)
+        else:
+            if resume:
+                raise InputError(f"{partial}: nothing to resume (no partial results of an interrupted run)")
+            partial.write_text(",".join(MBM_COLUMNS) + "\n")
+            paths_log.unlink(missing_ok=True)
 
         def on_result(i: int, rows: list) -> None:
             text = runs_to_csv([r for r, _ in rows], MbmRun).split("\n", 1)[1]
             with open(partial, "a", encoding="utf-8") as f:
                 f.write(text)
+            kept = [(r, W) for r, W in rows if W is not None]
+            if kept:
+                with open(paths_log, "a", encoding="utf-8") as f:
+                    for r, W in kept:
+                        f.write(
+                            json.dumps(
+                                {"set": r.set, "problem": r.problem, "planner": r.planner, "waypoints": W}
+                            )
+                            + "\n"
+                        )
 
-    out = map_tasks(
+    todo = [k for k, p in enumerate(problems) if (p.set, p.problem) not in done]
+    solved = map_tasks(
         _solve_problem,
-        tasks,
+        [tasks[k] for k in todo],
         options.jobs,
         init=_init_worker,
         desc="bench mbm",
@@ -284,6 +356,9 @@ def run_mbm_bench(
         executor=options.executor,
         address=options.address,
     )
+    out = [done.get((p.set, p.problem)) for p in problems]
+    for k, rows in zip(todo, solved, strict=True):
+        out[k] = rows
     runs: list[MbmRun] = []
     paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}
     names_by_urdf: dict[str, list[str]] = {}

@@ -122,8 +122,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     m.add_argument("--address", help="scheduler of an existing Dask cluster, e.g. tcp://scheduler:8786")
     m.add_argument("--seed", type=int, default=0)
+    m.add_argument(
+        "--resume",
+        metavar="OUT",
+        help="continue the interrupted run into OUT (same options): solve only the problems it left",
+    )
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
-    m.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
+    m.add_argument("--out", help="output folder (replaced only when the run completes); or --resume OUT")
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
     m.epilog = (
         "While it runs, finished problems are appended to OUT.partial.csv (removed on success), "
@@ -180,7 +185,14 @@ def run_mbm(args: argparse.Namespace) -> int:
         max_problems=args.max_problems,
         range_rad=_range(args),
     )
-    res = bench_mbm_stage(args.out, args.problems, args.robot_dir, opt, progress=_progress(args))
+    if args.resume and args.out and args.resume != args.out:
+        raise InputError(f"--resume {args.resume} and --out {args.out}: give the one folder once")
+    out = args.resume or args.out
+    if not out:
+        raise InputError("bench mbm: give --out DIR (or --resume DIR to continue an interrupted run)")
+    res = bench_mbm_stage(
+        out, args.problems, args.robot_dir, opt, progress=_progress(args), resume=bool(args.resume)
+    )
     return emit(res)
 
 

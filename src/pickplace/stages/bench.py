@@ -73,6 +73,7 @@ def bench_mbm_stage(
     options: MbmBenchOptions | None = None,
     *,
     progress: bool | None = None,
+    resume: bool = False,
 ) -> StageResult:
     """``bench mbm``: planners on MotionBenchMaker problem sets -> ``out/``.
 
@@ -88,6 +89,9 @@ def bench_mbm_stage(
     options : MbmBenchOptions, optional
     progress : bool, optional
         Show a progress bar (None: when stderr is a terminal).
+    resume : bool
+        Continue an interrupted run into ``out``: keep the problems it finished (``out.partial.csv``,
+        made with the same options) and solve only the others.
 
     Returns
     -------
@@ -104,9 +108,10 @@ def bench_mbm_stage(
     inputs = {f"problems_{i}": p for i, p in enumerate(problems)} | {"robot_dir": str(robot_dir)}
     check_output_path(out, list(inputs.values()), folder=True)  # before the run, not after it
     partial = _partial(out)
-    res = run_mbm_bench(problems, str(robot_dir), opt, progress=progress, partial_csv=partial)
+    res = run_mbm_bench(problems, str(robot_dir), opt, progress=progress, partial_csv=partial, resume=resume)
     path = write_mbm_output(out, res, inputs)
     partial.unlink(missing_ok=True)
+    partial.with_suffix(".paths.jsonl").unlink(missing_ok=True)
     lines = (
         f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {path}",
         *mbm_table_md(summarize_mbm(res.runs)).splitlines(),
