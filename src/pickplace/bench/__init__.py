@@ -40,6 +40,7 @@ from pickplace.bench.output import (
     write_planners_output,
 )
 from pickplace.bench.parallel import (
+    EXECUTORS,
     map_tasks,
     task_seed,
     worker_state,
@@ -88,6 +89,7 @@ from pickplace.bench.validate import (
 )
 
 __all__ = [
+    "EXECUTORS",
     "MERGE_FREE_OPTIONS",
     "BenchOutput",
     "merge_bench_outputs",
