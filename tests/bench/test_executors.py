@@ -48,7 +48,8 @@ def _slow_square(x):
     return x * x, os.getpid()
 
 
-@pytest.mark.filterwarnings("ignore::pytest.PytestUnhandledThreadExceptionWarning")  # the killed worker's
+# the killed worker's closed stream is reported by a Dask thread: expected here
+@pytest.mark.filterwarnings("ignore::pytest.PytestUnhandledThreadExceptionWarning")
 def test_a_lost_worker_loses_no_task():
     """Kill one of two workers while tasks run: every task still comes back, each exactly once."""
     import threading
