@@ -157,6 +157,12 @@ def users_folder(tmp_path) -> Path:
     return d
 
 
+def _handeye_yaml(folder: Path) -> Path:
+    p = folder / "he_input.yaml"
+    p.write_text("T_base_cam: [[1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 1, 1], [0, 0, 0, 1]]\n")
+    return p
+
+
 FOLDER_VERBS = {
     "simulate scene": lambda out: ["simulate", "scene", "--out", out, "--image-scale", "0.25"],
     "simulate stereo-calibration": lambda out: [
@@ -170,6 +176,14 @@ FOLDER_VERBS = {
     "simulate calibration": lambda out: ["simulate", "calibration", "--out", out, "--poses", "2"],
     "demo": lambda out: ["demo", "--out", out, "--views", "4", "--poses", "4"],
     "bench planners": lambda out: ["bench", "planners", "--out", out, "--runs", "1", "--no-progress"],
+    "export handeye": lambda out: [
+        "export",
+        "handeye",
+        "--handeye",
+        _handeye_yaml(Path(out).parent),
+        "--out",
+        out,
+    ],
 }
 
 

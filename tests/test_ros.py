@@ -41,6 +41,7 @@ def test_handeye_export_round_trip(tmp_path, capsys):
     args = ros2.split("static_transform_publisher ")[1].split()
     kv = dict(zip(args[::2], args[1::2], strict=True))
     assert abs(float(kv["--x"]) - 1.2) < 1e-9 and kv["--child-frame-id"] == "cam_left"
+    assert main(["export", "handeye", "--handeye", str(he), "--out", str(out)]) == 0  # its own folder again
     ros1 = next(line for line in printed.splitlines() if line.startswith("ROS 1:")).split()[-9:]
     q = np.array([float(v) for v in ros1[3:7]])
     assert np.isclose(np.linalg.norm(q), 1) and ros1[7:] == ["base_link", "cam_left"]

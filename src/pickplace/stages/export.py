@@ -4,7 +4,7 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from pickplace.io import check_output_path
+from pickplace.io import atomic_output_dir, check_output_path
 from pickplace.stages._common import PathLike, WorkcellArg, load
 from pickplace.stages._result import StageResult
 
@@ -35,10 +35,13 @@ def export_handeye_stage(
     from pickplace.calibration.handeye import read_handeye
     from pickplace.ros import static_transform, write_easy_handeye, write_static_transform
 
-    folder = check_output_path(out, [handeye], folder=True)
+    check_output_path(out, [handeye], folder=True)  # before reading, so a bad `out` costs nothing
     tf = static_transform(read_handeye(handeye).T_base_cam, parent, child)
-    launch = write_static_transform(folder / "handeye.launch.xml", tf)
-    easy = write_easy_handeye(folder / "easy_handeye.yaml", tf)
+    with atomic_output_dir(out, [handeye], kind="export handeye") as tmp:
+        write_static_transform(tmp / "handeye.launch.xml", tf)
+        write_easy_handeye(tmp / "easy_handeye.yaml", tf)
+    folder = Path(out)
+    launch, easy = folder / "handeye.launch.xml", folder / "easy_handeye.yaml"
     lines = (
         f"wrote {launch} and {easy}",
         f"ROS 2: ros2 run tf2_ros static_transform_publisher {tf.ros2_args()}",
