@@ -85,8 +85,8 @@ def check_output_path(
     path : path-like
         Where the output goes.
     inputs : sequence of path-like
-        The files and folders the run reads; the output may be none of them, lie inside none of the
-        input folders, and contain none of them.
+        The files and folders the run reads; the output (file or folder) may be none of them, lie
+        inside none of the input folders, and contain none of them.
     folder : bool
         The output is a folder (replaced whole): an existing one must be empty or carry
         :data:`OUTPUT_MARKER`; an existing file there is refused. For a file output, an existing folder
@@ -105,7 +105,7 @@ def check_output_path(
             raise OutputError(f"{path}: the output would replace the input {i}; give another output path")
         if src.is_relative_to(out):
             raise OutputError(f"{path}: the output folder contains the input {i}; give another output path")
-        if folder and Path(i).is_dir() and out.is_relative_to(src):
+        if Path(i).is_dir() and out.is_relative_to(src):  # e.g. stereo.yaml among its own images
             raise OutputError(f"{path}: the output would go inside the input folder {i}; put it elsewhere")
     if path.is_symlink() or (path.exists() and not (path.is_dir() if folder else path.is_file())):
         kind = "a folder" if path.is_dir() else "not a regular file"

@@ -52,19 +52,10 @@ def need_dir(name: str, path: PathLike) -> Path:
 
 
 def guard_output(out: PathLike, inputs: list[PathLike]) -> Path:
-    """Refuse a file output that would replace an input, lie inside an input folder, or be in the way.
-
-    :func:`pickplace.io.check_output_path` for a file, and also refused: a file inside an input
-    folder (``stereo.yaml`` written over one of the images it is calibrated from). Called before the
-    computation, so a bad ``out`` costs nothing and destroys nothing.
+    """Refuse a file output that would replace an input, lie inside an input folder, or be in the way
+    (:func:`pickplace.io.check_output_path`); called before the computation, so a bad ``out`` costs
+    nothing and destroys nothing.
     """
-    from pickplace.errors import OutputError
     from pickplace.io import check_output_path
 
-    path = check_output_path(out, inputs)
-    where = path.resolve()
-    for i in inputs:
-        src = Path(i)
-        if src.is_dir() and where.is_relative_to(src.resolve()):
-            raise OutputError(f"{path}: the output would go inside the input folder {i}; put it elsewhere")
-    return path
+    return check_output_path(out, inputs)
