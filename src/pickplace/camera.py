@@ -1,9 +1,11 @@
-"""Camera and stereo rig models, projection, and the ``stereo.yaml`` file (OpenCV FileStorage).
+"""Camera and stereo rig models, projection, and the ``stereo.yaml`` / ``camera.yaml`` files (FileStorage).
 
 A :class:`Camera` is OpenCV's pinhole model with the 5-coefficient distortion ``[k1, k2, p1, p2, k3]``.
 A :class:`StereoRig` holds two cameras and the pose of the right camera relative to the left,
 ``x_right = R @ x_left + T`` (OpenCV's ``stereoCalibrate`` convention); the rig's reference frame
-``cam`` is the left camera's unrectified optical frame (x right, y down, z forward).
+``cam`` is the left camera's unrectified optical frame (x right, y down, z forward). A
+:class:`CameraCalibration` is one camera as ``pickplace calibrate camera`` writes it, with any of its
+distortion models (plumb_bob, rational, fisheye).
 """
 
 from __future__ import annotations
@@ -20,7 +22,19 @@ from pickplace.errors import InputError
 from pickplace.geometry import as_rotation, make_T
 from pickplace.io import atomic_write_bytes, excerpt
 
-__all__ = ["Camera", "StereoRig", "Rectification", "read_stereo_yaml", "write_stereo_yaml"]
+__all__ = [
+    "Camera",
+    "StereoRig",
+    "Rectification",
+    "CameraCalibration",
+    "read_stereo_yaml",
+    "write_stereo_yaml",
+    "read_camera_yaml",
+    "write_camera_yaml",
+]
+
+#: Distortion model -> number of coefficients (``camera.yaml``'s ``distortion_model``).
+_MODEL_COEFFS = {"plumb_bob": 5, "rational": 8, "fisheye": 4}
 
 
 @dataclass(frozen=True)
@@ -188,6 +202,107 @@ def write_stereo_yaml(path: str | Path, rig: StereoRig, extra: dict[str, Any] | 
     for k, v in (extra or {}).items():
         _fs_write(fs, k, v)
     return atomic_write_bytes(path, fs.releaseAndGetString().encode("utf-8"))
+
+
+@dataclass(frozen=True)
+class CameraCalibration:
+    """One camera as ``camera.yaml`` holds it: any of the distortion models.
+
+    Attributes
+    ----------
+    K : ndarray, shape (3, 3)
+    D : ndarray, shape (n,)
+        5 (``plumb_bob``), 8 (``rational``) or 4 (``fisheye``) coefficients.
+    image_size : tuple of int
+        ``(width, height)``.
+    model : str
+    extra : dict
+        The file's other nodes.
+    """
+
+    K: NDArray[np.float64]
+    D: NDArray[np.float64]
+    image_size: tuple[int, int]
+    model: str = "plumb_bob"
+    extra: dict[str, Any] = field(default_factory=dict, compare=False, repr=False)
+
+    def camera(self) -> Camera:
+        """The pinhole :class:`Camera` (plumb_bob only: the model the rest of the toolkit projects with)."""
+        if self.model != "plumb_bob":
+            raise InputError(
+                f"this step needs a plumb_bob (5-coefficient) camera; the file holds a {self.model} model"
+            )
+        return Camera(self.K, _d5(self.D), self.image_size)
+
+
+def write_camera_yaml(
+    path: str | Path,
+    K: ArrayLike,
+    D: ArrayLike,
+    image_size: tuple[int, int],
+    model: str = "plumb_bob",
+    extra: dict[str, Any] | None = None,
+) -> Path:
+    """Write one camera as OpenCV FileStorage YAML: ``image_size, K, D, distortion_model``, then ``extra``.
+
+    Written atomically (FileStorage writes into memory first).
+    """
+    if model not in _MODEL_COEFFS:
+        raise ValueError(f"model must be one of {', '.join(_MODEL_COEFFS)}")
+    fs = cv2.FileStorage(".yaml", cv2.FILE_STORAGE_WRITE | cv2.FILE_STORAGE_MEMORY)
+    fs.write("image_size", np.array(image_size, dtype=np.int32).reshape(1, 2))
+    fs.write("K", np.asarray(K, dtype=np.float64).reshape(3, 3))
+    fs.write("D", np.asarray(D, dtype=np.float64).reshape(1, -1))
+    fs.write("distortion_model", model)
+    for k, v in (extra or {}).items():
+        _fs_write(fs, k, v)
+    return atomic_write_bytes(Path(path), fs.releaseAndGetString().encode("utf-8"))
+
+
+def _open_fs(path: Path, what: str) -> cv2.FileStorage:
+    try:
+        fs = cv2.FileStorage(str(path), cv2.FILE_STORAGE_READ)
+    except Exception as e:  # cv2.error, or SystemError for a truncated file
+        err = getattr(e, "err", None) or type(e).__name__
+        raise InputError(
+            f"{path}: not a readable OpenCV FileStorage file ({err}); is it truncated?"
+        ) from None
+    if not fs.isOpened():
+        raise InputError(f"{path}: cannot open as OpenCV FileStorage YAML ({what})")
+    return fs
+
+
+def read_camera_yaml(path: str | Path) -> CameraCalibration:
+    """Read ``camera.yaml`` written by :func:`write_camera_yaml` (``pickplace calibrate camera``)."""
+    path = Path(path)
+    if not path.is_file():
+        raise InputError(f"{path}: camera file not found (run 'pickplace calibrate camera' first)")
+    fs = _open_fs(path, "a camera file")
+    try:
+        vals = {}
+        for n in ("image_size", "K", "D"):
+            node = fs.getNode(n)
+            if node.empty() or node.mat() is None:
+                raise InputError(f"{path}: missing matrix node '{n}' (a camera file needs image_size, K, D)")
+            vals[n] = node.mat()
+        node = fs.getNode("distortion_model")
+        model = node.string() if not node.empty() and node.isString() else "plumb_bob"
+        root = fs.root()
+        extra = {k: _fs_read(root.getNode(k)) for k in root.keys() if k not in (*vals, "distortion_model")}
+    finally:
+        fs.release()
+    if model not in _MODEL_COEFFS:
+        raise InputError(f"{path}: distortion_model '{model}' is not one of {', '.join(_MODEL_COEFFS)}")
+    d = np.asarray(vals["D"], dtype=float).reshape(-1)
+    if not np.isfinite(d).all():
+        raise InputError(f"{path}: node D (distortion) is not finite (NaN or inf)")
+    n = _MODEL_COEFFS[model]
+    if d.size > n and np.any(d[n:]):
+        raise InputError(f"{path}: node D has {d.size} coefficients, a {model} model has {n}")
+    D = np.zeros(n)
+    D[: min(n, d.size)] = d[:n]
+    K = _camera_matrix(vals["K"], path, "K")
+    return CameraCalibration(K, D, _image_size(vals["image_size"], path), model, extra)
 
 
 def _fs_write(fs: cv2.FileStorage, key: str, v: Any) -> None:

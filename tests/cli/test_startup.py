@@ -57,10 +57,17 @@ def test_help_imports_are_light_and_fast():
 
 
 def test_parser_constants_match_the_library():
-    from pickplace.cli._common import DEFAULT_RANGE_RAD, PLANNER_NAMES, shipped_workcell_names
+    from pickplace.calibration.mono import DISTORTION_MODELS
+    from pickplace.cli._common import (
+        DEFAULT_RANGE_RAD,
+        DISTORTION_MODEL_NAMES,
+        PLANNER_NAMES,
+        shipped_workcell_names,
+    )
     from pickplace.planning import planners
     from pickplace.workcell import shipped_workcells
 
     assert PLANNER_NAMES == tuple(sorted(planners.PLANNERS))
     assert DEFAULT_RANGE_RAD == planners.DEFAULT_RANGE_RAD
+    assert DISTORTION_MODEL_NAMES == tuple(DISTORTION_MODELS)
     assert shipped_workcell_names() == list(shipped_workcells())

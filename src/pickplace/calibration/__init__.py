@@ -1,6 +1,9 @@
 """Calibration: chessboards, stereo calibration, triangulation, capture sessions, hand-eye.
 
-``board`` finds chessboards (and makes left/right corner order agree); ``stereo`` calibrates a stereo
+``board`` finds chessboards (and makes left/right corner order agree); ``board_spec`` names boards
+(chessboard or ChArUco, ``--board`` strings) and finds their corners, partly hidden ChArUco boards
+included; ``mono`` calibrates one camera (pinhole with 5 or 8 coefficients, or fisheye) into
+``camera.yaml`` and ``mono_report`` writes its report; ``stereo`` calibrates a stereo
 pair into ``stereo.yaml`` and ``stereo_report`` writes its Markdown + PNG report; ``triangulate`` turns
 pixel pairs into 3D points in the left camera frame; ``session`` reads and writes capture sessions,
 ``capture`` records board pairs from two cameras or videos, ``collect`` appends samples (image pair +
@@ -22,6 +25,13 @@ from pickplace.calibration.board import (
     find_board_pattern,
     grid_orders,
     load_gray,
+)
+from pickplace.calibration.board_spec import (
+    ARUCO_DICTIONARIES,
+    BoardPoints,
+    BoardSpec,
+    detect_board_points,
+    parse_board_spec,
 )
 from pickplace.calibration.capture import (
     CaptureOptions,
@@ -56,6 +66,19 @@ from pickplace.calibration.handeye_report import (
     compare_to_truth,
     write_handeye_report,
 )
+from pickplace.calibration.mono import (
+    DISTORTION_MODELS,
+    MonoCalibOptions,
+    MonoCalibration,
+    MonoView,
+    calibrate_camera,
+    calibrate_from_points,
+    find_images,
+    project_points,
+    ros_mono_camera_info,
+    write_camera_calibration,
+)
+from pickplace.calibration.mono_report import corner_residuals, write_camera_report
 from pickplace.calibration.pose_import import (
     PosePairOptions,
     calibrate_from_pose_pairs,
@@ -117,6 +140,26 @@ __all__ = [
     "find_board_pattern",
     "load_gray",
     "draw_detection",
+    # board_spec
+    "BoardSpec",
+    "BoardPoints",
+    "parse_board_spec",
+    "detect_board_points",
+    "ARUCO_DICTIONARIES",
+    # mono
+    "DISTORTION_MODELS",
+    "MonoCalibOptions",
+    "MonoView",
+    "MonoCalibration",
+    "calibrate_camera",
+    "calibrate_from_points",
+    "find_images",
+    "project_points",
+    "ros_mono_camera_info",
+    "write_camera_calibration",
+    # mono_report
+    "write_camera_report",
+    "corner_residuals",
     # stereo
     "IMAGE_EXTENSIONS",
     "StereoCalibOptions",

@@ -19,6 +19,7 @@ __all__ = [
     "parse_floats",
     "parse_board",
     "PLANNER_NAMES",
+    "DISTORTION_MODEL_NAMES",
     "DEFAULT_RANGE_RAD",
     "shipped_workcell_names",
     "PARAM_FLAGS",
@@ -61,6 +62,7 @@ def emit(result: Any) -> int:
 # load OMPL, Pinocchio or OpenCV (a second or more before --help answers). tests/cli/test_startup.py checks
 # these against pickplace.planning.planners (PLANNERS, DEFAULT_RANGE_RAD) and
 # pickplace.workcell.shipped_workcells.
+DISTORTION_MODEL_NAMES: tuple[str, ...] = ("plumb_bob", "rational", "fisheye")
 PLANNER_NAMES: tuple[str, ...] = (
     "aorrtc",
     "bfmt",

@@ -1,5 +1,6 @@
 """Simulator: synthetic stereo images of a workcell with exact ground truth.
 
+``simulate_camera_calibration`` (one camera, chessboard or ChArUco views, optionally partly hidden),
 ``simulate_stereo_calibration`` (hand-held chessboard pairs), ``simulate_calibration_session`` (the
 marker on the robot's tool, a capture session) and ``simulate_scene`` (objects on the table) write
 folders with PNG images and ``ground_truth.yaml``; :class:`Renderer` is the ray-casting renderer
@@ -8,6 +9,14 @@ behind them (OpenCV's pinhole + distortion model); ``common`` holds the pieces t
 Every public name of these modules is re-exported here.
 """
 
+from pickplace.sim.board_images import (
+    MonoSimOptions,
+    board_prims,
+    charuco_texture,
+    render_board_image,
+    sample_mono_board_poses,
+    simulate_camera_calibration,
+)
 from pickplace.sim.common import (
     board_center,
     board_outline,
@@ -57,6 +66,13 @@ from pickplace.sim.stereo import (
 )
 
 __all__ = [
+    # board_images
+    "MonoSimOptions",
+    "board_prims",
+    "charuco_texture",
+    "sample_mono_board_poses",
+    "render_board_image",
+    "simulate_camera_calibration",
     # render
     "RenderOptions",
     "BoxPrim",

@@ -23,6 +23,7 @@ from pickplace.stages.calibrate import (
     read_marker_in_tool,
     session_images_digest,
 )
+from pickplace.stages.camera import calibrate_camera_stage
 from pickplace.stages.collect import capture_stereo_stage, collect_stage
 from pickplace.stages.detect import (
     StreamFrame,
@@ -59,6 +60,7 @@ __all__ = [
     "simulate_session_stage",
     "simulate_scene_stage",
     "render_options",
+    "calibrate_camera_stage",
     "calibrate_stereo_stage",
     "plan_poses_stage",
     "calibrate_handeye_stage",
