@@ -48,7 +48,7 @@ _LAZY: dict[str, str] = {
     "StereoCalibOptions": "pickplace.calibration.stereo",
     "StereoCalibration": "pickplace.calibration.stereo",
     "calibrate_stereo": "pickplace.calibration.stereo",
-    "write_stereo_calibration": "pickplace.calibration.stereo",
+    "write_stereo_calibration": "pickplace.calibration.stereo_io",
     "capture_stereo": "pickplace.calibration.capture",
     "collect_samples": "pickplace.calibration.collect",
     "read_session": "pickplace.calibration.session",
@@ -130,12 +130,8 @@ if TYPE_CHECKING:
     from pickplace.calibration.pose_import import PosePairOptions, calibrate_from_pose_pairs, read_pose_pairs
     from pickplace.calibration.poses import plan_calibration_poses
     from pickplace.calibration.session import read_session
-    from pickplace.calibration.stereo import (
-        StereoCalibOptions,
-        StereoCalibration,
-        calibrate_stereo,
-        write_stereo_calibration,
-    )
+    from pickplace.calibration.stereo import StereoCalibOptions, StereoCalibration, calibrate_stereo
+    from pickplace.calibration.stereo_io import write_stereo_calibration
     from pickplace.camera import Camera, StereoRig, read_stereo_yaml, write_stereo_yaml
     from pickplace.demo import DemoOptions, run_demo
     from pickplace.errors import CheckFailed, InputError, PickplaceError

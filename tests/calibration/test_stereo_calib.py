@@ -12,13 +12,9 @@ import yaml
 
 from conftest import shared_data
 from pickplace.calibration.board import BoardDetection, BoardDetectOptions, grid_orders
-from pickplace.calibration.stereo import (
-    StereoCalibOptions,
-    calibrate_from_detections,
-    calibrate_stereo,
-    find_image_pairs,
-    write_stereo_calibration,
-)
+from pickplace.calibration.images import find_image_pairs
+from pickplace.calibration.stereo import StereoCalibOptions, calibrate_from_detections, calibrate_stereo
+from pickplace.calibration.stereo_io import write_stereo_calibration
 from pickplace.camera import read_stereo_yaml
 from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import rotation_angle
@@ -384,7 +380,7 @@ def test_boards_in_parallel_planes_are_an_error():
         if len(dl) == 12:
             break
     from pickplace.calibration.board import board_points
-    from pickplace.calibration.stereo import view_diversity
+    from pickplace.calibration.checks import view_diversity
 
     distinct, spread = view_diversity(board_points((9, 6), 0.06), [d.corners for d in dl], rig.left)
     assert distinct == 12 and spread < 2.0

@@ -2,14 +2,16 @@
 
 ``board`` finds chessboards (and makes left/right corner order agree); ``board_spec`` names boards
 (chessboard or ChArUco, ``--board`` strings) and finds their corners, partly hidden ChArUco boards
-included; ``mono`` calibrates one camera (pinhole with 5 or 8 coefficients, or fisheye) into
-``camera.yaml`` and ``mono_report`` writes its report; ``stereo`` calibrates a stereo
-pair into ``stereo.yaml`` and ``stereo_report`` writes its Markdown + PNG report; ``triangulate`` turns
-pixel pairs into 3D points in the left camera frame; ``session`` reads and writes capture sessions,
-``capture`` records board pairs from two cameras or videos, ``collect`` appends samples (image pair +
-joints) from a rig; ``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam``
-(eye-to-hand) from a session and ``handeye_report`` writes its report; ``pose_import`` reads pose pairs
-written by other hand-eye tools and calibrates from them (:func:`calibrate_from_pose_pairs`).
+included; ``images`` lists and pairs image files; ``checks`` holds the checks the camera calibrations
+share (outlier views, coverage, view diversity, square size); ``mono`` calibrates one camera (pinhole
+with 5 or 8 coefficients, or fisheye) into ``camera.yaml`` and ``mono_report`` writes its report;
+``stereo`` (with ``stereo_io``) calibrates a stereo pair into ``stereo.yaml`` and ``stereo_report``
+writes its Markdown + PNG report; ``triangulate`` turns pixel pairs into 3D points in the left camera
+frame; ``session`` reads and writes capture sessions, ``capture`` records board pairs from two cameras or
+videos, ``collect`` appends samples (image pair + joints) from a rig; ``poses`` plans calibration poses;
+``handeye`` estimates ``T_base_cam`` (eye-to-hand) from a session and ``handeye_report`` writes its
+report; ``pose_import`` reads pose pairs written by other hand-eye tools and calibrates from them
+(:func:`calibrate_from_pose_pairs`).
 
 Every public name of these modules is re-exported here.
 """
@@ -40,6 +42,13 @@ from pickplace.calibration.capture import (
     capture_stereo,
     open_source,
 )
+from pickplace.calibration.checks import (
+    coverage_grid,
+    reject_outlier_views,
+    similarity_scale,
+    square_sizes,
+    view_diversity,
+)
 from pickplace.calibration.collect import (
     CollectResult,
     FramePair,
@@ -65,6 +74,15 @@ from pickplace.calibration.handeye import (
 from pickplace.calibration.handeye_report import (
     compare_to_truth,
     write_handeye_report,
+)
+from pickplace.calibration.images import (
+    IMAGE_EXTENSIONS,
+    as_pairs,
+    find_image_pairs,
+    list_images,
+    load_image_pairs,
+    natural_key,
+    pair_name,
 )
 from pickplace.calibration.mono import (
     DISTORTION_MODELS,
@@ -102,18 +120,13 @@ from pickplace.calibration.session import (
     write_session,
 )
 from pickplace.calibration.stereo import (
-    IMAGE_EXTENSIONS,
     StereoCalibOptions,
     StereoCalibration,
     ViewRecord,
     calibrate_from_detections,
     calibrate_stereo,
-    coverage_grid,
-    find_image_pairs,
-    ros_camera_info,
-    square_sizes,
-    write_stereo_calibration,
 )
+from pickplace.calibration.stereo_io import fs_safe, ros_camera_info, write_stereo_calibration
 from pickplace.calibration.stereo_report import (
     rectified_row_errors,
     write_stereo_report,
@@ -160,18 +173,30 @@ __all__ = [
     # mono_report
     "write_camera_report",
     "corner_residuals",
-    # stereo
+    # images
     "IMAGE_EXTENSIONS",
+    "natural_key",
+    "list_images",
+    "find_image_pairs",
+    "pair_name",
+    "as_pairs",
+    "load_image_pairs",
+    # checks
+    "reject_outlier_views",
+    "coverage_grid",
+    "view_diversity",
+    "square_sizes",
+    "similarity_scale",
+    # stereo
     "StereoCalibOptions",
     "ViewRecord",
     "StereoCalibration",
-    "find_image_pairs",
     "calibrate_stereo",
     "calibrate_from_detections",
+    # stereo_io
     "write_stereo_calibration",
     "ros_camera_info",
-    "square_sizes",
-    "coverage_grid",
+    "fs_safe",
     # stereo_report
     "write_stereo_report",
     "rectified_row_errors",

@@ -835,7 +835,7 @@ def check_session_board(
         Its ``marker`` gives the mount; its board must be the session's.
     rig : StereoRig, optional
         When its file records the calibration board (``board: {cols, rows, square}``, as
-        :func:`pickplace.calibration.stereo.write_stereo_calibration` writes it), the square sizes must
+        :func:`pickplace.calibration.stereo_io.write_stereo_calibration` writes it), the square sizes must
         agree to 0.5 %: the baseline, so every triangulated distance, is in the unit of that square.
     stereo_name : str
         The stereo file's name for the message.

@@ -230,14 +230,14 @@ class MonoCalibration:
 # --------------------------------------------------------------------------------------------- input
 def find_images(directory: str | Path) -> list[Path]:
     """The images of a mono calibration: ``DIR/*`` or, when it holds none, ``DIR/images/*`` (a session)."""
-    from pickplace.calibration.stereo import _images_in
+    from pickplace.calibration.images import list_images
 
     d = Path(directory)
     if not d.is_dir():
         raise InputError(f"{d}: not a folder of images")
-    found = _images_in(d)
+    found = list_images(d)
     if not found and (d / "images").is_dir():
-        found = _images_in(d / "images")
+        found = list_images(d / "images")
     if not found:
         raise InputError(f"{d}: no images (.png, .jpg, ...) in it or in {d / 'images'}")
     return found
@@ -421,7 +421,7 @@ def calibrate_from_points(
     -------
     MonoCalibration
     """
-    from pickplace.calibration.stereo import _reject, coverage_grid
+    from pickplace.calibration.checks import coverage_grid, reject_outlier_views
 
     opt = options or MonoCalibOptions()
     dets = list(detections)
@@ -451,7 +451,7 @@ def calibrate_from_points(
     pts = [dets[k].uv for k in idx]  # type: ignore[union-attr]
     K, D, rv, tv, std = _solve(obj, pts, size, opt.model)
     errs = _view_rms(obj, pts, K, D, rv, tv, opt.model)
-    bad, rule = _reject(errs, opt)
+    bad, rule = reject_outlier_views(errs, opt)
     if bad:
         keep = [i for i in range(len(idx)) if i not in set(bad)]
         for i in bad:
@@ -555,7 +555,7 @@ def write_camera_calibration(
     list of Path
         Files written (camera.yaml first).
     """
-    from pickplace.calibration.stereo import _fs_safe
+    from pickplace.calibration.stereo_io import fs_safe
     from pickplace.camera import write_camera_yaml
     from pickplace.io import atomic_write_yaml, provenance
 
@@ -567,7 +567,7 @@ def write_camera_calibration(
         extra["std_intrinsics"] = [float(x) for x in calib.std]
     extra.update(
         {
-            "board": _fs_safe(calib.board.to_dict()),
+            "board": fs_safe(calib.board.to_dict()),
             "coverage": calib.coverage,
             "distinct_views": calib.distinct_views,
             "tilt_spread_deg": calib.tilt_spread_deg,
@@ -575,7 +575,7 @@ def write_camera_calibration(
             "views_rejected": [v.to_dict() for v in calib.views_rejected()],
             "warnings": list(calib.warnings),
             "errors": list(calib.errors),
-            "provenance": _fs_safe(provenance(inputs)),
+            "provenance": fs_safe(provenance(inputs)),
         }
     )
     out = []

@@ -12,8 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
+from pickplace.calibration.checks import coverage_grid
 from pickplace.calibration.mono import DISTORTION_MODELS, MonoCalibration, project_points
-from pickplace.calibration.stereo import coverage_grid
 from pickplace.io import atomic_write_text
 from pickplace.report import markdown_table, save_figure
 

@@ -2,11 +2,12 @@
 
 Method (:func:`calibrate_stereo`):
 
-1. Pair the images (:func:`find_image_pairs`), check they all have one size, detect the board in every
-   image (:func:`pickplace.calibration.board.detect_board`), make the corner order of each pair agree
-   (:func:`~pickplace.calibration.board.consistent_pair_order`). A ``--board`` that is smaller than the
-   printed one is caught here: ``findChessboardCornersSB`` "finds" sub-grids, so a few detections are
-   re-run with ``CALIB_CB_LARGER``; a bigger grid there is an :class:`~pickplace.errors.InputError`.
+1. Pair the images (:func:`~pickplace.calibration.images.find_image_pairs`), check they all have one
+   size, detect the board in every image (:func:`pickplace.calibration.board.detect_board`), make the
+   corner order of each pair agree (:func:`~pickplace.calibration.board.consistent_pair_order`). A
+   ``--board`` that is smaller than the printed one is caught here: ``findChessboardCornersSB`` "finds"
+   sub-grids, so a few detections are re-run with ``CALIB_CB_LARGER``; a bigger grid there is an
+   :class:`~pickplace.errors.InputError`.
 2. ``calibrateCamera`` per camera (5 distortion coefficients) on every view where that camera sees the
    board; views whose per-view RMS is far above the rest (above ``median + k * MAD``, twice the median
    and an absolute floor) are rejected with the reason, and the camera is calibrated again.
@@ -19,13 +20,15 @@ Method (:func:`calibrate_stereo`):
    error (mean distance of a corner to the epipolar line of its match, per image), rectified row
    alignment, triangulated square size against the nominal one, image coverage of the corners.
 
+The checks shared with the mono calibration live in :mod:`pickplace.calibration.checks`, the writers of
+``stereo.yaml`` and ROS ``camera_info`` in :mod:`pickplace.calibration.stereo_io`.
+
 Problems are sorted into ``errors`` (the result must not be used: RMS above 1 px, square size off by
 more than 2 %) and ``warnings`` (few views, poor coverage, rejected views); each says what to do.
 """
 
 from __future__ import annotations
 
-import re
 from collections import Counter
 from collections.abc import Sequence
 from concurrent.futures import ThreadPoolExecutor
@@ -45,27 +48,27 @@ from pickplace.calibration.board import (
     consistent_pair_order,
     detect_board,
     find_board_pattern,
-    load_gray,
 )
+from pickplace.calibration.checks import (
+    coverage_grid,
+    reject_outlier_views,
+    similarity_scale,
+    square_sizes,
+    view_diversity,
+)
+from pickplace.calibration.images import as_pairs, load_image_pairs, pair_name
 from pickplace.calibration.triangulate import epipolar_distances, triangulate, undistort_pixels
-from pickplace.camera import Camera, Rectification, StereoRig, write_stereo_yaml
+from pickplace.camera import Camera, Rectification, StereoRig
 from pickplace.errors import CheckFailed, InputError
 
 __all__ = [
-    "IMAGE_EXTENSIONS",
     "StereoCalibOptions",
     "ViewRecord",
     "StereoCalibration",
-    "find_image_pairs",
     "calibrate_stereo",
     "calibrate_from_detections",
-    "write_stereo_calibration",
-    "ros_camera_info",
-    "square_sizes",
-    "coverage_grid",
 ]
 
-IMAGE_EXTENSIONS = (".png", ".jpg", ".jpeg", ".bmp", ".tif", ".tiff", ".pgm", ".ppm")
 _CALIB_CRITERIA = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 200, 1e-12)
 
 
@@ -321,91 +324,7 @@ class StereoCalibration:
         return to_builtin(d)
 
 
-# ------------------------------------------------------------------------------------------ pairing
-def _natural_key(s: str) -> list[Any]:
-    return [int(t) if t.isdigit() else t.lower() for t in re.split(r"(\d+)", s)]
-
-
-def _images_in(d: Path) -> list[Path]:
-    return sorted(
-        (p for p in d.iterdir() if p.is_file() and p.suffix.lower() in IMAGE_EXTENSIONS),
-        key=lambda p: _natural_key(p.name),
-    )
-
-
-def find_image_pairs(directory: str | Path) -> list[tuple[Path, Path]]:
-    """Stereo image pairs in a folder.
-
-    Either ``DIR/left/*`` + ``DIR/right/*`` matched by file stem, or ``DIR/leftNN.*`` +
-    ``DIR/rightNN.*`` matched by what follows ``left``/``right`` (OpenCV's sample naming).
-
-    Returns
-    -------
-    list of (Path, Path)
-        (left, right) in natural order of the names.
-
-    Raises
-    ------
-    InputError
-        No pairs, or an image without its partner.
-    """
-    d = Path(directory)
-    if not d.is_dir():
-        raise InputError(
-            f"{d}: not a folder (give `images` DIR holding left/ and right/, or leftNN/rightNN images)"
-        )
-    if (d / "left").is_dir() and (d / "right").is_dir():
-        left = {p.stem: p for p in _images_in(d / "left")}
-        right = {p.stem: p for p in _images_in(d / "right")}
-        where = (f"{d / 'left'}", f"{d / 'right'}")
-    else:
-        left, right = {}, {}
-        for p in _images_in(d):
-            m = re.match(r"^(left|right)[_\-]?(.*)$", p.stem, re.IGNORECASE)
-            if m:
-                (left if m.group(1).lower() == "left" else right)[m.group(2)] = p
-        where = (f"{d}/left*", f"{d}/right*")
-    if not left and not right:
-        raise InputError(
-            f"{d}: no stereo images found — expected {d}/left/* + {d}/right/* "
-            f"or {d}/leftNN.* + {d}/rightNN.* ({', '.join(IMAGE_EXTENSIONS[:3])} ...)"
-        )
-    only_l = sorted(set(left) - set(right), key=_natural_key)
-    only_r = sorted(set(right) - set(left), key=_natural_key)
-    if only_l or only_r:
-        what = [f"{left[k].name} has no partner in {where[1]}" for k in only_l[:3]]
-        what += [f"{right[k].name} has no partner in {where[0]}" for k in only_r[:3]]
-        n = len(only_l) + len(only_r)
-        raise InputError(
-            f"{d}: {n} unpaired image(s): {'; '.join(what)} — every left image needs a right "
-            "image of the same name"
-        )
-    return [(left[k], right[k]) for k in sorted(left, key=_natural_key)]
-
-
-def _pair_name(left: Path, right: Path) -> str:
-    if left.parent.name == "left" and right.parent.name == "right":
-        return left.stem
-    m = re.match(r"^left[_\-]?(.*)$", left.stem, re.IGNORECASE)
-    return m.group(1) if m and m.group(1) else left.stem
-
-
 # ------------------------------------------------------------------------------------------ helpers
-def _reject(errs: NDArray[np.float64], opt: StereoCalibOptions) -> tuple[list[int], str]:
-    """Indices of views far above the rest, and the rule's text."""
-    med = float(np.median(errs))
-    mad = float(np.median(np.abs(errs - med))) * 1.4826
-    mad = max(mad, 0.05 * med)
-    thr = max(med + opt.reject_k * mad, opt.reject_floor_px, opt.reject_ratio * med)
-    bad = [int(i) for i in np.argsort(-errs) if errs[i] > thr]
-    bad = bad[: int(opt.max_reject_fraction * len(errs))]
-    rule = (
-        f"> {thr:.2f} px = max(median {med:.3f} + {opt.reject_k:g} x MAD {mad:.3f}, "
-        f"{opt.reject_floor_px:g} px floor, {opt.reject_ratio:g} x median)"
-    )
-    return bad, rule
-
-
 def _calibrate_mono(obj: NDArray, pts: list[NDArray], size: tuple[int, int], flags: int):
     o = [obj.astype(np.float32)] * len(pts)
     p = [c.astype(np.float32).reshape(-1, 1, 2) for c in pts]
@@ -416,64 +335,7 @@ def _calibrate_mono(obj: NDArray, pts: list[NDArray], size: tuple[int, int], fla
     return float(rms), K, D.reshape(-1)[:5], per_view, np.asarray(std_i).reshape(-1)[:9]
 
 
-def square_sizes(rig: StereoRig, ul: NDArray, ur: NDArray, pattern: tuple[int, int]) -> NDArray[np.float64]:
-    """Neighbouring-corner distances of one triangulated board view.
-
-    Parameters
-    ----------
-    rig : StereoRig
-    ul, ur : ndarray, shape (cols * rows, 2)
-        Corners in the left and right image (same order).
-    pattern : tuple of int
-
-    Returns
-    -------
-    ndarray, shape (M,)
-        Distances along the rows and the columns (units of ``rig.T``).
-    """
-    cols, rows = pattern
-    X = triangulate(rig, ul, ur).reshape(rows, cols, 3)
-    d1 = np.linalg.norm(np.diff(X, axis=1), axis=2).ravel()
-    d2 = np.linalg.norm(np.diff(X, axis=0), axis=2).ravel()
-    return np.concatenate([d1, d2])
-
-
-def coverage_grid(
-    corners: Sequence[NDArray], image_size: tuple[int, int], cells: tuple[int, int] = (8, 6)
-) -> NDArray[np.int64]:
-    """Corner counts per image cell.
-
-    Returns
-    -------
-    ndarray, shape (ny, nx), int
-        How many corners fell in each of ``nx x ny`` equal cells of the image.
-    """
-    nx, ny = cells
-    w, h = image_size
-    g = np.zeros((ny, nx), dtype=np.int64)
-    if not corners:
-        return g
-    c = np.vstack([np.asarray(x).reshape(-1, 2) for x in corners])
-    ix = np.clip((c[:, 0] / w * nx).astype(int), 0, nx - 1)
-    iy = np.clip((c[:, 1] / h * ny).astype(int), 0, ny - 1)
-    np.add.at(g, (iy, ix), 1)
-    return g
-
-
 # ------------------------------------------------------------------------------------------ main
-def _as_pairs(pairs: str | Path | Sequence[tuple[str | Path, str | Path]]) -> list[tuple[Path, Path]]:
-    if isinstance(pairs, str | Path):
-        return find_image_pairs(pairs)
-    out = [(Path(a), Path(b)) for a, b in pairs]
-    if not out:
-        raise InputError("no image pairs given")
-    for a, b in out:
-        for p in (a, b):
-            if not p.is_file():
-                raise InputError(f"{p}: image not found")
-    return out
-
-
 def calibrate_stereo(
     pairs: str | Path | Sequence[tuple[str | Path, str | Path]],
     board: tuple[int, int] | None,
@@ -509,7 +371,7 @@ def calibrate_stereo(
     square = float(square_m)
     if not square > 0:
         raise InputError(f"`square`: must be a positive size, got {square}")
-    plist, grays_l, grays_r, dropped = _load_pairs(_as_pairs(pairs))
+    plist, grays_l, grays_r, dropped = load_image_pairs(as_pairs(pairs))
     h0, w0 = grays_l[0].shape[:2]
     size = (w0, h0)
     n = len(plist)
@@ -537,7 +399,7 @@ def calibrate_stereo(
     if k and not any(d is not None for d in sample):
         late = [(g, d) for g, d in zip(grays_l + grays_r, dl + dr, strict=True) if d is not None][: 2 * k]
         _check_larger(board, [detect_board(g, board, chk_opt) for g, _ in late], opt, final=True)
-    names = [_pair_name(a, b) for a, b in plist]
+    names = [pair_name(a, b) for a, b in plist]
     try:
         calib = calibrate_from_detections(
             dl, dr, size, board, square, opt, names=names, paths=[(str(a), str(b)) for a, b in plist]
@@ -547,46 +409,6 @@ def calibrate_stereo(
             raise
         raise InputError(f"{e}; besides, {'; '.join(dropped[:3])}") from None
     return replace(calib, warnings=(*dropped, *calib.warnings)) if dropped else calib
-
-
-def _load_pairs(
-    plist: list[tuple[Path, Path]],
-) -> tuple[list[tuple[Path, Path]], list[NDArray[np.uint8]], list[NDArray[np.uint8]], list[str]]:
-    """Read every pair; drop (and name) a pair with an unreadable image or with two image sizes.
-
-    Returns the kept pairs, their left and right gray images, and one warning per dropped pair.
-    InputError when nothing is left, or when whole pairs come in two sizes (two cameras' sets mixed).
-    """
-    kept, gl, gr, dropped = [], [], [], []
-    for a, b in plist:
-        try:
-            im_a, im_b = load_gray(a), load_gray(b)
-        except InputError as e:
-            dropped.append(f"pair {_pair_name(a, b)} dropped: {e}")
-            continue
-        if im_a.shape[:2] != im_b.shape[:2]:
-            dropped.append(
-                f"pair {_pair_name(a, b)} dropped: {a} is {im_a.shape[1]}x{im_a.shape[0]} but {b} is "
-                f"{im_b.shape[1]}x{im_b.shape[0]}"
-            )
-            continue
-        kept.append((a, b))
-        gl.append(im_a)
-        gr.append(im_b)
-    if not kept:
-        raise InputError(
-            f"no readable image pair among {len(plist)} ({'; '.join(dropped[:3])}) — check the images"
-        )
-    sizes: dict[tuple[int, int], Path] = {}
-    for (a, _), g in zip(kept, gl, strict=True):
-        sizes.setdefault((g.shape[1], g.shape[0]), a)
-    if len(sizes) > 1:
-        (s0, p0), (s1, p1) = list(sizes.items())[:2]
-        raise InputError(
-            f"{p1}: image is {s1[0]}x{s1[1]} but {p0} is {s0[0]}x{s0[1]} — all images of a calibration "
-            "must have one size (images of another camera or resolution mixed in?)"
-        )
-    return kept, gl, gr, dropped
 
 
 def calibrate_from_detections(
@@ -653,7 +475,7 @@ def calibrate_from_detections(
         idx = [i for i in range(n) if dets[i] is not None]
         rms, K, D, per_view, std = _calibrate_mono(obj, [dets[i].corners for i in idx], size, opt.calib_flags)
         first_rms[side] = {i: float(e) for i, e in zip(idx, per_view, strict=True)}
-        bad, rule = _reject(per_view, opt)
+        bad, rule = reject_outlier_views(per_view, opt)
         if bad and len(idx) - len(bad) >= opt.min_pairs:
             for b in bad:
                 reasons[idx[b]].append(f"{side} view RMS {per_view[b]:.2f} px {rule}")
@@ -757,7 +579,7 @@ def calibrate_from_detections(
         np.mean(np.concatenate([square_sizes(rig, dl[i].corners, dr[i].corners, board) for i in used]))
     )
     sq_view = {
-        i: _similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners)) * square for i in used
+        i: similarity_scale(obj, triangulate(rig, dl[i].corners, dr[i].corners)) * square for i in used
     }
     sq_mean = float(np.median(list(sq_view.values())))
     sq_rel = sq_mean / square - 1.0
@@ -852,53 +674,6 @@ def calibrate_from_detections(
     )
 
 
-def view_diversity(
-    obj: NDArray[np.float64], corners: Sequence[NDArray[np.float64]], cam: Camera, same_px: float = 2.0
-) -> tuple[int, float]:
-    """How much a set of board views constrains a calibration.
-
-    Parameters
-    ----------
-    obj : ndarray, shape (N, 3)
-        Board corners in the board frame.
-    corners : sequence of ndarray, shape (N, 2)
-        The detected corners of each view (one camera).
-    cam : Camera
-        The calibrated camera (for the board poses).
-    same_px : float
-        Views whose corners differ by less than this (mean, px) count as one.
-
-    Returns
-    -------
-    tuple of (int, float)
-        The number of distinct views, and the largest angle (deg) between two views' board normals.
-    """
-    reps: list[NDArray[np.float64]] = []
-    for c in corners:
-        if all(float(np.mean(np.linalg.norm(c - r, axis=1))) >= same_px for r in reps):
-            reps.append(c)
-    normals = []
-    for c in reps:
-        ok, rvec, _ = cv2.solvePnP(obj, c.reshape(-1, 1, 2), cam.K, cam.D)
-        if ok:
-            normals.append(cv2.Rodrigues(rvec)[0][:, 2])
-    spread = 0.0
-    if len(normals) > 1:
-        N = np.array(normals)
-        cos = np.clip(np.abs(N @ N.T), -1.0, 1.0)
-        spread = float(np.degrees(np.arccos(cos.min())))
-    return len(reps), spread
-
-
-def _similarity_scale(src: NDArray[np.float64], dst: NDArray[np.float64]) -> float:
-    """Scale ``s`` of the least-squares similarity ``dst ~ s R src + t`` (Umeyama)."""
-    a = src - src.mean(axis=0)
-    b = dst - dst.mean(axis=0)
-    U, S, Vt = np.linalg.svd(b.T @ a)
-    d = np.sign(np.linalg.det(U @ Vt))
-    return float((S[0] + S[1] + d * S[2]) / np.sum(a * a))
-
-
 def _check_larger(
     board: tuple[int, int], dets: Sequence[BoardDetection | None], opt: StereoCalibOptions, final: bool
 ) -> None:
@@ -913,104 +688,3 @@ def _check_larger(
             f"corners in {len(bigger)}/{len(found)} checked images); findChessboardCornersSB "
             f"also 'finds' sub-grids of it — use `board` {txt} or `board` auto"
         )
-
-
-# ------------------------------------------------------------------------------------------ output
-def ros_camera_info(cam: Camera, rect_R: NDArray, P: NDArray, name: str) -> dict[str, Any]:
-    """A ROS ``camera_info`` YAML mapping (``camera_calibration_parsers`` layout)."""
-    w, h = cam.image_size
-
-    def mat(a: NDArray, r: int, c: int) -> dict[str, Any]:
-        return {"rows": r, "cols": c, "data": [float(x) for x in np.asarray(a, dtype=float).ravel()]}
-
-    return {
-        "image_width": int(w),
-        "image_height": int(h),
-        "camera_name": name,
-        "camera_matrix": mat(cam.K, 3, 3),
-        "distortion_model": "plumb_bob",
-        "distortion_coefficients": mat(cam.D.reshape(1, -1)[:, :5], 1, 5),
-        "rectification_matrix": mat(rect_R, 3, 3),
-        "projection_matrix": mat(P, 3, 4),
-    }
-
-
-def write_stereo_calibration(
-    path: str | Path,
-    calib: StereoCalibration,
-    ros_dir: str | Path | None = None,
-    inputs: dict[str, str | Path] | None = None,
-) -> list[Path]:
-    """Write ``stereo.yaml`` (OpenCV FileStorage YAML) and optionally ROS ``left.yaml``/``right.yaml``.
-
-    The stereo file has the nodes of :func:`pickplace.camera.write_stereo_yaml` (``image_size, K1, D1,
-    K2, D2, R, T, E, F, R1, R2, P1, P2, Q``) plus ``rms_left, rms_right, rms_stereo`` (intrinsics
-    fixed), ``rms_stereo_joint`` (when refined), ``epipolar_px, row_alignment_px, square_size,
-    square_rel_err, board, views_used, views_rejected, warnings, provenance``.
-
-    Returns
-    -------
-    list of Path
-        Files written.
-    """
-    from pickplace.io import atomic_write_yaml, provenance
-
-    rect = calib.rectification
-    ros_files: list[tuple[Path, dict]] = []
-    if ros_dir is not None:
-        rd = Path(ros_dir)
-        ros_files = [
-            (rd / "left.yaml", ros_camera_info(calib.rig.left, rect.R1, rect.P1, "left")),
-            (rd / "right.yaml", ros_camera_info(calib.rig.right, rect.R2, rect.P2, "right")),
-        ]
-
-    def view(v: ViewRecord) -> dict[str, Any]:
-        d: dict[str, Any] = {"name": v.name, "left": v.left, "right": v.right}
-        for k in ("rms_left", "rms_right", "square_rel_err"):
-            if getattr(v, k) is not None:
-                d[k] = float(getattr(v, k))
-        if v.rms_stereo is not None:
-            d["rms_stereo"] = [float(x) for x in v.rms_stereo]
-        if v.reason:
-            d["reason"] = v.reason
-        return d
-
-    extra: dict[str, Any] = {
-        "rms_left": calib.rms_left,
-        "rms_right": calib.rms_right,
-        "rms_stereo": calib.rms_stereo,
-        "rms_stereo_note": "stereoCalibrate RMS with the mono intrinsics fixed (px)",
-    }
-    if calib.rms_stereo_joint is not None:
-        extra["rms_stereo_joint"] = calib.rms_stereo_joint
-    extra.update(
-        {
-            "epipolar_px": calib.epipolar_px,
-            "epipolar_note": "mean distance of a corner to the epipolar line of its match, per image (px)",
-            "row_alignment_px": calib.row_alignment_px,
-            "square_size": calib.square_size,
-            "square_rel_err": calib.square_rel_err,
-            "square_size_neighbours": calib.square_size_neighbours,
-            "board": {"cols": calib.board[0], "rows": calib.board[1], "square": calib.square},
-            "baseline": calib.rig.baseline,
-            "coverage": {"left": calib.coverage_left, "right": calib.coverage_right},
-            "views_used": [view(v) for v in calib.views_used()],
-            "views_rejected": [view(v) for v in calib.views_rejected()],
-            "warnings": list(calib.warnings),
-            "errors": list(calib.errors),
-            "provenance": _fs_safe(provenance(inputs)),
-        }
-    )
-    # the ROS files first: stereo.yaml, the main result, appears only once everything else is written
-    out = [atomic_write_yaml(p, d) for p, d in ros_files]
-    out.insert(0, write_stereo_yaml(path, calib.rig, extra=extra))
-    return out
-
-
-def _fs_safe(d: Any) -> Any:
-    """FileStorage keys must be identifiers: replace other characters."""
-    if isinstance(d, dict):
-        return {re.sub(r"[^A-Za-z0-9_]", "_", str(k)) or "_": _fs_safe(v) for k, v in d.items()}
-    if isinstance(d, list | tuple):
-        return [_fs_safe(v) for v in d]
-    return d

@@ -12,7 +12,8 @@ from pathlib import Path
 
 import numpy as np
 
-from pickplace.calibration.stereo import StereoCalibration, coverage_grid
+from pickplace.calibration.checks import coverage_grid
+from pickplace.calibration.stereo import StereoCalibration
 from pickplace.calibration.triangulate import undistort_pixels
 from pickplace.io import atomic_write_text
 from pickplace.report import markdown_table, save_figure

@@ -66,7 +66,8 @@ def calibrate_stereo_stage(
     CheckFailed
         A check failed and ``force`` is False; nothing but the report is written.
     """
-    from pickplace.calibration.stereo import calibrate_stereo, write_stereo_calibration
+    from pickplace.calibration.stereo import calibrate_stereo
+    from pickplace.calibration.stereo_io import write_stereo_calibration
     from pickplace.calibration.stereo_report import write_stereo_report
 
     positive("square", square)
