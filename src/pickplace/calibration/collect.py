@@ -4,6 +4,10 @@ Joint lines (one per sample): ``q1,...,qn`` (radians, the session's joint order)
 where ``t`` is the robot's timestamp in seconds since the Unix epoch; commas and/or spaces separate,
 ``#`` starts a comment, blank lines are skipped.
 
+Pose lines (a pose session, ``pose_convention`` given): the tool pose in that convention
+(:mod:`pickplace.calibration.pose_conventions`, e.g. ``x,y,z,qx,qy,qz,qw`` for ``m_quat_xyzw``), or a
+timestamp then the pose; the same separators, comments, time-sync and board checks as joint lines.
+
 Capture times: live frames are stamped right after their grab (both cameras are grabbed first, then
 decoded, to keep them close), image files by their modification time; joints by their timestamp, else
 when their line is read; for image files an untimestamped line takes the images' time (no skew is
@@ -32,6 +36,7 @@ if TYPE_CHECKING:
 
 __all__ = [
     "parse_joint_line",
+    "parse_pose_line",
     "CollectResult",
     "collect_samples",
     "ensure_session",
@@ -69,6 +74,37 @@ def parse_joint_line(line: str, n: int) -> tuple[float | None, NDArray[np.float6
     )
 
 
+def parse_pose_line(line: str, convention: str) -> tuple[float | None, NDArray[np.float64]] | None:
+    """``(timestamp or None, pose numbers (width,))`` from a pose line; None for a blank or comment line.
+
+    Raises
+    ------
+    InputError
+        When the line has neither width nor width+1 numbers, or its pose does not parse
+        (:func:`~pickplace.calibration.pose_conventions.parse_pose`: a quaternion whose norm is not 1,
+        a matrix that is not rigid).
+    """
+    from pickplace.calibration.pose_conventions import get_convention, parse_pose
+
+    conv = get_convention(convention)
+    text = line.split("#", 1)[0].strip()
+    if not text:
+        return None
+    try:
+        vals = [float(v) for v in text.replace(",", " ").split()]
+    except ValueError:
+        raise InputError(f"pose line '{line.strip()}': expected numbers ({','.join(conv.columns)})") from None
+    if len(vals) not in (conv.width, conv.width + 1):
+        raise InputError(
+            f"pose line '{line.strip()}': {len(vals)} numbers, pose convention {conv.name} has "
+            f"{conv.width} ({','.join(conv.columns)}; or a timestamp first)"
+        )
+    t = vals[0] if len(vals) == conv.width + 1 else None
+    v = np.array(vals[len(vals) - conv.width :])
+    parse_pose(v, conv, f"pose line '{line.strip()}'")
+    return t, v
+
+
 @dataclass(frozen=True)
 class CollectResult:
     """Indices appended and the refused samples ``(line number, reason)``."""
@@ -84,16 +120,29 @@ class CollectResult:
         }
 
 
-def ensure_session(folder: str | Path, workcell: Workcell, create: bool = True) -> CaptureSession:
+def ensure_session(
+    folder: str | Path, workcell: Workcell, create: bool = True, pose_convention: str | None = None
+) -> CaptureSession:
     """The session in ``folder``; made from the workcell when there is none (and written, with an empty
-    ``samples.csv``, when ``create``). An existing session must have as many joints as the robot.
+    ``samples.csv``, when ``create``). An existing joint session must have as many joints as the
+    robot; with ``pose_convention`` the session is a pose session (no joints) in that convention, and an
+    existing one must have the same convention.
     """
+    from pickplace.calibration.pose_conventions import get_convention
     from pickplace.calibration.session import CaptureSession, read_session, write_session
 
     folder = Path(folder)
+    conv = get_convention(pose_convention).name if pose_convention else None
     if (folder / "session.yaml").is_file():
         s = read_session(folder, check_images=False)
-        if len(s.joint_names) != workcell.robot.nq:
+        if s.pose_convention != conv:
+            have = f"pose convention {s.pose_convention}" if s.pose_convention else "joints"
+            want = f"pose convention {conv}" if conv else "joints"
+            raise InputError(
+                f"{folder}: the session records {have}, the samples given are {want} — use the "
+                "session's kind (or a new session folder)"
+            )
+        if conv is None and len(s.joint_names) != workcell.robot.nq:
             raise InputError(
                 f"{folder}: the session has {len(s.joint_names)} joints {list(s.joint_names)}, "
                 f"the workcell's robot {workcell.robot.nq} — use the session's workcell"
@@ -109,8 +158,9 @@ def ensure_session(folder: str | Path, workcell: Workcell, create: bool = True) 
         m.square_m,
         r.name,
         r.tool_link,
-        tuple(r.joint_names),
+        () if conv else tuple(r.joint_names),
         notes=f"recorded with pickplace collect (workcell {workcell.name})",
+        pose_convention=conv,
     )
     if create:
         write_session(folder, s)
@@ -186,8 +236,9 @@ def collect_samples(
     frames: Callable[[], FramePair] | Iterator[tuple[FramePair, bool]],
     max_skew: float = 0.05,
     clock: Callable[[], float] = time.time,
+    pose_convention: str | None = None,
 ) -> CollectResult:
-    """Append one sample per joint line, with the next image pair from ``frames``.
+    """Append one sample per joint line (or pose line), with the next image pair from ``frames``.
 
     Parameters
     ----------
@@ -201,6 +252,10 @@ def collect_samples(
         :func:`file_pairs` (one per line, in order).
     max_skew : float
         Largest time difference (s) between the two images and between images and joints.
+    clock : callable
+        The time source of live captures and untimestamped lines.
+    pose_convention : str, optional
+        The lines are tool poses in this convention (a pose session), not joints.
 
     Returns
     -------
@@ -210,7 +265,8 @@ def collect_samples(
     ------
     InputError
         A joint line with the wrong count of numbers, or a joint value outside the robot's limits or
-        beyond +-2 pi ("degrees? the file must hold radians"), before its images are read.
+        beyond +-2 pi ("degrees? the file must hold radians"), before its images are read; a pose
+        line that does not parse (:func:`parse_pose_line`); a session of the other kind.
     """
     from pickplace.calibration.board import detect_board
     from pickplace.calibration.session import append_sample
@@ -218,16 +274,17 @@ def collect_samples(
     if not max_skew > 0:
         raise InputError(f"`max_skew` {max_skew}: must be positive (seconds)")
     # the folder is written only with the first accepted sample: bad input leaves nothing behind
-    sess = ensure_session(folder, workcell, create=False)
+    sess = ensure_session(folder, workcell, create=False, pose_convention=pose_convention)
     n = len(sess.joint_names)
     live = callable(frames)
     appended, refused = [], []
     for k, line in enumerate(joint_lines, start=1):
-        parsed = parse_joint_line(line, n)
+        parsed = parse_pose_line(line, sess.pose_convention) if pose_convention else parse_joint_line(line, n)
         if parsed is None:
             continue
         t_q, q = parsed
-        _check_joint_line(k, q, sess.joint_names, workcell.robot)
+        if not pose_convention:
+            _check_joint_line(k, q, sess.joint_names, workcell.robot)
         t_read = clock()
         if live:
             im_l, t_l, im_r, t_r = frames()
@@ -258,7 +315,10 @@ def collect_samples(
             refused.append((k, why))
             continue
         if not (Path(folder) / "session.yaml").is_file():
-            ensure_session(folder, workcell, create=True)
-        s = append_sample(folder, (im_l, im_r), q, (t_l, t_r, t_q))
+            ensure_session(folder, workcell, create=True, pose_convention=pose_convention)
+        if pose_convention:
+            s = append_sample(folder, (im_l, im_r), None, (t_l, t_r, t_q), pose=q)
+        else:
+            s = append_sample(folder, (im_l, im_r), q, (t_l, t_r, t_q))
         appended.append(s.index)
     return CollectResult(tuple(appended), tuple(refused))

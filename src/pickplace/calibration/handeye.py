@@ -1,10 +1,13 @@
 """Eye-to-hand calibration: ``T_base_cam`` (and the board mount ``T_tool_board``) from paired samples.
 
-Each sample is one stereo pair of the chessboard on the robot's tool plus the robot's joints. The
+Each sample is one stereo pair of the chessboard on the robot's tool plus the robot's joints or the
+tool pose its controller reported (a pose session, :mod:`pickplace.calibration.session`). The
 estimation runs in stages:
 
-1. Per sample: board corners in both images, triangulated in the left camera frame; FK gives
-   ``T_base_tool``; with the mount ``T_tool_board`` the corners are known in the base frame.
+1. Per sample: board corners in both images, triangulated in the left camera frame; the recorded
+   tool pose, or FK of the joints, gives ``T_base_tool`` (a pose session's convention is first checked
+   against the board motions the camera saw, :func:`check_session_convention`); with the mount
+   ``T_tool_board`` the corners are known in the base frame.
 2. Closed-form start: SVD registration (Kabsch, no scale) of all corners of all samples (known mount),
    or ``AX = ZB`` (OpenCV ``calibrateRobotWorldHandEye``, Shah) from the per-sample board poses when
    the mount is unknown.
@@ -58,7 +61,13 @@ __all__ = [
     "OPENCV_METHODS",
     "check_session_board",
     "check_session_joints",
+    "check_session_convention",
+    "kinematics_check",
+    "TOOL_POSE_SOURCES",
 ]
+
+#: Where ``T_base_tool`` comes from (:attr:`HandEyeOptions.tool_poses`).
+TOOL_POSE_SOURCES = ("recorded", "fk")
 
 #: OpenCV solvers compared in the report: name -> (function kind, method flag).
 OPENCV_METHODS: dict[str, tuple[str, int]] = {
@@ -139,6 +148,13 @@ class HandEyeOptions:
     force : bool
         Return the result even when a gate above fails; the failed checks are then listed in
         ``HandEyeResult.stats["checks_failed"]`` (the CLI's ``--force``).
+    tool_poses : str
+        ``recorded`` (default): the tool poses a pose session records, FK of the joints for a joint
+        session; ``fk``: FK of the joints even when the session records poses (they are then compared
+        as the kinematics check). See :data:`TOOL_POSE_SOURCES`.
+    check_convention : bool
+        Refuse a pose session whose stated pose convention does not fit the board motions while
+        another one does (:func:`check_session_convention`).
     """
 
     estimate_mount: bool = False
@@ -163,28 +179,34 @@ class HandEyeOptions:
     gate_max_sigma_mm: float = 5.0
     gate_max_sigma_deg: float = 0.25
     force: bool = False
+    tool_poses: str = "recorded"
+    check_convention: bool = True
 
     def __post_init__(self) -> None:
         if self.loss not in ("linear", "soft_l1", "huber", "cauchy", "arctan"):
             raise InputError(f"hand-eye loss '{self.loss}': use linear, soft_l1, huber, cauchy or arctan")
         if self.min_samples < 3 or self.ransac_iterations < 1 or self.ransac_threshold_px <= 0:
             raise InputError("hand-eye options: min_samples >= 3, ransac_iterations >= 1, threshold > 0")
+        if self.tool_poses not in TOOL_POSE_SOURCES:
+            raise InputError(f"`tool_poses` {self.tool_poses}: use {' or '.join(TOOL_POSE_SOURCES)}")
 
 
 @dataclass(frozen=True)
 class SampleObservation:
-    """One sample: joints and the board corners found in both images.
+    """One sample: joints and/or the tool pose, and the board corners found in both images.
 
     Attributes
     ----------
     index : int
         The sample's index in its session.
-    q : ndarray, shape (nq,)
-        Joint values (rad), robot model order.
+    q : ndarray, shape (nq,) or (0,)
+        Joint values (rad), robot model order; empty when the sample has only a tool pose.
     uv_left, uv_right : ndarray, shape (N, 2), or None
         Board corners (OpenCV row-major order, the same order in both images); None when not found.
     problem : str or None
         Why the sample cannot be used (e.g. ``"board not found in left image"``), None when usable.
+    T_base_tool : ndarray, shape (4, 4), optional
+        The recorded tool pose (metres) of a pose session; None: FK of ``q``.
     """
 
     index: int
@@ -192,6 +214,7 @@ class SampleObservation:
     uv_left: NDArray[np.float64] | None
     uv_right: NDArray[np.float64] | None
     problem: str | None = None
+    T_base_tool: NDArray[np.float64] | None = None
 
 
 @dataclass(frozen=True)
@@ -344,7 +367,8 @@ def observations_from_session(
     pattern : tuple of int
         ``(cols, rows)`` inner corners.
     joint_names : sequence of str, optional
-        The robot's joint order; the session's joints are reordered to it (InputError on a mismatch).
+        The robot's joint order; the session's joints are reordered to it (InputError on a mismatch;
+        in a pose session a mismatch only drops the joints: the poses do not need the robot model).
 
     Returns
     -------
@@ -355,7 +379,12 @@ def observations_from_session(
 
     if isinstance(session, str | Path):
         session = read_session(session)
-    perm = _joint_permutation(session, joint_names)
+    try:
+        perm = _joint_permutation(session, joint_names)
+    except InputError:
+        if not getattr(session, "has_poses", False):
+            raise
+        perm = np.zeros(0, dtype=int)  # joints of another robot: the recorded poses are used
     # a size mismatch is bad input: check one image before the (slow) detection of all of them
     if session.samples:
         first = cv2.imread(str(session.samples[0].left_path), cv2.IMREAD_GRAYSCALE)
@@ -397,7 +426,8 @@ def observations_from_session(
         if dl is not None and dr is not None:
             # corner k must be the same board corner in both images
             uv_r = np.asarray(consistent_pair_order(dl, dr, rig.fundamental()).corners, float).reshape(-1, 2)
-        out.append(SampleObservation(int(smp.index), q, uv_l, uv_r, problem))
+        T_bt = getattr(smp, "T_base_tool", None)
+        out.append(SampleObservation(int(smp.index), q, uv_l, uv_r, problem, T_bt))
     return out
 
 
@@ -695,6 +725,7 @@ def _stack(
     robot: Robot,
     obj: NDArray,
     rejected: list[tuple[int, str]],
+    tool_poses: str = "recorded",
 ) -> _Data:
     from pickplace.calibration.triangulate import triangulate
 
@@ -713,12 +744,80 @@ def _stack(
             "no usable sample: the board was found in both images of none of "
             f"{len(obs)} samples ({_reasons(rejected)}) — check the board size and the images"
         )
-    q = [robot.check_q(o.q) for o in keep]
-    T_bt = np.stack([robot.fk_tool(qi) for qi in q])
+    T_bt = np.stack([_tool_pose(o, robot, tool_poses) for o in keep])
     uv_l = np.stack([np.asarray(o.uv_left, float) for o in keep])
     uv_r = np.stack([np.asarray(o.uv_right, float) for o in keep])
     P = np.stack([triangulate(rig, a, b) for a, b in zip(uv_l, uv_r, strict=True)])
     return _Data(np.array([o.index for o in keep]), T_bt, uv_l, uv_r, P, obj)
+
+
+def _tool_pose(o: SampleObservation, robot: Robot, tool_poses: str) -> NDArray:
+    """``T_base_tool`` of a sample: recorded (pose session), else FK of its joints."""
+    has_q = o.q is not None and np.asarray(o.q).size > 0
+    if o.T_base_tool is not None and (tool_poses == "recorded" or not has_q):
+        if tool_poses == "fk":
+            raise InputError(
+                f"sample {o.index}: `tool_poses` fk needs the robot's joints, the sample has only a pose"
+            )
+        return np.asarray(o.T_base_tool, dtype=float)
+    if not has_q:
+        raise InputError(f"sample {o.index}: neither joints nor a tool pose")
+    return robot.fk_tool(robot.check_q(o.q))
+
+
+def kinematics_check(
+    obs: Sequence[SampleObservation], robot: Robot | None, note: str | None = None
+) -> dict[str, Any]:
+    """FK of the recorded joints against the recorded tool poses: the kinematic error, apart from the
+    camera's.
+
+    Parameters
+    ----------
+    obs : sequence of SampleObservation
+        Samples with joints (robot order) and ``T_base_tool``.
+    robot : Robot or None
+        The model; None when there is none for the session's joints.
+    note : str, optional
+        Why no comparison is possible (overrides the default reasons).
+
+    Returns
+    -------
+    dict
+        ``available`` (bool), ``note``; when available also ``n``, ``rms_mm``, ``max_mm``,
+        ``rms_deg``, ``max_deg`` (FK tool pose minus recorded, per sample: position distance and
+        rotation angle).
+    """
+    both = [
+        o
+        for o in obs
+        if o.T_base_tool is not None and o.q is not None and np.asarray(o.q).size > 0 and robot is not None
+    ]
+    if note is None and not both:
+        has_pose = any(o.T_base_tool is not None for o in obs)
+        note = (
+            "poses only: without joints and a robot model the kinematic error cannot be told from the "
+            "camera error (both are in the residuals)"
+            if has_pose
+            else "joints only: T_base_tool is FK of the model, its error is inside the residuals"
+        )
+    if note is not None or robot is None:
+        return {"available": False, "note": note}
+    dm, dd = [], []
+    for o in both:
+        T_fk = robot.fk_tool(robot.check_q(o.q))
+        dm.append(1000 * float(np.linalg.norm(T_fk[:3, 3] - np.asarray(o.T_base_tool)[:3, 3])))
+        dd.append(rotation_error_deg(T_fk, o.T_base_tool))
+    dm_, dd_ = np.array(dm), np.array(dd)
+    return {
+        "available": True,
+        "note": "FK of the recorded joints minus the recorded tool pose: the kinematic model's error "
+        "(the hand-eye residuals hold the camera's)",
+        "n": len(both),
+        "rms_mm": round(float(np.sqrt(np.mean(dm_**2))), 5),
+        "max_mm": round(float(dm_.max()), 5),
+        "rms_deg": round(float(np.sqrt(np.mean(dd_**2))), 6),
+        "max_deg": round(float(dd_.max()), 6),
+    }
 
 
 def _reasons(rejected: list[tuple[int, str]]) -> str:
@@ -891,6 +990,42 @@ def check_session_joints(session: CaptureSession, robot: Robot) -> None:
                 )
 
 
+def check_session_convention(
+    session: CaptureSession, d: _Data, setup: str = "eye_to_hand"
+) -> list[dict[str, Any]]:
+    """Refuse a pose session whose stated convention does not fit the board motions the camera saw.
+
+    The recorded numbers of the usable samples are read under every convention of the same width
+    (both units); the rotation angle and screw pitch of the relative motions between every pair of
+    samples, invariant to the unknown hand-eye transform, are compared with those of the triangulated
+    board poses (:func:`pickplace.calibration.pose_conventions.check_convention_fit`).
+
+    Returns
+    -------
+    list of dict
+        ``{name, rot_deg, pitch_mm}`` per candidate, best first (empty for a joint session).
+
+    Raises
+    ------
+    InputError
+        Naming ``samples.csv``, the stated convention and the one that fits.
+    """
+    from pickplace.calibration.pose_conventions import check_convention_fit
+
+    if not session.has_poses:
+        return []
+    by_index = {s.index: s for s in session.samples}
+    vals = np.stack([np.asarray(by_index[int(i)].pose, float) for i in d.index])
+    fits = check_convention_fit(
+        vals,
+        session.pose_convention,
+        board_poses_from_observations(d),
+        _session_file(session, "samples.csv"),
+        setup,
+    )
+    return [{"name": f.name, "rot_deg": round(f.rot_deg, 4), "pitch_mm": round(f.pitch_mm, 3)} for f in fits]
+
+
 # ------------------------------------------------------------------------------------ entry point
 def calibrate_handeye(
     data: CaptureSession | str | Path | Sequence[SampleObservation],
@@ -944,18 +1079,31 @@ def calibrate_handeye(
     T_tb_given = np.asarray(marker.T_tool_board if T_tool_board is None else T_tool_board, dtype=float)
     if T_tb_given.shape != (4, 4):
         raise InputError("T_tool_board must be a 4x4 matrix")
+    session = None
+    kin_note = None
     if isinstance(data, str | Path) or hasattr(data, "samples"):
         session = read_session(data) if isinstance(data, str | Path) else data
         # the session's own facts, checked before the (slow) detection
         check_session_board(session, workcell, rig, stereo_name)
-        check_session_joints(session, robot)
+        if session.has_joints and sorted(session.joint_names) == sorted(robot.joint_names):
+            check_session_joints(session, robot)
+        elif session.has_poses and session.has_joints:
+            kin_note = (
+                f"the session's joints {list(session.joint_names)} are not those of robot {robot.name}: "
+                "no kinematics check (pass the robot they belong to)"
+            )
         pattern, obj = session.pattern, board_points(session.pattern, session.square_m)
         obs = observations_from_session(session, rig, pattern, robot.joint_names)
     else:
         obs = list(data)
         obj = marker.object_points()
     rejected: list[tuple[int, str]] = []
-    d_all = _stack(obs, rig, robot, obj, rejected)
+    d_all = _stack(obs, rig, robot, obj, rejected, opts.tool_poses)
+    convention_fits = (
+        check_session_convention(session, d_all)
+        if session is not None and session.has_poses and opts.check_convention and len(d_all) >= 3
+        else []
+    )
     need = max(3, opts.min_samples)
     if len(d_all) < need:
         raise InputError(
@@ -1081,6 +1229,18 @@ def calibrate_handeye(
     if np.any(~np.isnan(loo_px)):
         stats["loo_rms_px"] = rms(loo_px[~np.isnan(loo_px)])
         stats["loo_rms_mm"] = rms(loo_mm[~np.isnan(loo_mm)])
+    used_idx = set(int(i) for i in d.index)
+    stats["tool_poses"] = (
+        "recorded tool poses"
+        if any(o.T_base_tool is not None for o in obs) and opts.tool_poses == "recorded"
+        else "FK of the joints"
+    )
+    if session is not None and session.has_poses:
+        stats["pose_convention"] = session.pose_convention
+        stats["pose_convention_fits"] = convention_fits
+    stats["kinematics_check"] = kinematics_check(
+        [o for o in obs if o.index in used_idx], robot if kin_note is None else None, kin_note
+    )
 
     alts: dict[str, dict[str, Any]] = {}
 

@@ -1,15 +1,27 @@
-"""Capture sessions: stereo image pairs of the marker on the tool, paired with the robot's joints.
+"""Capture sessions: stereo image pairs of the marker on the tool, paired with the robot's joints
+and/or the tool pose the controller reports.
 
 A session is a folder::
 
-    session.yaml   board: {cols, rows, square_m}; robot; tool_frame; joint_names; created; notes
-    samples.csv    header: index,t_left,t_right,t_robot,<joint_name>...   one row per sample
-                   (joints in radians, capture times in seconds)
+    session.yaml   board: {cols, rows, square_m}; robot; tool_frame; joint_names; created; notes;
+                   pose_convention (only in a pose session)
+    samples.csv    header: index,t_left,t_right,t_robot,<joint_name>...,<pose columns>...
+                   one row per sample (joints in radians, capture times in seconds)
     left/NNNN.png  right/NNNN.png   (NNNN = index, zero-padded to 4)
+
+A *joint session* has joints only (``pose_convention`` absent); a *pose session* names a
+``pose_convention`` (:mod:`pickplace.calibration.pose_conventions`, e.g. ``m_quat_xyzw``) and its rows
+end with that convention's columns (``x,y,z,qx,qy,qz,qw``): the tool pose ``T_base_tool``. Its
+``joint_names`` may be empty (``[]``, no robot model needed) or list joints recorded beside the poses.
 
 :func:`read_session` checks all of it and says what is wrong; :func:`write_session` writes the two text
 files; :func:`append_sample` adds one sample (images first, then the CSV row, each file atomically), as
-``pickplace collect`` does.
+``pickplace collect`` does. Writing a pose session from other code (e.g. tool poses from tf)::
+
+    sess = CaptureSession(8, 6, 0.03, robot="", tool_frame="tool0", joint_names=(),
+                          pose_convention="m_quat_xyzw")
+    write_session(folder, sess)
+    append_sample(folder, (left, right), None, (t_left, t_right, t_robot), T_base_tool=T)
 """
 
 from __future__ import annotations
@@ -28,7 +40,9 @@ import numpy as np
 import yaml
 from numpy.typing import ArrayLike, NDArray
 
+from pickplace.calibration.pose_conventions import check_pose_values, format_pose, get_convention, parse_pose
 from pickplace.errors import InputError
+from pickplace.geometry import as_transform
 from pickplace.io import atomic_write_bytes, atomic_write_text, read_yaml
 
 __all__ = [
@@ -56,8 +70,10 @@ def image_paths(folder: str | Path, index: int) -> tuple[Path, Path]:
 
 @dataclass(frozen=True)
 class Sample:
-    """One sample: capture times (s), joints (radians, in the session's ``joint_names`` order) and the
-    paths of its two images.
+    """One sample: capture times (s), joints (radians, in the session's ``joint_names`` order; shape
+    (0,) in a pose session without joints), the paths of its two images and, in a pose session, the
+    tool pose: ``T_base_tool`` (4, 4; metres) and ``pose``, the numbers as written in the session's
+    convention.
     """
 
     index: int
@@ -67,6 +83,8 @@ class Sample:
     q: NDArray[np.float64]
     left_path: Path
     right_path: Path
+    T_base_tool: NDArray[np.float64] | None = None
+    pose: NDArray[np.float64] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """The sample as plain data (one row of ``samples.csv``; ``q`` (nq,) as a list, rad)."""
@@ -78,6 +96,7 @@ class Sample:
             "q": np.asarray(self.q).tolist(),
             "left_path": str(self.left_path),
             "right_path": str(self.right_path),
+            "T_base_tool": None if self.T_base_tool is None else np.asarray(self.T_base_tool).tolist(),
         }
 
 
@@ -103,6 +122,9 @@ class CaptureSession:
     samples : tuple of Sample
     path : Path, optional
         The folder it was read from.
+    pose_convention : str, optional
+        A pose session's convention (a name of
+        :data:`pickplace.calibration.pose_conventions.CONVENTIONS`); None for a joint session.
     """
 
     cols: int
@@ -115,6 +137,17 @@ class CaptureSession:
     notes: str = ""
     samples: tuple[Sample, ...] = ()
     path: Path | None = None
+    pose_convention: str | None = None
+
+    @property
+    def has_poses(self) -> bool:
+        """True for a pose session (samples carry ``T_base_tool``)."""
+        return self.pose_convention is not None
+
+    @property
+    def has_joints(self) -> bool:
+        """True when the samples carry joint values."""
+        return len(self.joint_names) > 0
 
     @property
     def pattern(self) -> tuple[int, int]:
@@ -123,7 +156,7 @@ class CaptureSession:
 
     def to_dict(self) -> dict[str, Any]:
         """The ``session.yaml`` content."""
-        return {
+        d = {
             "board": {"cols": self.cols, "rows": self.rows, "square_m": self.square_m},
             "robot": self.robot,
             "tool_frame": self.tool_frame,
@@ -131,6 +164,9 @@ class CaptureSession:
             "created": self.created,
             "notes": self.notes,
         }
+        if self.pose_convention is not None:
+            d["pose_convention"] = get_convention(self.pose_convention).name
+        return d
 
 
 # ---------------------------------------------------------------------------------------------- read
@@ -144,9 +180,15 @@ def _read_meta(folder: Path) -> dict[str, Any]:
     raw = read_yaml(path)
     if not isinstance(raw, dict):
         raise InputError(f"{path}: expected a mapping (board, robot, tool_frame, joint_names, ...)")
-    for key in ("board", "joint_names"):
+    conv = None
+    if raw.get("pose_convention") is not None:
+        try:
+            conv = get_convention(str(raw["pose_convention"])).name
+        except InputError as e:
+            raise InputError(f"{path}: {e}") from None
+    for key in ("board",) if conv else ("board", "joint_names"):
         if key not in raw:
-            raise InputError(f"{path}: missing key '{key}'")
+            raise InputError(f"{path}: missing key '{key}' (a pose session names a pose_convention)")
     b = raw["board"]
     if not isinstance(b, dict) or any(k not in b for k in ("cols", "rows", "square_m")):
         raise InputError(f"{path}: board: needs cols, rows and square_m")
@@ -156,8 +198,8 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         raise InputError(f"{path}: board: cols and rows must be integers, square_m a number") from None
     if cols < 3 or rows < 3 or not sq > 0:
         raise InputError(f"{path}: board: needs at least 3x3 inner corners and a positive square_m")
-    names = raw["joint_names"]
-    if not isinstance(names, list) or not names or not all(isinstance(n, str) for n in names):
+    names = raw.get("joint_names") or []
+    if not isinstance(names, list) or not (names or conv) or not all(isinstance(n, str) for n in names):
         raise InputError(f"{path}: joint_names: expected a list of joint names")
     if len(set(names)) != len(names):
         raise InputError(f"{path}: joint_names: duplicate names")
@@ -170,10 +212,13 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         "joint_names": tuple(names),
         "created": str(raw.get("created", "")),
         "notes": str(raw.get("notes", "") or ""),
+        "pose_convention": conv,
     }
 
 
-def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool) -> tuple[Sample, ...]:
+def _read_samples(
+    folder: Path, joint_names: tuple[str, ...], check_images: bool, convention: str | None = None
+) -> tuple[Sample, ...]:
     path = folder / "samples.csv"
     if not path.is_file():
         raise InputError(f"{path}: samples file not found")
@@ -187,7 +232,14 @@ def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool
     want = list(SAMPLE_COLUMNS)
     if header[:4] != want:
         raise InputError(f"{path}: header must start with {','.join(want)}, got {','.join(header[:4])}")
-    jn = header[4:]
+    conv = get_convention(convention) if convention else None
+    pose_cols = list(conv.columns) if conv else []
+    if conv and header[len(header) - conv.width :] != pose_cols:
+        raise InputError(
+            f"{path}: a session in pose convention {conv.name} must end its header with "
+            f"{','.join(pose_cols)}, got {','.join(header[4:])}"
+        )
+    jn = header[4 : len(header) - len(pose_cols)]
     if sorted(jn) != sorted(joint_names) or len(jn) != len(joint_names):
         raise InputError(
             f"{path}: header joints {jn} do not match session.yaml joint_names {list(joint_names)}"
@@ -200,7 +252,7 @@ def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool
         if len(cells) != len(header):
             raise InputError(
                 f"{path} (line {k}): {len(cells)} values for {len(header)} columns "
-                f"({len(joint_names)} joints)"
+                f"({len(joint_names)} joints" + (f", {len(pose_cols)} pose numbers)" if conv else ")")
             )
         try:
             idx_f = float(cells[0])
@@ -215,19 +267,23 @@ def _read_samples(folder: Path, joint_names: tuple[str, ...], check_images: bool
         seen.add(idx)
         if not all(math.isfinite(v) for v in vals):
             raise InputError(f"{path} (line {k}): values must be finite")
-        for name, v in zip(jn, vals[3:], strict=True):
+        for name, v in zip(jn, vals[3 : 3 + len(jn)], strict=True):
             if abs(v) > _MAX_ABS_RAD:
                 raise InputError(
                     f"{path} (line {k}, sample {idx}): joint {name} = {v:g} is beyond +-2 pi "
                     "— degrees? the file must hold radians"
                 )
-        q = np.array(vals[3:], dtype=float)[perm]
+        q = np.array(vals[3 : 3 + len(jn)], dtype=float)[perm]
+        pose = T = None
+        if conv:
+            pose = np.array(vals[3 + len(jn) :], dtype=float)
+            T = parse_pose(pose, conv, f"{path} (line {k}, sample {idx})")
         lp, rp = image_paths(folder, idx)
         if check_images:
             for p in (lp, rp):
                 if not p.is_file():
                     raise InputError(f"{p}: image of sample {idx} not found")
-        samples.append(Sample(idx, vals[0], vals[1], vals[2], q, lp, rp))
+        samples.append(Sample(idx, vals[0], vals[1], vals[2], q, lp, rp, T, pose))
     return tuple(samples)
 
 
@@ -239,28 +295,59 @@ def read_session(folder: str | Path, check_images: bool = True) -> CaptureSessio
     InputError
         For a missing folder or file, a bad ``session.yaml``, a ``samples.csv`` header that does not
         start with ``index,t_left,t_right,t_robot`` or whose joints differ from ``joint_names``, a row
-        with the wrong number of values, a duplicate index, a joint value beyond +-2 pi (degrees), or
-        a missing image.
+        with the wrong number of values, a duplicate index, a joint value beyond +-2 pi (degrees),
+        a missing image; in a pose session an unknown ``pose_convention``, a header that does not end
+        with its columns, a pose that does not parse (:func:`~pickplace.calibration.pose_conventions.
+        parse_pose`) or numbers that fail :func:`~pickplace.calibration.pose_conventions.check_pose_values`
+        (degrees in a radian convention, positions that look like the other unit).
     """
     folder = Path(folder)
     if not folder.is_dir():
         raise InputError(f"{folder}: capture session folder not found")
     meta = _read_meta(folder)
-    samples = _read_samples(folder, meta["joint_names"], check_images)
+    samples = _read_samples(folder, meta["joint_names"], check_images, meta["pose_convention"])
+    if meta["pose_convention"] and samples:
+        check_pose_values(
+            np.stack([s.pose for s in samples]), meta["pose_convention"], str(folder / "samples.csv")
+        )
     return CaptureSession(**meta, samples=samples, path=folder)
 
 
 # --------------------------------------------------------------------------------------------- write
-def _csv_text(joint_names: Sequence[str], samples: Sequence[Sample]) -> str:
+def _pose_numbers(s: Sample, convention: str) -> NDArray[np.float64]:
+    """The sample's pose in ``convention``: its numbers as given, else ``T_base_tool`` formatted."""
+    conv = get_convention(convention)
+    if s.pose is not None:
+        v = np.asarray(s.pose, float).reshape(-1)
+        parse_pose(v, conv, f"sample {s.index}: `pose`")  # validated, written as given
+        return v
+    if s.T_base_tool is None:
+        raise InputError(f"sample {s.index}: no tool pose (`T_base_tool`) for the pose session")
+    try:
+        return format_pose(s.T_base_tool, conv)
+    except ValueError as e:
+        raise InputError(f"sample {s.index}: `T_base_tool`: {e}") from None
+
+
+def _csv_text(joint_names: Sequence[str], samples: Sequence[Sample], convention: str | None = None) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow([*SAMPLE_COLUMNS, *joint_names])
+    pose_cols = get_convention(convention).columns if convention else ()
+    w.writerow([*SAMPLE_COLUMNS, *joint_names, *pose_cols])
     for s in samples:
-        q = np.asarray(s.q, float).reshape(-1)
+        q = np.asarray(s.q, float).reshape(-1) if s.q is not None else np.zeros(0)
         if q.size != len(joint_names):
             raise InputError(f"sample {s.index}: {q.size} joint values for {len(joint_names)} joints")
+        pose = _pose_numbers(s, convention) if convention else ()
         w.writerow(
-            [s.index, f"{s.t_left:.6f}", f"{s.t_right:.6f}", f"{s.t_robot:.6f}", *(repr(float(v)) for v in q)]
+            [
+                s.index,
+                f"{s.t_left:.6f}",
+                f"{s.t_right:.6f}",
+                f"{s.t_robot:.6f}",
+                *(repr(float(v)) for v in q),
+                *(repr(float(v)) for v in pose),
+            ]
         )
     return buf.getvalue()
 
@@ -273,7 +360,9 @@ def write_session(folder: str | Path, session: CaptureSession) -> Path:
     """
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
-    csv_text = _csv_text(session.joint_names, sorted(session.samples, key=lambda s: s.index))
+    csv_text = _csv_text(
+        session.joint_names, sorted(session.samples, key=lambda s: s.index), session.pose_convention
+    )
     text = yaml.safe_dump(session.to_dict(), sort_keys=False, default_flow_style=None, width=120)
     atomic_write_text(folder / "session.yaml", text)
     atomic_write_text(folder / "samples.csv", csv_text)
@@ -293,9 +382,12 @@ def _encode_png(img: NDArray, what: str) -> bytes:
 def append_sample(
     folder: str | Path,
     images: tuple[NDArray, NDArray],
-    q: ArrayLike,
+    q: ArrayLike | None,
     times: tuple[float, float, float],
     index: int | None = None,
+    *,
+    T_base_tool: ArrayLike | None = None,
+    pose: ArrayLike | None = None,
 ) -> Sample:
     """Append one sample to an existing session.
 
@@ -305,12 +397,19 @@ def append_sample(
         A session folder with ``session.yaml`` (and ``samples.csv`` unless this is the first sample).
     images : tuple of ndarray
         Left and right images (uint8, gray or BGR).
-    q : array-like, shape (n,)
-        Joint values in the session's ``joint_names`` order (radians).
+    q : array-like, shape (n,), or None
+        Joint values in the session's ``joint_names`` order (radians); None (or empty) in a pose
+        session without joints.
     times : tuple of float
-        ``(t_left, t_right, t_robot)`` capture times (s).
+        ``(t_left, t_right, t_robot)`` capture times (s); ``t_robot`` is the time of the joints or pose.
     index : int, optional
         Default: one more than the largest index so far (0 for the first sample).
+    T_base_tool : array-like, shape (4, 4), optional
+        Pose session: the tool pose (metres), written in the session's ``pose_convention``
+        (validated by :func:`pickplace.geometry.as_transform`).
+    pose : array-like, shape (width,), optional
+        Pose session, instead of ``T_base_tool``: the numbers already in the session's convention
+        (written as given, so a controller's own numbers stay in the file).
 
     Returns
     -------
@@ -320,21 +419,36 @@ def append_sample(
     """
     folder = Path(folder)
     meta = _read_meta(folder)
-    names = meta["joint_names"]
-    existing = _read_samples(folder, names, False) if (folder / "samples.csv").is_file() else ()
-    qv = np.asarray(q, dtype=float).reshape(-1)
+    names, conv = meta["joint_names"], meta["pose_convention"]
+    existing = _read_samples(folder, names, False, conv) if (folder / "samples.csv").is_file() else ()
+    qv = np.zeros(0) if q is None else np.asarray(q, dtype=float).reshape(-1)
     if qv.size != len(names):
         raise InputError(f"joints: {qv.size} values for the session's {len(names)} joints {list(names)}")
     if not np.all(np.isfinite(qv)):
         raise InputError("joints: values must be finite")
     if len(times) != 3 or not all(math.isfinite(float(t)) for t in times):
         raise InputError("times: expected three finite numbers (t_left, t_right, t_robot)")
+    T = pv = None
+    if conv is None and (T_base_tool is not None or pose is not None):
+        raise InputError(f"{folder}: a joint session (no pose_convention in session.yaml) takes no tool pose")
+    if conv is not None:
+        if (T_base_tool is None) == (pose is None):
+            raise InputError(f"{folder}: a pose session needs the tool pose: `T_base_tool` or `pose`")
+        if pose is not None:
+            pv = np.asarray(pose, dtype=float).reshape(-1)
+            T = parse_pose(pv, conv, "`pose`")
+        else:
+            try:
+                T = as_transform(T_base_tool, "`T_base_tool`")
+            except ValueError as e:
+                raise InputError(str(e)) from None
+            pv = format_pose(T, conv)
     idx = (max((s.index for s in existing), default=-1) + 1) if index is None else int(index)
     if any(s.index == idx for s in existing):
         raise InputError(f"{folder}: sample {idx} already exists")
     lp, rp = image_paths(folder, idx)
     atomic_write_bytes(lp, _encode_png(images[0], "left image"))
     atomic_write_bytes(rp, _encode_png(images[1], "right image"))
-    s = Sample(idx, float(times[0]), float(times[1]), float(times[2]), qv, lp, rp)
-    atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s]))
+    s = Sample(idx, float(times[0]), float(times[1]), float(times[2]), qv, lp, rp, T, pv)
+    atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s], conv))
     return s

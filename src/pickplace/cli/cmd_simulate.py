@@ -67,6 +67,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="CSV of joint configurations (plan-poses output) to use as the poses instead of sampling them",
     )
     p.add_argument("--gray", action="store_true", help="single-channel images (default BGR)")
+    p.add_argument(
+        "--pose-convention",
+        help="also record the tool poses in this convention (a pose session): m_quat_xyzw, "
+        "mm_quat_wxyz (abb), m_rotvec (ur), mm_abc_deg (kuka), m_rpy, m_rpy_deg, m_matrix, ... "
+        "(docs/formats.md)",
+    )
+    p.add_argument(
+        "--no-joints", action="store_true", help="with --pose-convention: record the poses only, no joints"
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -121,6 +130,8 @@ def run_session(args: argparse.Namespace) -> int:
         mispaired=args.mispaired,
         not_visible=args.not_visible,
         gray=args.gray,
+        pose_convention=args.pose_convention,
+        joints=not args.no_joints,
         **_look(args),
     )
     return emit(res)

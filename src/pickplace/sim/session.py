@@ -81,6 +81,11 @@ class SessionSimOptions:
         camera to the board.
     max_attempts : int
         Pose samples tried per sample.
+    pose_convention : str, optional
+        Write a pose session in this convention (:mod:`pickplace.calibration.pose_conventions`): each
+        sample's tool pose is FK of its recorded joints (so noise and mispairing carry over).
+    write_joints : bool
+        Write the joints too (False needs ``pose_convention``: a session of poses only).
     """
 
     image_scale: float = 1.0
@@ -96,6 +101,8 @@ class SessionSimOptions:
     margin_px: float = 8.0
     check_occlusion: bool = True
     max_attempts: int = 3000
+    pose_convention: str | None = None
+    write_joints: bool = True
 
 
 @dataclass(frozen=True)
@@ -292,7 +299,9 @@ def simulate_calibration_session(
     Output (atomic): the session files (``session.yaml``, ``samples.csv``, ``left/NNNN.png``,
     ``right/NNNN.png``; see :mod:`pickplace.calibration.session`) and ``ground_truth.yaml``: the rig,
     ``T_tool_board``, ``board``, ``samples: [{index, T_cam_board, q_true, q_recorded, bad}]`` with
-    ``bad`` null, ``"not_visible"`` or ``"mispaired"``.
+    ``bad`` null, ``"not_visible"`` or ``"mispaired"``. With ``options.pose_convention`` the session
+    records the tool poses (FK of the recorded joints) in that convention, with or without the joints
+    (``options.write_joints``).
 
     Parameters
     ----------
@@ -317,6 +326,12 @@ def simulate_calibration_session(
         raise InputError(f"workcell {workcell.name}: no 'marker' (the chessboard on the tool)")
     if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0:
         raise InputError("`n_not_visible`, `n_mispaired` and `joint_noise_rad` must be >= 0")
+    if opt.pose_convention is not None:
+        from pickplace.calibration.pose_conventions import get_convention
+
+        get_convention(opt.pose_convention)  # an unknown name before rendering
+    elif not opt.write_joints:
+        raise InputError("a session of poses only (no joints) needs a `pose_convention`")
     rig = scaled_rig(base_rig, opt.image_scale)
     rng = np.random.default_rng(seed)
     robot = workcell.robot
@@ -379,9 +394,16 @@ def simulate_calibration_session(
                 img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = t0 + 4.0 * i
+            T_rec = robot.fk_tool(q_rec[i]) if opt.pose_convention is not None else None
             rec.append(
                 Sample(
-                    i, t, t + 0.0004, t + float(rng.uniform(0.002, 0.012)), q_rec[i], *image_paths(out_dir, i)
+                    i,
+                    t,
+                    t + 0.0004,
+                    t + float(rng.uniform(0.002, 0.012)),
+                    q_rec[i] if opt.write_joints else np.zeros(0),
+                    *image_paths(out_dir, i),
+                    T_base_tool=T_rec,
                 )
             )
         sess = CaptureSession(
@@ -390,11 +412,12 @@ def simulate_calibration_session(
             workcell.marker.square_m,
             robot.name,
             robot.tool_link,
-            tuple(robot.joint_names),
+            tuple(robot.joint_names) if opt.write_joints else (),
             created=datetime.now(UTC).isoformat(timespec="seconds"),
             notes=f"simulated by pickplace (seed {seed}, workcell {workcell.name}); T_tool_board is "
             "relative to the workcell's tool (TCP) frame",
             samples=tuple(rec),
+            pose_convention=opt.pose_convention,
         )
         write_session(tmp, sess)
         gt = rig_truth(rig, workcell.T_base_cam)

@@ -26,8 +26,9 @@ def collect_stage(
     left_image: PathLike | None = None,
     right_image: PathLike | None = None,
     max_skew: float = 0.05,
+    pose_convention: str | None = None,
 ) -> StageResult:
-    """``collect``: append samples (stereo pair + joints) to a capture session.
+    """``collect``: append samples (stereo pair + joints, or + tool pose) to a capture session.
 
     Parameters
     ----------
@@ -43,6 +44,8 @@ def collect_stage(
         Instead of cameras: image files, or folders of images (sorted).
     max_skew : float
         Largest time difference between images and joints, seconds.
+    pose_convention : str, optional
+        ``joint_lines`` are tool poses in this convention (``--pose``/``--poses-from``): a pose session.
 
     Returns
     -------
@@ -66,8 +69,11 @@ def collect_stage(
         )
     wc = load(workcell, check_home=False)
     frames = camera_pairs(left, right) if live else file_pairs(left_image, right_image)
-    res = collect_samples(session, wc, joint_lines, frames, max_skew=max_skew)
-    lines = [f"refused sample (joint line {k}): {why}" for k, why in res.refused]
+    res = collect_samples(
+        session, wc, joint_lines, frames, max_skew=max_skew, pose_convention=pose_convention
+    )
+    kind = "pose line" if pose_convention else "joint line"
+    lines = [f"refused sample ({kind} {k}): {why}" for k, why in res.refused]
     lines.append(
         f"appended {len(res.appended)} sample(s) to {session}"
         + (f": {', '.join(map(str, res.appended))}" if res.appended else "")

@@ -132,6 +132,8 @@ def simulate_session_stage(
     vignetting: float = 0.0,
     image_scale: float = 1.0,
     gray: bool = False,
+    pose_convention: str | None = None,
+    joints: bool = True,
 ) -> StageResult:
     """``simulate calibration``: a capture session of the marker on the tool, with ground truth.
 
@@ -154,6 +156,10 @@ def simulate_session_stage(
         Samples with another sample's joints; samples where the board is not visible.
     noise, blur, vignetting, image_scale, gray
         Look of the images (see :func:`render_options`).
+    pose_convention : str, optional
+        Write a pose session: the tool poses in this convention (``m_quat_xyzw``, ``mm_abc_deg``, ...).
+    joints : bool
+        Write the joints too (False: poses only; needs ``pose_convention``).
 
     Returns
     -------
@@ -165,7 +171,7 @@ def simulate_session_stage(
     from pickplace.sim.session import SessionSimOptions, read_joints_csv, simulate_calibration_session
 
     wc = load(workcell)
-    joints = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
+    q_from = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
     positive("image_scale", image_scale)
     opt = SessionSimOptions(
         image_scale=image_scale,
@@ -173,9 +179,11 @@ def simulate_session_stage(
         joint_noise_rad=float(np.radians(joint_noise_deg)),
         n_mispaired=mispaired,
         n_not_visible=not_visible,
-        joints=joints,
+        joints=q_from,
+        pose_convention=pose_convention,
+        write_joints=joints,
     )
-    n = len(joints) if joints is not None else poses
+    n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
     return StageResult(
         outputs={"session": Path(path)},
