@@ -4,7 +4,9 @@
 pair into ``stereo.yaml`` and ``stereo_report`` writes its Markdown + PNG report; ``triangulate`` turns
 pixel pairs into 3D points in the left camera frame; ``session`` reads and writes capture sessions,
 ``capture`` records board pairs from two cameras or videos, ``collect`` appends samples (image pair +
-joints) from a rig; ``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam``
+joints or tool pose) from a rig; ``pose_conventions`` parses and formats the tool poses controllers
+print (and finds a wrongly stated convention), ``session_import`` makes a pose session of a folder of
+images plus poses files; ``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam``
 (eye-to-hand) from a session and ``handeye_report`` writes its report; ``pose_import`` reads pose pairs
 written by other hand-eye tools and calibrates from them (:func:`calibrate_from_pose_pairs`).
 
@@ -38,9 +40,11 @@ from pickplace.calibration.collect import (
     ensure_session,
     file_pairs,
     parse_joint_line,
+    parse_pose_line,
 )
 from pickplace.calibration.handeye import (
     OPENCV_METHODS,
+    TOOL_POSE_SOURCES,
     HandEyeFile,
     HandEyeOptions,
     HandEyeResult,
@@ -48,13 +52,32 @@ from pickplace.calibration.handeye import (
     board_poses_from_observations,
     calibrate_handeye,
     check_session_board,
+    check_session_convention,
     check_session_joints,
+    kinematics_check,
     observations_from_session,
     read_handeye,
 )
 from pickplace.calibration.handeye_report import (
     compare_to_truth,
     write_handeye_report,
+)
+from pickplace.calibration.pose_conventions import (
+    ALIASES,
+    CANONICAL,
+    CONVENTIONS,
+    ConventionFit,
+    PoseConvention,
+    best_convention,
+    check_convention_fit,
+    check_pose_values,
+    format_pose,
+    get_convention,
+    motion_consistency,
+    motion_invariants,
+    parse_pose,
+    parse_poses,
+    reinterpret_candidates,
 )
 from pickplace.calibration.pose_import import (
     PosePairOptions,
@@ -77,6 +100,13 @@ from pickplace.calibration.session import (
     image_paths,
     read_session,
     write_session,
+)
+from pickplace.calibration.session_import import (
+    IMAGE_SUFFIXES,
+    import_pose_session,
+    read_pose_file,
+    read_poses,
+    stereo_image_lists,
 )
 from pickplace.calibration.stereo import (
     IMAGE_EXTENSIONS,
@@ -159,6 +189,7 @@ __all__ = [
     "CollectResult",
     "collect_samples",
     "ensure_session",
+    "parse_pose_line",
     "camera_pairs",
     "file_pairs",
     "FramePair",
@@ -176,6 +207,9 @@ __all__ = [
     "calibrate_handeye",
     "check_session_board",
     "check_session_joints",
+    "check_session_convention",
+    "kinematics_check",
+    "TOOL_POSE_SOURCES",
     "observations_from_session",
     "read_handeye",
     "HandEyeFile",
@@ -188,4 +222,26 @@ __all__ = [
     "PosePairOptions",
     "read_pose_pairs",
     "calibrate_from_pose_pairs",
+    # pose_conventions
+    "PoseConvention",
+    "CONVENTIONS",
+    "CANONICAL",
+    "ALIASES",
+    "get_convention",
+    "parse_pose",
+    "parse_poses",
+    "format_pose",
+    "check_pose_values",
+    "reinterpret_candidates",
+    "motion_invariants",
+    "motion_consistency",
+    "ConventionFit",
+    "best_convention",
+    "check_convention_fit",
+    # session_import
+    "IMAGE_SUFFIXES",
+    "read_pose_file",
+    "read_poses",
+    "stereo_image_lists",
+    "import_pose_session",
 ]

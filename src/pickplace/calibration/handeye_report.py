@@ -102,6 +102,28 @@ def write_handeye_report(
                 f"- predicted 1-sigma of the mount: {u['mount_t_mm_norm']:.4f} mm, "
                 f"{u['mount_rot_deg_norm']:.5f} deg"
             )
+    kc = s.get("kinematics_check") or {}
+    if "pose_convention" in s or kc.get("available"):
+        lines += ["", "## Tool poses and kinematics", ""]
+        if "pose_convention" in s:
+            fits = s.get("pose_convention_fits") or []
+            alt = next((f for f in fits if f["name"] != s["pose_convention"]), None)
+            own = next((f for f in fits if f["name"] == s["pose_convention"]), None)
+            fit = (
+                f"; board motions match the robot's to {own['rot_deg']:.3f} deg / {own['pitch_mm']:.3f} mm "
+                f"(next best convention {alt['name']}: {alt['rot_deg']:.3f} deg / {alt['pitch_mm']:.3f} mm)"
+                if own and alt
+                else ""
+            )
+            lines.append(f"- {s['tool_poses']}, pose convention `{s['pose_convention']}`{fit}")
+        if kc.get("available"):
+            lines.append(
+                f"- kinematic error (FK of the joints minus the recorded tool pose, {kc['n']} samples): "
+                f"RMS {kc['rms_mm']:.3f} mm / {kc['rms_deg']:.4f} deg, max {kc['max_mm']:.3f} mm / "
+                f"{kc['max_deg']:.4f} deg; the residuals above are the camera's"
+            )
+        elif kc.get("note"):
+            lines.append(f"- {kc['note']}")
     if result.rejected:
         lines += [
             "",

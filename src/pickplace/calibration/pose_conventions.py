@@ -335,7 +335,8 @@ def motion_invariants(
 
     Both are invariant to the unknown hand-eye transform (the robot's relative motion ``A`` and the
     board's ``B`` are conjugate, ``A = X B X^-1``): the angle of the rotation and the translation
-    along its axis.
+    along its axis. They are also the same for a motion and its inverse, so the two setups' ``B``
+    give the same numbers (the ``setup`` only says which one is the conjugate).
 
     Parameters
     ----------

@@ -19,7 +19,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "to its forward-kinematics positions (SVD), reject bad samples, refine by the "
         "reprojection error in both images; OpenCV's methods are compared in the report.",
     )
-    p.add_argument("--session", help="capture session folder (session.yaml, samples.csv, left/, right/)")
+    p.add_argument(
+        "--session",
+        help="capture session folder (session.yaml, samples.csv, left/, right/): joints or tool poses",
+    )
     p.add_argument("--stereo", help="stereo.yaml from 'pickplace calibrate stereo'")
     p.add_argument(
         "--pose-pairs",
@@ -45,6 +48,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
+    p.add_argument(
+        "--tool-poses",
+        default="recorded",
+        choices=["recorded", "fk"],
+        help="T_base_tool of a pose session: its recorded poses (default) or FK of its joints "
+        "(the other one is then the kinematics check)",
+    )
     p.add_argument(
         "--force",
         action="store_true",
@@ -92,6 +102,7 @@ def run_handeye(args: argparse.Namespace) -> int:
         leave_one_out=not args.no_loo,
         force=args.force,
         seed=args.seed,
+        tool_poses=args.tool_poses,
     )
     return emit(res)
 

@@ -36,6 +36,7 @@ from pickplace.stages.ik import ik_stage, merge_ik_solutions
 from pickplace.stages.object import object_template_stage
 from pickplace.stages.plan import plan_csv_text, plan_stage
 from pickplace.stages.roadmap import roadmap_build_stage
+from pickplace.stages.session import session_import_stage
 from pickplace.stages.simulate import (
     render_options,
     simulate_scene_stage,
@@ -79,6 +80,7 @@ __all__ = [
     "ik_stage",
     "merge_ik_solutions",
     "collect_stage",
+    "session_import_stage",
     "capture_stereo_stage",
     "object_template_stage",
     "bench_planners_stage",

@@ -243,6 +243,7 @@ def calibrate_handeye_stage(
     leave_one_out: bool = True,
     seed: int = 0,
     force: bool = False,
+    tool_poses: str = "recorded",
 ) -> StageResult:
     """``calibrate handeye``: a capture session + ``stereo.yaml`` (or pose pairs) -> ``handeye.yaml``.
 
@@ -251,7 +252,9 @@ def calibrate_handeye_stage(
     out : path
         The ``handeye.yaml`` to write; refused up front when it is one of the inputs.
     session : path, optional
-        Capture session folder (``session.yaml``, ``samples.csv``, ``left/``, ``right/``).
+        Capture session folder (``session.yaml``, ``samples.csv``, ``left/``, ``right/``): a joint
+        session (FK of the workcell's robot) or a pose session (recorded tool poses; the robot model is
+        then only used for the kinematics check when the session has joints too).
     stereo : path, optional
         ``stereo.yaml`` of the rig (with ``session``).
     workcell : str or path, optional
@@ -276,6 +279,9 @@ def calibrate_handeye_stage(
         Write ``handeye.yaml`` even when the result's own residuals say it is wrong (the failed checks
         are recorded in it as ``checks_failed`` and the stage's ``ok`` is False); without it such a
         result raises :class:`~pickplace.errors.CheckFailed` and nothing is written.
+    tool_poses : str
+        ``recorded`` (a pose session's poses; FK for a joint session) or ``fk`` (FK even when poses
+        are recorded).
 
     Returns
     -------
@@ -321,7 +327,12 @@ def calibrate_handeye_stage(
 
         read_stereo_yaml(stereo)  # validated here: a damaged file is one line naming it
         opts = HandEyeOptions(
-            estimate_mount=estimate_mount, seed=seed, leave_one_out=leave_one_out, loss=loss, force=force
+            estimate_mount=estimate_mount,
+            seed=seed,
+            leave_one_out=leave_one_out,
+            loss=loss,
+            force=force,
+            tool_poses=tool_poses,
         )
         res = calibrate_handeye(session, Path(stereo), wc, opts, T_tool_board=T_tb)
         extra["session_images_sha256"] = session_images_digest(session)
@@ -348,6 +359,16 @@ def calibrate_handeye_stage(
         f"  samples used {s['n_used']}, rejected {s['n_rejected']}; residual RMS {px}{s['rms_mm']:.3f} mm"
     )
     lines += [f"  rejected sample {i}: {why}" for i, why in res.rejected]
+    if "pose_convention" in s:
+        lines.append(f"  tool poses: {s['tool_poses']} (pose convention {s['pose_convention']})")
+    kc = s.get("kinematics_check") or {}
+    if kc.get("available"):
+        lines.append(
+            f"  kinematics: FK minus recorded tool pose RMS {kc['rms_mm']:.3f} mm / {kc['rms_deg']:.4f} deg "
+            f"(max {kc['max_mm']:.3f} mm / {kc['max_deg']:.4f} deg) over {kc['n']} samples"
+        )
+    elif kc.get("note") and "pose_convention" in s:
+        lines.append(f"  kinematics: {kc['note']}")
     mc = s.get("mount_check")
     if mc and mc["given_mount_inconsistent"]:
         lines.append(
