@@ -37,6 +37,7 @@ SKIP = {
     "demo": "takes minutes (the quick start; CI runs the test command instead)",
     "capture stereo": "needs two cameras",
     "collect": "needs cameras and a robot",
+    "session import": "needs images and poses recorded on a rig",
     "calibrate stereo": "needs the images that capture stereo records",
     "calibrate plan-poses": "takes tens of seconds (IK over many candidates)",
     "calibrate handeye": "needs a recorded session",
