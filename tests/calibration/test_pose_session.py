@@ -118,7 +118,9 @@ def test_cli_pose_only_session_matches_the_joint_route(tmp_path, sim, capsys):
     assert meta["pose_convention"] == "mm_abc_deg" and meta["joint_names"] == []
     assert (b / "samples.csv").read_text().splitlines()[0] == "index,t_left,t_right,t_robot,x,y,z,a,b,c"
     outs = {}
-    for name, session, extra in (("fk", d, ["--tool-poses", "fk"]), ("both", d, []), ("kuka", b, [])):
+    rep = tmp_path / "kuka.md"
+    runs = (("fk", d, ["--tool-poses", "fk"]), ("both", d, []), ("kuka", b, ["--report", str(rep)]))
+    for name, session, extra in runs:
         outs[name] = tmp_path / f"{name}.yaml"
         args = ["calibrate", "handeye", "--session", str(session), "--stereo", str(stereo)]
         assert main([*args, "--out", str(outs[name]), "--no-loo", *extra]) == 0
@@ -132,6 +134,9 @@ def test_cli_pose_only_session_matches_the_joint_route(tmp_path, sim, capsys):
     assert kin["available"] and kin["n"] >= 5 and kin["max_mm"] < 1e-9 and kin["max_deg"] < 1e-9
     assert not f["kuka"].data["residuals"]["kinematics_check"]["available"]
     assert f["kuka"].data["residuals"]["pose_convention"] == "mm_abc_deg"
+    text = rep.read_text()
+    assert "## Tool poses and kinematics" in text and "pose convention `mm_abc_deg`" in text
+    assert "next best convention" in text and "cannot be told from the camera error" in text
 
 
 @pytest.mark.parametrize(
