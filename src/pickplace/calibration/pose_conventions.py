@@ -229,11 +229,9 @@ def parse_poses(
     """:func:`parse_pose` of every row of ``values`` (S, width) -> (S, 4, 4)."""
     conv = get_convention(convention)
     V = np.asarray(values, dtype=float).reshape(-1, conv.width)
-    return (
-        np.stack([parse_pose(v, conv, f"{what} (pose {k})") for k, v in enumerate(V)])
-        if len(V)
-        else (np.zeros((0, 4, 4)))
-    )
+    if not len(V):
+        return np.zeros((0, 4, 4))
+    return np.stack([parse_pose(v, conv, f"{what} (pose {k})") for k, v in enumerate(V)])
 
 
 def format_pose(T: ArrayLike, convention: str | PoseConvention) -> NDArray[np.float64]:
