@@ -4,13 +4,28 @@
 pair into ``stereo.yaml`` and ``stereo_report`` writes its Markdown + PNG report; ``triangulate`` turns
 pixel pairs into 3D points in the left camera frame; ``session`` reads and writes capture sessions,
 ``capture`` records board pairs from two cameras or videos, ``collect`` appends samples (image pair +
-joints) from a rig; ``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam``
+joints) from a rig; ``bag`` reads samples and tf pose pairs from ROS recordings, with ``tf`` as its
+frame-tree lookup; ``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam``
 (eye-to-hand) from a session and ``handeye_report`` writes its report; ``pose_import`` reads pose pairs
 written by other hand-eye tools and calibrates from them (:func:`calibrate_from_pose_pairs`).
 
 Every public name of these modules is re-exported here.
 """
 
+from pickplace.calibration.bag import (
+    BagOptions,
+    BagPair,
+    BagPlan,
+    PosePairs,
+    bag_image_pairs,
+    bag_topics,
+    decode_image,
+    plan_bag_samples,
+    pose_pairs_from_bag,
+    read_tf,
+    still_periods,
+    write_pose_pairs_csv,
+)
 from pickplace.calibration.board import (
     BoardDetection,
     BoardDetectOptions,
@@ -95,6 +110,7 @@ from pickplace.calibration.stereo_report import (
     rectified_row_errors,
     write_stereo_report,
 )
+from pickplace.calibration.tf import TfBuffer, TfEdge, normalize_frame
 from pickplace.calibration.triangulate import (
     UNDISTORT_CRITERIA,
     correct_matches,
@@ -188,4 +204,21 @@ __all__ = [
     "PosePairOptions",
     "read_pose_pairs",
     "calibrate_from_pose_pairs",
+    # bag
+    "BagOptions",
+    "BagPair",
+    "BagPlan",
+    "PosePairs",
+    "bag_topics",
+    "plan_bag_samples",
+    "bag_image_pairs",
+    "decode_image",
+    "still_periods",
+    "read_tf",
+    "pose_pairs_from_bag",
+    "write_pose_pairs_csv",
+    # tf
+    "TfBuffer",
+    "TfEdge",
+    "normalize_frame",
 ]
