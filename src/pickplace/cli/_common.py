@@ -39,6 +39,8 @@ PARAM_FLAGS: dict[str, str] = {
     "size_m": "--size-mm",
     "range_rad": "--range",
     "every_s": "--every",
+    "max_motion_rad": "--max-motion-deg",
+    "max_motion_m": "--max-motion-mm",
 }
 _PARAM = re.compile(r"`([a-z][a-z0-9_]*)`")
 

@@ -23,7 +23,12 @@ from pickplace.stages.calibrate import (
     read_marker_in_tool,
     session_images_digest,
 )
-from pickplace.stages.collect import capture_stereo_stage, collect_stage
+from pickplace.stages.collect import (
+    capture_stereo_stage,
+    collect_bag_stage,
+    collect_pose_pairs_stage,
+    collect_stage,
+)
 from pickplace.stages.detect import (
     StreamFrame,
     detect_stage,
@@ -79,6 +84,8 @@ __all__ = [
     "ik_stage",
     "merge_ik_solutions",
     "collect_stage",
+    "collect_bag_stage",
+    "collect_pose_pairs_stage",
     "capture_stereo_stage",
     "object_template_stage",
     "bench_planners_stage",

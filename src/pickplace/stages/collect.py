@@ -11,9 +11,10 @@ from pickplace.stages._common import PathLike, WorkcellArg, load
 from pickplace.stages._result import StageCheckFailed, StageResult
 
 if TYPE_CHECKING:
+    from pickplace.calibration.bag import BagOptions
     from pickplace.calibration.capture import CaptureOptions
 
-__all__ = ["collect_stage", "capture_stereo_stage"]
+__all__ = ["collect_stage", "collect_bag_stage", "collect_pose_pairs_stage", "capture_stereo_stage"]
 
 
 def collect_stage(
@@ -76,6 +77,125 @@ def collect_stage(
     if res.refused:
         raise StageCheckFailed(f"{len(res.refused)} sample(s) refused (see above)", result)
     return result
+
+
+def collect_bag_stage(
+    bag: PathLike,
+    session: PathLike,
+    workcell: WorkcellArg = None,
+    options: BagOptions | None = None,
+) -> StageResult:
+    """``collect --bag``: samples (stereo pair + joints) from a ROS recording, appended to a session.
+
+    Parameters
+    ----------
+    bag : path
+        ROS 1 ``.bag``, ROS 2 bag folder, ``.db3`` or ``.mcap`` file.
+    session : path
+        Session folder (created from the workcell if needed); samples are appended atomically, as
+        :func:`collect_stage` does, and only after the whole bag was read and checked.
+    workcell : str or path, optional
+        Gives the robot whose joints are read (by name) and the board.
+    options : BagOptions, optional
+        Topics, ``max_skew``, ``still_s`` and the motion threshold
+        (:class:`pickplace.calibration.bag.BagOptions`).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["session"]``; ``result``: the :class:`~pickplace.calibration.bag.BagPlan`; dropped
+        frames are warnings.
+
+    Raises
+    ------
+    StageCheckFailed
+        Some pairs were refused (the arm moving, no joint state near, board not found): the others are
+        appended and the refused ones named by time stamp.
+    """
+    from pickplace.calibration.bag import BagOptions, bag_image_pairs, plan_bag_samples
+    from pickplace.calibration.board import detect_board
+    from pickplace.calibration.collect import ensure_session
+    from pickplace.calibration.session import append_sample
+
+    opt = options or BagOptions()
+    wc = load(workcell, check_home=False)
+    b, s_ = Path(bag).resolve(), Path(session).resolve()
+    if b == s_ or b.is_relative_to(s_) or s_.is_relative_to(b):
+        raise InputError(f"`session` {session}: the session and the bag {bag} must not lie in one another")
+    sess = ensure_session(session, wc, create=False)  # an existing session must fit the robot
+    r = wc.robot
+    names = list(sess.joint_names)
+    if sorted(names) != sorted(r.joint_names):
+        raise InputError(f"{session}: its joints {names} are not the robot {r.name}'s {list(r.joint_names)}")
+    perm = [list(r.joint_names).index(n) for n in names]
+    plan = plan_bag_samples(bag, r.joint_names, opt, (r.lower, r.upper))
+    refused = list(plan.refused)
+    appended = []
+    for pair, im_l, im_r in bag_image_pairs(bag, plan.pairs, opt):
+        why = None
+        for side, im in (("left", im_l), ("right", im_r)):
+            if detect_board(im, sess.pattern) is None:
+                why = f"t = {pair.t:.3f} s: board {sess.cols}x{sess.rows} not found in the {side} image"
+                break
+        if why is not None:
+            refused.append((pair.t, why))
+            continue
+        if not (Path(session) / "session.yaml").is_file():
+            ensure_session(session, wc, create=True)
+        s = append_sample(session, (im_l, im_r), pair.q[perm], (pair.t_left, pair.t_right, pair.t_robot))
+        appended.append(s.index)
+    refused.sort()
+    c = plan.counts
+    lines = [
+        f"read {c['left']} left and {c['right']} right images, {c['joints']} joint states from {bag}"
+        + (f" ({c['joints_skipped']} without all the robot's joints skipped)" if c["joints_skipped"] else "")
+    ]
+    if opt.still_s is not None:
+        lines.append(f"{len(plan.still_periods)} still period(s) of at least {opt.still_s:g} s")
+    lines += [
+        f"refused sample ({why})" if not why.startswith("t = ") else f"refused sample {why}"
+        for _, why in refused
+    ]
+    lines.append(
+        f"appended {len(appended)} sample(s) to {session}"
+        + (f": {', '.join(map(str, appended))}" if appended else "")
+    )
+    result = StageResult({"session": Path(session)}, tuple(lines), plan.dropped, plan, ok=not refused)
+    if refused:
+        raise StageCheckFailed(f"{len(refused)} sample(s) refused (see above)", result)
+    return result
+
+
+def collect_pose_pairs_stage(
+    bag: PathLike,
+    out: PathLike,
+    tf: str | tuple[str, str],
+    marker_tf: str | tuple[str, str],
+    options: BagOptions | None = None,
+) -> StageResult:
+    """``collect --bag --tf B:T --marker-tf C:M --pose-pairs OUT.csv``: hand-eye pose pairs from tf.
+
+    One pair (``T_base_tool``, ``T_cam_marker``) per still period of the tool, in the CSV that
+    ``calibrate handeye --pose-pairs`` reads (see :func:`pickplace.calibration.bag.pose_pairs_from_bag`).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["pose_pairs"]``; ``result``: the :class:`~pickplace.calibration.bag.PosePairs`;
+        still periods without a marker pose are warnings.
+    """
+    from pickplace.calibration.bag import BagOptions, pose_pairs_from_bag, write_pose_pairs_csv
+    from pickplace.io import check_output_path
+
+    opt = options or BagOptions()
+    out = check_output_path(out, [bag])
+    pp = pose_pairs_from_bag(bag, tf, marker_tf, opt)
+    write_pose_pairs_csv(out, pp)
+    lines = (
+        f"{len(pp.still_periods)} still period(s) of the tool, {len(pp.times)} pose pair(s) -> {out}",
+        f"calibrate with: pickplace calibrate handeye --pose-pairs {out} --out handeye.yaml",
+    )
+    return StageResult({"pose_pairs": out}, lines, pp.skipped, pp)
 
 
 def capture_stereo_stage(
