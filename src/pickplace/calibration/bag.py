@@ -118,16 +118,17 @@ class BagOptions:
 
 @dataclass(frozen=True)
 class BagPair:
-    """A chosen image pair with its joints: times (s), ``q`` (nq,) in the robot's joint order (rad), and
-    the positions of its two images in their topics (0-based message counts).
+    """A chosen image pair with its joints: header times (s), ``q`` (nq,) in the robot's joint order
+    (rad), and the bag's receive times of its two images (ns; with the header times they find the
+    images again on the second pass).
     """
 
     t_left: float
     t_right: float
     t_robot: float
     q: NDArray[np.float64]
-    left_index: int
-    right_index: int
+    left_ns: int
+    right_ns: int
 
     @property
     def t(self) -> float:
@@ -141,8 +142,8 @@ class BagPair:
             "t_right": self.t_right,
             "t_robot": self.t_robot,
             "q": np.asarray(self.q).tolist(),
-            "left_index": self.left_index,
-            "right_index": self.right_index,
+            "left_ns": self.left_ns,
+            "right_ns": self.right_ns,
         }
 
 
@@ -337,7 +338,9 @@ def _motion(
     names: Sequence[str],
     opt: BagOptions,
 ) -> str | None:
-    """Why the arm is moving around ``t`` (or None): joint travel or recorded velocity."""
+    """Why the arm is moving around ``t`` (or None): joint travel within ``max_skew`` either side, or
+    the recorded velocity of the nearest joint state.
+    """
     lo, hi = t - opt.max_skew, t + opt.max_skew
     inside = (tj >= lo) & (tj <= hi)
     ends = [
@@ -350,8 +353,9 @@ def _motion(
     j = int(np.argmax(dev))
     if dev[j] > opt.max_motion_rad:
         return (
-            f"arm moving at t = {t:.3f} s: joint {names[j]} moves {math.degrees(dev[j]):.3f} deg within "
-            f"+-`max_skew` {opt.max_skew:g} s (> `max_motion_rad` {math.degrees(opt.max_motion_rad):g} deg)"
+            f"arm moving: joint {names[j]} moves {math.degrees(dev[j]):.3f} deg within "
+            f"`max_skew` {opt.max_skew:g} s either side (> `max_motion_rad` "
+            f"{math.degrees(opt.max_motion_rad):g} deg)"
         )
     if V is not None:
         k = int(np.argmin(np.abs(tj - t)))
@@ -360,7 +364,7 @@ def _motion(
             j = int(np.argmax(travel))
             if travel[j] > opt.max_motion_rad:
                 return (
-                    f"arm moving at t = {t:.3f} s: joint {names[j]} velocity "
+                    f"arm moving: joint {names[j]} velocity "
                     f"{math.degrees(V[k][j]):.3f} deg/s (> `max_motion_rad` per `max_skew`)"
                 )
     return None
@@ -436,10 +440,10 @@ def _pair_stamps(
     )
 
 
-def _scan(
-    path: Path, joint_names: Sequence[str], opt: BagOptions
-) -> tuple[NDArray, NDArray, NDArray, NDArray, NDArray | None, int]:
-    """First pass: image stamps of both topics, joint states (robot order) and their velocities."""
+def _scan(path: Path, joint_names: Sequence[str], opt: BagOptions) -> dict[str, Any]:
+    """First pass: image stamps (header, s; bag, ns) of both topics, joint states (robot order) and
+    their velocities.
+    """
     with _open(path) as r:
         topics = _topics(r)
         lt = _require(path, topics, opt.left_topic, "left_topic", _IMAGE_TYPES)
@@ -449,6 +453,7 @@ def _scan(
             raise InputError(f"`left_topic` and `right_topic` are the same topic {opt.left_topic}")
         conns = [c for c in r.connections if c.topic in (opt.left_topic, opt.right_topic, opt.joints_topic)]
         stamps: dict[str, list[float]] = {opt.left_topic: [], opt.right_topic: []}
+        bag_ns: dict[str, list[int]] = {opt.left_topic: [], opt.right_topic: []}
         tj, Q, V = [], [], []
         seen_names: list[str] | None = None
         skipped = 0
@@ -469,6 +474,7 @@ def _scan(
             else:
                 _check_encoding(msg, lt if conn.topic == opt.left_topic else rt, path, conn.topic)
                 stamps[conn.topic].append(_stamp(msg, t_ns))
+                bag_ns[conn.topic].append(int(t_ns))
     if not tj:
         names = seen_names or []
         missing = [n for n in joint_names if n not in names]
@@ -478,14 +484,16 @@ def _scan(
         )
     order = np.argsort(tj, kind="stable")
     Vs = np.asarray(V)[order]
-    return (
-        np.asarray(stamps[opt.left_topic]),
-        np.asarray(stamps[opt.right_topic]),
-        np.asarray(tj)[order],
-        np.asarray(Q)[order],
-        None if np.all(np.isnan(Vs)) else Vs,
-        skipped,
-    )
+    return {
+        "tl": np.asarray(stamps[opt.left_topic]),
+        "tr": np.asarray(stamps[opt.right_topic]),
+        "nl": bag_ns[opt.left_topic],
+        "nr": bag_ns[opt.right_topic],
+        "tj": np.asarray(tj)[order],
+        "Q": np.asarray(Q)[order],
+        "V": None if np.all(np.isnan(Vs)) else Vs,
+        "skipped": skipped,
+    }
 
 
 def plan_bag_samples(
@@ -519,7 +527,8 @@ def plan_bag_samples(
     opt = options or BagOptions()
     opt.check()
     path = Path(path)
-    tl, tr, tj, Q, V, skipped = _scan(path, joint_names, opt)
+    sc = _scan(path, joint_names, opt)
+    tl, tr, tj, Q, V = sc["tl"], sc["tr"], sc["tj"], sc["Q"], sc["V"]
     ol, orr = np.argsort(tl, kind="stable"), np.argsort(tr, kind="stable")
     pairs_s, lone_l, lone_r = _pair_stamps(tl[ol], tr[orr], opt.max_skew)
     within = f"within `max_skew` {opt.max_skew:g} s"
@@ -562,8 +571,10 @@ def plan_bag_samples(
         if why is not None:
             refused.append((float(t), f"t = {t:.3f} s: {why}"))
             continue
-        pairs.append(BagPair(float(tl[i]), float(tr[j]), float(t), np.asarray(q, float), i, j))
-    counts = {"left": len(tl), "right": len(tr), "joints": len(tj), "joints_skipped": skipped}
+        pairs.append(
+            BagPair(float(tl[i]), float(tr[j]), float(t), np.asarray(q, float), sc["nl"][i], sc["nr"][j])
+        )
+    counts = {"left": len(tl), "right": len(tr), "joints": len(tj), "joints_skipped": sc["skipped"]}
     return BagPlan(tuple(pairs), tuple(refused), tuple(dropped), counts, tuple(periods))
 
 
@@ -577,21 +588,26 @@ def bag_image_pairs(
     """
     opt = options or BagOptions()
     path = Path(path)
-    want_l = {p.left_index: k for k, p in enumerate(pairs)}
-    want_r = {p.right_index: k for k, p in enumerate(pairs)}
+    want: tuple[dict[int, list[tuple[int, float]]], ...] = ({}, {})
+    for k, p in enumerate(pairs):
+        want[0].setdefault(p.left_ns, []).append((k, p.t_left))
+        want[1].setdefault(p.right_ns, []).append((k, p.t_right))
     got: dict[int, list[Any]] = {}
     nxt = 0
     with _open(path) as r:
         conns = [c for c in r.connections if c.topic in (opt.left_topic, opt.right_topic)]
-        seen = {opt.left_topic: -1, opt.right_topic: -1}
-        for conn, _, raw in r.messages(connections=conns):
-            seen[conn.topic] += 1
-            n = seen[conn.topic]
-            side, want = (0, want_l) if conn.topic == opt.left_topic else (1, want_r)
-            if n not in want:
+        for conn, t_ns, raw in r.messages(connections=conns):
+            side = 0 if conn.topic == opt.left_topic else 1
+            if t_ns not in want[side]:  # not deserialized: most images of a long bag are skipped here
                 continue
-            img = decode_image(r.deserialize(raw, conn.msgtype), conn.msgtype)
-            got.setdefault(want[n], [None, None])[side] = img
+            msg = r.deserialize(raw, conn.msgtype)
+            stamp = _stamp(msg, t_ns)
+            ks = [k for k, t in want[side][t_ns] if t == stamp]
+            if not ks:
+                continue
+            img = decode_image(msg, conn.msgtype)
+            for k in ks:
+                got.setdefault(k, [None, None])[side] = img
             while nxt in got and all(x is not None for x in got[nxt]):
                 a, b = got.pop(nxt)
                 yield pairs[nxt], a, b

@@ -152,15 +152,18 @@ def collect_bag_stage(
     ]
     if opt.still_s is not None:
         lines.append(f"{len(plan.still_periods)} still period(s) of at least {opt.still_s:g} s")
-    lines += [
-        f"refused sample ({why})" if not why.startswith("t = ") else f"refused sample {why}"
-        for _, why in refused
-    ]
+    lines += [f"refused sample {why}" for _, why in refused]
     lines.append(
         f"appended {len(appended)} sample(s) to {session}"
         + (f": {', '.join(map(str, appended))}" if appended else "")
     )
     result = StageResult({"session": Path(session)}, tuple(lines), plan.dropped, plan, ok=not refused)
+    if not appended and not refused:
+        raise StageCheckFailed(
+            "no image pair of the bag could be used"
+            + (" (no still period has one: try a smaller `still_s`)" if opt.still_s is not None else ""),
+            result,
+        )
     if refused:
         raise StageCheckFailed(f"{len(refused)} sample(s) refused (see above)", result)
     return result
