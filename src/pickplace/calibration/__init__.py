@@ -10,7 +10,8 @@ writes its Markdown + PNG report; ``triangulate`` turns pixel pairs into 3D poin
 frame; ``session`` reads and writes capture sessions, ``capture`` records board pairs from two cameras or
 videos, ``collect`` appends samples (image pair + joints or tool pose) from a rig; ``pose_conventions``
 parses and formats the tool poses controllers print (and finds a wrongly stated convention),
-``session_import`` makes a pose session of a folder of images plus poses files; ``poses`` plans
+``session_import`` makes a pose session of a folder of images plus poses files; ``bag`` reads samples
+and tf pose pairs from ROS recordings, with ``tf`` as its frame-tree lookup; ``poses`` plans
 calibration poses; ``handeye`` estimates ``T_base_cam`` (eye-to-hand) from a session and
 ``handeye_report`` writes its report; ``pose_import`` reads pose pairs written by other hand-eye tools
 and calibrates from them (:func:`calibrate_from_pose_pairs`).
@@ -18,6 +19,20 @@ and calibrates from them (:func:`calibrate_from_pose_pairs`).
 Every public name of these modules is re-exported here.
 """
 
+from pickplace.calibration.bag import (
+    BagOptions,
+    BagPair,
+    BagPlan,
+    PosePairs,
+    bag_image_pairs,
+    bag_topics,
+    decode_image,
+    plan_bag_samples,
+    pose_pairs_from_bag,
+    read_tf,
+    still_periods,
+    write_pose_pairs_csv,
+)
 from pickplace.calibration.board import (
     BoardDetection,
     BoardDetectOptions,
@@ -161,6 +176,7 @@ from pickplace.calibration.stereo_report import (
     rectified_row_errors,
     write_stereo_report,
 )
+from pickplace.calibration.tf import TfBuffer, TfEdge, normalize_frame
 from pickplace.calibration.triangulate import (
     UNDISTORT_CRITERIA,
     correct_matches,
@@ -312,4 +328,21 @@ __all__ = [
     "read_poses",
     "stereo_image_lists",
     "import_pose_session",
+    # bag
+    "BagOptions",
+    "BagPair",
+    "BagPlan",
+    "PosePairs",
+    "bag_topics",
+    "plan_bag_samples",
+    "bag_image_pairs",
+    "decode_image",
+    "still_periods",
+    "read_tf",
+    "pose_pairs_from_bag",
+    "write_pose_pairs_csv",
+    # tf
+    "TfBuffer",
+    "TfEdge",
+    "normalize_frame",
 ]

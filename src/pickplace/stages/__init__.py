@@ -24,7 +24,12 @@ from pickplace.stages.calibrate import (
     session_images_digest,
 )
 from pickplace.stages.camera import calibrate_camera_stage
-from pickplace.stages.collect import capture_stereo_stage, collect_stage
+from pickplace.stages.collect import (
+    capture_stereo_stage,
+    collect_bag_stage,
+    collect_pose_pairs_stage,
+    collect_stage,
+)
 from pickplace.stages.detect import (
     StreamFrame,
     detect_stage,
@@ -83,6 +88,8 @@ __all__ = [
     "merge_ik_solutions",
     "collect_stage",
     "session_import_stage",
+    "collect_bag_stage",
+    "collect_pose_pairs_stage",
     "capture_stereo_stage",
     "object_template_stage",
     "bench_planners_stage",
