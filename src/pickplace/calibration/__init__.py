@@ -78,6 +78,7 @@ from pickplace.calibration.collect import (
 )
 from pickplace.calibration.handeye import (
     OPENCV_METHODS,
+    SETUPS,
     TOOL_POSE_SOURCES,
     HandEyeFile,
     HandEyeOptions,
@@ -150,6 +151,9 @@ from pickplace.calibration.poses import (
 )
 from pickplace.calibration.session import (
     SAMPLE_COLUMNS,
+    SAMPLE_COLUMNS_MONO,
+    SESSION_CAMERAS,
+    SESSION_SETUPS,
     CaptureSession,
     Sample,
     append_sample,
@@ -262,6 +266,9 @@ __all__ = [
     "append_sample",
     "image_paths",
     "SAMPLE_COLUMNS",
+    "SAMPLE_COLUMNS_MONO",
+    "SESSION_SETUPS",
+    "SESSION_CAMERAS",
     # capture
     "CaptureOptions",
     "CaptureRecord",
@@ -299,6 +306,7 @@ __all__ = [
     "HandEyeFile",
     "board_poses_from_observations",
     "OPENCV_METHODS",
+    "SETUPS",
     # handeye_report
     "write_handeye_report",
     "compare_to_truth",

@@ -40,7 +40,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 from scipy.optimize import least_squares
 
-from pickplace.camera import StereoRig
+from pickplace.camera import Camera, StereoRig
 from pickplace.errors import CheckFailed, InputError
 from pickplace.geometry import invert, make_T, rigid_register, rotation_error_deg, rotvec_to_R
 
@@ -64,7 +64,11 @@ __all__ = [
     "check_session_convention",
     "kinematics_check",
     "TOOL_POSE_SOURCES",
+    "SETUPS",
 ]
+
+#: Where the camera is: on a stand watching the board on the tool, or on the tool watching a fixed board.
+SETUPS = ("eye-to-hand", "eye-in-hand")
 
 #: Where ``T_base_tool`` comes from (:attr:`HandEyeOptions.tool_poses`).
 TOOL_POSE_SOURCES = ("recorded", "fk")
@@ -247,6 +251,12 @@ class HandEyeResult:
         ``T_base_cam: None`` and ``failed`` (the reason) instead.
     inputs : dict
         Input file hashes and provenance (filled in by the caller writing the file).
+    setup : str
+        ``eye-to-hand`` or ``eye-in-hand``. Eye-in-hand, the two transforms are X = ``T_tool_cam`` and
+        Y = ``T_base_board`` (the same equations); use :attr:`T_tool_cam` and :attr:`T_base_board`, which
+        is what ``handeye.yaml`` names them.
+    camera : str
+        ``stereo`` or ``mono``.
     """
 
     T_base_cam: NDArray[np.float64]
@@ -260,6 +270,29 @@ class HandEyeResult:
     uncertainty: dict[str, Any]
     alternatives: dict[str, dict[str, Any]] = field(default_factory=dict)
     inputs: dict[str, Any] = field(default_factory=dict)
+    setup: str = "eye-to-hand"
+    camera: str = "stereo"
+
+    @property
+    def names(self) -> tuple[str, str]:
+        """The names of the two estimated transforms in this setup."""
+        if self.setup == "eye-to-hand":
+            return "T_base_cam", "T_tool_board"
+        return "T_tool_cam", "T_base_board"
+
+    @property
+    def T_tool_cam(self) -> NDArray[np.float64]:
+        """Eye-in-hand: the camera on the tool (left camera of a stereo head)."""
+        if self.setup != "eye-in-hand":
+            raise AttributeError("T_tool_cam: an eye-to-hand result has T_base_cam")
+        return self.T_base_cam
+
+    @property
+    def T_base_board(self) -> NDArray[np.float64]:
+        """Eye-in-hand: the fixed board in the base frame."""
+        if self.setup != "eye-in-hand":
+            raise AttributeError("T_base_board: an eye-to-hand result has T_tool_board")
+        return self.T_tool_board
 
     def to_dict(self) -> dict[str, Any]:
         """The result as plain data, the body of ``handeye.yaml``.
@@ -272,16 +305,19 @@ class HandEyeResult:
         def T(a: NDArray) -> list:
             return [[float(round(v, 12)) for v in row] for row in np.asarray(a)]
 
+        x, y = self.names
         alts = {}
         for k, v in self.alternatives.items():
             d = dict(v)
-            for key in ("T_base_cam", "T_tool_board"):
-                if d.get(key) is not None:
-                    d[key] = T(d[key])
+            for key, name in (("T_base_cam", x), ("T_tool_board", y)):
+                val = d.pop(key, None)
+                d[name] = None if val is None else T(val)
             alts[k] = d
         return {
-            "T_base_cam": T(self.T_base_cam),
-            "T_tool_board": T(self.T_tool_board),
+            x: T(self.T_base_cam),
+            y: T(self.T_tool_board),
+            "setup": self.setup,
+            "camera": self.camera,
             "method": self.method,
             "mount_estimated": self.mount_estimated,
             "samples_used": list(self.used),
@@ -306,11 +342,18 @@ class HandEyeResult:
 
 @dataclass(frozen=True)
 class HandEyeFile:
-    """What :func:`read_handeye` returns: the transforms and the rest of the file as a dict."""
+    """What :func:`read_handeye` returns: the transforms and the rest of the file as a dict.
 
-    T_base_cam: NDArray[np.float64]
+    Eye-to-hand files have ``T_base_cam`` (and ``T_tool_board``); eye-in-hand files ``T_tool_cam`` and
+    ``T_base_board`` (``T_base_cam`` is then None: the camera moves with the tool).
+    """
+
+    T_base_cam: NDArray[np.float64] | None
     T_tool_board: NDArray[np.float64] | None
     data: dict[str, Any]
+    setup: str = "eye-to-hand"
+    T_tool_cam: NDArray[np.float64] | None = None
+    T_base_board: NDArray[np.float64] | None = None
 
 
 def read_handeye(path: str | Path) -> HandEyeFile:
@@ -325,8 +368,11 @@ def read_handeye(path: str | Path) -> HandEyeFile:
 
     path = Path(path)
     d = read_yaml(path)
-    if not isinstance(d, dict) or "T_base_cam" not in d:
+    if not isinstance(d, dict) or ("T_base_cam" not in d and "T_tool_cam" not in d):
         raise InputError(f"{path}: not a hand-eye file (no T_base_cam) — run 'pickplace calibrate handeye'")
+    setup = d.get("setup", "eye-to-hand")
+    if setup not in SETUPS:
+        raise InputError(f"{path}: setup '{setup}' is not one of {', '.join(SETUPS)}")
 
     def mat(key: str) -> NDArray[np.float64] | None:
         if d.get(key) is None:
@@ -344,15 +390,20 @@ def read_handeye(path: str | Path) -> HandEyeFile:
             raise InputError(f"{path}: {key} is not a rigid transform")
         return m
 
+    if setup == "eye-in-hand":
+        if mat("T_tool_cam") is None:
+            raise InputError(f"{path}: an eye-in-hand file needs T_tool_cam")
+        return HandEyeFile(None, None, d, setup, mat("T_tool_cam"), mat("T_base_board"))
     T_base_cam = mat("T_base_cam")
-    assert T_base_cam is not None
+    if T_base_cam is None:
+        raise InputError(f"{path}: an eye-to-hand file needs T_base_cam")
     return HandEyeFile(T_base_cam, mat("T_tool_board"), d)
 
 
 # ------------------------------------------------------------------------------------ observations
 def observations_from_session(
     session: CaptureSession | str | Path,
-    rig: StereoRig,
+    rig: StereoRig | Camera,
     pattern: tuple[int, int],
     joint_names: Sequence[str] | None = None,
 ) -> list[SampleObservation]:
@@ -362,8 +413,9 @@ def observations_from_session(
     ----------
     session : CaptureSession or path
         A session read by :func:`pickplace.calibration.session.read_session` (or its folder).
-    rig : StereoRig
-        Only its image size is checked here.
+    rig : StereoRig or Camera
+        Only its image size is checked here (and the pair's corner order by the rig's epipolar
+        geometry); a mono session takes the one camera.
     pattern : tuple of int
         ``(cols, rows)`` inner corners.
     joint_names : sequence of str, optional
@@ -386,13 +438,14 @@ def observations_from_session(
             raise
         perm = np.zeros(0, dtype=int)  # joints of another robot: the recorded poses are used
     # a size mismatch is bad input: check one image before the (slow) detection of all of them
+    what = "stereo file" if isinstance(rig, StereoRig) else "camera file"
     if session.samples:
         first = cv2.imread(str(session.samples[0].left_path), cv2.IMREAD_GRAYSCALE)
         if first is not None and (first.shape[1], first.shape[0]) != tuple(rig.image_size):
             raise InputError(
                 f"{session.samples[0].left_path}: image is {first.shape[1]}x{first.shape[0]} "
-                f"but the stereo file is for {rig.image_size[0]}x{rig.image_size[1]} — use "
-                "the stereo calibration of this camera at this resolution"
+                f"but the {what} is for {rig.image_size[0]}x{rig.image_size[1]} — use "
+                "the calibration of this camera at this resolution"
             )
 
     def detect(side: str, p: Path) -> tuple[Any, str | None]:
@@ -401,24 +454,26 @@ def observations_from_session(
             return None, f"cannot read {side} image {p}"
         h, w = img.shape[:2]
         if (w, h) != tuple(rig.image_size):
-            return None, (
-                f"{side} image is {w}x{h}, the stereo file is for {rig.image_size[0]}x{rig.image_size[1]}"
-            )
+            return None, f"{side} image is {w}x{h}, the {what} is for {rig.image_size[0]}x{rig.image_size[1]}"
         det = detect_board(img, pattern)
         return det, None if det is not None else f"board not found in {side} image"
 
     from concurrent.futures import ThreadPoolExecutor
 
-    jobs = [
-        (side, p)
-        for smp in session.samples
-        for side, p in (("left", smp.left_path), ("right", smp.right_path))
-    ]
+    stereo = isinstance(rig, StereoRig)
+    sides = (("left", "left_path"), ("right", "right_path")) if stereo else (("the", "left_path"),)
+    jobs = [(side, getattr(smp, attr)) for smp in session.samples for side, attr in sides]
     with ThreadPoolExecutor() as ex:  # OpenCV's detectors release the GIL
         found = list(ex.map(lambda a: detect(*a), jobs))
     out = []
     for k, smp in enumerate(session.samples):
         q = np.asarray(smp.q, dtype=float)[perm]
+        if not stereo:
+            dl, pl = found[k]
+            uv_l = None if dl is None else np.asarray(dl.corners, float).reshape(-1, 2)
+            T_bt = getattr(smp, "T_base_tool", None)
+            out.append(SampleObservation(int(smp.index), q, uv_l, None, pl, T_bt))
+            continue
         (dl, pl), (dr, pr) = found[2 * k], found[2 * k + 1]
         problem = pl or pr
         uv_l = None if dl is None else np.asarray(dl.corners, float).reshape(-1, 2)
@@ -446,13 +501,53 @@ def _joint_permutation(session: CaptureSession, joint_names: Sequence[str] | Non
 
 
 # ------------------------------------------------------------------------------------ internals
+@dataclass(frozen=True)
+class _Cams:
+    """The camera(s) of a setup: a stereo rig (two images per sample) or one camera (one image)."""
+
+    rig: StereoRig | None = None
+    cam: Camera | None = None
+
+    @property
+    def left(self) -> Camera:
+        """The reference camera (the rig's left one)."""
+        return self.rig.left if self.rig is not None else self.cam  # type: ignore[return-value]
+
+    @property
+    def kind(self) -> str:
+        return "stereo" if self.rig is not None else "mono"
+
+    @property
+    def image_size(self) -> tuple[int, int]:
+        return self.left.image_size
+
+    def project(self, P: NDArray) -> tuple[NDArray, ...]:
+        """Pixels of camera-frame points ``(..., 3)`` in each image, ``(..., 2)`` each."""
+        shape = P.shape[:-1]
+        flat = P.reshape(-1, 3)
+        uvs = self.rig.project(flat) if self.rig is not None else (self.cam.project(flat),)  # type: ignore[union-attr]
+        return tuple(u.reshape(*shape, 2) for u in uvs)
+
+
+def _as_cams(rig: StereoRig | Camera | _Cams) -> _Cams:
+    if isinstance(rig, _Cams):
+        return rig
+    return _Cams(rig=rig) if isinstance(rig, StereoRig) else _Cams(cam=rig)
+
+
 @dataclass
 class _Data:
+    """The usable samples, in the form of the eye-to-hand equations.
+
+    ``T_base_tool`` holds each sample's robot pose ``A_i`` of ``T_cam_board_i = X^-1 A_i Y``: the tool
+    pose for eye-to-hand (X = ``T_base_cam``, Y = ``T_tool_board``) and its inverse for eye-in-hand (X =
+    ``T_tool_cam``, Y = ``T_base_board``): the two setups are one problem.
+    """
+
     index: NDArray[np.int64]  # (S,)
-    T_base_tool: NDArray[np.float64]  # (S, 4, 4)
-    uv_l: NDArray[np.float64]  # (S, N, 2)
-    uv_r: NDArray[np.float64]  # (S, N, 2)
-    P_cam: NDArray[np.float64]  # (S, N, 3) triangulated
+    T_base_tool: NDArray[np.float64]  # (S, 4, 4): A_i
+    uv: tuple[NDArray[np.float64], ...]  # per image of the setup: (S, N, 2)
+    P_cam: NDArray[np.float64]  # (S, N, 3) triangulated (stereo) or from the board pose (mono)
     obj: NDArray[np.float64]  # (N, 3)
 
     def reversed(self) -> _Data:
@@ -460,14 +555,14 @@ class _Data:
         return _Data(
             self.index,
             self.T_base_tool,
-            self.uv_l[:, ::-1].copy(),
-            self.uv_r[:, ::-1].copy(),
+            tuple(u[:, ::-1].copy() for u in self.uv),
             self.P_cam[:, ::-1].copy(),
             self.obj,
         )
 
     def sub(self, m: NDArray) -> _Data:
-        return _Data(self.index[m], self.T_base_tool[m], self.uv_l[m], self.uv_r[m], self.P_cam[m], self.obj)
+        uv = tuple(u[m] for u in self.uv)
+        return _Data(self.index[m], self.T_base_tool[m], uv, self.P_cam[m], self.obj)
 
     def __len__(self) -> int:
         return len(self.index)
@@ -479,19 +574,13 @@ def _predict_cam(T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArra
     return np.einsum("sij,nj->sni", A[:, :3, :3], d.obj) + A[:, None, :3, 3]
 
 
-def _project(rig: StereoRig, P: NDArray) -> tuple[NDArray, NDArray]:
-    shape = P.shape[:-1]
-    ul, ur = rig.project(P.reshape(-1, 3))
-    return ul.reshape(*shape, 2), ur.reshape(*shape, 2)
-
-
-def _per_sample_px(rig: StereoRig, T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArray:
-    """RMS reprojection error (px) per sample over both images (S,)."""
+def _per_sample_px(cams: _Cams, T_base_cam: NDArray, T_tool_board: NDArray, d: _Data) -> NDArray:
+    """RMS reprojection error (px) per sample over its images (S,)."""
     P = _predict_cam(T_base_cam, T_tool_board, d)
     bad = P[..., 2] <= 1e-3
-    ul, ur = _project(rig, np.where(bad[..., None], np.array([0.0, 0.0, 1.0]), P))
-    e = np.concatenate([np.sum((ul - d.uv_l) ** 2, -1), np.sum((ur - d.uv_r) ** 2, -1)], 1)
-    e[np.concatenate([bad, bad], 1)] = 1e8
+    proj = cams.project(np.where(bad[..., None], np.array([0.0, 0.0, 1.0]), P))
+    e = np.concatenate([np.sum((u - o) ** 2, -1) for u, o in zip(proj, d.uv, strict=True)], 1)
+    e[np.concatenate([bad] * len(proj), 1)] = 1e8
     return np.sqrt(np.mean(e, 1))
 
 
@@ -581,7 +670,7 @@ class _Fit:
 
 
 def _refine(
-    rig: StereoRig,
+    rig: _Cams,
     d: _Data,
     T_bc0: NDArray,
     T_tb0: NDArray,
@@ -590,13 +679,13 @@ def _refine(
     T_tb_prior: NDArray | None = None,
     want_cov: bool = False,
 ) -> _Fit:
-    """Minimise the reprojection error of the corners in both images over T_base_cam (and the mount).
+    """Minimise the reprojection error of the corners in every image over T_base_cam (and the mount).
 
     ``mode``: ``fixed`` (mount held), ``free`` (mount estimated), ``prior`` (mount estimated with a
     Gaussian prior around ``T_tb_prior``).
     """
     n = 6 if mode == "fixed" else 12
-    obs = np.concatenate([d.uv_l.reshape(-1, 2), d.uv_r.reshape(-1, 2)]).ravel()
+    obs = np.concatenate([u.reshape(-1, 2) for u in d.uv]).ravel()
     T_tb_prior = T_tb0 if T_tb_prior is None else T_tb_prior
     if mode == "prior":
         w_t = opts.corner_sigma_px / (opts.mount_prior_sigma_m or 1e-3)
@@ -610,8 +699,7 @@ def _refine(
     def fun(x: NDArray) -> NDArray:
         Tbc, Ttb = unpack(x)
         P = _predict_cam(Tbc, Ttb, d)
-        ul, ur = _project(rig, P)
-        r = np.concatenate([ul.reshape(-1, 2), ur.reshape(-1, 2)]).ravel() - obs
+        r = np.concatenate([u.reshape(-1, 2) for u in rig.project(P)]).ravel() - obs
         if mode == "prior":
             D = invert(T_tb_prior) @ Ttb
             rv = cv2.Rodrigues(D[:3, :3])[0].ravel()
@@ -661,7 +749,7 @@ def _rotation_spread(T_base_tool: NDArray) -> tuple[float, float]:
 
 
 def _fit(
-    rig: StereoRig,
+    rig: _Cams,
     d: _Data,
     T_tb_given: NDArray | None,
     opts: HandEyeOptions,
@@ -687,7 +775,7 @@ def _fit(
     return _refine(rig, d, T_bc0, T_tb0, mode, opts, T_tb_prior=T_tb_given, want_cov=want_cov)
 
 
-def _ransac(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeOptions) -> NDArray:
+def _ransac(rig: _Cams, d: _Data, T_tb_given: NDArray | None, opts: HandEyeOptions) -> NDArray:
     """Inlier mask (S,) of the best hypothesis from minimal sets of samples."""
     S = len(d)
     k = 3 if opts.estimate_mount else 2
@@ -721,37 +809,60 @@ def _ransac(rig: StereoRig, d: _Data, T_tb_given: NDArray | None, opts: HandEyeO
 
 def _stack(
     obs: Sequence[SampleObservation],
-    rig: StereoRig,
-    robot: Robot,
+    rig: _Cams,
+    robot: Robot | None,
     obj: NDArray,
     rejected: list[tuple[int, str]],
     tool_poses: str = "recorded",
+    setup: str = "eye-to-hand",
 ) -> _Data:
     from pickplace.calibration.triangulate import triangulate
 
     keep = []
     n = len(obj)
+    stereo = rig.kind == "stereo"
     for o in obs:
-        if o.problem is not None or o.uv_left is None or o.uv_right is None:
+        if o.problem is not None or o.uv_left is None or (stereo and o.uv_right is None):
             rejected.append((o.index, o.problem or "board not found"))
             continue
-        if len(o.uv_left) != n or len(o.uv_right) != n:
-            rejected.append((o.index, f"{len(o.uv_left)}/{len(o.uv_right)} corners found, the board has {n}"))
+        if len(o.uv_left) != n or (stereo and len(o.uv_right) != n):  # type: ignore[arg-type]
+            found = f"{len(o.uv_left)}/{len(o.uv_right)}" if stereo else f"{len(o.uv_left)}"  # type: ignore[arg-type]
+            rejected.append((o.index, f"{found} corners found, the board has {n}"))
             continue
         keep.append(o)
     if not keep:
+        where = "both images" if stereo else "the image"
         raise InputError(
-            "no usable sample: the board was found in both images of none of "
+            f"no usable sample: the board was found in {where} of none of "
             f"{len(obs)} samples ({_reasons(rejected)}) — check the board size and the images"
         )
     T_bt = np.stack([_tool_pose(o, robot, tool_poses) for o in keep])
+    if setup == "eye-in-hand":
+        T_bt = np.stack([invert(T) for T in T_bt])
     uv_l = np.stack([np.asarray(o.uv_left, float) for o in keep])
-    uv_r = np.stack([np.asarray(o.uv_right, float) for o in keep])
-    P = np.stack([triangulate(rig, a, b) for a, b in zip(uv_l, uv_r, strict=True)])
-    return _Data(np.array([o.index for o in keep]), T_bt, uv_l, uv_r, P, obj)
+    if stereo:
+        uv_r = np.stack([np.asarray(o.uv_right, float) for o in keep])
+        P = np.stack([triangulate(rig.rig, a, b) for a, b in zip(uv_l, uv_r, strict=True)])  # type: ignore[arg-type]
+        uv: tuple[NDArray[np.float64], ...] = (uv_l, uv_r)
+    else:
+        P = np.stack([_pnp_points(obj, u, rig.left) for u in uv_l])
+        uv = (uv_l,)
+    return _Data(np.array([o.index for o in keep]), T_bt, uv, P, obj)
 
 
-def _tool_pose(o: SampleObservation, robot: Robot, tool_poses: str) -> NDArray:
+def _pnp_pose(obj: NDArray, uv: NDArray, cam: Camera) -> NDArray:
+    """``T_cam_board`` (4, 4) of one view by ``solvePnP`` (iterative, from the planar start)."""
+    _ok, rv, tv = cv2.solvePnP(obj, uv.reshape(-1, 1, 2), cam.K, cam.D, flags=cv2.SOLVEPNP_ITERATIVE)
+    return make_T(cv2.Rodrigues(rv)[0], tv.ravel())
+
+
+def _pnp_points(obj: NDArray, uv: NDArray, cam: Camera) -> NDArray:
+    """The board corners in the camera frame ``(N, 3)`` from one image (the board pose by PnP)."""
+    T = _pnp_pose(obj, uv, cam)
+    return obj @ T[:3, :3].T + T[:3, 3]
+
+
+def _tool_pose(o: SampleObservation, robot: Robot | None, tool_poses: str) -> NDArray:
     """``T_base_tool`` of a sample: recorded (pose session), else FK of its joints."""
     has_q = o.q is not None and np.asarray(o.q).size > 0
     if o.T_base_tool is not None and (tool_poses == "recorded" or not has_q):
@@ -762,6 +873,8 @@ def _tool_pose(o: SampleObservation, robot: Robot, tool_poses: str) -> NDArray:
         return np.asarray(o.T_base_tool, dtype=float)
     if not has_q:
         raise InputError(f"sample {o.index}: neither joints nor a tool pose")
+    if robot is None:
+        raise InputError(f"sample {o.index}: joints without a robot model (give the workcell, or tool poses)")
     return robot.fk_tool(robot.check_q(o.q))
 
 
@@ -887,19 +1000,14 @@ def _not_rigid(T: NDArray) -> str | None:
     return None
 
 
-def _opencv_solutions(rig: StereoRig, d: _Data) -> dict[str, tuple[NDArray, NDArray] | str]:
+def _opencv_solutions(rig: _Cams, d: _Data) -> dict[str, tuple[NDArray, NDArray] | str]:
     """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image.
 
     A method that fails (an OpenCV error, or a reflection: ``calibrateRobotWorldHandEye`` can return
-    ``det(R) = -1`` on bad input) gives the reason instead of the transforms.
+    ``det(R) = -1`` on bad input) gives the reason instead of the transforms. With ``d.T_base_tool``
+    holding the setup's robot poses (inverted for eye-in-hand), each adapter is OpenCV's intended use.
     """
-    Tcb = []
-    for uv in d.uv_l:
-        ok, rv, tv = cv2.solvePnP(
-            d.obj, uv.reshape(-1, 1, 2), rig.left.K, rig.left.D, flags=cv2.SOLVEPNP_ITERATIVE
-        )
-        Tcb.append(make_T(cv2.Rodrigues(rv)[0], tv.ravel()))
-    Tcb = np.stack(Tcb)
+    Tcb = np.stack([_pnp_pose(d.obj, uv, rig.left) for uv in d.uv[0]])
     out = {}
     for name, (kind, flag) in OPENCV_METHODS.items():
         try:
@@ -1026,27 +1134,73 @@ def check_session_convention(
     return [{"name": f.name, "rot_deg": round(f.rot_deg, 4), "pitch_mm": round(f.pitch_mm, 3)} for f in fits]
 
 
+def _load_cameras(rig: StereoRig | Camera | str | Path) -> tuple[_Cams, str]:
+    """The setup's cameras from a rig, a camera, or a ``stereo.yaml`` / ``camera.yaml`` file."""
+    if isinstance(rig, str | Path):
+        from pickplace.camera import read_camera_yaml, read_stereo_yaml
+
+        path = Path(rig)
+        text = path.read_text(errors="replace")[:20000] if path.is_file() else ""
+        if "K1:" in text or not text:
+            return _Cams(rig=read_stereo_yaml(path)), str(path)
+        return _Cams(cam=read_camera_yaml(path).camera()), str(path)
+    if isinstance(rig, StereoRig):
+        return _Cams(rig=rig), "the stereo file"
+    if isinstance(rig, Camera):
+        return _Cams(cam=rig), "the camera file"
+    raise TypeError(f"rig must be a StereoRig, a Camera or a path, not {type(rig).__name__}")
+
+
+def _resolve_setup(setup: str | None, session: CaptureSession | None) -> str:
+    """The setup asked for, checked against the one the session recorded."""
+    recorded = getattr(session, "setup", None) if session is not None else None
+    if setup is not None and setup not in SETUPS:
+        raise InputError(f"`setup` {setup}: use {' or '.join(SETUPS)}")
+    if setup is not None and recorded is not None and setup != recorded:
+        raise InputError(
+            f"{_session_file(session, 'session.yaml')}: the session was recorded {recorded}, "  # type: ignore[arg-type]
+            f"not {setup} — give `setup` {recorded} (or record the session again)"
+        )
+    return setup or recorded or "eye-to-hand"
+
+
 # ------------------------------------------------------------------------------------ entry point
 def calibrate_handeye(
     data: CaptureSession | str | Path | Sequence[SampleObservation],
-    rig: StereoRig | str | Path,
+    rig: StereoRig | Camera | str | Path,
     workcell: Workcell,
     options: HandEyeOptions | None = None,
     T_tool_board: ArrayLike | None = None,
+    *,
+    setup: str | None = None,
+    board_points: ArrayLike | None = None,
 ) -> HandEyeResult:
-    """Estimate ``T_base_cam`` (eye-to-hand) from a capture session or per-sample observations.
+    """Estimate the camera's pose from a capture session or per-sample observations.
+
+    Eye-to-hand (a fixed camera watching the board on the tool) gives ``T_base_cam`` and the mount
+    ``T_tool_board``; eye-in-hand (the camera on the tool watching a fixed board) gives ``T_tool_cam``
+    and the board's pose ``T_base_board`` (always estimated) — the same equations with the robot poses
+    inverted (:class:`_Data`). One camera (``rig`` a :class:`~pickplace.camera.Camera`) or two.
 
     Parameters
     ----------
     data : CaptureSession, path or sequence of SampleObservation
-        A session (its images are searched for the board) or observations made elsewhere.
-    rig : StereoRig or path
-        The calibrated stereo rig (or its ``stereo.yaml``, then named in messages).
+        A session (its images are searched for the board) or observations made elsewhere (mono:
+        ``uv_right`` None).
+    rig : StereoRig, Camera or path
+        The calibrated stereo rig, or one camera (mono), or its ``stereo.yaml`` / ``camera.yaml``
+        (then named in messages).
     workcell : Workcell
-        Gives the robot (FK, tool frame) and the marker (board geometry, nominal mount).
+        Gives the robot (FK, tool frame) and, eye-to-hand, the marker (board geometry, nominal mount).
     options : HandEyeOptions, optional
     T_tool_board : array-like, shape (4, 4), optional
-        The mount, overriding the workcell's (a start value only when ``options.estimate_mount``).
+        The mount, overriding the workcell's (a start value only when ``options.estimate_mount``);
+        eye-in-hand: unused (the board's pose is estimated).
+    setup : str, optional
+        ``eye-to-hand`` or ``eye-in-hand`` (:data:`SETUPS`); default the session's, else eye-to-hand. A
+        session recorded in another setup is refused.
+    board_points : array-like, shape (N, 3), optional
+        The board corners in the board frame (default: the session's board, else the marker's).
 
     Returns
     -------
@@ -1063,28 +1217,32 @@ def calibrate_handeye(
         The result's own residuals or conditioning say it is wrong (``HandEyeOptions.gate_*``), unless
         ``options.force``.
     """
-    from pickplace.calibration.board import board_points
+    from pickplace.calibration.board import board_points as grid_points
     from pickplace.calibration.session import read_session
 
     opts = options or HandEyeOptions()
-    stereo_name = "the stereo file"
-    if isinstance(rig, str | Path):
-        from pickplace.camera import read_stereo_yaml
-
-        stereo_name, rig = str(rig), read_stereo_yaml(rig)
-    marker = workcell.marker
-    if marker is None:
-        raise InputError(f"workcell {workcell.name}: no 'marker' section (board size and mount needed)")
-    robot = workcell.robot
-    T_tb_given = np.asarray(marker.T_tool_board if T_tool_board is None else T_tool_board, dtype=float)
-    if T_tb_given.shape != (4, 4):
-        raise InputError("T_tool_board must be a 4x4 matrix")
+    cams, stereo_name = _load_cameras(rig)
+    rig = cams.rig if cams.rig is not None else cams.cam  # type: ignore[assignment]
     session = None
-    kin_note = None
     if isinstance(data, str | Path) or hasattr(data, "samples"):
         session = read_session(data) if isinstance(data, str | Path) else data
+    setup = _resolve_setup(setup, session)
+    marker = workcell.marker
+    if marker is None and setup == "eye-to-hand":
+        raise InputError(f"workcell {workcell.name}: no 'marker' section (board size and mount needed)")
+    if setup == "eye-in-hand":
+        # the board's pose in the base is unknown: estimated jointly (its start from the closed form)
+        opts = dataclasses.replace(opts, estimate_mount=True)
+    robot = workcell.robot
+    T_tb_default = marker.T_tool_board if marker is not None and setup == "eye-to-hand" else np.eye(4)
+    T_tb_given = np.asarray(T_tb_default if T_tool_board is None else T_tool_board, dtype=float)
+    if T_tb_given.shape != (4, 4):
+        raise InputError("T_tool_board must be a 4x4 matrix")
+    kin_note = None
+    if session is not None:
         # the session's own facts, checked before the (slow) detection
-        check_session_board(session, workcell, rig, stereo_name)
+        if setup == "eye-to-hand":
+            check_session_board(session, workcell, cams.rig, stereo_name)
         if session.has_joints and sorted(session.joint_names) == sorted(robot.joint_names):
             check_session_joints(session, robot)
         elif session.has_poses and session.has_joints:
@@ -1092,15 +1250,33 @@ def calibrate_handeye(
                 f"the session's joints {list(session.joint_names)} are not those of robot {robot.name}: "
                 "no kinematics check (pass the robot they belong to)"
             )
-        pattern, obj = session.pattern, board_points(session.pattern, session.square_m)
-        obs = observations_from_session(session, rig, pattern, robot.joint_names)
+        sess_camera = getattr(session, "camera", "stereo")
+        if sess_camera != cams.kind:
+            need = "its stereo.yaml" if sess_camera == "stereo" else "its camera.yaml (calibrate camera)"
+            raise InputError(
+                f"{_session_file(session, 'session.yaml')}: a {sess_camera} session, but {stereo_name} "
+                f"is a {cams.kind} calibration — give {need}"
+            )
+        pattern, obj = session.pattern, grid_points(session.pattern, session.square_m)
+        obs = observations_from_session(
+            session,
+            cams.rig if cams.rig is not None else cams.cam,
+            pattern,
+            robot.joint_names,  # type: ignore[arg-type]
+        )
     else:
         obs = list(data)
-        obj = marker.object_points()
+        if board_points is None and marker is None:
+            raise InputError("observations without a board: give `board_points` or a workcell marker")
+        obj = marker.object_points() if board_points is None else np.asarray(board_points, float)  # type: ignore[union-attr]
+        pattern = (marker.cols, marker.rows) if marker is not None and board_points is None else None
+    if board_points is not None:
+        obj = np.asarray(board_points, dtype=float).reshape(-1, 3)
     rejected: list[tuple[int, str]] = []
-    d_all = _stack(obs, rig, robot, obj, rejected, opts.tool_poses)
+    d_all = _stack(obs, cams, robot, obj, rejected, opts.tool_poses, setup)
+    rig = cams  # type: ignore[assignment]  # the fit's functions take the cameras of the setup
     convention_fits = (
-        check_session_convention(session, d_all)
+        check_session_convention(session, d_all, setup.replace("-", "_"))
         if session is not None and session.has_poses and opts.check_convention and len(d_all) >= 3
         else []
     )
@@ -1124,7 +1300,13 @@ def calibrate_handeye(
     # board's detected corner order may start at either end of the grid (detectors and printed
     # layouts differ): both orders are tried and the consistent one is kept
     starts = [(False, d_all)]
-    if (marker.cols + marker.rows) % 2 == 1 and opts.try_reversed_order:
+    # eye-in-hand: the board's frame only moves T_base_board, the camera's pose does not depend on it
+    if (
+        setup == "eye-to-hand"
+        and pattern is not None
+        and (pattern[0] + pattern[1]) % 2 == 1
+        and opts.try_reversed_order
+    ):
         starts.append((True, d_all.reversed()))
     best = None
     for rev, d_try in starts:
@@ -1302,6 +1484,9 @@ def calibrate_handeye(
         method = "SVD registration of corners + reprojection refinement (mount with a prior)"
     else:
         method = "SVD registration of corners + reprojection refinement of T_base_cam (mount fixed)"
+    if setup == "eye-in-hand":
+        method = method.replace("T_base_cam and mount", "T_tool_cam and T_base_board")
+    method = f"{setup}, {cams.kind}: {method}"
     return HandEyeResult(
         T_base_cam=fit.T_base_cam,
         T_tool_board=fit.T_tool_board,
@@ -1313,4 +1498,6 @@ def calibrate_handeye(
         stats=stats,
         uncertainty=uncertainty,
         alternatives=alts,
+        setup=setup,
+        camera=cams.kind,
     )

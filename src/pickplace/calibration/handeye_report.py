@@ -78,23 +78,26 @@ def write_handeye_report(
     rpy = np.degrees(R_to_rpy(result.T_base_cam[:3, :3]))
     u = result.uncertainty
     s = result.stats
+    X = result.names[0]
+    images = "both images" if result.camera == "stereo" else "the image"
     lines = [
         f"# {title}",
         "",
         f"Method: {result.method}.",
         "",
-        f"- `T_base_cam`: position {np.round(1000 * xyz, 3).tolist()} mm, rpy "
+        f"- `{X}` ({result.setup}, {result.camera}): position {np.round(1000 * xyz, 3).tolist()} mm, rpy "
         f"{np.round(rpy, 4).tolist()} deg",
         f"- samples used {s['n_used']}, rejected {s['n_rejected']}; tool rotation spread "
         f"{s['rotation_spread_deg']:.1f} deg",
         f"- residuals: RMS {_fmt(s.get('rms_px'))} px ({_fmt(s.get('rms_mm'))} mm), max "
         f"{_fmt(s.get('max_px'))} px ({_fmt(s.get('max_mm'))} mm); leave-one-out RMS "
-        f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm). px: reprojection in both "
-        "images; mm: triangulated corners to predicted ones (mostly the triangulation's depth noise)",
+        f"{_fmt(s.get('loo_rms_px'))} px ({_fmt(s.get('loo_rms_mm'))} mm). px: reprojection in {images}; "
+        "mm: corners in the camera frame (triangulated, or from the board pose of one image) to predicted "
+        "ones (mostly their depth noise): a position residual, not mixed with rotation",
     ]
     if u:
         lines.append(
-            f"- predicted 1-sigma of `T_base_cam`: {u['t_mm_norm']:.4f} mm (x, y, z: {u['t_mm']}), "
+            f"- predicted 1-sigma of `{X}`: {u['t_mm_norm']:.4f} mm (x, y, z: {u['t_mm']}), "
             f"{u['rot_deg_norm']:.5f} deg"
         )
         if "mount_t_mm_norm" in u:

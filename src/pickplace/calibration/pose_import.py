@@ -193,8 +193,13 @@ def calibrate_from_pose_pairs(
     T_cam_marker: ArrayLike,
     options: PosePairOptions | None = None,
     indices: ArrayLike | None = None,
+    setup: str = "eye-to-hand",
 ) -> HandEyeResult:
-    """``T_base_cam`` and the mount ``T_tool_marker`` from pose pairs (eye-to-hand).
+    """The camera's pose and the marker's from pose pairs.
+
+    Eye-to-hand: ``T_base_cam`` and the mount ``T_tool_marker``; eye-in-hand (the camera on the tool,
+    the marker fixed): ``T_tool_cam`` and ``T_base_marker`` — the same solver with the robot poses
+    inverted (``T_cam_marker_i = T_cam_tool T_tool_base_i T_base_marker``).
 
     Parameters
     ----------
@@ -202,14 +207,18 @@ def calibrate_from_pose_pairs(
     options : PosePairOptions, optional
     indices : array-like of int, optional
         Sample names for the report (default 0..S-1).
+    setup : str
+        ``eye-to-hand`` or ``eye-in-hand``.
 
     Returns
     -------
     HandEyeResult
-        ``T_tool_board`` holds the estimated ``T_tool_marker``; residuals are pose residuals in mm
+        Eye-to-hand: ``T_tool_board`` holds the estimated ``T_tool_marker``; eye-in-hand: use
+        ``T_tool_cam`` and ``T_base_board`` (the marker). Residuals are pose residuals in mm
         (``residual_px`` is None).
     """
     from pickplace.calibration.handeye import (
+        SETUPS,
         HandEyeResult,
         _he,
         _rotation_spread,
@@ -217,8 +226,12 @@ def calibrate_from_pose_pairs(
         _uncertainty,
     )
 
+    if setup not in SETUPS:
+        raise InputError(f"`setup` {setup}: use {' or '.join(SETUPS)}")
     o = options or PosePairOptions()
     Tbt = np.asarray(T_base_tool, dtype=float).reshape(-1, 4, 4)
+    if setup == "eye-in-hand":
+        Tbt = np.stack([invert(T) for T in Tbt])
     Tcm = np.asarray(T_cam_marker, dtype=float).reshape(-1, 4, 4)
     S = len(Tbt)
     idx = np.arange(S) if indices is None else np.asarray(indices, int)
@@ -312,10 +325,11 @@ def calibrate_from_pose_pairs(
             "d_deg": round(rotation_error_deg(a, T_bc), 6),
             "rms_mm": float(round(np.sqrt(np.mean(ea**2)), 5)),
         }
+    what = "T_base_cam and mount" if setup == "eye-to-hand" else "T_tool_cam and T_base_marker"
     return HandEyeResult(
         T_base_cam=T_bc,
         T_tool_board=T_tm,
-        method="pose pairs: AX=ZB (Shah) + refinement of T_base_cam and mount on the pose residuals",
+        method=f"{setup}, pose pairs: AX=ZB (Shah) + refinement of {what} on the pose residuals",
         mount_estimated=True,
         used=tuple(int(i) for i in idx[inl]),
         rejected=tuple(rejected),
@@ -323,4 +337,6 @@ def calibrate_from_pose_pairs(
         stats=stats,
         uncertainty=_uncertainty(cov, True),
         alternatives=alts,
+        setup=setup,
+        camera="pose pairs",
     )

@@ -9,6 +9,10 @@ A session is a folder::
                    one row per sample (joints in radians, capture times in seconds)
     left/NNNN.png  right/NNNN.png   (NNNN = index, zero-padded to 4)
 
+A session records its setup: ``setup: eye-to-hand`` (default: a fixed camera, the board on the tool) or
+``eye-in-hand`` (the camera on the tool, a fixed board), and ``camera: stereo`` (default) or ``mono``. A
+mono session holds ``images/NNNN.png`` and its ``samples.csv`` starts ``index,t_image,t_robot``.
+
 A *joint session* has joints only (``pose_convention`` absent); a *pose session* names a
 ``pose_convention`` (:mod:`pickplace.calibration.pose_conventions`, e.g. ``m_quat_xyzw``) and its rows
 end with that convention's columns (``x,y,z,qx,qy,qz,qw``): the tool pose ``T_base_tool``. Its
@@ -53,18 +57,28 @@ __all__ = [
     "append_sample",
     "image_paths",
     "SAMPLE_COLUMNS",
+    "SAMPLE_COLUMNS_MONO",
+    "SESSION_SETUPS",
+    "SESSION_CAMERAS",
 ]
 
 SAMPLE_COLUMNS = ("index", "t_left", "t_right", "t_robot")
+#: The first columns of a mono session's ``samples.csv``.
+SAMPLE_COLUMNS_MONO = ("index", "t_image", "t_robot")
+#: Where the camera is (``session.yaml``'s ``setup``) and what it is (``camera``).
+SESSION_SETUPS = ("eye-to-hand", "eye-in-hand")
+SESSION_CAMERAS = ("stereo", "mono")
 
 #: Joint values beyond this (rad) are refused: no arm's joint turns more than a full turn each way, and
 #: degrees (30, 90, ...) land here.
 _MAX_ABS_RAD = 2 * math.pi + 1e-6
 
 
-def image_paths(folder: str | Path, index: int) -> tuple[Path, Path]:
-    """``folder/left/NNNN.png`` and ``folder/right/NNNN.png`` of a sample."""
+def image_paths(folder: str | Path, index: int, camera: str = "stereo") -> tuple[Path, Path | None]:
+    """``folder/left/NNNN.png`` and ``folder/right/NNNN.png`` of a sample; mono: ``images/NNNN.png``, None."""
     folder = Path(folder)
+    if camera == "mono":
+        return folder / "images" / f"{index:04d}.png", None
     return folder / "left" / f"{index:04d}.png", folder / "right" / f"{index:04d}.png"
 
 
@@ -82,7 +96,7 @@ class Sample:
     t_robot: float
     q: NDArray[np.float64]
     left_path: Path
-    right_path: Path
+    right_path: Path | None
     T_base_tool: NDArray[np.float64] | None = None
     pose: NDArray[np.float64] | None = None
 
@@ -95,7 +109,7 @@ class Sample:
             "t_robot": self.t_robot,
             "q": np.asarray(self.q).tolist(),
             "left_path": str(self.left_path),
-            "right_path": str(self.right_path),
+            "right_path": None if self.right_path is None else str(self.right_path),
             "T_base_tool": None if self.T_base_tool is None else np.asarray(self.T_base_tool).tolist(),
         }
 
@@ -125,6 +139,11 @@ class CaptureSession:
     pose_convention : str, optional
         A pose session's convention (a name of
         :data:`pickplace.calibration.pose_conventions.CONVENTIONS`); None for a joint session.
+    setup : str
+        ``eye-to-hand`` or ``eye-in-hand`` (:data:`SESSION_SETUPS`).
+    camera : str
+        ``stereo`` (left/ and right/ images) or ``mono`` (images/; a mono sample's ``left_path`` is its
+        image, ``right_path`` None, ``t_left == t_right`` its time).
     """
 
     cols: int
@@ -138,6 +157,8 @@ class CaptureSession:
     samples: tuple[Sample, ...] = ()
     path: Path | None = None
     pose_convention: str | None = None
+    setup: str = "eye-to-hand"
+    camera: str = "stereo"
 
     @property
     def has_poses(self) -> bool:
@@ -166,6 +187,11 @@ class CaptureSession:
         }
         if self.pose_convention is not None:
             d["pose_convention"] = get_convention(self.pose_convention).name
+        # written only when not the defaults, so sessions of the original layout stay byte-identical
+        if self.setup != "eye-to-hand":
+            d["setup"] = self.setup
+        if self.camera != "stereo":
+            d["camera"] = self.camera
         return d
 
 
@@ -203,7 +229,14 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         raise InputError(f"{path}: joint_names: expected a list of joint names")
     if len(set(names)) != len(names):
         raise InputError(f"{path}: joint_names: duplicate names")
+    setup, camera = str(raw.get("setup", "eye-to-hand")), str(raw.get("camera", "stereo"))
+    if setup not in SESSION_SETUPS:
+        raise InputError(f"{path}: setup '{setup}': use {' or '.join(SESSION_SETUPS)}")
+    if camera not in SESSION_CAMERAS:
+        raise InputError(f"{path}: camera '{camera}': use {' or '.join(SESSION_CAMERAS)}")
     return {
+        "setup": setup,
+        "camera": camera,
         "cols": cols,
         "rows": rows,
         "square_m": sq,
@@ -217,7 +250,11 @@ def _read_meta(folder: Path) -> dict[str, Any]:
 
 
 def _read_samples(
-    folder: Path, joint_names: tuple[str, ...], check_images: bool, convention: str | None = None
+    folder: Path,
+    joint_names: tuple[str, ...],
+    check_images: bool,
+    convention: str | None = None,
+    camera: str = "stereo",
 ) -> tuple[Sample, ...]:
     path = folder / "samples.csv"
     if not path.is_file():
@@ -229,17 +266,19 @@ def _read_samples(
             f"{','.join(SAMPLE_COLUMNS)},<joint names> and one row per sample"
         )
     header = [c.strip() for c in next(csv.reader([lines[0]]))]
-    want = list(SAMPLE_COLUMNS)
-    if header[:4] != want:
-        raise InputError(f"{path}: header must start with {','.join(want)}, got {','.join(header[:4])}")
+    want = list(SAMPLE_COLUMNS_MONO if camera == "mono" else SAMPLE_COLUMNS)
+    nt = len(want) - 1  # time columns
+    if header[: len(want)] != want:
+        got = ",".join(header[: len(want)])
+        raise InputError(f"{path}: header of a {camera} session must start with {','.join(want)}, got {got}")
     conv = get_convention(convention) if convention else None
     pose_cols = list(conv.columns) if conv else []
     if conv and header[len(header) - conv.width :] != pose_cols:
         raise InputError(
             f"{path}: a session in pose convention {conv.name} must end its header with "
-            f"{','.join(pose_cols)}, got {','.join(header[4:])}"
+            f"{','.join(pose_cols)}, got {','.join(header[nt + 1 :])}"
         )
-    jn = header[4 : len(header) - len(pose_cols)]
+    jn = header[nt + 1 : len(header) - len(pose_cols)]
     if sorted(jn) != sorted(joint_names) or len(jn) != len(joint_names):
         raise InputError(
             f"{path}: header joints {jn} do not match session.yaml joint_names {list(joint_names)}"
@@ -267,23 +306,24 @@ def _read_samples(
         seen.add(idx)
         if not all(math.isfinite(v) for v in vals):
             raise InputError(f"{path} (line {k}): values must be finite")
-        for name, v in zip(jn, vals[3 : 3 + len(jn)], strict=True):
+        for name, v in zip(jn, vals[nt : nt + len(jn)], strict=True):
             if abs(v) > _MAX_ABS_RAD:
                 raise InputError(
                     f"{path} (line {k}, sample {idx}): joint {name} = {v:g} is beyond +-2 pi "
                     "— degrees? the file must hold radians"
                 )
-        q = np.array(vals[3 : 3 + len(jn)], dtype=float)[perm]
+        q = np.array(vals[nt : nt + len(jn)], dtype=float)[perm]
         pose = T = None
         if conv:
-            pose = np.array(vals[3 + len(jn) :], dtype=float)
+            pose = np.array(vals[nt + len(jn) :], dtype=float)
             T = parse_pose(pose, conv, f"{path} (line {k}, sample {idx})")
-        lp, rp = image_paths(folder, idx)
+        lp, rp = image_paths(folder, idx, camera)
         if check_images:
             for p in (lp, rp):
-                if not p.is_file():
+                if p is not None and not p.is_file():
                     raise InputError(f"{p}: image of sample {idx} not found")
-        samples.append(Sample(idx, vals[0], vals[1], vals[2], q, lp, rp, T, pose))
+        t_l, t_r, t_robot = (vals[0], vals[0], vals[1]) if camera == "mono" else (vals[0], vals[1], vals[2])
+        samples.append(Sample(idx, t_l, t_r, t_robot, q, lp, rp, T, pose))
     return tuple(samples)
 
 
@@ -305,7 +345,9 @@ def read_session(folder: str | Path, check_images: bool = True) -> CaptureSessio
     if not folder.is_dir():
         raise InputError(f"{folder}: capture session folder not found")
     meta = _read_meta(folder)
-    samples = _read_samples(folder, meta["joint_names"], check_images, meta["pose_convention"])
+    samples = _read_samples(
+        folder, meta["joint_names"], check_images, meta["pose_convention"], meta["camera"]
+    )
     if meta["pose_convention"] and samples:
         check_pose_values(
             np.stack([s.pose for s in samples]), meta["pose_convention"], str(folder / "samples.csv")
@@ -329,22 +371,27 @@ def _pose_numbers(s: Sample, convention: str) -> NDArray[np.float64]:
         raise InputError(f"sample {s.index}: `T_base_tool`: {e}") from None
 
 
-def _csv_text(joint_names: Sequence[str], samples: Sequence[Sample], convention: str | None = None) -> str:
+def _csv_text(
+    joint_names: Sequence[str],
+    samples: Sequence[Sample],
+    convention: str | None = None,
+    camera: str = "stereo",
+) -> str:
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
     pose_cols = get_convention(convention).columns if convention else ()
-    w.writerow([*SAMPLE_COLUMNS, *joint_names, *pose_cols])
+    mono = camera == "mono"
+    w.writerow([*(SAMPLE_COLUMNS_MONO if mono else SAMPLE_COLUMNS), *joint_names, *pose_cols])
     for s in samples:
         q = np.asarray(s.q, float).reshape(-1) if s.q is not None else np.zeros(0)
         if q.size != len(joint_names):
             raise InputError(f"sample {s.index}: {q.size} joint values for {len(joint_names)} joints")
         pose = _pose_numbers(s, convention) if convention else ()
+        times = (s.t_left, s.t_robot) if mono else (s.t_left, s.t_right, s.t_robot)
         w.writerow(
             [
                 s.index,
-                f"{s.t_left:.6f}",
-                f"{s.t_right:.6f}",
-                f"{s.t_robot:.6f}",
+                *(f"{t:.6f}" for t in times),
                 *(repr(float(v)) for v in q),
                 *(repr(float(v)) for v in pose),
             ]
@@ -361,7 +408,10 @@ def write_session(folder: str | Path, session: CaptureSession) -> Path:
     folder = Path(folder)
     folder.mkdir(parents=True, exist_ok=True)
     csv_text = _csv_text(
-        session.joint_names, sorted(session.samples, key=lambda s: s.index), session.pose_convention
+        session.joint_names,
+        sorted(session.samples, key=lambda s: s.index),
+        session.pose_convention,
+        session.camera,
     )
     text = yaml.safe_dump(session.to_dict(), sort_keys=False, default_flow_style=None, width=120)
     atomic_write_text(folder / "session.yaml", text)
@@ -381,7 +431,7 @@ def _encode_png(img: NDArray, what: str) -> bytes:
 
 def append_sample(
     folder: str | Path,
-    images: tuple[NDArray, NDArray],
+    images: tuple[NDArray, ...],
     q: ArrayLike | None,
     times: tuple[float, float, float],
     index: int | None = None,
@@ -396,12 +446,13 @@ def append_sample(
     folder : path
         A session folder with ``session.yaml`` (and ``samples.csv`` unless this is the first sample).
     images : tuple of ndarray
-        Left and right images (uint8, gray or BGR).
+        Left and right images (uint8, gray or BGR); a mono session: one image.
     q : array-like, shape (n,), or None
         Joint values in the session's ``joint_names`` order (radians); None (or empty) in a pose
         session without joints.
     times : tuple of float
         ``(t_left, t_right, t_robot)`` capture times (s); ``t_robot`` is the time of the joints or pose.
+        A mono session: ``(t_image, t_robot)``.
     index : int, optional
         Default: one more than the largest index so far (0 for the first sample).
     T_base_tool : array-like, shape (4, 4), optional
@@ -419,15 +470,21 @@ def append_sample(
     """
     folder = Path(folder)
     meta = _read_meta(folder)
-    names, conv = meta["joint_names"], meta["pose_convention"]
-    existing = _read_samples(folder, names, False, conv) if (folder / "samples.csv").is_file() else ()
+    names, conv, camera = meta["joint_names"], meta["pose_convention"], meta["camera"]
+    existing = _read_samples(folder, names, False, conv, camera) if (folder / "samples.csv").is_file() else ()
+    n_img = 1 if camera == "mono" else 2
+    if len(images) != n_img:
+        raise InputError(f"{folder}: a {camera} session takes {n_img} image(s) per sample, got {len(images)}")
     qv = np.zeros(0) if q is None else np.asarray(q, dtype=float).reshape(-1)
     if qv.size != len(names):
         raise InputError(f"joints: {qv.size} values for the session's {len(names)} joints {list(names)}")
     if not np.all(np.isfinite(qv)):
         raise InputError("joints: values must be finite")
-    if len(times) != 3 or not all(math.isfinite(float(t)) for t in times):
-        raise InputError("times: expected three finite numbers (t_left, t_right, t_robot)")
+    if len(times) != n_img + 1 or not all(math.isfinite(float(t)) for t in times):
+        what = "(t_image, t_robot)" if camera == "mono" else "(t_left, t_right, t_robot)"
+        raise InputError(f"times: expected {n_img + 1} finite numbers {what}")
+    if camera == "mono":
+        times = (times[0], times[0], times[1])
     T = pv = None
     if conv is None and (T_base_tool is not None or pose is not None):
         raise InputError(f"{folder}: a joint session (no pose_convention in session.yaml) takes no tool pose")
@@ -446,9 +503,10 @@ def append_sample(
     idx = (max((s.index for s in existing), default=-1) + 1) if index is None else int(index)
     if any(s.index == idx for s in existing):
         raise InputError(f"{folder}: sample {idx} already exists")
-    lp, rp = image_paths(folder, idx)
-    atomic_write_bytes(lp, _encode_png(images[0], "left image"))
-    atomic_write_bytes(rp, _encode_png(images[1], "right image"))
+    lp, rp = image_paths(folder, idx, camera)
+    atomic_write_bytes(lp, _encode_png(images[0], "image" if rp is None else "left image"))
+    if rp is not None:
+        atomic_write_bytes(rp, _encode_png(images[1], "right image"))
     s = Sample(idx, float(times[0]), float(times[1]), float(times[2]), qv, lp, rp, T, pv)
-    atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s], conv))
+    atomic_write_text(folder / "samples.csv", _csv_text(names, [*existing, s], conv, camera))
     return s

@@ -46,6 +46,20 @@ def register(sub: argparse._SubParsersAction) -> None:
         choices=["linear", "soft_l1", "huber", "cauchy"],
         help="loss of the reprojection refinement (default linear: bad samples are already rejected)",
     )
+    p.add_argument(
+        "--setup",
+        choices=("eye-to-hand", "eye-in-hand"),
+        help="eye-to-hand: a fixed camera, the board on the tool (T_base_cam); eye-in-hand: the camera on "
+        "the tool, a fixed board (T_tool_cam and T_base_board). Default: the session's, else eye-to-hand",
+    )
+    p.add_argument(
+        "--camera",
+        choices=("stereo", "mono"),
+        help="stereo (--stereo stereo.yaml) or mono (--intrinsics camera.yaml); default: the session's",
+    )
+    p.add_argument(
+        "--intrinsics", metavar="camera.yaml", help="a mono session: 'pickplace calibrate camera' output"
+    )
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
     p.add_argument(
@@ -83,9 +97,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 def run_handeye(args: argparse.Namespace) -> int:
     from pickplace.stages import calibrate_handeye_stage
 
-    if not args.pose_pairs and not (args.session and args.stereo):
+    if not args.pose_pairs and not (args.session and (args.stereo or args.intrinsics)):
         raise InputError(
-            "calibrate handeye: give --session DIR and --stereo stereo.yaml (or --pose-pairs FILE)"
+            "calibrate handeye: give --session DIR and --stereo stereo.yaml (a mono session: --intrinsics "
+            "camera.yaml), or --pose-pairs FILE"
         )
     res = calibrate_handeye_stage(
         args.out,
@@ -103,6 +118,9 @@ def run_handeye(args: argparse.Namespace) -> int:
         force=args.force,
         seed=args.seed,
         tool_poses=args.tool_poses,
+        setup=args.setup,
+        camera=args.camera,
+        intrinsics=args.intrinsics,
     )
     return emit(res)
 

@@ -76,6 +76,19 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--no-joints", action="store_true", help="with --pose-convention: record the poses only, no joints"
     )
+    p.add_argument(
+        "--setup",
+        choices=("eye-to-hand", "eye-in-hand"),
+        default="eye-to-hand",
+        help="eye-to-hand (default: the workcell's rig, the marker on the tool) or eye-in-hand (the rig on "
+        "the tool, the board on the table; a pose session)",
+    )
+    p.add_argument(
+        "--camera",
+        choices=("stereo", "mono"),
+        default="stereo",
+        help="stereo (default) or the left camera only",
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -132,6 +145,8 @@ def run_session(args: argparse.Namespace) -> int:
         gray=args.gray,
         pose_convention=args.pose_convention,
         joints=not args.no_joints,
+        setup=args.setup,
+        camera=args.camera,
         **_look(args),
     )
     return emit(res)

@@ -2,7 +2,8 @@
 
 ``simulate_camera_calibration`` (one camera, chessboard or ChArUco views, optionally partly hidden),
 ``simulate_stereo_calibration`` (hand-held chessboard pairs), ``simulate_calibration_session`` (the
-marker on the robot's tool, a capture session) and ``simulate_scene`` (objects on the table) write
+marker on the robot's tool, a capture session; ``simulate_eye_in_hand_session``: the camera on the tool,
+the board on the table) and ``simulate_scene`` (objects on the table) write
 folders with PNG images and ``ground_truth.yaml``; :class:`Renderer` is the ray-casting renderer
 behind them (OpenCV's pinhole + distortion model); ``common`` holds the pieces they share.
 
@@ -26,6 +27,11 @@ from pickplace.sim.common import (
     scaled_rig,
     working_distance,
     write_png,
+)
+from pickplace.sim.eye_in_hand import (
+    EyeInHandSimOptions,
+    default_board_pose,
+    simulate_eye_in_hand_session,
 )
 from pickplace.sim.render import (
     BoardPrim,
@@ -73,6 +79,10 @@ __all__ = [
     "sample_mono_board_poses",
     "render_board_image",
     "simulate_camera_calibration",
+    # eye_in_hand
+    "EyeInHandSimOptions",
+    "default_board_pose",
+    "simulate_eye_in_hand_session",
     # render
     "RenderOptions",
     "BoxPrim",

@@ -86,6 +86,8 @@ class SessionSimOptions:
         sample's tool pose is FK of its recorded joints (so noise and mispairing carry over).
     write_joints : bool
         Write the joints too (False needs ``pose_convention``: a session of poses only).
+    camera : str
+        ``stereo`` (left/ and right/ images) or ``mono`` (the left camera only, ``images/``).
     """
 
     image_scale: float = 1.0
@@ -103,6 +105,7 @@ class SessionSimOptions:
     max_attempts: int = 3000
     pose_convention: str | None = None
     write_joints: bool = True
+    camera: str = "stereo"
 
 
 @dataclass(frozen=True)
@@ -332,6 +335,8 @@ def simulate_calibration_session(
         get_convention(opt.pose_convention)  # an unknown name before rendering
     elif not opt.write_joints:
         raise InputError("a session of poses only (no joints) needs a `pose_convention`")
+    if opt.camera not in ("stereo", "mono"):
+        raise InputError(f"`camera` {opt.camera}: use stereo or mono")
     rig = scaled_rig(base_rig, opt.image_scale)
     rng = np.random.default_rng(seed)
     robot = workcell.robot
@@ -389,8 +394,8 @@ def simulate_calibration_session(
         for i, sp in enumerate(samples):
             T_base_board = robot.fk_tool(sp.q) @ workcell.marker.T_tool_board
             prims = [*static, board_prim(workcell.marker, T_base_board)]
-            paths = image_paths(tmp, i)
-            for k in range(2):
+            paths = image_paths(tmp, i, opt.camera)
+            for k in range(2 if opt.camera == "stereo" else 1):
                 img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = t0 + 4.0 * i
@@ -402,7 +407,7 @@ def simulate_calibration_session(
                     t + 0.0004,
                     t + float(rng.uniform(0.002, 0.012)),
                     q_rec[i] if opt.write_joints else np.zeros(0),
-                    *image_paths(out_dir, i),
+                    *image_paths(out_dir, i, opt.camera),
                     T_base_tool=T_rec,
                 )
             )
@@ -418,6 +423,7 @@ def simulate_calibration_session(
             "relative to the workcell's tool (TCP) frame",
             samples=tuple(rec),
             pose_convention=opt.pose_convention,
+            camera=opt.camera,
         )
         write_session(tmp, sess)
         gt = rig_truth(rig, workcell.T_base_cam)

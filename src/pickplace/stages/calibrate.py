@@ -206,7 +206,8 @@ def _session_files(session: Path) -> dict[str, Path]:
 
 
 def session_images_digest(session: PathLike) -> str:
-    """One SHA-256 over a session's images (``left/*.png``, ``right/*.png``: names and contents).
+    """One SHA-256 over a session's images (``left/*.png``, ``right/*.png``, a mono session's
+    ``images/*.png``: names and contents).
 
     Parameters
     ----------
@@ -222,7 +223,9 @@ def session_images_digest(session: PathLike) -> str:
 
     session = Path(session)
     h = hashlib.sha256()
-    for p in sorted([*session.glob("left/*.png"), *session.glob("right/*.png")]):
+    for p in sorted(
+        [*session.glob("left/*.png"), *session.glob("right/*.png"), *session.glob("images/*.png")]
+    ):
         h.update(p.relative_to(session).as_posix().encode())
         h.update(file_sha256(p).encode())
     return h.hexdigest()
@@ -245,6 +248,9 @@ def calibrate_handeye_stage(
     seed: int = 0,
     force: bool = False,
     tool_poses: str = "recorded",
+    setup: str | None = None,
+    camera: str | None = None,
+    intrinsics: PathLike | None = None,
 ) -> StageResult:
     """``calibrate handeye``: a capture session + ``stereo.yaml`` (or pose pairs) -> ``handeye.yaml``.
 
@@ -283,6 +289,14 @@ def calibrate_handeye_stage(
     tool_poses : str
         ``recorded`` (a pose session's poses; FK for a joint session) or ``fk`` (FK even when poses
         are recorded).
+    setup : str, optional
+        ``eye-to-hand`` or ``eye-in-hand`` (the camera on the tool, a fixed board: ``T_tool_cam`` and
+        ``T_base_board`` are estimated); default the session's, else eye-to-hand.
+    camera : str, optional
+        ``stereo`` or ``mono``: checked against the session's (default: the session's).
+    intrinsics : path, optional
+        A mono session: the camera's ``camera.yaml`` (``pickplace calibrate camera``), instead of
+        ``stereo``.
 
     Returns
     -------
@@ -296,8 +310,13 @@ def calibrate_handeye_stage(
     from pickplace.io import provenance
     from pickplace.workcell import resolve_workcell_path
 
-    if not pose_pairs and not (session and stereo):
-        raise InputError("calibrate handeye: give `session` and `stereo` (or `pose_pairs`)")
+    if not pose_pairs and not (session and (stereo or intrinsics)):
+        raise InputError(
+            "calibrate handeye: give `session` and `stereo` (a mono session: `intrinsics`), or `pose_pairs`"
+        )
+    if stereo and intrinsics:
+        raise InputError("calibrate handeye: give `stereo` (two cameras) or `intrinsics` (one), not both")
+    calib_file = stereo or intrinsics
     wc = load(workcell, check_home=False, robot_override=robot, tool_link_override=tool_frame)
     T_tb = read_marker_in_tool(marker_in_tool) if marker_in_tool else None
     inputs: dict[str, Path] = {"workcell": resolve_workcell_path(None if workcell is None else str(workcell))}
@@ -306,7 +325,7 @@ def calibrate_handeye_stage(
         inputs["pose_pairs"] = Path(pose_pairs)
     else:
         session = need_dir("session", session)
-        inputs["stereo"] = Path(stereo)
+        inputs["stereo" if stereo else "intrinsics"] = Path(calib_file)
         inputs.update(_session_files(session))
     if marker_in_tool:
         inputs["marker_in_tool"] = Path(marker_in_tool)
@@ -322,11 +341,25 @@ def calibrate_handeye_stage(
         )
 
         A, B = read_pose_pairs(pose_pairs)
-        res = calibrate_from_pose_pairs(A, B, PosePairOptions(seed=seed, leave_one_out=leave_one_out))
+        res = calibrate_from_pose_pairs(
+            A, B, PosePairOptions(seed=seed, leave_one_out=leave_one_out), setup=setup or "eye-to-hand"
+        )
     else:
-        from pickplace.camera import read_stereo_yaml
+        from pickplace.calibration.session import read_session
+        from pickplace.camera import read_camera_yaml, read_stereo_yaml
 
-        read_stereo_yaml(stereo)  # validated here: a damaged file is one line naming it
+        # validated here: a damaged file is one line naming it
+        read_stereo_yaml(stereo) if stereo else read_camera_yaml(intrinsics).camera()
+        sess = read_session(session)
+        kind = "stereo" if stereo else "mono"
+        if camera is not None and camera != sess.camera:
+            raise InputError(
+                f"{Path(session) / 'session.yaml'}: a {sess.camera} session, not {camera} — drop `camera` "
+                f"or give the session recorded with the {camera} rig"
+            )
+        if kind != sess.camera:
+            need = "`stereo` stereo.yaml" if sess.camera == "stereo" else "`intrinsics` camera.yaml"
+            raise InputError(f"{Path(session) / 'session.yaml'}: a {sess.camera} session — give {need}")
         opts = HandEyeOptions(
             estimate_mount=estimate_mount,
             seed=seed,
@@ -335,7 +368,7 @@ def calibrate_handeye_stage(
             force=force,
             tool_poses=tool_poses,
         )
-        res = calibrate_handeye(session, Path(stereo), wc, opts, T_tool_board=T_tb)
+        res = calibrate_handeye(sess, Path(calib_file), wc, opts, T_tool_board=T_tb, setup=setup)
         extra["session_images_sha256"] = session_images_digest(session)
     prov = provenance({k: str(v) for k, v in inputs.items()})
     prov.update(extra)
@@ -354,7 +387,8 @@ def calibrate_handeye_stage(
     outputs["handeye"] = Path(res.write(out))
     s, u = res.stats, res.uncertainty
     xyz = np.round(res.T_base_cam[:3, 3], 4).tolist()
-    lines = [f"T_base_cam: camera at {xyz} m in the base frame ({res.method})"]
+    frame = "base" if res.setup == "eye-to-hand" else "tool"
+    lines = [f"{res.names[0]}: camera at {xyz} m in the {frame} frame ({res.method})"]
     px = f"{s['rms_px']:.3f} px, " if "rms_px" in s else ""
     lines.append(
         f"  samples used {s['n_used']}, rejected {s['n_rejected']}; residual RMS {px}{s['rms_mm']:.3f} mm"

@@ -63,7 +63,13 @@ def make_detector(
     if rig is None:
         raise InputError(f"workcell {wc.name}: no stereo rig — give `stereo` (a stereo.yaml)")
     if handeye:
-        T_base_cam = read_handeye(handeye).T_base_cam
+        he = read_handeye(handeye)
+        if he.T_base_cam is None:
+            raise InputError(
+                f"{handeye}: an eye-in-hand calibration (T_tool_cam): detection here needs a fixed "
+                "camera's T_base_cam (eye-to-hand)"
+            )
+        T_base_cam = he.T_base_cam
     else:
         if wc.T_base_cam is None:
             raise InputError(f"workcell {wc.name}: no camera pose — give `handeye` (a handeye.yaml)")

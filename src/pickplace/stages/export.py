@@ -14,7 +14,8 @@ __all__ = ["export_handeye_stage", "export_scene_stage", "export_trajectory_stag
 def export_handeye_stage(
     handeye: PathLike, out: PathLike, parent: str = "base_link", child: str = "camera_optical_frame"
 ) -> StageResult:
-    """``export handeye``: ``T_base_cam`` as a ROS static transform and easy_handeye YAML.
+    """``export handeye``: ``T_base_cam`` (eye-in-hand: ``T_tool_cam``) as a ROS static transform and
+    easy_handeye YAML.
 
     Parameters
     ----------
@@ -24,7 +25,8 @@ def export_handeye_stage(
         Folder for ``handeye.launch.xml`` and ``easy_handeye.yaml`` (never the input, never a folder of
         yours with other files in it).
     parent, child : str
-        Frame ids: the robot base and the left camera's optical frame.
+        Frame ids: the robot base (an eye-in-hand file: the tool; ``base_link``, the default, then
+        becomes ``tool0``) and the left camera's optical frame.
 
     Returns
     -------
@@ -36,14 +38,18 @@ def export_handeye_stage(
     from pickplace.ros import static_transform, write_easy_handeye, write_static_transform
 
     check_output_path(out, [handeye], folder=True)  # before reading, so a bad `out` costs nothing
-    tf = static_transform(read_handeye(handeye).T_base_cam, parent, child)
+    he = read_handeye(handeye)
+    in_hand = he.setup == "eye-in-hand"
+    if in_hand and parent == "base_link":
+        parent = "tool0"  # an eye-in-hand camera hangs from the tool, not the base
+    tf = static_transform(he.T_tool_cam if in_hand else he.T_base_cam, parent, child)
     with atomic_output_dir(out, [handeye], kind="export handeye") as tmp:
         write_static_transform(tmp / "handeye.launch.xml", tf)
-        write_easy_handeye(tmp / "easy_handeye.yaml", tf)
+        write_easy_handeye(tmp / "easy_handeye.yaml", tf, eye_on_hand=in_hand)
     folder = Path(out)
     launch, easy = folder / "handeye.launch.xml", folder / "easy_handeye.yaml"
     lines = (
-        f"wrote {launch} and {easy}",
+        f"wrote {launch} and {easy} ({he.setup}: {parent} -> {child})",
         f"ROS 2: ros2 run tf2_ros static_transform_publisher {tf.ros2_args()}",
         f"ROS 1: rosrun tf2_ros static_transform_publisher {tf.ros1_args()}",
     )

@@ -134,8 +134,10 @@ def simulate_session_stage(
     gray: bool = False,
     pose_convention: str | None = None,
     joints: bool = True,
+    setup: str = "eye-to-hand",
+    camera: str = "stereo",
 ) -> StageResult:
-    """``simulate calibration``: a capture session of the marker on the tool, with ground truth.
+    """``simulate calibration``: a capture session in one of the four setups, with ground truth.
 
     Parameters
     ----------
@@ -160,6 +162,12 @@ def simulate_session_stage(
         Write a pose session: the tool poses in this convention (``m_quat_xyzw``, ``mm_abc_deg``, ...).
     joints : bool
         Write the joints too (False: poses only; needs ``pose_convention``).
+    setup : str
+        ``eye-to-hand`` (the marker on the tool, the workcell's fixed rig) or ``eye-in-hand`` (the rig on
+        the tool, the board on the table: a pose session in ``m_quat_xyzw``,
+        :func:`pickplace.sim.eye_in_hand.simulate_eye_in_hand_session`; joint options do not apply).
+    camera : str
+        ``stereo`` or ``mono`` (the rig's left camera only).
 
     Returns
     -------
@@ -171,8 +179,40 @@ def simulate_session_stage(
     from pickplace.sim.session import SessionSimOptions, read_joints_csv, simulate_calibration_session
 
     wc = load(workcell)
-    q_from = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
     positive("image_scale", image_scale)
+    if setup == "eye-in-hand":
+        from pickplace.sim.eye_in_hand import EyeInHandSimOptions, simulate_eye_in_hand_session
+
+        given = [
+            f"`{k}`"
+            for k, v in (
+                ("joints_from", joints_from),
+                ("pose_convention", pose_convention),
+                ("not_visible", not_visible),
+                ("joint_noise_deg", joint_noise_deg),
+            )
+            if v
+        ]
+        if given:
+            raise InputError(
+                f"{', '.join(given)}: not for an eye-in-hand session (a pose session of the tool)"
+            )
+        eo = EyeInHandSimOptions(
+            camera=camera,
+            image_scale=image_scale,
+            render=render_options(noise, blur, vignetting, gray),
+            n_mispaired=mispaired,
+        )
+        path = simulate_eye_in_hand_session(wc, poses, seed, out, eo)
+        return StageResult(
+            outputs={"session": Path(path)},
+            lines=(
+                f"wrote an eye-in-hand {camera} session of {poses} samples and ground_truth.yaml to {path}",
+            ),
+        )
+    if setup != "eye-to-hand":
+        raise InputError(f"`setup` {setup}: use eye-to-hand or eye-in-hand")
+    q_from = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
     opt = SessionSimOptions(
         image_scale=image_scale,
         render=render_options(noise, blur, vignetting, gray),
@@ -182,6 +222,7 @@ def simulate_session_stage(
         joints=q_from,
         pose_convention=pose_convention,
         write_joints=joints,
+        camera=camera,
     )
     n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
