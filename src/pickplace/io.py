@@ -193,26 +193,36 @@ def atomic_write_json(path: str | os.PathLike, data: Any, indent: int = 2) -> Pa
 
 @contextlib.contextmanager
 def atomic_output_dir(
-    path: str | os.PathLike, inputs: Sequence[str | os.PathLike] = (), kind: str = "output"
+    path: str | os.PathLike,
+    inputs: Sequence[str | os.PathLike] = (),
+    kind: str = "output",
+    staging: str | os.PathLike | None = None,
 ) -> Iterator[Path]:
     """Build an output folder in a temporary sibling and move it into place only on success.
 
     The path is first checked with :func:`check_output_path` (never an input, never a folder that
     pickplace did not write). The new folder gets :data:`OUTPUT_MARKER` (naming ``kind``); an existing
     folder at ``path`` is replaced only once the new one is complete; on any error the temporary folder
-    is removed and the old folder is untouched.
+    is removed and the old folder is untouched. ``staging``: build in this folder (on the same file
+    system; created if missing, its contents kept) instead of a fresh temporary one, and keep it on an
+    error, so that a later run can continue an interrupted one (``bench sweep --resume``).
     """
     path = check_output_path(path, inputs, folder=True)
     try:
         path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+        if staging is None:
+            tmp = Path(tempfile.mkdtemp(prefix=f".{path.name}.", suffix=".tmp", dir=path.parent))
+        else:
+            tmp = Path(staging)
+            tmp.mkdir(parents=True, exist_ok=True)
     except OSError as e:
         raise _os_error(path, e) from None
     try:
         yield tmp
         atomic_write_text(tmp / OUTPUT_MARKER, json.dumps({"kind": kind, "written_by": "pickplace"}) + "\n")
     except BaseException:
-        shutil.rmtree(tmp, ignore_errors=True)
+        if staging is None:
+            shutil.rmtree(tmp, ignore_errors=True)
         raise
     old = None
     try:
@@ -223,7 +233,8 @@ def atomic_output_dir(
     except OSError as e:
         if old is not None and not path.exists():
             os.replace(old, path)
-        shutil.rmtree(tmp, ignore_errors=True)
+        if staging is None:
+            shutil.rmtree(tmp, ignore_errors=True)
         raise _os_error(path, e) from None
     if old is not None:
         shutil.rmtree(old, ignore_errors=True)

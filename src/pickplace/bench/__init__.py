@@ -5,8 +5,9 @@ The entry points: :func:`run_planners_bench` / :func:`run_mbm_bench` run a bench
 (``records``) become ``runs.csv``; ``summary`` computes the per-planner tables of ``summary.md``
 (median and IQR, solved %, valid %, p95); ``plots`` draws the box plots; ``ompl_log`` writes OMPL
 benchmark logs for ``ompl_benchmark_statistics.py`` / Planner Arena; ``parallel`` runs tasks in
-processes with seeds that do not depend on the job count; ``validate`` re-checks every returned path
-densely with the exact collision model.
+processes with seeds that do not depend on the job count; ``staging`` keeps the partial results of a
+run so that an interrupted one resumes; ``sweep`` expands a sweep file into a grid of runs;
+``validate`` re-checks every returned path densely with the exact collision model.
 
 Every public name of these modules is re-exported here.
 """
@@ -36,6 +37,7 @@ from pickplace.bench.ompl_log import (
 )
 from pickplace.bench.output import (
     machine_load,
+    skipped_md,
     write_mbm_output,
     write_planners_output,
 )
@@ -59,11 +61,25 @@ from pickplace.bench.plots import (
 from pickplace.bench.records import (
     MBM_COLUMNS,
     PLANNER_COLUMNS,
+    SKIPPED,
     MbmRun,
     QueryRun,
+    is_skipped,
+    parse_run_row,
     read_runs_csv,
     runs_to_csv,
     write_runs_csv,
+)
+from pickplace.bench.staging import (
+    RESUME_FREE_OPTIONS,
+    PartialRun,
+    append_text,
+    complete_text,
+    map_unfinished,
+    mbm_to_folder,
+    partial_files,
+    planners_to_folder,
+    remove_partial,
 )
 from pickplace.bench.stats import (
     Stats,
@@ -78,9 +94,22 @@ from pickplace.bench.summary import (
     interpret_planners,
     is_roadmap_planner,
     mbm_table_md,
+    mbm_table_rows,
     planners_table_md,
+    planners_table_rows,
+    skipped_lines,
     summarize_mbm,
     summarize_planners,
+)
+from pickplace.bench.sweep import (
+    SWEEP_KINDS,
+    SweepPoint,
+    SweepResult,
+    SweepSpec,
+    expand_axis,
+    load_sweep_spec,
+    run_sweep,
+    sweep_staging,
 )
 from pickplace.bench.validate import (
     DEFAULT_STEP_RAD,
@@ -111,6 +140,7 @@ __all__ = [
     "write_planners_output",
     "write_mbm_output",
     "machine_load",
+    "skipped_md",
     # records
     "QueryRun",
     "MbmRun",
@@ -119,6 +149,9 @@ __all__ = [
     "runs_to_csv",
     "write_runs_csv",
     "read_runs_csv",
+    "parse_run_row",
+    "SKIPPED",
+    "is_skipped",
     # stats
     "Stats",
     "describe",
@@ -134,6 +167,28 @@ __all__ = [
     "interpret_planners",
     "is_roadmap_planner",
     "ROADMAP_PLANNERS",
+    "planners_table_rows",
+    "mbm_table_rows",
+    "skipped_lines",
+    # staging (partial results, resume)
+    "PartialRun",
+    "RESUME_FREE_OPTIONS",
+    "append_text",
+    "complete_text",
+    "map_unfinished",
+    "partial_files",
+    "remove_partial",
+    "planners_to_folder",
+    "mbm_to_folder",
+    # sweep
+    "SWEEP_KINDS",
+    "SweepPoint",
+    "SweepSpec",
+    "SweepResult",
+    "expand_axis",
+    "load_sweep_spec",
+    "run_sweep",
+    "sweep_staging",
     # plots
     "planners_boxplots",
     "mbm_boxplots",

@@ -20,8 +20,8 @@ from typing import Any
 
 import numpy as np
 
-from pickplace.bench.parallel import map_tasks, task_seed, worker_state
-from pickplace.bench.records import MBM_COLUMNS, MbmRun, runs_to_csv
+from pickplace.bench.parallel import task_seed, worker_state
+from pickplace.bench.records import SKIPPED, MbmRun
 from pickplace.bench.validate import DEFAULT_STEP_RAD, dense_check
 from pickplace.errors import InputError
 from pickplace.planning.planners import DEFAULT_RANGE_RAD
@@ -173,13 +173,18 @@ def _workcell(urdf: Path):
     return cache[key]
 
 
-SKIPPED = "skipped: "
-"""Message prefix of the rows of a problem that could not be read; summaries leave them out and list them."""
-
-
 def _skipped_run(p: MbmProblem, planner: str, why: str) -> MbmRun:
     nan = float("nan")
+    why = " ".join(str(why).split())  # one line: the row, summary.md and stderr say it
     return MbmRun(p.set, p.problem, planner, False, False, nan, nan, nan, -1, -1, -1, -1, SKIPPED + why)
+
+
+def _problem_failed(task: dict[str, Any], e: Exception) -> list[tuple[MbmRun, None]]:
+    """The rows of a problem whose solve raised (``map_tasks``' ``on_error``, run in the worker): every
+    planner's row skipped with the reason; the benchmark goes on.
+    """
+    why = str(e) if isinstance(e, InputError) else f"{type(e).__name__}: {e}"
+    return [(_skipped_run(task["problem"], name, why), None) for name in task["options"].planners]
 
 
 def _run_seed(o: MbmBenchOptions, p: MbmProblem, planner_index: int) -> int:
@@ -188,14 +193,12 @@ def _run_seed(o: MbmBenchOptions, p: MbmProblem, planner_index: int) -> int:
 
 
 def _finished_problems(
-    partial: Path, paths_log: Path, problems: list[MbmProblem], o: MbmBenchOptions
+    rows: list[MbmRun], partial: Path, paths_log: Path, problems: list[MbmProblem], o: MbmBenchOptions
 ) -> dict[tuple[str, str], list[tuple[MbmRun, list[list[float]] | None]]]:
-    """The problems an interrupted run finished (every planner's row in ``partial``), with their saved
-    paths; refuses rows made with another seed or planner list (they would not be this run's).
+    """The problems an interrupted run finished (every planner's row in ``rows``, read from
+    ``partial``), with their saved paths; refuses rows made with another seed or planner list (they
+    would not be this run's).
     """
-    from pickplace.bench.records import read_runs_csv
-
-    rows = read_runs_csv(partial, MbmRun)
     saved: dict[tuple[str, str, str], list[list[float]]] = {}
     if paths_log.is_file():
         for line in paths_log.read_text(encoding="utf-8").splitlines():
@@ -306,59 +309,58 @@ def run_mbm_bench(
 ) -> MbmBenchResult:
     """Solve every problem of the sets with every planner and re-check every returned path.
 
-    ``partial_csv``: rows are appended there as problems finish (in completion order), and the saved
-    paths (``save_paths``) beside it (``.paths.jsonl``), so an interrupted run leaves what it finished.
-    ``resume``: keep what an interrupted run with the same options left in ``partial_csv`` and solve
-    only the problems it did not finish (its rows carry their seeds: rows of another seed or planner
-    list are refused).
+    A problem that cannot be read, or whose solve raises, gives rows marked skipped (message
+    ``skipped: <why>``), and the benchmark goes on.
+    ``partial_csv``: rows are appended there as problems finish (in completion order), with the
+    settings beside it and the saved paths (``save_paths``, ``.paths.jsonl``)
+    (:class:`pickplace.bench.staging.PartialRun`), so an interrupted run leaves what it finished.
+    ``resume``: keep what an interrupted run with the same settings left in ``partial_csv`` and solve
+    only the problems it did not finish (other settings are refused, and so are rows of another seed
+    or planner list).
     """
+    from pickplace.bench.staging import PartialRun, append_text, map_unfinished
+
     t0 = time.perf_counter()
     problems = find_problems(set_dirs, robot_dir, options.max_problems)
     tasks = [{"problem": p, "options": options} for p in problems]
     on_result = None
     done: dict[tuple[str, str], list[tuple[MbmRun, list[list[float]] | None]]] = {}
     if partial_csv is not None:
-        partial = Path(partial_csv)
-        paths_log = partial.with_suffix(".paths.jsonl")
-        partial.parent.mkdir(parents=True, exist_ok=True)
-        if resume and partial.is_file():
-            done = _finished_problems(partial, paths_log, problems, options)
-        else:
-            if resume:
-                raise InputError(f"{partial}: nothing to resume (no partial results of an interrupted run)")
-            partial.write_text(",".join(MBM_COLUMNS) + "\n")
-            paths_log.unlink(missing_ok=True)
+        settings = {"bench": "mbm", "problems": [str(d) for d in set_dirs], "robot_dir": str(robot_dir)}
+        partial = PartialRun(partial_csv, MbmRun, settings | {"options": options.to_dict()})
+        rows = partial.start(resume)
+        if resume:
+            done = _finished_problems(rows, partial.csv, partial.side, problems, options)
 
         def on_result(i: int, rows: list) -> None:
-            text = runs_to_csv([r for r, _ in rows], MbmRun).split("\n", 1)[1]
-            with open(partial, "a", encoding="utf-8") as f:
-                f.write(text)
+            partial.append([r for r, _ in rows])
             kept = [(r, W) for r, W in rows if W is not None]
             if kept:
-                with open(paths_log, "a", encoding="utf-8") as f:
-                    for r, W in kept:
-                        f.write(
-                            json.dumps(
-                                {"set": r.set, "problem": r.problem, "planner": r.planner, "waypoints": W}
-                            )
-                            + "\n"
-                        )
+                append_text(
+                    partial.side,
+                    "".join(
+                        json.dumps({"set": r.set, "problem": r.problem, "planner": r.planner, "waypoints": W})
+                        + "\n"
+                        for r, W in kept
+                    ),
+                )
 
-    todo = [k for k, p in enumerate(problems) if (p.set, p.problem) not in done]
-    solved = map_tasks(
+    elif resume:
+        raise InputError("`resume` needs the partial results (`partial_csv`) of the interrupted run")
+    out = map_unfinished(
         _solve_problem,
-        [tasks[k] for k in todo],
-        options.jobs,
+        tasks,
+        [(p.set, p.problem) for p in problems],
+        done,
+        jobs=options.jobs,
         init=_init_worker,
         desc="bench mbm",
         progress=progress,
         on_result=on_result,
         executor=options.executor,
         address=options.address,
+        on_error=_problem_failed,
     )
-    out = [done.get((p.set, p.problem)) for p in problems]
-    for k, rows in zip(todo, solved, strict=True):
-        out[k] = rows
     runs: list[MbmRun] = []
     paths: dict[tuple[str, str, str], tuple[list[str], list[list[float]]]] = {}
     names_by_urdf: dict[str, list[str]] = {}

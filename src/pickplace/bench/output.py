@@ -14,11 +14,12 @@ from typing import TYPE_CHECKING, Any
 
 from pickplace.bench.ompl_log import mbm_experiment, planners_experiment, write_ompl_log
 from pickplace.bench.plots import mbm_boxplots, planners_boxplots
-from pickplace.bench.records import MbmRun, write_runs_csv
+from pickplace.bench.records import MbmRun, is_skipped, write_runs_csv
 from pickplace.bench.summary import (
     interpret_planners,
     mbm_table_md,
     planners_table_md,
+    skipped_lines,
     summarize_mbm,
     summarize_planners,
 )
@@ -28,7 +29,7 @@ if TYPE_CHECKING:
     from pickplace.bench.mbm import MbmBenchResult
     from pickplace.bench.planners import PlannersBenchResult
 
-__all__ = ["write_planners_output", "write_mbm_output", "machine_load"]
+__all__ = ["write_planners_output", "write_mbm_output", "machine_load", "skipped_md"]
 
 
 def machine_load() -> str:
@@ -47,6 +48,19 @@ def _uptime() -> str:
         return subprocess.run(["uptime"], capture_output=True, text=True, timeout=5).stdout.strip()
     except Exception:
         return machine_load()
+
+
+def skipped_md(runs: list, what: str) -> list[str]:
+    """The ``summary.md`` section listing the skipped tasks (none: no section)."""
+    lines = skipped_lines(runs)
+    if not lines:
+        return []
+    return [
+        f"## {what} skipped ({len(lines)}; left out of every figure above)",
+        "",
+        *[f"- {x}" for x in lines],
+        "",
+    ]
 
 
 def write_planners_output(
@@ -97,6 +111,7 @@ def write_planners_output(
         "",
         f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
         "",
+        *skipped_md(result.runs, "Tasks"),
     ]
     with atomic_output_dir(out, list((inputs or {}).values()), kind="bench") as tmp:
         write_runs_csv(tmp / "runs.csv", result.runs)
@@ -120,7 +135,8 @@ def write_planners_output(
                 "provenance": provenance(inputs),
             },
         )
-        planners_boxplots(tmp / "boxplots.png", result.runs)
+        counted = [r for r in result.runs if not is_skipped(r)]  # the figures leave skipped tasks out
+        planners_boxplots(tmp / "boxplots.png", counted)
         settings = {
             "time_limit": o.time_s,
             "construct": o.construct,
@@ -131,7 +147,7 @@ def write_planners_output(
         write_ompl_log(
             tmp / "ompl" / f"{result.workcell}.log",
             planners_experiment(
-                result.runs,
+                counted,
                 f"pickplace_{result.workcell}",
                 o.time_s,
                 o.seed,
@@ -165,14 +181,7 @@ def write_mbm_output(out: str | Path, result: MbmBenchResult, inputs: dict[str, 
         f"Machine: {_uptime()} (when the run ended); total wall time {result.total_s:.1f} s.",
         "",
     ]
-    skipped = {(r.set, r.problem): r.message for r in result.runs if r.message.startswith("skipped: ")}
-    if skipped:
-        md += [
-            f"## Problems skipped ({len(skipped)}; left out of every figure above)",
-            "",
-            *[f"- {s}/{p}: {m.removeprefix('skipped: ')}" for (s, p), m in skipped.items()],
-            "",
-        ]
+    md += skipped_md(result.runs, "Problems")
     bad = [r for r in result.runs if r.solved and not r.valid]
     if bad:
         md += [
@@ -193,13 +202,14 @@ def write_mbm_output(out: str | Path, result: MbmBenchResult, inputs: dict[str, 
                 "provenance": provenance(inputs),
             },
         )
-        mbm_boxplots(tmp / "boxplots.png", result.runs)
+        counted = [r for r in result.runs if not is_skipped(r)]  # the figures leave skipped problems out
+        mbm_boxplots(tmp / "boxplots.png", counted)
         settings = {"time_limit": o.time_s, "simplify": o.simplify}
-        for s in dict.fromkeys(r.set for r in result.runs):
+        for s in dict.fromkeys(r.set for r in counted):
             write_ompl_log(
                 tmp / "ompl" / f"{s}.log",
                 mbm_experiment(
-                    result.runs,
+                    counted,
                     s,
                     o.time_s,
                     o.seed,

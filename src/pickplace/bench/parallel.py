@@ -46,6 +46,21 @@ def _init(init: Callable[..., dict[str, Any]] | None, args: tuple) -> None:
         _STATE.update(init(*args))
 
 
+class _Guarded:
+    """``fn`` whose exceptions become results: ``on_error(task, exception)`` runs in the worker, so one
+    bad task is reported in its own result and the map goes on (KeyboardInterrupt still stops it).
+    """
+
+    def __init__(self, fn: Callable[[Any], Any], on_error: Callable[[Any, Exception], Any]) -> None:
+        self.fn, self.on_error = fn, on_error
+
+    def __call__(self, task: Any) -> Any:
+        try:
+            return self.fn(task)
+        except Exception as e:
+            return self.on_error(task, e)
+
+
 def _call(payload: tuple[Callable[[Any], Any], int, Any]) -> tuple[int, Any]:
     fn, i, task = payload
     return i, fn(task)
@@ -115,6 +130,7 @@ def map_tasks(
     on_result: Callable[[int, Any], None] | None = None,
     executor: str = "local",
     address: str | None = None,
+    on_error: Callable[[Any, Exception], Any] | None = None,
 ) -> list[Any]:
     """``[fn(t) for t in tasks]``, in ``jobs`` processes or on a Dask cluster, results in task order.
 
@@ -141,12 +157,19 @@ def map_tasks(
         wherever the planner is deterministic.
     address : str, optional
         The scheduler of an existing Dask cluster (``tcp://host:8786``), with ``executor="dask"``.
+    on_error : callable, optional
+        A module-level function: an exception of ``fn(task)`` becomes the result
+        ``on_error(task, exception)``, made in the worker (a bad task among thousands is reported in
+        its result, never the end of the map). Without it the exception ends the map.
     """
     if executor not in EXECUTORS:
         from pickplace.errors import InputError
 
         raise InputError(f"`executor`: unknown executor '{executor}' (one of {', '.join(EXECUTORS)})")
     from tqdm import tqdm
+
+    if on_error is not None:
+        fn = _Guarded(fn, on_error)
 
     bar = tqdm(
         total=len(tasks),

@@ -28,8 +28,8 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 from numpy.typing import NDArray
 
-from pickplace.bench.parallel import map_tasks, task_seed, worker_state
-from pickplace.bench.records import PLANNER_COLUMNS, QueryRun, runs_to_csv
+from pickplace.bench.parallel import task_seed, worker_state
+from pickplace.bench.records import SKIPPED, QueryRun
 from pickplace.bench.summary import is_roadmap_planner
 from pickplace.errors import InputError
 from pickplace.planning.planners import DEFAULT_RANGE_RAD
@@ -234,6 +234,50 @@ def _seed(seed: int) -> None:
     ou.RNG.setSeed(int(seed))
 
 
+def _skipped_row(task: dict[str, Any], query: int, why: str) -> QueryRun:
+    nan = math.nan
+    why = " ".join(str(why).split())  # one line: the row, summary.md and stderr say it
+    return QueryRun(
+        task["planner"],
+        task["run"],
+        query,
+        task["seed"],
+        nan,
+        nan,
+        nan,
+        False,
+        False,
+        -1,
+        -1,
+        nan,
+        -1,
+        -1,
+        -1,
+        SKIPPED + why,
+    )
+
+
+def _task_failed(task: dict[str, Any], e: Exception) -> list[QueryRun]:
+    """The rows of a task that raised (``map_tasks``' ``on_error``, run in the worker): every query of
+    it skipped with the reason; the benchmark goes on.
+    """
+    why = f"{type(e).__name__}: {e}" if not isinstance(e, InputError) else str(e)
+    return [_skipped_row(task, j, why) for j in range(len(task["pairs"]))]
+
+
+def _bad_query(p: QueryPair) -> str | None:
+    """Why a query cannot be asked (its start or goal outside the limits or in collision), or None."""
+    st = worker_state()
+    robot, checker = st["wc"].robot, st["checker"]
+    for q, what in ((p.start, "start"), (p.goal, "goal")):
+        bad = robot.limit_violations(q)
+        if bad:
+            return f"query {p.label}: the {what} is outside the joint limits: {bad[0]}"
+        if checker.in_collision_exact(np.asarray(q, float)):
+            return f"query {p.label}: the {what} is in collision"
+    return None
+
+
 def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     from ompl import base as ob
     from ompl import geometric as og
@@ -260,6 +304,9 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
         pdef.setOptimizationObjective(obj)
         return pdef
 
+    bad = [_bad_query(p) for p in pairs]
+    if opt.construct == "first" and bad[0]:
+        raise InputError(bad[0])  # the construction answers query 0: the whole run is skipped
     planner.setProblemDefinition(pdef_for(pairs[0]))
     planner.setup()
     construct_s, construct_checks = math.nan, -1
@@ -272,6 +319,9 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     rows = []
     milestones = int(planner.milestoneCount()) if opt.construct == "time" else -1
     for j, p in enumerate(pairs):
+        if bad[j]:
+            rows.append(_skipped_row(task, j, bad[j]))
+            continue
         if j > 0 or opt.construct == "time":
             planner.clearQuery()
             pdef = pdef_for(p)
@@ -312,7 +362,7 @@ def _roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
             )
         )
     if opt.construct == "time":
-        rows = [_with_construct(r, construct_s) for r in rows]
+        rows = [r if r.message.startswith(SKIPPED) else _with_construct(r, construct_s) for r in rows]
     return rows
 
 
@@ -411,6 +461,10 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
     rows = []
     construct_s, construct_checks = math.nan, -1
     for j, p in enumerate(task["pairs"]):
+        why = _bad_query(p)
+        if why:
+            rows.append(_skipped_row(task, j, why))
+            continue
         _seed(task_seed(seed, j))
         res = plan_joint_path(wc, p.start, p.goal, popt, checker=checker)
         if j == 0:
@@ -455,6 +509,10 @@ def _stored_roadmap_run(task: dict[str, Any]) -> list[QueryRun]:
     milestones = int(len(rm.vertices))
     rows = []
     for j, p in enumerate(task["pairs"]):
+        why = _bad_query(p)
+        if why:
+            rows.append(_skipped_row(task, j, why))
+            continue
         res = rm.query(p.start, p.goal)
         rows.append(
             QueryRun(
@@ -485,18 +543,48 @@ def _run_task(task: dict[str, Any]) -> list[QueryRun]:
     return (_roadmap_run if is_roadmap_planner(task["planner"]) else _tree_run)(task)
 
 
+def _finished_runs(
+    rows: list[QueryRun], tasks: list[dict[str, Any]], source: Path
+) -> dict[tuple[str, int], list[QueryRun]]:
+    """The tasks (planner, run) an interrupted run finished: every query's row there; refuses rows made
+    with another planner list, run count or seed (they would not be this run's).
+    """
+    by_key = {(t["planner"], t["run"]): t for t in tasks}
+    groups: dict[tuple[str, int], dict[int, QueryRun]] = {}
+    for r in rows:
+        t = by_key.get((r.planner, r.run))
+        if t is None or r.seed != t["seed"] or not 0 <= r.query < len(t["pairs"]):
+            raise InputError(
+                f"{source}: row {r.planner} run {r.run} query {r.query} was made with other planners, runs "
+                "or seed than this run; rerun with the same options, or without resuming"
+            )
+        groups.setdefault((r.planner, r.run), {})[r.query] = r
+    return {
+        k: [g[j] for j in range(len(by_key[k]["pairs"]))]
+        for k, g in groups.items()
+        if len(g) == len(by_key[k]["pairs"])
+    }
+
+
 def run_planners_bench(
     workcell: str | Path | None,
     options: PlannersBenchOptions,
     progress: bool | None = None,
     partial_csv: str | Path | None = None,
+    resume: bool = False,
 ) -> PlannersBenchResult:
     """Run ``bench planners``: every planner, ``options.runs`` runs of ``1 + options.queries`` queries.
 
     Run ``i`` of every planner uses the same query pairs (pool index ``(i * (K+1) + j) mod pool``) and
-    the seed ``task_seed(seed, i, planner index)``; results do not depend on ``options.jobs``.
-    ``partial_csv``: rows are appended there as runs finish, so an interrupted benchmark keeps them.
+    the seed ``task_seed(seed, i, planner index)``; results do not depend on ``options.jobs``. A task
+    that raises, or a query whose start or goal is in collision or outside the limits, gives rows
+    marked skipped (message ``skipped: <why>``), and the benchmark goes on.
+    ``partial_csv``: rows are appended there as runs finish, with the settings beside it
+    (:class:`pickplace.bench.staging.PartialRun`), so an interrupted benchmark keeps them.
+    ``resume``: keep the runs an interrupted benchmark with the same settings finished there and run
+    only the others (the result equals an uninterrupted run's wherever the planner is deterministic).
     """
+    from pickplace.bench.staging import PartialRun, map_unfinished
     from pickplace.planning.collision import CollisionChecker
     from pickplace.workcell import load_workcell, resolve_workcell_path
 
@@ -523,19 +611,23 @@ def run_planners_bench(
                 }
             )
     on_result = None
+    done: dict[tuple[str, int], list[QueryRun]] = {}
     if partial_csv is not None:
-        partial = Path(partial_csv)
-        partial.parent.mkdir(parents=True, exist_ok=True)
-        partial.write_text(",".join(PLANNER_COLUMNS) + "\n")
+        settings = {"bench": "planners", "workcell": path, "workcell_hash": wc.hash()}
+        partial = PartialRun(partial_csv, QueryRun, settings | {"options": options.to_dict()})
+        done = _finished_runs(partial.start(resume), tasks, partial.csv)
 
         def on_result(i: int, rows: list[QueryRun]) -> None:
-            with open(partial, "a", encoding="utf-8") as f:
-                f.write(runs_to_csv(rows, QueryRun).split("\n", 1)[1])
+            partial.append(rows)
 
-    out = map_tasks(
+    elif resume:
+        raise InputError("`resume` needs the partial results (`partial_csv`) of the interrupted run")
+    out = map_unfinished(
         _run_task,
         tasks,
-        options.jobs,
+        [(t["planner"], t["run"]) for t in tasks],
+        done,
+        jobs=options.jobs,
         init=_init_worker,
         init_args=(path, None),
         desc="bench planners",
@@ -543,6 +635,7 @@ def run_planners_bench(
         on_result=on_result,
         executor=options.executor,
         address=options.address,
+        on_error=_task_failed,
     )
     order = {p: k for k, p in enumerate(options.planners)}
     out = sorted(out, key=lambda rows: (order[rows[0].planner], rows[0].run))

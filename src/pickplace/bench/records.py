@@ -24,7 +24,20 @@ __all__ = [
     "runs_to_csv",
     "write_runs_csv",
     "read_runs_csv",
+    "parse_run_row",
+    "SKIPPED",
+    "is_skipped",
 ]
+
+SKIPPED = "skipped: "
+"""Message prefix of the rows of a task or problem that could not be run (a query whose start is in
+collision, a problem file that cannot be read, a task that raised): summaries leave them out and list
+them, and the run goes on."""
+
+
+def is_skipped(run: Any) -> bool:
+    """True for a row of a skipped task (its ``message`` starts with :data:`SKIPPED`)."""
+    return run.message.startswith(SKIPPED)
 
 
 @dataclass(frozen=True)
@@ -117,16 +130,23 @@ def _cell(v: Any) -> str:
     return str(v)
 
 
-def runs_to_csv(runs: list[QueryRun] | list[MbmRun], cls: type | None = None) -> str:
-    """CSV text of run records (header = the dataclass field names, in order)."""
+def runs_to_csv(
+    runs: list[QueryRun] | list[MbmRun], cls: type | None = None, columns: dict[str, Any] | None = None
+) -> str:
+    """CSV text of run records (header = the dataclass field names, in order).
+
+    ``columns``: constant columns put before the record's on every row (``bench sweep``: the grid
+    point and its swept values).
+    """
     cls = cls or (type(runs[0]) if runs else QueryRun)
     cols = [f.name for f in fields(cls)]
+    extra = dict(columns or {})
     buf = io.StringIO()
     w = csv.writer(buf, lineterminator="\n")
-    w.writerow(cols)
+    w.writerow([*extra, *cols])
     for r in runs:
         d = asdict(r)
-        w.writerow([_cell(d[c]) for c in cols])
+        w.writerow([*map(_cell, extra.values()), *(_cell(d[c]) for c in cols)])
     return buf.getvalue()
 
 
@@ -138,7 +158,6 @@ def write_runs_csv(path: str | Path, runs: list[QueryRun] | list[MbmRun], cls: t
 def read_runs_csv(path: str | Path, cls: type = QueryRun) -> list:
     """Read a ``runs.csv`` back into records of ``cls`` (:class:`QueryRun` or :class:`MbmRun`)."""
     path = Path(path)
-    types = _TYPES[cls]
     try:
         with open(path, newline="", encoding="utf-8") as f:
             rows = list(csv.DictReader(f))
@@ -146,19 +165,34 @@ def read_runs_csv(path: str | Path, cls: type = QueryRun) -> list:
         raise InputError(f"{path}: cannot read: {e}") from None
     out = []
     for i, row in enumerate(rows):
-        kw: dict[str, Any] = {}
         try:
-            for name, t in types.items():
-                v = row[name]
-                if t == "bool":
-                    kw[name] = v == "1"
-                elif t == "int":
-                    kw[name] = int(v)
-                elif t == "float":
-                    kw[name] = float(v) if v != "" else math.nan
-                else:
-                    kw[name] = v
-        except (KeyError, ValueError) as e:
+            out.append(parse_run_row(row, cls))
+        except ValueError as e:
             raise InputError(f"{path}: row {i + 2}: bad or missing column ({e})") from None
-        out.append(cls(**kw))
     return out
+
+
+def parse_run_row(row: dict[str, Any], cls: type = QueryRun) -> Any:
+    """One ``runs.csv`` row (a ``csv.DictReader`` dict) as a record of ``cls``.
+
+    Raises
+    ------
+    ValueError
+        A column is missing or does not hold a value of its type.
+    """
+    kw: dict[str, Any] = {}
+    for name, t in _TYPES[cls].items():
+        v = row.get(name)
+        if v is None:
+            raise ValueError(f"no column {name}")
+        if t == "bool":
+            if v not in ("0", "1"):
+                raise ValueError(f"{name} = {v!r} is not 0 or 1")
+            kw[name] = v == "1"
+        elif t == "int":
+            kw[name] = int(v)
+        elif t == "float":
+            kw[name] = float(v) if v != "" else math.nan
+        else:
+            kw[name] = v
+    return cls(**kw)

@@ -12,7 +12,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Any
 
-from pickplace.bench.records import MbmRun, QueryRun
+from pickplace.bench.records import MbmRun, QueryRun, is_skipped
 from pickplace.bench.stats import Stats, describe, fmt_num, percent
 from pickplace.report import markdown_table
 
@@ -23,6 +23,9 @@ __all__ = [
     "summarize_mbm",
     "planners_table_md",
     "mbm_table_md",
+    "planners_table_rows",
+    "mbm_table_rows",
+    "skipped_lines",
     "interpret_planners",
     "is_roadmap_planner",
     "ROADMAP_PLANNERS",
@@ -91,10 +94,10 @@ def _ordered(names: Sequence[str]) -> list[str]:
 
 
 def summarize_planners(runs: Sequence[QueryRun]) -> list[PlannerSummary]:
-    """Per-planner aggregates, in the order planners first appear in ``runs``."""
+    """Per-planner aggregates, in the order planners first appear in ``runs`` (skipped rows left out)."""
     out = []
     for p in _ordered([r.planner for r in runs]):
-        rs = [r for r in runs if r.planner == p]
+        rs = [r for r in runs if r.planner == p and not is_skipped(r)]
         by_run: dict[int, float] = {}
         for r in rs:
             by_run.setdefault(r.run, r.construct_s)
@@ -124,7 +127,7 @@ def summarize_mbm(runs: Sequence[MbmRun]) -> list[MbmSummary]:
     out = []
     for s in _ordered([r.set for r in runs]):
         for p in _ordered([r.planner for r in runs if r.set == s]):
-            rs = [r for r in runs if r.set == s and r.planner == p and not r.message.startswith("skipped: ")]
+            rs = [r for r in runs if r.set == s and r.planner == p and not is_skipped(r)]
             solved = [r for r in rs if r.solved]
             out.append(
                 MbmSummary(
@@ -155,6 +158,11 @@ def _pct(x: float) -> str:
 
 def planners_table_md(summaries: Sequence[PlannerSummary]) -> str:
     """The classic comparison table: creation, query on the reused roadmap, configurations, success."""
+    return markdown_table(*planners_table_rows(summaries))
+
+
+def planners_table_rows(summaries: Sequence[PlannerSummary]) -> tuple[list[str], list[list[Any]]]:
+    """The headers and rows of :func:`planners_table_md` (``bench sweep`` puts its columns before)."""
     headers = [
         "planner",
         "runs",
@@ -187,11 +195,16 @@ def planners_table_md(summaries: Sequence[PlannerSummary]) -> str:
                 _pct(s.valid_pct),
             ]
         )
-    return markdown_table(headers, rows)
+    return headers, rows
 
 
 def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
     """Per set and planner: solved %, valid %, median and p95 planning time."""
+    return markdown_table(*mbm_table_rows(summaries))
+
+
+def mbm_table_rows(summaries: Sequence[MbmSummary]) -> tuple[list[str], list[list[Any]]]:
+    """The headers and rows of :func:`mbm_table_md`."""
     headers = [
         "set",
         "planner",
@@ -220,7 +233,26 @@ def mbm_table_md(summaries: Sequence[MbmSummary]) -> str:
                 fmt_num(s.checks.median),
             ]
         )
-    return markdown_table(headers, rows)
+    return headers, rows
+
+
+def skipped_lines(runs: Sequence[QueryRun] | Sequence[MbmRun], limit: int | None = None) -> list[str]:
+    """One line per skipped task (``planner run i query j: why`` or ``set/problem: why``), in row
+    order, a task's planners or queries with the same reason said once; at most ``limit`` lines and
+    then how many more.
+    """
+    seen: dict[str, None] = {}
+    for r in runs:
+        if is_skipped(r):
+            why = r.message.removeprefix("skipped: ")
+            if isinstance(r, MbmRun):
+                seen[f"{r.set}/{r.problem}: {why}"] = None
+            else:
+                seen[f"{r.planner} run {r.run}: {why}"] = None
+    lines = list(seen)
+    if limit is not None and len(lines) > limit:
+        lines = [*lines[:limit], f"... and {len(lines) - limit} more"]
+    return lines
 
 
 def interpret_planners(summaries: Sequence[PlannerSummary], range_rad: float | None = None) -> list[str]:

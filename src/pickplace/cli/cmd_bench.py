@@ -40,6 +40,23 @@ def _range(args: argparse.Namespace) -> float | None:
     return args.range_rad or None
 
 
+_PARTIAL_EPILOG = (
+    "While it runs, finished tasks are appended to OUT.partial.csv and the settings kept in "
+    "OUT.partial.json (both removed on success), so an interrupted run keeps what it did; --resume OUT "
+    "continues it. A bad task is skipped, marked in runs.csv and listed in summary.md and on stderr."
+)
+
+
+def _out(args: argparse.Namespace, verb: str) -> str:
+    """The output folder: ``--out``, or ``--resume`` (the one folder, given once)."""
+    if args.resume and args.out and args.resume != args.out:
+        raise InputError(f"--resume {args.resume} and --out {args.out}: give the one folder once")
+    out = args.resume or args.out
+    if not out:
+        raise InputError(f"bench {verb}: give --out DIR (or --resume DIR to continue an interrupted run)")
+    return out
+
+
 def register(sub: argparse._SubParsersAction) -> None:
     g = group(sub, "bench", "benchmark planners (PRM vs RRT on a workcell; MotionBenchMaker sets)")
     p = g.add_parser(
@@ -88,8 +105,14 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--address", help="scheduler of an existing Dask cluster, e.g. tcp://scheduler:8786")
     p.add_argument("--seed", type=int, default=0, help="seed of the queries and of every run")
-    p.add_argument("--out", required=True, help="output folder (replaced only when the run completes)")
+    p.add_argument(
+        "--resume",
+        metavar="OUT",
+        help="continue the interrupted run into OUT (same options): run only the tasks it left",
+    )
+    p.add_argument("--out", help="output folder (replaced only when the run completes); or --resume OUT")
     p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.epilog = _PARTIAL_EPILOG
     p.set_defaults(func=run_planners)
 
     m = g.add_parser(
@@ -130,10 +153,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--save-paths", action="store_true", help="write every returned path as JSON")
     m.add_argument("--out", help="output folder (replaced only when the run completes); or --resume OUT")
     m.add_argument("--no-progress", action="store_true", help="no progress bar")
-    m.epilog = (
-        "While it runs, finished problems are appended to OUT.partial.csv (removed on success), "
-        "so an interrupted run keeps what it did."
-    )
+    m.epilog = _PARTIAL_EPILOG
     m.set_defaults(func=run_mbm)
     g2 = g.add_parser(
         "merge",
@@ -146,6 +166,35 @@ def register(sub: argparse._SubParsersAction) -> None:
     g2.add_argument("--out", required=True, help="the merged output folder")
     g2.add_argument("--force", action="store_true", help="merge runs with other settings or versions")
     g2.set_defaults(func=run_merge)
+    sw = g.add_parser(
+        "sweep",
+        help="a grid of bench planners / bench mbm runs from a sweep file, merged into one table",
+        description="Reads SPEC.yaml (docs/formats.md#bench-sweep-file): the benchmark, its problems, "
+        "planners and options; a key given a list or a {start, stop, num|step} range is an axis of the "
+        "grid. Runs every grid point into OUT/<point>/ and writes OUT/runs.csv (the swept values as "
+        "columns), summary.md and summary.json over the whole grid.",
+    )
+    sw.add_argument("spec", metavar="SPEC.yaml", help="the sweep file")
+    sw.add_argument("--out", help="output folder (default: the file's 'out'); replaced only when complete")
+    sw.add_argument(
+        "--executor",
+        choices=("local", "dask"),
+        default=None,
+        help="where every point runs (default: the file's, else local); see bench planners",
+    )
+    sw.add_argument("--address", help="scheduler of an existing Dask cluster, e.g. tcp://scheduler:8786")
+    sw.add_argument("--jobs", type=int, default=None, help="parallel processes (default: the file's, else 1)")
+    sw.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the interrupted sweep into OUT (same file): run only unfinished points and tasks",
+    )
+    sw.add_argument("--no-progress", action="store_true", help="no progress bars")
+    sw.epilog = (
+        "The sweep is built in OUT.partial/ (every finished point, the running point's partial rows) and "
+        "moved to OUT when the grid is done; --resume continues it."
+    )
+    sw.set_defaults(func=run_sweep)
 
 
 def run_planners(args: argparse.Namespace) -> int:
@@ -166,7 +215,10 @@ def run_planners(args: argparse.Namespace) -> int:
         simplify=not args.no_simplify,
         range_rad=_range(args),
     )
-    return emit(bench_planners_stage(args.out, args.workcell, opt, progress=_progress(args)))
+    res = bench_planners_stage(
+        _out(args, "planners"), args.workcell, opt, progress=_progress(args), resume=bool(args.resume)
+    )
+    return emit(res)
 
 
 def run_mbm(args: argparse.Namespace) -> int:
@@ -185,13 +237,13 @@ def run_mbm(args: argparse.Namespace) -> int:
         max_problems=args.max_problems,
         range_rad=_range(args),
     )
-    if args.resume and args.out and args.resume != args.out:
-        raise InputError(f"--resume {args.resume} and --out {args.out}: give the one folder once")
-    out = args.resume or args.out
-    if not out:
-        raise InputError("bench mbm: give --out DIR (or --resume DIR to continue an interrupted run)")
     res = bench_mbm_stage(
-        out, args.problems, args.robot_dir, opt, progress=_progress(args), resume=bool(args.resume)
+        _out(args, "mbm"),
+        args.problems,
+        args.robot_dir,
+        opt,
+        progress=_progress(args),
+        resume=bool(args.resume),
     )
     return emit(res)
 
@@ -200,3 +252,18 @@ def run_merge(args: argparse.Namespace) -> int:
     from pickplace.stages import bench_merge_stage
 
     return emit(bench_merge_stage(args.folders, args.out, args.force))
+
+
+def run_sweep(args: argparse.Namespace) -> int:
+    from pickplace.stages import bench_sweep_stage
+
+    res = bench_sweep_stage(
+        args.spec,
+        args.out,
+        executor=args.executor,
+        address=args.address,
+        jobs=args.jobs,
+        resume=args.resume,
+        progress=_progress(args),
+    )
+    return emit(res)

@@ -15,7 +15,7 @@ backticks (`` `square` ``); the CLI shows the matching flag (``--square``) inste
 from __future__ import annotations
 
 from pickplace.stages._result import StageCheckFailed, StageResult
-from pickplace.stages.bench import bench_mbm_stage, bench_merge_stage, bench_planners_stage
+from pickplace.stages.bench import bench_mbm_stage, bench_merge_stage, bench_planners_stage, bench_sweep_stage
 from pickplace.stages.calibrate import (
     calibrate_handeye_stage,
     calibrate_stereo_stage,
@@ -84,4 +84,5 @@ __all__ = [
     "bench_planners_stage",
     "bench_mbm_stage",
     "bench_merge_stage",
+    "bench_sweep_stage",
 ]

@@ -1,4 +1,4 @@
-"""The ``bench`` stages: planners on a workcell, and MotionBenchMaker problem sets, into a folder."""
+"""The ``bench`` stages: planners on a workcell, MotionBenchMaker sets, merges and sweeps, into a folder."""
 
 from __future__ import annotations
 
@@ -13,11 +13,13 @@ if TYPE_CHECKING:
     from pickplace.bench.mbm import MbmBenchOptions
     from pickplace.bench.planners import PlannersBenchOptions
 
-__all__ = ["bench_planners_stage", "bench_mbm_stage", "bench_merge_stage"]
+__all__ = ["bench_planners_stage", "bench_mbm_stage", "bench_merge_stage", "bench_sweep_stage"]
 
 
-def _partial(out: PathLike) -> Path:
-    return Path(str(out).rstrip("/") + ".partial.csv")
+def _skipped_warnings(runs: list) -> tuple[str, ...]:
+    from pickplace.bench.summary import skipped_lines
+
+    return tuple(f"skipped {x}" for x in skipped_lines(runs, limit=20))
 
 
 def bench_planners_stage(
@@ -26,6 +28,7 @@ def bench_planners_stage(
     options: PlannersBenchOptions | None = None,
     *,
     progress: bool | None = None,
+    resume: bool = False,
 ) -> StageResult:
     """``bench planners``: PRM vs RRT on a workcell -> ``out/`` (runs, summaries, plots, OMPL log).
 
@@ -33,37 +36,35 @@ def bench_planners_stage(
     ----------
     out : path
         Output folder, replaced only when the run completes (and only if pickplace wrote it); refused
-        before the run when it would replace or contain the workcell file. Finished queries are
-        appended to ``out.partial.csv`` while it runs (removed on success).
+        before the run when it would replace or contain the workcell file. Finished runs are
+        appended to ``out.partial.csv`` while it runs, the settings in ``out.partial.json`` (both
+        removed on success).
     workcell : str or path, optional
         Workcell YAML or shipped name.
     options : PlannersBenchOptions, optional
     progress : bool, optional
         Show a progress bar (None: when stderr is a terminal).
+    resume : bool
+        Continue an interrupted run into ``out``: keep the runs it finished (``out.partial.csv``, made
+        with the same settings, else refused) and run only the others.
 
     Returns
     -------
     StageResult
-        ``outputs["bench"]``; ``result``: the benchmark result; ``lines``: a summary table.
+        ``outputs["bench"]``; ``result``: the benchmark result; ``lines``: a summary table;
+        ``warnings``: the skipped tasks (a query whose start is in collision, a task that raised).
     """
-    from pickplace.bench.output import write_planners_output
-    from pickplace.bench.planners import PlannersBenchOptions, run_planners_bench
+    from pickplace.bench.planners import PlannersBenchOptions
+    from pickplace.bench.staging import planners_to_folder
     from pickplace.bench.summary import planners_table_md, summarize_planners
-    from pickplace.io import check_output_path
-    from pickplace.workcell import resolve_workcell_path
 
     opt = options or PlannersBenchOptions()
-    wpath = resolve_workcell_path(None if workcell is None else str(workcell))
-    check_output_path(out, [wpath], folder=True)  # before the run, not after it
-    partial = _partial(out)
-    res = run_planners_bench(wpath, opt, progress=progress, partial_csv=partial)
-    path = write_planners_output(out, res, {"workcell": wpath})
-    partial.unlink(missing_ok=True)
+    path, res = planners_to_folder(out, workcell, opt, progress=progress, resume=resume)
     lines = (
         f"bench planners: {len(res.runs)} queries in {res.total_s:.1f} s -> {path}",
         *planners_table_md(summarize_planners(res.runs)).splitlines(),
     )
-    return StageResult({"bench": Path(path)}, lines, (), res)
+    return StageResult({"bench": Path(path)}, lines, _skipped_warnings(res.runs), res)
 
 
 def bench_mbm_stage(
@@ -91,32 +92,25 @@ def bench_mbm_stage(
         Show a progress bar (None: when stderr is a terminal).
     resume : bool
         Continue an interrupted run into ``out``: keep the problems it finished (``out.partial.csv``,
-        made with the same options) and solve only the others.
+        made with the same settings, else refused) and solve only the others.
 
     Returns
     -------
     StageResult
-        ``outputs["bench"]``; ``result``: the benchmark result; ``lines``: a summary table.
+        ``outputs["bench"]``; ``result``: the benchmark result; ``lines``: a summary table;
+        ``warnings``: the skipped problems.
     """
-    from pickplace.bench.mbm import MbmBenchOptions, run_mbm_bench
-    from pickplace.bench.output import write_mbm_output
+    from pickplace.bench.mbm import MbmBenchOptions
+    from pickplace.bench.staging import mbm_to_folder
     from pickplace.bench.summary import mbm_table_md, summarize_mbm
-    from pickplace.io import check_output_path
 
     opt = options or MbmBenchOptions()
-    problems = [str(p) for p in problems]
-    inputs = {f"problems_{i}": p for i, p in enumerate(problems)} | {"robot_dir": str(robot_dir)}
-    check_output_path(out, list(inputs.values()), folder=True)  # before the run, not after it
-    partial = _partial(out)
-    res = run_mbm_bench(problems, str(robot_dir), opt, progress=progress, partial_csv=partial, resume=resume)
-    path = write_mbm_output(out, res, inputs)
-    partial.unlink(missing_ok=True)
-    partial.with_suffix(".paths.jsonl").unlink(missing_ok=True)
+    path, res = mbm_to_folder(out, problems, robot_dir, opt, progress=progress, resume=resume)
     lines = (
         f"bench mbm: {res.problems} problems x {len(opt.planners)} planners in {res.total_s:.1f} s -> {path}",
         *mbm_table_md(summarize_mbm(res.runs)).splitlines(),
     )
-    return StageResult({"bench": Path(path)}, lines, (), res)
+    return StageResult({"bench": Path(path)}, lines, _skipped_warnings(res.runs), res)
 
 
 def bench_merge_stage(folders: Sequence[PathLike], out: PathLike, force: bool = False) -> StageResult:
@@ -146,3 +140,49 @@ def bench_merge_stage(folders: Sequence[PathLike], out: PathLike, force: bool = 
         table = planners_table_md(summarize_planners(merged.runs))
     head = f"bench merge: {len(merged.runs)} rows from {len(folders)} folders -> {path}"
     return StageResult({"bench": path}, (head, *table.splitlines()), result=merged)
+
+
+def bench_sweep_stage(
+    spec: PathLike,
+    out: PathLike | None = None,
+    *,
+    executor: str | None = None,
+    address: str | None = None,
+    jobs: int | None = None,
+    resume: bool = False,
+    progress: bool | None = None,
+) -> StageResult:
+    """``bench sweep``: a grid of ``bench planners`` or ``bench mbm`` runs from a sweep file -> ``out/``.
+
+    Parameters
+    ----------
+    spec : path
+        The sweep file (YAML; ``docs/formats.md``), validated and expanded before anything runs.
+    out : path, optional
+        The sweep's folder (default: the file's ``out``): ``out/<point>/`` per grid point and the
+        merged ``runs.csv``, ``summary.md``, ``summary.json``; built in ``out.partial/`` and moved into
+        place only when the whole grid is done.
+    executor, address, jobs : optional
+        Where the runs go, overriding the file's keys.
+    resume : bool
+        Continue the interrupted sweep (same spec, else refused): only unfinished points and tasks run.
+    progress : bool, optional
+        Progress bars (None: when stderr is a terminal).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["bench"]``; ``result``: :class:`pickplace.bench.sweep.SweepResult`; ``lines``: the
+        merged table; ``warnings``: the skipped tasks.
+    """
+    from pickplace.bench.sweep import load_sweep_spec, run_sweep
+
+    sp = load_sweep_spec(spec, executor=executor, address=address, jobs=jobs)
+    res = run_sweep(sp, out, resume=resume, progress=progress)
+    rows = [r for rs in res.runs.values() for r in rs]
+    head = f"bench sweep: {len(sp.points)} points ({len(res.ran)} run"
+    head += f", {len(res.kept)} kept from the interrupted sweep" if res.kept else ""
+    head += f"), {len(rows)} rows in {res.total_s:.1f} s -> {res.out}"
+    table = (Path(res.out) / "summary.md").read_text(encoding="utf-8").split("\n\n")
+    lines = (head, *next((t for t in table if t.startswith("| point")), "").splitlines())
+    return StageResult({"bench": Path(res.out)}, lines, _skipped_warnings(rows), res)
