@@ -173,7 +173,9 @@ def test_map_tasks_on_error_catches_per_task_in_process():
 
 
 def test_map_tasks_on_error_catches_in_the_dask_worker():
-    pytest.importorskip("distributed", reason="Dask distributed is not installed (pip install 'pickplace[dask]')")
+    pytest.importorskip(
+        "distributed", reason="Dask distributed is not installed (pip install 'pickplace[dask]')"
+    )
     from pickplace.bench.parallel import map_tasks
 
     out = map_tasks(_fails_on_odd, list(range(6)), jobs=2, executor="dask", on_error=_as_row)
