@@ -180,3 +180,21 @@ def test_sweep_resume_redoes_only_unfinished_points_and_tasks(swept, tmp_path, m
             read_runs_csv(whole / point / "runs.csv", QueryRun)
         )
     assert main([*argv, "--resume"]) == 2  # nothing left to resume
+
+
+def test_sweep_workcell_axis_names_points_by_the_workcell(tmp_path):
+    from pickplace.bench.sweep import load_sweep_spec
+
+    (tmp_path / "cells").mkdir()
+    (tmp_path / "cells" / "mine.yaml").write_text("not read before the run\n")
+    spec = load_sweep_spec(
+        _spec(tmp_path, "bench: planners\nworkcell: [ur5_table, cells/mine.yaml]\nconstruct: [time, first]\n")
+    )
+    assert [p.name for p in spec.points] == [
+        "workcell-ur5_table__construct-time",
+        "workcell-ur5_table__construct-first",
+        "workcell-mine__construct-time",
+        "workcell-mine__construct-first",
+    ]
+    # a file beside the sweep file is taken from there; a shipped name stays a name
+    assert [p.workcell for p in spec.points[::2]] == ["ur5_table", str(tmp_path / "cells" / "mine.yaml")]

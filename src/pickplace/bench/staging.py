@@ -97,6 +97,7 @@ class PartialRun:
         self.cls = cls
         self.settings = json.loads(json.dumps(to_builtin(settings)))
         self.side = self.csv.with_suffix(".paths.jsonl")  # saved paths (bench mbm --save-paths)
+        self._unrecorded = False
 
     def start(self, resume: bool) -> list[Any]:
         """Begin the run: fresh partial files, or (``resume``) the rows an interrupted run left.
@@ -116,8 +117,8 @@ class PartialRun:
             raise InputError(f"{self.csv}: nothing to resume (no partial results of an interrupted run)")
         if self.record.is_file():
             self._check_settings()
-        else:  # made before settings were recorded: the rows' own seeds are still checked
-            atomic_write_json(self.record, self.settings)
+        else:  # made before settings were recorded: the rows' own seeds are still checked (by the
+            self._unrecorded = True  # caller); the record is written with the first new task
         rows = []
         for row in csv.DictReader(io.StringIO(complete_text(self.csv))):
             try:
@@ -142,6 +143,9 @@ class PartialRun:
 
     def append(self, rows: Sequence[Any]) -> None:
         """Record one finished task's rows."""
+        if self._unrecorded:
+            atomic_write_json(self.record, self.settings)
+            self._unrecorded = False
         if rows:
             append_text(self.csv, runs_to_csv(list(rows), self.cls).split("\n", 1)[1])
 

@@ -230,7 +230,8 @@ def _text(v: Any) -> str:
     s = str(v)
     if s.endswith((".yaml", ".yml")) or "/" in s:
         s = Path(s).stem
-    return re.sub(r"[^A-Za-z0-9.+-]+", "-", s).strip("-") or "x"
+    s = re.sub(r"_{2,}", "_", re.sub(r"[^A-Za-z0-9._+-]+", "-", s))  # "__" separates the keys
+    return s.strip("-_") or "x"
 
 
 def _point_name(params: dict[str, Any]) -> str:
@@ -307,9 +308,10 @@ def load_sweep_spec(
                 axes[k] = vals
             else:
                 fixed[k] = vals[0]
-    if "workcell" in axes or "workcell" in fixed:
+    if "workcell" in axes or fixed.get("workcell") is not None:
+        # a file beside the sweep file, else a shipped name or a path from the current folder
         local = [
-            w if not (base / w).is_file() else str(base / w)
+            str(base / w) if w is not None and (base / w).is_file() else w
             for w in axes.get("workcell", [fixed.get("workcell")])
         ]
         if "workcell" in axes:
