@@ -58,6 +58,12 @@ def test_sweep_runs_the_grid_and_merges_it(swept):
         assert [",".join(list(r.values())[2:]) for r in mine] == own
     md = (out / "summary.md").read_text()
     assert "| point | time_s | planner |" in md and "| time_s-10 | 10 | rrtconnect | 2 | 4 |" in md
+    # the points are ordinary bench folders (bench merge takes them); the sweep's own folder is not one
+    from pickplace.bench.merge import read_bench_output
+
+    assert read_bench_output(out / "time_s-10").kind == "planners"
+    with pytest.raises(InputError, match="sweep"):
+        read_bench_output(out)
 
 
 def test_sweep_points_equal_the_individual_runs(swept, tmp_path):

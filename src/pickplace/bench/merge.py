@@ -61,6 +61,10 @@ def read_bench_output(folder: str | Path) -> BenchOutput:
         header = runs_csv.read_text(encoding="utf-8").split("\n", 1)[0].split(",")
     except (OSError, UnicodeDecodeError, json.JSONDecodeError) as e:
         raise InputError(f"{summary_json}: cannot read ({type(e).__name__})") from None
+    if header[:1] == ["point"]:
+        raise InputError(
+            f"{folder}: a bench sweep's folder; use its point folders ({folder}/<point>/) instead"
+        )
     kind = "mbm" if header[:1] == ["set"] else "planners"
     return BenchOutput(folder, kind, summary, read_runs_csv(runs_csv, MbmRun if kind == "mbm" else QueryRun))
 
