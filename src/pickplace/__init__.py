@@ -115,6 +115,7 @@ _LAZY: dict[str, str] = {
     "bench_planners_stage": "pickplace.stages",
     "bench_mbm_stage": "pickplace.stages",
     "bench_merge_stage": "pickplace.stages",
+    "bench_sweep_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -158,6 +159,7 @@ if TYPE_CHECKING:
         bench_mbm_stage,
         bench_merge_stage,
         bench_planners_stage,
+        bench_sweep_stage,
         calibrate_handeye_stage,
         calibrate_stereo_stage,
         capture_stereo_stage,
@@ -267,6 +269,7 @@ __all__ = [
     "bench_planners_stage",
     "bench_mbm_stage",
     "bench_merge_stage",
+    "bench_sweep_stage",
     "DemoOptions",
     "run_demo",
 ]
