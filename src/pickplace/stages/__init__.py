@@ -42,6 +42,7 @@ from pickplace.stages.simulate import (
     simulate_session_stage,
     simulate_stereo_stage,
 )
+from pickplace.stages.view import read_plan_trajectory, view_stage
 from pickplace.stages.workcell import (
     check_configuration,
     describe_workcell,
@@ -84,4 +85,6 @@ __all__ = [
     "bench_planners_stage",
     "bench_mbm_stage",
     "bench_merge_stage",
+    "view_stage",
+    "read_plan_trajectory",
 ]
