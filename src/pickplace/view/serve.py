@@ -57,6 +57,8 @@ def _check_port(host: str, port: int) -> None:
         raise InputError(f"`host` {host}: not an address to listen on ({e})") from None
     family, _, _, _, addr = infos[0]
     with socket.socket(family, socket.SOCK_STREAM) as s:
+        if hasattr(socket, "SO_REUSEPORT"):  # POSIX: as asyncio binds, a port in TIME_WAIT is free
+            s.setsockopt(socket.SOL_SOCKET, socket.SO_REUSEADDR, 1)
         try:
             s.bind(addr)
         except OSError as e:
