@@ -87,6 +87,14 @@ class Browser:
 
         self.ws = connect(page["webSocketDebuggerUrl"], max_size=None, open_timeout=10)
         self._id = 0
+        # the window of headless=new includes room for its (invisible) tool bars: fix the page's size
+        self.call(
+            "Emulation.setDeviceMetricsOverride",
+            width=width,
+            height=height,
+            deviceScaleFactor=1,
+            mobile=False,
+        )
 
     def call(self, method: str, timeout: float = 60.0, **params) -> dict:
         """Send one DevTools command and return its result (events in between are skipped)."""
