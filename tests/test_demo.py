@@ -107,6 +107,16 @@ def test_demo_writes_every_stage_file_and_report(demo):
     report = (root / "report.md").read_text()
     assert "pickplace calibrate handeye --session session" in report  # rerun commands are printed
     assert "![joint paths](joint_paths.png)" in report
+    # the report's viewer command, and the demo's own files make a scene (the page itself: tests/view)
+    view = "pickplace view --workcell ur5_table --plan plan.json --detections detections.json"
+    assert view + " --handeye handeye.yaml --session session" in report
+    from pickplace.stages import view_stage
+
+    scene = view_stage(
+        "ur5_table", *(root / f for f in ("plan.json", "detections.json", "handeye.yaml", "session"))
+    ).result
+    assert scene.animation is not None and len(scene.of_kind("object")) >= 1
+    assert sum(f.name.startswith("/session/") for f in scene.frames) == 10  # --poses 10
     assert any(line.startswith("  hand-eye") for line in lines)
     # each stage file records the command of that stage, not "pickplace demo"
     assert json.loads((root / "plan.json").read_text())["provenance"]["command"].startswith("pickplace plan ")

@@ -530,6 +530,14 @@ def _write_report(
         "",
         "![workcell and tool path](workcell_3d.png)",
         "",
+        "The same cell in 3D in the browser, the plan animated (`pip install 'pickplace[view]'`; from the "
+        "output folder):",
+        "",
+        "```bash",
+        f"pickplace view --workcell {shlex.quote(_workcell_arg(opts.workcell))} --plan plan.json "
+        "--detections detections.json --handeye handeye.yaml --session session",
+        "```",
+        "",
         "## Calibration reports",
         "",
         "- [stereo calibration report](stereo_report.md) (per-view errors, coverage, rectification)",
