@@ -140,3 +140,11 @@ def test_serves_the_page_only_and_stops_on_ctrl_c(inputs):
         if p.poll() is None:
             p.kill()
             p.wait()
+
+
+def test_non_rigid_detection_names_the_file(tmp_path, capsys, no_server):
+    T = np.eye(4)
+    T[:3, :3] *= 1.001  # a scaled rotation: refused with one line naming the file
+    (tmp_path / "d.json").write_text(json.dumps([{"name": "red_box", "T_base_obj": T.tolist()}]))
+    rc, out, err = _run(capsys, ["--detections", str(tmp_path / "d.json")])
+    assert rc == 2 and len(err.strip().splitlines()) == 1 and str(tmp_path / "d.json") in err, err

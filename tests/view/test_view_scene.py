@@ -162,3 +162,19 @@ def test_session_without_a_mount_is_refused(ur5_table, inputs):
             build_scene(wc, session=sess)
     finally:
         wc.marker = marker
+
+
+def test_a_urdf_without_visuals_is_drawn_by_its_collision_geometry():
+    from pickplace.workcell import load_workcell
+
+    wc = load_workcell("lab6r_bench")  # lab6r.urdf has collision cylinders only
+    scene = build_scene(wc)
+    r = wc.robot
+    drawn = {m.name.removeprefix("/robot/") for m in scene.of_kind("robot")}
+    assert drawn == {g.name for g in r.collision_model.geometryObjects} - set(r.world_geometry_names())
+    assert "robot lab6r: collision geometry" in scene.notes
+    for m in scene.of_kind("robot"):
+        g = r.collision_model.geometryObjects[r.collision_model.getGeometryId(m.name.removeprefix("/robot/"))]
+        if hasattr(g.geometry, "radius") and hasattr(g.geometry, "halfLength"):  # a cylinder: its size
+            ext = m.vertices.max(0) - m.vertices.min(0)
+            assert np.allclose(ext, [2 * g.geometry.radius] * 2 + [2 * g.geometry.halfLength], atol=2e-3)

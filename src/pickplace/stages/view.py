@@ -9,7 +9,7 @@ from typing import Any
 import numpy as np
 
 from pickplace.errors import InputError
-from pickplace.io import excerpt
+from pickplace.geometry import as_transform
 from pickplace.stages._common import PathLike, WorkcellArg, load
 from pickplace.stages._result import StageResult
 
@@ -98,6 +98,11 @@ def view_stage(
         from pickplace.vision.detect import read_detections
 
         dets = read_detections(detections)
+        for i, d in enumerate(dets):
+            try:
+                as_transform(d["T_base_obj"], "T_base_obj")
+            except ValueError as e:
+                raise InputError(f"{detections}: entry {i} ('{d['name']}'): {e}") from None
     T_base_cam = T_tool_board = None
     if handeye is not None:
         from pickplace.calibration.handeye import read_handeye
@@ -107,6 +112,12 @@ def view_stage(
             raise InputError(f"{p}: hand-eye file not found (run 'pickplace calibrate handeye' first)")
         he = read_handeye(p)
         T_base_cam, T_tool_board = he.T_base_cam, he.T_tool_board
+        for name, T in (("T_base_cam", T_base_cam), ("T_tool_board", T_tool_board)):
+            try:
+                if T is not None:
+                    as_transform(T, name)
+            except ValueError as e:
+                raise InputError(f"{p}: {e}") from None
     sess = None
     if session is not None:
         from pickplace.calibration.session import read_session
@@ -114,8 +125,5 @@ def view_stage(
         sess = read_session(session, check_images=False)
         if not sess.samples:
             raise InputError(f"{session}: the session has no samples")
-    try:
-        scene = build_scene(wc, body, dets, T_base_cam, sess, T_tool_board)
-    except ValueError as e:  # as_transform on a matrix read without its own check
-        raise InputError(f"bad transform: {excerpt(str(e), 120)}") from None
+    scene = build_scene(wc, body, dets, T_base_cam, sess, T_tool_board)
     return StageResult({}, (scene.summary(),), tuple(warnings), result=scene)
