@@ -148,3 +148,22 @@ def test_non_rigid_detection_names_the_file(tmp_path, capsys, no_server):
     (tmp_path / "d.json").write_text(json.dumps([{"name": "red_box", "T_base_obj": T.tolist()}]))
     rc, out, err = _run(capsys, ["--detections", str(tmp_path / "d.json")])
     assert rc == 2 and len(err.strip().splitlines()) == 1 and str(tmp_path / "d.json") in err, err
+
+
+def test_the_slider_moves_the_robot_along_the_plan(scene):
+    pytest.importorskip("viser", reason="the viewer's extra is not installed: pip install 'pickplace[view]'")
+    from pickplace.view import start_view_server
+
+    view = start_view_server(scene, "127.0.0.1", 0)
+    try:
+        a = scene.animation
+        for t_s in (0.0, 1.234, 3.0):
+            view.set_time(t_s)
+            k = a.frame_at(t_s)
+            for name in ("/robot/wrist_3_link_0", "/robot/tool_1", "/plan/tool"):
+                assert np.abs(view.pose(name) - a.poses[name][k]).max() < 1e-6, (t_s, name)
+        assert a.frame_at(1.234) == 123 and not np.allclose(
+            a.poses["/plan/tool"][123], a.poses["/plan/tool"][0]
+        )
+    finally:
+        view.stop()

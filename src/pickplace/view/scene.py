@@ -133,8 +133,9 @@ class CameraItem:
 
 @dataclass(frozen=True)
 class Animation:
-    """The planned trajectory: times ``t`` (K,) s, joints ``q`` (K, nq) rad, the pose of every robot
-    mesh per frame ``poses[name]`` (K, 4, 4) and the tool (TCP) positions ``tool_path`` (K, 3) m.
+    """The planned trajectory: times ``t`` (K,) s, joints ``q`` (K, nq) rad, the pose of every moving item
+    per frame ``poses[name]`` (K, 4, 4) (the robot's meshes, the tool frame ``/plan/tool``) and the tool
+    (TCP) positions ``tool_path`` (K, 3) m.
     """
 
     t: NDArray[np.float64] = field(repr=False)
@@ -511,9 +512,10 @@ def build_scene(
         t, q = _trajectory(workcell, plan, max_frames)
         per_frame = [geo.poses(qk) for qk in q]
         poses = {f"/robot/{n}": np.array([pf[i] for pf in per_frame]) for i, (n, _) in enumerate(mesh_list)}
-        tool = np.array([robot.fk_tool(qk)[:3, 3] for qk in q])
-        anim = Animation(t, q, poses, tool)
-        first = [pf for pf in per_frame[0]]
+        T_tool = np.array([robot.fk_tool(qk) for qk in q])
+        poses["/plan/tool"] = T_tool
+        anim = Animation(t, q, poses, T_tool[:, :3, 3].copy())
+        first = list(per_frame[0])
     else:
         first = geo.poses(workcell.home)
     meshes = [

@@ -83,8 +83,26 @@ class ViewServer:
     host: str
     port: int
     server: Any = field(repr=False)
+    handles: dict[str, Any] = field(default_factory=dict, repr=False)
+    slider: Any = field(default=None, repr=False)
     _stop: threading.Event = field(default_factory=threading.Event, repr=False)
     _thread: threading.Thread | None = field(default=None, repr=False)
+
+    def set_time(self, t_s: float) -> None:
+        """Move the time slider (every page shows the robot at the trajectory's frame at ``t_s``)."""
+        if self.slider is None:
+            raise InputError("no plan was given: there is no trajectory to move along")
+        self.slider.value = float(t_s)
+
+    def pose(self, name: str) -> NDArray[np.float64]:
+        """The pose (4, 4) the server holds for an animated item (``/robot/...``, ``/plan/tool``)."""
+        from viser import transforms as vtf
+
+        h = self.handles[name]
+        T = np.eye(4)
+        T[:3, :3] = vtf.SO3(np.asarray(h.wxyz, float)).as_matrix()
+        T[:3, 3] = h.position
+        return T
 
     def stop(self) -> None:
         """Stop playback and the server (the port is free when this returns)."""
@@ -132,7 +150,7 @@ def _add_scene(server: Any, scene: Scene) -> dict[str, Any]:
             wxyz=_wxyz(f.T_base_frame),
             position=f.T_base_frame[:3, 3],
         )
-        if f.name == "/plan/tool":
+        if scene.animation is not None and f.name in scene.animation.poses:
             handles[f.name] = h
         if f.label:
             sc.add_label(f.name + "/label", f.label)
@@ -141,15 +159,14 @@ def _add_scene(server: Any, scene: Scene) -> dict[str, Any]:
 
 def _add_playback(
     server: Any, scene: Scene, handles: dict[str, Any], stop: threading.Event
-) -> threading.Thread:
-    """The time slider and play button, and the thread that plays the trajectory in real time."""
+) -> tuple[Any, threading.Thread]:
+    """The time slider and play box, and the thread that plays the trajectory in real time."""
     anim = scene.animation
     assert anim is not None
     gui = server.gui
     dt = float(np.median(np.diff(anim.t))) if len(anim.t) > 1 else 0.01
     slider = gui.add_slider("time (s)", 0.0, round(anim.duration_s, 3), round(dt, 4), 0.0)
     play = gui.add_checkbox("play", False)
-    tool = handles.get("/plan/tool")
 
     def show(t_s: float) -> None:
         k = anim.frame_at(t_s)
@@ -158,8 +175,6 @@ def _add_playback(
                 if name in anim.poses:
                     T = anim.poses[name][k]
                     h.wxyz, h.position = _wxyz(T), T[:3, 3]
-            if tool is not None:
-                tool.position = anim.tool_path[k]
 
     slider.on_update(lambda _: show(float(slider.value)))
 
@@ -174,7 +189,7 @@ def _add_playback(
 
     th = threading.Thread(target=run, name="pickplace-view-playback", daemon=True)
     th.start()
-    return th
+    return slider, th
 
 
 def start_view_server(scene: Scene, host: str = "127.0.0.1", port: int = 8080) -> ViewServer:
@@ -212,6 +227,8 @@ def start_view_server(scene: Scene, host: str = "127.0.0.1", port: int = 8080) -
     gui.add_markdown(f"**{scene.title}**\n\n" + "\n".join(f"- {n}" for n in (scene.summary(), *scene.notes)))
     handles = _add_scene(server, scene)
     stop = threading.Event()
-    th = _add_playback(server, scene, handles, stop) if scene.animation is not None else None
+    slider = th = None
+    if scene.animation is not None:
+        slider, th = _add_playback(server, scene, handles, stop)
     shown = f"[{host}]" if ":" in host else host
-    return ViewServer(f"http://{shown}:{bound}", host, bound, server, stop, th)
+    return ViewServer(f"http://{shown}:{bound}", host, bound, server, handles, slider, stop, th)
