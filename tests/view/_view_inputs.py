@@ -1,4 +1,8 @@
-"""Viewer inputs with known content: a plan, detections, a hand-eye file and a session (no images)."""
+"""Viewer inputs with known content: a plan, detections, a hand-eye file and a session (no images).
+
+Each test module makes its own fixtures of these: a conftest.py in tests/view would shadow the top one,
+which other tests import as ``conftest``.
+"""
 
 from __future__ import annotations
 

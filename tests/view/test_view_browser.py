@@ -12,9 +12,22 @@ import numpy as np
 import pytest
 
 from pickplace.view import VIEW_FOV_RAD
+from view._view_inputs import write_inputs
 
 W, H = 1280, 800
 NOTES = Path("/tmp/notes")
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory, ur5_table):
+    return write_inputs(tmp_path_factory.mktemp("view"), ur5_table)
+
+
+@pytest.fixture(scope="module")
+def scene(inputs):
+    from pickplace.stages import view_stage
+
+    return view_stage("ur5_table", **inputs).result
 
 
 def _hsv(rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:

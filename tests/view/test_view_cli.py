@@ -19,6 +19,19 @@ import pytest
 
 from pickplace.cli import main
 from pickplace.view import is_loopback
+from view._view_inputs import write_inputs
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory, ur5_table):
+    return write_inputs(tmp_path_factory.mktemp("view"), ur5_table)
+
+
+@pytest.fixture(scope="module")
+def scene(inputs):
+    from pickplace.stages import view_stage
+
+    return view_stage("ur5_table", **inputs).result
 
 
 def _run(capsys, argv):

@@ -13,6 +13,19 @@ import yaml
 
 from pickplace.geometry import invert
 from pickplace.view import OBSTACLE_RGB, PATH_RGB, ROBOT_RGB, build_scene, simplify_mesh
+from view._view_inputs import write_inputs
+
+
+@pytest.fixture(scope="module")
+def inputs(tmp_path_factory, ur5_table):
+    return write_inputs(tmp_path_factory.mktemp("view"), ur5_table)
+
+
+@pytest.fixture(scope="module")
+def scene(inputs):
+    from pickplace.stages import view_stage
+
+    return view_stage("ur5_table", **inputs).result
 
 
 def _urdf_fk(wc, q):
