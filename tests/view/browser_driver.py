@@ -33,11 +33,17 @@ def find_chromium() -> tuple[Path | None, str]:
     if shutil.which("apt-get") is None:
         return None, "chromium is not installed and there is no apt-get (not Debian?)"
     env = {**os.environ, "DEBIAN_FRONTEND": "noninteractive"}
-    for cmd in (["apt-get", "update", "-q"], ["apt-get", "install", "-y", "-q", "chromium"]):
-        r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
-        if r.returncode != 0:
-            tail = (r.stderr or r.stdout).strip().splitlines()[-1:] or ["?"]
-            return None, f"'{' '.join(cmd)}' failed: {tail[0]}"
+    debs = tempfile.mkdtemp(prefix="pickplace-apt-")  # the downloaded packages go here, then away
+    os.makedirs(os.path.join(debs, "partial"))
+    install = ["apt-get", "-o", f"Dir::Cache::Archives={debs}", "install", "-y", "-q", "chromium"]
+    try:
+        for cmd in (["apt-get", "update", "-q"], install):
+            r = subprocess.run(cmd, capture_output=True, text=True, env=env, timeout=900)
+            if r.returncode != 0:
+                tail = (r.stderr or r.stdout).strip().splitlines()[-1:] or ["?"]
+                return None, f"'{' '.join(cmd)}' failed: {tail[0]}"
+    finally:
+        shutil.rmtree(debs, ignore_errors=True)
     return (
         (CHROMIUM, "") if CHROMIUM.is_file() else (None, "apt installed chromium but not /usr/bin/chromium")
     )
