@@ -115,6 +115,7 @@ _LAZY: dict[str, str] = {
     "bench_planners_stage": "pickplace.stages",
     "bench_mbm_stage": "pickplace.stages",
     "bench_merge_stage": "pickplace.stages",
+    "view_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -175,6 +176,7 @@ if TYPE_CHECKING:
         simulate_scene_stage,
         simulate_session_stage,
         simulate_stereo_stage,
+        view_stage,
         workcell_check_stage,
         workcell_copy_stage,
     )
@@ -267,6 +269,7 @@ __all__ = [
     "bench_planners_stage",
     "bench_mbm_stage",
     "bench_merge_stage",
+    "view_stage",
     "DemoOptions",
     "run_demo",
 ]
