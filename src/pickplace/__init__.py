@@ -120,6 +120,7 @@ _LAZY: dict[str, str] = {
     "bench_mbm_stage": "pickplace.stages",
     "bench_merge_stage": "pickplace.stages",
     "bench_sweep_stage": "pickplace.stages",
+    "view_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -181,6 +182,7 @@ if TYPE_CHECKING:
         simulate_scene_stage,
         simulate_session_stage,
         simulate_stereo_stage,
+        view_stage,
         workcell_check_stage,
         workcell_copy_stage,
     )
@@ -278,6 +280,7 @@ __all__ = [
     "bench_mbm_stage",
     "bench_merge_stage",
     "bench_sweep_stage",
+    "view_stage",
     "DemoOptions",
     "run_demo",
 ]

@@ -49,6 +49,7 @@ from pickplace.stages.simulate import (
     simulate_session_stage,
     simulate_stereo_stage,
 )
+from pickplace.stages.view import read_plan_trajectory, view_stage
 from pickplace.stages.workcell import (
     check_configuration,
     describe_workcell,
@@ -96,4 +97,6 @@ __all__ = [
     "bench_mbm_stage",
     "bench_merge_stage",
     "bench_sweep_stage",
+    "view_stage",
+    "read_plan_trajectory",
 ]
