@@ -119,6 +119,8 @@ _LAZY: dict[str, str] = {
     "bench_planners_stage": "pickplace.stages",
     "bench_mbm_stage": "pickplace.stages",
     "bench_merge_stage": "pickplace.stages",
+    "bench_sweep_stage": "pickplace.stages",
+    "view_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -158,6 +160,7 @@ if TYPE_CHECKING:
         bench_mbm_stage,
         bench_merge_stage,
         bench_planners_stage,
+        bench_sweep_stage,
         calibrate_camera_stage,
         calibrate_handeye_stage,
         calibrate_stereo_stage,
@@ -179,6 +182,7 @@ if TYPE_CHECKING:
         simulate_scene_stage,
         simulate_session_stage,
         simulate_stereo_stage,
+        view_stage,
         workcell_check_stage,
         workcell_copy_stage,
     )
@@ -275,6 +279,8 @@ __all__ = [
     "bench_planners_stage",
     "bench_mbm_stage",
     "bench_merge_stage",
+    "bench_sweep_stage",
+    "view_stage",
     "DemoOptions",
     "run_demo",
 ]
