@@ -39,7 +39,8 @@ def main() -> None:
     wc = load_workcell("ur5_table")
     opts = HandEyeOptions(estimate_mount=True, leave_one_out=False)
     print(
-        "| setup | camera | pickplace mm | best OpenCV mm | ratio mm | pickplace deg | best OpenCV deg | ratio deg | mispaired named |"
+        "| setup | camera | pickplace mm | best OpenCV mm | ratio mm | pickplace deg | best OpenCV deg "
+        "| ratio deg | mispaired named |"
     )
     print("|---|---|---|---|---|---|---|---|---|")
     for setup in ("eye-to-hand", "eye-in-hand"):

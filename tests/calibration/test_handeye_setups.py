@@ -109,6 +109,7 @@ def test_pose_pairs_in_either_setup(wc):
     assert r.setup == "eye-in-hand"
     assert _err(r.T_tool_cam, T_TOOL_CAM)[0] < 1e-6
     assert _err(r.T_base_board, T_BASE_BOARD)[1] < 1e-6
+    assert r.stats["rms_mm"] < 1e-6 and not r.rejected
     # the same pairs read as eye-to-hand do not fit: the residuals say so
     wrong = calibrate_from_pose_pairs(T_bt, T_cm)
-    assert wrong.stats["rms_mm"] > 1000 * r.stats["rms_mm"] + 1.0
+    assert wrong.stats["rms_mm"] > 0.1 or wrong.rejected

@@ -270,7 +270,7 @@ def _read_samples(
     nt = len(want) - 1  # time columns
     if header[: len(want)] != want:
         got = ",".join(header[: len(want)])
-        raise InputError(f"{path}: header of a {camera} session must start with {','.join(want)}, got {got}")
+        raise InputError(f"{path}: header must start with {','.join(want)} (a {camera} session), got {got}")
     conv = get_convention(convention) if convention else None
     pose_cols = list(conv.columns) if conv else []
     if conv and header[len(header) - conv.width :] != pose_cols:
