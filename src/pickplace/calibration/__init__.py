@@ -176,7 +176,7 @@ from pickplace.calibration.stereo_report import (
     rectified_row_errors,
     write_stereo_report,
 )
-from pickplace.calibration.tf import TfBuffer, TfEdge, normalize_frame
+from pickplace.calibration.tf import TfBuffer, TfEdge, frame_pair, normalize_frame
 from pickplace.calibration.triangulate import (
     UNDISTORT_CRITERIA,
     correct_matches,
@@ -345,4 +345,5 @@ __all__ = [
     "TfBuffer",
     "TfEdge",
     "normalize_frame",
+    "frame_pair",
 ]

@@ -19,7 +19,11 @@ Session samples (:func:`plan_bag_samples`, then :func:`bag_image_pairs`):
   ``+-max_skew`` of it, or when the recorded joint velocity says it would;
 - with ``still_s``: the arm's still periods (no joint moving more than ``max_motion_rad`` for at least
   ``still_s`` seconds) are found from the joint states, and the pair nearest the middle of each is
-  taken, instead of every pair.
+  taken, instead of every pair;
+- or, with ``tf`` (``BASE:TOOL``), the tool pose ``T_base_tool`` looked up in the bag's tf tree at the
+  pair's time instead of (or beside) the joints: the same checks on the pose (a lookup more than
+  ``max_skew`` outside its edges' samples is refused, so is a pose moving more than ``max_motion_m`` /
+  ``max_motion_rad`` within ``+-max_skew``), still periods found from the pose when no joints are read.
 
 Pose pairs the easy_handeye way (:func:`pose_pairs_from_bag`): ``T_base_tool`` and ``T_cam_marker``
 looked up in ``/tf`` and ``/tf_static`` (:class:`pickplace.calibration.tf.TfBuffer`: chained through
@@ -40,9 +44,9 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-from pickplace.calibration.tf import TfBuffer, normalize_frame
+from pickplace.calibration.tf import TfBuffer, frame_pair
 from pickplace.errors import InputError
-from pickplace.geometry import R_to_quat_xyzw, make_T, quat_xyzw_to_R
+from pickplace.geometry import R_to_quat_xyzw, make_T, quat_xyzw_to_R, rotation_error_deg
 
 if TYPE_CHECKING:
     from rosbags.highlevel import AnyReader
@@ -119,8 +123,9 @@ class BagOptions:
 @dataclass(frozen=True)
 class BagPair:
     """A chosen image pair with its joints: header times (s), ``q`` (nq,) in the robot's joint order
-    (rad), and the bag's receive times of its two images (ns; with the header times they find the
-    images again on the second pass).
+    (rad; shape (0,) when only tf is read), the bag's receive times of its two images (ns; with the
+    header times they find the images again on the second pass) and, with ``tf``, ``T_base_tool``
+    (4, 4; metres) at ``t_robot``.
     """
 
     t_left: float
@@ -129,6 +134,7 @@ class BagPair:
     q: NDArray[np.float64]
     left_ns: int
     right_ns: int
+    T_base_tool: NDArray[np.float64] | None = None
 
     @property
     def t(self) -> float:
@@ -144,6 +150,7 @@ class BagPair:
             "q": np.asarray(self.q).tolist(),
             "left_ns": self.left_ns,
             "right_ns": self.right_ns,
+            "T_base_tool": None if self.T_base_tool is None else np.asarray(self.T_base_tool).tolist(),
         }
 
 
@@ -156,13 +163,17 @@ class BagPlan:
     pairs : tuple of BagPair
         The pairs to record, in time order.
     refused : tuple of (float, str)
-        ``(time, reason)`` of pairs refused (the arm moving, no joint state near, joints out of limits).
+        ``(time, reason)`` of pairs refused (the arm moving, no joint state near, joints out of limits,
+        a tf lookup that would extrapolate).
     dropped : tuple of str
         Dropped frames (an image without a partner) and still periods without a usable pair.
     counts : dict of str to int
-        Messages read: ``left``, ``right``, ``joints`` (usable joint states), ``joints_skipped``.
+        Messages read: ``left``, ``right``, ``joints`` (usable joint states), ``joints_skipped``,
+        ``tf`` (stamps of the tool pose's time-stamped tf edges; 0 without ``tf``).
     still_periods : tuple of (float, float)
         Still periods found (empty without ``still_s``).
+    tf : (str, str), optional
+        The ``(base, tool)`` frames of ``T_base_tool`` (None when no pose was looked up).
     """
 
     pairs: tuple[BagPair, ...]
@@ -170,6 +181,7 @@ class BagPlan:
     dropped: tuple[str, ...]
     counts: dict[str, int]
     still_periods: tuple[tuple[float, float], ...] = ()
+    tf: tuple[str, str] | None = None
 
     def to_dict(self) -> dict[str, Any]:
         """Plain data of the plan."""
@@ -179,6 +191,7 @@ class BagPlan:
             "dropped": list(self.dropped),
             "counts": dict(self.counts),
             "still_periods": [list(p) for p in self.still_periods],
+            "tf": None if self.tf is None else list(self.tf),
         }
 
 
@@ -442,16 +455,18 @@ def _pair_stamps(
 
 def _scan(path: Path, joint_names: Sequence[str], opt: BagOptions) -> dict[str, Any]:
     """First pass: image stamps (header, s; bag, ns) of both topics, joint states (robot order) and
-    their velocities.
+    their velocities (none read when ``joint_names`` is empty).
     """
     with _open(path) as r:
         topics = _topics(r)
         lt = _require(path, topics, opt.left_topic, "left_topic", _IMAGE_TYPES)
         rt = _require(path, topics, opt.right_topic, "right_topic", _IMAGE_TYPES)
-        _require(path, topics, opt.joints_topic, "joints_topic", (_JOINT_TYPE,))
+        if joint_names:
+            _require(path, topics, opt.joints_topic, "joints_topic", (_JOINT_TYPE,))
         if opt.left_topic == opt.right_topic:
             raise InputError(f"`left_topic` and `right_topic` are the same topic {opt.left_topic}")
-        conns = [c for c in r.connections if c.topic in (opt.left_topic, opt.right_topic, opt.joints_topic)]
+        read = (opt.left_topic, opt.right_topic, *((opt.joints_topic,) if joint_names else ()))
+        conns = [c for c in r.connections if c.topic in read]
         stamps: dict[str, list[float]] = {opt.left_topic: [], opt.right_topic: []}
         bag_ns: dict[str, list[int]] = {opt.left_topic: [], opt.right_topic: []}
         tj, Q, V = [], [], []
@@ -475,7 +490,7 @@ def _scan(path: Path, joint_names: Sequence[str], opt: BagOptions) -> dict[str, 
                 _check_encoding(msg, lt if conn.topic == opt.left_topic else rt, path, conn.topic)
                 stamps[conn.topic].append(_stamp(msg, t_ns))
                 bag_ns[conn.topic].append(int(t_ns))
-    if not tj:
+    if joint_names and not tj:
         names = seen_names or []
         missing = [n for n in joint_names if n not in names]
         raise InputError(
@@ -483,14 +498,15 @@ def _scan(path: Path, joint_names: Sequence[str], opt: BagOptions) -> dict[str, 
             f"{', '.join(missing) or 'positions'} (its messages name: {', '.join(names) or 'no joints'})"
         )
     order = np.argsort(tj, kind="stable")
-    Vs = np.asarray(V)[order]
+    nq = len(joint_names)
+    Vs = np.asarray(V, float).reshape(len(tj), nq)[order]
     return {
         "tl": np.asarray(stamps[opt.left_topic]),
         "tr": np.asarray(stamps[opt.right_topic]),
         "nl": bag_ns[opt.left_topic],
         "nr": bag_ns[opt.right_topic],
-        "tj": np.asarray(tj)[order],
-        "Q": np.asarray(Q)[order],
+        "tj": np.asarray(tj, float)[order],
+        "Q": np.asarray(Q, float).reshape(len(tj), nq)[order],
         "V": None if np.all(np.isnan(Vs)) else Vs,
         "skipped": skipped,
     }
@@ -498,21 +514,30 @@ def _scan(path: Path, joint_names: Sequence[str], opt: BagOptions) -> dict[str, 
 
 def plan_bag_samples(
     path: str | Path,
-    joint_names: Sequence[str],
+    joint_names: Sequence[str] | None,
     options: BagOptions | None = None,
     limits: tuple[ArrayLike, ArrayLike] | None = None,
+    *,
+    tf: tuple[str, str] | str | None = None,
 ) -> BagPlan:
-    """Choose the image pairs of a bag to record, with their joints (first pass: no image decoded).
+    """Choose the image pairs of a bag to record, with their joints and/or tool pose (first pass: no
+    image decoded).
 
     Parameters
     ----------
     path : path
         ROS 1 ``.bag``, ROS 2 bag folder, ``.db3`` or ``.mcap`` file.
-    joint_names : sequence of str
-        The robot's joints, in its order (the JointState names are mapped to these).
+    joint_names : sequence of str, or None
+        The robot's joints, in its order (the JointState names are mapped to these); None (or empty)
+        with ``tf``: no joints are read.
     options : BagOptions, optional
     limits : tuple of array-like, shape (nq,) each, optional
         ``(lower, upper)`` joint limits (rad): a pair whose joints lie outside is refused.
+    tf : (str, str) or str, optional
+        ``(base, tool)`` frames (or ``"base:tool"``): each pair also gets ``T_base_tool`` from the
+        bag's ``/tf`` and ``/tf_static`` at its time, refused when the lookup would extrapolate by
+        more than ``max_skew`` or the pose moves (``max_motion_m``, ``max_motion_rad``) within
+        ``+-max_skew``; without joints, the still periods of ``still_s`` are those of this pose.
 
     Returns
     -------
@@ -522,11 +547,20 @@ def plan_bag_samples(
     ------
     InputError
         For an unreadable file, a topic not in the bag (the message lists the bag's topics), a topic
-        of the wrong type, an unsupported image encoding, or joint states without the robot's joints.
+        of the wrong type, an unsupported image encoding, joint states without the robot's joints,
+        tf frames not in the bag's tree (the message lists its frames) or a tool pose that never moves.
     """
     opt = options or BagOptions()
     opt.check()
     path = Path(path)
+    joint_names = list(joint_names or [])
+    if not joint_names and tf is None:
+        raise InputError("plan_bag_samples: give the robot's `joint_names`, or `tf` frames, or both")
+    track = None
+    if tf is not None:
+        base, tool = frame_pair(tf, "tf")
+        buf = read_tf(path)
+        track = (buf, base, tool, _tool_stamps(path, buf, base, tool))
     sc = _scan(path, joint_names, opt)
     tl, tr, tj, Q, V = sc["tl"], sc["tr"], sc["tj"], sc["Q"], sc["V"]
     ol, orr = np.argsort(tl, kind="stable"), np.argsort(tr, kind="stable")
@@ -541,10 +575,16 @@ def plan_bag_samples(
     cands = [(0.5 * (tl[ol][i] + tr[orr][j]), int(ol[i]), int(orr[j])) for i, j in pairs_s]
     periods: list[tuple[float, float]] = []
     if opt.still_s is not None:
-        moving = None
-        if V is not None:
-            moving = np.where(np.isfinite(V), np.abs(V), 0.0).max(axis=1) * opt.max_skew > opt.max_motion_rad
-        periods = still_periods(tj, Q, opt.max_motion_rad, opt.still_s, moving)
+        if joint_names:
+            moving = None
+            if V is not None:
+                moving = (
+                    np.where(np.isfinite(V), np.abs(V), 0.0).max(axis=1) * opt.max_skew > opt.max_motion_rad
+                )
+            periods = still_periods(tj, Q, opt.max_motion_rad, opt.still_s, moving)
+        else:  # poses only: the still periods of the tool pose
+            assert track is not None
+            periods = _tool_still_periods(*track, opt, opt.still_s)
         chosen = []
         for a, b in periods:
             inside = [c for c in cands if a + opt.max_skew <= c[0] <= b - opt.max_skew]
@@ -558,9 +598,16 @@ def plan_bag_samples(
         (None, None) if limits is None else (np.asarray(limits[0], float), np.asarray(limits[1], float))
     )
     for t, i, j in cands:
-        q = _joints_at(t, tj, Q, opt.max_skew)
-        why = q if isinstance(q, str) else _motion(t, q, tj, Q, V, joint_names, opt)
-        if why is None and lower is not None:
+        q: NDArray | str = np.zeros(0)
+        why = None
+        if joint_names:
+            q = _joints_at(t, tj, Q, opt.max_skew)
+            why = q if isinstance(q, str) else _motion(t, q, tj, Q, V, joint_names, opt)
+        T_bt = None
+        if why is None and track is not None:
+            T_bt = track[0].try_lookup(track[1], track[2], t, opt.max_skew)
+            why = T_bt if isinstance(T_bt, str) else _tool_motion(*track, t, T_bt, opt)
+        if why is None and lower is not None and joint_names:
             bad = np.flatnonzero((q < lower - 1e-6) | (q > upper + 1e-6))
             if bad.size:
                 k = int(bad[0])
@@ -572,10 +619,25 @@ def plan_bag_samples(
             refused.append((float(t), f"t = {t:.3f} s: {why}"))
             continue
         pairs.append(
-            BagPair(float(tl[i]), float(tr[j]), float(t), np.asarray(q, float), sc["nl"][i], sc["nr"][j])
+            BagPair(
+                float(tl[i]),
+                float(tr[j]),
+                float(t),
+                np.asarray(q, float),
+                sc["nl"][i],
+                sc["nr"][j],
+                None if T_bt is None else np.asarray(T_bt, float),
+            )
         )
-    counts = {"left": len(tl), "right": len(tr), "joints": len(tj), "joints_skipped": sc["skipped"]}
-    return BagPlan(tuple(pairs), tuple(refused), tuple(dropped), counts, tuple(periods))
+    counts = {
+        "left": len(tl),
+        "right": len(tr),
+        "joints": len(tj),
+        "joints_skipped": sc["skipped"],
+        "tf": 0 if track is None else len(track[3]),
+    }
+    frames = None if track is None else (track[1], track[2])
+    return BagPlan(tuple(pairs), tuple(refused), tuple(dropped), counts, tuple(periods), frames)
 
 
 def bag_image_pairs(
@@ -672,13 +734,56 @@ class PosePairs:
         }
 
 
-def _frames(spec: tuple[str, str] | str, param: str) -> tuple[str, str]:
-    if isinstance(spec, str):
-        parts = spec.split(":")
-        if len(parts) != 2 or not all(p.strip() for p in parts):
-            raise InputError(f"`{param}` '{spec}': expected PARENT:CHILD frames, e.g. base_link:tool0")
-        spec = (parts[0], parts[1])
-    return normalize_frame(spec[0]), normalize_frame(spec[1])
+def _tool_stamps(path: Path, buf: TfBuffer, base: str, tool: str) -> NDArray[np.float64]:
+    """Stamps of the time-stamped edges between ``base`` and ``tool`` (at least two: the tool moves);
+    unknown or unconnected frames are one InputError line naming the bag and its tree's frames.
+    """
+    try:
+        ts = buf.stamps(base, tool)
+    except InputError as e:
+        raise InputError(f"{path}: {e}") from None
+    if ts.size < 2:
+        raise InputError(
+            f"{path}: tf {base} -> {tool} has no time-stamped edge: the tool never moves in the bag"
+        )
+    return ts
+
+
+def _tool_still_periods(
+    buf: TfBuffer, base: str, tool: str, ts: NDArray, opt: BagOptions, still_s: float
+) -> list[tuple[float, float]]:
+    """Still periods of ``T_base_tool`` sampled at ``ts`` (within ``max_motion_m`` in position and
+    ``max_motion_rad`` in each rotation-matrix entry for at least ``still_s`` s).
+    """
+    X = []
+    for t in ts:
+        T = buf.lookup(base, tool, float(t), math.inf)
+        X.append(np.concatenate([T[:3, 3], T[:3, :3].reshape(-1)]))
+    tol = np.r_[np.full(3, opt.max_motion_m), np.full(9, opt.max_motion_rad)]
+    return still_periods(ts, np.asarray(X), tol, still_s)
+
+
+def _tool_motion(
+    buf: TfBuffer, base: str, tool: str, ts: NDArray, t: float, T: NDArray, opt: BagOptions
+) -> str | None:
+    """Why the tool moves around ``t`` (or None): ``T_base_tool`` at the edges' stamps within
+    ``+-max_skew`` of ``t`` and at the window's ends, against ``T`` (its pose at ``t``).
+    """
+    lo, hi = t - opt.max_skew, t + opt.max_skew
+    dm = dr = 0.0
+    for tt in (lo, *ts[(ts >= lo) & (ts <= hi)], hi):
+        Tn = buf.try_lookup(base, tool, float(tt), opt.max_skew)
+        if isinstance(Tn, str):  # the window's end past the recording: what is inside still counts
+            continue
+        dm = max(dm, float(np.linalg.norm(Tn[:3, 3] - T[:3, 3])))
+        dr = max(dr, rotation_error_deg(Tn, T))
+    if dm > opt.max_motion_m or math.radians(dr) > opt.max_motion_rad:
+        return (
+            f"tool moving: tf {base} -> {tool} moves {dm * 1000:.3f} mm and {dr:.3f} deg within "
+            f"`max_skew` {opt.max_skew:g} s either side (> `max_motion_m` {opt.max_motion_m * 1000:g} mm "
+            f"or `max_motion_rad` {math.degrees(opt.max_motion_rad):g} deg)"
+        )
+    return None
 
 
 def pose_pairs_from_bag(
@@ -715,23 +820,18 @@ def pose_pairs_from_bag(
     opt = options or BagOptions()
     opt.check()
     still_s = 1.0 if opt.still_s is None else opt.still_s
-    base, tl = _frames(tool, "tf")
-    cam, mk = _frames(marker, "marker_tf")
+    base, tl = frame_pair(tool, "tf")
+    cam, mk = frame_pair(marker, "marker_tf")
+    path = Path(path)
     buf = read_tf(path)
-    ts = buf.stamps(base, tl)
-    if ts.size < 2:
-        raise InputError(
-            f"{path}: tf {base} -> {tl} has no time-stamped edge: the tool never moves in the bag"
-        )
-    tm = buf.stamps(cam, mk)
+    ts = _tool_stamps(path, buf, base, tl)
+    try:
+        tm = buf.stamps(cam, mk)
+    except InputError as e:
+        raise InputError(f"{path}: {e}") from None
     if tm.size == 0:
         raise InputError(f"{path}: tf {cam} -> {mk} has no time-stamped edge (no marker detections)")
-    X = []
-    for t in ts:
-        T = buf.lookup(base, tl, float(t), math.inf)
-        X.append(np.concatenate([T[:3, 3], T[:3, :3].reshape(-1)]))
-    tol = np.r_[np.full(3, opt.max_motion_m), np.full(9, opt.max_motion_rad)]
-    periods = still_periods(ts, np.asarray(X), tol, still_s)
+    periods = _tool_still_periods(buf, base, tl, ts, opt, still_s)
     if not periods:
         raise InputError(
             f"{path}: the tool ({base} -> {tl}) never stands still for `still_s` {still_s:g} s "

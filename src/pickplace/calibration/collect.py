@@ -121,12 +121,20 @@ class CollectResult:
 
 
 def ensure_session(
-    folder: str | Path, workcell: Workcell, create: bool = True, pose_convention: str | None = None
+    folder: str | Path,
+    workcell: Workcell,
+    create: bool = True,
+    pose_convention: str | None = None,
+    *,
+    pose_joints: bool = False,
+    tool_frame: str | None = None,
 ) -> CaptureSession:
     """The session in ``folder``; made from the workcell when there is none (and written, with an empty
     ``samples.csv``, when ``create``). An existing joint session must have as many joints as the
-    robot; with ``pose_convention`` the session is a pose session (no joints) in that convention, and an
-    existing one must have the same convention.
+    robot; with ``pose_convention`` the session is a pose session (no joints, or the robot's joints
+    beside the poses with ``pose_joints``; ``tool_frame`` names the posed frame, default the robot's
+    tool link) in that convention, and an existing one must have the same convention, joints and
+    tool frame.
     """
     from pickplace.calibration.pose_conventions import get_convention
     from pickplace.calibration.session import CaptureSession, read_session, write_session
@@ -147,6 +155,17 @@ def ensure_session(
                 f"{folder}: the session has {len(s.joint_names)} joints {list(s.joint_names)}, "
                 f"the workcell's robot {workcell.robot.nq} — use the session's workcell"
             )
+        if conv is not None and pose_joints != s.has_joints:
+            have = f"joints {list(s.joint_names)} beside its poses" if s.has_joints else "no joints"
+            raise InputError(
+                f"{folder}: the pose session records {have}, the samples given "
+                f"{'have joints too' if pose_joints else 'only poses'} — use a new session folder"
+            )
+        if conv is not None and tool_frame is not None and s.tool_frame != tool_frame:
+            raise InputError(
+                f"{folder}: the session's poses are of tool frame {s.tool_frame}, the samples given of "
+                f"{tool_frame} — use a new session folder"
+            )
         return s
     m = workcell.marker
     if m is None:
@@ -157,8 +176,8 @@ def ensure_session(
         m.rows,
         m.square_m,
         r.name,
-        r.tool_link,
-        () if conv else tuple(r.joint_names),
+        tool_frame or r.tool_link,
+        () if conv and not pose_joints else tuple(r.joint_names),
         notes=f"recorded with pickplace collect (workcell {workcell.name})",
         pose_convention=conv,
     )

@@ -22,12 +22,28 @@ from scipy.spatial.transform import Rotation, Slerp
 from pickplace.errors import InputError
 from pickplace.geometry import as_transform, invert, make_T
 
-__all__ = ["TfBuffer", "TfEdge", "normalize_frame"]
+__all__ = ["TfBuffer", "TfEdge", "normalize_frame", "frame_pair"]
 
 
 def normalize_frame(name: str) -> str:
     """A frame id without the leading ``/`` of ROS 1 (``/base_link`` and ``base_link`` are one frame)."""
     return str(name).strip().lstrip("/")
+
+
+def frame_pair(spec: tuple[str, str] | str, param: str = "tf") -> tuple[str, str]:
+    """``(parent, child)`` frames from ``"parent:child"`` (or a pair), normalized.
+
+    Raises
+    ------
+    InputError
+        For anything but two non-empty names (the message names ``param``).
+    """
+    if isinstance(spec, str):
+        parts = spec.split(":")
+        if len(parts) != 2 or not all(p.strip() for p in parts):
+            raise InputError(f"`{param}` '{spec}': expected PARENT:CHILD frames, e.g. base_link:tool0")
+        spec = (parts[0], parts[1])
+    return normalize_frame(spec[0]), normalize_frame(spec[1])
 
 
 @dataclass(frozen=True)
