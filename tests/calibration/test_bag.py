@@ -25,7 +25,7 @@ from pickplace.calibration.bag import (
 )
 from pickplace.calibration.handeye import HandEyeOptions, calibrate_handeye, observations_from_session
 from pickplace.calibration.pose_import import calibrate_from_pose_pairs, read_pose_pairs
-from pickplace.calibration.session import read_session
+from pickplace.calibration.session import CaptureSession, read_session, write_session
 from pickplace.calibration.tf import TfBuffer
 from pickplace.camera import Camera, StereoRig
 from pickplace.cli import main
@@ -261,11 +261,12 @@ def collect(bag, session, left, right, *extra):
     return main([*args, *extra])
 
 
-def test_mcap_still_periods_same_handeye(tmp_path, sim, ur5_table, capsys):
-    d, gt, rig, ref = sim
-    bag = tmp_path / "rec_mcap"
+@pytest.fixture(scope="module")
+def mcap_bag(tmp_path_factory, sim, ur5_table):
+    """The session as a ROS 2 mcap recording with tf; returns the bag and its dropped frame's time."""
+    bag = tmp_path_factory.mktemp("bag_mcap") / "rec_mcap"
     t_drop = play_session(
-        d,
+        sim[0],
         ur5_table,
         bag,
         "mcap",
@@ -276,6 +277,12 @@ def test_mcap_still_periods_same_handeye(tmp_path, sim, ur5_table, capsys):
         velocity=True,
         tf=True,
     )
+    return bag, t_drop
+
+
+def test_mcap_still_periods_same_handeye(tmp_path, sim, mcap_bag, ur5_table, capsys):
+    d, gt, rig, ref = sim
+    bag, t_drop = mcap_bag
     assert bag_topics(bag)["/right/image_raw/compressed"][0] == "sensor_msgs/msg/CompressedImage"
     out = tmp_path / "session"
     rc = collect(bag, out, topic("rgb8", "left"), topic("png", "right"), "--still-s", "0.5")
@@ -481,9 +488,112 @@ def test_flags_refused_together(tmp_path, capsys):
     assert main(["collect", "--bag", str(bag), "--session", "s", "--joints", "1,2,3,4,5,6"]) == 2
     assert "drop --joints" in capsys.readouterr().err
     assert main(["collect", "--bag", str(bag), "--session", "s", "--tf", "base_link:tool0"]) == 2
-    assert "not written yet" in capsys.readouterr().err
+    assert "--left-topic and --right-topic" in capsys.readouterr().err
     assert main(["collect", "--bag", str(bag), "--tf", "a:b", "--pose-pairs", "p.csv"]) == 2
     assert "--marker-tf" in capsys.readouterr().err
     opts = BagOptions(max_skew=0.0)
     with pytest.raises(InputError, match="`max_skew` 0.0: must be positive"):
         plan_bag_samples(bag, ["a"], opts)
+
+
+# ------------------------------------------------------------------------------- pose sessions from tf
+def test_tf_pose_session_same_handeye(tmp_path, sim, mcap_bag, ur5_table, capsys):
+    """--tf base_link:tool0: a pose session whose recorded poses (tf chained base_link -> flange ->
+    tool0) are the FK of the stops, and whose hand-eye is the joint session's.
+    """
+    d, gt, rig, ref = sim
+    bag, _ = mcap_bag
+    out = tmp_path / "poses"
+    left, right = topic("rgb8", "left"), topic("png", "right")
+    rc = collect(bag, out, left, right, "--tf", "/base_link:tool0", "--still-s", "0.5")
+    cap = capsys.readouterr()
+    assert rc == 0, cap.out + cap.err
+    assert "tf stamps of base_link -> tool0" in cap.out and "joint states" not in cap.out
+    assert "8 still period(s)" in cap.out and "appended 8 sample(s)" in cap.out
+    s, orig = read_session(out), read_session(d)
+    assert s.pose_convention == "m_quat_xyzw" and not s.has_joints and s.tool_frame == "tool0"
+    for a, b in zip(s.samples, orig.samples, strict=True):
+        np.testing.assert_allclose(a.T_base_tool, ur5_table.robot.fk_tool(b.q), atol=1e-9)
+    r = handeye(out, rig, ur5_table)
+    assert translation_error(r.T_base_cam, ref.T_base_cam) * 1000 < 1e-3
+    assert rotation_error_deg(r.T_base_cam, ref.T_base_cam) < 1e-4
+    assert translation_error(r.T_base_cam, np.array(gt["T_base_cam"])) * 1000 < 0.2
+
+    # --joints-topic given too: joints beside the poses, the joints those of the stops
+    both = tmp_path / "both"
+    rc = collect(bag, both, left, right, "--tf", "base_link:tool0", "--joints-topic", "/joint_states",
+                 "--still-s", "0.5")  # fmt: skip
+    cap = capsys.readouterr()
+    assert rc == 0, cap.out + cap.err
+    assert "joint states and 396 tf stamps of base_link -> tool0" in cap.out
+    s2 = read_session(both)
+    assert s2.has_poses and list(s2.joint_names) == list(ur5_table.robot.joint_names)
+    for a, b in zip(s2.samples, orig.samples, strict=True):
+        np.testing.assert_allclose(a.q, b.q, atol=1e-12)
+        np.testing.assert_allclose(a.T_base_tool, ur5_table.robot.fk_tool(b.q), atol=1e-9)
+
+    # refused up front, nothing written: a session of another kind, a frame the bag's tf does not have
+    joint_sess = tmp_path / "joints"
+    write_session(joint_sess, CaptureSession(8, 6, 0.03, "ur5", "tool0", tuple(ur5_table.robot.joint_names)))
+    for sess, args, want in (
+        (joint_sess, (), "the session records joints, the samples given are pose convention m_quat_xyzw"),
+        (out, ("--joints-topic", "/joint_states"), "records no joints, the samples given have joints too"),
+        (out, (), "no tf topic"),  # the ROS 1 test bag below has no tf: checked before anything
+        (tmp_path / "new", (), "frame 'tool9' is not in the recording's tf tree (frames: base_link, "
+         "camera_link, flange, marker, tool0, world)"),
+    ):  # fmt: skip
+        the_bag = small_bag(tmp_path / "no_tf.bag", "ros1") if want == "no tf topic" else bag
+        tf = "base_link:tool9" if "tool9" in want else "base_link:tool0"
+        rc = collect(the_bag, sess, left, right, "--tf", tf, *args)
+        err = capsys.readouterr().err.strip()
+        assert rc == 2 and len(err.splitlines()) == 1 and want in err, err
+    assert len(read_session(out).samples) == 8 and not (tmp_path / "new").exists()
+    assert len(read_session(joint_sess).samples) == 0
+
+
+def test_tf_plan_refuses_motion_and_extrapolation(tmp_path, sim, mcap_bag, ur5_table):
+    """Every pair (no --still-s): those taken while the tool moves are refused by the tf motion check,
+    the others lie in a stop with its pose; joints and poses read together agree; a lookup past the
+    tf samples is refused, named by its time.
+    """
+    d, gt, rig, ref = sim
+    bag, _ = mcap_bag
+    opt = BagOptions(left_topic=topic("rgb8", "left"), right_topic=topic("png", "right"))
+    plan = plan_bag_samples(bag, None, opt, tf="base_link:tool0")
+    Q = np.array([smp.q for smp in read_session(d).samples])
+    robot = ur5_table.robot
+    P = STOP + MOVE
+    assert plan.tf == ("base_link", "tool0") and plan.counts["joints"] == 0
+    assert plan.counts["tf"] == int((T0 + len(Q) * P - MOVE - T0) * 40) + 1  # the flange's 40 Hz stamps
+    for p in plan.pairs:
+        i = int((p.t - T0) // P)
+        assert p.t - T0 - i * P <= STOP + 0.05 and p.q.shape == (0,)
+        np.testing.assert_allclose(p.T_base_tool, robot.fk_tool(Q[i]), atol=1e-6)
+    assert {int((p.t - T0) // P) for p in plan.pairs} == set(range(8))
+    assert len(plan.refused) >= 7 and all("tool moving: tf base_link -> tool0" in r for _, r in plan.refused)
+    for t, _ in plan.refused:  # all in a move or within max_skew (+ a 40 Hz tf interval) of one
+        assert not 0.075 < (t - T0) % P < STOP - 0.075
+    # joints and poses together: the same pairs kept (the joint check is at least as strict here)
+    both = plan_bag_samples(bag, robot.joint_names, opt, tf="base_link:tool0")
+    assert [p.t for p in both.pairs] == [p.t for p in plan.pairs]
+    for p in both.pairs:
+        np.testing.assert_allclose(p.T_base_tool, robot.fk_tool(p.q), atol=1e-6)
+
+    # tf that ends before the images do: the late pairs are refused, not extrapolated
+    w = BagWriter(tmp_path / "late.mcap", "mcap")
+    img = np.zeros((8, 10, 3), np.uint8)
+    for k in range(6):
+        t = T0 + k * 0.1
+        w.add("/left/image_raw", "sensor_msgs/msg/Image", w.image(img, t, "bgr8"), t)
+        w.add("/right/image_raw", "sensor_msgs/msg/Image", w.image(img, t, "bgr8"), t)
+        if k < 3:
+            w.add("/tf", "tf2_msgs/msg/TFMessage", w.tf(t, [("base_link", "tool0", np.eye(4))]), t)
+    w.close()
+    opt = BagOptions(left_topic="/left/image_raw", right_topic="/right/image_raw")
+    late = plan_bag_samples(tmp_path / "late.mcap", None, opt, tf="base_link:tool0")
+    assert [round(p.t, 3) for p in late.pairs] == [T0, T0 + 0.1, T0 + 0.2]
+    assert [r for _, r in late.refused] == [
+        f"t = {T0 + k * 0.1:.3f} s: tf base_link -> tool0: t = {T0 + k * 0.1:.3f} is after the last sample "
+        f"({T0:.3f} .. {T0 + 0.2:.3f}) by more than `max_skew` 0.05 s (no extrapolation)"
+        for k in (3, 4, 5)
+    ]

@@ -22,7 +22,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "pose in --pose-convention, or 't,' then the pose. With --bag, the samples come from a ROS "
         "recording (ROS 1 .bag, ROS 2 folder, .db3 or .mcap): image pairs by header stamp, joints "
         "by name, interpolated; pairs taken while the arm moves are refused; --still-s takes one "
-        "pair per still period. --tf/--marker-tf/--pose-pairs write hand-eye pose pairs from tf.",
+        "pair per still period. --tf BASE:TOOL records the tool pose from tf instead (a pose session); "
+        "--tf/--marker-tf/--pose-pairs write hand-eye pose pairs from tf.",
     )
     p.add_argument("--session", help="session folder (created from the workcell if needed)")
     add_workcell_arg(p)
@@ -51,7 +52,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     b = p.add_argument_group("from a ROS bag")
     b.add_argument("--bag", help="ROS 1 .bag, ROS 2 bag folder, .db3 or .mcap file")
-    b.add_argument("--joints-topic", default="/joint_states", help="sensor_msgs/JointState topic")
+    b.add_argument(
+        "--joints-topic",
+        help="sensor_msgs/JointState topic (default /joint_states; with --tf only when given: joints "
+        "recorded beside the poses)",
+    )
     b.add_argument("--left-topic", help="left image topic (sensor_msgs/Image or CompressedImage)")
     b.add_argument("--right-topic", help="right image topic (sessions are stereo: needed for --session)")
     b.add_argument(
@@ -72,7 +77,11 @@ def register(sub: argparse._SubParsersAction) -> None:
         default=0.5,
         help="largest tool translation within a still period found from tf (mm, default 0.5)",
     )
-    b.add_argument("--tf", help="PARENT:CHILD tool pose from /tf and /tf_static, e.g. base_link:tool0")
+    b.add_argument(
+        "--tf",
+        help="BASE:TOOL tool pose from /tf and /tf_static, e.g. base_link:tool0: with --session a "
+        "pose session (m_quat_xyzw), with --marker-tf pose pairs",
+    )
     b.add_argument("--marker-tf", help="PARENT:CHILD marker pose from tf, e.g. camera_link:marker")
     b.add_argument(
         "--pose-pairs",
@@ -162,7 +171,7 @@ def _run_bag(args: argparse.Namespace) -> int:
     if live:
         raise InputError(f"collect --bag: the samples come from the bag; drop {' '.join(live)}")
     common = dict(
-        joints_topic=args.joints_topic,
+        joints_topic=args.joints_topic or "/joint_states",
         max_skew=args.max_skew,
         still_s=args.still_s,
         max_motion_rad=math.radians(args.max_motion_deg),
@@ -177,14 +186,12 @@ def _run_bag(args: argparse.Namespace) -> int:
         return emit(
             collect_pose_pairs_stage(args.bag, args.pose_pairs, args.tf, args.marker_tf, BagOptions(**common))
         )
-    if args.tf is not None:
-        raise InputError(
-            "collect --bag --tf: sessions of tool poses (instead of joints) are not written yet; "
-            "use --tf with --marker-tf and --pose-pairs, or --joints-topic for a session"
-        )
     if args.session is None or args.left_topic is None or args.right_topic is None:
         raise InputError(
             "collect --bag: give --session DIR, --left-topic and --right-topic (sessions are stereo)"
         )
+    if args.pose_convention is not None:
+        raise InputError("collect --bag: --pose-convention does not apply (--tf sessions are m_quat_xyzw)")
     opt = BagOptions(left_topic=args.left_topic, right_topic=args.right_topic, **common)
-    return emit(collect_bag_stage(args.bag, args.session, args.workcell, opt))
+    joints = None if args.tf is None else args.joints_topic is not None
+    return emit(collect_bag_stage(args.bag, args.session, args.workcell, opt, tf=args.tf, joints=joints))

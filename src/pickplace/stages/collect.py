@@ -90,8 +90,12 @@ def collect_bag_stage(
     session: PathLike,
     workcell: WorkcellArg = None,
     options: BagOptions | None = None,
+    *,
+    tf: str | tuple[str, str] | None = None,
+    joints: bool | None = None,
 ) -> StageResult:
-    """``collect --bag``: samples (stereo pair + joints) from a ROS recording, appended to a session.
+    """``collect --bag``: samples (stereo pair + joints, or + tool pose from tf) from a ROS recording,
+    appended to a session.
 
     Parameters
     ----------
@@ -105,6 +109,12 @@ def collect_bag_stage(
     options : BagOptions, optional
         Topics, ``max_skew``, ``still_s`` and the motion threshold
         (:class:`pickplace.calibration.bag.BagOptions`).
+    tf : str or (str, str), optional
+        ``"base:tool"`` frames: the session is a pose session (``m_quat_xyzw``, tool frame ``tool``)
+        whose samples carry ``T_base_tool`` looked up in the bag's tf tree at each pair's time.
+    joints : bool, optional
+        Also read the joints (``options.joints_topic``); default: only without ``tf``. With ``tf``,
+        the pose session then records the robot's joints beside the poses.
 
     Returns
     -------
@@ -115,8 +125,9 @@ def collect_bag_stage(
     Raises
     ------
     StageCheckFailed
-        Some pairs were refused (the arm moving, no joint state near, board not found): the others are
-        appended and the refused ones named by time stamp.
+        Some pairs were refused (the arm or tool moving, no joint state near, a tf lookup that would
+        extrapolate, board not found): the others are appended and the refused ones named by time
+        stamp.
     """
     from pickplace.calibration.bag import BagOptions, bag_image_pairs, plan_bag_samples
     from pickplace.calibration.board import detect_board
@@ -124,17 +135,31 @@ def collect_bag_stage(
     from pickplace.calibration.session import append_sample
 
     opt = options or BagOptions()
+    with_q = tf is None if joints is None else bool(joints)
+    if tf is None and not with_q:
+        raise InputError("collect --bag: a session needs joints or `tf` tool poses")
+    frames = None
+    conv = None
+    if tf is not None:
+        from pickplace.calibration.tf import frame_pair
+
+        frames, conv = frame_pair(tf, "tf"), "m_quat_xyzw"
     wc = load(workcell, check_home=False)
     b, s_ = Path(bag).resolve(), Path(session).resolve()
     if b == s_ or b.is_relative_to(s_) or s_.is_relative_to(b):
         raise InputError(f"`session` {session}: the session and the bag {bag} must not lie in one another")
-    sess = ensure_session(session, wc, create=False)  # an existing session must fit the robot
+    kind = dict(pose_convention=conv, pose_joints=with_q, tool_frame=None if frames is None else frames[1])
+    # an existing session must fit the robot and be of this kind
+    sess = ensure_session(session, wc, create=False, **kind)
     r = wc.robot
     names = list(sess.joint_names)
-    if sorted(names) != sorted(r.joint_names):
+    if with_q and sorted(names) != sorted(r.joint_names):
         raise InputError(f"{session}: its joints {names} are not the robot {r.name}'s {list(r.joint_names)}")
     perm = [list(r.joint_names).index(n) for n in names]
-    plan = plan_bag_samples(bag, r.joint_names, opt, (r.lower, r.upper))
+    if with_q:
+        plan = plan_bag_samples(bag, r.joint_names, opt, (r.lower, r.upper), tf=frames)
+    else:
+        plan = plan_bag_samples(bag, None, opt, tf=frames)
     refused = list(plan.refused)
     appended = []
     for pair, im_l, im_r in bag_image_pairs(bag, plan.pairs, opt):
@@ -147,13 +172,22 @@ def collect_bag_stage(
             refused.append((pair.t, why))
             continue
         if not (Path(session) / "session.yaml").is_file():
-            ensure_session(session, wc, create=True)
-        s = append_sample(session, (im_l, im_r), pair.q[perm], (pair.t_left, pair.t_right, pair.t_robot))
+            ensure_session(session, wc, create=True, **kind)
+        s = append_sample(
+            session,
+            (im_l, im_r),
+            pair.q[perm] if with_q else None,
+            (pair.t_left, pair.t_right, pair.t_robot),
+            T_base_tool=pair.T_base_tool,
+        )
         appended.append(s.index)
     refused.sort()
     c = plan.counts
+    read = [f"{c['joints']} joint states"] if with_q else []
+    if frames is not None:
+        read.append(f"{c['tf']} tf stamps of {frames[0]} -> {frames[1]}")
     lines = [
-        f"read {c['left']} left and {c['right']} right images, {c['joints']} joint states from {bag}"
+        f"read {c['left']} left and {c['right']} right images, {' and '.join(read)} from {bag}"
         + (f" ({c['joints_skipped']} without all the robot's joints skipped)" if c["joints_skipped"] else "")
     ]
     if opt.still_s is not None:
