@@ -75,7 +75,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--max-motion-mm",
         type=float,
         default=0.5,
-        help="largest tool translation within a still period found from tf (mm, default 0.5)",
+        help="largest tool translation from tf within a still period, and within +-max-skew of a "
+        "sample of a --tf session (mm, default 0.5)",
     )
     b.add_argument(
         "--tf",
