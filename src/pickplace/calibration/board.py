@@ -238,6 +238,8 @@ def detect_board(
 
 
 def _sb(gray: NDArray[np.uint8], pattern: tuple[int, int], flags: int) -> NDArray[np.float64] | None:
+    if min(pattern) < 3:  # OpenCV raises for these
+        return None
     ok, c = cv2.findChessboardCornersSB(gray, pattern, flags=flags)
     if ok and c is not None and c.size == 2 * pattern[0] * pattern[1]:
         return np.asarray(c, dtype=np.float64).reshape(-1, 2)
@@ -294,10 +296,13 @@ def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -
         return None
     rows, cols = meta.shape[:2]
     g = np.asarray(c, dtype=np.float64).reshape(rows, cols, 2)
-    if _mostly_saddles(gray, g):  # SB's grid is sound: grow it (usually by nothing)
-        g = _grow_grid(gray, g)
-        return int(g.shape[1]), int(g.shape[0])
-    block = _seed_block(gray, g)
+    if min(rows, cols) >= 3 and _mostly_saddles(gray, g):  # SB's grid is sound: grow it (usually by nothing)
+        grown = _grow_grid(gray, g)
+        if min(grown.shape[:2]) >= 3:
+            return int(grown.shape[1]), int(grown.shape[0])
+    # SB's grid varies from run to run on such boards, and can come back two rows high: seed from a
+    # regular block instead
+    block = _seed_block(gray, g) if min(rows, cols) >= 2 else None
     for pat in ((4, 4), (3, 3)):  # no usable block: a plain SB sub-grid (the trap, used as a seed)
         if block is not None:
             break
@@ -307,6 +312,8 @@ def _largest_grid(gray: NDArray[np.uint8], start: tuple[int, int], flags: int) -
     if block is None:
         return None
     g = _grow_grid(gray, block)
+    if min(g.shape[:2]) < 3:
+        return None
     return int(g.shape[1]), int(g.shape[0])
 
 
