@@ -14,7 +14,8 @@ parses and formats the tool poses controllers print (and finds a wrongly stated 
 and tf pose pairs from ROS recordings, with ``tf`` as its frame-tree lookup; ``poses`` plans
 calibration poses; ``handeye`` estimates ``T_base_cam`` (eye-to-hand) from a session and
 ``handeye_report`` writes its report; ``pose_import`` reads pose pairs written by other hand-eye tools
-and calibrates from them (:func:`calibrate_from_pose_pairs`).
+and calibrates from them (:func:`calibrate_from_pose_pairs`); ``verify`` checks a calibration on a
+validation session (board seen vs predicted, mm and deg apart).
 
 Every public name of these modules is re-exported here.
 """
@@ -190,6 +191,7 @@ from pickplace.calibration.triangulate import (
     triangulate_rectified,
     undistort_pixels,
 )
+from pickplace.calibration.verify import VerifyOptions, VerifyResult, verify_handeye, write_verify_report
 
 __all__ = [
     # board
@@ -310,6 +312,11 @@ __all__ = [
     # handeye_report
     "write_handeye_report",
     "compare_to_truth",
+    # verify
+    "VerifyOptions",
+    "VerifyResult",
+    "verify_handeye",
+    "write_verify_report",
     # pose_import
     "PosePairOptions",
     "read_pose_pairs",

@@ -77,6 +77,26 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.set_defaults(func=run_handeye)
 
+    v = g.add_parser(
+        "verify",
+        help="check a hand-eye calibration on a validation session (board seen vs predicted, mm and deg)",
+        description="Per sample of a session not used for the calibration: where the camera sees the "
+        "board against where the robot's kinematics and the calibration put it, position (mm) and "
+        "rotation (deg) apart. Exit 1 when the 95th percentiles exceed --max-mm / --max-deg.",
+    )
+    v.add_argument("--session", required=True, help="validation capture session")
+    v.add_argument("--handeye", required=True, help="handeye.yaml to check")
+    v.add_argument("--stereo", help="stereo.yaml (a stereo session)")
+    v.add_argument("--intrinsics", metavar="camera.yaml", help="camera.yaml (a mono session)")
+    add_workcell_arg(v)
+    v.add_argument("--out", metavar="verify.json", help="per-sample errors and statistics (JSON)")
+    v.add_argument("--report", metavar="R.md", help="Markdown report with the error plot over the workspace")
+    v.add_argument("--max-mm", type=float, default=5.0, help="limit on the 95th percentile, mm (default 5)")
+    v.add_argument(
+        "--max-deg", type=float, default=0.5, help="limit on the 95th percentile, deg (default 0.5)"
+    )
+    v.set_defaults(func=run_verify)
+
     q = g.add_parser(
         "plan-poses",
         help="robot poses for a hand-eye capture session",
@@ -121,6 +141,23 @@ def run_handeye(args: argparse.Namespace) -> int:
         setup=args.setup,
         camera=args.camera,
         intrinsics=args.intrinsics,
+    )
+    return emit(res)
+
+
+def run_verify(args: argparse.Namespace) -> int:
+    from pickplace.stages import calibrate_verify_stage
+
+    res = calibrate_verify_stage(
+        args.session,
+        args.handeye,
+        args.workcell,
+        stereo=args.stereo,
+        intrinsics=args.intrinsics,
+        out=args.out,
+        report=args.report,
+        max_mm=args.max_mm,
+        max_deg=args.max_deg,
     )
     return emit(res)
 

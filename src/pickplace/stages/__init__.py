@@ -19,6 +19,7 @@ from pickplace.stages.bench import bench_mbm_stage, bench_merge_stage, bench_pla
 from pickplace.stages.calibrate import (
     calibrate_handeye_stage,
     calibrate_stereo_stage,
+    calibrate_verify_stage,
     plan_poses_stage,
     read_marker_in_tool,
     session_images_digest,
@@ -69,6 +70,7 @@ __all__ = [
     "render_options",
     "calibrate_camera_stage",
     "calibrate_stereo_stage",
+    "calibrate_verify_stage",
     "plan_poses_stage",
     "calibrate_handeye_stage",
     "read_marker_in_tool",

@@ -16,6 +16,7 @@ if TYPE_CHECKING:
     from pickplace.calibration.stereo import StereoCalibOptions
 
 __all__ = [
+    "calibrate_verify_stage",
     "calibrate_stereo_stage",
     "plan_poses_stage",
     "calibrate_handeye_stage",
@@ -417,3 +418,73 @@ def calibrate_handeye_stage(
     failed = tuple(s.get("checks_failed") or ())
     warnings = tuple(f"written despite a failed check (`force`): {why}" for why in failed)
     return StageResult(outputs, tuple(lines), warnings, res, ok=not failed)
+
+
+def calibrate_verify_stage(
+    session: PathLike,
+    handeye: PathLike,
+    workcell: WorkcellArg = None,
+    *,
+    stereo: PathLike | None = None,
+    intrinsics: PathLike | None = None,
+    out: PathLike | None = None,
+    report: PathLike | None = None,
+    max_mm: float = 5.0,
+    max_deg: float = 0.5,
+) -> StageResult:
+    """``calibrate verify``: a hand-eye calibration checked on a session it was not made from.
+
+    Parameters
+    ----------
+    session : path
+        The validation session (same setup and camera as the calibration).
+    handeye : path
+        ``handeye.yaml``.
+    workcell : str or path, optional
+        Gives the robot (FK of a joint session).
+    stereo, intrinsics : path
+        ``stereo.yaml`` (stereo session) or ``camera.yaml`` (mono session).
+    out : path, optional
+        ``verify.json`` (per-sample errors and the statistics).
+    report : path, optional
+        Markdown report with the error plot over the workspace.
+    max_mm, max_deg : float
+        Limits on the 95th percentile of the board position (mm) and rotation (deg) errors.
+
+    Returns
+    -------
+    StageResult
+        ``ok`` False (exit 1) when a limit is exceeded; ``result``: the
+        :class:`~pickplace.calibration.verify.VerifyResult`.
+    """
+    from pickplace.calibration.verify import VerifyOptions, verify_handeye, write_verify_report
+    from pickplace.io import atomic_write_json
+
+    if (stereo is None) == (intrinsics is None):
+        raise InputError("calibrate verify: give `stereo` (a stereo session) or `intrinsics` (a mono one)")
+    positive("max_mm", max_mm)
+    positive("max_deg", max_deg)
+    session = need_dir("session", session)
+    wc = load(workcell, check_home=False)
+    inputs = [session, Path(handeye), Path(stereo or intrinsics)]
+    for o in (out, report):
+        if o is not None:
+            guard_output(o, inputs)
+    res = verify_handeye(session, stereo or intrinsics, handeye, wc, VerifyOptions(max_mm, max_deg))
+    st = res.stats
+    lines = [
+        f"{res.setup}, {res.camera}: {st['n']} samples of {session}",
+        f"  board position (base frame): median {st['median_mm']:.3f} mm, 95 % {st['p95_mm']:.3f} mm, "
+        f"max {st['max_mm']:.3f} mm",
+        f"  board rotation: median {st['median_deg']:.4f} deg, 95 % {st['p95_deg']:.4f} deg, "
+        f"max {st['max_deg']:.4f} deg; reprojection median {st['median_px']:.3f} px",
+    ]
+    lines += [f"  sample {s['index']} not used: {s['problem']}" for s in res.samples if "problem" in s]
+    outputs: dict[str, Path] = {}
+    if out is not None:
+        outputs["verify"] = atomic_write_json(out, res.to_dict())
+    if report is not None:
+        outputs["report"] = write_verify_report(report, res)
+    lines += [f"wrote {p}" for p in outputs.values()]
+    lines.append("the calibration holds on this session" if res.ok else "FAILED: " + "; ".join(res.failed))
+    return StageResult(outputs, tuple(lines), (), res, ok=res.ok)
