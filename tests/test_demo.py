@@ -8,6 +8,7 @@ import json
 import cv2
 import numpy as np
 import pytest
+import yaml
 
 import pickplace.demo
 from pickplace.cli import main
@@ -152,3 +153,23 @@ def test_failed_demo_keeps_the_earlier_result(demo, tmp_path):
     with pytest.raises(Exception, match="object"):
         run_demo(out, DemoOptions(object="no_such_object"), log=lambda s: None)
     assert (out / "old.txt").read_text() == "earlier result"
+
+
+def test_eye_in_hand_demo_runs_to_the_end(tmp_path, capsys):
+    # the stereo head on the tool: calibrated eye-in-hand, the scene seen and detected from the wrist
+    out = tmp_path / "eih"
+    argv = ["demo", "--setup", "eye-in-hand", "--out", str(out), "--seed", "3", "--views", "10"]
+    argv += ["--poses", "10", "--image-scale", "0.5", "--milestones", "120"]
+    assert main(argv) == 0
+    s = json.loads((out / "summary.json").read_text())
+    he = s["handeye"]
+    assert he["setup"] == "eye-in-hand" and he["transform"] == "T_tool_cam"
+    # half-size images and a 10-view stereo calibration: a few mm (measured 2.6 mm / 0.41 deg at seed 0)
+    assert he["T_tool_cam_mm"] < 6.0 and he["T_tool_cam_deg"] < 0.8
+    assert yaml.safe_load((out / "session" / "session.yaml").read_text())["setup"] == "eye-in-hand"
+    gt = yaml.safe_load((out / "scene" / "ground_truth.yaml").read_text())
+    assert gt["setup"] == "eye-in-hand" and len(gt["joints"]) == 6
+    found = {n: d for n, d in s["detection"].items() if d["found"] and not d.get("false_positive")}
+    assert s["object"] in found and found[s["object"]]["position_mm"] < 5.0
+    assert s["plan"]["length_rad"] > 0 and len(s["plan"]["segments"]) >= 6
+    assert "T_tool_cam" in capsys.readouterr().out

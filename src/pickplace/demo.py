@@ -21,8 +21,8 @@ import json
 import os
 import shlex
 import time
-from collections.abc import Callable
-from dataclasses import dataclass, field
+from collections.abc import Callable, Sequence
+from dataclasses import dataclass, field, replace
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -60,6 +60,7 @@ class DemoOptions:
     object: str | None = None
     place: str | None = None
     planner: str = "prm"
+    setup: str = "eye-to-hand"
 
 
 @dataclass(frozen=True)
@@ -102,12 +103,23 @@ def _workcell_arg(workcell: str | None) -> str:
 
 
 def demo_stages(
-    opts: DemoOptions, object_name: str, place_name: str, board: str, square_m: float
+    opts: DemoOptions,
+    object_name: str,
+    place_name: str,
+    board: str,
+    square_m: float,
+    look_joints: Sequence[float] | None = None,
 ) -> list[DemoStage]:
     """The stages of the demo: each its ``pickplace`` command line and the stage function call that
     does the same (paths relative to the output folder).
+
+    ``opts.setup`` eye-in-hand: the stereo head rides on the tool; the session is simulated eye-in-hand
+    (no pose planning), the scene is seen from the wrist at ``look_joints`` and detected there.
     """
     from pickplace import stages as S
+
+    if opts.setup == "eye-in-hand":
+        return _eye_in_hand_stages(opts, object_name, place_name, board, square_m, look_joints)
 
     w = _workcell_arg(opts.workcell)
     s = str(opts.seed)
@@ -209,6 +221,68 @@ def demo_stages(
     ]
 
 
+def _eye_in_hand_stages(
+    opts: DemoOptions,
+    object_name: str,
+    place_name: str,
+    board: str,
+    square_m: float,
+    look_joints: Sequence[float] | None,
+) -> list[DemoStage]:
+    """The demo with the stereo head on the tool: calibrate it, look at the table from the wrist."""
+    from pickplace import stages as S
+
+    if look_joints is None:
+        raise ValueError("eye-in-hand demo stages need look_joints")
+    base = demo_stages(replace(opts, setup="eye-to-hand"), object_name, place_name, board, square_m)
+    w = _workcell_arg(opts.workcell)
+    s = str(opts.seed)
+    scale = ["--image-scale", f"{opts.image_scale:g}"] if opts.image_scale != 1.0 else []
+    look = {"image_scale": opts.image_scale}
+    q = [float(v) for v in look_joints]
+    qtxt = ",".join(f"{v:.6f}" for v in q)
+    by = {st.title: st for st in base}
+    return [
+        by["simulate stereo-calibration images"],
+        by["calibrate stereo"],
+        DemoStage(
+            "simulate the eye-in-hand capture session",
+            ("simulate", "calibration", "--setup", "eye-in-hand", "--workcell", w, "--poses")
+            + (str(opts.handeye_poses), "--seed", s, "--out", "session", *scale),
+            ("session",),
+            lambda: S.simulate_session_stage(
+                "session", w, opts.handeye_poses, opts.seed, setup="eye-in-hand", **look
+            ),
+        ),
+        by["calibrate hand-eye"],
+        DemoStage(
+            "simulate a scene seen from the wrist",
+            ("simulate", "scene", "--workcell", w, "--seed", s, f"--joints={qtxt}", "--out", "scene", *scale),
+            ("scene",),
+            lambda: S.simulate_scene_stage("scene", w, opts.seed, joints=q, **look),
+        ),
+        DemoStage(
+            "detect the objects",
+            ("detect", "--left", "scene/left.png", "--right", "scene/right.png", "--stereo", "stereo.yaml")
+            + ("--handeye", "handeye.yaml", f"--joints={qtxt}", "--workcell", w, "--out", "detections.json")
+            + ("--overlay", "overlay.png"),
+            ("detections.json", "overlay.png"),
+            lambda: S.detect_stage(
+                "scene/left.png",
+                "scene/right.png",
+                "detections.json",
+                w,
+                "stereo.yaml",
+                "handeye.yaml",
+                overlay="overlay.png",
+                joints=q,
+            ),
+        ),
+        by["build the PRM roadmap"],
+        base[-1],
+    ]
+
+
 @contextlib.contextmanager
 def _cwd(path: Path):
     old = Path.cwd()
@@ -256,7 +330,14 @@ def run_demo(
     )
     place = wc.place(opts.place).name if opts.place else wc.places[0].name
     m = wc.marker
-    stages = demo_stages(opts, obj, place, f"{m.cols}x{m.rows}", m.square_m)
+    look_q = None
+    if opts.setup == "eye-in-hand":
+        from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM, look_configuration
+
+        look_q = look_configuration(wc, DEFAULT_T_TOOL_CAM)[0]
+    elif opts.setup != "eye-to-hand":
+        raise InputError(f"`setup` {opts.setup}: use eye-to-hand or eye-in-hand")
+    stages = demo_stages(opts, obj, place, f"{m.cols}x{m.rows}", m.square_m, look_q)
     t_all = time.perf_counter()
     stage_s: dict[str, float] = {}
     outputs: dict[str, str] = {}
@@ -331,10 +412,14 @@ def evaluate_demo(root: Path, wc: Workcell, object_name: str) -> dict[str, Any]:
     s["stereo"] = _stereo_errors(root / "stereo.yaml", gt_st)
     gt_he = _gt(root / "session" / "ground_truth.yaml")
     he = read_handeye(root / "handeye.yaml")
-    T_true = np.asarray(gt_he["T_base_cam"], float)
+    name = "T_tool_cam" if he.setup == "eye-in-hand" else "T_base_cam"
+    T_true = np.asarray(gt_he[name], float)
+    T_est = he.T_tool_cam if he.setup == "eye-in-hand" else he.T_base_cam
     s["handeye"] = {
-        "T_base_cam_mm": 1000 * translation_error(he.T_base_cam, T_true),
-        "T_base_cam_deg": rotation_error_deg(he.T_base_cam, T_true),
+        "setup": he.setup,
+        "transform": name,
+        f"{name}_mm": 1000 * translation_error(T_est, T_true),
+        f"{name}_deg": rotation_error_deg(T_est, T_true),
     }
     raw_he = read_yaml(root / "handeye.yaml")
     for k in ("samples_used", "samples_rejected"):
@@ -385,7 +470,8 @@ def summary_lines(s: dict[str, Any]) -> list[str]:
         f"  stereo    focal {st['left_focal_pct']:.3f} % / {st['right_focal_pct']:.3f} %, principal point "
         f"{st['left_principal_px']:.2f} / {st['right_principal_px']:.2f} px, baseline "
         f"{st['baseline_pct']:.3f} %, R {st['rotation_deg']:.4f} deg",
-        f"  hand-eye  T_base_cam {he['T_base_cam_mm']:.3f} mm, {he['T_base_cam_deg']:.4f} deg",
+        f"  hand-eye  {he['transform']} {he[he['transform'] + '_mm']:.3f} mm, "
+        f"{he[he['transform'] + '_deg']:.4f} deg",
     ]
     for name, d in s["detection"].items():
         if d.get("false_positive"):
@@ -437,6 +523,9 @@ def _write_report(
         if any(o.name == d["name"] for o in wc.objects)
     ]
     he = read_handeye(root / "handeye.yaml")
+    T_cam_plot = he.T_base_cam
+    if he.T_base_cam is None:  # eye-in-hand: the camera where the scene was seen from
+        T_cam_plot = np.asarray(read_yaml(root / "scene" / "ground_truth.yaml")["T_base_cam"], float)
     wps = np.vstack([np.asarray(g["waypoints"], float) for g in plan["segments"]])
     show = [wps[0], *[np.asarray(g["waypoints"], float)[-1] for g in plan["segments"][:3]]]
     plot_workcell_3d(
@@ -445,7 +534,7 @@ def _write_report(
         tool_path=tool,
         q_show=show,
         objects=objs,
-        T_base_cam=he.T_base_cam,
+        T_base_cam=T_cam_plot,
         title=f"{wc.name}: planned tool path",
     )
     st, hd = s["stereo"], s["handeye"]
@@ -480,8 +569,8 @@ def _write_report(
                 ],
                 [
                     "hand-eye",
-                    "T_base_cam error",
-                    f"{hd['T_base_cam_mm']:.3f} mm, {hd['T_base_cam_deg']:.4f} deg",
+                    f"{hd['transform']} error ({hd['setup']})",
+                    f"{hd[hd['transform'] + '_mm']:.3f} mm, {hd[hd['transform'] + '_deg']:.4f} deg",
                 ],
             ],
         ),
@@ -535,7 +624,8 @@ def _write_report(
         "",
         "```bash",
         f"pickplace view --workcell {shlex.quote(_workcell_arg(opts.workcell))} --plan plan.json "
-        "--detections detections.json --handeye handeye.yaml --session session",
+        "--detections detections.json"
+        + (" --handeye handeye.yaml --session session" if opts.setup == "eye-to-hand" else ""),
         "```",
         "",
         "## Calibration reports",

@@ -29,6 +29,13 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--milestones", type=int, default=300, help="PRM roadmap milestones (default 300)")
     p.add_argument("--object", help="object to pick (default: the first textured object)")
     p.add_argument("--place", help="place target (default: the workcell's first)")
+    p.add_argument(
+        "--setup",
+        choices=("eye-to-hand", "eye-in-hand"),
+        default="eye-to-hand",
+        help="eye-to-hand (default: the fixed stereo rig) or eye-in-hand (the stereo head on the tool: "
+        "calibrate it, look at the table from the wrist)",
+    )
     p.set_defaults(func=run)
 
 
@@ -46,6 +53,7 @@ def run(args: argparse.Namespace) -> int:
             roadmap_milestones=args.milestones,
             object=args.object,
             place=args.place,
+            setup=args.setup,
         ),
         log=lambda s: print(s, flush=True),
     )

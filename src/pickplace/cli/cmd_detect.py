@@ -47,6 +47,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     )
     p.add_argument("--overlay", help="PNG of the left image with masks, matched faces and axes")
     p.add_argument(
+        "--joints",
+        metavar="Q1,...,QN",
+        help="with an eye-in-hand --handeye (T_tool_cam): the arm's joints (radians) when the pair was taken",
+    )
+    p.add_argument(
         "--stream",
         action="store_true",
         help="read frame pairs from two devices or video files; print one JSON line per pair",
@@ -58,6 +63,7 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run_detect(args: argparse.Namespace) -> int:
+    from pickplace.cli._common import parse_floats
     from pickplace.errors import InputError
     from pickplace.stages import detect_stage
 
@@ -74,6 +80,7 @@ def run_detect(args: argparse.Namespace) -> int:
         args.handeye,
         objects=args.object,
         overlay=args.overlay,
+        joints=None if args.joints is None else parse_floats(args.joints, "--joints").tolist(),
     )
     return emit(res)
 

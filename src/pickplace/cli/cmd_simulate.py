@@ -100,6 +100,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="random boxes in colours no object's HSV range matches (default 0)",
     )
     p.add_argument("--objects", help="comma-separated object names to place (default all)")
+    p.add_argument(
+        "--joints",
+        metavar="Q1,...,QN",
+        help="seen by the rig on the tool (eye-in-hand, the simulator's wrist mount) with the arm at these "
+        "joints (radians), instead of the workcell's fixed rig",
+    )
     p.set_defaults(func=run_scene)
 
 
@@ -158,7 +164,16 @@ def run_scene(args: argparse.Namespace) -> int:
     names = None
     if args.objects:
         names = tuple(n.strip() for n in args.objects.split(",") if n.strip())
+    from pickplace.cli._common import parse_floats
+
+    joints = None if args.joints is None else parse_floats(args.joints, "--joints").tolist()
     res = simulate_scene_stage(
-        args.out, args.workcell, args.seed, objects=names, distractors=args.distractors, **_look(args)
+        args.out,
+        args.workcell,
+        args.seed,
+        objects=names,
+        distractors=args.distractors,
+        joints=joints,
+        **_look(args),
     )
     return emit(res)

@@ -28,7 +28,13 @@ from pickplace.sim.scene import obstacle_prims
 from pickplace.sim.stereo import board_prim
 from pickplace.workcell import Workcell
 
-__all__ = ["EyeInHandSimOptions", "default_board_pose", "simulate_eye_in_hand_session"]
+__all__ = [
+    "DEFAULT_T_TOOL_CAM",
+    "EyeInHandSimOptions",
+    "default_board_pose",
+    "look_configuration",
+    "simulate_eye_in_hand_session",
+]
 
 #: A wrist camera 8 cm out along the tool's z, 5 cm to the side, looking along the tool's z.
 DEFAULT_T_TOOL_CAM = make_T(rotvec_to_R([0.0, 0.0, np.pi / 2]), [0.05, 0.0, 0.08])
@@ -231,3 +237,43 @@ def simulate_eye_in_hand_session(
         )
         atomic_write_yaml(tmp / "ground_truth.yaml", gt)
     return out_dir
+
+
+def look_configuration(
+    wc: Workcell, T_tool_cam: NDArray[np.float64], height_m: float = 0.6
+) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """A collision-free configuration from which a wrist camera looks at the table area the scene
+    simulator places objects in (the centre of their placements over a few draws).
+
+    The camera is put ``height_m`` above that centre (and, when the arm cannot reach there, lower or
+    pulled back towards the robot, looking down at an angle), image up along the base's +x; the first
+    pose IK reaches without collision is taken.
+
+    Returns
+    -------
+    q : ndarray, shape (nq,)
+    T_base_cam : ndarray, shape (4, 4)
+        The left camera's pose there.
+    """
+    from pickplace.ik.numerical import solve_ik
+    from pickplace.sim.scene import SceneSimOptions, sample_scene
+
+    pts = [
+        o.T_base_obj[:3, 3]
+        for k in range(12)
+        for o in sample_scene(wc, np.random.default_rng(k), SceneSimOptions()).objects
+    ]
+    target = np.mean(pts, axis=0) if pts else np.array([0.5, 0.0, 0.0])
+    back = -target[:2] / max(np.linalg.norm(target[:2]), 1e-9)  # towards the robot's base
+    for h in (height_m, height_m + 0.1, height_m - 0.1):
+        for pull in (0.0, 0.15, 0.3):
+            for yaw in np.radians([0, 90, 180, 270, 45, 135, 225, 315]):
+                up = np.array([np.cos(yaw), np.sin(yaw), 0.0])
+                eye = target + np.array([pull * back[0], pull * back[1], h])
+                T_base_cam = look_at(eye, target, up=up)
+                res = solve_ik(wc.robot, T_base_cam @ invert(T_tool_cam), wc.home)
+                if res.q is not None:
+                    return np.asarray(res.q, float), wc.robot.fk_tool(res.q) @ T_tool_cam
+    raise InputError(
+        f"workcell {wc.name}: no collision-free configuration looks at the table from the wrist"
+    )

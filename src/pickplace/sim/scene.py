@@ -54,6 +54,8 @@ class SceneSimOptions:
         Least gap between the footprints of any two placed things (m).
     max_attempts : int
         Placement tries per object before giving up.
+    T_base_cam : ndarray, shape (4, 4), optional
+        Render from this left-camera pose instead of the workcell's (a wrist camera at a look pose).
     """
 
     image_scale: float = 1.0
@@ -63,6 +65,7 @@ class SceneSimOptions:
     distractor_size_m: tuple[float, float] = (0.03, 0.07)
     clearance_m: float = 0.01
     max_attempts: int = 2000
+    T_base_cam: NDArray[np.float64] | None = None
 
 
 @dataclass(frozen=True)
@@ -262,10 +265,13 @@ def render_scene(
     options: RenderOptions,
     seed_seq: list[int],
     return_ids: bool = False,
+    T_base_cam: NDArray[np.float64] | None = None,
 ):
-    """Left and right images (and id buffers) of a scene; ``rig`` is the (scaled) rig."""
+    """Left and right images (and id buffers) of a scene; ``rig`` is the (scaled) rig, seen from
+    ``T_base_cam`` (default the workcell's).
+    """
     prims = scene_prims(wc, scene)
-    T_cam_base = invert(wc.T_base_cam)
+    T_cam_base = invert(wc.T_base_cam if T_base_cam is None else T_base_cam)
     out = []
     for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], rig.T_right_left @ T_cam_base))):
         out.append(r.render(prims, T, options, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
@@ -304,11 +310,14 @@ def simulate_scene(
     scene = sample_scene(workcell, rng, opt)
     s = opt.render.supersample
     rends = (Renderer(rig.left, s), Renderer(rig.right, s))
-    (il, idl), (ir, idr) = render_scene(workcell, scene, rig, rends, opt.render, [int(seed)], return_ids=True)
+    T_view = workcell.T_base_cam if opt.T_base_cam is None else np.asarray(opt.T_base_cam, float)
+    (il, idl), (ir, idr) = render_scene(
+        workcell, scene, rig, rends, opt.render, [int(seed)], return_ids=True, T_base_cam=T_view
+    )
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate scene") as tmp:
         write_png(tmp / "left.png", il)
         write_png(tmp / "right.png", ir)
-        gt = rig_truth(rig, workcell.T_base_cam)
+        gt = rig_truth(rig, T_view)
         n = len(scene.objects)
         gt["objects"] = [
             {**p.to_dict(), "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())]}

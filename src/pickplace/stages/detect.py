@@ -36,6 +36,7 @@ def make_detector(
     stereo: PathLike | None = None,
     handeye: PathLike | None = None,
     objects: Sequence[str] | None = None,
+    joints: Sequence[float] | None = None,
 ) -> Detector:
     """A :class:`~pickplace.vision.detect.Detector` from files, every input read and checked.
 
@@ -49,6 +50,9 @@ def make_detector(
         ``handeye.yaml`` with ``T_base_cam``; default the workcell's nominal camera pose.
     objects : sequence of str, optional
         Look only for these objects (default all of the workcell's).
+    joints : sequence of float, optional
+        An eye-in-hand ``handeye`` (``T_tool_cam``): the arm's joints (radians) when the images were
+        taken; the camera is then at ``FK(joints) T_tool_cam``.
 
     Returns
     -------
@@ -65,11 +69,16 @@ def make_detector(
     if handeye:
         he = read_handeye(handeye)
         if he.T_base_cam is None:
-            raise InputError(
-                f"{handeye}: an eye-in-hand calibration (T_tool_cam): detection here needs a fixed "
-                "camera's T_base_cam (eye-to-hand)"
-            )
-        T_base_cam = he.T_base_cam
+            if joints is None:
+                raise InputError(
+                    f"{handeye}: an eye-in-hand calibration (T_tool_cam): give `joints`, the arm's joints "
+                    "when the images were taken"
+                )
+            T_base_cam = wc.robot.fk_tool(wc.robot.check_q(joints)) @ he.T_tool_cam
+        else:
+            if joints is not None:
+                raise InputError(f"`joints`: {handeye} is an eye-to-hand calibration (a fixed camera)")
+            T_base_cam = he.T_base_cam
     else:
         if wc.T_base_cam is None:
             raise InputError(f"workcell {wc.name}: no camera pose — give `handeye` (a handeye.yaml)")
@@ -157,6 +166,7 @@ def detect_stage(
     *,
     objects: Sequence[str] | None = None,
     overlay: PathLike | None = None,
+    joints: Sequence[float] | None = None,
 ) -> StageResult:
     """``detect``: the workcell's objects in a stereo pair -> ``detections.json`` (+ report, overlay).
 
@@ -175,13 +185,15 @@ def detect_stage(
         Look only for these objects.
     overlay : path, optional
         PNG of the left image with masks, matched faces and axes.
+    joints : sequence of float, optional
+        With an eye-in-hand ``handeye``: the arm's joints (radians) when the pair was taken.
 
     Returns
     -------
     StageResult
         ``outputs``: ``detections``, ``report`` (+ ``overlay``); ``result``: the list of detections.
     """
-    det = make_detector(workcell, stereo, handeye, objects)
+    det = make_detector(workcell, stereo, handeye, objects, joints)
     inputs = _inputs(det, left, right, stereo, handeye)
     guarded = list(inputs.values())
     out = guard_output(out, guarded)

@@ -243,6 +243,7 @@ def simulate_scene_stage(
     blur: float = 0.0,
     vignetting: float = 0.0,
     image_scale: float = 1.0,
+    joints: Sequence[float] | None = None,
 ) -> StageResult:
     """``simulate scene``: one stereo pair of the table with the workcell's objects, with ground truth.
 
@@ -260,6 +261,10 @@ def simulate_scene_stage(
         Random boxes in colours no object's HSV range matches.
     noise, blur, vignetting, image_scale
         Look of the images (see :func:`render_options`).
+    joints : sequence of float, optional
+        Seen by the rig on the tool (eye-in-hand: the simulator's wrist mount
+        :data:`pickplace.sim.eye_in_hand.DEFAULT_T_TOOL_CAM`) with the arm at these joints (radians),
+        instead of the workcell's fixed rig; the ground truth records the camera pose and the joints.
 
     Returns
     -------
@@ -275,13 +280,28 @@ def simulate_scene_stage(
         for n in names:
             wc.object(n)  # InputError naming the known objects
     positive("image_scale", image_scale)
+    T_view = None
+    if joints is not None:
+        from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM
+
+        T_view = wc.robot.fk_tool(wc.robot.check_q(joints)) @ DEFAULT_T_TOOL_CAM
     opt = SceneSimOptions(
         image_scale=image_scale,
         render=render_options(noise, blur, vignetting),
         n_distractors=distractors,
         objects=names,
+        T_base_cam=T_view,
     )
     path = simulate_scene(wc, seed, out, opt)
+    if joints is not None:
+        from pickplace.io import atomic_write_yaml, read_yaml
+        from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM
+
+        gt = read_yaml(Path(path) / "ground_truth.yaml")
+        gt.update(
+            setup="eye-in-hand", joints=[float(v) for v in joints], T_tool_cam=DEFAULT_T_TOOL_CAM.tolist()
+        )
+        atomic_write_yaml(Path(path) / "ground_truth.yaml", gt)
     return StageResult(
         outputs={"scene": Path(path)}, lines=(f"wrote left.png, right.png and ground_truth.yaml to {path}",)
     )
