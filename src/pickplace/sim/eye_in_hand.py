@@ -274,6 +274,4 @@ def look_configuration(
                 res = solve_ik(wc.robot, T_base_cam @ invert(T_tool_cam), wc.home)
                 if res.q is not None:
                     return np.asarray(res.q, float), wc.robot.fk_tool(res.q) @ T_tool_cam
-    raise InputError(
-        f"workcell {wc.name}: no collision-free configuration looks at the table from the wrist"
-    )
+    raise InputError(f"workcell {wc.name}: no collision-free configuration looks at the table from the wrist")
