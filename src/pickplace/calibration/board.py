@@ -467,7 +467,13 @@ def _grow_grid(gray: NDArray[np.uint8], g: NDArray[np.float64], max_side: int = 
 
 
 def _detect_auto(gray: NDArray[np.uint8], opt: BoardDetectOptions) -> BoardDetection | None:
-    big = _largest_grid(gray, (3, 3), opt.sb_flags)
+    # SB with CALIB_CB_LARGER differs from run to run on large boards with small squares: on a rendered
+    # 28x17 board it found no usable grid in 3 of 15 runs (1 s each); a few more tries make a miss rare
+    big = None
+    for _ in range(4):
+        big = _largest_grid(gray, (3, 3), opt.sb_flags)
+        if big is not None:
+            break
     if big is None:
         return None
     pat = (max(big), min(big))

@@ -29,8 +29,10 @@ from pickplace.sim.common import (
     write_png,
 )
 from pickplace.sim.eye_in_hand import (
+    DEFAULT_T_TOOL_CAM,
     EyeInHandSimOptions,
     default_board_pose,
+    look_configuration,
     simulate_eye_in_hand_session,
 )
 from pickplace.sim.render import (
@@ -80,8 +82,10 @@ __all__ = [
     "render_board_image",
     "simulate_camera_calibration",
     # eye_in_hand
+    "DEFAULT_T_TOOL_CAM",
     "EyeInHandSimOptions",
     "default_board_pose",
+    "look_configuration",
     "simulate_eye_in_hand_session",
     # render
     "RenderOptions",
