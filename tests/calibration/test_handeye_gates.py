@@ -84,9 +84,7 @@ def test_opencv_reflection_reported_as_failed(ur5_table, data, tmp_path, monkeyp
         R1, t1, R2, t2 = real(*a, **kw)
         return R1, t1, R2 @ np.diag([1.0, 1.0, -1.0]), t2  # det(R) = -1, as OpenCV gives on bad input
 
-    import pickplace.calibration.handeye as he
-
-    monkeypatch.setattr(he.cv2, "calibrateRobotWorldHandEye", reflected)
+    monkeypatch.setattr(cv2, "calibrateRobotWorldHandEye", reflected)
     r = calibrate_handeye(data, ur5_table.stereo, ur5_table, HandEyeOptions(leave_one_out=False))
     alt = r.alternatives["opencv_rwhe_shah"]
     assert alt["T_base_cam"] is None and "reflection" in alt["failed"]

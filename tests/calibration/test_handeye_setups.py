@@ -87,7 +87,7 @@ def test_eye_in_hand_file_names_its_transforms(wc, tmp_path):
 
 
 def test_a_session_of_one_setup_given_as_another_is_refused(wc, tmp_path):
-    from pickplace.calibration.handeye import _resolve_setup
+    from pickplace.calibration.handeye_session import _resolve_setup
 
     class S:  # the setup a session records
         setup = "eye-to-hand"

@@ -217,14 +217,8 @@ def calibrate_from_pose_pairs(
         ``T_tool_cam`` and ``T_base_board`` (the marker). Residuals are pose residuals in mm
         (``residual_px`` is None).
     """
-    from pickplace.calibration.handeye import (
-        SETUPS,
-        HandEyeResult,
-        _he,
-        _rotation_spread,
-        _rwhe,
-        _uncertainty,
-    )
+    from pickplace.calibration.handeye import SETUPS, HandEyeResult
+    from pickplace.calibration.handeye_solvers import _he, _rotation_spread, _rwhe, _uncertainty
 
     if setup not in SETUPS:
         raise InputError(f"`setup` {setup}: use {' or '.join(SETUPS)}")

@@ -138,7 +138,8 @@ def verify_handeye(
         A session of another setup or camera than the calibration, a session with no usable sample.
     """
     from pickplace.calibration.board import board_points
-    from pickplace.calibration.handeye import _load_cameras, _stack, observations_from_session, read_handeye
+    from pickplace.calibration.handeye import observations_from_session, read_handeye
+    from pickplace.calibration.handeye_model import _load_cameras, _stack
     from pickplace.calibration.session import read_session
 
     opt = options or VerifyOptions()
