@@ -166,3 +166,68 @@ def test_collect_refuses_degrees_and_out_of_limit_joints(tmp_path, ur5_table, li
     assert "joint line 2" in msg and "degrees? the file must hold radians" in msg
     assert joint.split(" = ")[0] in msg
     assert not (s / "samples.csv").exists()
+
+
+def test_collect_one_camera_writes_a_mono_session(tmp_path, capsys):
+    t = 1.7e9
+    imgs = tmp_path / "imgs"
+    imgs.mkdir()
+    for k, vis in enumerate([True, False, True]):
+        board_image(imgs, f"{k}.png", t + 10 * k, vis)
+    s = tmp_path / "session"
+    lines = "\n".join(f"{t + 10 * k:.3f},{Q}" for k in range(3))
+    argv = [
+        "collect",
+        "--session",
+        str(s),
+        "--image",
+        str(imgs),
+        "--setup",
+        "eye-in-hand",
+        "--joints-from",
+        "-",
+    ]
+    import sys
+
+    old = sys.stdin
+    sys.stdin = io.StringIO(lines + "\n")
+    try:
+        rc = main(argv)
+    finally:
+        sys.stdin = old
+    out = capsys.readouterr()
+    assert rc == 1 and "board 8x5 not found in the camera image" in out.out  # the hidden one, named
+    sess = read_session(s)
+    assert (sess.setup, sess.camera) == ("eye-in-hand", "mono")
+    assert [smp.index for smp in sess.samples] == [0, 1]
+    assert sess.samples[0].left_path == s / "images" / "0000.png" and sess.samples[0].right_path is None
+    assert sess.samples[1].t_left == pytest.approx(t + 20) and sess.samples[1].t_robot == pytest.approx(
+        t + 20
+    )
+    assert (s / "samples.csv").read_text().startswith("index,t_image,t_robot,")
+    # a stereo pair into this mono session, or one camera into a stereo session: one line, exit 2
+    left, right = board_image(tmp_path, "l.png", t), board_image(tmp_path, "r.png", t)
+    rc = main(
+        [
+            "collect",
+            "--session",
+            str(s),
+            "--left-image",
+            str(left),
+            "--right-image",
+            str(right),
+            "--setup",
+            "eye-in-hand",
+            "--joints",
+            Q,
+        ]
+    )
+    err = capsys.readouterr().err
+    assert rc == 2 and len(err.strip().splitlines()) == 1 and "mono camera" in err
+    rc = main(["collect", "--session", str(s), "--image", str(left), "--joints", Q])
+    err = capsys.readouterr().err
+    assert rc == 2 and "recorded eye-in-hand" in err
+    rc = main(
+        ["collect", "--session", str(s), "--image", str(left), "--left-image", str(left), "--joints", Q]
+    )
+    assert rc == 2 and "one camera" in capsys.readouterr().err

@@ -128,13 +128,16 @@ def ensure_session(
     *,
     pose_joints: bool = False,
     tool_frame: str | None = None,
+    setup: str = "eye-to-hand",
+    camera: str = "stereo",
 ) -> CaptureSession:
     """The session in ``folder``; made from the workcell when there is none (and written, with an empty
     ``samples.csv``, when ``create``). An existing joint session must have as many joints as the
     robot; with ``pose_convention`` the session is a pose session (no joints, or the robot's joints
     beside the poses with ``pose_joints``; ``tool_frame`` names the posed frame, default the robot's
     tool link) in that convention, and an existing one must have the same convention, joints and
-    tool frame.
+    tool frame. ``setup`` and ``camera`` (``stereo`` or ``mono``) are recorded in a new session and must
+    match an existing one's.
     """
     from pickplace.calibration.pose_conventions import get_convention
     from pickplace.calibration.session import CaptureSession, read_session, write_session
@@ -143,6 +146,11 @@ def ensure_session(
     conv = get_convention(pose_convention).name if pose_convention else None
     if (folder / "session.yaml").is_file():
         s = read_session(folder, check_images=False)
+        if (s.setup, s.camera) != (setup, camera):
+            raise InputError(
+                f"{folder}: the session was recorded {s.setup} with a {s.camera} camera, the samples given "
+                f"are {setup}, {camera} — use a new session folder"
+            )
         if s.pose_convention != conv:
             have = f"pose convention {s.pose_convention}" if s.pose_convention else "joints"
             want = f"pose convention {conv}" if conv else "joints"
@@ -180,22 +188,35 @@ def ensure_session(
         () if conv and not pose_joints else tuple(r.joint_names),
         notes=f"recorded with pickplace collect (workcell {workcell.name})",
         pose_convention=conv,
+        setup=setup,
+        camera=camera,
     )
     if create:
         write_session(folder, s)
     return s
 
 
-def camera_pairs(left: str, right: str, clock: Callable[[], float] = time.time) -> Callable[[], FramePair]:
-    """A function grabbing one stereo pair from two ``cv2.VideoCapture`` sources (index or URL)."""
+def camera_pairs(
+    left: str, right: str | None, clock: Callable[[], float] = time.time
+) -> Callable[[], FramePair]:
+    """A function grabbing one stereo pair from two ``cv2.VideoCapture`` sources (index or URL); with
+    ``right`` None one frame of one camera (its right image None).
+    """
     caps = []
-    for side, src in (("`left`", left), ("`right`", right)):
+    srcs = (("`left`", left), ("`right`", right)) if right is not None else (("`camera`", left),)
+    for side, src in srcs:
         cap = cv2.VideoCapture(int(src) if str(src).isdigit() else str(src))
         if not cap.isOpened():
             raise InputError(f"{side} {src}: cannot open the camera or stream")
         caps.append(cap)
 
     def grab() -> FramePair:
+        if len(caps) == 1:
+            ok = caps[0].grab()
+            t = clock()
+            if not ok:
+                raise InputError("camera: grab failed (disconnected?)")
+            return caps[0].retrieve()[1], t, None, t  # type: ignore[return-value]
         ok_l = caps[0].grab()
         t_l = clock()
         ok_r = caps[1].grab()
@@ -208,8 +229,10 @@ def camera_pairs(left: str, right: str, clock: Callable[[], float] = time.time) 
     return grab
 
 
-def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair, bool]]:
-    """Image pairs from two files, or two folders paired in sorted order; stamped by modification time."""
+def file_pairs(left: str | Path, right: str | Path | None) -> Iterator[tuple[FramePair, bool]]:
+    """Image pairs from two files, or two folders paired in sorted order; stamped by modification time.
+    With ``right`` None: the images of one camera (their right image None).
+    """
 
     def listing(p: Path) -> list[Path]:
         if p.is_dir():
@@ -222,7 +245,16 @@ def file_pairs(left: str | Path, right: str | Path) -> Iterator[tuple[FramePair,
             raise InputError(f"{p}: image file or folder not found")
         return [p]
 
-    L, R = listing(Path(left)), listing(Path(right))
+    L = listing(Path(left))
+    if right is None:
+        for a in L:
+            ia = cv2.imread(str(a), cv2.IMREAD_UNCHANGED)
+            if ia is None:
+                raise InputError(f"{a}: cannot read the image")
+            t = a.stat().st_mtime
+            yield (ia, t, None, t), True  # type: ignore[misc]
+        return
+    R = listing(Path(right))
     if len(L) != len(R):
         raise InputError(f"{left}: {len(L)} images but {right}: {len(R)} — the pairs must match")
     for a, b in zip(L, R, strict=True):
@@ -256,6 +288,8 @@ def collect_samples(
     max_skew: float = 0.05,
     clock: Callable[[], float] = time.time,
     pose_convention: str | None = None,
+    setup: str = "eye-to-hand",
+    camera: str = "stereo",
 ) -> CollectResult:
     """Append one sample per joint line (or pose line), with the next image pair from ``frames``.
 
@@ -275,6 +309,9 @@ def collect_samples(
         The time source of live captures and untimestamped lines.
     pose_convention : str, optional
         The lines are tool poses in this convention (a pose session), not joints.
+    setup, camera : str
+        Recorded in a new session, checked against an existing one; ``camera`` mono takes the frames of
+        one camera (their right image None).
 
     Returns
     -------
@@ -293,7 +330,9 @@ def collect_samples(
     if not max_skew > 0:
         raise InputError(f"`max_skew` {max_skew}: must be positive (seconds)")
     # the folder is written only with the first accepted sample: bad input leaves nothing behind
-    sess = ensure_session(folder, workcell, create=False, pose_convention=pose_convention)
+    sess = ensure_session(
+        folder, workcell, create=False, pose_convention=pose_convention, setup=setup, camera=camera
+    )
     n = len(sess.joint_names)
     live = callable(frames)
     appended, refused = [], []
@@ -318,6 +357,8 @@ def collect_samples(
         if t_q is None:
             t_q = 0.5 * (t_l + t_r) if from_files else t_read
         why = None
+        if camera == "mono":
+            t_r = t_l
         if abs(t_l - t_r) > max_skew:
             why = f"left and right images {abs(t_l - t_r):.3f} s apart (> `max_skew` {max_skew:g})"
         elif max(abs(t_l - t_q), abs(t_r - t_q)) > max_skew:
@@ -326,18 +367,22 @@ def collect_samples(
                 f"(> `max_skew` {max_skew:g})"
             )
         else:
-            for side, im in (("left", im_l), ("right", im_r)):
+            views = (("left", im_l), ("right", im_r)) if camera == "stereo" else (("", im_l),)
+            for side, im in views:
                 if detect_board(im, sess.pattern) is None:
-                    why = f"board {sess.cols}x{sess.rows} not found in the {side} image"
+                    why = f"board {sess.cols}x{sess.rows} not found in the {side or 'camera'} image"
                     break
         if why is not None:
             refused.append((k, why))
             continue
         if not (Path(folder) / "session.yaml").is_file():
-            ensure_session(folder, workcell, create=True, pose_convention=pose_convention)
+            ensure_session(
+                folder, workcell, create=True, pose_convention=pose_convention, setup=setup, camera=camera
+            )
+        images, times = ((im_l, im_r), (t_l, t_r, t_q)) if camera == "stereo" else ((im_l,), (t_l, t_q))
         if pose_convention:
-            s = append_sample(folder, (im_l, im_r), None, (t_l, t_r, t_q), pose=q)
+            s = append_sample(folder, images, None, times, pose=q)
         else:
-            s = append_sample(folder, (im_l, im_r), q, (t_l, t_r, t_q))
+            s = append_sample(folder, images, q, times)
         appended.append(s.index)
     return CollectResult(tuple(appended), tuple(refused))

@@ -31,6 +31,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--right", help="right camera: device index or stream URL")
     p.add_argument("--left-image", help="left image file, or a folder of images (sorted)")
     p.add_argument("--right-image", help="right image file, or a folder of images (sorted)")
+    p.add_argument("--camera", help="one camera instead of two (a mono session): device index or stream URL")
+    p.add_argument("--image", help="one camera's image file, or a folder of images (sorted): a mono session")
+    p.add_argument(
+        "--setup",
+        choices=("eye-to-hand", "eye-in-hand"),
+        default="eye-to-hand",
+        help="recorded in a new session (eye-in-hand: the camera on the tool, a fixed board); an existing "
+        "session must match",
+    )
     p.add_argument("--joints", help="one joint line: 'q1,...,qn' (radians) or 't,q1,...,qn'")
     p.add_argument("--joints-from", help="file with one joint line per sample, or - for stdin")
     p.add_argument(
@@ -136,6 +145,9 @@ def run_collect(args: argparse.Namespace) -> int:
         right_image=args.right_image,
         max_skew=args.max_skew,
         pose_convention=convention,
+        camera=args.camera,
+        image=args.image,
+        setup=args.setup,
     )
     return emit(res)
 
@@ -162,6 +174,8 @@ def _run_bag(args: argparse.Namespace) -> int:
             ("--right", args.right),
             ("--left-image", args.left_image),
             ("--right-image", args.right_image),
+            ("--camera", args.camera),
+            ("--image", args.image),
             ("--joints", args.joints),
             ("--joints-from", args.joints_from),
             ("--pose", args.pose),

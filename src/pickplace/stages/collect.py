@@ -28,8 +28,11 @@ def collect_stage(
     right_image: PathLike | None = None,
     max_skew: float = 0.05,
     pose_convention: str | None = None,
+    camera: str | None = None,
+    image: PathLike | None = None,
+    setup: str = "eye-to-hand",
 ) -> StageResult:
-    """``collect``: append samples (stereo pair + joints, or + tool pose) to a capture session.
+    """``collect``: append samples (stereo pair or one image, + joints or tool pose) to a capture session.
 
     Parameters
     ----------
@@ -47,6 +50,11 @@ def collect_stage(
         Largest time difference between images and joints, seconds.
     pose_convention : str, optional
         ``joint_lines`` are tool poses in this convention (``--pose``/``--poses-from``): a pose session.
+    camera, image : optional
+        One camera instead of two (a mono session): a device index or stream URL, or an image file or
+        folder.
+    setup : str
+        ``eye-to-hand`` or ``eye-in-hand``, recorded in a new session and checked against an existing one.
 
     Returns
     -------
@@ -60,18 +68,42 @@ def collect_stage(
     """
     from pickplace.calibration.collect import camera_pairs, collect_samples, file_pairs
 
+    if setup not in ("eye-to-hand", "eye-in-hand"):
+        raise InputError(f"`setup` {setup}: use eye-to-hand or eye-in-hand")
+    mono = camera is not None or image is not None
     live = left is not None or right is not None
     files = left_image is not None or right_image is not None
-    if live == files:
-        raise InputError("collect: give `left` and `right` (cameras) or `left_image` and `right_image`")
-    if (live and (left is None or right is None)) or (files and (left_image is None or right_image is None)):
+    if mono:
+        if live or files or (camera is not None and image is not None):
+            raise InputError(
+                "collect: one camera (`camera` or `image`) or two (`left`/`right`, "
+                "`left_image`/`right_image`)"
+            )
+    elif live == files:
+        raise InputError(
+            "collect: give `left` and `right` (cameras), `left_image` and `right_image`, or one camera "
+            "(`camera` or `image`)"
+        )
+    elif (live and (left is None or right is None)) or (
+        files and (left_image is None or right_image is None)
+    ):
         raise InputError(
             "collect: both cameras are needed (`left` and `right`, or `left_image` and `right_image`)"
         )
     wc = load(workcell, check_home=False)
-    frames = camera_pairs(left, right) if live else file_pairs(left_image, right_image)
+    if mono:
+        frames = camera_pairs(camera, None) if camera is not None else file_pairs(image, None)
+    else:
+        frames = camera_pairs(left, right) if live else file_pairs(left_image, right_image)
     res = collect_samples(
-        session, wc, joint_lines, frames, max_skew=max_skew, pose_convention=pose_convention
+        session,
+        wc,
+        joint_lines,
+        frames,
+        max_skew=max_skew,
+        pose_convention=pose_convention,
+        setup=setup,
+        camera="mono" if mono else "stereo",
     )
     kind = "pose line" if pose_convention else "joint line"
     lines = [f"refused sample ({kind} {k}): {why}" for k, why in res.refused]
