@@ -209,3 +209,75 @@ def test_eye_in_hand_result_exports_from_the_tool(eih_mono, tmp_path, capsys):
         ["detect", "--left", cam, "--right", cam, "--handeye", he, "--out", tmp_path / "d.json"], capsys
     )
     assert rc == 2 and "eye-in-hand" in err
+
+
+def test_eye_in_hand_plan_poses_then_a_joint_session(tmp_path, capsys):
+    from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM, default_board_pose
+    from pickplace.workcell import load_workcell
+
+    nominal = tmp_path / "nominal.yaml"
+    T_board = default_board_pose(load_workcell("ur5_table"))
+    nominal.write_text(
+        yaml.safe_dump({"T_tool_cam": DEFAULT_T_TOOL_CAM.tolist(), "T_base_board": T_board.tolist()})
+    )
+    poses = tmp_path / "poses.csv"
+    rc, out, err = run(
+        [
+            "calibrate",
+            "plan-poses",
+            "--setup",
+            "eye-in-hand",
+            "--nominal",
+            nominal,
+            "--n",
+            "8",
+            "--out",
+            poses,
+        ],
+        capsys,
+    )
+    assert rc == 0, err
+    session = tmp_path / "s"
+    assert (
+        main(
+            [
+                "simulate",
+                "calibration",
+                "--setup",
+                "eye-in-hand",
+                "--joints-from",
+                str(poses),
+                "--image-scale",
+                SCALE,
+                "--out",
+                str(session),
+            ]
+        )
+        == 0
+    )
+    s = read_session(session)
+    assert s.setup == "eye-in-hand" and s.has_joints and not s.has_poses and len(s.samples) == 8
+    he = tmp_path / "h.yaml"
+    rc, _, err = run(
+        [
+            "calibrate",
+            "handeye",
+            "--session",
+            session,
+            "--stereo",
+            _stereo_yaml(session, tmp_path / "st.yaml"),
+            "--out",
+            he,
+            "--no-loo",
+        ],
+        capsys,
+    )
+    assert rc == 0, err
+    X = np.array(yaml.safe_load((session / "ground_truth.yaml").read_text())["T_tool_cam"])
+    T = read_handeye(he).T_tool_cam
+    assert 1000 * np.linalg.norm(T[:3, 3] - X[:3, 3]) < 0.5 and rotation_error_deg(T, X) < 0.05
+    # eye-in-hand planning without the nominal mount and board: one line, exit 2
+    rc, _, err = run(
+        ["calibrate", "plan-poses", "--setup", "eye-in-hand", "--out", tmp_path / "p2.csv"], capsys
+    )
+    assert rc == 2 and "--nominal" in err

@@ -160,20 +160,56 @@ def _tour(qs: NDArray, start: NDArray) -> list[int]:
     return order
 
 
+def _eye_in_hand_view_check(
+    workcell: Workcell, q: NDArray, T_tool_cam: NDArray, T_base_board: NDArray, margin_px: float
+) -> str | None:
+    """Why the rig on the tool at ``q`` does not see the whole fixed board (None when it does)."""
+    rig = workcell.stereo
+    T_cam_board = invert(workcell.robot.fk_tool(q) @ T_tool_cam) @ T_base_board
+    P = _board_outline(workcell.marker) @ T_cam_board[:3, :3].T + T_cam_board[:3, 3]
+    if np.any(P[:, 2] < 0.1):
+        return "board behind the camera"
+    w, h = rig.image_size
+    for u in rig.project(P):
+        if np.any(
+            (u[:, 0] < margin_px)
+            | (u[:, 0] > w - margin_px)
+            | (u[:, 1] < margin_px)
+            | (u[:, 1] > h - margin_px)
+        ):
+            return "board outside an image"
+    return None
+
+
 def plan_calibration_poses(
-    workcell: Workcell, n: int = 20, seed: int = 0, options: PosePlanOptions | None = None
+    workcell: Workcell,
+    n: int = 20,
+    seed: int = 0,
+    options: PosePlanOptions | None = None,
+    *,
+    setup: str = "eye-to-hand",
+    T_tool_cam: NDArray | None = None,
+    T_base_board: NDArray | None = None,
 ) -> PosePlan:
     """N reachable, collision-free joint configurations that show the board to both cameras.
+
+    Eye-to-hand: the board on the tool shown to the fixed rig. Eye-in-hand: the rig on the tool at
+    ``T_tool_cam`` looking at the board fixed at ``T_base_board`` (nominal values: a CAD mount and where
+    the board lies; the calibration then measures both).
 
     Parameters
     ----------
     workcell : Workcell
-        Needs the nominal ``stereo`` rig and ``T_base_cam``, and the ``marker``.
+        Needs the nominal ``stereo`` rig (and, eye-to-hand, ``T_base_cam``), and the ``marker``.
     n : int
         Number of poses.
     seed : int
         Seed of the candidate sampling (the plan is deterministic for a seed).
     options : PosePlanOptions, optional
+    setup : str
+        ``eye-to-hand`` or ``eye-in-hand``.
+    T_tool_cam, T_base_board : ndarray, shape (4, 4)
+        Eye-in-hand: the nominal camera mount and board pose.
 
     Returns
     -------
@@ -190,7 +226,12 @@ def plan_calibration_poses(
     from pickplace.ik import IKOptions, solve_ik
 
     o = options or PosePlanOptions()
-    if workcell.stereo is None or workcell.T_base_cam is None or workcell.marker is None:
+    in_hand = setup == "eye-in-hand"
+    if setup not in ("eye-to-hand", "eye-in-hand"):
+        raise InputError(f"`setup` {setup}: use eye-to-hand or eye-in-hand")
+    if in_hand and (T_tool_cam is None or T_base_board is None):
+        raise InputError("plan-poses eye-in-hand: give the nominal `T_tool_cam` and `T_base_board`")
+    if workcell.stereo is None or (workcell.T_base_cam is None and not in_hand) or workcell.marker is None:
         raise InputError(
             f"workcell {workcell.name}: plan-poses needs its 'stereo' (nominal rig and pose) "
             "and 'marker' sections"
@@ -207,13 +248,14 @@ def plan_calibration_poses(
     size = outline.max(0) - outline.min(0)
     board_name = "_calibration_board"
     T_tool_boxc = m.T_tool_board @ make_T(None, [centre[0], centre[1], 0.004])
-    robot.add_geometry(
-        board_name,
-        coal.Box(float(size[0]), float(size[1]), 0.008),
-        T_tool_boxc,
-        parent="tool",
-        touch_links=(robot.tool_link,),
-    )
+    if not in_hand:  # the board rides on the tool: part of the arm's geometry
+        robot.add_geometry(
+            board_name,
+            coal.Box(float(size[0]), float(size[1]), 0.008),
+            T_tool_boxc,
+            parent="tool",
+            touch_links=(robot.tool_link,),
+        )
     ik_opts = IKOptions(check_collision=True, time_limit_s=o.ik_time_s, diagnose_limits=False)
     cands: list[NDArray] = []
     tried = 0
@@ -236,18 +278,25 @@ def plan_calibration_poses(
             tilt = np.radians(o.max_tilt_deg) * np.sqrt(rng.uniform(0.0, 0.85))
             R = rotvec_to_R(axis * tilt) @ R0 @ rotvec_to_R([0, 0, rng.uniform(-np.pi, np.pi)])
             T_cam_board = make_T(R, c - R @ centre)
-            T_base_tool = T_base_cam @ T_cam_board @ invert(m.T_tool_board)
+            if in_hand:
+                T_base_tool = T_base_board @ invert(T_cam_board) @ invert(T_tool_cam)
+            else:
+                T_base_tool = T_base_cam @ T_cam_board @ invert(m.T_tool_board)
             res = solve_ik(robot, T_base_tool, q_seed=workcell.home, options=ik_opts, rng=rng)
             if not res.success:
                 fails[res.reason] = fails.get(res.reason, 0) + 1
                 continue
-            why = board_view_check(workcell, res.q, o.margin_px, o.max_tilt_deg)
+            if in_hand:
+                why = _eye_in_hand_view_check(workcell, res.q, T_tool_cam, T_base_board, o.margin_px)
+            else:
+                why = board_view_check(workcell, res.q, o.margin_px, o.max_tilt_deg)
             if why is not None:
                 fails["view"] = fails.get("view", 0) + 1
                 continue
             cands.append(res.q)
     finally:
-        robot.remove_geometry(board_name)
+        if not in_hand:
+            robot.remove_geometry(board_name)
     if len(cands) < n:
         raise InputError(
             f"plan-poses: only {len(cands)} feasible poses found in {tried} tries (IK/"
@@ -282,6 +331,7 @@ def plan_calibration_poses(
         "tried": tried,
         "failures": fails,
         "rotation_spread_deg": round(float(spread), 2),
+        "setup": setup,
         "tour_length_rad": round(path_len, 3),
         "options": asdict(o),
     }

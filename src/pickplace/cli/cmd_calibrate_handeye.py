@@ -111,6 +111,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--max-tilt-deg", type=float, default=45.0, help="largest board tilt from the line of sight"
     )
     q.add_argument("--margin-px", type=float, default=20.0, help="board margin inside both images (px)")
+    q.add_argument(
+        "--setup",
+        choices=("eye-to-hand", "eye-in-hand"),
+        default="eye-to-hand",
+        help="eye-in-hand: poses from which the rig on the tool sees the fixed board (needs --nominal)",
+    )
+    q.add_argument(
+        "--nominal", metavar="FILE", help="eye-in-hand: YAML with the nominal T_tool_cam and T_base_board"
+    )
     q.set_defaults(func=run_plan_poses)
 
 
@@ -166,6 +175,13 @@ def run_plan_poses(args: argparse.Namespace) -> int:
     from pickplace.stages import plan_poses_stage
 
     res = plan_poses_stage(
-        args.out, args.workcell, args.n, args.seed, max_tilt_deg=args.max_tilt_deg, margin_px=args.margin_px
+        args.out,
+        args.workcell,
+        args.n,
+        args.seed,
+        max_tilt_deg=args.max_tilt_deg,
+        margin_px=args.margin_px,
+        setup=args.setup,
+        nominal=args.nominal,
     )
     return emit(res)

@@ -65,6 +65,9 @@ class EyeInHandSimOptions:
     margin_px : float
         The board's corners stay this far inside every image.
     max_attempts : int
+    joints : ndarray, shape (N, nq), optional
+        Take the camera poses from these configurations (``calibrate plan-poses --setup eye-in-hand``):
+        the session is then a joint session (FK of the recorded joints), not a pose session.
     """
 
     camera: str = "stereo"
@@ -78,6 +81,7 @@ class EyeInHandSimOptions:
     min_rotation_sep_deg: float = 6.0
     margin_px: float = 12.0
     max_attempts: int = 20000
+    joints: NDArray[np.float64] | None = None
 
 
 def default_board_pose(wc: Workcell) -> NDArray[np.float64]:
@@ -156,6 +160,10 @@ def simulate_eye_in_hand_session(
     opt = options or EyeInHandSimOptions()
     if opt.camera not in ("stereo", "mono"):
         raise InputError(f"`camera` {opt.camera}: use stereo or mono")
+    robot = workcell.robot
+    Q = None if opt.joints is None else np.asarray(opt.joints, float).reshape(-1, robot.nq)
+    if Q is not None:
+        poses = len(Q)
     if poses < 3:
         raise InputError(f"`poses`: need at least 3, got {poses}")
     if opt.n_mispaired < 0 or opt.n_mispaired > poses // 3:
@@ -164,18 +172,26 @@ def simulate_eye_in_hand_session(
     T_base_board = default_board_pose(workcell) if opt.T_base_board is None else np.asarray(opt.T_base_board)
     T_tool_cam = np.asarray(opt.T_tool_cam, float)
     rng = np.random.default_rng(seed)
-    cams = _sample_camera_poses(workcell, rig, T_base_board, poses, rng, opt, opt.margin_px * opt.image_scale)
+    if Q is None:
+        cams = _sample_camera_poses(
+            workcell, rig, T_base_board, poses, rng, opt, opt.margin_px * opt.image_scale
+        )
+    else:
+        cams = [robot.fk_tool(robot.check_q(q)) @ T_tool_cam for q in Q]
     T_tool_true = [T @ invert(T_tool_cam) for T in cams]
     mis = sorted(int(i) for i in rng.choice(poses, opt.n_mispaired, replace=False)) if opt.n_mispaired else []
     T_rec = list(T_tool_true)
+    q_rec = None if Q is None else [q.copy() for q in Q]
     for i in mis:  # the pose of the most different of a few other samples (a realistic slip)
         cand = rng.choice([j for j in range(poses) if j != i], 3, replace=False)
         j = max(cand, key=lambda j: float(np.linalg.norm(T_tool_true[j][:3, 3] - T_tool_true[i][:3, 3])))
         T_rec[i] = T_tool_true[int(j)]
+        if q_rec is not None:
+            q_rec[i] = Q[int(j)].copy()
     s_ = opt.render.supersample
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
     prims = [*obstacle_prims(workcell), board_prim(workcell.marker, T_base_board)]
-    m, robot = workcell.marker, workcell.robot
+    m = workcell.marker
     rec = []
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, T_base_cam in enumerate(cams):
@@ -192,9 +208,9 @@ def simulate_eye_in_hand_session(
                     t,
                     t + 0.0004,
                     t + float(rng.uniform(0.002, 0.012)),
-                    np.zeros(0),
+                    np.zeros(0) if q_rec is None else q_rec[i],
                     *image_paths(out_dir, i, opt.camera),
-                    T_base_tool=T_rec[i],
+                    T_base_tool=T_rec[i] if q_rec is None else None,
                 )
             )
         sess = CaptureSession(
@@ -203,11 +219,11 @@ def simulate_eye_in_hand_session(
             m.square_m,
             robot.name,
             robot.tool_link,
-            (),
+            () if q_rec is None else tuple(robot.joint_names),
             created=datetime.now(UTC).isoformat(timespec="seconds"),
             notes=f"simulated eye-in-hand by pickplace (seed {seed}, workcell {workcell.name})",
             samples=tuple(rec),
-            pose_convention="m_quat_xyzw",
+            pose_convention="m_quat_xyzw" if q_rec is None else None,
             setup="eye-in-hand",
             camera=opt.camera,
         )

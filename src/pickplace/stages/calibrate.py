@@ -116,8 +116,13 @@ def plan_poses_stage(
     *,
     max_tilt_deg: float = 45.0,
     margin_px: float = 20.0,
+    setup: str = "eye-to-hand",
+    nominal: PathLike | None = None,
 ) -> StageResult:
     """``calibrate plan-poses``: robot poses for a hand-eye capture session -> ``poses.csv``.
+
+    ``setup`` eye-in-hand: poses from which the rig on the tool sees the fixed board; ``nominal`` is a
+    YAML file with the nominal ``T_tool_cam`` and ``T_base_board`` (4x4, metres).
 
     Parameters
     ----------
@@ -143,9 +148,18 @@ def plan_poses_stage(
     from pickplace.stages._common import workcell_input
 
     wc = load(workcell, check_home=False)
-    out = guard_output(out, workcell_input(wc))
+    out = guard_output(out, workcell_input(wc) + ([Path(nominal)] if nominal else []))
+    kw = {}
+    if setup == "eye-in-hand":
+        if nominal is None:
+            raise InputError(
+                "plan-poses eye-in-hand: give `nominal`, a YAML with T_tool_cam and T_base_board"
+            )
+        kw = {"T_tool_cam": _read_T(nominal, "T_tool_cam"), "T_base_board": _read_T(nominal, "T_base_board")}
+    elif nominal is not None:
+        raise InputError("`nominal`: only for `setup` eye-in-hand")
     plan = plan_calibration_poses(
-        wc, n, seed, PosePlanOptions(max_tilt_deg=max_tilt_deg, margin_px=margin_px)
+        wc, n, seed, PosePlanOptions(max_tilt_deg=max_tilt_deg, margin_px=margin_px), setup=setup, **kw
     )
     path = write_poses_csv(out, plan)
     i = plan.info
@@ -155,6 +169,20 @@ def plan_poses_stage(
         f"wrote {out}",
     )
     return StageResult({"poses": Path(path)}, lines, (), plan)
+
+
+def _read_T(path: PathLike, key: str) -> np.ndarray:
+    """A rigid 4x4 ``key`` from a YAML file (one line naming the file when missing or not rigid)."""
+    from pickplace.geometry import as_transform
+    from pickplace.io import read_yaml
+
+    d = read_yaml(path)
+    if not isinstance(d, dict) or key not in d:
+        raise InputError(f"{path}: needs {key}: a 4x4 matrix (nested lists, metres)")
+    try:
+        return as_transform(d[key], f"{path}: {key}")
+    except ValueError as e:
+        raise InputError(str(e)) from None
 
 
 def read_marker_in_tool(path: PathLike) -> np.ndarray:

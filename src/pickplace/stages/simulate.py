@@ -186,7 +186,6 @@ def simulate_session_stage(
         given = [
             f"`{k}`"
             for k, v in (
-                ("joints_from", joints_from),
                 ("pose_convention", pose_convention),
                 ("not_visible", not_visible),
                 ("joint_noise_deg", joint_noise_deg),
@@ -194,16 +193,17 @@ def simulate_session_stage(
             if v
         ]
         if given:
-            raise InputError(
-                f"{', '.join(given)}: not for an eye-in-hand session (a pose session of the tool)"
-            )
+            raise InputError(f"{', '.join(given)}: not for the eye-in-hand simulator")
+        q_eih = read_joints_csv(joints_from, wc.robot.joint_names) if joints_from else None
         eo = EyeInHandSimOptions(
+            joints=q_eih,
             camera=camera,
             image_scale=image_scale,
             render=render_options(noise, blur, vignetting, gray),
             n_mispaired=mispaired,
         )
         path = simulate_eye_in_hand_session(wc, poses, seed, out, eo)
+        poses = len(q_eih) if q_eih is not None else poses
         return StageResult(
             outputs={"session": Path(path)},
             lines=(
