@@ -5,14 +5,14 @@
 included; ``images`` lists and pairs image files; ``checks`` holds the checks the camera calibrations
 share (outlier views, coverage, view diversity, square size); ``mono`` calibrates one camera (pinhole
 with 5 or 8 coefficients, or fisheye) into ``camera.yaml`` and ``mono_report`` writes its report;
-``stereo`` (with ``stereo_io``) calibrates a stereo pair into ``stereo.yaml`` and ``stereo_report``
-writes its Markdown + PNG report; ``triangulate`` turns pixel pairs into 3D points in the left camera
-frame; ``session`` reads and writes capture sessions, ``capture`` records board pairs from two cameras or
-videos, ``collect`` appends samples (image pair + joints or tool pose) from a rig; ``pose_conventions``
-parses and formats the tool poses controllers print (and finds a wrongly stated convention),
-``session_import`` makes a pose session of a folder of images plus poses files; ``bag`` reads samples
-and tf pose pairs from ROS recordings, with ``tf`` as its frame-tree lookup; ``poses`` plans
-calibration poses; ``handeye`` estimates ``T_base_cam`` (eye-to-hand) from a session and
+``stereo`` (with ``stereo_io``; ``stereo_charuco`` for ChArUco pairs) calibrates a stereo pair into
+``stereo.yaml`` and ``stereo_report`` writes its Markdown + PNG report; ``triangulate`` turns pixel pairs
+into 3D points in the left camera frame; ``session`` reads and writes capture sessions, ``capture``
+records board pairs from two cameras or videos, ``collect`` appends samples (image pair + joints or tool
+pose) from a rig; ``pose_conventions`` parses and formats the tool poses controllers print (and finds a
+wrongly stated convention), ``session_import`` makes a pose session of a folder of images plus poses
+files; ``bag`` reads samples and tf pose pairs from ROS recordings, with ``tf`` as its frame-tree lookup;
+``poses`` plans calibration poses; ``handeye`` estimates ``T_base_cam`` (eye-to-hand) from a session and
 ``handeye_report`` writes its report; ``pose_import`` reads pose pairs written by other hand-eye tools
 and calibrates from them (:func:`calibrate_from_pose_pairs`); ``verify`` checks a calibration on a
 validation session (board seen vs predicted, mm and deg apart).
@@ -176,6 +176,7 @@ from pickplace.calibration.stereo import (
     calibrate_from_detections,
     calibrate_stereo,
 )
+from pickplace.calibration.stereo_charuco import calibrate_stereo_board, calibrate_stereo_from_points
 from pickplace.calibration.stereo_io import fs_safe, ros_camera_info, write_stereo_calibration
 from pickplace.calibration.stereo_report import (
     rectified_row_errors,
@@ -245,6 +246,9 @@ __all__ = [
     "StereoCalibration",
     "calibrate_stereo",
     "calibrate_from_detections",
+    # stereo_charuco
+    "calibrate_stereo_board",
+    "calibrate_stereo_from_points",
     # stereo_io
     "write_stereo_calibration",
     "ros_camera_info",

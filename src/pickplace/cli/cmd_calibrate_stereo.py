@@ -22,15 +22,15 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--board",
         default="auto",
-        metavar="COLSxROWS",
-        help="inner corners of the chessboard, e.g. 9x6, or 'auto' (default)",
+        metavar="COLSxROWS|SPEC",
+        help="inner corners of the chessboard, e.g. 9x6, or 'auto' (default), or a board spec "
+        "(charuco:11x8:0.030:0.022:DICT_5X5_100: a ChArUco board, partly hidden views count)",
     )
     p.add_argument(
         "--square",
-        required=True,
         type=float,
         metavar="M",
-        help="square size in metres (1.0 gives results in square units)",
+        help="square size in metres (1.0 gives results in square units); a ChArUco spec carries its own",
     )
     p.add_argument("--out", required=True, metavar="stereo.yaml", help="output calibration file")
     p.add_argument("--report", metavar="R.md", help="also write a Markdown report with PNG figures")
@@ -56,7 +56,7 @@ def run_stereo(args: argparse.Namespace) -> int:
         args.images,
         args.square,
         args.out,
-        parse_board(args.board),
+        args.board if ":" in args.board else parse_board(args.board),
         report=args.report,
         ros=args.ros,
         options=StereoCalibOptions(joint_refine=not args.no_joint_refine),

@@ -27,9 +27,9 @@ __all__ = [
 
 def calibrate_stereo_stage(
     images: PathLike,
-    square: float,
+    square: float | None,
     out: PathLike,
-    board: tuple[int, int] | None = None,
+    board: tuple[int, int] | str | None = None,
     *,
     report: PathLike | None = None,
     ros: PathLike | None = None,
@@ -46,8 +46,10 @@ def calibrate_stereo_stage(
         Square size, metres.
     out : path
         The ``stereo.yaml`` to write; refused up front when it is the image folder or lies inside it.
-    board : (int, int), optional
-        Inner corners (cols, rows); None finds it.
+    board : (int, int), str or None
+        Inner corners (cols, rows); None finds it; or a board spec string (``charuco:11x8:0.030:0.022:
+        DICT_5X5_100``: a ChArUco board, whose pairs count with the corners both images identify;
+        ``square`` may then be None).
     report : path, optional
         Also write a Markdown report (PNG figures beside it).
     ros : path, optional
@@ -71,6 +73,17 @@ def calibrate_stereo_stage(
     from pickplace.calibration.stereo_io import write_stereo_calibration
     from pickplace.calibration.stereo_report import write_stereo_report
 
+    spec = None
+    if isinstance(board, str):
+        from pickplace.calibration.board_spec import parse_board_spec
+
+        spec = parse_board_spec(board, square)
+        if spec.kind == "chessboard":
+            board, square, spec = spec.inner, spec.square_m if square is None else square, None
+        else:
+            square = spec.square_m
+    if square is None:
+        raise InputError("`square`: give the square size (metres), or a board spec that carries it")
     positive("square", square)
     images = need_dir("images", images)
     out = guard_output(out, [images])
@@ -78,7 +91,12 @@ def calibrate_stereo_stage(
         guard_output(report, [images, out])
     if ros is not None:
         guard_output(Path(ros) / "left.yaml", [images, out])
-    s = calibrate_stereo(images, board, square, options)
+    if spec is not None:
+        from pickplace.calibration.stereo_charuco import calibrate_stereo_board
+
+        s = calibrate_stereo_board(images, spec, options)
+    else:
+        s = calibrate_stereo(images, board, square, options)
     w, h = s.image_size
     lines = [
         f"board {s.board[0]}x{s.board[1]}, {w}x{h} images, {len(s.views_used())}/{len(s.views)} pairs used",
