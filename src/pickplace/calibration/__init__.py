@@ -175,6 +175,7 @@ from pickplace.calibration.stereo import (
     ViewRecord,
     calibrate_from_detections,
     calibrate_stereo,
+    stereo_calibrate,
 )
 from pickplace.calibration.stereo_charuco import calibrate_stereo_board, calibrate_stereo_from_points
 from pickplace.calibration.stereo_io import fs_safe, ros_camera_info, write_stereo_calibration
@@ -246,6 +247,7 @@ __all__ = [
     "StereoCalibration",
     "calibrate_stereo",
     "calibrate_from_detections",
+    "stereo_calibrate",
     # stereo_charuco
     "calibrate_stereo_board",
     "calibrate_stereo_from_points",

@@ -15,18 +15,9 @@ import numpy as np
 from pickplace.calibration.checks import coverage_grid
 from pickplace.calibration.mono import DISTORTION_MODELS, MonoCalibration, project_points
 from pickplace.io import atomic_write_text
-from pickplace.report import markdown_table, save_figure
+from pickplace.report import _plt, markdown_table, save_figure
 
 __all__ = ["write_camera_report", "corner_residuals"]
-
-
-def _plt():
-    import matplotlib
-
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
-
-    return plt
 
 
 def corner_residuals(calib: MonoCalibration) -> tuple[np.ndarray, np.ndarray]:

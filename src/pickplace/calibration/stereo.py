@@ -67,6 +67,7 @@ __all__ = [
     "StereoCalibration",
     "calibrate_stereo",
     "calibrate_from_detections",
+    "stereo_calibrate",
 ]
 
 _CALIB_CRITERIA = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 200, 1e-12)
@@ -335,6 +336,53 @@ def _calibrate_mono(obj: NDArray, pts: list[NDArray], size: tuple[int, int], fla
     return float(rms), K, D.reshape(-1)[:5], per_view, np.asarray(std_i).reshape(-1)[:9]
 
 
+def stereo_calibrate(
+    obj: Sequence[NDArray],
+    pts_left: Sequence[NDArray],
+    pts_right: Sequence[NDArray],
+    intrinsics: tuple[NDArray, NDArray, NDArray, NDArray],
+    size: tuple[int, int],
+    flags: int,
+    R0: NDArray | None = None,
+    T0: NDArray | None = None,
+) -> tuple[float, NDArray, NDArray, NDArray, NDArray, NDArray, NDArray, NDArray]:
+    """``cv2.stereoCalibrate`` on per-view board points ``(N_i, 3)`` and pixels ``(N_i, 2)``.
+
+    Returns ``rms, K1, D1 (5,), K2, D2 (5,), R, T (3,), per-view errors (n, 2)``.
+    """
+    K1, D1, K2, D2 = intrinsics
+    R0 = np.eye(3) if R0 is None else R0
+    T0 = np.zeros((3, 1)) if T0 is None else np.asarray(T0).reshape(3, 1)
+    # the per-view-errors overload needs R and T positionally (and perViewErrors named, or the
+    # first overload, without per-view errors, is picked)
+    out = cv2.stereoCalibrate(
+        [np.asarray(o, np.float32).reshape(-1, 1, 3) for o in obj],
+        [np.asarray(p, np.float32).reshape(-1, 1, 2) for p in pts_left],
+        [np.asarray(p, np.float32).reshape(-1, 1, 2) for p in pts_right],
+        K1.copy(),
+        D1.copy(),
+        K2.copy(),
+        D2.copy(),
+        size,
+        R0.copy(),
+        T0.copy(),
+        perViewErrors=None,
+        flags=flags,
+        criteria=_CALIB_CRITERIA,
+    )
+    rms, K1o, D1o, K2o, D2o, R, T, _E, _F, pv = out
+    return (
+        float(rms),
+        K1o,
+        D1o.reshape(-1)[:5],
+        K2o,
+        D2o.reshape(-1)[:5],
+        R,
+        T.reshape(3),
+        np.asarray(pv).reshape(-1, 2),
+    )
+
+
 # ------------------------------------------------------------------------------------------ main
 def calibrate_stereo(
     pairs: str | Path | Sequence[tuple[str | Path, str | Path]],
@@ -502,38 +550,15 @@ def calibrate_from_detections(
     cam_r = Camera(K2, D2, size)
 
     def stereo(used_idx, K1, D1, K2, D2, flags, R0=None, T0=None):
-        o = [obj.astype(np.float32)] * len(used_idx)
-        pl = [dl[i].corners.astype(np.float32).reshape(-1, 1, 2) for i in used_idx]
-        pr = [dr[i].corners.astype(np.float32).reshape(-1, 1, 2) for i in used_idx]
-        R0 = np.eye(3) if R0 is None else R0
-        T0 = np.zeros((3, 1)) if T0 is None else T0.reshape(3, 1)
-        # the per-view-errors overload needs R and T positionally (and perViewErrors named, or the
-        # first overload, without per-view errors, is picked)
-        out = cv2.stereoCalibrate(
-            o,
-            pl,
-            pr,
-            K1.copy(),
-            D1.copy(),
-            K2.copy(),
-            D2.copy(),
+        return stereo_calibrate(
+            [obj] * len(used_idx),
+            [dl[i].corners for i in used_idx],
+            [dr[i].corners for i in used_idx],
+            (K1, D1, K2, D2),
             size,
-            R0.copy(),
-            T0.copy(),
-            perViewErrors=None,
-            flags=flags,
-            criteria=_CALIB_CRITERIA,
-        )
-        rms, K1o, D1o, K2o, D2o, R, T, _E, _F, pv = out
-        return (
-            float(rms),
-            K1o,
-            D1o.reshape(-1)[:5],
-            K2o,
-            D2o.reshape(-1)[:5],
-            R,
-            T.reshape(3),
-            np.asarray(pv).reshape(-1, 2),
+            flags,
+            R0,
+            T0,
         )
 
     rmsS, _, _, _, _, R, T, pvS = stereo(used, K1, D1, K2, D2, cv2.CALIB_FIX_INTRINSIC)

@@ -22,14 +22,12 @@ from pickplace.calibration.board_spec import BoardPoints, BoardSpec, detect_boar
 from pickplace.calibration.checks import coverage_grid, similarity_scale
 from pickplace.calibration.images import as_pairs, load_image_pairs, pair_name
 from pickplace.calibration.mono import MonoCalibOptions, calibrate_from_points
-from pickplace.calibration.stereo import StereoCalibOptions, StereoCalibration, ViewRecord
+from pickplace.calibration.stereo import StereoCalibOptions, StereoCalibration, ViewRecord, stereo_calibrate
 from pickplace.calibration.triangulate import epipolar_distances, triangulate, undistort_pixels
 from pickplace.camera import Camera, StereoRig
 from pickplace.errors import InputError
 
 __all__ = ["calibrate_stereo_board", "calibrate_stereo_from_points"]
-
-_CRITERIA = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 200, 1e-12)
 
 
 def calibrate_stereo_board(
@@ -83,35 +81,6 @@ def _mono_options(opt: StereoCalibOptions) -> MonoCalibOptions:
     )
 
 
-def _stereo(obj, pl, pr, K1, D1, K2, D2, size, flags, R0=None, T0=None):
-    out = cv2.stereoCalibrate(
-        [o.astype(np.float32).reshape(-1, 1, 3) for o in obj],
-        [p.astype(np.float32).reshape(-1, 1, 2) for p in pl],
-        [p.astype(np.float32).reshape(-1, 1, 2) for p in pr],
-        K1.copy(),
-        D1.copy(),
-        K2.copy(),
-        D2.copy(),
-        size,
-        (np.eye(3) if R0 is None else R0).copy(),
-        (np.zeros((3, 1)) if T0 is None else T0.reshape(3, 1)).copy(),
-        perViewErrors=None,
-        flags=flags,
-        criteria=_CRITERIA,
-    )
-    rms, K1o, D1o, K2o, D2o, R, T, _E, _F, pv = out
-    return (
-        float(rms),
-        K1o,
-        D1o.reshape(-1)[:5],
-        K2o,
-        D2o.reshape(-1)[:5],
-        R,
-        T.reshape(3),
-        np.asarray(pv).reshape(-1, 2),
-    )
-
-
 def calibrate_stereo_from_points(
     dets_left: Sequence[BoardPoints | None],
     dets_right: Sequence[BoardPoints | None],
@@ -156,13 +125,17 @@ def calibrate_stereo_from_points(
     pl = [common[i][1] for i in used]
     pr = [common[i][2] for i in used]
     K1, D1, K2, D2 = ml.K, ml.D, mr.K, mr.D
-    rms_s, _, _, _, _, R, T, pv = _stereo(obj, pl, pr, K1, D1, K2, D2, size, cv2.CALIB_FIX_INTRINSIC)
+    rms_s, _, _, _, _, R, T, pv = stereo_calibrate(
+        obj, pl, pr, (K1, D1, K2, D2), size, cv2.CALIB_FIX_INTRINSIC
+    )
     rig = StereoRig(Camera(K1, D1, size), Camera(K2, D2, size), R, T)
     warnings = [*(f"left: {x}" for x in ml.warnings), *(f"right: {x}" for x in mr.warnings)]
     rms_joint = None
     if opt.joint_refine:
         flags = cv2.CALIB_USE_INTRINSIC_GUESS | cv2.CALIB_USE_EXTRINSIC_GUESS
-        rj, K1j, D1j, K2j, D2j, Rj, Tj, pvj = _stereo(obj, pl, pr, K1, D1, K2, D2, size, flags, R, T)
+        rj, K1j, D1j, K2j, D2j, Rj, Tj, pvj = stereo_calibrate(
+            obj, pl, pr, (K1, D1, K2, D2), size, flags, R, T
+        )
         jump = max(
             abs(K1j[0, 0] / K1[0, 0] - 1),
             abs(K2j[0, 0] / K2[0, 0] - 1),
