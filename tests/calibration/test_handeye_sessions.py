@@ -281,3 +281,30 @@ def test_eye_in_hand_plan_poses_then_a_joint_session(tmp_path, capsys):
         ["calibrate", "plan-poses", "--setup", "eye-in-hand", "--out", tmp_path / "p2.csv"], capsys
     )
     assert rc == 2 and "--nominal" in err
+
+
+def test_detect_joints_with_an_eye_to_hand_file_is_one_line(tmp_path, capsys):
+    he = tmp_path / "h.yaml"
+    he.write_text(yaml.safe_dump({"T_base_cam": np.eye(4).tolist(), "setup": "eye-to-hand"}))
+    img = tmp_path / "l.png"
+    import cv2
+
+    cv2.imwrite(str(img), np.zeros((10, 10), np.uint8))
+    rc, _, err = run(
+        [
+            "detect",
+            "--left",
+            img,
+            "--right",
+            img,
+            "--handeye",
+            he,
+            "--joints",
+            "0,0,0,0,0,0",
+            "--out",
+            tmp_path / "d.json",
+        ],
+        capsys,
+    )
+    assert rc == 2 and len(err.strip().splitlines()) == 1 and "eye-to-hand" in err
+    assert not (tmp_path / "d.json").exists()

@@ -201,3 +201,52 @@ def test_eye_in_hand_mono_and_a_session_of_another_setup(eye_to_hand, tmp_path, 
         capsys,
     )
     assert rc == 2 and len(err.strip().splitlines()) == 1 and "eye-to-hand session" in err
+
+
+def test_verify_bad_input_is_one_line_and_writes_nothing(eye_to_hand, tmp_path, capsys):
+    d = eye_to_hand
+    out = tmp_path / "v.json"
+    out.write_text("earlier\n")
+    cases = [
+        (
+            ["--stereo", d / "stereo.yaml", "--intrinsics", d / "stereo.yaml"],
+            "or --intrinsics",
+        ),
+        ([], "--stereo"),
+        (["--stereo", d / "stereo.yaml", "--max-mm", "-1"], "--max-mm"),
+        (["--stereo", d / "missing.yaml"], "missing.yaml"),
+    ]
+    for extra, words in cases:
+        rc, _, err = run(
+            [
+                "calibrate",
+                "verify",
+                "--session",
+                d / "val",
+                "--handeye",
+                d / "handeye.yaml",
+                *extra,
+                "--out",
+                out,
+            ],
+            capsys,
+        )
+        assert rc == 2 and len(err.strip().splitlines()) == 1 and words in err, (extra, err)
+        assert out.read_text() == "earlier\n"
+    # the output may not be one of the inputs
+    rc, _, err = run(
+        [
+            "calibrate",
+            "verify",
+            "--session",
+            d / "val",
+            "--handeye",
+            d / "handeye.yaml",
+            "--stereo",
+            d / "stereo.yaml",
+            "--out",
+            d / "handeye.yaml",
+        ],
+        capsys,
+    )
+    assert rc == 2 and "handeye.yaml" in err
