@@ -24,7 +24,7 @@ import pytest
 import pickplace
 
 SNAPSHOT = Path(__file__).with_name("public_api.txt")
-SUBPACKAGES = ("bench", "calibration", "ik", "planning", "sim", "stages", "vision")
+SUBPACKAGES = ("bench", "calibration", "ik", "planning", "servo", "sim", "stages", "vision")
 # what 'import pickplace' must not load: the stages' heavy dependencies
 HEAVY = ("cv2", "pinocchio", "coal", "ompl", "scipy", "matplotlib", "yourdfpy")
 

@@ -12,7 +12,7 @@ The main entry points are offered here (``pickplace.load_workcell``, ``pickplace
 :mod:`pickplace.stages`); each is imported on first use, so
 ``import pickplace`` stays fast (no OpenCV, Pinocchio, OMPL, SciPy or matplotlib until a stage needs
 them). Everything else lives in the subpackages (``pickplace.calibration``, ``pickplace.vision``,
-``pickplace.ik``, ``pickplace.planning``, ``pickplace.bench``, ``pickplace.sim``).
+``pickplace.ik``, ``pickplace.planning``, ``pickplace.bench``, ``pickplace.sim``, ``pickplace.servo``).
 
 Conventions: ``T_a_b`` is the pose of frame b in frame a (4x4 float64), metres and radians inside.
 """
@@ -122,6 +122,7 @@ _LAZY: dict[str, str] = {
     "bench_merge_stage": "pickplace.stages",
     "bench_sweep_stage": "pickplace.stages",
     "view_stage": "pickplace.stages",
+    "servo_stage": "pickplace.stages",
     # demo
     "DemoOptions": "pickplace.demo",
     "run_demo": "pickplace.demo",
@@ -180,6 +181,7 @@ if TYPE_CHECKING:
         plan_poses_stage,
         plan_stage,
         roadmap_build_stage,
+        servo_stage,
         session_import_stage,
         simulate_scene_stage,
         simulate_session_stage,
@@ -284,6 +286,7 @@ __all__ = [
     "bench_merge_stage",
     "bench_sweep_stage",
     "view_stage",
+    "servo_stage",
     "DemoOptions",
     "run_demo",
 ]

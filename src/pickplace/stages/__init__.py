@@ -43,6 +43,7 @@ from pickplace.stages.ik import ik_stage, merge_ik_solutions
 from pickplace.stages.object import object_template_stage
 from pickplace.stages.plan import plan_csv_text, plan_stage
 from pickplace.stages.roadmap import roadmap_build_stage
+from pickplace.stages.servo import servo_csv_text, servo_stage
 from pickplace.stages.session import session_import_stage
 from pickplace.stages.simulate import (
     render_options,
@@ -101,4 +102,6 @@ __all__ = [
     "bench_sweep_stage",
     "view_stage",
     "read_plan_trajectory",
+    "servo_stage",
+    "servo_csv_text",
 ]
