@@ -95,6 +95,38 @@ class ServoWorld:
         T_cam_board = self.T_cam_base @ self.workcell.robot.fk_tool(q) @ self.marker.T_tool_board
         return view_ok(self.rig, self.marker, T_cam_board, margin_px, 70.0)
 
+    def target_hidden(self, q: NDArray, name: str) -> bool:
+        """The tool's board (its outline with margin) overlaps the object's outline in either image
+        (bounding boxes of both projected: a conservative test).
+        """
+        import cv2
+
+        from pickplace.sim.common import board_outline
+
+        o = next(p for p in self.scene.objects if p.name == name)
+        if o.shape == "box":
+            h = np.asarray(o.size, float) / 2
+        else:
+            h = np.array([o.size[0], o.size[0], o.size[1] / 2])
+        corners = np.array([[x, y, z] for x in (-h[0], h[0]) for y in (-h[1], h[1]) for z in (-h[2], h[2])])
+        p_obj = corners @ o.T_base_obj[:3, :3].T + o.T_base_obj[:3, 3]
+        T_base_board = self.workcell.robot.fk_tool(q) @ self.marker.T_tool_board
+        out = board_outline(self.marker, 4, with_margin=True)
+        p_board = out @ T_base_board[:3, :3].T + T_base_board[:3, 3]
+        for cam, T in (
+            (self.rig.left, self.T_cam_base),
+            (self.rig.right, self.rig.T_right_left @ self.T_cam_base),
+        ):
+            hulls = []
+            for p in (p_obj, p_board):
+                pc = p @ T[:3, :3].T + T[:3, 3]
+                uv = cam.project(pc).astype(np.float32)
+                hulls.append(cv2.convexHull(uv.reshape(-1, 1, 2)))
+            area, _ = cv2.intersectConvexConvex(hulls[0], hulls[1])
+            if area > 0:
+                return True
+        return False
+
     def images(self, q: ArrayLike, step: int) -> tuple[NDArray[np.uint8], NDArray[np.uint8]]:
         """The left and right images (BGR) with the arm at ``q`` (noise seeded by the step)."""
         T_base_board = self.workcell.robot.fk_tool(q) @ self.marker.T_tool_board
@@ -121,9 +153,11 @@ def sample_start(
     height_m: tuple[float, float] = (0.15, 0.35),
     max_tilt_deg: float = 15.0,
     max_attempts: int = 200,
+    target: str | None = None,
 ) -> NDArray[np.float64]:
     """A random collision-free start with the tool above the table region (``height_m`` above its top),
-    pointing down within ``max_tilt_deg``, any turn about its axis, its board seen by both cameras.
+    pointing down within ``max_tilt_deg``, any turn about its axis, its board seen by both cameras (and,
+    given a ``target``, not hiding it: the loop needs one sight of the target to start).
     """
     wc = world.workcell
     (x0, x1), (y0, y1), z_top = wc.table.x_range, wc.table.y_range, wc.table.z_top
@@ -136,7 +170,8 @@ def sample_start(
         R = rpy_to_R([tilt * np.cos(az), tilt * np.sin(az), 0.0]) @ R
         q = _ik_free(wc, make_T(R, p), wc.home)
         if q is not None and world.board_visible(q):
-            return q
+            if target is None or not world.target_hidden(q, target):
+                return q
     raise InputError(f"workcell {wc.name}: no start above the table shows the tool's board to both cameras")
 
 

@@ -25,13 +25,13 @@ if TYPE_CHECKING:
 __all__ = ["servo_stage", "servo_csv_text"]
 
 
-def _start(start: str | Sequence[float], world, goal_fn, rng, robot):
+def _start(start: str | Sequence[float], world, goal_fn, rng, robot, target: str):
     from pickplace.servo.world import sample_start, start_near
 
     if isinstance(start, str):
         s = start.strip().lower()
         if s == "random":
-            return sample_start(world, rng)
+            return sample_start(world, rng, target=target)
         if s == "near":
             return start_near(world, goal_fn())
         try:
@@ -208,7 +208,7 @@ def servo_stage(
             T_true, choose_grasp(top_grasps(wc, spec), T_true, wc.robot.fk_tool(wc.home)), opt.standoff_m
         )
 
-    q0 = _start(start, world, goal, rng, wc.robot)
+    q0 = _start(start, world, goal, rng, wc.robot, target)
     T_meas = wc.T_base_cam
     if calib_error_mm or calib_error_deg:
         T_meas = perturb_transform(wc.T_base_cam, calib_error_mm / 1000, np.radians(calib_error_deg), rng)
