@@ -33,7 +33,7 @@ import pinocchio as pin
 from numpy.typing import NDArray
 
 from pickplace.errors import InputError
-from pickplace.geometry import make_T
+from pickplace.geometry import as_transform, make_T
 from pickplace.grasp import Grasp, object_geometry
 from pickplace.robot import Robot
 from pickplace.servo.laws import ControlLaw, Gains, default_gains
@@ -299,6 +299,8 @@ def run_servo(
     from pickplace.planning.planners import check_path
 
     o = options or ServoOptions()
+    if T_base_obj_true is not None:
+        T_base_obj_true = as_transform(T_base_obj_true, "T_base_obj_true")
     robot = workcell.robot
     q = robot.check_q(q0).copy()
     if not 0 < o.velocity_scale <= 1:
