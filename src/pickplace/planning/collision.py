@@ -44,6 +44,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 from scipy.cluster.vq import kmeans2
 
+from pickplace.planning.collision_kernel import build_kernel_model, edge_prove, kernel_margins
 from pickplace.robot import Robot, disable_cached_gjk_guess
 
 __all__ = [
@@ -59,10 +60,11 @@ __all__ = [
 _SPHERE_CACHE: dict[tuple, tuple] = {}
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
-# Spheres only pre-sort pairs (hull distances do the fine work): one per 10 cm of a geometry's extent
-# beat 10 per geometry (MBM, 0.5 rad range, RRT-Connect: table_pick UR5 30 problems median 48 -> 38 ms,
-# bookshelf_small UR5 20 problems 153 -> 121 ms; Panda table_pick 21 -> 20 ms), about as fast as 2 each
-_SPHERE_SIZE = 0.1
+# One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
+# most free edges on its own (default cell, 40 random free 1-rad edges: 1 cm-coarser covers of one
+# sphere per 10 cm proved 1, these 23, one per 2 cm 26 at three times the cost per edge)
+_SPHERE_SIZE = 0.03
+_SPHERES_MOST = 40
 _PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
@@ -79,6 +81,7 @@ class CheckStats:
     covered: int = 0  # states at the asked resolution on the edges decided (what a plain
     #                          state-by-state validator would have checked; a colliding edge counts
     #                          up to its end)
+    sphere_edges: int = 0  # edges the compiled sphere pass proved free on its own
 
     def to_dict(self) -> dict:
         """The counters as a plain dict."""
@@ -89,6 +92,7 @@ class CheckStats:
             "edges": self.edges,
             "edge_states": self.edge_states,
             "covered": self.covered,
+            "sphere_edges": self.sphere_edges,
         }
 
 
@@ -316,7 +320,7 @@ class CollisionChecker:
     ----------
     robot : Robot
     spheres_per_geometry : int
-        Most spheres covering one moving geometry (one per 10 cm of its extent, at least 2).
+        Most spheres covering one moving geometry (one per 3 cm of its extent, at least 2).
     use_spheres : bool
         False: every state runs the plain exact check (``pin.computeCollisions``), for comparison.
     tables_2d : bool
@@ -326,7 +330,7 @@ class CollisionChecker:
     """
 
     def __init__(
-        self, robot: Robot, spheres_per_geometry: int = 10, use_spheres: bool = True, tables_2d: bool = False
+        self, robot: Robot, spheres_per_geometry: int = _SPHERES_MOST, use_spheres: bool = True, tables_2d: bool = False
     ) -> None:
         self.robot = robot
         self.tables_2d = tables_2d
@@ -339,6 +343,7 @@ class CollisionChecker:
     def refresh(self) -> None:
         """Re-read the robot's collision model (after obstacles or attachments changed)."""
         r = self.robot
+        self._kargs = None  # the compiled sphere pass, once the sphere model below is complete
         m, cm = r.model, r.collision_model
         self.model, self.cmodel = m, cm
         self.gdata = cm.createData()
@@ -522,6 +527,8 @@ class CollisionChecker:
             ],
             dtype=np.int64,
         )
+        self._static_hit: bool | None = None  # the fixed-vs-fixed pairs, checked once per world
+        self._kargs = build_kernel_model(self).args() if self.use_spheres else None
 
     def _build_hulls(self) -> None:
         """A geometry model like the collision model (same objects, same pair order) with every mesh
@@ -801,6 +808,13 @@ class CollisionChecker:
         N = Q.shape[0]
         if np.ndim(need) == 0:
             need = np.full(self.n_pairs, float(need))
+        if inflate is None and self._kargs is not None:
+            return kernel_margins(np.ascontiguousarray(Q, dtype=float), np.asarray(need, float), *self._kargs)
+        return self._pair_margins_np(Q, inflate, need)
+
+    def _pair_margins_np(self, Q: NDArray, inflate: NDArray | None, need: NDArray) -> NDArray:
+        """The numpy sphere pass (the reference of the compiled one; ``need`` (P,))."""
+        N = Q.shape[0]
         out = np.full((N, self.n_pairs), np.inf)
         S = len(self.s_radius)
         if S == 0:
@@ -988,10 +1002,22 @@ class CollisionChecker:
             Q = interpolate_edge(q1, q2, resolution)
             self.stats.edge_states += len(Q)
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
-        psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
-        psweep_l = psweep.tolist()
+        if self._static_hit is None:
+            self._static_hit = bool(len(self._always_exact)) and self._exact_pairs_collide(
+                q1, self._always_exact
+            )
+        if self._static_hit:
+            return False
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         self.stats.covered += n_fine + 1
+        if self._kargs is not None:
+            proved, n_states = edge_prove(q1, q2, float(resolution), float(coarse_inflation_m), *self._kargs)
+            self.stats.edge_states += n_states
+            if proved:
+                self.stats.sphere_edges += 1
+                return True
+        psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
+        psweep_l = psweep.tolist()
         n = min(max(1, math.ceil(max(psweep_l, default=0.0) / (2 * coarse_inflation_m))), n_fine)
         # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
         # width-th of them, width a power of two
@@ -1004,9 +1030,6 @@ class CollisionChecker:
         anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
         coll: dict[int, bool] = {}
         placed = [None]
-        if len(self._always_exact):
-            if self._exact_pairs_collide(q1, self._always_exact):
-                return False
 
         def place(k: int) -> None:
             if placed[0] != k:

@@ -1,0 +1,390 @@
+"""Compiled (numba) sphere pass of :class:`~pickplace.planning.collision.CollisionChecker`.
+
+The same lower bounds on every checked pair's distance as the checker's numpy sphere pass, from
+the same sphere model, computed state by state in one compiled call: batched forward kinematics,
+the geometries' bounding spheres and then their covering spheres against the static boxes,
+cylinders and spheres, sphere-vs-sphere for the self pairs, and the 1-D/2-D distance tables.
+
+:func:`edge_prove` runs the checker's coarse-to-fine edge search over those bounds alone: it proves
+an edge free when the spheres clear every interval (inflated by the pair's motion bound) or, at the
+finest level, every sample at the stated resolution. It never declares a collision: an edge it
+cannot prove goes to the checker's exact path, so its answer never differs from the exact check.
+
+Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``);
+:class:`KernelModel` holds the flat arrays the kernels read.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+import numpy as np
+from numba import njit
+from numpy.typing import NDArray
+
+__all__ = ["KernelModel", "kernel_margins", "edge_prove"]
+
+_BOX, _CYL, _SPH = 0, 1, 2
+_KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
+
+
+@dataclass(frozen=True)
+class KernelModel:
+    """Flat arrays of a checker's sphere model, as the compiled kernels read them.
+
+    Shapes: nj joints (0 = universe), nq configuration entries, S moving spheres, G moving
+    geometries, O static shapes, P checked pairs, Ps static pairs, Pm self pairs, T tables.
+    """
+
+    parents: NDArray[np.int64]  # (nj,)
+    M: NDArray[np.float64]  # (nj, 4, 4) joint placements in the parent frame
+    idx_q: NDArray[np.int64]  # (nj,)
+    jkind: NDArray[np.int64]  # (nj,) 0 none (universe), 1 revolute, 2 prismatic
+    axes: NDArray[np.float64]  # (nj, 3) unit axes
+    pt_joint: NDArray[np.int64]  # (S + G,) joint of each sphere centre, then of each geometry centre
+    pt_local: NDArray[np.float64]  # (S + G, 3) in that joint's frame
+    s_radius: NDArray[np.float64]  # (S,)
+    gb_radius: NDArray[np.float64]  # (G,)
+    g_first: NDArray[np.int64]  # (G,) first sphere of each geometry (its spheres are contiguous)
+    g_count: NDArray[np.int64]  # (G,)
+    sh_kind: NDArray[np.int64]  # (O,) 0 box, 1 cylinder, 2 sphere
+    sh_R: NDArray[np.float64]  # (O, 3, 3) world -> shape frame: x_shape = R @ x + t
+    sh_t: NDArray[np.float64]  # (O, 3)
+    sh_par: NDArray[np.float64]  # (O, 3) half extents / (radius, half length) / (radius,)
+    sp_pair: NDArray[np.int64]  # (Ps,) pair index of each static pair
+    sp_g: NDArray[np.int64]  # (Ps,) its moving geometry
+    sp_o: NDArray[np.int64]  # (Ps,) its static shape
+    ss_pair: NDArray[np.int64]  # (Pm,)
+    ss_a: NDArray[np.int64]  # (Pm,)
+    ss_b: NDArray[np.int64]  # (Pm,)
+    tb_pair: NDArray[np.int64]  # (T,)
+    tb_nd: NDArray[np.int64]  # (T,) 1 or 2 joints
+    tb_js: NDArray[np.int64]  # (T, 2) the joints (configuration indices)
+    tb_lo: NDArray[np.float64]  # (T, 2)
+    tb_h: NDArray[np.float64]  # (T, 2) grid steps
+    tb_n: NDArray[np.int64]  # (T, 2) grid sizes
+    tb_off: NDArray[np.int64]  # (T,) offset of each table in ``tb_vals`` (row-major)
+    tb_vals: NDArray[np.float64]  # (sum of table sizes,)
+    Wp: NDArray[np.float64]  # (P, nq) motion bound of each pair's distance per joint
+    n_pairs: int
+
+    def args(self) -> tuple:
+        """The arrays in the order the kernels take them."""
+        return (
+            self.parents, self.M, self.idx_q, self.jkind, self.axes, self.pt_joint, self.pt_local,
+            self.s_radius, self.gb_radius, self.g_first, self.g_count, self.sh_kind, self.sh_R,
+            self.sh_t, self.sh_par, self.sp_pair, self.sp_g, self.sp_o, self.ss_pair, self.ss_a,
+            self.ss_b, self.tb_pair, self.tb_nd, self.tb_js, self.tb_lo, self.tb_h, self.tb_n,
+            self.tb_off, self.tb_vals, self.Wp,
+        )  # fmt: skip
+
+
+def build_kernel_model(ch) -> KernelModel:
+    """Flatten a :class:`~pickplace.planning.collision.CollisionChecker`'s sphere model."""
+    nj = len(ch.parents)
+    jkind = np.array([0] + [1 if k == "R" else 2 for k in ch.kinds[1:]], dtype=np.int64)
+    S, G = len(ch.s_radius), len(ch.gb_radius)
+    pt_joint = np.concatenate([ch.s_joint, ch.gb_joint]).astype(np.int64)
+    pt_local = np.vstack([ch.s_center, ch.gb_center]).reshape(S + G, 3)
+    g_first = np.array([r[0] for r in ch.g_rows], dtype=np.int64).reshape(G)
+    g_count = np.asarray(ch.g_nspheres, dtype=np.int64).reshape(G)
+    kinds, Rs, ts, pars, pp, pg, po = [], [], [], [], [], [], []
+    for kind, (_Rt, _t, par, sp, Rk, tk) in ch._st.items():
+        base = len(kinds)
+        for o in range(len(par)):
+            kinds.append(_KIND_CODE[kind])
+            Rs.append(Rk[o])
+            ts.append(tk[o])
+            p3 = np.zeros(3)
+            p3[: np.size(par[o])] = np.ravel(par[o])
+            pars.append(p3)
+        for k, g, o in sp:
+            pp.append(k)
+            pg.append(g)
+            po.append(base + o)
+    ss = np.asarray(ch._self, dtype=np.int64).reshape(-1, 3)
+    tp, tnd, tjs, tlo, th, tn, toff, tv = [], [], [], [], [], [], [], []
+    off = 0
+    for k, js, lo, h, tab in ch._tables:
+        d = len(js)
+        tp.append(k)
+        tnd.append(d)
+        tjs.append(list(js) + [0] * (2 - d))
+        tlo.append(list(np.ravel(lo)) + [0.0] * (2 - d))
+        th.append(list(np.ravel(h)) + [1.0] * (2 - d))
+        tn.append(list(tab.shape) + [1] * (2 - d))
+        toff.append(off)
+        tv.append(np.ravel(tab))
+        off += tab.size
+
+    def i64(x, *shape):
+        return np.asarray(x, dtype=np.int64).reshape(*shape)
+
+    def f64(x, *shape):
+        return np.ascontiguousarray(np.asarray(x, dtype=np.float64).reshape(*shape))
+
+    return KernelModel(
+        parents=i64(ch.parents, nj),
+        M=f64(ch.M, nj, 4, 4),
+        idx_q=i64(ch.idx_q, nj),
+        jkind=jkind,
+        axes=f64(ch.axes, nj, 3),
+        pt_joint=pt_joint,
+        pt_local=f64(pt_local, S + G, 3),
+        s_radius=f64(ch.s_radius, S),
+        gb_radius=f64(ch.gb_radius, G),
+        g_first=g_first,
+        g_count=g_count,
+        sh_kind=i64(kinds, -1),
+        sh_R=f64(Rs, -1, 3, 3),
+        sh_t=f64(ts, -1, 3),
+        sh_par=f64(pars, -1, 3),
+        sp_pair=i64(pp, -1),
+        sp_g=i64(pg, -1),
+        sp_o=i64(po, -1),
+        ss_pair=ss[:, 0].copy(),
+        ss_a=ss[:, 1].copy(),
+        ss_b=ss[:, 2].copy(),
+        tb_pair=i64(tp, -1),
+        tb_nd=i64(tnd, -1),
+        tb_js=i64(tjs, -1, 2),
+        tb_lo=f64(tlo, -1, 2),
+        tb_h=f64(th, -1, 2),
+        tb_n=i64(tn, -1, 2),
+        tb_off=i64(toff, -1),
+        tb_vals=f64(np.concatenate(tv) if tv else np.zeros(0), -1),
+        Wp=f64(ch.Wp, ch.n_pairs, -1),
+        n_pairs=int(ch.n_pairs),
+    )
+
+
+# ---------------------------------------------------------------------- compiled parts
+@njit(cache=True, fastmath=False, nogil=True)
+def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
+    """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) and world points ``X`` (S + G, 3) at ``q``."""
+    nj = parents.shape[0]
+    for a in range(3):
+        for b in range(3):
+            R[0, a, b] = 1.0 if a == b else 0.0
+        p[0, a] = 0.0
+    Rp = np.empty((3, 3))
+    Rq = np.empty((3, 3))
+    for j in range(1, nj):
+        pa = parents[j]
+        for a in range(3):
+            for b in range(3):
+                s = 0.0
+                for c in range(3):
+                    s += R[pa, a, c] * M[j, c, b]
+                Rp[a, b] = s
+            s = p[pa, a]
+            for c in range(3):
+                s += R[pa, a, c] * M[j, c, 3]
+            p[j, a] = s
+        x = q[idx_q[j]]
+        ux, uy, uz = axes[j, 0], axes[j, 1], axes[j, 2]
+        if jkind[j] == 1:
+            c_, s_ = math.cos(x), math.sin(x)
+            t_ = 1.0 - c_
+            Rq[0, 0] = c_ + t_ * ux * ux
+            Rq[0, 1] = t_ * ux * uy - s_ * uz
+            Rq[0, 2] = t_ * ux * uz + s_ * uy
+            Rq[1, 0] = t_ * ux * uy + s_ * uz
+            Rq[1, 1] = c_ + t_ * uy * uy
+            Rq[1, 2] = t_ * uy * uz - s_ * ux
+            Rq[2, 0] = t_ * ux * uz - s_ * uy
+            Rq[2, 1] = t_ * uy * uz + s_ * ux
+            Rq[2, 2] = c_ + t_ * uz * uz
+            for a in range(3):
+                for b in range(3):
+                    s = 0.0
+                    for c in range(3):
+                        s += Rp[a, c] * Rq[c, b]
+                    R[j, a, b] = s
+        else:
+            for a in range(3):
+                for b in range(3):
+                    R[j, a, b] = Rp[a, b]
+                p[j, a] += (Rp[a, 0] * ux + Rp[a, 1] * uy + Rp[a, 2] * uz) * x
+    for i in range(pt_joint.shape[0]):
+        j = pt_joint[i]
+        for a in range(3):
+            X[i, a] = p[j, a] + R[j, a, 0] * pt_local[i, 0] + R[j, a, 1] * pt_local[i, 1] + R[j, a, 2] * pt_local[i, 2]
+
+
+@njit(cache=True, inline="always")
+def _shape_dist(kind, R, t, par, o, x0, x1, x2):
+    """Distance of world point x to static solid shape ``o``."""
+    y0 = R[o, 0, 0] * x0 + R[o, 0, 1] * x1 + R[o, 0, 2] * x2 + t[o, 0]
+    y1 = R[o, 1, 0] * x0 + R[o, 1, 1] * x1 + R[o, 1, 2] * x2 + t[o, 1]
+    y2 = R[o, 2, 0] * x0 + R[o, 2, 1] * x1 + R[o, 2, 2] * x2 + t[o, 2]
+    k = kind[o]
+    if k == 0:
+        e0 = max(abs(y0) - par[o, 0], 0.0)
+        e1 = max(abs(y1) - par[o, 1], 0.0)
+        e2 = max(abs(y2) - par[o, 2], 0.0)
+        return math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+    if k == 1:
+        dr = max(math.sqrt(y0 * y0 + y1 * y1) - par[o, 0], 0.0)
+        dz = max(abs(y2) - par[o, 1], 0.0)
+        return math.sqrt(dr * dr + dz * dz)
+    return math.sqrt(y0 * y0 + y1 * y1 + y2 * y2) - par[o, 0]
+
+
+@njit(cache=True, nogil=True)
+def _margins_at(
+    q, need, out, R, p, X,
+    parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
+    sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
+    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp,
+):  # fmt: skip
+    """Lower bounds ``out`` (P,) on each pair's distance at ``q`` (``inf``: not tested)."""
+    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+    S = s_radius.shape[0]
+    out[:] = np.inf
+    for i in range(sp_pair.shape[0]):
+        k, g, o = sp_pair[i], sp_g[i], sp_o[i]
+        m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2]) - gb_radius[g]
+        if m < need[k]:
+            m = np.inf
+            for s in range(g_first[g], g_first[g] + g_count[g]):
+                d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2]) - s_radius[s]
+                if d < m:
+                    m = d
+        out[k] = m
+    for i in range(ss_pair.shape[0]):
+        k, a, b = ss_pair[i], ss_a[i], ss_b[i]
+        d0 = X[S + a, 0] - X[S + b, 0]
+        d1 = X[S + a, 1] - X[S + b, 1]
+        d2 = X[S + a, 2] - X[S + b, 2]
+        m = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) - gb_radius[a] - gb_radius[b]
+        if m < need[k]:
+            m = np.inf
+            for sa in range(g_first[a], g_first[a] + g_count[a]):
+                for sb in range(g_first[b], g_first[b] + g_count[b]):
+                    d0 = X[sa, 0] - X[sb, 0]
+                    d1 = X[sa, 1] - X[sb, 1]
+                    d2 = X[sa, 2] - X[sb, 2]
+                    d = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) - s_radius[sa] - s_radius[sb]
+                    if d < m:
+                        m = d
+        out[k] = m
+    for i in range(tb_pair.shape[0]):
+        k = tb_pair[i]
+        if out[k] > need[k]:
+            continue
+        flat = 0
+        lb = 0.0
+        for a in range(tb_nd[i]):
+            j = tb_js[i, a]
+            n = tb_n[i, a]
+            c = math.floor((q[j] - tb_lo[i, a]) / tb_h[i, a] + 0.5)  # rint (ties: up; numpy: even)
+            c = min(max(c, 0.0), n - 1.0)
+            ci = int(c)
+            flat = flat * n + ci
+            lb += abs(q[j] - (tb_lo[i, a] + ci * tb_h[i, a])) * Wp[k, j]
+        lb = tb_vals[tb_off[i] + flat] - lb
+        if lb > out[k]:
+            out[k] = lb
+
+
+@njit(cache=True, nogil=True)
+def kernel_margins(Q, need, *model):
+    """Lower bounds (N, P) on every pair's distance at states ``Q`` (N, nq); ``need`` (P,)."""
+    parents, pt_joint, Wp = model[0], model[5], model[29]
+    nj = parents.shape[0]
+    R = np.empty((nj, 3, 3))
+    p = np.empty((nj, 3))
+    X = np.empty((pt_joint.shape[0], 3))
+    out = np.empty((Q.shape[0], Wp.shape[0]))
+    for n in range(Q.shape[0]):
+        _margins_at(Q[n], need, out[n], R, p, X, *model)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def edge_prove(q1, q2, resolution, coarse_inflation, *model):
+    """Try to prove the edge ``q1 -> q2`` free by the spheres alone.
+
+    The checker's search: the edge is cut into intervals whose ends are samples of the finest grid
+    (``ceil(max|dq| / resolution)`` steps); an interval is cleared when, at both ends, every pair's
+    bound exceeds half its motion bound over the interval; intervals not cleared are halved down to
+    single steps, whose samples must have every bound >= 0.
+
+    Returns
+    -------
+    (proved, states) : (bool, int)
+        ``proved`` True: free. False: not proved (it may still be free; ask the exact path).
+        ``states``: samples whose bounds were computed.
+    """
+    parents, pt_joint, Wp = model[0], model[5], model[29]
+    P = Wp.shape[0]
+    nq = q1.shape[0]
+    dq = q2 - q1
+    maxdq = 0.0
+    for i in range(nq):
+        maxdq = max(maxdq, abs(dq[i]))
+    psweep = np.zeros(P)
+    pmax = 0.0
+    for k in range(P):
+        s = 0.0
+        for i in range(nq):
+            s += Wp[k, i] * abs(dq[i])
+        psweep[k] = s
+        pmax = max(pmax, s)
+    n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
+    n = min(max(1, int(math.ceil(pmax / (2.0 * coarse_inflation)))), n_fine)
+    width = 1 << max(0, int(math.ceil(math.log2(n_fine / n))))
+    nj = parents.shape[0]
+    R = np.empty((nj, 3, 3))
+    p = np.empty((nj, 3))
+    X = np.empty((pt_joint.shape[0], 3))
+    marg = np.empty((n_fine + 1, P))
+    have = np.zeros(n_fine + 1, np.bool_)
+    q = np.empty(nq)
+    need = np.empty(P)
+    # intervals as a stack of (start, width)
+    ka = np.empty(2 * (n_fine + 1), np.int64)
+    kw = np.empty(2 * (n_fine + 1), np.int64)
+    m_iv = 0
+    a = 0
+    while a < n_fine:
+        ka[m_iv] = a
+        kw[m_iv] = width
+        m_iv += 1
+        a += width
+    states = 0
+    while m_iv > 0:
+        m_iv -= 1
+        a, w = ka[m_iv], kw[m_iv]
+        if a >= n_fine:
+            continue
+        b = min(a + w, n_fine)
+        final = w == 1
+        for k in range(P):
+            need[k] = 0.0 if final else psweep[k] * (w / n_fine) / 2.0
+        ok = True
+        for e in (a, b):
+            if not have[e]:
+                t = e / n_fine
+                for i in range(nq):
+                    q[i] = q1[i] + t * dq[i]
+                _margins_at(q, need, marg[e], R, p, X, *model)
+                have[e] = True
+                states += 1
+            for k in range(P):
+                if final:
+                    if marg[e, k] < 0.0:
+                        return False, states
+                elif marg[e, k] <= need[k]:
+                    ok = False
+                    break
+            if not ok:
+                break
+        if not ok:
+            h = w // 2
+            ka[m_iv], kw[m_iv] = a + h, h
+            ka[m_iv + 1], kw[m_iv + 1] = a, h
+            m_iv += 2
+    return True, states

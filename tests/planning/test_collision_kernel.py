@@ -1,0 +1,105 @@
+"""The compiled sphere pass (``planning.collision_kernel``) against the numpy one and the exact check.
+
+- its bounds equal the numpy pass's bounds (the reference, ``_pair_margins_np``) on random states of
+  the default cell and of a MotionBenchMaker UR5 and Panda scene (static boxes, cylinders, self
+  pairs, distance tables);
+- every bound is a lower bound on the exact (coal) distance of that pair's meshes;
+- an edge it proves free has no collision at any 0.5 deg sample (dense ``Robot.in_collision``), and
+  in the default cell it proves most of the free edges (else it would only be safe, not useful).
+"""
+
+import numpy as np
+import pinocchio as pin
+import pytest
+
+from conftest import shared_data
+from pickplace.planning.collision import CollisionChecker, interpolate_edge
+from pickplace.planning.collision_kernel import edge_prove
+from pickplace.robot import Robot, resolve_robot
+from pickplace.workcell import load_moveit_scene, load_workcell, make_workcell
+
+STEP = np.radians(0.5)
+
+
+@pytest.fixture(scope="module")
+def cell():
+    return load_workcell()
+
+
+def _mbm(name: str):
+    rd = shared_data("mbm") / "robots" / name
+    urdf = next(p for p in sorted(rd.glob("*.urdf")) if "spherized" not in p.name)
+    robot = Robot(resolve_robot(str(urdf)))
+    sd = shared_data("mbm") / "problems" / name / f"table_pick_{name}"
+    return make_workcell(robot, load_moveit_scene(sd / "scene0003.yaml"))
+
+
+@pytest.fixture(scope="module", params=["cell", "ur5", "panda"])
+def world(request, cell):
+    if request.param == "cell":
+        yield cell
+        return
+    wc = _mbm(request.param)
+    yield wc
+    for o in list(wc.obstacles):
+        wc.robot.remove_geometry(o.name)
+
+
+def _states(robot, seed, n=150):
+    rng = np.random.default_rng(seed)
+    return np.array([robot.random_q(rng) for _ in range(n)])
+
+
+def test_compiled_bounds_equal_the_numpy_pass(world):
+    ch = CollisionChecker(world.robot)
+    assert ch._kargs is not None and len(ch._st) > 0
+    Q = _states(world.robot, 0)
+    for need in (0.0, 0.02, np.linspace(-0.01, 0.05, ch.n_pairs)):
+        nd = np.full(ch.n_pairs, need) if np.ndim(need) == 0 else need
+        got = ch._pair_margins(Q, need=nd)
+        # state by state: the numpy pass refines a pair for every state of a batch where one needs it
+        ref = np.vstack([ch._pair_margins_np(q[None], None, nd) for q in Q])
+        fin = np.isfinite(ref)
+        assert np.array_equal(fin, np.isfinite(got))
+        assert np.allclose(got[fin], ref[fin], atol=1e-9, rtol=0)
+        assert fin.any() and (ref[fin] < 0).any()  # near pairs exercised
+
+
+def test_compiled_bounds_never_exceed_the_mesh_distance(world):
+    r = world.robot
+    ch = CollisionChecker(r)
+    cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+    Q = _states(r, 1, 60)
+    lb = ch._pair_margins(Q, need=np.full(ch.n_pairs, np.inf))  # refined everywhere: tightest
+    for q, row in zip(Q, lb, strict=True):
+        pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+        for k in np.flatnonzero(np.isfinite(row) & (row > 0)):
+            d = pin.computeDistance(cm, gd, int(k)).min_distance
+            assert row[k] <= d + 1e-9, (k, row[k], d)
+
+
+def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(world):
+    r = world.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(2)
+    proved = dense_free = blocked = 0
+    for _ in range(400):
+        a = r.random_q(rng)
+        if r.in_collision(a):
+            continue
+        b = np.clip(a + rng.uniform(-1.0, 1.0, r.nq), r.lower, r.upper)
+        dense = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
+        ok, n = edge_prove(a, b, STEP, 0.03, *ch._kargs)
+        assert n >= 1
+        assert dense or not ok, "the sphere pass proved an edge that collides at 0.5 deg"
+        proved += ok
+        dense_free += dense
+        blocked += not dense
+        if dense_free >= 25 and blocked >= 5:
+            break
+    assert blocked >= 5 and dense_free >= 25
+    if world.name == "ur5_table":
+        # the default cell's covers prove most free edges alone; the MBM arms have self pairs that are
+        # always closer than the spheres' slack (UR5 base/upper arm, forearm/wrist 2), left to the
+        # exact path, so there only safety is asserted
+        assert proved >= 0.5 * dense_free, (proved, dense_free)
