@@ -14,7 +14,7 @@ import pytest
 
 from conftest import shared_data
 from pickplace.planning.collision import CollisionChecker, interpolate_edge
-from pickplace.planning.collision_kernel import edge_prove
+from pickplace.planning.collision_kernel import edge_search
 from pickplace.robot import Robot, resolve_robot
 from pickplace.workcell import load_moveit_scene, load_workcell, make_workcell
 
@@ -89,8 +89,11 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
             continue
         b = np.clip(a + rng.uniform(-1.0, 1.0, r.nq), r.lower, r.upper)
         dense = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
-        ok, n = edge_prove(a, b, STEP, 0.03, *ch._kargs)
+        doubt = np.empty(len(interpolate_edge(a, b, STEP)), np.int64)
+        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, *ch._kargs, *ch._kmotion)
+        ok = n_doubt == 0
         assert n >= 1
+        assert ch.edge_free(a, b, STEP) == dense, "the checker differs from the dense exact check"
         assert dense or not ok, "the sphere pass proved an edge that collides at 0.5 deg"
         proved += ok
         dense_free += dense
@@ -103,3 +106,13 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
         # always closer than the spheres' slack (UR5 base/upper arm, forearm/wrist 2), left to the
         # exact path, so there only safety is asserted
         assert proved >= 0.5 * dense_free, (proved, dense_free)
+
+
+def test_shape_cache_is_bounded_and_keeps_recent_entries():
+    from pickplace.planning.collision import _BoundedCache
+
+    c = _BoundedCache(maxsize=3)
+    for i in range(5):
+        c[i] = i
+        _ = c[0] if 0 in c else None  # 0 stays in use, so it is never the oldest
+    assert len(c) == 3 and 0 in c and 4 in c and 1 not in c

@@ -3,7 +3,8 @@
 :class:`CollisionChecker` answers the same question as :meth:`pickplace.robot.Robot.in_collision`
 (any checked pair of the robot's collision model in contact) but for many states at once:
 
-1. a batched forward kinematics in numpy gives every joint frame for all states of an edge;
+1. a batched forward kinematics (compiled, :mod:`~pickplace.planning.collision_kernel`) gives every
+   joint frame of a state;
 2. a *conservative* sphere model (every moving geometry covered by spheres that contain its
    surface, built here from the meshes/primitives themselves) is tested against the static
    geometries (exact box / cylinder / sphere distance; other shapes by their local AABB) and against
@@ -25,17 +26,21 @@ Because the spheres contain the geometry, the answer equals the exact check: sph
 *prove free*, never declare a collision. (The spherized URDFs shipped with MotionBenchMaker are not
 used: nothing shows they contain the meshes, so they could not be used to declare a state free.)
 
-Edges are validated continuously where it is cheap: between two samples every point of a link moves at
-most ``sum_j L_j |dq_j|`` (``L_j`` bounds the distance of the point from joint ``j``), so spheres
-inflated by half that bound at the samples cover the swept volume. Intervals the inflated spheres
-cannot clear are sampled at the stated joint resolution and checked state by state in bisection
-order (a colliding edge fails early).
+Edges are validated continuously where it is cheap, in one compiled call
+(:func:`~pickplace.planning.collision_kernel.edge_search`): between two samples every point of a
+sphere moves at most ``sum_j L_j |dq_j|`` (``L_j`` bounds the sphere's distance from joint ``j``; for a
+self pair only the joints that move the two geometries apart count), so each sphere inflated by its own
+bound over half an interval, tested at the interval's ends, covers the swept volume. Intervals the
+inflated spheres cannot clear are halved down to the stated joint resolution; the samples whose
+spheres still touch are *in doubt* and go to the exact path, pair by pair, deepest overlap first: a
+lower bound on the pair's distance (hulls, pieces, then meshes) at one sample clears the samples
+within its reach along the edge, and where it is 0 the exact ``pin.computeCollision`` decides.
 """
 
 from __future__ import annotations
 
 import functools
-import math
+from collections import OrderedDict
 from dataclasses import dataclass
 
 import coal
@@ -44,7 +49,7 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 from scipy.cluster.vq import kmeans2
 
-from pickplace.planning.collision_kernel import build_kernel_model, edge_prove, kernel_margins
+from pickplace.planning.collision_kernel import build_kernel_model, edge_search, kernel_margins
 from pickplace.robot import Robot, disable_cached_gjk_guess
 
 __all__ = [
@@ -57,7 +62,30 @@ __all__ = [
     "convex_pieces",
 ]
 
-_SPHERE_CACHE: dict[tuple, tuple] = {}
+
+class _BoundedCache(OrderedDict):
+    """A dict that forgets its least recently used entries beyond ``maxsize``."""
+
+    def __init__(self, maxsize: int) -> None:
+        super().__init__()
+        self.maxsize = maxsize
+
+    def __getitem__(self, key):
+        value = super().__getitem__(key)
+        self.move_to_end(key)
+        return value
+
+    def __setitem__(self, key, value) -> None:
+        super().__setitem__(key, value)
+        self.move_to_end(key)
+        while len(self) > self.maxsize:
+            self.popitem(last=False)
+
+
+# sphere covers, hulls and pieces, distance tables of the geometries seen in this process, by shape
+# (not by robot or world: a scene rebuilt with the same obstacles reuses them); bounded so that a
+# long sweep over many worlds does not grow without end
+_SPHERE_CACHE: _BoundedCache = _BoundedCache(maxsize=2048)
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 # One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
@@ -122,6 +150,14 @@ def _bisection_cached(n: int) -> tuple[int, ...]:
 
 
 @functools.lru_cache(maxsize=4096)
+@functools.lru_cache(maxsize=64)
+def _bisection_rank(n: int) -> NDArray[np.int64]:
+    """Position of each index 0..n-1 in :func:`bisection_order` (n)."""
+    rank = np.empty(n, np.int64)
+    rank[bisection_order(n)] = np.arange(n)
+    return rank
+
+
 def _unit_grid(n: int) -> NDArray[np.float64]:
     """``np.linspace(0, 1, n + 1)`` (the parameters of :func:`interpolate_edge`), read-only."""
     t = np.linspace(0.0, 1.0, n + 1)
@@ -330,7 +366,11 @@ class CollisionChecker:
     """
 
     def __init__(
-        self, robot: Robot, spheres_per_geometry: int = _SPHERES_MOST, use_spheres: bool = True, tables_2d: bool = False
+        self,
+        robot: Robot,
+        spheres_per_geometry: int = _SPHERES_MOST,
+        use_spheres: bool = True,
+        tables_2d: bool = False,
     ) -> None:
         self.robot = robot
         self.tables_2d = tables_2d
@@ -500,7 +540,9 @@ class CollisionChecker:
         Lg = np.zeros((len(moving), m.nq))
         for i, g in enumerate(moving):
             Lg[i] = self.L[self.g_spheres[g]].max(axis=0)
+        self.Lg = Lg
         self.Wp = np.zeros((self.n_pairs, m.nq))
+        self._rel_masks: dict[int, tuple[NDArray, NDArray]] = {}  # self pair -> joints moving a, b apart
 
         def qmask(j: int) -> NDArray:
             mk = np.zeros(m.nq, bool)
@@ -518,6 +560,7 @@ class CollisionChecker:
                 ma, mb = qmask(ja), qmask(jb)
                 common = ma & mb
                 self.Wp[k] = Lg[self.g_index[a]] * (ma & ~common) + Lg[self.g_index[b]] * (mb & ~common)
+                self._rel_masks[k] = (ma & ~common, mb & ~common)
         self._tables = self._distance_tables(objs) if self.use_spheres else []
         self._always_exact = np.array(
             [
@@ -528,7 +571,9 @@ class CollisionChecker:
             dtype=np.int64,
         )
         self._static_hit: bool | None = None  # the fixed-vs-fixed pairs, checked once per world
-        self._kargs = build_kernel_model(self).args() if self.use_spheres else None
+        km = build_kernel_model(self)
+        self._kargs = km.args()
+        self._kmotion = km.motion()
 
     def _build_hulls(self) -> None:
         """A geometry model like the collision model (same objects, same pair order) with every mesh
@@ -805,10 +850,9 @@ class CollisionChecker:
         spheres where they are below ``need`` (m; one value, or one per pair): a bound above ``need``
         is not refined further (tables) as the caller needs no more.
         """
-        N = Q.shape[0]
         if np.ndim(need) == 0:
             need = np.full(self.n_pairs, float(need))
-        if inflate is None and self._kargs is not None:
+        if inflate is None and getattr(self, "_kargs", None) is not None:
             return kernel_margins(np.ascontiguousarray(Q, dtype=float), np.asarray(need, float), *self._kargs)
         return self._pair_margins_np(Q, inflate, need)
 
@@ -1010,100 +1054,49 @@ class CollisionChecker:
             return False
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         self.stats.covered += n_fine + 1
-        if self._kargs is not None:
-            proved, n_states = edge_prove(q1, q2, float(resolution), float(coarse_inflation_m), *self._kargs)
-            self.stats.edge_states += n_states
-            if proved:
-                self.stats.sphere_edges += 1
-                return True
-        psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
-        psweep_l = psweep.tolist()
-        n = min(max(1, math.ceil(max(psweep_l, default=0.0) / (2 * coarse_inflation_m))), n_fine)
-        # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
-        # width-th of them, width a power of two
-        total = n_fine
-        tgrid = _unit_grid(n_fine)
-        width = 1 << max(0, int(np.ceil(np.log2(n_fine / n))))
-        ka = np.arange(0, n_fine, width, dtype=np.int64)
-        kb = np.minimum(ka + width, n_fine)
-        marg: dict[int, NDArray] = {}  # point -> sphere lower bounds (P,)
-        anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
-        coll: dict[int, bool] = {}
-        placed = [None]
+        return self._edge_free_compiled(q1, dq, n_fine, float(resolution), float(coarse_inflation_m))
 
-        def place(k: int) -> None:
-            if placed[0] != k:
-                self._place(q1 + tgrid[k] * dq)
-                placed[0] = k
-
-        while True:
-            final = width == 1
-            infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
-            infl_l = infl.tolist()
-            pts = np.array(sorted(set(ka.tolist()) | set(kb.tolist())), dtype=np.int64)
-            new = [int(k) for k in pts if int(k) not in marg]
-            if new:
-                Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
-                mn = self._pair_margins(Qn, None, need=infl)
-                placed[0] = None  # table cells may have moved the geometry placements
-                for i, k in enumerate(new):
-                    marg[k] = mn[i]
-                self.stats.edge_states += len(new)
-            ok_pt = {}
-            for i in _bisection_cached(len(pts)):
-                k = int(pts[i])
-                m = marg[k]
-                cand = np.flatnonzero(m <= infl) if not final else np.flatnonzero(m < 0.0)
-                good = True
-                if final:
-                    if k not in coll:
-                        if len(cand):
-                            place(k)
-                            hit = False
-                            for c in cand[np.argsort(m[cand])]:
-                                self.stats.exact_pairs += 1
-                                if pin.computeCollision(self.cmodel, self.gdata, int(c)):
-                                    hit = True
-                                    break
-                            coll[k] = hit
-                        else:
-                            coll[k] = False
-                        self.stats.states += 1
-                    if coll[k]:
-                        return False
-                    ok_pt[k] = True
+    def _edge_free_compiled(
+        self, q1: NDArray, dq: NDArray, n_fine: int, resolution: float, coarse_inflation_m: float
+    ) -> bool:
+        """The compiled sphere search, then the exact check of the samples it left in doubt."""
+        doubt = np.empty(n_fine + 1, np.int64)
+        n_doubt, n_states = edge_search(
+            q1, q1 + dq, resolution, coarse_inflation_m, doubt, *self._kargs, *self._kmotion
+        )
+        self.stats.edge_states += n_states
+        if n_doubt == 0:
+            self.stats.sphere_edges += 1
+            return True
+        idx = np.sort(doubt[:n_doubt])
+        tg = _unit_grid(n_fine)[idx]
+        Q = q1 + tg[:, None] * dq
+        M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (D, P)
+        self.stats.states += n_doubt
+        psweep = self.Wp @ np.abs(dq)  # (P,) bound on each pair's distance change per unit of t
+        cand = np.flatnonzero((M < 0.0).any(axis=0))
+        placed = [-1]
+        # pair by pair, deepest overlap first; along the edge, a lower bound d on the pair's distance
+        # at t clears |t' - t| < d / psweep, so the samples within it need no query of their own
+        for c in cand[np.argsort(M[:, cand].min(axis=0))].tolist():
+            rows = np.flatnonzero(M[:, c] < 0.0).tolist()
+            L = float(psweep[c])
+            reach = -np.inf
+            for r in rows:
+                t = float(tg[r])
+                if t < reach:
                     continue
-                tk = float(tgrid[k])
-                for c in cand[np.argsort(m[cand])].tolist():
-                    # Lipschitz bound from exact distances already known on this edge: the pair is
-                    # cleared when any anchor's bound exceeds the inflation (the same test as the
-                    # max over the anchors, stopped at the first anchor that suffices)
-                    L, thr = psweep_l[c], infl_l[c]
-                    if any(da - L * abs(tk - ta) > thr for ta, da in anchors.get(c, ())):
-                        continue
-                    place(k)
-                    d = self._distance_lb(c)
-                    if d <= 1e-9:
-                        self.stats.exact_pairs += 1
-                        if pin.computeCollision(self.cmodel, self.gdata, c):
-                            return False
-                    anchors.setdefault(c, []).append((tk, d))
-                    if d <= infl[c]:
-                        good = False
-                        break
-                ok_pt[k] = good
-            if final:
-                return True
-            bad_iv = np.array([not (ok_pt[int(a)] and ok_pt[int(b)]) for a, b in zip(ka, kb, strict=True)])
-            if not bad_iv.any():
-                return True
-            ka, kb = ka[bad_iv], kb[bad_iv]
-            half = width // 2
-            mid = np.minimum(ka + half, kb)
-            ka, kb = np.concatenate([ka, mid]), np.concatenate([mid, kb])
-            keep = kb > ka
-            ka, kb = ka[keep], kb[keep]
-            width = half
+                if placed[0] != r:
+                    self._place(Q[r])
+                    placed[0] = r
+                d = self._distance_lb(c)  # hulls, then pieces, then meshes
+                if d <= 1e-9:
+                    self.stats.exact_pairs += 1
+                    if pin.computeCollision(self.cmodel, self.gdata, c):
+                        return False
+                    continue
+                reach = t + d / L if L > 0 else np.inf
+        return True
 
     def _exact_pairs_collide(self, q: NDArray, pairs: NDArray) -> bool:
         pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)

@@ -5,10 +5,11 @@ the same sphere model, computed state by state in one compiled call: batched for
 the geometries' bounding spheres and then their covering spheres against the static boxes,
 cylinders and spheres, sphere-vs-sphere for the self pairs, and the 1-D/2-D distance tables.
 
-:func:`edge_prove` runs the checker's coarse-to-fine edge search over those bounds alone: it proves
-an edge free when the spheres clear every interval (inflated by the pair's motion bound) or, at the
-finest level, every sample at the stated resolution. It never declares a collision: an edge it
-cannot prove goes to the checker's exact path, so its answer never differs from the exact check.
+:func:`edge_search` runs the checker's coarse-to-fine edge search on the spheres alone, each sphere
+inflated by its own motion bound over the interval it must cover: it clears intervals of the edge
+and, at the finest level, single samples at the stated resolution, and returns the samples it could
+not clear (*in doubt*). It never declares a collision: the checker decides the samples in doubt with
+the exact (coal) check, so its answer never differs from the exact check at those samples.
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``);
 :class:`KernelModel` holds the flat arrays the kernels read.
@@ -23,7 +24,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["KernelModel", "kernel_margins", "edge_prove"]
+__all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search"]
 
 _BOX, _CYL, _SPH = 0, 1, 2
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
@@ -67,6 +68,10 @@ class KernelModel:
     tb_off: NDArray[np.int64]  # (T,) offset of each table in ``tb_vals`` (row-major)
     tb_vals: NDArray[np.float64]  # (sum of table sizes,)
     Wp: NDArray[np.float64]  # (P, nq) motion bound of each pair's distance per joint
+    L: NDArray[np.float64]  # (S, nq) motion bound of each sphere per joint (lever arm)
+    Lg: NDArray[np.float64]  # (G, nq) the same for each geometry (max over its spheres)
+    ss_ma: NDArray[np.float64]  # (Pm, nq) 1 for the joints that move a self pair's a relative to b
+    ss_mb: NDArray[np.float64]  # (Pm, nq) and b relative to a
     n_pairs: int
 
     def args(self) -> tuple:
@@ -78,6 +83,10 @@ class KernelModel:
             self.ss_b, self.tb_pair, self.tb_nd, self.tb_js, self.tb_lo, self.tb_h, self.tb_n,
             self.tb_off, self.tb_vals, self.Wp,
         )  # fmt: skip
+
+    def motion(self) -> tuple:
+        """The motion bounds the edge search reads (after :meth:`args`)."""
+        return (self.L, self.Lg, self.ss_ma, self.ss_mb)
 
 
 def build_kernel_model(ch) -> KernelModel:
@@ -155,6 +164,10 @@ def build_kernel_model(ch) -> KernelModel:
         tb_off=i64(toff, -1),
         tb_vals=f64(np.concatenate(tv) if tv else np.zeros(0), -1),
         Wp=f64(ch.Wp, ch.n_pairs, -1),
+        L=f64(ch.L, S, -1),
+        Lg=f64(ch.Lg, G, -1),
+        ss_ma=f64([ch._rel_masks[int(k)][0] for k in ss[:, 0]], len(ss), -1),
+        ss_mb=f64([ch._rel_masks[int(k)][1] for k in ss[:, 0]], len(ss), -1),
         n_pairs=int(ch.n_pairs),
     )
 
@@ -210,7 +223,12 @@ def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
     for i in range(pt_joint.shape[0]):
         j = pt_joint[i]
         for a in range(3):
-            X[i, a] = p[j, a] + R[j, a, 0] * pt_local[i, 0] + R[j, a, 1] * pt_local[i, 1] + R[j, a, 2] * pt_local[i, 2]
+            X[i, a] = (
+                p[j, a]
+                + R[j, a, 0] * pt_local[i, 0]
+                + R[j, a, 1] * pt_local[i, 1]
+                + R[j, a, 2] * pt_local[i, 2]
+            )
 
 
 @njit(cache=True, inline="always")
@@ -303,36 +321,183 @@ def kernel_margins(Q, need, *model):
     return out
 
 
-@njit(cache=True, nogil=True)
-def edge_prove(q1, q2, resolution, coarse_inflation, *model):
-    """Try to prove the edge ``q1 -> q2`` free by the spheres alone.
+@njit(cache=True, inline="always")
+def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
+    """Table ``i``'s lower bound on pair ``k``'s distance at ``q`` (nearest grid point, Lipschitz)."""
+    flat = 0
+    pen = 0.0
+    for a in range(tb_nd[i]):
+        j = tb_js[i, a]
+        n = tb_n[i, a]
+        c = math.floor((q[j] - tb_lo[i, a]) / tb_h[i, a] + 0.5)  # rint (ties up; numpy: to even)
+        c = min(max(c, 0.0), n - 1.0)
+        ci = int(c)
+        flat = flat * n + ci
+        pen += abs(q[j] - (tb_lo[i, a] + ci * tb_h[i, a])) * Wp[k, j]
+    return tb_vals[tb_off[i] + flat] - pen
 
-    The checker's search: the edge is cut into intervals whose ends are samples of the finest grid
-    (``ceil(max|dq| / resolution)`` steps); an interval is cleared when, at both ends, every pair's
-    bound exceeds half its motion bound over the interval; intervals not cleared are halved down to
-    single steps, whose samples must have every bound >= 0.
+
+@njit(cache=True, nogil=True)
+def _static_clear(
+    i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
+    sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
+    tb_vals, Wp,
+):  # fmt: skip
+    """Static pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`)."""
+    k, g, o = sp_pair[i], sp_g[i], sp_o[i]
+    m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
+    if m - gb_radius[g] - delta * ginf[g] >= 0.0:
+        return True
+    for s in range(g_first[g], g_first[g] + g_count[g]):
+        d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
+        if d - s_radius[s] - delta * sinf[s] < 0.0:
+            t = tb_of[k]
+            if t < 0:
+                return False
+            lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+            return lb - delta * psweep[k] >= 0.0
+    return True
+
+
+@njit(cache=True, nogil=True)
+def _self_clear(
+    i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X, S, s_radius, gb_radius,
+    g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L,
+    ss_ma, ss_mb,
+):  # fmt: skip
+    """Self pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`)."""
+    k, a, b = ss_pair[i], ss_a[i], ss_b[i]
+    nq = q.shape[0]
+    d0 = X[S + a, 0] - X[S + b, 0]
+    d1 = X[S + a, 1] - X[S + b, 1]
+    d2 = X[S + a, 2] - X[S + b, 2]
+    m = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) - gb_radius[a] - gb_radius[b]
+    if m - delta * (ssa_inf[i] + ssb_inf[i]) >= 0.0:
+        return True
+    fb, nb = g_first[b], g_count[b]
+    for sb in range(nb):  # b's spheres, inflated by their motion relative to a
+        x = 0.0
+        if delta > 0.0:
+            for j in range(nq):
+                x += ss_mb[i, j] * L[fb + sb, j] * absdq[j]
+        scratch[sb] = s_radius[fb + sb] + delta * x
+    for sa in range(g_first[a], g_first[a] + g_count[a]):
+        x = 0.0
+        if delta > 0.0:
+            for j in range(nq):
+                x += ss_ma[i, j] * L[sa, j] * absdq[j]
+        ra = s_radius[sa] + delta * x
+        for sb in range(nb):
+            d0 = X[sa, 0] - X[fb + sb, 0]
+            d1 = X[sa, 1] - X[fb + sb, 1]
+            d2 = X[sa, 2] - X[fb + sb, 2]
+            rr = ra + scratch[sb]
+            if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                t = tb_of[k]
+                if t < 0:
+                    return False
+                lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                return lb - delta * psweep[k] >= 0.0
+    return True
+
+
+@njit(cache=True, nogil=True)
+def _clear_at(
+    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, R, p, X,
+    parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
+    sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
+    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
+):  # fmt: skip
+    """Whether every pair is apart at ``q`` by more than its motion over ``delta`` of the edge.
+
+    Each sphere is inflated by ``delta`` times its own motion bound per unit of edge parameter
+    (``sinf`` (S,), geometry spheres ``ginf`` (G,); for a self pair, only the joints that move the
+    two geometries apart count), so a pass covers every state within ``delta`` of ``q`` on the
+    edge. ``delta`` 0: the plain test at ``q``. A pair the spheres cannot clear may be cleared by its
+    distance table (``tb_of`` (P,): table index or -1).
+
+    Returns -1 when every pair is cleared, else the first pair row not cleared: ``r >= 0`` static row
+    ``r``, ``-(r + 2)`` self row ``r``. ``hint`` (such a code, or -1) is tested first: the pair that
+    stopped the last test usually stops the next one.
+    """
+    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+    S = s_radius.shape[0]
+    if hint >= 0:
+        if not _static_clear(hint, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius,
+                             g_first, g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o,
+                             tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):  # fmt: skip
+            return hint
+    elif hint <= -2:
+        if not _self_clear(-hint - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X,
+                           S, s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd,
+                           tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb):  # fmt: skip
+            return hint
+    for i in range(sp_pair.shape[0]):
+        if i != hint and not _static_clear(
+            i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
+            sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
+            tb_off, tb_vals, Wp,
+        ):  # fmt: skip
+            return i
+    for i in range(ss_pair.shape[0]):
+        if -(i + 2) != hint and not _self_clear(
+            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X, S, s_radius, gb_radius,
+            g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
+            Wp, L, ss_ma, ss_mb,
+        ):  # fmt: skip
+            return -(i + 2)
+    return -1
+
+
+@njit(cache=True, nogil=True)
+def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
+    """Clear the edge ``q1 -> q2`` with the spheres, coarse to fine.
+
+    The edge is cut into intervals whose ends are samples of the finest grid
+    (``ceil(max|dq| / resolution)`` steps, the samples of ``interpolate_edge``); an interval is
+    cleared when the spheres, inflated by their motion over half the interval, clear every pair at
+    both ends. Intervals not cleared are halved down to single steps; a sample the spheres cannot
+    clear at its own state is *in doubt*: only the exact check can decide it.
+
+    Parameters
+    ----------
+    doubt : (n_fine + 1,) int64 array, out
+        The samples in doubt, in the order found (bisection-like: coarse ends first).
 
     Returns
     -------
-    (proved, states) : (bool, int)
-        ``proved`` True: free. False: not proved (it may still be free; ask the exact path).
-        ``states``: samples whose bounds were computed.
+    (n_doubt, states) : (int, int)
+        ``n_doubt`` 0: the edge is free (every sample and, where cleared continuously, every state
+        in between). ``states``: samples whose spheres were tested.
     """
-    parents, pt_joint, Wp = model[0], model[5], model[29]
+    (parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
+     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
+     tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb) = model  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
+    G = gb_radius.shape[0]
     dq = q2 - q1
-    maxdq = 0.0
-    for i in range(nq):
-        maxdq = max(maxdq, abs(dq[i]))
-    psweep = np.zeros(P)
-    pmax = 0.0
-    for k in range(P):
-        s = 0.0
-        for i in range(nq):
-            s += Wp[k, i] * abs(dq[i])
-        psweep[k] = s
-        pmax = max(pmax, s)
+    absdq = np.abs(dq)
+    maxdq = absdq.max() if nq else 0.0
+    psweep = Wp @ absdq
+    pmax = psweep.max() if P else 0.0
+    sinf = L @ absdq
+    ginf = Lg @ absdq
+    Pm = ss_pair.shape[0]
+    ssa_inf = np.empty(Pm)
+    ssb_inf = np.empty(Pm)
+    for i in range(Pm):
+        xa = 0.0
+        xb = 0.0
+        for j in range(nq):
+            xa += ss_ma[i, j] * Lg[ss_a[i], j] * absdq[j]
+            xb += ss_mb[i, j] * Lg[ss_b[i], j] * absdq[j]
+        ssa_inf[i] = xa
+        ssb_inf[i] = xb
+    tb_of = np.full(P, -1, np.int64)
+    for i in range(tb_pair.shape[0]):
+        tb_of[tb_pair[i]] = i
+    scratch = np.empty(max(1, g_count.max() if G else 1))
     n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
     n = min(max(1, int(math.ceil(pmax / (2.0 * coarse_inflation)))), n_fine)
     width = 1 << max(0, int(math.ceil(math.log2(n_fine / n))))
@@ -340,51 +505,62 @@ def edge_prove(q1, q2, resolution, coarse_inflation, *model):
     R = np.empty((nj, 3, 3))
     p = np.empty((nj, 3))
     X = np.empty((pt_joint.shape[0], 3))
-    marg = np.empty((n_fine + 1, P))
-    have = np.zeros(n_fine + 1, np.bool_)
+    # state of each sample: the smallest half width (in steps) it was cleared for, or -1
+    cleared = np.full(n_fine + 1, -1, np.int64)
     q = np.empty(nq)
-    need = np.empty(P)
-    # intervals as a stack of (start, width)
-    ka = np.empty(2 * (n_fine + 1), np.int64)
-    kw = np.empty(2 * (n_fine + 1), np.int64)
+    ka = np.empty(2 * (n_fine + 2), np.int64)
+    kw = np.empty(2 * (n_fine + 2), np.int64)
     m_iv = 0
-    a = 0
-    while a < n_fine:
+    a = ((n_fine - 1) // width) * width  # pushed last-first: the stack pops the first interval first
+    while a >= 0:
         ka[m_iv] = a
         kw[m_iv] = width
         m_iv += 1
-        a += width
+        a -= width
     states = 0
+    hint = -1
+    n_doubt = 0
+    in_doubt = np.zeros(n_fine + 1, np.bool_)
     while m_iv > 0:
         m_iv -= 1
         a, w = ka[m_iv], kw[m_iv]
         if a >= n_fine:
             continue
         b = min(a + w, n_fine)
-        final = w == 1
-        for k in range(P):
-            need[k] = 0.0 if final else psweep[k] * (w / n_fine) / 2.0
         ok = True
         for e in (a, b):
-            if not have[e]:
-                t = e / n_fine
+            if w == 1:
+                if cleared[e] >= 0 or in_doubt[e]:
+                    continue
                 for i in range(nq):
-                    q[i] = q1[i] + t * dq[i]
-                _margins_at(q, need, marg[e], R, p, X, *model)
-                have[e] = True
+                    q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
-            for k in range(P):
-                if final:
-                    if marg[e, k] < 0.0:
-                        return False, states
-                elif marg[e, k] <= need[k]:
-                    ok = False
-                    break
-            if not ok:
+                code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
+                                 scratch, R, p, X, *model)  # fmt: skip
+                if code == -1:
+                    cleared[e] = 0
+                else:
+                    hint = code
+                    in_doubt[e] = True
+                    doubt[n_doubt] = e
+                    n_doubt += 1
+                continue
+            if cleared[e] >= w:  # cleared for a half width >= this one already
+                continue
+            for i in range(nq):
+                q[i] = q1[i] + (e / n_fine) * dq[i]
+            states += 1
+            code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of,
+                             absdq, scratch, R, p, X, *model)  # fmt: skip
+            if code == -1:
+                cleared[e] = w
+            else:
+                hint = code
+                ok = False
                 break
         if not ok:
             h = w // 2
             ka[m_iv], kw[m_iv] = a + h, h
             ka[m_iv + 1], kw[m_iv + 1] = a, h
             m_iv += 2
-    return True, states
+    return n_doubt, states
