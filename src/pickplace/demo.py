@@ -293,6 +293,30 @@ def _cwd(path: Path):
         os.chdir(old)
 
 
+@contextlib.contextmanager
+def _kernel_warm_up():
+    """Compile the collision kernel (once per machine: numba's on-disk cache) in a second process
+    while the first stages run, so that a fresh machine does not wait for it when the demo plans.
+    """
+    import subprocess
+    import sys
+
+    proc = subprocess.Popen(
+        [sys.executable, "-m", "pickplace.planning.collision_kernel"],
+        stdin=subprocess.DEVNULL,
+        stdout=subprocess.DEVNULL,
+        stderr=subprocess.DEVNULL,
+    )
+    try:
+        yield proc
+    finally:
+        try:
+            proc.wait(timeout=120)
+        except subprocess.TimeoutExpired:
+            proc.kill()
+            proc.wait()
+
+
 def _run_stage(stage: DemoStage) -> str:
     """Run one stage's function, recording the stage's own command; the last line it has to say."""
     if stage.call is None:
@@ -341,7 +365,7 @@ def run_demo(
     t_all = time.perf_counter()
     stage_s: dict[str, float] = {}
     outputs: dict[str, str] = {}
-    with atomic_output_dir(out_dir, [wc.path], kind="demo") as tmp, _cwd(tmp):
+    with _kernel_warm_up(), atomic_output_dir(out_dir, [wc.path], kind="demo") as tmp, _cwd(tmp):
         for k, st in enumerate(stages, start=1):
             log(f"[{k}/{len(stages) + 1}] {st.title} ...")
             t0 = time.perf_counter()

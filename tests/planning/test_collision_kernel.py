@@ -116,3 +116,22 @@ def test_shape_cache_is_bounded_and_keeps_recent_entries():
         c[i] = i
         _ = c[0] if 0 in c else None  # 0 stays in use, so it is never the oldest
     assert len(c) == 3 and 0 in c and 4 in c and 1 not in c
+
+
+def test_compiled_bounds_for_every_joint_kind(tmp_path):
+    """Unaligned and negative revolute axes, prismatic joints: the compiled kinematics equals the
+    numpy pass's (itself compared with Pinocchio in test_collision_fk)."""
+    from test_collision_fk import ODD_URDF
+
+    path = tmp_path / "odd.urdf"
+    path.write_text(ODD_URDF)
+    robot = Robot(resolve_robot(str(path)))
+    ch = CollisionChecker(robot)
+    rng = np.random.default_rng(3)
+    Q = np.array([rng.uniform(robot.lower, robot.upper) for _ in range(100)])
+    nd = np.full(ch.n_pairs, 0.05)
+    ref = np.vstack([ch._pair_margins_np(q[None], None, nd) for q in Q])
+    got = ch._pair_margins(Q, need=nd)
+    fin = np.isfinite(ref)
+    assert fin.any() and np.array_equal(fin, np.isfinite(got))
+    assert np.allclose(got[fin], ref[fin], atol=1e-9, rtol=0)

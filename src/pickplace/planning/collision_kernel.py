@@ -321,6 +321,16 @@ def kernel_margins(Q, need, *model):
     return out
 
 
+@njit(cache=True)
+def _rowdot(A, x):
+    """``A @ x`` for a small (n, m) matrix (a loop: no BLAS call to compile)."""
+    out = np.zeros(A.shape[0])
+    for i in range(A.shape[0]):
+        for j in range(A.shape[1]):
+            out[i] += A[i, j] * x[j]
+    return out
+
+
 @njit(cache=True, inline="always")
 def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     """Table ``i``'s lower bound on pair ``k``'s distance at ``q`` (nearest grid point, Lipschitz)."""
@@ -337,7 +347,7 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     return tb_vals[tb_off[i] + flat] - pen
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, inline="always")
 def _static_clear(
     i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
@@ -359,51 +369,65 @@ def _static_clear(
     return True
 
 
-@njit(cache=True, nogil=True)
+@njit(cache=True, inline="always")
 def _self_clear(
-    i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X, S, s_radius, gb_radius,
+    i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
     g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L,
     ss_ma, ss_mb,
 ):  # fmt: skip
-    """Self pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`)."""
+    """Self pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`).
+
+    Geometry spheres first, then each geometry's spheres against the other's bounding sphere, and
+    only the sphere pairs that both of those leave are tested one by one.
+    """
     k, a, b = ss_pair[i], ss_a[i], ss_b[i]
     nq = q.shape[0]
-    d0 = X[S + a, 0] - X[S + b, 0]
-    d1 = X[S + a, 1] - X[S + b, 1]
-    d2 = X[S + a, 2] - X[S + b, 2]
-    m = math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) - gb_radius[a] - gb_radius[b]
-    if m - delta * (ssa_inf[i] + ssb_inf[i]) >= 0.0:
+    xa0, xa1, xa2 = X[S + a, 0], X[S + a, 1], X[S + a, 2]
+    xb0, xb1, xb2 = X[S + b, 0], X[S + b, 1], X[S + b, 2]
+    Ra = gb_radius[a] + delta * ssa_inf[i]
+    Rb = gb_radius[b] + delta * ssb_inf[i]
+    d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
+    if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= Ra + Rb:
         return True
     fb, nb = g_first[b], g_count[b]
-    for sb in range(nb):  # b's spheres, inflated by their motion relative to a
+    n_c = 0
+    for sb in range(nb):  # b's spheres (inflated by their motion relative to a) near a's sphere
         x = 0.0
         if delta > 0.0:
             for j in range(nq):
                 x += ss_mb[i, j] * L[fb + sb, j] * absdq[j]
-        scratch[sb] = s_radius[fb + sb] + delta * x
-    for sa in range(g_first[a], g_first[a] + g_count[a]):
-        x = 0.0
-        if delta > 0.0:
-            for j in range(nq):
-                x += ss_ma[i, j] * L[sa, j] * absdq[j]
-        ra = s_radius[sa] + delta * x
-        for sb in range(nb):
-            d0 = X[sa, 0] - X[fb + sb, 0]
-            d1 = X[sa, 1] - X[fb + sb, 1]
-            d2 = X[sa, 2] - X[fb + sb, 2]
-            rr = ra + scratch[sb]
-            if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
-                t = tb_of[k]
-                if t < 0:
-                    return False
-                lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                return lb - delta * psweep[k] >= 0.0
+        rb = s_radius[fb + sb] + delta * x
+        d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
+        if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
+            scratch[n_c] = rb
+            cand[n_c] = fb + sb
+            n_c += 1
+    if n_c > 0:
+        for sa in range(g_first[a], g_first[a] + g_count[a]):
+            x = 0.0
+            if delta > 0.0:
+                for j in range(nq):
+                    x += ss_ma[i, j] * L[sa, j] * absdq[j]
+            ra = s_radius[sa] + delta * x
+            d0, d1, d2 = X[sa, 0] - xb0, X[sa, 1] - xb1, X[sa, 2] - xb2
+            if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
+                continue
+            for c in range(n_c):
+                sb = cand[c]
+                d0, d1, d2 = X[sa, 0] - X[sb, 0], X[sa, 1] - X[sb, 1], X[sa, 2] - X[sb, 2]
+                rr = ra + scratch[c]
+                if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                    t = tb_of[k]
+                    if t < 0:
+                        return False
+                    lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                    return lb - delta * psweep[k] >= 0.0
     return True
 
 
 @njit(cache=True, nogil=True)
 def _clear_at(
-    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, R, p, X,
+    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
@@ -428,7 +452,7 @@ def _clear_at(
                              tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):  # fmt: skip
             return hint
     elif hint <= -2:
-        if not _self_clear(-hint - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X,
+        if not _self_clear(-hint - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X,
                            S, s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd,
                            tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb):  # fmt: skip
             return hint
@@ -441,7 +465,7 @@ def _clear_at(
             return i
     for i in range(ss_pair.shape[0]):
         if -(i + 2) != hint and not _self_clear(
-            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, X, S, s_radius, gb_radius,
+            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
             g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
             Wp, L, ss_ma, ss_mb,
         ):  # fmt: skip
@@ -476,13 +500,19 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
     P = Wp.shape[0]
     nq = q1.shape[0]
     G = gb_radius.shape[0]
-    dq = q2 - q1
-    absdq = np.abs(dq)
-    maxdq = absdq.max() if nq else 0.0
-    psweep = Wp @ absdq
-    pmax = psweep.max() if P else 0.0
-    sinf = L @ absdq
-    ginf = Lg @ absdq
+    dq = np.empty(nq)
+    absdq = np.empty(nq)
+    maxdq = 0.0
+    for j in range(nq):
+        dq[j] = q2[j] - q1[j]
+        absdq[j] = abs(dq[j])
+        maxdq = max(maxdq, absdq[j])
+    psweep = _rowdot(Wp, absdq)
+    pmax = 0.0
+    for k in range(P):
+        pmax = max(pmax, psweep[k])
+    sinf = _rowdot(L, absdq)
+    ginf = _rowdot(Lg, absdq)
     Pm = ss_pair.shape[0]
     ssa_inf = np.empty(Pm)
     ssb_inf = np.empty(Pm)
@@ -497,7 +527,11 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
     tb_of = np.full(P, -1, np.int64)
     for i in range(tb_pair.shape[0]):
         tb_of[tb_pair[i]] = i
-    scratch = np.empty(max(1, g_count.max() if G else 1))
+    most = 1
+    for g in range(G):
+        most = max(most, g_count[g])
+    scratch = np.empty(most)
+    cand = np.empty(most, np.int64)
     n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
     n = min(max(1, int(math.ceil(pmax / (2.0 * coarse_inflation)))), n_fine)
     width = 1 << max(0, int(math.ceil(math.log2(n_fine / n))))
@@ -536,7 +570,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
                     q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
                 code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
-                                 scratch, R, p, X, *model)  # fmt: skip
+                                 scratch, cand, R, p, X, *model)  # fmt: skip
                 if code == -1:
                     cleared[e] = 0
                 else:
@@ -551,7 +585,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
                 q[i] = q1[i] + (e / n_fine) * dq[i]
             states += 1
             code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of,
-                             absdq, scratch, R, p, X, *model)  # fmt: skip
+                             absdq, scratch, cand, R, p, X, *model)  # fmt: skip
             if code == -1:
                 cleared[e] = w
             else:
@@ -564,3 +598,23 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
             ka[m_iv + 1], kw[m_iv + 1] = a, h
             m_iv += 2
     return n_doubt, states
+
+
+def warm_up() -> None:
+    """Compile the kernels into numba's on-disk cache (a no-op, apart from loading, once cached).
+
+    ``python -m pickplace.planning.collision_kernel`` runs it; the demo starts it on the spare core
+    while it calibrates, so that a fresh machine does not wait for the compilation when it plans.
+    """
+    from pickplace.planning.collision import CollisionChecker
+    from pickplace.workcell import load_workcell
+
+    wc = load_workcell()
+    ch = CollisionChecker(wc.robot)
+    q = np.asarray(wc.home, float)
+    ch.edge_free(q, np.clip(q + 0.2, wc.robot.lower, wc.robot.upper), math.radians(0.5))
+    ch._pair_margins(q[None], need=0.0)
+
+
+if __name__ == "__main__":
+    warm_up()
