@@ -229,6 +229,10 @@ class SampleObservation:
         Why the sample cannot be used (e.g. ``"board not found in left image"``), None when usable.
     T_base_tool : ndarray, shape (4, 4), optional
         The recorded tool pose (metres) of a pose session; None: FK of ``q``.
+    ids_left, ids_right : ndarray, shape (N,), int, optional
+        Which board corners (indices into the board's object points) ``uv_left`` / ``uv_right`` are:
+        a ChArUco board partly hidden gives a subset (a stereo sample then counts with the corners both
+        images identify). None: every corner, in order (a chessboard).
     """
 
     index: int
@@ -237,6 +241,8 @@ class SampleObservation:
     uv_right: NDArray[np.float64] | None
     problem: str | None = None
     T_base_tool: NDArray[np.float64] | None = None
+    ids_left: NDArray[np.intp] | None = None
+    ids_right: NDArray[np.intp] | None = None
 
 
 @dataclass(frozen=True)

@@ -48,9 +48,17 @@ def _svd_known_mount(d: _Data, T_tool_board: NDArray, centroids: bool = False) -
         np.einsum("sij,nj->sni", (d.T_base_tool @ T_tool_board)[:, :3, :3], d.obj)
         + (d.T_base_tool @ T_tool_board)[:, None, :3, 3]
     )
+    if d.full:
+        if centroids:
+            return rigid_register(d.P_cam.mean(1), P_base.mean(1))
+        return rigid_register(d.P_cam.reshape(-1, 3), P_base.reshape(-1, 3))
+    # a partly hidden board: the corners each sample saw (centroids of the same corners on both sides)
     if centroids:
-        return rigid_register(d.P_cam.mean(1), P_base.mean(1))
-    return rigid_register(d.P_cam.reshape(-1, 3), P_base.reshape(-1, 3))
+        m = d.seen
+        c_cam = np.stack([P[k].mean(0) for P, k in zip(d.P_cam, m, strict=True)])  # type: ignore[arg-type]
+        c_base = np.stack([P[k].mean(0) for P, k in zip(P_base, m, strict=True)])  # type: ignore[arg-type]
+        return rigid_register(c_cam, c_base)
+    return rigid_register(d.P_cam[d.seen], P_base[d.seen])
 
 
 def _rwhe(T_cam_board: NDArray, T_base_tool: NDArray, method: int) -> tuple[NDArray, NDArray]:
@@ -132,7 +140,9 @@ def _refine(
     Gaussian prior around ``T_tb_prior``).
     """
     n = 6 if mode == "fixed" else 12
-    obs = np.concatenate([u.reshape(-1, 2) for u in d.uv]).ravel()
+    # the seen corners of every image (boolean indexing keeps the dense row-major order of a full board)
+    obs = np.concatenate(d.observed()).ravel()
+    seen = d.seen
     T_tb_prior = T_tb0 if T_tb_prior is None else T_tb_prior
     if mode == "prior":
         w_t = opts.corner_sigma_px / (opts.mount_prior_sigma_m or 1e-3)
@@ -146,7 +156,7 @@ def _refine(
     def fun(x: NDArray) -> NDArray:
         Tbc, Ttb = unpack(x)
         P = _predict_cam(Tbc, Ttb, d)
-        r = np.concatenate([u.reshape(-1, 2) for u in rig.project(P)]).ravel() - obs
+        r = np.concatenate([u[seen] for u in rig.project(P)]).ravel() - obs
         if mode == "prior":
             D = invert(T_tb_prior) @ Ttb
             rv = cv2.Rodrigues(D[:3, :3])[0].ravel()
@@ -289,13 +299,17 @@ def _not_rigid(T: NDArray) -> str | None:
 
 
 def _opencv_solutions(rig: _Cams, d: _Data) -> dict[str, tuple[NDArray, NDArray] | str]:
-    """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image.
+    """Every OpenCV method on the samples of ``d``, board poses by solvePnP on the left image (its seen
+    corners).
 
     A method that fails (an OpenCV error, or a reflection: ``calibrateRobotWorldHandEye`` can return
     ``det(R) = -1`` on bad input) gives the reason instead of the transforms. With ``d.T_base_tool``
     holding the setup's robot poses (inverted for eye-in-hand), each adapter is OpenCV's intended use.
     """
-    Tcb = np.stack([_pnp_pose(d.obj, uv, rig.left) for uv in d.uv[0]])
+    if d.full:
+        Tcb = np.stack([_pnp_pose(d.obj, uv, rig.left) for uv in d.uv[0]])
+    else:  # each sample's seen corners
+        Tcb = np.stack([_pnp_pose(d.obj[m], uv[m], rig.left) for uv, m in zip(d.uv[0], d.seen, strict=True)])  # type: ignore[arg-type]
     out = {}
     for name, (kind, flag) in OPENCV_METHODS.items():
         try:
