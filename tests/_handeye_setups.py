@@ -46,10 +46,22 @@ def eye_in_hand_tool_poses(wc, n, rng, margin_px=25.0):
     return out
 
 
-def setup_observations(wc, setup, camera, n, rng, noise_px=0.2, mispaired=0):
+def with_board(wc, spec):
+    """The workcell with its marker replaced by the board ``spec`` (same mount)."""
+    from dataclasses import replace
+
+    from pickplace.workcell import Marker
+
+    return replace(wc, marker=Marker.from_spec(spec, wc.marker.T_tool_board, wc.marker.margin_m))
+
+
+def setup_observations(wc, setup, camera, n, rng, noise_px=0.2, mispaired=0, hide=0.0, few=0):
     """Observations, the truth ``(X, Y)`` and the camera model for one setup.
 
     ``mispaired``: that many samples get the robot pose of another sample (their indices returned).
+    A ChArUco marker (``with_board``) may be partly hidden: ``hide`` is the share of samples that lose
+    the corners of a third of the board's width (one side; a stereo pair's right image one corner more),
+    ``few`` samples keep only 4 corners (to be rejected; their indices returned after the mispaired).
     """
     rig, obj = wc.stereo, wc.marker.object_points()
     if setup == "eye-to-hand":
@@ -72,4 +84,32 @@ def setup_observations(wc, setup, camera, n, rng, noise_px=0.2, mispaired=0):
         ul = ul + rng.normal(0, noise_px, ul.shape)
         ur = None if camera == "mono" else ur + rng.normal(0, noise_px, ur.shape)
         obs.append(SampleObservation(i, np.zeros(0), ul, ur, None, T))
-    return obs, (X, Y), (rig if camera == "stereo" else rig.left), sorted(int(k) for k in bad)
+    cam = rig if camera == "stereo" else rig.left
+    if not (hide or few):
+        return obs, (X, Y), cam, sorted(int(k) for k in bad)
+    from dataclasses import replace
+
+    ids = np.arange(len(obj))
+    x = obj[:, 0]
+    third = (x.max() - x.min()) / 3
+    good = [i for i in range(n) if i not in set(bad.tolist())]
+    few_idx = sorted(int(k) for k in rng.choice(good, few, replace=False)) if few else []
+    hidden = rng.choice(n, int(round(hide * n)), replace=False) if hide else []
+    for i in range(n):
+        o = obs[i]
+        keep = np.ones(len(obj), bool)
+        if i in set(int(k) for k in hidden):
+            keep = x > x.min() + third + 1e-9 if rng.random() < 0.5 else x < x.max() - third - 1e-9
+        if i in few_idx:
+            keep = np.zeros(len(obj), bool)
+            keep[rng.choice(len(obj), 4, replace=False)] = True
+        kl = ids[keep]
+        kr = kl if o.uv_right is None or len(kl) <= 4 else np.delete(kl, rng.integers(len(kl)))
+        obs[i] = replace(
+            o,
+            uv_left=o.uv_left[kl],
+            ids_left=kl,
+            uv_right=None if o.uv_right is None else o.uv_right[kr],
+            ids_right=None if o.uv_right is None else kr,
+        )
+    return obs, (X, Y), cam, sorted(int(k) for k in bad) + few_idx

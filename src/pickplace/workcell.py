@@ -2,9 +2,9 @@
 
 A workcell holds the robot (by name or URDF + SRDF), its base pose in the world, the tool (TCP) offset
 and home configuration; obstacles (box, cylinder, sphere, mesh); the stereo rig's nominal model and
-pose; the calibration marker (chessboard) and its mount on the tool; the objects that may be picked and
-the place targets. Every pose in the file is given in the **world** frame; on loading, everything is
-converted into the robot **base** frame, which the whole library works in.
+pose; the calibration marker (a chessboard or a ChArUco board) and its mount on the tool; the objects
+that may be picked and the place targets. Every pose in the file is given in the **world** frame; on
+loading, everything is converted into the robot **base** frame, which the whole library works in.
 
 The format is documented in docs/workcell.md and by the commented ``workcells/ur5_table.yaml``.
 MoveIt planning-scene YAML (e.g. MotionBenchMaker scenes) can be imported as obstacles with
@@ -21,7 +21,7 @@ from collections.abc import Iterator, Sequence
 from dataclasses import dataclass, field
 from importlib import resources
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import coal
 import numpy as np
@@ -32,6 +32,9 @@ from pickplace.errors import InputError
 from pickplace.geometry import as_transform, invert, look_at, make_T, quat_xyzw_to_R, rpy_to_R
 from pickplace.io import atomic_write_bytes, excerpt, read_yaml
 from pickplace.robot import Robot, resolve_robot
+
+if TYPE_CHECKING:
+    from pickplace.calibration.board_spec import BoardSpec
 
 __all__ = [
     "Workcell",
@@ -87,10 +90,25 @@ class Obstacle:
 
 @dataclass(frozen=True)
 class Marker:
-    """Chessboard calibration marker: inner-corner grid, square size, mount pose on the tool.
+    """Calibration marker: inner-corner grid, square size, mount pose on the tool; a chessboard, or a
+    ChArUco board (``board``) whose corners are identified by its markers (it may be partly hidden).
 
-    Board frame (OpenCV's): origin at the first inner corner, x along the columns, y along the rows,
-    z into the board (away from the printed face's viewer).
+    Board frame: x along the columns, y along the rows, z into the board (away from the printed face's
+    viewer). A chessboard's origin is its first inner corner; a ChArUco board's is OpenCV's, the outer
+    corner of its square grid (so its first inner corner is at ``(square, square)``,
+    :attr:`corner_origin`).
+
+    Attributes
+    ----------
+    cols, rows : int
+        Inner corners (a ChArUco board of ``C x R`` squares has ``C - 1 x R - 1``).
+    square_m : float
+    T_tool_board : ndarray, shape (4, 4)
+        Eye-to-hand: the board on the tool.
+    margin_m : float
+        White border around the squares (drawn by the simulator, used for visibility checks).
+    board : BoardSpec, optional
+        The ChArUco board (None: a chessboard of ``cols x rows``).
     """
 
     cols: int
@@ -98,9 +116,45 @@ class Marker:
     square_m: float
     T_tool_board: NDArray[np.float64]
     margin_m: float = 0.02
+    board: BoardSpec | None = None
+
+    @classmethod
+    def from_spec(cls, spec: BoardSpec, T_tool_board: NDArray[np.float64], margin_m: float = 0.02) -> Marker:
+        """The marker of a board spec (a ChArUco spec is kept as ``board``)."""
+        if spec.square_m is None:
+            raise InputError(f"board {spec.text()}: give its square size")
+        cols, rows = spec.inner
+        board = spec if spec.kind == "charuco" else None
+        return cls(cols, rows, float(spec.square_m), np.asarray(T_tool_board, float), margin_m, board)
+
+    @property
+    def is_charuco(self) -> bool:
+        """True for a ChArUco board."""
+        return self.board is not None and self.board.kind == "charuco"
+
+    @property
+    def spec(self) -> BoardSpec:
+        """The board as a :class:`~pickplace.calibration.board_spec.BoardSpec`."""
+        if self.board is not None:
+            return self.board
+        from pickplace.calibration.board_spec import BoardSpec
+
+        return BoardSpec("chessboard", self.cols, self.rows, self.square_m)
+
+    @property
+    def corner_origin(self) -> NDArray[np.float64]:
+        """The first inner corner in the board frame (3,): 0 for a chessboard, (square, square, 0) for
+        a ChArUco board.
+        """
+        s = self.square_m if self.is_charuco else 0.0
+        return np.array([s, s, 0.0])
 
     def object_points(self) -> NDArray[np.float64]:
-        """Inner-corner positions in the board frame (cols*rows, 3), row-major as OpenCV gives them."""
+        """Inner-corner positions in the board frame (cols*rows, 3), row-major as OpenCV gives them
+        (a ChArUco board: corner ``k`` is its corner id ``k``).
+        """
+        if self.is_charuco:
+            return self.board.object_points()  # type: ignore[union-attr]
         j, i = np.mgrid[0 : self.rows, 0 : self.cols]
         return np.column_stack(
             [i.ravel() * self.square_m, j.ravel() * self.square_m, np.zeros(i.size)]
@@ -261,6 +315,24 @@ def _geometry_signature(go: Any) -> str:
     if getattr(go, "meshPath", ""):
         parts.append(f"mesh={go.meshPath}@{np.round(np.asarray(go.meshScale, dtype=float), 9).tolist()}")
     return ";".join(parts)
+
+
+def _parse_marker_board(ctx: Any, m: dict, T_tool_board: NDArray, margin_m: float) -> Marker:
+    """``marker: {board: SPEC, ...}``: a board spec string (ChArUco, or chessboard:COLSxROWS:SQUARE)."""
+    from pickplace.calibration.board_spec import parse_board_spec
+
+    both = sorted({"cols", "rows", "square_m"} & set(m))
+    if both:
+        raise ctx.err(f"marker.{both[0]}", "give `board: SPEC` or cols, rows and square_m, not both")
+    if not isinstance(m["board"], str):
+        raise ctx.err("marker.board", f"expected a board spec string, got {excerpt(m['board'])}")
+    try:
+        spec = parse_board_spec(m["board"])
+    except InputError as e:
+        raise ctx.err("marker.board", str(e)) from None
+    if spec.square_m is None:
+        raise ctx.err("marker.board", f"'{m['board']}' has no square size (chessboard:COLSxROWS:SQUARE_M)")
+    return Marker.from_spec(spec, T_tool_board, margin_m)
 
 
 # ----------------------------------------------------------------------------- parsing helpers
@@ -618,19 +690,16 @@ def load_workcell(
     marker = None
     if raw.get("marker") is not None:
         m = ctx.keys(
-            raw["marker"],
-            "marker",
-            {"cols", "rows", "square_m", "T_tool_board", "margin_m"},
-            {"cols", "rows", "square_m"},
+            raw["marker"], "marker", {"cols", "rows", "square_m", "T_tool_board", "margin_m", "board"}
         )
-        cols, rows = ctx.whole(m["cols"], "marker.cols", 3), ctx.whole(m["rows"], "marker.rows", 3)
-        marker = Marker(
-            cols,
-            rows,
-            ctx.pos(m["square_m"], "marker.square_m"),
-            ctx.pose(m.get("T_tool_board"), "marker.T_tool_board"),
-            float(ctx.vec([m.get("margin_m", 0.02)], "marker.margin_m", 1)[0]),
-        )
+        T_tb = ctx.pose(m.get("T_tool_board"), "marker.T_tool_board")
+        margin = float(ctx.vec([m.get("margin_m", 0.02)], "marker.margin_m", 1)[0])
+        if m.get("board") is not None:
+            marker = _parse_marker_board(ctx, m, T_tb, margin)
+        else:
+            ctx.keys(m, "marker", set(m), {"cols", "rows", "square_m"})
+            cols, rows = ctx.whole(m["cols"], "marker.cols", 3), ctx.whole(m["rows"], "marker.rows", 3)
+            marker = Marker(cols, rows, ctx.pos(m["square_m"], "marker.square_m"), T_tb, margin)
     objects = []
     for i, od in enumerate(raw.get("objects", []) or []):
         ob = _parse_object(ctx, od, f"objects[{i}]")

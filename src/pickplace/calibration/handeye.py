@@ -4,7 +4,9 @@ Each sample is one stereo pair of the chessboard on the robot's tool plus the ro
 tool pose its controller reported (a pose session, :mod:`pickplace.calibration.session`). The
 estimation runs in stages:
 
-1. Per sample: board corners in both images, triangulated in the left camera frame; the recorded
+1. Per sample: board corners in both images (a ChArUco board: the corners both identify, so a partly
+   hidden board counts; fewer than six and the sample is rejected, named), triangulated in the left
+   camera frame (one camera: the board pose by PnP); the recorded
    tool pose, or FK of the joints, gives ``T_base_tool`` (a pose session's convention is first checked
    against the board motions the camera saw, :func:`check_session_convention`); with the mount
    ``T_tool_board`` the corners are known in the base frame.
@@ -544,11 +546,17 @@ def calibrate_handeye(
                 f"{_session_file(session, 'session.yaml')}: a {sess_camera} session, but {stereo_name} "
                 f"is a {cams.kind} calibration — give {need}"
             )
-        pattern, obj = session.pattern, grid_points(session.pattern, session.square_m)
+        spec = session.board_spec
+        if spec.kind == "charuco":
+            # corners identified by their markers: a partly hidden board counts, no order to guess
+            pattern, obj, find = None, spec.object_points(), spec
+        else:
+            pattern, obj = session.pattern, grid_points(session.pattern, session.square_m)
+            find = pattern
         obs = observations_from_session(
             session,
             cams.rig if cams.rig is not None else cams.cam,
-            pattern,
+            find,
             robot.joint_names,  # type: ignore[arg-type]
         )
     else:
@@ -556,7 +564,8 @@ def calibrate_handeye(
         if board_points is None and marker is None:
             raise InputError("observations without a board: give `board_points` or a workcell marker")
         obj = marker.object_points() if board_points is None else np.asarray(board_points, float)  # type: ignore[union-attr]
-        pattern = (marker.cols, marker.rows) if marker is not None and board_points is None else None
+        chess = marker is not None and not marker.is_charuco and board_points is None
+        pattern = (marker.cols, marker.rows) if chess else None  # type: ignore[union-attr]
     if board_points is not None:
         obj = np.asarray(board_points, dtype=float).reshape(-1, 3)
     rejected: list[tuple[int, str]] = []

@@ -20,6 +20,7 @@ from pickplace.errors import InputError
 from pickplace.geometry import rotation_error_deg
 
 if TYPE_CHECKING:
+    from pickplace.calibration.board_spec import BoardSpec
     from pickplace.calibration.handeye import SampleObservation
     from pickplace.calibration.session import CaptureSession
     from pickplace.robot import Robot
@@ -37,7 +38,7 @@ __all__ = [
 def observations_from_session(
     session: CaptureSession | str | Path,
     rig: StereoRig | Camera,
-    pattern: tuple[int, int],
+    pattern: tuple[int, int] | BoardSpec,
     joint_names: Sequence[str] | None = None,
 ) -> list[SampleObservation]:
     """Detect the board in every sample of a capture session.
@@ -49,8 +50,9 @@ def observations_from_session(
     rig : StereoRig or Camera
         Only its image size is checked here (and the pair's corner order by the rig's epipolar
         geometry); a mono session takes the one camera.
-    pattern : tuple of int
-        ``(cols, rows)`` inner corners.
+    pattern : tuple of int or BoardSpec
+        ``(cols, rows)`` inner corners of a chessboard, or the board's spec: a ChArUco board gives each
+        image's identified corners with their ids (``SampleObservation.ids_left`` / ``ids_right``).
     joint_names : sequence of str, optional
         The robot's joint order; the session's joints are reordered to it (InputError on a mismatch;
         in a pose session a mismatch only drops the joints: the poses do not need the robot model).
@@ -58,8 +60,15 @@ def observations_from_session(
     Returns
     -------
     list of SampleObservation
+
+    Raises
+    ------
+    InputError
+        Images of another size than the camera file; a ChArUco board of which no image shows a corner
+        (naming the dictionary the images show, when one does).
     """
     from pickplace.calibration.board import consistent_pair_order, detect_board
+    from pickplace.calibration.board_spec import BoardSpec
     from pickplace.calibration.handeye import SampleObservation
     from pickplace.calibration.session import read_session
 
@@ -89,19 +98,51 @@ def observations_from_session(
         h, w = img.shape[:2]
         if (w, h) != tuple(rig.image_size):
             return None, f"{side} image is {w}x{h}, the {what} is for {rig.image_size[0]}x{rig.image_size[1]}"
-        det = detect_board(img, pattern)
+        if charuco:
+            bp = detect_board_points(img, spec)  # type: ignore[arg-type]
+            if bp is None or len(bp) == 0:
+                seen = "" if bp is None else f" ({bp.markers} markers, no corner between them)"
+                return None, f"board not found in {side} image{seen}"
+            return bp, None
+        det = detect_board(img, chess)
         return det, None if det is not None else f"board not found in {side} image"
 
     from concurrent.futures import ThreadPoolExecutor
 
+    from pickplace.calibration.board_spec import detect_board_points
+
+    spec = pattern if isinstance(pattern, BoardSpec) else None
+    charuco = spec is not None and spec.kind == "charuco"
+    chess = spec.inner if spec is not None else tuple(pattern)  # type: ignore[arg-type]
     stereo = isinstance(rig, StereoRig)
     sides = (("left", "left_path"), ("right", "right_path")) if stereo else (("the", "left_path"),)
     jobs = [(side, getattr(smp, attr)) for smp in session.samples for side, attr in sides]
     with ThreadPoolExecutor() as ex:  # OpenCV's detectors release the GIL
         found = list(ex.map(lambda a: detect(*a), jobs))
+    if charuco and found and all(det is None for det, _ in found):
+        _no_board_seen(session, spec, [p for _, p in jobs])  # type: ignore[arg-type]
     out = []
     for k, smp in enumerate(session.samples):
         q = np.asarray(smp.q, dtype=float)[perm]
+        T_bt = getattr(smp, "T_base_tool", None)
+        if charuco:
+            dets = found[2 * k : 2 * k + 2] if stereo else found[k : k + 1]
+            problem = next((p for _, p in dets if p), None)
+            bl = dets[0][0]
+            br = dets[1][0] if stereo else None
+            out.append(
+                SampleObservation(
+                    int(smp.index),
+                    q,
+                    None if bl is None else bl.uv,
+                    None if br is None else br.uv,
+                    problem,
+                    T_bt,
+                    ids_left=None if bl is None else bl.ids,
+                    ids_right=None if br is None else br.ids,
+                )
+            )
+            continue
         if not stereo:
             dl, pl = found[k]
             uv_l = None if dl is None else np.asarray(dl.corners, float).reshape(-1, 2)
@@ -118,6 +159,24 @@ def observations_from_session(
         T_bt = getattr(smp, "T_base_tool", None)
         out.append(SampleObservation(int(smp.index), q, uv_l, uv_r, problem, T_bt))
     return out
+
+
+def _no_board_seen(session: CaptureSession, spec: BoardSpec, images: Sequence[Path]) -> None:
+    """Raise the one line for a ChArUco session none of whose images shows a corner of the board."""
+    from pickplace.calibration.mono import _dictionary_hint
+
+    sfile = _session_file(session, "session.yaml")
+    hint = _dictionary_hint(list(images), spec)
+    if hint:
+        raise InputError(
+            f"{sfile}: board {spec.text()}: no {spec.dictionary} board corner in {len(images)} images, but "
+            f"the images show {hint} markers — record the board's dictionary in session.yaml "
+            "(or give `board`)"
+        )
+    raise InputError(
+        f"{sfile}: board {spec.text()}: not found in any of {len(images)} images — check the board "
+        "spec (squares, dictionary) the session records"
+    )
 
 
 def _joint_permutation(session: CaptureSession, joint_names: Sequence[str] | None) -> NDArray[np.int64]:
@@ -221,6 +280,14 @@ def check_session_board(
     """
     sfile = _session_file(session, "session.yaml")
     m = workcell.marker
+    charuco = session.board is not None or (m is not None and m.is_charuco)
+    if m is not None and charuco and _board_differs(m.spec, session.board_spec):
+        wfile = workcell.path or f"workcell {workcell.name}"
+        raise InputError(
+            f"{sfile}: board {session.board_spec.text()}, but {wfile} has marker {m.spec.text()} — the "
+            "session was recorded with another board: use the session's workcell or correct its marker "
+            "section"
+        )
     if m is not None and (
         (m.cols, m.rows) != session.pattern or abs(m.square_m - session.square_m) > 1e-3 * session.square_m
     ):
@@ -238,6 +305,17 @@ def check_session_board(
             f"square_m {session.square_m:g} m — the stereo baseline is in the unit of its square: "
             "recalibrate the stereo rig with the board's square size in metres"
         )
+
+
+def _board_differs(a: BoardSpec, b: BoardSpec) -> bool:
+    def rel(x: float | None, y: float | None) -> bool:
+        return (x is None) != (y is None) or (x is not None and abs(x - y) > 1e-3 * y)  # type: ignore[operator]
+
+    return (
+        (a.kind, a.cols, a.rows, a.dictionary, a.legacy) != (b.kind, b.cols, b.rows, b.dictionary, b.legacy)
+        or rel(a.square_m, b.square_m)
+        or rel(a.marker_m, b.marker_m)
+    )
 
 
 def check_session_joints(session: CaptureSession, robot: Robot) -> None:

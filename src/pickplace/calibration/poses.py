@@ -90,7 +90,7 @@ def _board_outline(marker: Marker) -> NDArray[np.float64]:
     m, s = marker.margin_m, marker.square_m
     x0, y0 = -s - m, -s - m
     x1, y1 = marker.cols * s + m, marker.rows * s + m
-    return np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=float)
+    return np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=float) + marker.corner_origin
 
 
 def board_view_check(

@@ -3,8 +3,9 @@ and/or the tool pose the controller reports.
 
 A session is a folder::
 
-    session.yaml   board: {cols, rows, square_m}; robot; tool_frame; joint_names; created; notes;
-                   pose_convention (only in a pose session)
+    session.yaml   board: {cols, rows, square_m} (a chessboard's inner corners) or a board spec string
+                   (``charuco:11x8:0.030:0.022:DICT_5X5_100``, :mod:`~pickplace.calibration.board_spec`);
+                   robot; tool_frame; joint_names; created; notes; pose_convention (only in a pose session)
     samples.csv    header: index,t_left,t_right,t_robot,<joint_name>...,<pose columns>...
                    one row per sample (joints in radians, capture times in seconds)
     left/NNNN.png  right/NNNN.png   (NNNN = index, zero-padded to 4)
@@ -37,7 +38,7 @@ from collections.abc import Sequence
 from dataclasses import dataclass, field
 from datetime import UTC, datetime
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -48,6 +49,9 @@ from pickplace.calibration.pose_conventions import check_pose_values, format_pos
 from pickplace.errors import InputError
 from pickplace.geometry import as_transform
 from pickplace.io import atomic_write_bytes, atomic_write_text, read_yaml
+
+if TYPE_CHECKING:
+    from pickplace.calibration.board_spec import BoardSpec
 
 __all__ = [
     "Sample",
@@ -144,6 +148,10 @@ class CaptureSession:
     camera : str
         ``stereo`` (left/ and right/ images) or ``mono`` (images/; a mono sample's ``left_path`` is its
         image, ``right_path`` None, ``t_left == t_right`` its time).
+    board : str, optional
+        The board spec of a ChArUco board (``charuco:11x8:0.030:0.022:DICT_5X5_100``), written as
+        ``board:`` in ``session.yaml``; ``cols, rows`` are then its inner corners. None: the chessboard
+        ``cols x rows``, square ``square_m``.
     """
 
     cols: int
@@ -159,6 +167,16 @@ class CaptureSession:
     pose_convention: str | None = None
     setup: str = "eye-to-hand"
     camera: str = "stereo"
+    board: str | None = None
+
+    @property
+    def board_spec(self) -> BoardSpec:
+        """The board the images show (:class:`~pickplace.calibration.board_spec.BoardSpec`)."""
+        from pickplace.calibration.board_spec import BoardSpec, parse_board_spec
+
+        if self.board is not None:
+            return parse_board_spec(self.board)
+        return BoardSpec("chessboard", self.cols, self.rows, self.square_m)
 
     @property
     def has_poses(self) -> bool:
@@ -177,8 +195,9 @@ class CaptureSession:
 
     def to_dict(self) -> dict[str, Any]:
         """The ``session.yaml`` content."""
+        board: Any = {"cols": self.cols, "rows": self.rows, "square_m": self.square_m}
         d = {
-            "board": {"cols": self.cols, "rows": self.rows, "square_m": self.square_m},
+            "board": self.board if self.board is not None else board,
             "robot": self.robot,
             "tool_frame": self.tool_frame,
             "joint_names": list(self.joint_names),
@@ -216,6 +235,18 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         if key not in raw:
             raise InputError(f"{path}: missing key '{key}' (a pose session names a pose_convention)")
     b = raw["board"]
+    board_text = None
+    if isinstance(b, str):
+        from pickplace.calibration.board_spec import parse_board_spec
+
+        try:
+            spec = parse_board_spec(b)
+        except InputError as e:
+            raise InputError(f"{path}: board: {e}") from None
+        if spec.square_m is None:
+            raise InputError(f"{path}: board '{b}': give its square size (chessboard:COLSxROWS:SQUARE_M)")
+        b = {"cols": spec.inner[0], "rows": spec.inner[1], "square_m": spec.square_m}
+        board_text = spec.text() if spec.kind == "charuco" else None
     if not isinstance(b, dict) or any(k not in b for k in ("cols", "rows", "square_m")):
         raise InputError(f"{path}: board: needs cols, rows and square_m")
     try:
@@ -246,6 +277,7 @@ def _read_meta(folder: Path) -> dict[str, Any]:
         "created": str(raw.get("created", "")),
         "notes": str(raw.get("notes", "") or ""),
         "pose_convention": conv,
+        "board": board_text,
     }
 
 

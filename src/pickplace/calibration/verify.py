@@ -157,26 +157,31 @@ def verify_handeye(
         X, Y = he.T_base_cam, he.T_tool_board
     if Y is None:
         raise InputError(f"{handeye}: no {'T_base_board' if he.setup == 'eye-in-hand' else 'T_tool_board'}")
+    spec = sess.board_spec
+    charuco = spec.kind == "charuco"
     obs = observations_from_session(
-        sess, cams.rig if cams.rig is not None else cams.cam, sess.pattern, workcell.robot.joint_names
+        sess,
+        cams.rig if cams.rig is not None else cams.cam,
+        spec if charuco else sess.pattern,
+        workcell.robot.joint_names,
     )
-    obj = board_points(sess.pattern, sess.square_m)
+    obj = spec.object_points() if charuco else board_points(sess.pattern, sess.square_m)
     rejected: list[tuple[int, str]] = []
     d = _stack(obs, cams, workcell.robot, obj, rejected, "recorded", he.setup)
     centre = obj.mean(0)
     out: list[dict[str, Any]] = [{"index": i, "problem": why} for i, why in rejected]
     mm, deg, px = [], [], []
     for k, idx in enumerate(d.index):
-        T_seen = _seen_pose(cams, obj, tuple(u[k] for u in d.uv), rigid_register(obj, d.P_cam[k]))
+        m = d.seen[k]  # type: ignore[index]  # the corners this sample saw (all of a chessboard)
+        uv_k = tuple(u[k][m] for u in d.uv)
+        T_seen = _seen_pose(cams, obj[m], uv_k, rigid_register(obj[m], d.P_cam[k][m]))
         T_pred = invert(X) @ d.T_base_tool[k] @ Y
         # the board centre in the base frame, seen and predicted (eye-in-hand: through the tool pose)
         T_base_cam = X if he.setup == "eye-to-hand" else invert(d.T_base_tool[k]) @ X
         c_seen = T_base_cam[:3, :3] @ (T_seen[:3, :3] @ centre + T_seen[:3, 3]) + T_base_cam[:3, 3]
         c_pred = T_base_cam[:3, :3] @ (T_pred[:3, :3] @ centre + T_pred[:3, 3]) + T_base_cam[:3, 3]
-        P = obj @ T_pred[:3, :3].T + T_pred[:3, 3]
-        e_px = np.concatenate(
-            [np.sum((u - o[k]) ** 2, -1) for u, o in zip(cams.project(P), d.uv, strict=True)]
-        )
+        P = obj[m] @ T_pred[:3, :3].T + T_pred[:3, 3]
+        e_px = np.concatenate([np.sum((u - o) ** 2, -1) for u, o in zip(cams.project(P), uv_k, strict=True)])
         mm.append(1000 * float(np.linalg.norm(c_seen - c_pred)))
         deg.append(rotation_error_deg(T_seen, T_pred))
         px.append(float(np.sqrt(np.mean(e_px))))

@@ -54,7 +54,7 @@ def rig_truth(rig: StereoRig, T_base_cam: NDArray[np.float64]) -> dict[str, Any]
 
 def board_center(m: Marker) -> NDArray[np.float64]:
     """Centre of the inner-corner grid in the board frame (3,)."""
-    return np.array([(m.cols - 1) * m.square_m / 2, (m.rows - 1) * m.square_m / 2, 0.0])
+    return m.corner_origin + np.array([(m.cols - 1) * m.square_m / 2, (m.rows - 1) * m.square_m / 2, 0.0])
 
 
 def board_outline(m: Marker, n_per_edge: int = 12, with_margin: bool = False) -> NDArray[np.float64]:
@@ -73,7 +73,7 @@ def board_outline(m: Marker, n_per_edge: int = 12, with_margin: bool = False) ->
             np.column_stack([np.full_like(t, x0), y1 - (y1 - y0) * t]),
         ]
     )
-    return np.column_stack([pts, np.zeros(len(pts))])
+    return np.column_stack([pts, np.zeros(len(pts))]) + m.corner_origin
 
 
 def working_distance(wc: Workcell) -> float:
