@@ -60,6 +60,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--intrinsics", metavar="camera.yaml", help="a mono session: 'pickplace calibrate camera' output"
     )
+    p.add_argument(
+        "--board",
+        metavar="SPEC",
+        help="the board the session's images show, overriding its session.yaml (e.g. "
+        "charuco:11x8:0.030:0.022:DICT_5X5_100 or chessboard:8x5:0.02)",
+    )
     p.add_argument("--no-loo", action="store_true", help="skip the leave-one-out validation (faster)")
     p.add_argument("--seed", type=int, default=0, help="RANSAC seed")
     p.add_argument(
@@ -150,6 +156,7 @@ def run_handeye(args: argparse.Namespace) -> int:
         setup=args.setup,
         camera=args.camera,
         intrinsics=args.intrinsics,
+        board=args.board,
     )
     return emit(res)
 

@@ -89,6 +89,19 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="stereo",
         help="stereo (default) or the left camera only",
     )
+    p.add_argument(
+        "--board",
+        metavar="SPEC",
+        help="the board, replacing the workcell marker's (its mount kept), e.g. "
+        "charuco:9x6:0.020:0.015:DICT_4X4_50; recorded in session.yaml",
+    )
+    p.add_argument(
+        "--occlude",
+        type=float,
+        default=0.0,
+        metavar="FRACTION",
+        help="share of the samples whose board a plate hides a third of (ChArUco boards; default 0)",
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -153,6 +166,8 @@ def run_session(args: argparse.Namespace) -> int:
         joints=not args.no_joints,
         setup=args.setup,
         camera=args.camera,
+        board=args.board,
+        occlude=args.occlude,
         **_look(args),
     )
     return emit(res)

@@ -14,6 +14,7 @@ square grid), x along the columns, y along the rows, z into the board (the print
 from __future__ import annotations
 
 from dataclasses import dataclass
+from functools import lru_cache
 from pathlib import Path
 from typing import Any
 
@@ -30,6 +31,7 @@ __all__ = [
     "MonoSimOptions",
     "board_prims",
     "charuco_texture",
+    "occluder_band",
     "sample_mono_board_poses",
     "render_board_image",
     "simulate_camera_calibration",
@@ -66,11 +68,12 @@ class MonoSimOptions:
     )
 
 
+@lru_cache(maxsize=8)
 def charuco_texture(
     spec: BoardSpec, px_per_square: int = 120
 ) -> tuple[NDArray[np.uint8], tuple[float, float]]:
     """The printed ChArUco board (BGR) with a white margin of half a square, and its physical size
-    (width, height) in m, margin included.
+    (width, height) in m, margin included (cached: a session draws it once per sample; do not modify).
     """
     m = px_per_square // 2
     w, h = (spec.cols + 1) * px_per_square, (spec.rows + 1) * px_per_square
@@ -114,6 +117,18 @@ def board_prims(
         size = (x1 - x0, (y_hi - y_lo) + 0.02, 0.002)
         prims.append(BoxPrim(T_cam_board @ T_board_occ, size, (128, 128, 128)))
     return prims
+
+
+def occluder_band(spec: BoardSpec, fraction: float, rng: np.random.Generator) -> tuple[float, float]:
+    """A band ``(x0, x1)`` of the board frame (m) covering ``fraction`` of the board's width (its squares),
+    on a random side: what :func:`board_prims` hides with its plate.
+    """
+    obj = spec.object_points()
+    sq = float(spec.square_m)  # type: ignore[arg-type]
+    x_min, x_max = float(obj[:, 0].min()), float(obj[:, 0].max())
+    band = (x_max - x_min + 2 * sq) * fraction
+    lo = x_min - sq
+    return (lo, lo + band) if rng.random() < 0.5 else (x_max + sq - band, x_max + sq)
 
 
 def _rotation(axis: NDArray[np.float64], angle: float) -> NDArray[np.float64]:
@@ -203,19 +218,9 @@ def simulate_camera_calibration(
     out = Path(out)
     renderer = Renderer(camera, opt.render.supersample)
     poses = sample_mono_board_poses(camera, spec, opt.n_views, rng, opt)
-    obj = spec.object_points()
-    x_min, x_max = float(obj[:, 0].min()), float(obj[:, 0].max())
     views = []
     for k, T in enumerate(poses):
-        hide = None
-        if opt.hide_fraction > 0:
-            band = (x_max - x_min + 2 * float(spec.square_m)) * opt.hide_fraction
-            lo = x_min - float(spec.square_m)
-            hide = (
-                (lo, lo + band)
-                if rng.random() < 0.5
-                else (x_max + float(spec.square_m) - band, x_max + float(spec.square_m))
-            )
+        hide = occluder_band(spec, opt.hide_fraction, rng) if opt.hide_fraction > 0 else None
         img = render_board_image(renderer, spec, T, opt.render, rng, hide)
         write_png(out / "images" / f"{k:04d}.png", img)
         views.append({"image": f"images/{k:04d}.png", "T_cam_board": T, "hidden_x_m": hide})

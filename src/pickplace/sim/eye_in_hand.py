@@ -25,7 +25,8 @@ from pickplace.io import atomic_output_dir, atomic_write_yaml, check_output_path
 from pickplace.sim.common import require_rig, rig_truth, scaled_rig, working_distance, write_png
 from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import obstacle_prims
-from pickplace.sim.stereo import board_prim
+from pickplace.sim.session import _check_occlude, occluder_bands
+from pickplace.sim.stereo import marker_prims
 from pickplace.workcell import Workcell
 
 __all__ = [
@@ -68,6 +69,10 @@ class EyeInHandSimOptions:
     joints : ndarray, shape (N, nq), optional
         Take the camera poses from these configurations (``calibrate plan-poses --setup eye-in-hand``):
         the session is then a joint session (FK of the recorded joints), not a pose session.
+    occlude : float
+        Share of the samples in which a plate in front of the board hides part of it (a ChArUco board).
+    occlude_width : float
+        The share of the board's width it covers.
     """
 
     camera: str = "stereo"
@@ -82,6 +87,8 @@ class EyeInHandSimOptions:
     margin_px: float = 12.0
     max_attempts: int = 20000
     joints: NDArray[np.float64] | None = None
+    occlude: float = 0.0
+    occlude_width: float = 1.0 / 3.0
 
 
 def default_board_pose(wc: Workcell) -> NDArray[np.float64]:
@@ -168,6 +175,9 @@ def simulate_eye_in_hand_session(
         raise InputError(f"`poses`: need at least 3, got {poses}")
     if opt.n_mispaired < 0 or opt.n_mispaired > poses // 3:
         raise InputError(f"`n_mispaired` {opt.n_mispaired}: between 0 and a third of `poses`")
+    if workcell.marker is None:
+        raise InputError(f"workcell {workcell.name}: no 'marker' (the board's size is taken from it)")
+    _check_occlude(workcell.marker, opt.occlude, opt.occlude_width)
     rig = scaled_rig(require_rig(workcell, "simulate calibration"), opt.image_scale)
     T_base_board = default_board_pose(workcell) if opt.T_base_board is None else np.asarray(opt.T_base_board)
     T_tool_cam = np.asarray(opt.T_tool_cam, float)
@@ -188,15 +198,17 @@ def simulate_eye_in_hand_session(
         T_rec[i] = T_tool_true[int(j)]
         if q_rec is not None:
             q_rec[i] = Q[int(j)].copy()
+    m = workcell.marker
+    hides = occluder_bands(m, list(range(poses)), poses, opt.occlude, opt.occlude_width, seed)
     s_ = opt.render.supersample
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
-    prims = [*obstacle_prims(workcell), board_prim(workcell.marker, T_base_board)]
-    m = workcell.marker
+    static = obstacle_prims(workcell)
     rec = []
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, T_base_cam in enumerate(cams):
             T_cam_base = invert(T_base_cam)
             views = (T_cam_base, rig.T_right_left @ T_cam_base)
+            prims = [*static, *marker_prims(m, T_base_board, hides[i])]
             paths = image_paths(tmp, i, opt.camera)
             for k in range(2 if opt.camera == "stereo" else 1):
                 img = rends[k].render(prims, views[k], opt.render, np.random.default_rng([seed, i, k]))
@@ -226,6 +238,7 @@ def simulate_eye_in_hand_session(
             pose_convention="m_quat_xyzw" if q_rec is None else None,
             setup="eye-in-hand",
             camera=opt.camera,
+            board=m.board.text() if m.is_charuco else None,
         )
         write_session(tmp, sess)
         gt = rig_truth(rig, np.eye(4))
@@ -236,13 +249,18 @@ def simulate_eye_in_hand_session(
                 "camera": opt.camera,
                 "T_tool_cam": T_tool_cam.tolist(),
                 "T_base_board": np.asarray(T_base_board).tolist(),
-                "board": {"cols": m.cols, "rows": m.rows, "square_m": m.square_m, "margin_m": m.margin_m},
+                "board": (
+                    {**m.board.to_dict(), "margin_m": m.margin_m}  # type: ignore[union-attr]
+                    if m.is_charuco
+                    else {"cols": m.cols, "rows": m.rows, "square_m": m.square_m, "margin_m": m.margin_m}
+                ),
                 "samples": [
                     {
                         "index": i,
                         "T_cam_board": (invert(T) @ T_base_board).tolist(),
                         "T_base_tool_true": T_tool_true[i].tolist(),
                         "bad": "mispaired" if i in mis else None,
+                        **({"hidden_x_m": hides[i]} if opt.occlude > 0 else {}),
                     }
                     for i, T in enumerate(cams)
                 ],

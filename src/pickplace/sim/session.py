@@ -27,7 +27,7 @@ from pickplace.sim.common import (
 )
 from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import obstacle_prims
-from pickplace.sim.stereo import _facing_rotation, board_prim, view_ok
+from pickplace.sim.stereo import _facing_rotation, marker_prims, view_ok
 from pickplace.workcell import Marker, Workcell
 
 if TYPE_CHECKING:
@@ -40,6 +40,7 @@ __all__ = [
     "simulate_calibration_session",
     "board_geometry_attached",
     "board_occluded",
+    "occluder_bands",
     "read_joints_csv",
 ]
 
@@ -88,6 +89,11 @@ class SessionSimOptions:
         Write the joints too (False needs ``pose_convention``: a session of poses only).
     camera : str
         ``stereo`` (left/ and right/ images) or ``mono`` (the left camera only, ``images/``).
+    occlude : float
+        Share of the samples showing the board whose board is partly hidden by a plate in front of it
+        (a ChArUco marker only: its corners are identified without the whole board).
+    occlude_width : float
+        The share of the board's width the plate covers (one side, at random).
     """
 
     image_scale: float = 1.0
@@ -106,6 +112,8 @@ class SessionSimOptions:
     pose_convention: str | None = None
     write_joints: bool = True
     camera: str = "stereo"
+    occlude: float = 0.0
+    occlude_width: float = 1.0 / 3.0
 
 
 @dataclass(frozen=True)
@@ -337,6 +345,7 @@ def simulate_calibration_session(
         raise InputError("a session of poses only (no joints) needs a `pose_convention`")
     if opt.camera not in ("stereo", "mono"):
         raise InputError(f"`camera` {opt.camera}: use stereo or mono")
+    _check_occlude(workcell.marker, opt.occlude, opt.occlude_width)
     rig = scaled_rig(base_rig, opt.image_scale)
     rng = np.random.default_rng(seed)
     robot = workcell.robot
@@ -383,6 +392,7 @@ def simulate_calibration_session(
         "not_visible" if not s.visible else ("mispaired" if i in mis else None) for i, s in enumerate(samples)
     ]
 
+    hides = occluder_bands(workcell.marker, visible_idx, len(samples), opt.occlude, opt.occlude_width, seed)
     s_ = opt.render.supersample
     rends = (Renderer(rig.left, s_), Renderer(rig.right, s_))
     static = obstacle_prims(workcell)
@@ -393,7 +403,7 @@ def simulate_calibration_session(
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, sp in enumerate(samples):
             T_base_board = robot.fk_tool(sp.q) @ workcell.marker.T_tool_board
-            prims = [*static, board_prim(workcell.marker, T_base_board)]
+            prims = [*static, *marker_prims(workcell.marker, T_base_board, hides[i])]
             paths = image_paths(tmp, i, opt.camera)
             for k in range(2 if opt.camera == "stereo" else 1):
                 img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
@@ -424,6 +434,7 @@ def simulate_calibration_session(
             samples=tuple(rec),
             pose_convention=opt.pose_convention,
             camera=opt.camera,
+            board=workcell.marker.board.text() if workcell.marker.is_charuco else None,
         )
         write_session(tmp, sess)
         gt = rig_truth(rig, workcell.T_base_cam)
@@ -436,6 +447,8 @@ def simulate_calibration_session(
             "margin_m": m.margin_m,
             "origin_square": "white",
         }
+        if m.is_charuco:
+            gt["board"] = {**m.board.to_dict(), "margin_m": m.margin_m}  # type: ignore[union-attr]
         gt["joint_names"] = list(robot.joint_names)
         gt["joint_noise_rad"] = opt.joint_noise_rad
         gt["samples"] = [
@@ -445,6 +458,7 @@ def simulate_calibration_session(
                 "q_true": sp.q.tolist(),
                 "q_recorded": q_rec[i].tolist(),
                 "bad": bad[i],
+                **({"hidden_x_m": hides[i]} if opt.occlude > 0 else {}),
             }
             for i, sp in enumerate(samples)
         ]
@@ -453,6 +467,39 @@ def simulate_calibration_session(
         gt["provenance"] = provenance({"workcell": workcell.path} if workcell.path else None)
         atomic_write_yaml(tmp / "ground_truth.yaml", gt)
     return out_dir
+
+
+def _check_occlude(m: Marker, occlude: float, width: float) -> None:
+    if not 0 <= occlude <= 1:
+        raise InputError(f"`occlude` {occlude}: a share of the samples, between 0 and 1")
+    if occlude > 0 and not m.is_charuco:
+        raise InputError(
+            "`occlude` needs a ChArUco board (`board` charuco:...): a partly hidden chessboard is not found"
+        )
+    if not 0 < width < 1:
+        raise InputError(f"`occlude_width` {width}: a share of the board's width, between 0 and 1")
+
+
+def occluder_bands(
+    m: Marker, candidates: list[int], n: int, share: float, width: float, seed: int
+) -> list[tuple[float, float] | None]:
+    """Per sample, the band ``(x0, x1)`` of the board frame (m) a plate hides, or None.
+
+    ``round(share * len(candidates))`` of the ``candidates`` (samples that show the board) get one,
+    covering ``width`` of the board's width on a random side
+    (:func:`pickplace.sim.board_images.occluder_band`). Drawn from their own generator (``seed``), so
+    the rest of a session does not depend on it.
+    """
+    from pickplace.sim.board_images import occluder_band
+
+    out: list[tuple[float, float] | None] = [None] * n
+    k = int(round(share * len(candidates)))
+    if k == 0:
+        return out
+    rng = np.random.default_rng([int(seed), 16])
+    for i in sorted(int(j) for j in rng.choice(candidates, k, replace=False)):
+        out[i] = tuple(float(v) for v in occluder_band(m.spec, width, rng))  # type: ignore[assignment]
+    return out
 
 
 def read_joints_csv(path: str | Path, joint_names: list[str]) -> NDArray[np.float64]:

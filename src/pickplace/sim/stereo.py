@@ -31,6 +31,7 @@ __all__ = [
     "sample_board_views",
     "simulate_stereo_calibration",
     "board_prim",
+    "marker_prims",
     "view_ok",
 ]
 
@@ -232,6 +233,22 @@ def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
         Identifier of the primitive in the renderer's hit buffer.
     """
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
+
+
+def marker_prims(m: Marker, T_ref_board: NDArray, hide: tuple[float, float] | None = None) -> list:
+    """The renderer's primitives of the marker ``m`` at ``T_ref_board``: a chessboard
+    (:func:`board_prim`) or a printed ChArUco board, and, with ``hide`` (a band ``(x0, x1)`` of the board
+    frame, m), a gray plate in front of that band (:func:`pickplace.sim.board_images.board_prims`).
+    """
+    from pickplace.sim.board_images import board_prims
+
+    T = np.asarray(T_ref_board, float)
+    if m.is_charuco:
+        return board_prims(m.board, T, hide)  # type: ignore[arg-type]
+    prims: list = [board_prim(m, T)]
+    if hide is not None:
+        prims += board_prims(m.spec, T, hide)[1:]
+    return prims
 
 
 def simulate_stereo_calibration(

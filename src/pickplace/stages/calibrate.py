@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import hashlib
 from pathlib import Path
-from typing import TYPE_CHECKING
+from typing import TYPE_CHECKING, Any
 
 from pickplace.errors import InputError
 from pickplace.stages._common import PathLike, WorkcellArg, guard_output, load, need_dir, positive
@@ -298,6 +298,7 @@ def calibrate_handeye_stage(
     setup: str | None = None,
     camera: str | None = None,
     intrinsics: PathLike | None = None,
+    board: str | None = None,
 ) -> StageResult:
     """``calibrate handeye``: a capture session + ``stereo.yaml`` (or pose pairs) -> ``handeye.yaml``.
 
@@ -344,6 +345,9 @@ def calibrate_handeye_stage(
     intrinsics : path, optional
         A mono session: the camera's ``camera.yaml`` (``pickplace calibrate camera``), instead of
         ``stereo``.
+    board : str, optional
+        The board the session's images show (a spec: ``charuco:11x8:0.030:0.022:DICT_5X5_100``,
+        ``chessboard:8x5:0.02``), overriding the one its ``session.yaml`` records.
 
     Returns
     -------
@@ -398,6 +402,8 @@ def calibrate_handeye_stage(
         # validated here: a damaged file is one line naming it
         read_stereo_yaml(stereo) if stereo else read_camera_yaml(intrinsics).camera()
         sess = read_session(session)
+        if board is not None:
+            sess = _with_board(sess, board)
         kind = "stereo" if stereo else "mono"
         if camera is not None and camera != sess.camera:
             raise InputError(
@@ -464,6 +470,20 @@ def calibrate_handeye_stage(
     failed = tuple(s.get("checks_failed") or ())
     warnings = tuple(f"written despite a failed check (`force`): {why}" for why in failed)
     return StageResult(outputs, tuple(lines), warnings, res, ok=not failed)
+
+
+def _with_board(sess: Any, board: str) -> Any:
+    """The session with the board ``board`` (a spec string with its square size) in place of its own."""
+    from dataclasses import replace
+
+    from pickplace.calibration.board_spec import parse_board_spec
+
+    spec = parse_board_spec(board)
+    if spec.square_m is None:
+        raise InputError(f"`board` {board}: give the square size (chessboard:COLSxROWS:SQUARE_M)")
+    cols, rows = spec.inner
+    text = spec.text() if spec.kind == "charuco" else None
+    return replace(sess, cols=cols, rows=rows, square_m=float(spec.square_m), board=text)
 
 
 def calibrate_verify_stage(

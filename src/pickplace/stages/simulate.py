@@ -136,6 +136,8 @@ def simulate_session_stage(
     joints: bool = True,
     setup: str = "eye-to-hand",
     camera: str = "stereo",
+    board: str | None = None,
+    occlude: float = 0.0,
 ) -> StageResult:
     """``simulate calibration``: a capture session in one of the four setups, with ground truth.
 
@@ -168,6 +170,11 @@ def simulate_session_stage(
         :func:`pickplace.sim.eye_in_hand.simulate_eye_in_hand_session`; joint options do not apply).
     camera : str
         ``stereo`` or ``mono`` (the rig's left camera only).
+    board : str, optional
+        A board spec (``charuco:9x6:0.020:0.015:DICT_4X4_50``) replacing the workcell marker's board (its
+        mount kept); the session records it.
+    occlude : float
+        Share of the samples whose board a plate partly hides (a third of its width; ChArUco only).
 
     Returns
     -------
@@ -180,6 +187,18 @@ def simulate_session_stage(
 
     wc = load(workcell)
     positive("image_scale", image_scale)
+    if board is not None:
+        from dataclasses import replace as _replace
+
+        from pickplace.calibration.board_spec import parse_board_spec
+        from pickplace.workcell import Marker
+
+        spec = parse_board_spec(board)
+        if spec.square_m is None:
+            raise InputError(f"`board` {board}: give the square size (chessboard:COLSxROWS:SQUARE_M)")
+        old = wc.marker
+        T_tb, margin = (old.T_tool_board, old.margin_m) if old is not None else (np.eye(4), 0.02)
+        wc = _replace(wc, marker=Marker.from_spec(spec, T_tb, margin))
     if setup == "eye-in-hand":
         from pickplace.sim.eye_in_hand import EyeInHandSimOptions, simulate_eye_in_hand_session
 
@@ -201,6 +220,7 @@ def simulate_session_stage(
             image_scale=image_scale,
             render=render_options(noise, blur, vignetting, gray),
             n_mispaired=mispaired,
+            occlude=occlude,
         )
         path = simulate_eye_in_hand_session(wc, poses, seed, out, eo)
         poses = len(q_eih) if q_eih is not None else poses
@@ -223,6 +243,7 @@ def simulate_session_stage(
         pose_convention=pose_convention,
         write_joints=joints,
         camera=camera,
+        occlude=occlude,
     )
     n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
