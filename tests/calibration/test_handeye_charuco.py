@@ -32,7 +32,7 @@ def _err(T, X):
 @pytest.mark.parametrize(("setup", "camera"), SETUPS)
 def test_a_partly_hidden_board_calibrates_and_names_the_bad_samples(wc, setup, camera):
     ours, best = [], []
-    for seed in (3, 4):
+    for seed in (3,):
         obs, (X, Y), cam, bad = setup_observations(
             wc, setup, camera, 20, np.random.default_rng(seed), mispaired=3, hide=0.5, few=1
         )

@@ -78,6 +78,7 @@ from pickplace.calibration.collect import (
     parse_pose_line,
 )
 from pickplace.calibration.handeye import (
+    MIN_CORNERS,
     OPENCV_METHODS,
     SETUPS,
     TOOL_POSE_SOURCES,
@@ -315,6 +316,7 @@ __all__ = [
     "board_poses_from_observations",
     "OPENCV_METHODS",
     "SETUPS",
+    "MIN_CORNERS",
     # handeye_report
     "write_handeye_report",
     "compare_to_truth",

@@ -46,6 +46,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pickplace.calibration.handeye_model import (
+    MIN_CORNERS,
     SETUPS,
     _load_cameras,
     _per_sample_mm,
@@ -99,6 +100,7 @@ __all__ = [
     "kinematics_check",
     "TOOL_POSE_SOURCES",
     "SETUPS",
+    "MIN_CORNERS",
 ]
 
 #: Where ``T_base_tool`` comes from (:attr:`HandEyeOptions.tool_poses`).

@@ -211,7 +211,8 @@ def simulate_eye_in_hand_session(
             prims = [*static, *marker_prims(m, T_base_board, hides[i])]
             paths = image_paths(tmp, i, opt.camera)
             for k in range(2 if opt.camera == "stereo" else 1):
-                img = rends[k].render(prims, views[k], opt.render, np.random.default_rng([seed, i, k]))
+                with np.errstate(divide="ignore", invalid="ignore"):  # an occluder's sides, seen edge-on
+                    img = rends[k].render(prims, views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = 1000.0 + 4.0 * i
             rec.append(

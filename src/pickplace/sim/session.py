@@ -406,7 +406,8 @@ def simulate_calibration_session(
             prims = [*static, *marker_prims(workcell.marker, T_base_board, hides[i])]
             paths = image_paths(tmp, i, opt.camera)
             for k in range(2 if opt.camera == "stereo" else 1):
-                img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
+                with np.errstate(divide="ignore", invalid="ignore"):  # an occluder's sides, seen edge-on
+                    img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = t0 + 4.0 * i
             T_rec = robot.fk_tool(q_rec[i]) if opt.pose_convention is not None else None
@@ -498,7 +499,7 @@ def occluder_bands(
         return out
     rng = np.random.default_rng([int(seed), 16])
     for i in sorted(int(j) for j in rng.choice(candidates, k, replace=False)):
-        out[i] = tuple(float(v) for v in occluder_band(m.spec, width, rng))  # type: ignore[assignment]
+        out[i] = tuple(round(float(v), 6) for v in occluder_band(m.spec, width, rng))  # type: ignore[assignment]
     return out
 
 

@@ -86,9 +86,8 @@ def describe_workcell(wc: Workcell, scene: PathLike | None = None) -> list[str]:
         )
     if wc.marker is not None:
         m = wc.marker
-        lines.append(
-            f"  marker  chessboard {m.cols}x{m.rows} inner corners, {m.square_m * 1000:.1f} mm squares"
-        )
+        kind = f"ChArUco {m.spec.text()}, " if m.is_charuco else "chessboard "
+        lines.append(f"  marker  {kind}{m.cols}x{m.rows} inner corners, {m.square_m * 1000:.1f} mm squares")
     return lines
 
 
