@@ -43,7 +43,24 @@ __all__ = [
     "camera_pairs",
     "file_pairs",
     "FramePair",
+    "session_board_found",
 ]
+
+
+def session_board_found(image: NDArray[np.uint8], session: CaptureSession) -> bool:
+    """True when the session's board is found in ``image`` (gray or BGR): a chessboard whole, a ChArUco
+    board with at least :data:`~pickplace.calibration.handeye_model.MIN_CORNERS` corners identified.
+    """
+    from pickplace.calibration.board import detect_board
+
+    if session.board is None:
+        return detect_board(image, session.pattern) is not None
+    from pickplace.calibration.board_spec import detect_board_points
+    from pickplace.calibration.handeye_model import MIN_CORNERS
+
+    bp = detect_board_points(image, session.board_spec)
+    return bp is not None and len(bp) >= MIN_CORNERS
+
 
 #: (left image, t_left, right image, t_right)
 FramePair = tuple[NDArray[np.uint8], float, NDArray[np.uint8], float]
@@ -190,6 +207,7 @@ def ensure_session(
         pose_convention=conv,
         setup=setup,
         camera=camera,
+        board=m.board.text() if m.is_charuco else None,  # type: ignore[union-attr]
     )
     if create:
         write_session(folder, s)
@@ -324,7 +342,6 @@ def collect_samples(
         beyond +-2 pi ("degrees? the file must hold radians"), before its images are read; a pose
         line that does not parse (:func:`parse_pose_line`); a session of the other kind.
     """
-    from pickplace.calibration.board import detect_board
     from pickplace.calibration.session import append_sample
 
     if not max_skew > 0:
@@ -369,8 +386,9 @@ def collect_samples(
         else:
             views = (("left", im_l), ("right", im_r)) if camera == "stereo" else (("", im_l),)
             for side, im in views:
-                if detect_board(im, sess.pattern) is None:
-                    why = f"board {sess.cols}x{sess.rows} not found in the {side or 'camera'} image"
+                if not session_board_found(im, sess):
+                    board = sess.board or f"{sess.cols}x{sess.rows}"
+                    why = f"board {board} not found in the {side or 'camera'} image"
                     break
         if why is not None:
             refused.append((k, why))

@@ -261,6 +261,7 @@ def import_pose_session(
     tool_frame: str = "",
     robot: str = "",
     inputs: list[str | Path] | None = None,
+    board_spec: str | None = None,
 ) -> Path:
     """Write a pose session from a folder of stereo images and their tool poses.
 
@@ -281,6 +282,9 @@ def import_pose_session(
         Recorded in ``session.yaml`` (the frame the poses are of; informative).
     inputs : list of path, optional
         Further inputs the output may not replace.
+    board_spec : str, optional
+        A ChArUco board's spec (``charuco:...``; ``board`` then holds its inner corners), recorded as the
+        session's ``board``.
 
     Returns
     -------
@@ -330,6 +334,7 @@ def import_pose_session(
             notes=f"imported by pickplace session import from {images} and {poses} (no capture times)",
             samples=tuple(samples),
             pose_convention=conv.name,
+            board=board_spec,
         )
         write_session(tmp, sess)
     return Path(out)

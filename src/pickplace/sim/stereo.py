@@ -303,7 +303,7 @@ def simulate_stereo_calibration(
     T_rl = rig.T_right_left
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate stereo") as tmp:
         for v in vs:
-            prim = [board_prim(board, v.T_cam_board)]
+            prim = marker_prims(board, v.T_cam_board)
             for side, r, T in (("left", rl, np.eye(4)), ("right", rr, T_rl)):
                 img = r.render(prim, T, opt.render, np.random.default_rng([seed, v.index, side == "right"]))
                 write_png(tmp / side / f"{v.index:04d}.png", img)
@@ -315,6 +315,8 @@ def simulate_stereo_calibration(
             "margin_m": board.margin_m,
             "origin_square": "white",
         }
+        if board.is_charuco:
+            gt["board"] = {**board.board.to_dict(), "margin_m": board.margin_m}  # type: ignore[union-attr]
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)
         gt["views"] = [v.to_dict() for v in vs]

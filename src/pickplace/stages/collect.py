@@ -162,8 +162,7 @@ def collect_bag_stage(
         stamp.
     """
     from pickplace.calibration.bag import BagOptions, bag_image_pairs, plan_bag_samples
-    from pickplace.calibration.board import detect_board
-    from pickplace.calibration.collect import ensure_session
+    from pickplace.calibration.collect import ensure_session, session_board_found
     from pickplace.calibration.session import append_sample
 
     opt = options or BagOptions()
@@ -197,8 +196,9 @@ def collect_bag_stage(
     for pair, im_l, im_r in bag_image_pairs(bag, plan.pairs, opt):
         why = None
         for side, im in (("left", im_l), ("right", im_r)):
-            if detect_board(im, sess.pattern) is None:
-                why = f"t = {pair.t:.3f} s: board {sess.cols}x{sess.rows} not found in the {side} image"
+            if not session_board_found(im, sess):
+                board = sess.board or f"{sess.cols}x{sess.rows}"
+                why = f"t = {pair.t:.3f} s: board {board} not found in the {side} image"
                 break
         if why is not None:
             refused.append((pair.t, why))

@@ -59,13 +59,14 @@ def session_import_stage(
         if not square > 0:
             raise InputError(f"`square` {square}: must be positive (metres)")
         cols, rows, sq = board[0], board[1], float(square)
-        wc = None
+        wc, spec = None, None
     else:
         wc = load(workcell, check_home=False)
         m = wc.marker
         if m is None:
             raise InputError(f"workcell {wc.name}: no 'marker' section — give `board` and `square`")
         cols, rows, sq = m.cols, m.rows, m.square_m
+        spec = m.board.text() if m.is_charuco else None  # type: ignore[union-attr]
     if not Path(poses).exists():
         raise InputError(f"`poses` {poses}: file or folder not found")
     frame = tool_frame if tool_frame is not None else (wc.robot.tool_link if wc is not None else "")
@@ -78,6 +79,7 @@ def session_import_stage(
         tool_frame=frame,
         robot=wc.robot.name if wc is not None else "",
         inputs=[wc.path] if wc is not None and wc.path else None,
+        board_spec=spec,
     )
     sess = read_session(path)
     lines = (

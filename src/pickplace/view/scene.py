@@ -442,6 +442,8 @@ def _boards(
     # the printed board: the inner-corner grid and one square around it (board frame, z = 0)
     x0, x1, y0, y1 = -s, session.cols * s, -s, session.rows * s
     rim = np.array([[x0, y0, 0], [x1, y0, 0], [x1, y1, 0], [x0, y1, 0]], dtype=float)
+    if getattr(session, "board", None) is not None:
+        rim += [s, s, 0.0]  # a ChArUco board's frame: OpenCV's, at the outer corner of its squares
     segs, frames = [], []
     for smp in session.samples:
         q = np.asarray(smp.q, float)[list(perm)]
