@@ -166,7 +166,12 @@ def test_eye_in_hand_demo_runs_to_the_end(tmp_path, capsys):
     assert he["setup"] == "eye-in-hand" and he["transform"] == "T_tool_cam"
     # half-size images and a 10-view stereo calibration: a few mm (measured 2.6 mm / 0.41 deg at seed 0)
     assert he["T_tool_cam_mm"] < 6.0 and he["T_tool_cam_deg"] < 0.8
-    assert yaml.safe_load((out / "session" / "session.yaml").read_text())["setup"] == "eye-in-hand"
+    sess = yaml.safe_load((out / "session" / "session.yaml").read_text())
+    assert sess["setup"] == "eye-in-hand"
+    # its poses planned by plan-poses --setup eye-in-hand: a joint session at those configurations
+    assert (out / "nominal.yaml").is_file() and sess["joint_names"] and "pose_convention" not in sess
+    planned = (out / "poses.csv").read_text().splitlines()
+    assert len(planned) == 11 and (out / "session" / "samples.csv").read_text().count("\n") == 11
     gt = yaml.safe_load((out / "scene" / "ground_truth.yaml").read_text())
     assert gt["setup"] == "eye-in-hand" and len(gt["joints"]) == 6
     found = {n: d for n, d in s["detection"].items() if d["found"] and not d.get("false_positive")}

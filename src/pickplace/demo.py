@@ -113,8 +113,10 @@ def demo_stages(
     """The stages of the demo: each its ``pickplace`` command line and the stage function call that
     does the same (paths relative to the output folder).
 
-    ``opts.setup`` eye-in-hand: the stereo head rides on the tool; the session is simulated eye-in-hand
-    (no pose planning), the scene is seen from the wrist at ``look_joints`` and detected there.
+    ``opts.setup`` eye-in-hand: the stereo head rides on the tool; its calibration poses come from
+    ``calibrate plan-poses --setup eye-in-hand`` (around the simulator's nominal wrist mount and board
+    pose, written to ``nominal.yaml``), the session is simulated eye-in-hand at them, the scene is seen
+    from the wrist at ``look_joints`` and detected there.
     """
     from pickplace import stages as S
 
@@ -246,12 +248,25 @@ def _eye_in_hand_stages(
         by["simulate stereo-calibration images"],
         by["calibrate stereo"],
         DemoStage(
+            "plan eye-in-hand calibration poses",
+            ("calibrate", "plan-poses", "--setup", "eye-in-hand", "--nominal", "nominal.yaml")
+            + ("--workcell", w, "--n", str(opts.handeye_poses), "--seed", s, "--out", "poses.csv"),
+            ("nominal.yaml", "poses.csv"),
+            lambda: _plan_eye_in_hand_poses(w, opts),
+        ),
+        DemoStage(
             "simulate the eye-in-hand capture session",
-            ("simulate", "calibration", "--setup", "eye-in-hand", "--workcell", w, "--poses")
-            + (str(opts.handeye_poses), "--seed", s, "--out", "session", *scale),
+            ("simulate", "calibration", "--setup", "eye-in-hand", "--workcell", w, "--joints-from")
+            + ("poses.csv", "--seed", s, "--out", "session", *scale),
             ("session",),
             lambda: S.simulate_session_stage(
-                "session", w, opts.handeye_poses, opts.seed, setup="eye-in-hand", **look
+                "session",
+                w,
+                opts.handeye_poses,
+                opts.seed,
+                setup="eye-in-hand",
+                joints_from="poses.csv",
+                **look,
             ),
         ),
         by["calibrate hand-eye"],
@@ -281,6 +296,24 @@ def _eye_in_hand_stages(
         by["build the PRM roadmap"],
         base[-1],
     ]
+
+
+def _plan_eye_in_hand_poses(w: str, opts: DemoOptions) -> Any:
+    """``nominal.yaml`` (the simulator's wrist mount and board pose: what a user knows roughly from the
+    CAD) and the eye-in-hand calibration poses planned around it.
+    """
+    from pickplace import stages as S
+    from pickplace.io import atomic_write_yaml
+    from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM, default_board_pose
+    from pickplace.workcell import load_workcell
+
+    T_board = default_board_pose(load_workcell(w))
+    atomic_write_yaml(
+        "nominal.yaml", {"T_tool_cam": DEFAULT_T_TOOL_CAM.tolist(), "T_base_board": T_board.tolist()}
+    )
+    return S.plan_poses_stage(
+        "poses.csv", w, opts.handeye_poses, opts.seed, setup="eye-in-hand", nominal="nominal.yaml"
+    )
 
 
 @contextlib.contextmanager
