@@ -190,3 +190,26 @@ def test_bad_charuco_inputs_are_one_line(eih_mono, wc_path, tmp_path, capsys):
     assert rc == 2 and "marker.cols" in err and "not both" in err
     rc, out, _ = run(["workcell", "check", wc_path], capsys)
     assert f"marker  ChArUco {BOARD}" in out
+
+
+def test_verify_reads_a_charuco_session(eih_mono, tmp_path, capsys):
+    calib = _calib_file(eih_mono, tmp_path, "mono")
+    he, v = tmp_path / "h.yaml", tmp_path / "v.json"
+    rc, _, err = run(["calibrate", "handeye", "--session", eih_mono, *calib, "--out", he, "--no-loo"], capsys)
+    assert rc == 0, err
+    # the calibration's own session as the validation: its mispaired samples fail the check (exit 1)
+    rc, _, err = run(
+        ["calibrate", "verify", "--session", eih_mono, "--handeye", he, *calib, "--out", v], capsys
+    )
+    assert rc == 1
+    import json
+
+    bad = {
+        x["index"]
+        for x in yaml.safe_load((eih_mono / "ground_truth.yaml").read_text())["samples"]
+        if x["bad"]
+    }
+    per = {s["index"]: s for s in json.loads(v.read_text())["samples"]}
+    assert len(per) == 9 and all(per[i]["mm"] > 20 for i in bad)
+    # a single view's board rotation from 12-24 corners of a 640x360 image: a few tenths of a degree
+    assert all(s["mm"] < 1.0 and s["deg"] < 0.6 for i, s in per.items() if i not in bad)

@@ -99,3 +99,26 @@ def test_append_checks(tmp_path):
     assert len(read_session(tmp_path).samples) == 1  # failed appends left nothing behind
     with pytest.raises(InputError, match="folder not found"):
         read_session(tmp_path / "nope")
+
+
+def test_a_charuco_session_records_its_board_spec(tmp_path):
+    spec = "charuco:9x6:0.02:0.015:DICT_4X4_50"
+    write_session(tmp_path / "c", CaptureSession(8, 5, 0.02, "ur5", "tool0", NAMES, board=spec))
+    text = (tmp_path / "c" / "session.yaml").read_text()
+    assert text.startswith(f"board: {spec}\n")
+    s = read_session(tmp_path / "c")
+    assert s.board == spec and (s.cols, s.rows, s.square_m) == (8, 5, 0.02)
+    assert s.board_spec.kind == "charuco" and s.board_spec.dictionary == "DICT_4X4_50"
+    # a chessboard session keeps its mapping; a chessboard spec string reads as that chessboard
+    _session(tmp_path / "p", n=0)
+    assert "board: {cols: 8, rows: 5, square_m: 0.02}" in (tmp_path / "p" / "session.yaml").read_text()
+    (tmp_path / "p" / "session.yaml").write_text(text.replace(spec, "chessboard:7x4:0.03"))
+    s = read_session(tmp_path / "p")
+    assert s.board is None and (s.cols, s.rows, s.square_m) == (7, 4, 0.03)
+    for bad, why in (
+        ("charuco:9x6:0.02:0.015:DICT_9X9_1", "unknown ArUco dictionary"),
+        ("7x4", "square size"),
+    ):
+        (tmp_path / "p" / "session.yaml").write_text(text.replace(spec, bad))
+        with pytest.raises(InputError, match=f"session.yaml: board.*{why}"):
+            read_session(tmp_path / "p")
