@@ -231,3 +231,21 @@ def test_collect_one_camera_writes_a_mono_session(tmp_path, capsys):
         ["collect", "--session", str(s), "--image", str(left), "--left-image", str(left), "--joints", Q]
     )
     assert rc == 2 and "one camera" in capsys.readouterr().err
+
+
+def test_a_charuco_session_accepts_a_partly_hidden_board(tmp_path):
+    from pickplace.calibration.board_spec import parse_board_spec
+    from pickplace.calibration.collect import session_board_found
+    from pickplace.calibration.session import CaptureSession
+    from pickplace.sim.board_images import charuco_texture
+
+    spec = "charuco:7x5:0.035:0.026:DICT_4X4_50"
+    img = cv2.cvtColor(charuco_texture(parse_board_spec(spec), 60)[0], cv2.COLOR_BGR2GRAY)
+    sess = CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",), board=spec)
+    hidden = img.copy()
+    hidden[:, : img.shape[1] // 3] = 128  # a third of the board behind a plate
+    assert session_board_found(img, sess) and session_board_found(hidden, sess)
+    # the chessboard of a session without a board spec is not in the image, nor another dictionary's
+    assert not session_board_found(img, CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",)))
+    other = CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",), board=spec.replace("4X4_50", "5X5_100"))
+    assert not session_board_found(img, other)

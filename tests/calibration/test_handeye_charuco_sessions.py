@@ -86,8 +86,8 @@ def test_the_workcell_marker_may_be_a_charuco_board(wc_path):
     [
         ("eye-in-hand", "mono"),
         ("eye-to-hand", "stereo"),
-        pytest.param("eye-in-hand", "stereo", marks=pytest.mark.slow),
-        pytest.param("eye-to-hand", "mono", marks=pytest.mark.slow),
+        ("eye-in-hand", "stereo"),
+        ("eye-to-hand", "mono"),
     ],
 )
 def test_a_partly_hidden_charuco_session_calibrates_to_the_truth(
