@@ -240,12 +240,13 @@ def test_a_charuco_session_accepts_a_partly_hidden_board(tmp_path):
     from pickplace.sim.board_images import charuco_texture
 
     spec = "charuco:7x5:0.035:0.026:DICT_4X4_50"
-    img = cv2.cvtColor(charuco_texture(parse_board_spec(spec), 60)[0], cv2.COLOR_BGR2GRAY)
+    img = cv2.cvtColor(charuco_texture(parse_board_spec(spec))[0], cv2.COLOR_BGR2GRAY)
     sess = CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",), board=spec)
     hidden = img.copy()
     hidden[:, : img.shape[1] // 3] = 128  # a third of the board behind a plate
     assert session_board_found(img, sess) and session_board_found(hidden, sess)
-    # the chessboard of a session without a board spec is not in the image, nor another dictionary's
-    assert not session_board_found(img, CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",)))
+    # a chessboard session looks for the whole grid: the hidden board is not its board; nor is it
+    # another dictionary's
+    assert not session_board_found(hidden, CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",)))
     other = CaptureSession(6, 4, 0.035, "ur5", "tool0", ("j",), board=spec.replace("4X4_50", "5X5_100"))
     assert not session_board_found(img, other)

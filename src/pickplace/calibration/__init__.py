@@ -76,6 +76,7 @@ from pickplace.calibration.collect import (
     file_pairs,
     parse_joint_line,
     parse_pose_line,
+    session_board_found,
 )
 from pickplace.calibration.handeye import (
     MIN_CORNERS,
@@ -289,6 +290,7 @@ __all__ = [
     "CollectResult",
     "collect_samples",
     "ensure_session",
+    "session_board_found",
     "parse_pose_line",
     "camera_pairs",
     "file_pairs",
