@@ -76,8 +76,10 @@ from pickplace.calibration.collect import (
     file_pairs,
     parse_joint_line,
     parse_pose_line,
+    session_board_found,
 )
 from pickplace.calibration.handeye import (
+    MIN_CORNERS,
     OPENCV_METHODS,
     SETUPS,
     TOOL_POSE_SOURCES,
@@ -288,6 +290,7 @@ __all__ = [
     "CollectResult",
     "collect_samples",
     "ensure_session",
+    "session_board_found",
     "parse_pose_line",
     "camera_pairs",
     "file_pairs",
@@ -315,6 +318,7 @@ __all__ = [
     "board_poses_from_observations",
     "OPENCV_METHODS",
     "SETUPS",
+    "MIN_CORNERS",
     # handeye_report
     "write_handeye_report",
     "compare_to_truth",

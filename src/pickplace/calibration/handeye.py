@@ -4,7 +4,9 @@ Each sample is one stereo pair of the chessboard on the robot's tool plus the ro
 tool pose its controller reported (a pose session, :mod:`pickplace.calibration.session`). The
 estimation runs in stages:
 
-1. Per sample: board corners in both images, triangulated in the left camera frame; the recorded
+1. Per sample: board corners in both images (a ChArUco board: the corners both identify, so a partly
+   hidden board counts; fewer than six and the sample is rejected, named), triangulated in the left
+   camera frame (one camera: the board pose by PnP); the recorded
    tool pose, or FK of the joints, gives ``T_base_tool`` (a pose session's convention is first checked
    against the board motions the camera saw, :func:`check_session_convention`); with the mount
    ``T_tool_board`` the corners are known in the base frame.
@@ -44,6 +46,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from pickplace.calibration.handeye_model import (
+    MIN_CORNERS,
     SETUPS,
     _load_cameras,
     _per_sample_mm,
@@ -97,6 +100,7 @@ __all__ = [
     "kinematics_check",
     "TOOL_POSE_SOURCES",
     "SETUPS",
+    "MIN_CORNERS",
 ]
 
 #: Where ``T_base_tool`` comes from (:attr:`HandEyeOptions.tool_poses`).
@@ -229,6 +233,10 @@ class SampleObservation:
         Why the sample cannot be used (e.g. ``"board not found in left image"``), None when usable.
     T_base_tool : ndarray, shape (4, 4), optional
         The recorded tool pose (metres) of a pose session; None: FK of ``q``.
+    ids_left, ids_right : ndarray, shape (N,), int, optional
+        Which board corners (indices into the board's object points) ``uv_left`` / ``uv_right`` are:
+        a ChArUco board partly hidden gives a subset (a stereo sample then counts with the corners both
+        images identify). None: every corner, in order (a chessboard).
     """
 
     index: int
@@ -237,6 +245,8 @@ class SampleObservation:
     uv_right: NDArray[np.float64] | None
     problem: str | None = None
     T_base_tool: NDArray[np.float64] | None = None
+    ids_left: NDArray[np.intp] | None = None
+    ids_right: NDArray[np.intp] | None = None
 
 
 @dataclass(frozen=True)
@@ -538,11 +548,17 @@ def calibrate_handeye(
                 f"{_session_file(session, 'session.yaml')}: a {sess_camera} session, but {stereo_name} "
                 f"is a {cams.kind} calibration — give {need}"
             )
-        pattern, obj = session.pattern, grid_points(session.pattern, session.square_m)
+        spec = session.board_spec
+        if spec.kind == "charuco":
+            # corners identified by their markers: a partly hidden board counts, no order to guess
+            pattern, obj, find = None, spec.object_points(), spec
+        else:
+            pattern, obj = session.pattern, grid_points(session.pattern, session.square_m)
+            find = pattern
         obs = observations_from_session(
             session,
             cams.rig if cams.rig is not None else cams.cam,
-            pattern,
+            find,
             robot.joint_names,  # type: ignore[arg-type]
         )
     else:
@@ -550,7 +566,8 @@ def calibrate_handeye(
         if board_points is None and marker is None:
             raise InputError("observations without a board: give `board_points` or a workcell marker")
         obj = marker.object_points() if board_points is None else np.asarray(board_points, float)  # type: ignore[union-attr]
-        pattern = (marker.cols, marker.rows) if marker is not None and board_points is None else None
+        chess = marker is not None and not marker.is_charuco and board_points is None
+        pattern = (marker.cols, marker.rows) if chess else None  # type: ignore[union-attr]
     if board_points is not None:
         obj = np.asarray(board_points, dtype=float).reshape(-1, 3)
     rejected: list[tuple[int, str]] = []

@@ -31,6 +31,7 @@ __all__ = [
     "sample_board_views",
     "simulate_stereo_calibration",
     "board_prim",
+    "marker_prims",
     "view_ok",
 ]
 
@@ -234,6 +235,22 @@ def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
 
 
+def marker_prims(m: Marker, T_ref_board: NDArray, hide: tuple[float, float] | None = None) -> list:
+    """The renderer's primitives of the marker ``m`` at ``T_ref_board``: a chessboard
+    (:func:`board_prim`) or a printed ChArUco board, and, with ``hide`` (a band ``(x0, x1)`` of the board
+    frame, m), a gray plate in front of that band (:func:`pickplace.sim.board_images.board_prims`).
+    """
+    from pickplace.sim.board_images import board_prims
+
+    T = np.asarray(T_ref_board, float)
+    if m.is_charuco:
+        return board_prims(m.board, T, hide)  # type: ignore[arg-type]
+    prims: list = [board_prim(m, T)]
+    if hide is not None:
+        prims += board_prims(m.spec, T, hide)[1:]
+    return prims
+
+
 def simulate_stereo_calibration(
     workcell: Workcell, views: int, seed: int, out_dir: str | Path, options: StereoSimOptions | None = None
 ) -> Path:
@@ -286,7 +303,7 @@ def simulate_stereo_calibration(
     T_rl = rig.T_right_left
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate stereo") as tmp:
         for v in vs:
-            prim = [board_prim(board, v.T_cam_board)]
+            prim = marker_prims(board, v.T_cam_board)
             for side, r, T in (("left", rl, np.eye(4)), ("right", rr, T_rl)):
                 img = r.render(prim, T, opt.render, np.random.default_rng([seed, v.index, side == "right"]))
                 write_png(tmp / side / f"{v.index:04d}.png", img)
@@ -298,6 +315,8 @@ def simulate_stereo_calibration(
             "margin_m": board.margin_m,
             "origin_square": "white",
         }
+        if board.is_charuco:
+            gt["board"] = {**board.board.to_dict(), "margin_m": board.margin_m}  # type: ignore[union-attr]
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)
         gt["views"] = [v.to_dict() for v in vs]
