@@ -21,6 +21,7 @@ __all__ = [
     "PLANNER_NAMES",
     "DISTORTION_MODEL_NAMES",
     "DEFAULT_RANGE_RAD",
+    "SCENE_DIFFICULTIES",
     "shipped_workcell_names",
     "PARAM_FLAGS",
     "flags",
@@ -82,6 +83,7 @@ PLANNER_NAMES: tuple[str, ...] = (
     "sorrtstar",
 )
 DEFAULT_RANGE_RAD = 0.5
+SCENE_DIFFICULTIES: tuple[str, ...] = ("easy", "cluttered", "hard")  # pickplace.sim.scene.DIFFICULTIES
 
 
 def shipped_workcell_names() -> list[str]:

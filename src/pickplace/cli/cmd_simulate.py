@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg, emit, group, parse_board
+from pickplace.cli._common import SCENE_DIFFICULTIES, add_workcell_arg, emit, group, parse_board
 from pickplace.errors import InputError
 
 ORDER = 15
@@ -96,8 +96,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--distractors",
         type=int,
-        default=0,
-        help="random boxes in colours no object's HSV range matches (default 0)",
+        default=None,
+        help="random boxes in colours no object's HSV range matches (default 0; 3 with --difficulty hard)",
+    )
+    p.add_argument(
+        "--difficulty",
+        choices=SCENE_DIFFICULTIES,
+        default="easy",
+        help="easy (default: one instance each, apart), cluttered or hard (several instances, objects "
+        "touching, the gripper over one, gradient and spot light)",
+    )
+    p.add_argument(
+        "--no-robot", action="store_true", help="do not draw the arm and the gripper (the older images)"
     )
     p.add_argument("--objects", help="comma-separated object names to place (default all)")
     p.add_argument(
@@ -174,6 +184,8 @@ def run_scene(args: argparse.Namespace) -> int:
         objects=names,
         distractors=args.distractors,
         joints=joints,
+        difficulty=args.difficulty,
+        robot=not args.no_robot,
         **_look(args),
     )
     return emit(res)

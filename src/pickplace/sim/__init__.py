@@ -18,6 +18,15 @@ from pickplace.sim.board_images import (
     sample_mono_board_poses,
     simulate_camera_calibration,
 )
+from pickplace.sim.clutter import (
+    camera_light_options,
+    footprint,
+    footprints_apart,
+    hover_configuration,
+    place_footprint,
+    sample_cluttered_scene,
+    sample_light,
+)
 from pickplace.sim.common import (
     board_center,
     board_outline,
@@ -39,21 +48,29 @@ from pickplace.sim.render import (
     BoardPrim,
     BoxPrim,
     CylinderPrim,
+    MeshPrim,
     Renderer,
     RenderOptions,
+    SpherePrim,
     board_square_is_black,
 )
+from pickplace.sim.robot_render import LINK_BGR, ROBOT_IDENT, TOOL_BGR, RobotDrawing, robot_drawing
 from pickplace.sim.scene import (
+    DIFFICULTIES,
     PlacedObject,
     Scene,
+    SceneLight,
     SceneSimOptions,
     distractor_color_ok,
     object_prim,
     obstacle_prims,
+    place_robot_and_light,
     render_scene,
     sample_scene,
+    scene_preset,
     scene_prims,
     simulate_scene,
+    visible_fractions,
 )
 from pickplace.sim.session import (
     SessionPose,
@@ -91,9 +108,25 @@ __all__ = [
     "RenderOptions",
     "BoxPrim",
     "CylinderPrim",
+    "SpherePrim",
+    "MeshPrim",
     "BoardPrim",
     "Renderer",
     "board_square_is_black",
+    # robot_render
+    "ROBOT_IDENT",
+    "LINK_BGR",
+    "TOOL_BGR",
+    "RobotDrawing",
+    "robot_drawing",
+    # clutter
+    "footprint",
+    "footprints_apart",
+    "place_footprint",
+    "sample_cluttered_scene",
+    "hover_configuration",
+    "sample_light",
+    "camera_light_options",
     # common
     "scaled_rig",
     "rig_truth",
@@ -129,4 +162,9 @@ __all__ = [
     "render_scene",
     "simulate_scene",
     "distractor_color_ok",
+    "DIFFICULTIES",
+    "SceneLight",
+    "scene_preset",
+    "visible_fractions",
+    "place_robot_and_light",
 ]

@@ -18,7 +18,11 @@ Conventions: pixel centres at integer coordinates (OpenCV's); colours BGR uint8 
 of a primitive is given in a common reference frame ``ref`` and the camera pose as ``T_cam_ref``.
 Lambertian shading with one directional light (given in ``ref``) plus ambient light.
 
-The robot's own links are not rendered (they never hide the board in these images).
+Triangle meshes (:class:`MeshPrim`: the robot's links, convex or not) are rasterised with
+``cv2.fillPoly`` into a label image, far triangles first, and each pixel's depth is then taken from its
+triangle's plane, so meshes take part in the same z-buffer as the ray-cast primitives; spheres are
+ray-cast analytically. :mod:`pickplace.sim.robot_render` turns a robot's collision geometry into these
+primitives.
 """
 
 from __future__ import annotations
@@ -35,6 +39,8 @@ __all__ = [
     "RenderOptions",
     "BoxPrim",
     "CylinderPrim",
+    "SpherePrim",
+    "MeshPrim",
     "BoardPrim",
     "Renderer",
     "board_square_is_black",
@@ -69,6 +75,12 @@ class RenderOptions:
         Colour where no primitive is hit.
     gray : bool
         Return a single-channel image.
+    spot_uv : tuple of float, optional
+        Centre (u, v) of a spot light's bright patch, image pixels (None = no spot).
+    spot_radius_px : float
+        Standard deviation of the spot's Gaussian brightness bump, pixels.
+    spot_gain : float
+        Relative brightening at the spot's centre (0.4 = 40 % brighter).
     """
 
     supersample: int = 2
@@ -82,6 +94,9 @@ class RenderOptions:
     light_dir: tuple[float, float, float] = (-0.25, 0.2, -1.0)
     background_bgr: tuple[int, int, int] = (95, 100, 105)
     gray: bool = False
+    spot_uv: tuple[float, float] | None = None
+    spot_radius_px: float = 150.0
+    spot_gain: float = 0.0
 
 
 @dataclass(frozen=True)
@@ -109,6 +124,34 @@ class CylinderPrim:
     T_ref_obj: NDArray[np.float64]
     radius: float
     height: float
+    color_bgr: tuple[int, int, int]
+    ident: int = 0
+
+
+@dataclass(frozen=True)
+class SpherePrim:
+    """A sphere: centre pose ``T_ref_obj`` (only its translation matters), ``radius`` in m, a colour."""
+
+    T_ref_obj: NDArray[np.float64]
+    radius: float
+    color_bgr: tuple[int, int, int]
+    ident: int = 0
+
+
+@dataclass(frozen=True)
+class MeshPrim:
+    """A triangle mesh: ``vertices`` (V, 3) float64 in the mesh's own frame, ``faces`` (F, 3) int vertex
+    indices, placed at ``T_ref_obj`` (4, 4), one colour, flat-shaded per triangle.
+
+    Triangles are drawn two-sided (no winding convention is assumed) in far-to-near order of their
+    centroids; the z-buffer then resolves the mesh against everything else. Exact for convex meshes;
+    for non-convex ones a triangle that overlaps a nearer one of the same mesh in depth cyclically may
+    show through (rare for link meshes).
+    """
+
+    T_ref_obj: NDArray[np.float64]
+    vertices: NDArray[np.float64]
+    faces: NDArray[np.int64]
     color_bgr: tuple[int, int, int]
     ident: int = 0
 
@@ -364,6 +407,31 @@ class Renderer:
         ground.sort(key=lambda p: -np.linalg.norm((T @ p.T_ref_obj)[:3, 3]))
         for p in ground:
             ctx.ground_box(T @ p.T_ref_obj, p)
+        self._draw(ctx, prims, T)
+        img = self._finish(canvas, opt, rng)
+        if not return_ids:
+            return img
+        return img, self._ids_out(ids)
+
+    def render_ids(self, prims: list, T_cam_ref: ArrayLike, options: RenderOptions | None = None) -> NDArray:
+        """The id buffer alone (H, W) int32 of primitives seen from this camera (as ``render`` with
+        ``return_ids``; no image, no ground faces): e.g. an object rendered alone, for its visible
+        fraction.
+        """
+        opt = options or RenderOptions()
+        T = np.asarray(T_cam_ref, float)
+        light = T[:3, :3] @ np.asarray(opt.light_dir, float)
+        light /= np.linalg.norm(light)
+        Ws, Hs = self.size_s
+        C = 1 if opt.gray else 3
+        canvas = np.zeros((Hs, Ws, C), np.uint8)
+        zbuf = np.zeros((Hs, Ws), np.float32)
+        ids = np.zeros((Hs, Ws), np.int16)
+        ctx = _Ctx(self, canvas, zbuf, ids, light, opt, C)
+        self._draw(ctx, [p for p in prims if not (isinstance(p, BoxPrim) and p.ground)], T)
+        return self._ids_out(ids)
+
+    def _draw(self, ctx: _Ctx, prims: list, T: NDArray) -> None:
         for p in prims:
             if isinstance(p, BoxPrim) and not p.ground:
                 ctx.box(T @ p.T_ref_obj, p)
@@ -371,12 +439,12 @@ class Renderer:
                 ctx.cylinder(T @ p.T_ref_obj, p)
             elif isinstance(p, BoardPrim):
                 ctx.board(T @ p.T_ref_board, p)
+            elif isinstance(p, MeshPrim):
+                ctx.mesh(T @ p.T_ref_obj, p)
+            elif isinstance(p, SpherePrim):
+                ctx.sphere(T @ p.T_ref_obj, p)
             elif not isinstance(p, BoxPrim):
                 raise TypeError(f"unknown primitive {type(p).__name__}")
-        img = self._finish(canvas, opt, rng)
-        if not return_ids:
-            return img
-        return img, self._ids_out(ids)
 
     # ------------------------------------------------------------------------------- internals
     def _to_image(self, canvas: NDArray) -> NDArray:
@@ -385,9 +453,15 @@ class Renderer:
         return cv2.remap(small, self.map1, self.map2, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
 
     def _gain(self, opt: RenderOptions) -> NDArray[np.float32] | None:
-        if opt.vignetting == 0 and opt.gradient == 0:
+        spot = opt.spot_uv is not None and opt.spot_gain != 0
+        if opt.vignetting == 0 and opt.gradient == 0 and not spot:
             return None
-        key = (opt.vignetting, opt.gradient, tuple(opt.gradient_dir))
+        key = (
+            opt.vignetting,
+            opt.gradient,
+            tuple(opt.gradient_dir),
+            (tuple(opt.spot_uv), opt.spot_radius_px, opt.spot_gain) if spot else None,
+        )
         if key not in self._gain_cache:
             w, h = self.camera.image_size
             cx, cy = self.camera.K[0, 2], self.camera.K[1, 2]
@@ -399,6 +473,12 @@ class Renderer:
             d /= np.linalg.norm(d)
             lin = (u * d[0] + v * d[1]) / (abs(d[0]) * w + abs(d[1]) * h)
             g = g * (1.0 + opt.gradient * lin)
+            if spot:
+                su, sv = (float(c) for c in opt.spot_uv)
+                r2 = (u + cx - su) ** 2 + (v + cy - sv) ** 2
+                g = g * (1.0 + opt.spot_gain * np.exp(-0.5 * r2 / opt.spot_radius_px**2))
+            if len(self._gain_cache) > 16:
+                self._gain_cache.clear()
             self._gain_cache[key] = g.astype(np.float32)
         return self._gain_cache[key]
 
@@ -426,7 +506,8 @@ class Renderer:
     def _ids_out(self, ids: NDArray[np.int16]) -> NDArray[np.int32]:
         w, h = self.camera.image_size
         out = np.zeros((h, w), np.int32)
-        for k in np.unique(ids):
+        present = np.flatnonzero(np.bincount(ids.ravel().view(np.uint16)))  # idents are >= 0
+        for k in present:
             if k == 0:
                 continue
             cov = self._to_image((ids == k).astype(np.uint8) * 255)
@@ -684,3 +765,102 @@ class _Ctx:
         cw = self.color(p.white_bgr, k_shade)
         col = cw[None, None, :] + black[:, :, None] * (cb - cw)[None, None, :]
         self.write(box, invz, alpha, col, p.ident)
+
+    def sphere(self, T_cam_obj: NDArray, p: SpherePrim) -> None:
+        c, r = T_cam_obj[:3, 3], float(p.radius)
+        if c[2] + r < _NEAR:
+            return
+        cube = c + r * np.array([[a, b, e] for a in (-1, 1) for b in (-1, 1) for e in (-1, 1)], float)
+        if c[2] - r < _NEAR:  # crosses the near plane: bound what lies in front by surface samples
+            g = np.linspace(0, np.pi, 13)
+            th, ph = np.meshgrid(g, 2 * g)
+            sph = np.column_stack(
+                [
+                    np.sin(th).ravel() * np.cos(ph).ravel(),
+                    np.sin(th).ravel() * np.sin(ph).ravel(),
+                    np.cos(th).ravel(),
+                ]
+            )
+            cube = c + 1.05 * r * sph
+            cube = cube[cube[:, 2] >= _NEAR]
+        box = self.roi(cube)
+        if box is None:
+            return
+        x, y = self.rays(box)
+        shape = np.broadcast_shapes(x.shape, y.shape)
+        x = np.broadcast_to(x, shape)
+        y = np.broadcast_to(y, shape)
+        A = x * x + y * y + 1.0
+        B = -2.0 * (c[0] * x + c[1] * y + c[2])
+        Cq = float(c @ c) - r * r
+        disc = B * B - 4 * A * Cq
+        hit = disc >= 0
+        s = (-B - np.sqrt(np.where(hit, disc, 0.0))) / (2 * A)
+        valid = hit & (s > _NEAR) & (Cq > 0)
+        if not valid.any():
+            return
+        invz = np.where(valid, 1.0 / np.where(valid, s, 1.0), 0.0)
+        nx, ny, nz = (s * x - c[0]) / r, (s * y - c[1]) / r, (s - c[2]) / r
+        L = self.light
+        k = self.opt.ambient + self.opt.diffuse * np.maximum(0.0, -(nx * L[0] + ny * L[1] + nz * L[2]))
+        base = self.color(p.color_bgr, 1.0)
+        self.write(box, invz, valid, k[:, :, None] * base[None, None, :], p.ident)
+
+    def mesh(self, T_cam_obj: NDArray, p: MeshPrim) -> None:
+        """Triangles filled far to near into a label image (``cv2.fillConvexPoly``, 1/16 px vertices),
+        each labelled pixel's depth from its triangle's plane, then one depth-tested write.
+        """
+        V = np.asarray(p.vertices, np.float64) @ T_cam_obj[:3, :3].T + T_cam_obj[:3, 3]
+        tri = V[np.asarray(p.faces, np.int64)]  # (F, 3, 3)
+        z = tri[:, :, 2]
+        tri = tri[z.max(axis=1) >= _NEAR]
+        if len(tri) == 0:
+            return
+        n = np.cross(tri[:, 1] - tri[:, 0], tri[:, 2] - tri[:, 0])
+        c = np.einsum("ij,ij->i", n, tri[:, 0])  # plane n . p = c
+        ok = np.abs(c) > 1e-12 * np.linalg.norm(n, axis=1) + 1e-18  # not seen edge-on
+        tri, n, c = tri[ok], n[ok], c[ok]
+        if len(tri) == 0:
+            return
+        n = n / np.linalg.norm(n, axis=1, keepdims=True)
+        c = np.einsum("ij,ij->i", n, tri[:, 0])
+        flip = c > 0  # two-sided: the normal of the side that faces the camera (c < 0)
+        n[flip] *= -1
+        c[flip] *= -1
+        crossing = tri[:, :, 2].min(axis=1) < _NEAR
+        polys: list[NDArray[np.float64]] = []
+        if crossing.any():
+            polys = [_clip_near(t) for t in tri[crossing]]
+        pts_front = np.vstack([tri[~crossing].reshape(-1, 3), *polys]) if polys else tri.reshape(-1, 3)
+        box = self.roi(pts_front)
+        if box is None:
+            return
+        u0, v0, u1, v1 = box
+        order = np.argsort(-np.linalg.norm(tri.mean(axis=1), axis=1), kind="stable")
+        uv = np.empty((len(tri), 3, 2))
+        uv[~crossing] = self.r.project_canvas(tri[~crossing].reshape(-1, 3)).reshape(-1, 3, 2)
+        P = np.rint((np.clip(uv, -1e6, 1e6) - [u0, v0]) * 16).astype(np.int32)
+        clipped = {}
+        for j, poly in zip(np.flatnonzero(crossing), polys, strict=True):
+            if len(poly) >= 3:
+                q = np.clip(self.r.project_canvas(poly), -1e6, 1e6) - [u0, v0]
+                clipped[int(j)] = np.rint(q * 16).astype(np.int32)
+        label = np.full((v1 - v0, u1 - u0), -1, np.int32)
+        for j in order.tolist():
+            if crossing[j]:
+                if j not in clipped:
+                    continue
+                cv2.fillConvexPoly(label, clipped[j], j, cv2.LINE_8, 4)
+            else:
+                cv2.fillConvexPoly(label, P[j], j, cv2.LINE_8, 4)
+        hit = label >= 0
+        if not hit.any():
+            return
+        lab = np.where(hit, label, 0)
+        x, y = self.rays(box)
+        A = (n / c[:, None]).astype(np.float64)  # inverse depth of ray (x, y, 1): A . (x, y, 1)
+        invz = A[lab, 0] * x + A[lab, 1] * y + A[lab, 2]
+        invz = np.where(hit & (invz > 0), invz, 0.0)
+        k = self.opt.ambient + self.opt.diffuse * np.maximum(0.0, -(n @ self.light))
+        cols = (k[:, None] * self.color(p.color_bgr, 1.0)[None, :]).astype(np.float32)
+        self.write(box, invz, hit.astype(np.float32), cols[lab], p.ident)

@@ -1,4 +1,13 @@
-"""Synthetic scenes: the workcell's objects at random collision-free poses on the table, seen by the rig."""
+"""Synthetic scenes: the workcell's objects at random collision-free poses on the table, seen by the rig.
+
+Difficulty presets (:data:`DIFFICULTIES`, :func:`scene_preset`): ``easy`` is one instance of each
+object, apart from each other, under the plain light (the original scenes, same draws for the same
+seed); ``cluttered`` and ``hard`` place several instances of an object, some touching others, the
+gripper hovering over an object (hiding part of it), a brightness gradient across the table and a spot
+light. The robot is drawn at its configuration (home, the hover pose, or the eye-in-hand look pose)
+unless ``draw_robot`` is off. The ground truth gives every object's ``instance`` and its
+``visible_fraction`` per camera (pixels seen in the full image / pixels when rendered alone).
+"""
 
 from __future__ import annotations
 
@@ -17,10 +26,17 @@ from pickplace.sim.common import require_rig, rig_truth, scaled_rig, write_png
 from pickplace.sim.render import BoxPrim, CylinderPrim, Renderer, RenderOptions
 from pickplace.workcell import ObjectSpec, Workcell
 
+DIFFICULTIES = ("easy", "cluttered", "hard")
+
 if TYPE_CHECKING:
     from pickplace.camera import StereoRig
 
 __all__ = [
+    "DIFFICULTIES",
+    "SceneLight",
+    "scene_preset",
+    "visible_fractions",
+    "place_robot_and_light",
     "SceneSimOptions",
     "PlacedObject",
     "Scene",
@@ -56,6 +72,24 @@ class SceneSimOptions:
         Placement tries per object before giving up.
     T_base_cam : ndarray, shape (4, 4), optional
         Render from this left-camera pose instead of the workcell's (a wrist camera at a look pose).
+    difficulty : str
+        The preset these options came from (recorded in the ground truth; :func:`scene_preset`).
+    instances : tuple of int
+        Range (lo, hi) of the number of instances of each object.
+    crowd_instances : int
+        One object, chosen at random, gets this many instances (0: no such object).
+    p_touching : float
+        Chance that an object is placed against one placed before it (faces flush, 0.5 mm apart).
+    draw_robot : bool
+        Draw the arm and the gripper (their collision geometry) in the images.
+    q_robot : ndarray, shape (nq,), optional
+        The arm's configuration (default the workcell's home, or the hover pose).
+    p_arm_over : float
+        Chance that the gripper hovers over an object, on its line of sight from the left camera.
+    gradient : float
+        Largest relative brightness change across the image (random direction); 0 = none.
+    spot_gain : float
+        Largest relative brightening of a spot light on a random table point; 0 = none.
     """
 
     image_scale: float = 1.0
@@ -66,11 +100,103 @@ class SceneSimOptions:
     clearance_m: float = 0.01
     max_attempts: int = 2000
     T_base_cam: NDArray[np.float64] | None = None
+    difficulty: str = "easy"
+    instances: tuple[int, int] = (1, 1)
+    crowd_instances: int = 0
+    p_touching: float = 0.0
+    draw_robot: bool = True
+    q_robot: NDArray[np.float64] | None = None
+    p_arm_over: float = 0.0
+    gradient: float = 0.0
+    spot_gain: float = 0.0
+
+    @property
+    def clutter(self) -> bool:
+        """True when these options ask for more than the easy scene (one apart instance each)."""
+        return (
+            tuple(self.instances) != (1, 1)
+            or self.crowd_instances > 0
+            or self.p_touching > 0
+            or self.p_arm_over > 0
+            or self.gradient != 0
+            or self.spot_gain != 0
+        )
+
+
+def scene_preset(difficulty: str) -> dict[str, Any]:
+    """The :class:`SceneSimOptions` fields a difficulty preset sets.
+
+    Parameters
+    ----------
+    difficulty : str
+        ``easy`` (one instance each, apart, plain light: the original scenes), ``cluttered`` (one object
+        three times, the others once or twice, 40 % placed touching another, the gripper over an object
+        in half the scenes, a gradient up to 25 % and a spot up to 35 %) or ``hard`` (one object three
+        times, the others twice, 70 % touching, the gripper always over an object, gradient 40 %, spot
+        50 %, three distractors when none are asked for).
+
+    Returns
+    -------
+    dict
+        Field name -> value (``n_distractors`` only as the default for a caller who gave none).
+    """
+    if difficulty == "easy":
+        return {"difficulty": "easy"}
+    if difficulty == "cluttered":
+        return {
+            "difficulty": difficulty,
+            "instances": (1, 2),
+            "crowd_instances": 3,
+            "p_touching": 0.4,
+            "clearance_m": 0.004,
+            "p_arm_over": 0.5,
+            "gradient": 0.25,
+            "spot_gain": 0.35,
+        }
+    if difficulty == "hard":
+        return {
+            "difficulty": difficulty,
+            "instances": (2, 2),
+            "crowd_instances": 3,
+            "p_touching": 0.7,
+            "clearance_m": 0.002,
+            "p_arm_over": 1.0,
+            "gradient": 0.4,
+            "spot_gain": 0.5,
+            "n_distractors": 3,
+        }
+    raise InputError(f"`difficulty` {difficulty}: use {', '.join(DIFFICULTIES)}")
+
+
+@dataclass(frozen=True)
+class SceneLight:
+    """The light of one scene beyond the renderer's directional light: an image-space brightness
+    ``gradient`` along ``gradient_dir`` (u, v), and a spot of ``spot_gain`` centred on the base-frame
+    point ``spot_xyz`` (3,) with a Gaussian fall-off of ``spot_radius_m`` on the table.
+    """
+
+    gradient: float = 0.0
+    gradient_dir: tuple[float, float] = (1.0, 0.3)
+    spot_xyz: tuple[float, float, float] | None = None
+    spot_radius_m: float = 0.1
+    spot_gain: float = 0.0
+
+    def to_dict(self) -> dict[str, Any]:
+        """Plain data for ``ground_truth.yaml``."""
+        return {
+            "gradient": self.gradient,
+            "gradient_dir": list(self.gradient_dir),
+            "spot_xyz": None if self.spot_xyz is None else list(self.spot_xyz),
+            "spot_radius_m": self.spot_radius_m,
+            "spot_gain": self.spot_gain,
+        }
 
 
 @dataclass(frozen=True)
 class PlacedObject:
-    """An object (or distractor) on the table; ``T_base_obj`` is its centre pose (z up)."""
+    """An object (or distractor) on the table; ``T_base_obj`` is its centre pose (z up); ``instance``
+    numbers the copies of one object (0, 1, ...).
+    """
 
     name: str
     shape: str
@@ -78,11 +204,13 @@ class PlacedObject:
     color_bgr: tuple[int, int, int]
     T_base_obj: NDArray[np.float64]
     spec: ObjectSpec | None = None
+    instance: int = 0
 
     def to_dict(self) -> dict[str, Any]:
         """The object as plain data (``T_base_obj`` (4, 4) as nested lists), as in ``ground_truth.yaml``."""
         return {
             "name": self.name,
+            "instance": self.instance,
             "shape": self.shape,
             "size": list(self.size),
             "color_bgr": list(self.color_bgr),
@@ -92,10 +220,15 @@ class PlacedObject:
 
 @dataclass(frozen=True)
 class Scene:
-    """Placed objects and distractors."""
+    """Placed objects and distractors; the arm's configuration ``q_robot`` (None: not drawn), the
+    object the gripper hovers over (``(name, instance)`` or None) and the scene's extra light.
+    """
 
     objects: tuple[PlacedObject, ...]
     distractors: tuple[PlacedObject, ...]
+    q_robot: NDArray[np.float64] | None = None
+    arm_over: tuple[str, int] | None = None
+    light: SceneLight | None = None
 
 
 def _footprint_radius(shape: str, size: tuple[float, ...]) -> float:
@@ -159,6 +292,8 @@ def sample_scene(wc: Workcell, rng: np.random.Generator, options: SceneSimOption
     specs = list(wc.objects)
     if opt.objects is not None:
         specs = [wc.object(n) for n in opt.objects]
+    if opt.clutter:
+        return _sample_cluttered(wc, rng, opt)
     (x0, x1), (y0, y1), z_top = wc.table.x_range, wc.table.y_range, wc.table.z_top
     taken: list[tuple[float, float, float]] = []
     blocked = _raised_obstacles_xy(wc)
@@ -194,19 +329,42 @@ def sample_scene(wc: Workcell, rng: np.random.Generator, options: SceneSimOption
     dis = []
     lo, hi = opt.distractor_size_m
     for k in range(opt.n_distractors):
-        size = tuple(float(v) for v in rng.uniform(lo, hi, 3))
-        for _ in range(1000):
-            if rng.uniform() < 0.2:
-                g = int(rng.integers(40, 230))
-                col = (g, g, g)
-            else:
-                hsv = np.array(
-                    [[[rng.integers(0, 180), rng.integers(80, 256), rng.integers(90, 240)]]], np.uint8
-                )
-                col = tuple(int(v) for v in cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR).reshape(3))
-            if distractor_color_ok(col, list(wc.objects)):
-                break
+        size, col = _distractor_look(wc, rng, lo, hi)
         dis.append(PlacedObject(f"distractor_{k}", "box", size, col, place("box", size, f"distractor {k}")))
+    return Scene(tuple(objs), tuple(dis))
+
+
+def _distractor_look(
+    wc: Workcell, rng: np.random.Generator, lo: float, hi: float
+) -> tuple[tuple[float, ...], tuple[int, int, int]]:
+    size = tuple(float(v) for v in rng.uniform(lo, hi, 3))
+    for _ in range(1000):
+        if rng.uniform() < 0.2:
+            g = int(rng.integers(40, 230))
+            col = (g, g, g)
+        else:
+            hsv = np.array([[[rng.integers(0, 180), rng.integers(80, 256), rng.integers(90, 240)]]], np.uint8)
+            col = tuple(int(v) for v in cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR).reshape(3))
+        if distractor_color_ok(col, list(wc.objects)):
+            break
+    return size, col
+
+
+def _sample_cluttered(wc: Workcell, rng: np.random.Generator, opt: SceneSimOptions) -> Scene:
+    """:func:`sample_scene` for the clutter options (instances, touching; :mod:`pickplace.sim.clutter`)."""
+    from pickplace.sim.clutter import footprint, place_footprint, sample_cluttered_scene
+
+    objs, placed = sample_cluttered_scene(wc, rng, opt)
+    polys = [footprint(*p) for p in placed]
+    dis = []
+    lo, hi = opt.distractor_size_m
+    for k in range(opt.n_distractors):
+        size, col = _distractor_look(wc, rng, lo, hi)
+        x, y, yaw = place_footprint(
+            wc, rng, "box", size, placed, polys, opt, f"distractor {k}", touching=False
+        )
+        T = make_T(rpy_to_R([0.0, 0.0, yaw]), [x, y, wc.table.z_top + size[2] / 2])
+        dis.append(PlacedObject(f"distractor_{k}", "box", size, col, T))
     return Scene(tuple(objs), tuple(dis))
 
 
@@ -268,14 +426,75 @@ def render_scene(
     T_base_cam: NDArray[np.float64] | None = None,
 ):
     """Left and right images (and id buffers) of a scene; ``rig`` is the (scaled) rig, seen from
-    ``T_base_cam`` (default the workcell's).
+    ``T_base_cam`` (default the workcell's). The robot is drawn at ``scene.q_robot`` (when not None,
+    ident :data:`pickplace.sim.robot_render.ROBOT_IDENT`), under ``scene.light``.
     """
+    from pickplace.sim.clutter import camera_light_options
+
     prims = scene_prims(wc, scene)
+    if scene.q_robot is not None:
+        from pickplace.sim.robot_render import robot_drawing
+
+        prims += robot_drawing(wc.robot).prims(scene.q_robot)
     T_cam_base = invert(wc.T_base_cam if T_base_cam is None else T_base_cam)
     out = []
     for k, (r, T) in enumerate(((renderers[0], T_cam_base), (renderers[1], rig.T_right_left @ T_cam_base))):
-        out.append(r.render(prims, T, options, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
+        o = camera_light_options(scene.light, options, r.camera, T)
+        out.append(r.render(prims, T, o, np.random.default_rng([*seed_seq, k]), return_ids=return_ids))
     return out
+
+
+def visible_fractions(
+    wc: Workcell,
+    scene: Scene,
+    rig: StereoRig,
+    renderers: tuple[Renderer, Renderer],
+    ids: tuple[NDArray, NDArray],
+    options: RenderOptions,
+    T_base_cam: NDArray[np.float64] | None = None,
+) -> list[tuple[float, float]]:
+    """Each object's visible fraction in the left and right image: its pixels in the full render's id
+    buffers ``ids`` (left, right; from :func:`render_scene`) over its pixels when rendered alone (1.0
+    for an object that is not in the image at all, 0.0 for one wholly hidden).
+    """
+    T_cam_base = invert(wc.T_base_cam if T_base_cam is None else T_base_cam)
+    views = (T_cam_base, rig.T_right_left @ T_cam_base)
+    cache: dict = {}
+    out = []
+    for k, p in enumerate(scene.objects):
+        prim = object_prim(p, k + 1, cache)
+        fr = []
+        for r, T, full in zip(renderers, views, ids, strict=True):
+            alone = int((r.render_ids([prim], T, options) == k + 1).sum())
+            seen = int((full == k + 1).sum())
+            fr.append(1.0 if alone == 0 else round(min(seen / alone, 1.0), 4))
+        out.append((fr[0], fr[1]))
+    return out
+
+
+def place_robot_and_light(
+    wc: Workcell, scene: Scene, opt: SceneSimOptions, rng: np.random.Generator, T_view: NDArray
+) -> Scene:
+    """The scene with its light (``opt.gradient``, ``opt.spot_gain``) and the arm's configuration
+    (``opt.q_robot``, the workcell's home, or hovering over an object with chance ``opt.p_arm_over``;
+    None without ``opt.draw_robot``), drawn from ``rng`` after :func:`sample_scene`; the hover pose is
+    taken for the camera at ``T_view`` (4, 4).
+    """
+    from dataclasses import replace
+
+    from pickplace.sim.clutter import hover_configuration, sample_light
+
+    light = sample_light(wc, rng, opt.gradient, opt.spot_gain) if (opt.gradient or opt.spot_gain) else None
+    hover = opt.p_arm_over > 0 and opt.T_base_cam is None and bool(rng.uniform() < opt.p_arm_over)
+    q, over = None, None
+    if opt.draw_robot:
+        q = wc.robot.check_q(opt.q_robot) if opt.q_robot is not None else np.asarray(wc.home, float)
+        if hover:
+            hv = hover_configuration(wc, list(scene.objects), rng, T_view)
+            if hv is not None:
+                q, target = hv
+                over = (target.name, target.instance)
+    return replace(scene, q_robot=q, arm_over=over, light=light)
 
 
 def simulate_scene(
@@ -284,9 +503,11 @@ def simulate_scene(
     """Write one stereo pair of the table with the workcell's objects at random poses, with ground truth.
 
     Output (atomic): ``left.png``, ``right.png`` (BGR) and ``ground_truth.yaml``: the rig (left/right
-    K, D, image_size, R, T, T_base_cam), ``objects: [{name, T_base_obj, shape, size, color_bgr,
-    pixels: [left, right]}]`` (``pixels``: how many pixels of each image show the object),
-    ``distractors`` likewise, and the table top height.
+    K, D, image_size, R, T, T_base_cam), ``objects: [{name, instance, T_base_obj, shape, size,
+    color_bgr, pixels: [left, right], visible_fraction: [left, right]}]`` (``pixels``: how many pixels
+    of each image show the object; ``visible_fraction``: those over its pixels when rendered alone),
+    ``distractors`` likewise (without fractions), ``robot`` (``drawn``, ``q``, ``over``: the object the
+    gripper hovers over), ``lighting``, ``difficulty`` and the table top height.
 
     Parameters
     ----------
@@ -311,22 +532,38 @@ def simulate_scene(
     s = opt.render.supersample
     rends = (Renderer(rig.left, s), Renderer(rig.right, s))
     T_view = workcell.T_base_cam if opt.T_base_cam is None else np.asarray(opt.T_base_cam, float)
+    scene = place_robot_and_light(workcell, scene, opt, rng, T_view)
     (il, idl), (ir, idr) = render_scene(
         workcell, scene, rig, rends, opt.render, [int(seed)], return_ids=True, T_base_cam=T_view
     )
+    fractions = visible_fractions(workcell, scene, rig, rends, (idl, idr), opt.render, T_view)
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate scene") as tmp:
         write_png(tmp / "left.png", il)
         write_png(tmp / "right.png", ir)
         gt = rig_truth(rig, T_view)
         n = len(scene.objects)
         gt["objects"] = [
-            {**p.to_dict(), "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())]}
+            {
+                **p.to_dict(),
+                "pixels": [int((idl == k + 1).sum()), int((idr == k + 1).sum())],
+                "visible_fraction": list(fractions[k]),
+            }
             for k, p in enumerate(scene.objects)
         ]
         gt["distractors"] = [
             {**p.to_dict(), "pixels": [int((idl == n + 1 + k).sum()), int((idr == n + 1 + k).sum())]}
             for k, p in enumerate(scene.distractors)
         ]
+        gt["difficulty"] = opt.difficulty
+        gt["robot"] = {
+            "drawn": scene.q_robot is not None,
+            "q": None if scene.q_robot is None else [float(v) for v in scene.q_robot],
+            "joint_names": list(workcell.robot.joint_names),
+            "over": None
+            if scene.arm_over is None
+            else {"name": scene.arm_over[0], "instance": scene.arm_over[1]},
+        }
+        gt["lighting"] = None if scene.light is None else scene.light.to_dict()
         gt["table_z_top"] = workcell.table.z_top
         gt["image_scale"] = opt.image_scale
         gt["seed"] = int(seed)

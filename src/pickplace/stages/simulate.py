@@ -238,12 +238,14 @@ def simulate_scene_stage(
     seed: int = 0,
     *,
     objects: Sequence[str] | None = None,
-    distractors: int = 0,
+    distractors: int | None = None,
     noise: float = 2.0,
     blur: float = 0.0,
     vignetting: float = 0.0,
     image_scale: float = 1.0,
     joints: Sequence[float] | None = None,
+    difficulty: str = "easy",
+    robot: bool = True,
 ) -> StageResult:
     """``simulate scene``: one stereo pair of the table with the workcell's objects, with ground truth.
 
@@ -257,10 +259,17 @@ def simulate_scene_stage(
         Random seed of the object poses and the noise.
     objects : sequence of str, optional
         Names of the objects to place (default all of the workcell's).
-    distractors : int
-        Random boxes in colours no object's HSV range matches.
+    distractors : int, optional
+        Random boxes in colours no object's HSV range matches (default: the preset's, 0 but for
+        ``hard``).
     noise, blur, vignetting, image_scale
         Look of the images (see :func:`render_options`).
+    difficulty : str
+        ``easy`` (the original scenes), ``cluttered`` or ``hard``
+        (:func:`pickplace.sim.scene.scene_preset`: instances, touching objects, the gripper over one,
+        gradient and spot light).
+    robot : bool
+        Draw the arm and the gripper (False: the images of the scene without the robot).
     joints : sequence of float, optional
         Seen by the rig on the tool (eye-in-hand: the simulator's wrist mount
         :data:`pickplace.sim.eye_in_hand.DEFAULT_T_TOOL_CAM`) with the arm at these joints (radians),
@@ -271,8 +280,11 @@ def simulate_scene_stage(
     StageResult
         ``outputs["scene"]``: the folder.
     """
-    from pickplace.sim.scene import SceneSimOptions, simulate_scene
+    from pickplace.sim.scene import SceneSimOptions, scene_preset, simulate_scene
 
+    preset = scene_preset(difficulty)
+    n_dis = preset.pop("n_distractors", 0) if distractors is None else distractors
+    preset.pop("n_distractors", None)
     wc = load(workcell)
     names = None
     if objects:
@@ -280,17 +292,21 @@ def simulate_scene_stage(
         for n in names:
             wc.object(n)  # InputError naming the known objects
     positive("image_scale", image_scale)
-    T_view = None
+    T_view = q_view = None
     if joints is not None:
         from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM
 
-        T_view = wc.robot.fk_tool(wc.robot.check_q(joints)) @ DEFAULT_T_TOOL_CAM
+        q_view = wc.robot.check_q(joints)
+        T_view = wc.robot.fk_tool(q_view) @ DEFAULT_T_TOOL_CAM
     opt = SceneSimOptions(
         image_scale=image_scale,
         render=render_options(noise, blur, vignetting),
-        n_distractors=distractors,
+        n_distractors=n_dis,
         objects=names,
         T_base_cam=T_view,
+        draw_robot=robot,
+        q_robot=q_view,
+        **preset,
     )
     path = simulate_scene(wc, seed, out, opt)
     if joints is not None:
@@ -303,5 +319,6 @@ def simulate_scene_stage(
         )
         atomic_write_yaml(Path(path) / "ground_truth.yaml", gt)
     return StageResult(
-        outputs={"scene": Path(path)}, lines=(f"wrote left.png, right.png and ground_truth.yaml to {path}",)
+        outputs={"scene": Path(path)},
+        lines=(f"wrote left.png, right.png and ground_truth.yaml ({difficulty} scene) to {path}",),
     )
