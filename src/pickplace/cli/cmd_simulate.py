@@ -89,6 +89,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         default="stereo",
         help="stereo (default) or the left camera only",
     )
+    p.add_argument(
+        "--no-robot", action="store_true", help="do not draw the arm and the gripper (the older images)"
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -163,6 +166,7 @@ def run_session(args: argparse.Namespace) -> int:
         joints=not args.no_joints,
         setup=args.setup,
         camera=args.camera,
+        robot=not args.no_robot,
         **_look(args),
     )
     return emit(res)

@@ -77,6 +77,7 @@ from pickplace.sim.session import (
     SessionSimOptions,
     board_geometry_attached,
     board_occluded,
+    corners_hidden,
     read_joints_csv,
     sample_session_poses,
     simulate_calibration_session,
@@ -150,6 +151,7 @@ __all__ = [
     "simulate_calibration_session",
     "board_geometry_attached",
     "board_occluded",
+    "corners_hidden",
     "read_joints_csv",
     # scene
     "SceneSimOptions",

@@ -4,7 +4,7 @@ The camera (the workcell's stereo rig, or its left camera alone) rides on the to
 looks at the board lying at ``T_base_board``; each sample is a camera pose drawn around the board (tilted
 up to ``max_tilt_deg``, at a random distance, rolled) and the tool pose that puts the camera there. The
 session is a pose session (``m_quat_xyzw``): the tool poses are what a controller would report; the arm's
-reach is not modelled (the robot itself is not drawn by the renderer either). Ground truth:
+reach is not modelled (so only the tool geometry is drawn; with ``joints`` the whole arm is). Ground truth:
 ``T_tool_cam``, ``T_base_board`` and each sample's ``T_cam_board`` and true tool pose; ``bad`` marks the
 mispaired samples (whose recorded tool pose is another sample's).
 """
@@ -68,6 +68,9 @@ class EyeInHandSimOptions:
     joints : ndarray, shape (N, nq), optional
         Take the camera poses from these configurations (``calibrate plan-poses --setup eye-in-hand``):
         the session is then a joint session (FK of the recorded joints), not a pose session.
+    draw_robot : bool
+        Draw the robot: the links and the tool geometry at ``joints``, or (a pose session) the tool
+        geometry alone at each tool pose.
     """
 
     camera: str = "stereo"
@@ -82,6 +85,7 @@ class EyeInHandSimOptions:
     margin_px: float = 12.0
     max_attempts: int = 20000
     joints: NDArray[np.float64] | None = None
+    draw_robot: bool = True
 
 
 def default_board_pose(wc: Workcell) -> NDArray[np.float64]:
@@ -133,6 +137,14 @@ def _sample_camera_poses(wc, rig, T_base_board, n, rng, opt, margin):
             "`max_tilt_deg` or a smaller `margin_px`"
         )
     return out
+
+
+def _robot_prims(robot, Q, T_tool_true, i: int) -> list:
+    """The robot at sample ``i``: links and tool at its joints, or the tool geometry at its tool pose."""
+    from pickplace.sim.robot_render import robot_drawing
+
+    d = robot_drawing(robot)
+    return d.prims(Q[i]) if Q is not None else d.tool_prims(T_tool_true[i])
 
 
 def simulate_eye_in_hand_session(
@@ -198,8 +210,9 @@ def simulate_eye_in_hand_session(
             T_cam_base = invert(T_base_cam)
             views = (T_cam_base, rig.T_right_left @ T_cam_base)
             paths = image_paths(tmp, i, opt.camera)
+            drawn = [*prims, *_robot_prims(robot, Q, T_tool_true, i)] if opt.draw_robot else prims
             for k in range(2 if opt.camera == "stereo" else 1):
-                img = rends[k].render(prims, views[k], opt.render, np.random.default_rng([seed, i, k]))
+                img = rends[k].render(drawn, views[k], opt.render, np.random.default_rng([seed, i, k]))
                 write_png(paths[k], img)
             t = 1000.0 + 4.0 * i
             rec.append(

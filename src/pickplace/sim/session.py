@@ -40,6 +40,7 @@ __all__ = [
     "simulate_calibration_session",
     "board_geometry_attached",
     "board_occluded",
+    "corners_hidden",
     "read_joints_csv",
 ]
 
@@ -88,6 +89,9 @@ class SessionSimOptions:
         Write the joints too (False needs ``pose_convention``: a session of poses only).
     camera : str
         ``stereo`` (left/ and right/ images) or ``mono`` (the left camera only, ``images/``).
+    draw_robot : bool
+        Draw the arm and the gripper (their collision geometry) in the images; where they hide part of
+        the board the ground truth counts the hidden corners (``hidden_corners``).
     """
 
     image_scale: float = 1.0
@@ -106,6 +110,7 @@ class SessionSimOptions:
     pose_convention: str | None = None
     write_joints: bool = True
     camera: str = "stereo"
+    draw_robot: bool = True
 
 
 @dataclass(frozen=True)
@@ -176,6 +181,26 @@ def board_occluded(
                 if coal.collide(cap, Tc, g.geometry, coal.Transform3s(M.rotation, M.translation), req, res):
                     return True
     return False
+
+
+def corners_hidden(ids: NDArray, camera, T_cam_board: NDArray, m: Marker, board_ident: int = 1) -> int:
+    """How many of the board's inner corners that project inside the image land on a pixel (or a
+    neighbour) that the board (``board_ident`` in the id buffer ``ids`` (H, W)) does not own: hidden by
+    the robot or another primitive. Corners outside the image or on the board's back do not count.
+    """
+    P = m.object_points() @ T_cam_board[:3, :3].T + T_cam_board[:3, 3]
+    if float(T_cam_board[:3, 2] @ P.mean(0)) <= 0:  # the printed face turned away
+        return 0
+    front = P[:, 2] > 0.01
+    if not front.any():
+        return 0
+    uv = np.rint(camera.project(P[front])).astype(int)
+    h, w = ids.shape
+    ok = (uv[:, 0] >= 1) & (uv[:, 0] < w - 1) & (uv[:, 1] >= 1) & (uv[:, 1] < h - 1)
+    n = 0
+    for u, v in uv[ok]:
+        n += int(not (ids[v - 1 : v + 2, u - 1 : u + 2] == board_ident).all())
+    return n
 
 
 def _pose_of(wc: Workcell, q: NDArray) -> NDArray:
@@ -390,14 +415,26 @@ def simulate_calibration_session(
     T_views = (T_cam_base, rig.T_right_left @ T_cam_base)
     t0 = 1000.0
     rec = []
+    hidden_corners = []
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, sp in enumerate(samples):
             T_base_board = robot.fk_tool(sp.q) @ workcell.marker.T_tool_board
-            prims = [*static, board_prim(workcell.marker, T_base_board)]
+            prims = [*static, board_prim(workcell.marker, T_base_board, ident=1)]
+            if opt.draw_robot:
+                from pickplace.sim.robot_render import robot_drawing
+
+                prims += robot_drawing(robot).prims(sp.q)
             paths = image_paths(tmp, i, opt.camera)
+            hidden = []
             for k in range(2 if opt.camera == "stereo" else 1):
-                img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
+                img, ids = rends[k].render(
+                    prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]), return_ids=True
+                )
                 write_png(paths[k], img)
+                hidden.append(
+                    corners_hidden(ids, rends[k].camera, T_views[k] @ T_base_board, workcell.marker)
+                )
+            hidden_corners.append(hidden)
             t = t0 + 4.0 * i
             T_rec = robot.fk_tool(q_rec[i]) if opt.pose_convention is not None else None
             rec.append(
@@ -445,6 +482,7 @@ def simulate_calibration_session(
                 "q_true": sp.q.tolist(),
                 "q_recorded": q_rec[i].tolist(),
                 "bad": bad[i],
+                "hidden_corners": hidden_corners[i],
             }
             for i, sp in enumerate(samples)
         ]

@@ -136,6 +136,7 @@ def simulate_session_stage(
     joints: bool = True,
     setup: str = "eye-to-hand",
     camera: str = "stereo",
+    robot: bool = True,
 ) -> StageResult:
     """``simulate calibration``: a capture session in one of the four setups, with ground truth.
 
@@ -168,6 +169,9 @@ def simulate_session_stage(
         :func:`pickplace.sim.eye_in_hand.simulate_eye_in_hand_session`; joint options do not apply).
     camera : str
         ``stereo`` or ``mono`` (the rig's left camera only).
+    robot : bool
+        Draw the arm and the gripper (their collision geometry; eye-in-hand pose sessions: the tool
+        geometry) in the images.
 
     Returns
     -------
@@ -201,6 +205,7 @@ def simulate_session_stage(
             image_scale=image_scale,
             render=render_options(noise, blur, vignetting, gray),
             n_mispaired=mispaired,
+            draw_robot=robot,
         )
         path = simulate_eye_in_hand_session(wc, poses, seed, out, eo)
         poses = len(q_eih) if q_eih is not None else poses
@@ -223,6 +228,7 @@ def simulate_session_stage(
         pose_convention=pose_convention,
         write_joints=joints,
         camera=camera,
+        draw_robot=robot,
     )
     n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
