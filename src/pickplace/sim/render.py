@@ -411,7 +411,7 @@ class Renderer:
         img = self._finish(canvas, opt, rng)
         if not return_ids:
             return img
-        return img, self._ids_out(ids)
+        return img, self._ids_out(ids, ctx.idents)
 
     def render_ids(self, prims: list, T_cam_ref: ArrayLike, options: RenderOptions | None = None) -> NDArray:
         """The id buffer alone (H, W) int32 of primitives seen from this camera (as ``render`` with
@@ -429,7 +429,7 @@ class Renderer:
         ids = np.zeros((Hs, Ws), np.int16)
         ctx = _Ctx(self, canvas, zbuf, ids, light, opt, C)
         self._draw(ctx, [p for p in prims if not (isinstance(p, BoxPrim) and p.ground)], T)
-        return self._ids_out(ids)
+        return self._ids_out(ids, ctx.idents)
 
     def _draw(self, ctx: _Ctx, prims: list, T: NDArray) -> None:
         for p in prims:
@@ -503,13 +503,10 @@ class Renderer:
             out = cv2.convertScaleAbs(np.maximum(f, 0, out=f)).reshape(f.shape)
         return out[:, :, 0] if opt.gray else out
 
-    def _ids_out(self, ids: NDArray[np.int16]) -> NDArray[np.int32]:
+    def _ids_out(self, ids: NDArray[np.int16], idents: set[int]) -> NDArray[np.int32]:
         w, h = self.camera.image_size
         out = np.zeros((h, w), np.int32)
-        present = np.flatnonzero(np.bincount(ids.ravel().view(np.uint16)))  # idents are >= 0
-        for k in present:
-            if k == 0:
-                continue
+        for k in sorted(idents):
             cov = self._to_image((ids == k).astype(np.uint8) * 255)
             out[cov > 127] = int(k)
         return out
@@ -521,6 +518,7 @@ class _Ctx:
     def __init__(self, r: Renderer, canvas, zbuf, ids, light, opt: RenderOptions, C: int) -> None:
         self.r, self.canvas, self.zbuf, self.ids = r, canvas, zbuf, ids
         self.light, self.opt, self.C = light, opt, C
+        self.idents: set[int] = set()  # idents written to the id buffer
 
     def shade(self, n: NDArray) -> float:
         return self.opt.ambient + self.opt.diffuse * max(0.0, float(-n @ self.light))
@@ -572,6 +570,8 @@ class _Ctx:
         cv[:] = (cv * (np.float32(1) - a3) + c * a3 + np.float32(0.5)).astype(np.uint8)
         if self.ids is not None:
             np.copyto(self.ids[v0:v1, u0:u1], ident, where=solid, casting="unsafe")
+            if ident and solid.any():
+                self.idents.add(int(ident))
 
     def plane(self, f: _Face, box) -> tuple[NDArray, ...]:
         """Face coordinates (a, b) of every ray in ``box``, their gradients' norms (m per canvas pixel,
@@ -856,11 +856,26 @@ class _Ctx:
         hit = label >= 0
         if not hit.any():
             return
-        lab = np.where(hit, label, 0)
-        x, y = self.rays(box)
-        A = (n / c[:, None]).astype(np.float64)  # inverse depth of ray (x, y, 1): A . (x, y, 1)
+        # only the labelled pixels: depth from the triangle's plane, depth test, then plain writes (the
+        # coverage is 0 or 1, so blending is replacing)
+        vv, uu = np.nonzero(hit)
+        lab = label[vv, uu]
+        Ki = self.r.Ks_inv
+        V, U = vv + float(v0), uu + float(u0)
+        x = Ki[0, 0] * U + Ki[0, 1] * V + Ki[0, 2]
+        y = Ki[1, 1] * V + Ki[1, 2]
+        A = n / c[:, None]  # inverse depth of ray (x, y, 1): A . (x, y, 1)
         invz = A[lab, 0] * x + A[lab, 1] * y + A[lab, 2]
-        invz = np.where(hit & (invz > 0), invz, 0.0)
+        zb = self.zbuf[v0:v1, u0:u1]
+        ok = (invz > 0) & (invz > zb[vv, uu])
+        if not ok.any():
+            return
+        vv, uu, lab, invz = vv[ok], uu[ok], lab[ok], invz[ok]
+        zb[vv, uu] = invz
         k = self.opt.ambient + self.opt.diffuse * np.maximum(0.0, -(n @ self.light))
-        cols = (k[:, None] * self.color(p.color_bgr, 1.0)[None, :]).astype(np.float32)
-        self.write(box, invz, hit.astype(np.float32), cols[lab], p.ident)
+        cols = np.floor(k[:, None] * self.color(p.color_bgr, 1.0)[None, :] + 0.5).astype(np.uint8)
+        self.canvas[v0:v1, u0:u1][vv, uu] = cols[lab]
+        if self.ids is not None:
+            self.ids[v0:v1, u0:u1][vv, uu] = p.ident
+            if p.ident:
+                self.idents.add(int(p.ident))
