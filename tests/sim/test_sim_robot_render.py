@@ -138,3 +138,14 @@ def test_handeye_names_the_sample_the_arm_hides(ur5_table, tmp_path):
     assert "board not found" in dict(res.rejected)[2]
     T_true = wc.T_base_cam
     assert np.linalg.norm(res.T_base_cam[:3, 3] - T_true[:3, 3]) < 0.5e-3
+
+
+def test_session_with_samples_the_arm_covers(ur5_table, tmp_path):
+    opt = SessionSimOptions(image_scale=0.25, n_arm_covers=1, render=QUIET)
+    out = simulate_calibration_session(ur5_table, 3, 5, tmp_path / "s", opt)
+    gt = read_yaml(out / "ground_truth.yaml")
+    bad = [s["bad"] for s in gt["samples"]]
+    assert len(bad) == 4 and bad.count("arm_covers_board") == 1
+    s = gt["samples"][bad.index("arm_covers_board")]
+    assert sum(s["hidden_corners"]) > 0
+    assert all(g["hidden_corners"] == [0, 0] for g in gt["samples"] if g["bad"] is None)

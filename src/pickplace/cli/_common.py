@@ -37,6 +37,7 @@ PARAM_FLAGS: dict[str, str] = {
     "n_distractors": "--distractors",
     "n_not_visible": "--not-visible",
     "n_mispaired": "--mispaired",
+    "n_arm_covers": "--arm-covers",
     "joint_noise_rad": "--joint-noise-deg",
     "size_m": "--size-mm",
     "range_rad": "--range",

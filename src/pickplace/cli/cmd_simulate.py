@@ -92,6 +92,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--no-robot", action="store_true", help="do not draw the arm and the gripper (the older images)"
     )
+    p.add_argument(
+        "--arm-covers",
+        type=int,
+        default=0,
+        help="extra samples where a robot link crosses the view of the board (default 0)",
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -167,6 +173,7 @@ def run_session(args: argparse.Namespace) -> int:
         setup=args.setup,
         camera=args.camera,
         robot=not args.no_robot,
+        arm_covers=args.arm_covers,
         **_look(args),
     )
     return emit(res)

@@ -92,6 +92,9 @@ class SessionSimOptions:
     draw_robot : bool
         Draw the arm and the gripper (their collision geometry) in the images; where they hide part of
         the board the ground truth counts the hidden corners (``hidden_corners``).
+    n_arm_covers : int
+        Extra samples where a robot link crosses the cameras' view of the board (board in view and
+        facing the camera, found by a random search over configurations), ``bad: arm_covers_board``.
     """
 
     image_scale: float = 1.0
@@ -111,6 +114,7 @@ class SessionSimOptions:
     write_joints: bool = True
     camera: str = "stereo"
     draw_robot: bool = True
+    n_arm_covers: int = 0
 
 
 @dataclass(frozen=True)
@@ -319,6 +323,29 @@ def _hidden_pose(wc: Workcell, rig: StereoRig, rng: np.random.Generator, max_att
     raise InputError(f"workcell {wc.name}: no collision-free configuration hides the board")
 
 
+def _covered_pose(
+    wc: Workcell, rig: StereoRig, rng: np.random.Generator, margin: float, max_attempts: int
+) -> SessionPose:
+    """A collision-free configuration that puts the board in both images, facing the cameras, with a
+    robot link across a line of sight to it (random configurations, the cheap checks first).
+    """
+    pts_board = np.vstack([board_outline(wc.marker, 4), board_center(wc.marker)[None]])
+    cl = wc.T_base_cam[:3, 3]
+    cr = (wc.T_base_cam @ invert(rig.T_right_left))[:3, 3]
+    for _ in range(max_attempts):
+        q = wc.robot.random_q(rng)
+        T = _pose_of(wc, q)
+        if not view_ok(rig, wc.marker, T, margin, 70.0) or not wc.robot.is_collision_free(q):
+            continue
+        pts_base = (pts_board @ T[:3, :3].T + T[:3, 3]) @ wc.T_base_cam[:3, :3].T + wc.T_base_cam[:3, 3]
+        if board_occluded(wc, q, [cl, cr], pts_base):
+            return SessionPose(q, T, False)
+    raise InputError(
+        f"workcell {wc.name}: no configuration with the arm across the board's view in {max_attempts} "
+        "tries — fewer `n_arm_covers`"
+    )
+
+
 def simulate_calibration_session(
     workcell: Workcell, poses: int, seed: int, out_dir: str | Path, options: SessionSimOptions | None = None
 ) -> Path:
@@ -352,8 +379,8 @@ def simulate_calibration_session(
     base_rig = require_rig(workcell, "simulate calibration")
     if workcell.marker is None:
         raise InputError(f"workcell {workcell.name}: no 'marker' (the chessboard on the tool)")
-    if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0:
-        raise InputError("`n_not_visible`, `n_mispaired` and `joint_noise_rad` must be >= 0")
+    if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0 or opt.n_arm_covers < 0:
+        raise InputError("`n_not_visible`, `n_mispaired`, `n_arm_covers` and `joint_noise_rad` must be >= 0")
     if opt.pose_convention is not None:
         from pickplace.calibration.pose_conventions import get_convention
 
@@ -382,9 +409,12 @@ def simulate_calibration_session(
                 raise InputError(f"`poses`: need at least 1, got {poses}")
             good = sample_session_poses(workcell, rig, poses, rng, opt)
         hidden = [_hidden_pose(workcell, rig, rng, 20000) for _ in range(opt.n_not_visible)]
+        margin_c = opt.margin_px * rig.left.image_size[0] / workcell.stereo.left.image_size[0]
+        covered = [_covered_pose(workcell, rig, rng, margin_c, 200000) for _ in range(opt.n_arm_covers)]
     samples = list(good)
-    for hp in hidden:
+    for hp in [*hidden, *covered]:
         samples.insert(int(rng.integers(0, len(samples) + 1)), hp)
+    covered_ids = {id(c) for c in covered}
     visible_idx = [i for i, s in enumerate(samples) if s.visible]
     if opt.n_mispaired > 0 and len(visible_idx) < 2:
         raise InputError("`n_mispaired` needs at least 2 samples that show the board")
@@ -405,7 +435,10 @@ def simulate_calibration_session(
     if opt.joint_noise_rad > 0:
         q_rec = [q + rng.normal(0.0, opt.joint_noise_rad, q.shape) for q in q_rec]
     bad = [
-        "not_visible" if not s.visible else ("mispaired" if i in mis else None) for i, s in enumerate(samples)
+        "arm_covers_board"
+        if id(s) in covered_ids
+        else ("not_visible" if not s.visible else ("mispaired" if i in mis else None))
+        for i, s in enumerate(samples)
     ]
 
     s_ = opt.render.supersample
@@ -425,16 +458,14 @@ def simulate_calibration_session(
 
                 prims += robot_drawing(robot).prims(sp.q)
             paths = image_paths(tmp, i, opt.camera)
-            hidden = []
+            n_hid = []
             for k in range(2 if opt.camera == "stereo" else 1):
                 img, ids = rends[k].render(
                     prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]), return_ids=True
                 )
                 write_png(paths[k], img)
-                hidden.append(
-                    corners_hidden(ids, rends[k].camera, T_views[k] @ T_base_board, workcell.marker)
-                )
-            hidden_corners.append(hidden)
+                n_hid.append(corners_hidden(ids, rends[k].camera, T_views[k] @ T_base_board, workcell.marker))
+            hidden_corners.append(n_hid)
             t = t0 + 4.0 * i
             T_rec = robot.fk_tool(q_rec[i]) if opt.pose_convention is not None else None
             rec.append(

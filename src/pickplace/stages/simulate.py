@@ -137,6 +137,7 @@ def simulate_session_stage(
     setup: str = "eye-to-hand",
     camera: str = "stereo",
     robot: bool = True,
+    arm_covers: int = 0,
 ) -> StageResult:
     """``simulate calibration``: a capture session in one of the four setups, with ground truth.
 
@@ -172,6 +173,8 @@ def simulate_session_stage(
     robot : bool
         Draw the arm and the gripper (their collision geometry; eye-in-hand pose sessions: the tool
         geometry) in the images.
+    arm_covers : int
+        Eye-to-hand: extra samples where a robot link crosses the cameras' view of the board.
 
     Returns
     -------
@@ -193,6 +196,7 @@ def simulate_session_stage(
                 ("pose_convention", pose_convention),
                 ("not_visible", not_visible),
                 ("joint_noise_deg", joint_noise_deg),
+                ("n_arm_covers", arm_covers),
             )
             if v
         ]
@@ -229,6 +233,7 @@ def simulate_session_stage(
         write_joints=joints,
         camera=camera,
         draw_robot=robot,
+        n_arm_covers=arm_covers,
     )
     n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
