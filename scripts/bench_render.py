@@ -1,8 +1,10 @@
 """Benchmark: render one 1280x720 stereo pair of a scene of the default workcell, single core.
 
 Usage: python scripts/bench_render.py [--repeats 7] [--workcell ur5_table] [--supersample 2]
+                                     [--robot] [--difficulty easy|cluttered|hard]
 Prints the median (and min/max) time per stereo pair, split into the parts of one image. The camera
-maps (built once per camera, cached in the Renderer) are timed separately.
+maps (built once per camera, cached in the Renderer) are timed separately. ``--robot``: the arm and the
+gripper drawn too (at home, or hovering over an object as the preset says).
 """
 
 from __future__ import annotations
@@ -20,7 +22,13 @@ import cv2  # noqa: E402
 import numpy as np  # noqa: E402
 
 from pickplace.sim.render import Renderer, RenderOptions  # noqa: E402
-from pickplace.sim.scene import SceneSimOptions, render_scene, sample_scene  # noqa: E402
+from pickplace.sim.scene import (  # noqa: E402
+    SceneSimOptions,
+    place_robot_and_light,
+    render_scene,
+    sample_scene,
+    scene_preset,
+)
 from pickplace.workcell import load_workcell  # noqa: E402
 
 
@@ -30,6 +38,8 @@ def main() -> None:
     ap.add_argument("--workcell", default="ur5_table")
     ap.add_argument("--supersample", type=int, default=2)
     ap.add_argument("--distractors", type=int, default=3)
+    ap.add_argument("--robot", action="store_true", help="draw the arm and the gripper")
+    ap.add_argument("--difficulty", default="easy", choices=("easy", "cluttered", "hard"))
     args = ap.parse_args()
     cv2.setNumThreads(1)
     wc = load_workcell(args.workcell)
@@ -40,7 +50,11 @@ def main() -> None:
     opt = RenderOptions(supersample=args.supersample)
     times, cpu = [], []
     for k in range(args.repeats):
-        scene = sample_scene(wc, np.random.default_rng(k), SceneSimOptions(n_distractors=args.distractors))
+        preset = scene_preset(args.difficulty)
+        preset.pop("n_distractors", None)
+        so = SceneSimOptions(n_distractors=args.distractors, draw_robot=args.robot, **preset)
+        rng = np.random.default_rng(k)
+        scene = place_robot_and_light(wc, sample_scene(wc, rng, so), so, rng, wc.T_base_cam)
         t0, c0 = time.perf_counter(), time.process_time()
         render_scene(wc, scene, rig, rends, opt, [k])
         times.append(time.perf_counter() - t0)
@@ -48,7 +62,8 @@ def main() -> None:
     w, h = rig.image_size
     print(
         f"workcell {wc.name}: {w}x{h} stereo pair, supersample {args.supersample}, "
-        f"{len(wc.objects)} objects + {args.distractors} distractors, {len(wc.obstacles)} obstacles"
+        f"{len(wc.objects)} objects + {args.distractors} distractors, {len(wc.obstacles)} obstacles, "
+        f"difficulty {args.difficulty}, robot {'drawn' if args.robot else 'not drawn'}"
     )
     print(f"camera maps (once per camera, cached): {t_maps:.3f} s for both")
     print(
