@@ -100,12 +100,13 @@ def test_visible_fractions_agree_with_masks_rendered_alone(ur5_table):
     T_cam_base = invert(ur5_table.T_base_cam)
     views = (T_cam_base, rig.T_right_left @ T_cam_base)
     seen_partial = robot_px = 0
-    for seed in (3, 4):
+    for seed, preset in ((3, "cluttered"), (4, "hard")):
         rng = np.random.default_rng(seed)
-        opt = _preset("hard")
+        opt = _preset(preset)
         sc = sample_scene(ur5_table, rng, opt)
         sc = place_robot_and_light(ur5_table, sc, opt, rng, ur5_table.T_base_cam)
-        assert sc.q_robot is not None and sc.arm_over is not None and sc.light is not None
+        assert sc.q_robot is not None and sc.light is not None
+        assert sc.arm_over is not None or preset == "cluttered"
         out = render_scene(ur5_table, sc, rig, rends, QUIET, [seed], return_ids=True)
         ids = (out[0][1], out[1][1])
         robot_px += int((ids[0] == ROBOT_IDENT).sum())
