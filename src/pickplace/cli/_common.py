@@ -21,6 +21,7 @@ __all__ = [
     "PLANNER_NAMES",
     "DISTORTION_MODEL_NAMES",
     "DEFAULT_RANGE_RAD",
+    "SCENE_DIFFICULTIES",
     "shipped_workcell_names",
     "PARAM_FLAGS",
     "flags",
@@ -36,6 +37,7 @@ PARAM_FLAGS: dict[str, str] = {
     "n_distractors": "--distractors",
     "n_not_visible": "--not-visible",
     "n_mispaired": "--mispaired",
+    "n_arm_covers": "--arm-covers",
     "joint_noise_rad": "--joint-noise-deg",
     "size_m": "--size-mm",
     "range_rad": "--range",
@@ -82,6 +84,7 @@ PLANNER_NAMES: tuple[str, ...] = (
     "sorrtstar",
 )
 DEFAULT_RANGE_RAD = 0.5
+SCENE_DIFFICULTIES: tuple[str, ...] = ("easy", "cluttered", "hard")  # pickplace.sim.scene.DIFFICULTIES
 
 
 def shipped_workcell_names() -> list[str]:

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg, emit, group, parse_board
+from pickplace.cli._common import SCENE_DIFFICULTIES, add_workcell_arg, emit, group, parse_board
 from pickplace.errors import InputError
 
 ORDER = 15
@@ -102,6 +102,15 @@ def register(sub: argparse._SubParsersAction) -> None:
         metavar="FRACTION",
         help="share of the samples whose board a plate hides a third of (ChArUco boards; default 0)",
     )
+    p.add_argument(
+        "--no-robot", action="store_true", help="do not draw the arm and the gripper (the older images)"
+    )
+    p.add_argument(
+        "--arm-covers",
+        type=int,
+        default=0,
+        help="extra samples where a robot link crosses the view of the board (default 0)",
+    )
     p.set_defaults(func=run_session)
 
     p = g.add_parser("scene", help="one stereo pair of the table with the workcell's objects")
@@ -109,8 +118,18 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument(
         "--distractors",
         type=int,
-        default=0,
-        help="random boxes in colours no object's HSV range matches (default 0)",
+        default=None,
+        help="random boxes in colours no object's HSV range matches (default 0; 3 with --difficulty hard)",
+    )
+    p.add_argument(
+        "--difficulty",
+        choices=SCENE_DIFFICULTIES,
+        default="easy",
+        help="easy (default: one instance each, apart), cluttered or hard (several instances, objects "
+        "touching, the gripper over one, gradient and spot light)",
+    )
+    p.add_argument(
+        "--no-robot", action="store_true", help="do not draw the arm and the gripper (the older images)"
     )
     p.add_argument("--objects", help="comma-separated object names to place (default all)")
     p.add_argument(
@@ -168,6 +187,8 @@ def run_session(args: argparse.Namespace) -> int:
         camera=args.camera,
         board=args.board,
         occlude=args.occlude,
+        robot=not args.no_robot,
+        arm_covers=args.arm_covers,
         **_look(args),
     )
     return emit(res)
@@ -189,6 +210,8 @@ def run_scene(args: argparse.Namespace) -> int:
         objects=names,
         distractors=args.distractors,
         joints=joints,
+        difficulty=args.difficulty,
+        robot=not args.no_robot,
         **_look(args),
     )
     return emit(res)

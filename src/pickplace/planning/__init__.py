@@ -1,6 +1,7 @@
 """Motion planning: OMPL setup, collision and motion validation, PRM roadmaps, pick-and-place tasks.
 
 ``collision`` (exact checks accelerated by conservative spheres, whole-edge validation),
+``collision_kernel`` (its compiled sphere pass and edge search; ``warm_up`` compiles it),
 ``space`` (the OMPL joint space and validators), ``planners`` (``plan_joint_path`` with PRM, RRT,
 RRT-Connect, RRT* and the other bound OMPL planners; ``check_path``, the independent dense check),
 ``postprocess`` (shortcuts, ``path_length``), ``roadmap`` (PRM roadmaps kept in our own file,
@@ -18,6 +19,13 @@ from pickplace.planning.collision import (
     convex_pieces,
     cover_spheres,
     interpolate_edge,
+)
+from pickplace.planning.collision_kernel import (
+    KernelModel,
+    build_kernel_model,
+    edge_search,
+    kernel_margins,
+    warm_up,
 )
 from pickplace.planning.planners import (
     DEFAULT_RANGE_RAD,
@@ -63,6 +71,11 @@ from pickplace.planning.timing import (
 __all__ = [
     # collision
     "CollisionChecker",
+    "KernelModel",
+    "build_kernel_model",
+    "edge_search",
+    "kernel_margins",
+    "warm_up",
     "CheckStats",
     "interpolate_edge",
     "bisection_order",

@@ -24,7 +24,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search"]
+__all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "warm_up"]
 
 _BOX, _CYL, _SPH = 0, 1, 2
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}

@@ -41,6 +41,7 @@ __all__ = [
     "board_geometry_attached",
     "board_occluded",
     "occluder_bands",
+    "corners_hidden",
     "read_joints_csv",
 ]
 
@@ -94,6 +95,12 @@ class SessionSimOptions:
         (a ChArUco marker only: its corners are identified without the whole board).
     occlude_width : float
         The share of the board's width the plate covers (one side, at random).
+    draw_robot : bool
+        Draw the arm and the gripper (their collision geometry) in the images; where they hide part of
+        the board the ground truth counts the hidden corners (``hidden_corners``).
+    n_arm_covers : int
+        Extra samples where a robot link crosses the cameras' view of the board (board in view and
+        facing the camera, found by a random search over configurations), ``bad: arm_covers_board``.
     """
 
     image_scale: float = 1.0
@@ -114,6 +121,8 @@ class SessionSimOptions:
     camera: str = "stereo"
     occlude: float = 0.0
     occlude_width: float = 1.0 / 3.0
+    draw_robot: bool = True
+    n_arm_covers: int = 0
 
 
 @dataclass(frozen=True)
@@ -184,6 +193,26 @@ def board_occluded(
                 if coal.collide(cap, Tc, g.geometry, coal.Transform3s(M.rotation, M.translation), req, res):
                     return True
     return False
+
+
+def corners_hidden(ids: NDArray, camera, T_cam_board: NDArray, m: Marker, board_ident: int = 1) -> int:
+    """How many of the board's inner corners that project inside the image land on a pixel (or a
+    neighbour) that the board (``board_ident`` in the id buffer ``ids`` (H, W)) does not own: hidden by
+    the robot or another primitive. Corners outside the image or on the board's back do not count.
+    """
+    P = m.object_points() @ T_cam_board[:3, :3].T + T_cam_board[:3, 3]
+    if float(T_cam_board[:3, 2] @ P.mean(0)) <= 0:  # the printed face turned away
+        return 0
+    front = P[:, 2] > 0.01
+    if not front.any():
+        return 0
+    uv = np.rint(camera.project(P[front])).astype(int)
+    h, w = ids.shape
+    ok = (uv[:, 0] >= 1) & (uv[:, 0] < w - 1) & (uv[:, 1] >= 1) & (uv[:, 1] < h - 1)
+    n = 0
+    for u, v in uv[ok]:
+        n += int(not (ids[v - 1 : v + 2, u - 1 : u + 2] == board_ident).all())
+    return n
 
 
 def _pose_of(wc: Workcell, q: NDArray) -> NDArray:
@@ -302,6 +331,29 @@ def _hidden_pose(wc: Workcell, rig: StereoRig, rng: np.random.Generator, max_att
     raise InputError(f"workcell {wc.name}: no collision-free configuration hides the board")
 
 
+def _covered_pose(
+    wc: Workcell, rig: StereoRig, rng: np.random.Generator, margin: float, max_attempts: int
+) -> SessionPose:
+    """A collision-free configuration that puts the board in both images, facing the cameras, with a
+    robot link across a line of sight to it (random configurations, the cheap checks first).
+    """
+    pts_board = np.vstack([board_outline(wc.marker, 4), board_center(wc.marker)[None]])
+    cl = wc.T_base_cam[:3, 3]
+    cr = (wc.T_base_cam @ invert(rig.T_right_left))[:3, 3]
+    for _ in range(max_attempts):
+        q = wc.robot.random_q(rng)
+        T = _pose_of(wc, q)
+        if not view_ok(rig, wc.marker, T, margin, 70.0) or not wc.robot.is_collision_free(q):
+            continue
+        pts_base = (pts_board @ T[:3, :3].T + T[:3, 3]) @ wc.T_base_cam[:3, :3].T + wc.T_base_cam[:3, 3]
+        if board_occluded(wc, q, [cl, cr], pts_base):
+            return SessionPose(q, T, False)
+    raise InputError(
+        f"workcell {wc.name}: no configuration with the arm across the board's view in {max_attempts} "
+        "tries — fewer `n_arm_covers`"
+    )
+
+
 def simulate_calibration_session(
     workcell: Workcell, poses: int, seed: int, out_dir: str | Path, options: SessionSimOptions | None = None
 ) -> Path:
@@ -335,8 +387,8 @@ def simulate_calibration_session(
     base_rig = require_rig(workcell, "simulate calibration")
     if workcell.marker is None:
         raise InputError(f"workcell {workcell.name}: no 'marker' (the chessboard on the tool)")
-    if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0:
-        raise InputError("`n_not_visible`, `n_mispaired` and `joint_noise_rad` must be >= 0")
+    if opt.n_not_visible < 0 or opt.n_mispaired < 0 or opt.joint_noise_rad < 0 or opt.n_arm_covers < 0:
+        raise InputError("`n_not_visible`, `n_mispaired`, `n_arm_covers` and `joint_noise_rad` must be >= 0")
     if opt.pose_convention is not None:
         from pickplace.calibration.pose_conventions import get_convention
 
@@ -366,9 +418,12 @@ def simulate_calibration_session(
                 raise InputError(f"`poses`: need at least 1, got {poses}")
             good = sample_session_poses(workcell, rig, poses, rng, opt)
         hidden = [_hidden_pose(workcell, rig, rng, 20000) for _ in range(opt.n_not_visible)]
+        margin_c = opt.margin_px * rig.left.image_size[0] / workcell.stereo.left.image_size[0]
+        covered = [_covered_pose(workcell, rig, rng, margin_c, 200000) for _ in range(opt.n_arm_covers)]
     samples = list(good)
-    for hp in hidden:
+    for hp in [*hidden, *covered]:
         samples.insert(int(rng.integers(0, len(samples) + 1)), hp)
+    covered_ids = {id(c) for c in covered}
     visible_idx = [i for i, s in enumerate(samples) if s.visible]
     if opt.n_mispaired > 0 and len(visible_idx) < 2:
         raise InputError("`n_mispaired` needs at least 2 samples that show the board")
@@ -389,7 +444,10 @@ def simulate_calibration_session(
     if opt.joint_noise_rad > 0:
         q_rec = [q + rng.normal(0.0, opt.joint_noise_rad, q.shape) for q in q_rec]
     bad = [
-        "not_visible" if not s.visible else ("mispaired" if i in mis else None) for i, s in enumerate(samples)
+        "arm_covers_board"
+        if id(s) in covered_ids
+        else ("not_visible" if not s.visible else ("mispaired" if i in mis else None))
+        for i, s in enumerate(samples)
     ]
 
     hides = occluder_bands(workcell.marker, visible_idx, len(samples), opt.occlude, opt.occlude_width, seed)
@@ -400,15 +458,25 @@ def simulate_calibration_session(
     T_views = (T_cam_base, rig.T_right_left @ T_cam_base)
     t0 = 1000.0
     rec = []
+    hidden_corners = []
     with atomic_output_dir(out_dir, [workcell.path], kind="simulate calibration") as tmp:
         for i, sp in enumerate(samples):
             T_base_board = robot.fk_tool(sp.q) @ workcell.marker.T_tool_board
-            prims = [*static, *marker_prims(workcell.marker, T_base_board, hides[i])]
+            prims = [*static, *marker_prims(workcell.marker, T_base_board, hides[i], ident=1)]
+            if opt.draw_robot:
+                from pickplace.sim.robot_render import robot_drawing
+
+                prims += robot_drawing(robot).prims(sp.q)
             paths = image_paths(tmp, i, opt.camera)
+            n_hid = []
             for k in range(2 if opt.camera == "stereo" else 1):
                 with np.errstate(divide="ignore", invalid="ignore"):  # an occluder's sides, seen edge-on
-                    img = rends[k].render(prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]))
+                    img, ids = rends[k].render(
+                        prims, T_views[k], opt.render, np.random.default_rng([seed, i, k]), return_ids=True
+                    )
                 write_png(paths[k], img)
+                n_hid.append(corners_hidden(ids, rends[k].camera, T_views[k] @ T_base_board, workcell.marker))
+            hidden_corners.append(n_hid)
             t = t0 + 4.0 * i
             T_rec = robot.fk_tool(q_rec[i]) if opt.pose_convention is not None else None
             rec.append(
@@ -460,6 +528,7 @@ def simulate_calibration_session(
                 "q_recorded": q_rec[i].tolist(),
                 "bad": bad[i],
                 **({"hidden_x_m": hides[i]} if opt.occlude > 0 else {}),
+                "hidden_corners": hidden_corners[i],
             }
             for i, sp in enumerate(samples)
         ]

@@ -235,17 +235,23 @@ def board_prim(m: Marker, T_ref_board: NDArray, ident: int = 0) -> BoardPrim:
     return BoardPrim(np.asarray(T_ref_board, float), m.cols, m.rows, m.square_m, m.margin_m, ident=ident)
 
 
-def marker_prims(m: Marker, T_ref_board: NDArray, hide: tuple[float, float] | None = None) -> list:
+def marker_prims(
+    m: Marker, T_ref_board: NDArray, hide: tuple[float, float] | None = None, ident: int = 0
+) -> list:
     """The renderer's primitives of the marker ``m`` at ``T_ref_board``: a chessboard
     (:func:`board_prim`) or a printed ChArUco board, and, with ``hide`` (a band ``(x0, x1)`` of the board
     frame, m), a gray plate in front of that band (:func:`pickplace.sim.board_images.board_prims`).
+    ``ident`` > 0 labels the board's pixels in the renderer's id buffer.
     """
+    from dataclasses import replace
+
     from pickplace.sim.board_images import board_prims
 
     T = np.asarray(T_ref_board, float)
     if m.is_charuco:
-        return board_prims(m.board, T, hide)  # type: ignore[arg-type]
-    prims: list = [board_prim(m, T)]
+        prims = board_prims(m.board, T, hide)  # type: ignore[arg-type]
+        return [replace(prims[0], ident=ident), *prims[1:]] if ident else prims
+    prims: list = [board_prim(m, T, ident=ident)]
     if hide is not None:
         prims += board_prims(m.spec, T, hide)[1:]
     return prims

@@ -138,6 +138,8 @@ def simulate_session_stage(
     camera: str = "stereo",
     board: str | None = None,
     occlude: float = 0.0,
+    robot: bool = True,
+    arm_covers: int = 0,
 ) -> StageResult:
     """``simulate calibration``: a capture session in one of the four setups, with ground truth.
 
@@ -175,6 +177,11 @@ def simulate_session_stage(
         mount kept); the session records it.
     occlude : float
         Share of the samples whose board a plate partly hides (a third of its width; ChArUco only).
+    robot : bool
+        Draw the arm and the gripper (their collision geometry; eye-in-hand pose sessions: the tool
+        geometry) in the images.
+    arm_covers : int
+        Eye-to-hand: extra samples where a robot link crosses the cameras' view of the board.
 
     Returns
     -------
@@ -208,6 +215,7 @@ def simulate_session_stage(
                 ("pose_convention", pose_convention),
                 ("not_visible", not_visible),
                 ("joint_noise_deg", joint_noise_deg),
+                ("n_arm_covers", arm_covers),
             )
             if v
         ]
@@ -221,6 +229,7 @@ def simulate_session_stage(
             render=render_options(noise, blur, vignetting, gray),
             n_mispaired=mispaired,
             occlude=occlude,
+            draw_robot=robot,
         )
         path = simulate_eye_in_hand_session(wc, poses, seed, out, eo)
         poses = len(q_eih) if q_eih is not None else poses
@@ -244,6 +253,8 @@ def simulate_session_stage(
         write_joints=joints,
         camera=camera,
         occlude=occlude,
+        draw_robot=robot,
+        n_arm_covers=arm_covers,
     )
     n = len(q_from) if q_from is not None else poses
     path = simulate_calibration_session(wc, n, seed, out, opt)
@@ -259,12 +270,14 @@ def simulate_scene_stage(
     seed: int = 0,
     *,
     objects: Sequence[str] | None = None,
-    distractors: int = 0,
+    distractors: int | None = None,
     noise: float = 2.0,
     blur: float = 0.0,
     vignetting: float = 0.0,
     image_scale: float = 1.0,
     joints: Sequence[float] | None = None,
+    difficulty: str = "easy",
+    robot: bool = True,
 ) -> StageResult:
     """``simulate scene``: one stereo pair of the table with the workcell's objects, with ground truth.
 
@@ -278,10 +291,17 @@ def simulate_scene_stage(
         Random seed of the object poses and the noise.
     objects : sequence of str, optional
         Names of the objects to place (default all of the workcell's).
-    distractors : int
-        Random boxes in colours no object's HSV range matches.
+    distractors : int, optional
+        Random boxes in colours no object's HSV range matches (default: the preset's, 0 but for
+        ``hard``).
     noise, blur, vignetting, image_scale
         Look of the images (see :func:`render_options`).
+    difficulty : str
+        ``easy`` (the original scenes), ``cluttered`` or ``hard``
+        (:func:`pickplace.sim.scene.scene_preset`: instances, touching objects, the gripper over one,
+        gradient and spot light).
+    robot : bool
+        Draw the arm and the gripper (False: the images of the scene without the robot).
     joints : sequence of float, optional
         Seen by the rig on the tool (eye-in-hand: the simulator's wrist mount
         :data:`pickplace.sim.eye_in_hand.DEFAULT_T_TOOL_CAM`) with the arm at these joints (radians),
@@ -292,8 +312,11 @@ def simulate_scene_stage(
     StageResult
         ``outputs["scene"]``: the folder.
     """
-    from pickplace.sim.scene import SceneSimOptions, simulate_scene
+    from pickplace.sim.scene import SceneSimOptions, scene_preset, simulate_scene
 
+    preset = scene_preset(difficulty)
+    n_dis = preset.pop("n_distractors", 0) if distractors is None else distractors
+    preset.pop("n_distractors", None)
     wc = load(workcell)
     names = None
     if objects:
@@ -301,17 +324,21 @@ def simulate_scene_stage(
         for n in names:
             wc.object(n)  # InputError naming the known objects
     positive("image_scale", image_scale)
-    T_view = None
+    T_view = q_view = None
     if joints is not None:
         from pickplace.sim.eye_in_hand import DEFAULT_T_TOOL_CAM
 
-        T_view = wc.robot.fk_tool(wc.robot.check_q(joints)) @ DEFAULT_T_TOOL_CAM
+        q_view = wc.robot.check_q(joints)
+        T_view = wc.robot.fk_tool(q_view) @ DEFAULT_T_TOOL_CAM
     opt = SceneSimOptions(
         image_scale=image_scale,
         render=render_options(noise, blur, vignetting),
-        n_distractors=distractors,
+        n_distractors=n_dis,
         objects=names,
         T_base_cam=T_view,
+        draw_robot=robot,
+        q_robot=q_view,
+        **preset,
     )
     path = simulate_scene(wc, seed, out, opt)
     if joints is not None:
@@ -324,5 +351,6 @@ def simulate_scene_stage(
         )
         atomic_write_yaml(Path(path) / "ground_truth.yaml", gt)
     return StageResult(
-        outputs={"scene": Path(path)}, lines=(f"wrote left.png, right.png and ground_truth.yaml to {path}",)
+        outputs={"scene": Path(path)},
+        lines=(f"wrote left.png, right.png and ground_truth.yaml ({difficulty} scene) to {path}",),
     )
