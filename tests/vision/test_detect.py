@@ -22,6 +22,7 @@ from pickplace.geometry import (
 )
 from pickplace.vision import detect as D
 from pickplace.vision.detect import DetectOptions, Detector, read_detections, write_detections
+from pickplace.vision.refine import refine_pose_stereo
 
 ROOT = Path(__file__).resolve().parents[2]
 
@@ -75,8 +76,8 @@ def test_simulated_scene_poses(wc, detector, renderers, seed):
         # measured over 12 seeds: median 0.3 mm / 0.3 deg, max 1.2 mm / 0.9 deg; bounds with margin
         assert translation_error(d.T_base_obj, truth[name]) < 0.002
         assert rotation_error_deg(d.T_base_obj, truth[name]) < 1.5
-        assert d.inliers[0] >= DetectOptions().min_inliers
-        assert 0 < d.reproj_px < DetectOptions().max_reproj_px and 0.8 < d.score <= 1.0
+        assert d.inliers[0] >= DetectOptions().textured.min_inliers
+        assert 0 < d.reproj_px < DetectOptions().checks.max_reproj_px and 0.8 < d.score <= 1.0
         assert np.allclose(d.T_base_obj, wc.T_base_cam @ d.T_cam_obj)
         assert d.symmetric_axis is None and d.method == "texture"
         assert np.allclose(d.position_m, d.T_base_obj[:3, 3])
@@ -138,7 +139,7 @@ def test_template_mapping_and_stereo_pose_math(wc):
         ul += rng.normal(0, 0.2, ul.shape)
         ur += rng.normal(0, 0.2, ur.shape)
         T0 = T_cam @ make_T(rpy_to_R([0.03, -0.02, 0.05]), [0.004, -0.003, 0.01])
-        T, el, er = D._refine_pose_stereo(rig, T0, p, ul, ur)
+        T, el, er = refine_pose_stereo(rig, T0, p, ul, ur)
         assert el < 0.4 and er < 0.4
         errs_t.append(translation_error(T, T_cam))
         errs_r.append(rotation_error_deg(T, T_cam))

@@ -2,20 +2,53 @@
 
 ``segment`` finds candidate regions by HSV colour; ``features`` wraps ORB, FLANN-LSH matching and
 RANSAC homographies (every OpenCV edge case handled there); ``template`` rectifies a photo of an
-object face into a texture template; ``detect`` turns a stereo pair into the 6D poses of the
-workcell's objects in the robot base frame (``detections.json``); ``overlay`` draws detections on
-an image (returns the image, shows nothing).
+object face into a texture template; ``detect`` turns a stereo pair into the 6D poses of every
+instance of the workcell's objects in the robot base frame, through its stages ``detect_template``
+(template features), ``detect_textured`` (textured faces), ``refine`` (ECC and photometric
+refinement), ``detect_silhouette`` (untextured objects) and ``checks`` (acceptance, duplicates);
+``detection`` holds the results and ``detections.json``; ``overlay`` draws detections on an image
+(returns the image, shows nothing).
 
 Every public name of these modules is re-exported here.
 """
 
+from pickplace.vision.checks import (
+    CheckOptions,
+    face_size_error,
+    suppress_duplicates,
+)
 from pickplace.vision.detect import (
-    Detection,
     DetectOptions,
     Detector,
-    TemplateModel,
     detect_objects,
+)
+from pickplace.vision.detect_silhouette import (
+    SilhouetteContext,
+    SilhouetteOptions,
+    detect_silhouette,
+    frame_from_normal,
+    outline_points,
+    pair_regions,
+    table_frame,
+)
+from pickplace.vision.detect_template import (
+    TemplateModel,
+    blob_box,
+    gray_image,
+    roi_features,
+)
+from pickplace.vision.detect_textured import (
+    FaceHit,
+    TexturedContext,
+    TexturedOptions,
+    detect_textured,
+    find_faces,
+)
+from pickplace.vision.detection import (
+    Detection,
     detections_report,
+    not_found,
+    number_instances,
     read_detections,
     write_detections,
 )
@@ -33,6 +66,15 @@ from pickplace.vision.features import (
 )
 from pickplace.vision.overlay import (
     draw_overlay,
+)
+from pickplace.vision.refine import (
+    IdealMap,
+    PhotometricResult,
+    RefineOptions,
+    distort,
+    ecc_refine,
+    photometric_refine,
+    refine_pose_stereo,
 )
 from pickplace.vision.segment import (
     Blob,
@@ -75,13 +117,46 @@ __all__ = [
     "template_yaml_snippet",
     # detect
     "DetectOptions",
-    "Detection",
-    "TemplateModel",
     "Detector",
     "detect_objects",
+    # detect_template
+    "TemplateModel",
+    "gray_image",
+    "blob_box",
+    "roi_features",
+    # detect_textured
+    "TexturedOptions",
+    "TexturedContext",
+    "FaceHit",
+    "find_faces",
+    "detect_textured",
+    # refine
+    "RefineOptions",
+    "PhotometricResult",
+    "IdealMap",
+    "distort",
+    "ecc_refine",
+    "photometric_refine",
+    "refine_pose_stereo",
+    # detect_silhouette
+    "SilhouetteOptions",
+    "SilhouetteContext",
+    "table_frame",
+    "frame_from_normal",
+    "outline_points",
+    "pair_regions",
+    "detect_silhouette",
+    # checks
+    "CheckOptions",
+    "face_size_error",
+    "suppress_duplicates",
+    # detection
+    "Detection",
+    "not_found",
+    "number_instances",
+    "detections_report",
     "write_detections",
     "read_detections",
-    "detections_report",
     # overlay
     "draw_overlay",
 ]

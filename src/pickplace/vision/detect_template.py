@@ -1,0 +1,168 @@
+"""Texture templates of the workcell's objects: ORB features of a face image and the map from its
+pixels to the object frame; ORB features of an image region of interest.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
+
+import cv2
+import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+from pickplace.errors import InputError
+from pickplace.vision.features import DescriptorIndex, Features, orb_features
+from pickplace.vision.segment import Blob
+
+if TYPE_CHECKING:
+    from pickplace.vision.detect_textured import TexturedOptions
+    from pickplace.workcell import ObjectSpec
+
+__all__ = ["TemplateModel", "gray_image", "blob_box", "roi_features"]
+
+
+@dataclass(frozen=True)
+class TemplateModel:
+    """An object's texture template: its features (texture pixels) and the map to the object frame.
+
+    Texture pixel ``(u, v)`` (OpenCV pixel centres, the image spanning ``[-0.5, W - 0.5]``) lies on the
+    top face at ``x = (u + 0.5) / W * w - w / 2``, ``y = h / 2 - (v + 0.5) / H * h``, ``z = height / 2``
+    (image x along the object's +x, image down along the object's -y, centre at the face centre).
+    """
+
+    name: str
+    gray: NDArray[np.uint8]
+    features: Features
+    index: DescriptorIndex = field(repr=False, compare=False)
+    size_m: tuple[float, float] = (0.0, 0.0)
+    z_top: float = 0.0
+
+    @property
+    def size_px(self) -> tuple[int, int]:
+        """``(width, height)`` of the texture image in pixels."""
+        return int(self.gray.shape[1]), int(self.gray.shape[0])
+
+    def corners_px(self) -> NDArray[np.float64]:
+        """Texture image corners (4, 2): top-left, top-right, bottom-right, bottom-left."""
+        w, h = self.size_px
+        return np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
+
+    def grid_px(self, n: int, inset: float = 0.06) -> NDArray[np.float64]:
+        """An ``n x n`` grid of texture points (n*n, 2), inset from the edges by a fraction."""
+        w, h = self.size_px
+        u = np.linspace(-0.5 + inset * w, w - 0.5 - inset * w, n)
+        v = np.linspace(-0.5 + inset * h, h - 0.5 - inset * h, n)
+        uu, vv = np.meshgrid(u, v)
+        return np.column_stack([uu.ravel(), vv.ravel()])
+
+    def to_object(self, uv: ArrayLike) -> NDArray[np.float64]:
+        """Texture pixels (N, 2) -> points on the top face in the object frame (N, 3)."""
+        uv = np.asarray(uv, dtype=float).reshape(-1, 2)
+        w, h = self.size_px
+        x = (uv[:, 0] + 0.5) / w * self.size_m[0] - self.size_m[0] / 2
+        y = self.size_m[1] / 2 - (uv[:, 1] + 0.5) / h * self.size_m[1]
+        return np.column_stack([x, y, np.full(len(uv), self.z_top)])
+
+    @staticmethod
+    def build(spec: ObjectSpec, options: TexturedOptions | None = None) -> TemplateModel:
+        """Template of an ``ObjectSpec`` with a texture (features at ``options.template_scales``)."""
+        if options is None:
+            from pickplace.vision.detect_textured import TexturedOptions
+
+            options = TexturedOptions()
+        opt = options
+        tex = spec.texture
+        if tex is None:
+            raise InputError(f"object '{spec.name}': no texture to build a template from")
+        if tex.size_m is None or len(tex.size_m) != 2 or min(tex.size_m) <= 0:
+            raise InputError(
+                f"object '{spec.name}': texture {tex.image} has no physical size — "
+                "give texture.size_m: [width, height] in the workcell"
+            )
+        img = cv2.imread(str(tex.image), cv2.IMREAD_COLOR)
+        if img is None:
+            raise InputError(f"{tex.image}: cannot read the texture image of object '{spec.name}'")
+        gray = cv2.cvtColor(img, cv2.COLOR_BGR2GRAY)
+        parts = []
+        for s in opt.template_scales:
+            small = gray if s == 1.0 else cv2.resize(gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA)
+            f = orb_features(
+                small,
+                None,
+                opt.n_template_features,
+                fast_threshold=opt.fast_threshold,
+                edge_threshold=15,
+                patch_size=31,
+            )
+            # back to texture pixels: x_orig = (x_small + 0.5) / s - 0.5
+            parts.append(f.transformed(1.0 / s, (0.5 / s - 0.5, 0.5 / s - 0.5)))
+        feats = Features.concatenate(parts)
+        if len(feats) < 8:
+            raise InputError(
+                f"{tex.image}: only {len(feats)} ORB features in the texture of "
+                f"'{spec.name}' — use a texture with more detail"
+            )
+        return TemplateModel(
+            spec.name,
+            gray,
+            feats,
+            DescriptorIndex(feats.descriptors),
+            (float(tex.size_m[0]), float(tex.size_m[1])),
+            spec.height / 2.0,
+        )
+
+
+def gray_image(img: NDArray) -> NDArray[np.uint8]:
+    """A grey copy of a BGR image (a grey image as it is)."""
+    return cv2.cvtColor(img, cv2.COLOR_BGR2GRAY) if img.ndim == 3 else img
+
+
+def blob_box(b: Blob, s: float, margin: int, shape: tuple[int, int]) -> tuple[int, int, int, int]:
+    """Full-size ROI (x0, y0, x1, y1) of a blob found at scale ``s``."""
+    x, y, w, h = b.bbox
+    x0 = int(np.floor(x / s)) - margin
+    y0 = int(np.floor(y / s)) - margin
+    x1 = int(np.ceil((x + w) / s)) + margin
+    y1 = int(np.ceil((y + h) / s)) + margin
+    H, W = shape
+    return max(0, x0), max(0, y0), min(W, x1), min(H, y1)
+
+
+def roi_features(
+    gray: NDArray,
+    blob_mask_small: NDArray,
+    box: tuple[int, int, int, int],
+    s_seg: float,
+    opt: TexturedOptions,
+) -> Features:
+    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels."""
+    x0, y0, x1, y1 = box
+    crop = gray[y0:y1, x0:x1]
+    if crop.size == 0:
+        return Features.empty()
+    ext = max(x1 - x0, y1 - y0)
+    f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
+    if f > 1.0:
+        crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
+    hh, ww = crop.shape[:2]
+    fx, fy = ww / (x1 - x0), hh / (y1 - y0)
+    # ROI pixel -> full image: X = (x_r + 0.5) / fx - 0.5 + x0; full -> segmentation image:
+    # x_s = (X + 0.5) * s - 0.5. The blob mask is pulled onto the ROI grid with that map, dilated a bit.
+    s = s_seg
+    M = np.array([[s / fx, 0.0, (0.5 / fx + x0) * s - 0.5], [0.0, s / fy, (0.5 / fy + y0) * s - 0.5]])
+    m = cv2.warpAffine(blob_mask_small, M, (ww, hh), flags=cv2.INTER_NEAREST | cv2.WARP_INVERSE_MAP)
+    m = cv2.dilate(m, cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (9, 9)))
+    feats = orb_features(
+        crop,
+        m,
+        opt.n_roi_features,
+        fast_threshold=opt.fast_threshold,
+        edge_threshold=15,
+        patch_size=31,
+        n_levels=opt.n_levels,
+    )
+    pts = np.column_stack(
+        [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]
+    )
+    return Features(pts, feats.descriptors, feats.sizes / fx, feats.angles)

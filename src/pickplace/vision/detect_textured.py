@@ -1,0 +1,469 @@
+"""Textured objects (a texture image on a box's top face): every instance from ORB matches, a stereo
+pose refined photometrically.
+
+Per region of the object's colour in the left image: ORB features of the region (upsampled so the face
+is about as large as the template's working size, keypoints only inside the region) matched with
+FLANN-LSH + ratio test against the template's features, and a USAC homography texture -> *ideal*
+(undistorted) pixels, refined by ECC (:mod:`pickplace.vision.refine`). The matches inside a found face
+are then removed and the search repeats, so that touching boxes of one kind (one region) give one face
+each. The right image's homography is predicted from the left face's monocular pose and refined by ECC
+(ORB runs in the right image only when that fails). A grid of face points mapped by both homographies
+is triangulated and registered rigidly to the face's physical points; the pose is then refined by
+aligning the template with both images at once, which also measures the score: the fraction of the
+face that the images confirm. The pose turned by half a turn about the face normal is scored too, so a
+wrong match of a nearly symmetric texture is corrected, and a texture that cannot tell the two apart is
+reported with ``symmetry_deg = 180``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, replace
+from typing import TYPE_CHECKING
+
+import cv2
+import numpy as np
+from numpy.typing import NDArray
+
+from pickplace.calibration.triangulate import triangulate, undistort_pixels
+from pickplace.camera import StereoRig
+from pickplace.geometry import make_T, rigid_register, transform_points
+from pickplace.vision.checks import CheckOptions, face_size_error
+from pickplace.vision.detect_template import TemplateModel, blob_box, roi_features
+from pickplace.vision.detection import Detection, not_found
+from pickplace.vision.features import find_homography, is_convex_quad, perspective_transform
+from pickplace.vision.refine import (
+    IdealMap,
+    PhotometricResult,
+    RefineOptions,
+    distort,
+    ecc_refine,
+    photometric_refine,
+    refine_pose_stereo,
+)
+from pickplace.vision.segment import Blob
+
+if TYPE_CHECKING:
+    from pickplace.workcell import ObjectSpec
+
+__all__ = ["TexturedOptions", "TexturedContext", "FaceHit", "find_faces", "detect_textured"]
+
+_RZ_PI = make_T(np.diag([-1.0, -1.0, 1.0]))
+
+
+@dataclass(frozen=True)
+class TexturedOptions:
+    """Template features, matching and the face homographies of textured objects.
+
+    Attributes
+    ----------
+    roi_target_px : float
+        A region of interest is upsampled so that the region's longer side is about this many pixels.
+    max_roi_upscale : float
+    template_scales : tuple of float
+        Scales of the texture image at which template features are computed.
+    n_template_features : int
+        ORB features per template scale.
+    n_roi_features : int
+        ORB features per region of interest.
+    n_levels : int
+        ORB pyramid levels in the regions (the upsampling already brings the face near the template's
+        scales).
+    fast_threshold : int
+        ORB FAST threshold (regions and template).
+    ratio : float
+        Lowe ratio.
+    ransac_px : float
+        RANSAC threshold in full-size image pixels.
+    homography_method : int
+        ``cv2.findHomography`` method: ``cv2.USAC_ACCURATE`` (GC-RANSAC with local optimisation) is
+        about 8x faster than ``cv2.RANSAC`` on these match sets (0.27 vs 2.2 ms), same inliers.
+    min_inliers : int
+        RANSAC inliers needed in each image.
+    max_faces_per_region : int
+        Faces looked for in one region (touching boxes of one colour make one region).
+    stereo_transfer : bool
+        Find the texture with ORB in the left image only and predict the right image's homography from
+        the left face's monocular pose (``solvePnP``), then refine it by ECC; ORB runs in the right image
+        only when that fails.
+    transfer_max_shift_px : float
+        How far ECC may move the predicted right face corners.
+    grid : int
+        ``grid x grid`` face points used for triangulation and pose refinement.
+    min_corr : float
+        Least correlation of the template with the visible part of the face at the stereo pose.
+    """
+
+    roi_target_px: float = 300.0
+    max_roi_upscale: float = 4.0
+    template_scales: tuple[float, ...] = (0.6, 0.35)
+    n_template_features: int = 800
+    n_roi_features: int = 600
+    n_levels: int = 5
+    fast_threshold: int = 7
+    ratio: float = 0.85
+    ransac_px: float = 2.0
+    homography_method: int = cv2.USAC_ACCURATE
+    min_inliers: int = 12
+    max_faces_per_region: int = 3
+    stereo_transfer: bool = True
+    transfer_max_shift_px: float = 10.0
+    grid: int = 5
+    min_corr: float = 0.6
+
+
+@dataclass(frozen=True)
+class TexturedContext:
+    """What the textured stage needs of the rig: the rig, its ideal-image maps and ``T_base_cam``."""
+
+    rig: StereoRig
+    imaps: tuple[IdealMap, IdealMap]
+    T_base_cam: NDArray[np.float64]
+
+
+@dataclass(frozen=True)
+class FaceHit:
+    """A textured face found in one image.
+
+    Attributes
+    ----------
+    H : ndarray, shape (3, 3)
+        Texture pixels -> ideal (undistorted) image pixels.
+    inliers : int
+        RANSAC inliers (0 when predicted from the other image).
+    corr : float
+        ECC correlation (-1 when not refined).
+    blob : Blob or None
+        The region it was found in.
+    """
+
+    H: NDArray[np.float64]
+    inliers: int
+    corr: float
+    blob: Blob | None
+
+
+def _inside_quad(p: NDArray, quad: NDArray, margin: float) -> NDArray:
+    """Which points (N, 2) lie inside a convex quad (4, 2) grown by ``margin`` pixels."""
+    c = quad.mean(axis=0)
+    q = c + (quad - c) * (1.0 + margin / max(np.linalg.norm(quad - c, axis=1).min(), 1e-9))
+    a, b = q, np.roll(q, -1, axis=0)
+    cross = (b[None, :, 0] - a[None, :, 0]) * (p[:, None, 1] - a[None, :, 1]) - (
+        b[None, :, 1] - a[None, :, 1]
+    ) * (p[:, None, 0] - a[None, :, 0])
+    return np.all(cross >= 0, axis=1) | np.all(cross <= 0, axis=1)
+
+
+def find_faces(
+    ctx: TexturedContext,
+    tm: TemplateModel,
+    gray: NDArray,
+    k: int,
+    bgr: NDArray,
+    spec: ObjectSpec,
+    blobs: list[Blob],
+    scale: float,
+    margin_px: int,
+    opt: TexturedOptions,
+    refine: RefineOptions,
+) -> tuple[list[FaceHit], str]:
+    """Every textured face of one object in one image (several per region when they touch).
+
+    Parameters
+    ----------
+    ctx : TexturedContext
+    tm : TemplateModel
+    gray, bgr : ndarray
+        The image, grey (H, W) and BGR (H, W, 3).
+    k : int
+        0 for the left image, 1 for the right.
+    spec : ObjectSpec
+    blobs : list of Blob
+        The object's colour regions in that image (found at ``scale``).
+    scale : float
+    margin_px : int
+        Margin around a region's bounding box (full-size pixels).
+    opt : TexturedOptions
+    refine : RefineOptions
+
+    Returns
+    -------
+    faces : list of FaceHit
+    reason : str
+        Why nothing was found (the most advanced failure), when ``faces`` is empty.
+    """
+    cam = ctx.rig.left if k == 0 else ctx.rig.right
+    corners = tm.corners_px()
+    faces: list[FaceHit] = []
+    why, stage = "no region of the object's colour", 0
+    for b in blobs:
+        box = blob_box(b, scale, margin_px, gray.shape[:2])
+        feats = roi_features(gray, b.mask, box, scale, opt)
+        m = tm.index.match(feats.descriptors, opt.ratio)
+        if len(m) == 0:
+            if stage == 0:
+                why, stage = "0 template matches in the region", 1
+            continue
+        pts = undistort_pixels(cam, feats.points[m[:, 0]])
+        src = tm.features.points[m[:, 1]]
+        keep = np.ones(len(m), bool)
+        for _ in range(opt.max_faces_per_region):
+            if keep.sum() < opt.min_inliers:
+                if stage <= 1:
+                    why, stage = f"{int(keep.sum())} template matches in the region", 1
+                break
+            idx = np.flatnonzero(keep)
+            hr = find_homography(
+                src[idx], pts[idx], opt.ransac_px, opt.min_inliers, method=opt.homography_method
+            )
+            if not hr.found:
+                if stage <= 2:
+                    why, stage = hr.reason, 2
+                break
+            quad = perspective_transform(hr.H, corners)
+            if not is_convex_quad(quad, min_area=20.0):
+                if stage <= 3:
+                    why, stage = "matched face is not a convex quadrilateral", 3
+                break
+            # the matches on this face are spent: the next round looks for another face of the region
+            keep[idx[hr.inliers]] = False
+            keep &= ~_inside_quad(pts, quad, 2.0)
+            H, corr = hr.H, -1.0
+            if refine.ecc and (refine.ecc_left or k != 0):
+                He, corr = ecc_refine(gray, ctx.imaps[k], tm, hr.H, refine, None, bgr, spec)
+                if He is None:
+                    if stage <= 4:
+                        why, stage = (
+                            f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)",
+                            4,
+                        )
+                    continue
+                H = He
+            faces.append(FaceHit(H, hr.n_inliers, corr, b))
+    return faces, why
+
+
+def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
+    """Right-image (ideal pixels) homography predicted from the left one: the face's monocular pose
+    (IPPE on face points), projected into the right camera.
+    """
+    g = tm.grid_px(3, 0.0)
+    uv = perspective_transform(H_left, g)
+    p = tm.to_object(g)
+    ok, rv, tv = cv2.solvePnP(p, uv, rig.left.K, np.zeros(5), flags=cv2.SOLVEPNP_IPPE)
+    if not ok:
+        return H_left
+    X = p @ cv2.Rodrigues(rv)[0].T + tv.ravel()
+    q = (X @ rig.R.T + rig.T.reshape(3)) @ rig.right.K.T
+    uv_r = q[:, :2] / q[:, 2:3]
+    H, _ = cv2.findHomography(g.reshape(-1, 1, 2), uv_r.reshape(-1, 1, 2), 0)
+    return H if H is not None else H_left
+
+
+def _crops(
+    ctx: TexturedContext, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple, spec: ObjectSpec
+) -> tuple[list, list]:
+    rig = ctx.rig
+    cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
+    Xc = transform_points(T, tm.to_object(tm.corners_px()))
+    crops = []
+    for (K, Rk, tk), imap, g, im in zip(cams, ctx.imaps, gray, bgr, strict=True):
+        q = (Xc @ Rk.T + tk) @ K.T
+        uv = q[:, :2] / q[:, 2:3]
+        x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
+        x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
+        crops.append(
+            (imap.crop(g, x0, y0, x1, y1), int(x0), int(y0), imap.color_mask(im, spec, x0, y0, x1, y1))
+        )
+    return crops, cams
+
+
+def _right_face(
+    ctx: TexturedContext, tm: TemplateModel, HL: NDArray, right_faces: list[FaceHit]
+) -> FaceHit | None:
+    """The right face (found by ORB) that the left one predicts: nearest centre within 40 px."""
+    c = perspective_transform(_transfer(ctx.rig, tm, HL), tm.grid_px(1, 0.5))[0]
+    best, dmin = None, 40.0
+    for f in right_faces:
+        d = float(np.linalg.norm(perspective_transform(f.H, tm.grid_px(1, 0.5))[0] - c))
+        if d < dmin:
+            best, dmin = f, d
+    return best
+
+
+def detect_textured(
+    ctx: TexturedContext,
+    spec: ObjectSpec,
+    tm: TemplateModel,
+    gray: list[NDArray],
+    bgr: tuple[NDArray, NDArray],
+    blobs: list[list[Blob]],
+    scale: float,
+    margin_px: int,
+    opt: TexturedOptions,
+    refine: RefineOptions,
+    checks: CheckOptions,
+) -> tuple[list[Detection], list[Detection]]:
+    """Every instance of one textured object in a stereo pair.
+
+    Parameters
+    ----------
+    ctx : TexturedContext
+    spec : ObjectSpec
+    tm : TemplateModel
+    gray : list of ndarray, shape (H, W), uint8
+        Left and right grey images.
+    bgr : tuple of ndarray, shape (H, W, 3), uint8
+        Left and right colour images.
+    blobs : list of list of Blob
+        The object's colour regions, left and right (found at ``scale``).
+    scale : float
+    margin_px : int
+    opt : TexturedOptions
+    refine : RefineOptions
+    checks : CheckOptions
+
+    Returns
+    -------
+    found : list of Detection
+        Accepted candidates (duplicates not yet removed, instances not numbered).
+    rejected : list of Detection
+        ``found=False`` candidates with their reasons (one when no face was found at all).
+    """
+    faces_l, why_l = find_faces(ctx, tm, gray[0], 0, bgr[0], spec, blobs[0], scale, margin_px, opt, refine)
+    if not faces_l:
+        return [], [not_found(spec.name, f"texture not found in the left image: {why_l}", "texture")]
+    found, rejected = [], []
+    right_faces: list[FaceHit] | None = None
+    why_r = ""
+    for fl in faces_l:
+        fr, how = None, "ORB left, predicted + ECC right"
+        if opt.stereo_transfer and refine.ecc:
+            HR, cr = ecc_refine(
+                gray[1],
+                ctx.imaps[1],
+                tm,
+                _transfer(ctx.rig, tm, fl.H),
+                refine,
+                opt.transfer_max_shift_px,
+                bgr[1],
+                spec,
+            )
+            if HR is not None:
+                fr = FaceHit(HR, 0, cr, None)
+        if fr is None:
+            if right_faces is None:
+                right_faces, why_r = find_faces(
+                    ctx, tm, gray[1], 1, bgr[1], spec, blobs[1], scale, margin_px, opt, refine
+                )
+            fr, how = _right_face(ctx, tm, fl.H, right_faces), "ORB in both images"
+        if fr is None:
+            rejected.append(
+                not_found(
+                    spec.name,
+                    f"texture not found in the right image: {why_r or 'no face where the left one predicts'}",
+                    "texture",
+                    (fl.inliers, 0),
+                    (fl.blob, None),
+                )
+            )
+            continue
+        d = _stereo_pose(ctx, spec, tm, fl, fr, how, gray, bgr, opt, refine, checks)
+        (found if d.found else rejected).append(d)
+    return found, rejected
+
+
+def _stereo_pose(
+    ctx: TexturedContext,
+    spec: ObjectSpec,
+    tm: TemplateModel,
+    fl: FaceHit,
+    fr: FaceHit,
+    how: str,
+    gray: list[NDArray],
+    bgr: tuple[NDArray, NDArray],
+    opt: TexturedOptions,
+    refine: RefineOptions,
+    checks: CheckOptions,
+) -> Detection:
+    """The pose of one face seen in both images, refined and checked."""
+    rig = ctx.rig
+    inl = (fl.inliers, fr.inliers)
+    bb = (fl.blob, fr.blob)
+
+    def reject(reason: str) -> Detection:
+        return not_found(spec.name, reason, "texture", inl, bb)
+
+    # homographies are in ideal pixels; the rig's functions take raw (distorted) pixels
+    g = tm.grid_px(opt.grid)
+    uv_l = distort(rig.left, perspective_transform(fl.H, g))
+    uv_r = distort(rig.right, perspective_transform(fr.H, g))
+    p_obj = tm.to_object(g)
+    X = triangulate(rig, uv_l, uv_r)
+    if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):
+        return reject("triangulated face behind the camera (left/right mismatch)")
+    # a gross size check before any model is imposed: face edge lengths from the corner points
+    c_l = distort(rig.left, perspective_transform(fl.H, tm.corners_px()))
+    c_r = distort(rig.right, perspective_transform(fr.H, tm.corners_px()))
+    size_err, edges, expect = face_size_error(triangulate(rig, c_l, c_r), tm.size_m)
+    if size_err > checks.max_size_error:
+        return reject(
+            f"face size off by {100 * size_err:.0f}% (edges {np.round(edges * 1000, 1).tolist()} mm, "
+            f"expected {np.round(expect * 1000, 1).tolist()} mm): left/right mismatch or another object"
+        )
+    T = rigid_register(p_obj, X)
+    reg_rms = float(np.sqrt(np.mean(np.sum((transform_points(T, p_obj) - X) ** 2, axis=1))))
+    if reg_rms > checks.max_register_rms_m:
+        return reject(f"triangulated face not planar/rigid (RMS {reg_rms * 1000:.1f} mm)")
+    sym = None
+    if not refine.photometric:
+        T, el, er = refine_pose_stereo(rig, T, p_obj, uv_l, uv_r)
+        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        pr = photometric_refine(tm, T, crops, cams, replace(refine, photo_iters=0))
+    else:
+        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        pr = photometric_refine(tm, T, crops, cams, refine)
+        # half a turn about the face normal: the same footprint, the texture decides
+        flip = photometric_refine(tm, pr.T_cam_obj @ _RZ_PI, crops, cams, replace(refine, photo_iters=0))
+        if flip.score > pr.score + 0.1:
+            pr = photometric_refine(tm, flip.T_cam_obj, crops, cams, refine)
+        elif flip.score > pr.score - 0.1:
+            sym = 180.0
+        T = pr.T_cam_obj
+        _, el, er = refine_pose_stereo(rig, T, p_obj, uv_l, uv_r, iterate=False)
+    if pr.corr < opt.min_corr:
+        return reject(f"texture does not correlate at the stereo pose ({pr.corr:.2f})")
+    reproj = max(el, er)
+    if reproj > checks.max_reproj_px:
+        return reject(
+            f"reprojection error {el:.2f} / {er:.2f} px (left/right) above {checks.max_reproj_px} px"
+        )
+    face_c = transform_points(T, [[0.0, 0.0, tm.z_top]])[0]
+    if float(T[:3, 2] @ (-face_c)) <= 0:
+        return reject("textured face points away from the camera")
+    score = _score(pr)
+    if score < checks.min_score:
+        return reject(
+            f"score {score:.2f} below {checks.min_score}: the images confirm too little of the face "
+            f"({100 * pr.confirmed[0]:.0f}% / {100 * pr.confirmed[1]:.0f}%)"
+        )
+    return Detection(
+        spec.name,
+        True,
+        ctx.T_base_cam @ T,
+        T,
+        score,
+        inl,
+        reproj,
+        f"texture matched ({how}): {inl[0]}/{inl[1]} inliers, face confirmed {100 * pr.confirmed[0]:.0f}% / "
+        f"{100 * pr.confirmed[1]:.0f}%, correlation {pr.corr:.3f}, face size within {100 * size_err:.1f}%, "
+        f"reprojection {el:.2f}/{er:.2f} px",
+        "texture",
+        "z" if sym else None,
+        sym,
+        (c_l, c_r),
+        bb,
+    )
+
+
+def _score(pr: PhotometricResult) -> float:
+    return float(np.clip(pr.score, 0.0, 1.0))
