@@ -1,16 +1,26 @@
-"""Benchmark of ``pickplace.vision.detect`` on simulated scenes (accuracy, absent objects, speed).
+"""Benchmark of ``pickplace.vision.detect`` on simulated scenes: recall, false positives, pose errors, time.
 
-Each seed renders one 1280x720 stereo pair of the default workcell (``pickplace.sim.scene``: objects at
-random poses on the table, 0.8-1.2 m from the camera, sensor noise sigma 2 grey levels, distractor boxes
-of other colours). With ``--drop P`` every object is left out of a scene with probability P (at least
-one object stays), so absent objects are exercised: none may be reported found.
+Presets:
+
+- ``default``: one instance per object at random poses on the table (``pickplace.sim.scene``), 0.8-1.2 m
+  from the camera, sensor noise sigma 2 grey levels, distractor boxes of other colours; with ``--drop P``
+  every object is left out with probability P (at least one stays), so absent objects are exercised.
+- ``cluttered``: 1-3 instances of each object, about half of them touching another (side by side, in
+  front of one another), so that some are partly hidden; distractors as above.
+
+Each object's *visible fraction* is its pixels in the left image over its pixels when rendered alone.
+Detections are matched to ground-truth instances of the same name (nearest first, within 25 mm); a
+detection matching none is a false positive. Recall counts the instances at least ``--min-visible``
+visible (default 0.6).
 
 Usage::
 
-    python scripts/bench_detect.py --seeds 50 [--drop 0.25] [--distractors 2] [--out bench_detect.json]
+    python scripts/bench_detect.py --preset cluttered --seeds 50 [--first-seed 1000] [--out b.json]
+    python scripts/bench_detect.py --preset default --seeds 50 --drop 0.25
 
-Prints per object: found rate (present), false detections (absent), position / rotation error
-(median, p95, max), and the detection time per stereo pair (median, one core: cv2.setNumThreads(1)).
+Prints per object: recall, false positives, position / rotation error (median, p95, max; a cylinder's
+rotation as its axis' angle), and the detection time per stereo pair (median wall and CPU on one core:
+``cv2.setNumThreads(1)``; set ``OMP_NUM_THREADS=1`` too). ``--scale`` renders a scaled rig (0.5: 640x360).
 """
 
 from __future__ import annotations
@@ -24,11 +34,22 @@ import time
 import cv2
 import numpy as np
 
-from pickplace.geometry import rotation_error_deg, translation_error
+from pickplace.camera import StereoRig
+from pickplace.geometry import make_T, rotation_error_deg, rpy_to_R, translation_error
+from pickplace.sim.common import scaled_rig
 from pickplace.sim.render import Renderer, RenderOptions
-from pickplace.sim.scene import SceneSimOptions, render_scene, sample_scene
+from pickplace.sim.scene import (
+    PlacedObject,
+    Scene,
+    SceneSimOptions,
+    object_prim,
+    render_scene,
+    sample_scene,
+)
 from pickplace.vision.detect import DetectOptions, Detector
-from pickplace.workcell import load_workcell
+from pickplace.workcell import Workcell, load_workcell
+
+MATCH_M = 0.025
 
 
 def axis_error_deg(T1: np.ndarray, T2: np.ndarray) -> float:
@@ -37,72 +58,185 @@ def axis_error_deg(T1: np.ndarray, T2: np.ndarray) -> float:
     return float(np.degrees(np.arccos(c)))
 
 
+def _footprint(p: PlacedObject, grow: float = 0.0) -> np.ndarray:
+    """Footprint polygon (N, 2) of a placed object on the table (grown by ``grow`` m)."""
+    T = p.T_base_obj
+    if p.shape == "box":
+        a, b = p.size[0] / 2 + grow, p.size[1] / 2 + grow
+        loc = np.array([[-a, -b], [a, -b], [a, b], [-a, b]])
+    else:
+        t = np.linspace(0, 2 * np.pi, 16, endpoint=False)
+        loc = (p.size[0] + grow) / np.cos(np.pi / 16) * np.column_stack([np.cos(t), np.sin(t)])
+    return loc @ T[:2, :2].T + T[:2, 3]
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
+    """Convex polygons intersect (separating axis test)."""
+    for poly in (a, b):
+        e = np.roll(poly, -1, axis=0) - poly
+        for n in np.column_stack([-e[:, 1], e[:, 0]]):
+            pa, pb = a @ n, b @ n
+            if pa.max() < pb.min() or pb.max() < pa.min():
+                return False
+    return True
+
+
+def cluttered_scene(wc: Workcell, rng: np.random.Generator, n_distractors: int = 2) -> Scene:
+    """1-3 instances of each object, about half placed touching an earlier one; a few distractors."""
+    t = wc.table
+    (x0, x1), (y0, y1), z = t.x_range, t.y_range, t.z_top
+    placed: list[PlacedObject] = []
+
+    def h(shape, size):
+        return size[2] if shape == "box" else size[1]
+
+    def try_place(name, shape, size, col, spec) -> bool:
+        for _ in range(400):
+            yaw = rng.uniform(-np.pi, np.pi)
+            if placed and rng.uniform() < 0.5:
+                nb = placed[int(rng.integers(len(placed)))]
+                ang = np.arctan2(nb.T_base_obj[1, 0], nb.T_base_obj[0, 0]) + rng.integers(4) * np.pi / 2
+                r_nb = nb.size[0] / 2 if nb.shape == "box" else nb.size[0]
+                r_new = size[0] / 2 if shape == "box" else size[0]
+                if nb.shape == "box" and rng.integers(4) % 2:
+                    r_nb = nb.size[1] / 2
+                d = r_nb + r_new + 0.002
+                xy = nb.T_base_obj[:2, 3] + d * np.array([np.cos(ang), np.sin(ang)])
+                yaw = ang if rng.uniform() < 0.5 else yaw
+            else:
+                xy = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1)])
+            T = make_T(rpy_to_R([0.0, 0.0, yaw]), [xy[0], xy[1], z + h(shape, size) / 2])
+            p = PlacedObject(name, shape, tuple(size), col, T, spec)
+            fp = _footprint(p)
+            if fp[:, 0].min() < x0 or fp[:, 0].max() > x1 or fp[:, 1].min() < y0 or fp[:, 1].max() > y1:
+                continue
+            if any(_overlap(_footprint(p, 0.0005), _footprint(q, 0.0005)) for q in placed):
+                continue
+            placed.append(p)
+            return True
+        return False
+
+    objs = []
+    for spec in wc.objects:
+        for _ in range(int(rng.integers(1, 4))):
+            if try_place(spec.name, spec.shape, spec.size, spec.color_bgr, spec):
+                objs.append(placed[-1])
+    dis = []
+    base = sample_scene(wc, rng, SceneSimOptions(objects=(), n_distractors=n_distractors))
+    for k, d in enumerate(base.distractors):
+        if try_place(f"distractor_{k}", "box", d.size, d.color_bgr, None):
+            dis.append(placed[-1])
+    return Scene(tuple(objs), tuple(dis))
+
+
+def visible_fractions(
+    wc: Workcell, scene: Scene, rig: StereoRig, ids: np.ndarray, rend: Renderer
+) -> list[float]:
+    """Per object: left-image pixels showing it over its pixels when rendered alone."""
+    from pickplace.geometry import invert
+
+    T_cam_base = invert(wc.T_base_cam)
+    out = []
+    cache: dict = {}
+    for k, p in enumerate(scene.objects):
+        seen = int((ids == k + 1).sum())
+        _, alone = rend.render(
+            [object_prim(p, 1, cache)], T_cam_base, RenderOptions(noise_sigma=0.0), return_ids=True
+        )
+        full = int((alone == 1).sum())
+        out.append(seen / full if full else 0.0)
+    return out
+
+
 def run(
     seeds: int,
-    drop: float,
-    distractors: int,
-    noise: float,
-    workcell: str,
+    preset: str = "default",
     first_seed: int = 0,
+    drop: float = 0.25,
+    distractors: int = 2,
+    noise: float = 2.0,
+    workcell: str = "ur5_table",
+    scale: float = 1.0,
+    min_visible: float = 0.6,
     options: DetectOptions | None = None,
     verbose: bool = False,
-    blur: float = 0.0,
-    vignetting: float = 0.0,
-    eye_scale: float = 1.0,
 ) -> dict:
+    """Detect in ``seeds`` rendered scenes and compare with the ground truth (see the module doc)."""
     cv2.setNumThreads(1)
-    wc = load_workcell(workcell)
-    rig = wc.stereo
-    if eye_scale != 1.0:
-        # move the camera along its viewing ray towards (or away from) the table region's centre
-        c = np.array([np.mean(wc.table.x_range), np.mean(wc.table.y_range), wc.table.z_top])
-        T = wc.T_base_cam.copy()
-        T[:3, 3] = c + eye_scale * (T[:3, 3] - c)
-        wc.T_base_cam = T
-    render = RenderOptions(noise_sigma=noise, blur_sigma=blur, vignetting=vignetting)
+    wc = load_workcell(workcell, check_home=False)
+    rig = scaled_rig(wc.stereo, scale)
+    render = RenderOptions(noise_sigma=noise)
     rends = (Renderer(rig.left, render.supersample), Renderer(rig.right, render.supersample))
     det = Detector(rig, wc.T_base_cam, wc, options=options)
     names = [o.name for o in wc.objects]
-    rec: dict = {
-        n: {"present": 0, "found": 0, "false": 0, "pos_mm": [], "rot_deg": [], "dist_m": []} for n in names
+    rec = {
+        n: {
+            "present": 0,
+            "visible": 0,
+            "found": 0,
+            "found_hidden": 0,
+            "false": 0,
+            "pos_mm": [],
+            "rot_deg": [],
+        }
+        for n in names
     }
-    times, cpu = [], []
-    misses = []
+    times, cpu, misses = [], [], []
     for k in range(seeds):
         seed = first_seed + k
-        rng = np.random.default_rng([seed, 7])
-        keep = tuple(n for n in names if rng.uniform() >= drop) or (names[int(rng.integers(len(names)))],)
-        opt = SceneSimOptions(render=render, objects=keep, n_distractors=distractors)
-        scene = sample_scene(wc, np.random.default_rng(seed), opt)
-        left, right = render_scene(wc, scene, rig, rends, render, [seed])
+        if preset == "cluttered":
+            scene = cluttered_scene(wc, np.random.default_rng([seed, 18]), distractors)
+        else:
+            rng = np.random.default_rng([seed, 7])
+            keep = tuple(n for n in names if rng.uniform() >= drop) or (names[int(rng.integers(len(names)))],)
+            opt = SceneSimOptions(render=render, objects=keep, n_distractors=distractors)
+            scene = sample_scene(wc, np.random.default_rng(seed), opt)
+        (left, ids), (right, _) = render_scene(wc, scene, rig, rends, render, [seed], return_ids=True)
+        vis = visible_fractions(wc, scene, rig, ids, rends[0])
         t0, c0 = time.perf_counter(), time.process_time()
         dets = det.detect(left, right)
         times.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
-        truth = {p.name: p.T_base_obj for p in scene.objects}
-        for d in dets:
-            r = rec[d.name]
-            if d.name in truth:
-                r["present"] += 1
-                if d.found:
+        found = [d for d in dets if d.found]
+        used: set[int] = set()
+        pairs = sorted(
+            (translation_error(d.T_base_obj, p.T_base_obj), i, j)
+            for i, d in enumerate(found)
+            for j, p in enumerate(scene.objects)
+            if p.name == d.name
+        )
+        match: dict[int, int] = {}
+        for dist, i, j in pairs:
+            if dist < MATCH_M and i not in match and j not in used:
+                match[i] = j
+                used.add(j)
+        for j, p in enumerate(scene.objects):
+            r = rec[p.name]
+            r["present"] += 1
+            if vis[j] >= min_visible:
+                r["visible"] += 1
+                if j in used:
                     r["found"] += 1
-                    T = truth[d.name]
-                    r["pos_mm"].append(1000 * translation_error(d.T_base_obj, T))
-                    r["rot_deg"].append(
-                        axis_error_deg(d.T_base_obj, T)
-                        if d.symmetric_axis == "z" and d.symmetry_deg == 0.0
-                        else rotation_error_deg(d.T_base_obj, T)
-                    )
-                    r["dist_m"].append(float(np.linalg.norm(d.T_cam_obj[:3, 3])))
                 else:
-                    misses.append((seed, d.name, d.reason))
-            elif d.found:
+                    misses.append((seed, p.name, f"visible {vis[j]:.2f}", det_reason(dets, det, p.name)))
+            elif j in used:
+                r["found_hidden"] += 1
+        for i, d in enumerate(found):
+            r = rec[d.name]
+            if i not in match:
                 r["false"] += 1
-                misses.append((seed, d.name, "FALSE DETECTION: " + d.reason))
+                misses.append((seed, d.name, "FALSE POSITIVE", f"score {d.score:.2f}: {d.reason}"))
+                continue
+            T = scene.objects[match[i]].T_base_obj
+            r["pos_mm"].append(1000 * translation_error(d.T_base_obj, T))
+            sym = d.symmetric_axis == "z" and d.symmetry_deg == 0.0
+            r["rot_deg"].append(
+                axis_error_deg(d.T_base_obj, T) if sym else rotation_error_deg(d.T_base_obj, T)
+            )
         if verbose:
             print(
-                f"seed {seed}: {1000 * times[-1]:.0f} ms, "
-                + ", ".join(f"{d.name}:{'found' if d.found else '-'}" for d in dets),
+                f"seed {seed}: {1000 * times[-1]:.0f} ms, {len(found)} found / {len(scene.objects)} placed "
+                f"(visible {', '.join(f'{v:.2f}' for v in vis)})",
                 flush=True,
             )
 
@@ -112,85 +246,111 @@ def run(
             return {}
         return {"median": float(np.median(a)), "p95": float(np.percentile(a, 95)), "max": float(a.max())}
 
+    allpos = [x for r in rec.values() for x in r["pos_mm"]]
+    allrot = [x for r in rec.values() for x in r["rot_deg"]]
+    vis_total = sum(r["visible"] for r in rec.values())
     out = {
+        "preset": preset,
         "seeds": seeds,
         "first_seed": first_seed,
-        "drop": drop,
+        "drop": drop if preset == "default" else None,
         "distractors": distractors,
         "noise_sigma": noise,
-        "blur_sigma": blur,
-        "vignetting": vignetting,
-        "eye_scale": eye_scale,
+        "scale": scale,
+        "min_visible": min_visible,
         "load_avg": os.getloadavg(),
         "time_ms": {
             "wall_median": 1000 * float(np.median(times)),
             "cpu_median": 1000 * float(np.median(cpu)),
             "wall_p95": 1000 * float(np.percentile(times, 95)),
         },
+        "recall": sum(r["found"] for r in rec.values()) / vis_total if vis_total else None,
+        "false_positives": sum(r["false"] for r in rec.values()),
+        "pos_mm": stats(allpos),
+        "rot_deg": stats(allrot),
         "objects": {},
         "misses": misses,
     }
     for n, r in rec.items():
         out["objects"][n] = {
             "present": r["present"],
+            "visible": r["visible"],
             "found": r["found"],
-            "false_detections": r["false"],
-            "found_rate": r["found"] / r["present"] if r["present"] else None,
+            "found_less_visible": r["found_hidden"],
+            "false_positives": r["false"],
+            "recall": r["found"] / r["visible"] if r["visible"] else None,
             "pos_mm": stats(r["pos_mm"]),
             "rot_deg": stats(r["rot_deg"]),
-            "distance_m": stats(r["dist_m"]),
         }
     return out
 
 
+def det_reason(dets: list, det: Detector, name: str) -> str:
+    """Why an object instance was missed: the object's not-found reason, or its first rejected candidate."""
+    for d in dets:
+        if d.name == name and not d.found:
+            return d.reason
+    rej = [d.reason for d in det.rejected if d.name == name]
+    return rej[0] if rej else "no candidate"
+
+
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("--preset", choices=("default", "cluttered"), default="default")
     ap.add_argument("--seeds", type=int, default=50)
     ap.add_argument("--first-seed", type=int, default=0)
-    ap.add_argument("--drop", type=float, default=0.25, help="probability of leaving an object out")
+    ap.add_argument(
+        "--drop", type=float, default=0.25, help="default preset: probability of leaving an object out"
+    )
     ap.add_argument("--distractors", type=int, default=2)
     ap.add_argument("--noise", type=float, default=2.0, help="sensor noise sigma (grey levels)")
-    ap.add_argument("--blur", type=float, default=0.0, help="Gaussian blur sigma (px)")
-    ap.add_argument("--vignetting", type=float, default=0.0, help="relative darkening at the corners")
-    ap.add_argument(
-        "--eye-scale",
-        type=float,
-        default=1.0,
-        help="scale the camera's distance to the table centre (0.75: objects ~0.8 m away)",
-    )
+    ap.add_argument("--scale", type=float, default=1.0, help="render a scaled rig (0.5: 640x360)")
+    ap.add_argument("--min-visible", type=float, default=0.6, help="recall counts instances this visible")
     ap.add_argument("--workcell", default="ur5_table")
     ap.add_argument("--out", help="write the numbers as JSON")
     ap.add_argument("-v", "--verbose", action="store_true")
     a = ap.parse_args(argv)
     res = run(
         a.seeds,
+        a.preset,
+        a.first_seed,
         a.drop,
         a.distractors,
         a.noise,
         a.workcell,
-        a.first_seed,
+        a.scale,
+        a.min_visible,
         verbose=a.verbose,
-        blur=a.blur,
-        vignetting=a.vignetting,
-        eye_scale=a.eye_scale,
     )
     print(
-        f"{a.seeds} scenes, drop {a.drop}, {a.distractors} distractors, noise {a.noise}, blur {a.blur}, "
-        f"vignetting {a.vignetting}, eye scale {a.eye_scale}; "
-        f"load average {res['load_avg'][0]:.1f}"
+        f"{a.preset}: {a.seeds} scenes from seed {a.first_seed}, {a.distractors} distractors, "
+        f"noise {a.noise}, "
+        f"scale {a.scale}; load average {res['load_avg'][0]:.1f}"
     )
     print(
         f"time per stereo pair: median {res['time_ms']['wall_median']:.1f} ms wall "
         f"({res['time_ms']['cpu_median']:.1f} ms CPU), p95 {res['time_ms']['wall_p95']:.1f} ms"
     )
+    p, r = res["pos_mm"], res["rot_deg"]
+    print(
+        f"all: recall {res['recall']:.3f} (>= {a.min_visible:.0%} visible), false positives "
+        f"{res['false_positives']}"
+        + (
+            f", pos mm median {p['median']:.2f} p95 {p['p95']:.2f}, rot deg median {r['median']:.2f}"
+            if p
+            else ""
+        )
+    )
     for n, o in res["objects"].items():
-        p, r, dd = o["pos_mm"], o["rot_deg"], o["distance_m"]
-        line = f"{n:10s} found {o['found']}/{o['present']}, false {o['false_detections']}"
+        p, r = o["pos_mm"], o["rot_deg"]
+        line = (
+            f"{n:10s} found {o['found']}/{o['visible']} visible ({o['present']} placed, "
+            f"{o['found_less_visible']} less visible found), false {o['false_positives']}"
+        )
         if p:
             line += (
                 f" | pos mm med {p['median']:.2f} p95 {p['p95']:.2f} max {p['max']:.2f}"
                 f" | rot deg med {r['median']:.2f} p95 {r['p95']:.2f} max {r['max']:.2f}"
-                f" | dist {dd['median']:.2f} m ({dd['max']:.2f} max)"
             )
         print(line)
     for m in res["misses"]:

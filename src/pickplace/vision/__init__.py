@@ -25,7 +25,7 @@ from pickplace.vision.detect import (
 from pickplace.vision.detect_silhouette import (
     SilhouetteContext,
     SilhouetteOptions,
-    detect_silhouette,
+    fit_silhouette,
     frame_from_normal,
     outline_points,
     pair_regions,
@@ -41,8 +41,8 @@ from pickplace.vision.detect_textured import (
     FaceHit,
     TexturedContext,
     TexturedOptions,
-    detect_textured,
     find_faces,
+    find_textured,
 )
 from pickplace.vision.detection import (
     Detection,
@@ -129,7 +129,7 @@ __all__ = [
     "TexturedContext",
     "FaceHit",
     "find_faces",
-    "detect_textured",
+    "find_textured",
     # refine
     "RefineOptions",
     "PhotometricResult",
@@ -145,7 +145,7 @@ __all__ = [
     "frame_from_normal",
     "outline_points",
     "pair_regions",
-    "detect_silhouette",
+    "fit_silhouette",
     # checks
     "CheckOptions",
     "face_size_error",

@@ -33,8 +33,8 @@ class CheckOptions:
         Relative error allowed between the edge lengths of the face triangulated from the two
         homographies and its physical size. Only a gross check (a left/right mismatch, another object):
         the homographies of a small or partly hidden face extrapolate to its corners, and the size
-        error measured on correct faces reaches 15 %; the refined pose then imposes the true size and
-        the score decides.
+        error measured on correct faces reaches 30 % (a box 60 % visible); the refined pose then
+        imposes the true size and the score decides.
     max_register_rms_m : float
         RMS residual allowed of the rigid registration of the triangulated face points.
     max_silhouette_rms_px : float
@@ -43,16 +43,20 @@ class CheckOptions:
     max_area_ratio : float
         Untextured: the region may exceed the model's silhouette by at most ``max_area_ratio - 1`` of
         the silhouette's area (more: objects of one colour merged, or a wrong size).
+    max_height_error : float
+        Untextured objects rest on the table: a fit whose centre is farther than this fraction of the
+        object's height from its resting height is rejected.
     duplicate_fraction : float
         Candidates of one object closer than this fraction of its smallest dimension are duplicates.
     """
 
     min_score: float = 0.3
     max_reproj_px: float = 1.5
-    max_size_error: float = 0.3
+    max_size_error: float = 0.5
     max_register_rms_m: float = 0.004
     max_silhouette_rms_px: float = 2.0
     max_area_ratio: float = 1.35
+    max_height_error: float = 0.1
     duplicate_fraction: float = 0.5
 
 

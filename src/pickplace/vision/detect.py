@@ -43,12 +43,12 @@ from pickplace.vision.checks import CheckOptions, suppress_duplicates
 from pickplace.vision.detect_silhouette import (
     SilhouetteContext,
     SilhouetteOptions,
-    detect_silhouette,
+    fit_silhouette,
     pair_regions,
     table_frame,
 )
 from pickplace.vision.detect_template import TemplateModel, gray_image
-from pickplace.vision.detect_textured import TexturedContext, TexturedOptions, detect_textured
+from pickplace.vision.detect_textured import TexturedContext, TexturedOptions, find_textured
 from pickplace.vision.detection import (
     Detection,
     detections_report,
@@ -224,11 +224,13 @@ class Detector:
         }
         self.table_normal_base, self.table_z = table_frame(workcell)
         self._textured = (
-            TexturedContext(rig, (IdealMap(rig.left), IdealMap(rig.right)), self.T_base_cam)
+            TexturedContext(rig, (IdealMap(rig.left), IdealMap(rig.right)), self.T_base_cam, self.table_z)
             if self.templates
             else None
         )
-        self._silhouette = SilhouetteContext(rig, self.T_base_cam, self.T_cam_base, self.table_normal_base)
+        self._silhouette = SilhouetteContext(
+            rig, self.T_base_cam, self.T_cam_base, self.table_normal_base, self.table_z
+        )
         self.timings: dict[str, float] = {}
         self.rejected: list[Detection] = []
 
@@ -273,7 +275,7 @@ class Detector:
                     not_found(spec.name, f"no region of the object's colour in the {which} image", method)
                 )
             elif textured:
-                found, rejected = detect_textured(
+                found, rejected = find_textured(
                     self._textured,
                     spec,
                     self.templates[spec.name],
@@ -287,23 +289,24 @@ class Detector:
                     opt.checks,
                 )
             else:
-                pairs = pair_regions(self.rig, blobs[0], blobs[1], s, opt.silhouette)
+                pairs = pair_regions(self._silhouette, spec, blobs[0], blobs[1], s, opt.silhouette)
                 if not pairs:
                     rejected.append(
                         not_found(spec.name, "no left/right pair of regions (epipolar constraint)", method)
                     )
-                for pair in pairs:
-                    d = detect_silhouette(
+                for bl, br, shared in pairs:
+                    for d in fit_silhouette(
                         self._silhouette,
                         spec,
                         (left, right),
-                        pair,
+                        (bl, br),
                         s,
                         4 * opt.segment.min_area_px,
                         opt.silhouette,
                         opt.checks,
-                    )
-                    (found if d.found else rejected).append(d)
+                        shared,
+                    ):
+                        (found if d.found else rejected).append(d)
             kept = suppress_duplicates(found, opt.checks.duplicate_fraction * _min_dimension(spec))
             out.extend(number_instances(kept) if kept else rejected[:1])
             self.rejected.extend(rejected)

@@ -42,7 +42,7 @@ __all__ = [
     "frame_from_normal",
     "outline_points",
     "pair_regions",
-    "detect_silhouette",
+    "fit_silhouette",
 ]
 
 _ELL = {n: cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (n, n)) for n in (3, 5, 9)}
@@ -70,6 +70,14 @@ class SilhouetteOptions:
         (occlusion moves a region's centroid differently in the two views).
     max_pair_area_ratio : float
         Nor are regions whose areas differ by more than this factor.
+    max_per_region : int
+        Objects fitted jointly to one region at most (touching objects of one colour make one region).
+    gate_px : float
+        In a right region shared with other objects, contour points farther than about this outside
+        the model are taken as theirs.
+    rest_px_per_mm : float
+        Weight of the prior that the object rests on the table (its centre at the table top + half its
+        height): a residual of this many pixels per mm off (0: no prior).
     """
 
     points: int = 40
@@ -79,16 +87,22 @@ class SilhouetteOptions:
     occlusion_px: float = 1.5
     max_epipolar_px: float = 40.0
     max_pair_area_ratio: float = 3.0
+    max_per_region: int = 3
+    gate_px: float = 6.0
+    rest_px_per_mm: float = 1.0
 
 
 @dataclass(frozen=True)
 class SilhouetteContext:
-    """What the fit needs of the rig and the cell: the rig, ``T_base_cam`` and the table normal."""
+    """What the fit needs of the rig and the cell: the rig, ``T_base_cam``, the table normal and the
+    table top's height (None: no table).
+    """
 
     rig: StereoRig
     T_base_cam: NDArray[np.float64]
     T_cam_base: NDArray[np.float64]
     table_normal_base: NDArray[np.float64]
+    table_z: float | None = None
 
 
 def table_frame(workcell: Workcell) -> tuple[NDArray, float | None]:
@@ -150,14 +164,21 @@ def _hull(uv: NDArray) -> NDArray:
 
 
 def pair_regions(
-    rig: StereoRig, left: list[Blob], right: list[Blob], scale: float, opt: SilhouetteOptions
-) -> list[tuple[Blob, Blob]]:
-    """Left/right regions of one colour paired by the epipolar constraint on their centroids and their
-    areas (greedy, best pairs first; each region in one pair at most).
+    ctx: SilhouetteContext,
+    spec: ObjectSpec,
+    left: list[Blob],
+    right: list[Blob],
+    scale: float,
+    opt: SilhouetteOptions,
+) -> list[tuple[Blob, Blob, bool]]:
+    """Left/right regions of one colour paired by the epipolar constraint on their centroids, their
+    areas and, with a table, the height of their triangulated centroids (greedy, best pairs first;
+    each region in one pair at most).
 
     Parameters
     ----------
-    rig : StereoRig
+    ctx : SilhouetteContext
+    spec : ObjectSpec
     left, right : list of Blob
         Regions found at ``scale`` (pixels of the downscaled images).
     scale : float
@@ -165,9 +186,13 @@ def pair_regions(
 
     Returns
     -------
-    list of (Blob, Blob)
+    list of (Blob, Blob, bool)
+        Left region, right region, and whether the right region is shared (it holds more than the
+        left one's object: see :func:`fit_silhouette`).
     """
+    rig = ctx.rig
     F = rig.fundamental()
+    h = float(spec.size[2] if spec.shape == "box" else spec.size[1])
     cands = []
     for i, bl in enumerate(left):
         cl = (bl.centroid + 0.5) / scale - 0.5
@@ -179,6 +204,12 @@ def pair_regions(
             ratio = max(bl.area, br.area) / max(min(bl.area, br.area), 1e-9)
             if d > opt.max_epipolar_px or ratio > opt.max_pair_area_ratio:
                 continue
+            if ctx.table_z is not None:
+                # a region's centroid lies within the object, which rests on the table
+                X = triangulate(rig, cl.reshape(1, 2), cr.reshape(1, 2))[0]
+                z = float(transform_points(ctx.T_base_cam, X)[2]) if np.all(np.isfinite(X)) else np.nan
+                if not (ctx.table_z - 0.3 * h <= z <= ctx.table_z + 1.3 * h):
+                    continue
             cands.append((d / 10.0 + ratio, i, j))
     cands.sort()
     used_l, used_r, out = set(), set(), []
@@ -187,8 +218,33 @@ def pair_regions(
             continue
         used_l.add(i)
         used_r.add(j)
-        out.append((left[i], right[j]))
+        out.append((left[i], right[j], False))
+    if ctx.table_z is None:
+        return out
+    # a left region left over: its object may be merged with another in the right view (objects of one
+    # colour touching there); the right region at the place its centroid's ray meets the objects'
+    # centre height serves it too
+    for i, bl in enumerate(left):
+        if i in used_l:
+            continue
+        p = _plane_point(ctx, (bl.centroid + 0.5) / scale - 0.5, ctx.table_z + h / 2)
+        pr = rig.right.project(transform_points(rig.T_right_left, transform_points(ctx.T_cam_base, p)))
+        ps = (np.asarray(pr, float).reshape(2) + 0.5) * scale - 0.5
+        for br in right:
+            x, y = int(round(ps[0])), int(round(ps[1]))
+            if 0 <= y < br.mask.shape[0] and 0 <= x < br.mask.shape[1] and br.mask[y, x]:
+                out.append((bl, br, True))
+                break
     return out
+
+
+def _plane_point(ctx: SilhouetteContext, uv: NDArray, z_base: float) -> NDArray:
+    """Where the left camera's ray through raw pixel ``uv`` (2,) meets the plane ``z = z_base`` (base)."""
+    cam = ctx.rig.left
+    n = cv2.undistortPoints(np.asarray(uv, float).reshape(1, 1, 2), cam.K, cam.D).reshape(2)
+    ray = ctx.T_base_cam[:3, :3] @ np.array([n[0], n[1], 1.0])
+    o = ctx.T_base_cam[:3, 3]
+    return o + (z_base - o[2]) / ray[2] * ray
 
 
 def _full_res_region(
@@ -236,22 +292,61 @@ def _yaw_from_rect(ctx: SilhouetteContext, b: Blob, s: float, n: NDArray, p_base
     return float(np.arctan2(d @ x_ref[:, 1], d @ x_ref[:, 0]))
 
 
+def _poly_mask(shape: tuple[int, ...], roi: tuple[int, int, int, int], hull_uv: NDArray) -> NDArray:
+    poly = np.zeros(shape[:2], np.uint8)
+    pts = np.round((hull_uv - [roi[0], roi[1]]) * 16).astype(np.int32).reshape(-1, 1, 2)
+    cv2.fillPoly(poly, [pts], 255, shift=4)
+    return poly
+
+
 def _coverage(region_mask: NDArray, roi: tuple[int, int, int, int], hull_uv: NDArray) -> tuple[float, float]:
-    """(fraction of the model silhouette the region covers, region area outside it / model area)."""
-    x0, y0, x1, y1 = roi
-    poly = np.zeros_like(region_mask)
-    cv2.fillPoly(poly, [np.round((hull_uv - [x0, y0]) * 16).astype(np.int32).reshape(-1, 1, 2)], 255, shift=4)
+    """(fraction of the model silhouette the region covers, model area in pixels)."""
     model = float(cv2.contourArea(hull_uv.astype(np.float32).reshape(-1, 1, 2)))
     if model <= 1.0:
-        return 0.0, np.inf
+        return 0.0, model
+    poly = _poly_mask(region_mask.shape, roi, hull_uv)
     inside = float(np.count_nonzero(cv2.bitwise_and(poly, region_mask)))
-    # the model's outline is a little larger than the segmented region (anti-aliased edge pixels)
-    grown = cv2.dilate(poly, _ELL[5])
-    outside = float(np.count_nonzero(cv2.bitwise_and(region_mask, cv2.bitwise_not(grown))))
-    return min(1.0, inside / model), outside / model
+    # pixels of the model outside the ROI cannot be confirmed: they count as not covered
+    return min(1.0, inside / model), model
 
 
-def detect_silhouette(
+def _unexplained(regions: list, hulls: list[tuple[NDArray, NDArray]]) -> float:
+    """The largest (over both images) region area outside the union of the model outlines, over the
+    models' area.
+    """
+    worst = 0.0
+    for i, (m, roi) in enumerate(regions):
+        union = np.zeros_like(m)
+        area = 0.0
+        for h in hulls:
+            union |= _poly_mask(m.shape, roi, h[i])
+            area += float(cv2.contourArea(h[i].astype(np.float32).reshape(-1, 1, 2)))
+        # the model's outline is a little larger than the segmented region (anti-aliased edge pixels)
+        grown = cv2.dilate(union, _ELL[5])
+        outside = float(np.count_nonzero(cv2.bitwise_and(m, cv2.bitwise_not(grown))))
+        worst = max(worst, outside / max(area, 1.0))
+    return worst
+
+
+def _split_inits(
+    ctx: SilhouetteContext, mask: NDArray, roi: tuple[int, int, int, int], k: int, z_base: float
+) -> list[NDArray]:
+    """``k`` first positions (base frame) from a left region: k-means of its pixels, each cluster's
+    centroid's ray met with the plane ``z = z_base`` (the objects' centre height on the table).
+    """
+    ys, xs = np.nonzero(mask)
+    pts = np.column_stack([xs + roi[0], ys + roi[1]]).astype(np.float32)
+    crit = (cv2.TERM_CRITERIA_COUNT + cv2.TERM_CRITERIA_EPS, 20, 0.5)
+    _, _, centres = cv2.kmeans(pts[:: max(1, len(pts) // 2000)], k, None, crit, 2, cv2.KMEANS_PP_CENTERS)
+    cam = ctx.rig.left
+    uv = cv2.undistortPoints(centres.reshape(-1, 1, 2).astype(np.float64), cam.K, cam.D).reshape(-1, 2)
+    rays = np.column_stack([uv, np.ones(len(uv))]) @ ctx.T_base_cam[:3, :3].T
+    o = ctx.T_base_cam[:3, 3]
+    t = (z_base - o[2]) / rays[:, 2]
+    return [o + ti * r for ti, r in zip(t, rays, strict=True)]
+
+
+def fit_silhouette(
     ctx: SilhouetteContext,
     spec: ObjectSpec,
     images: tuple[NDArray, NDArray],
@@ -260,8 +355,11 @@ def detect_silhouette(
     min_area_px: float,
     opt: SilhouetteOptions,
     checks: CheckOptions,
-) -> Detection:
-    """Fit one untextured object to a left/right region pair.
+    shared: bool = False,
+) -> list[Detection]:
+    """Fit the untextured objects of one left/right region pair: one object, or, when the region is
+    larger than one object's silhouette (objects of one colour touching), up to
+    ``SilhouetteOptions.max_per_region`` fitted jointly (the region's outline is the union of theirs).
 
     Parameters
     ----------
@@ -277,27 +375,40 @@ def detect_silhouette(
         Least area of the full-resolution region (pixels).
     opt : SilhouetteOptions
     checks : CheckOptions
+    shared : bool
+        The right region holds other objects too: the first position is where the left centroid's
+        ray meets the objects' centre height, right contour points far outside the model are another
+        object's (bounded residual), and only the left region must be explained.
 
     Returns
     -------
-    Detection
-        ``found=False`` with the reason when a check fails.
+    list of Detection
+        Found ones, or ``found=False`` ones with the reason a check failed.
     """
     rig = ctx.rig
     bl, br = pair
     bb = (bl, br)
+    h = spec.size[2] if spec.shape == "box" else spec.size[1]
     cl = (bl.centroid + 0.5) / scale - 0.5
     cr = (br.centroid + 0.5) / scale - 0.5
-    X0 = triangulate(rig, cl.reshape(1, 2), cr.reshape(1, 2))[0]
+    if shared and ctx.table_z is not None:
+        X0 = transform_points(ctx.T_cam_base, _plane_point(ctx, cl, ctx.table_z + h / 2))
+    else:
+        X0 = triangulate(rig, cl.reshape(1, 2), cr.reshape(1, 2))[0]
     if not np.all(np.isfinite(X0)) or X0[2] <= 0:
-        return not_found(
-            spec.name, "region centroids do not triangulate in front of the camera", "silhouette", blobs=bb
-        )
+        return [
+            not_found(
+                spec.name,
+                "region centroids do not triangulate in front of the camera",
+                "silhouette",
+                blobs=bb,
+            )
+        ]
     contours, regions = [], []
     for im, b in zip(images, pair, strict=True):
         reg = _full_res_region(im, b, scale, spec, min_area_px)
         if reg is None:
-            return not_found(spec.name, "region lost at full resolution", "silhouette", blobs=bb)
+            return [not_found(spec.name, "region lost at full resolution", "silhouette", blobs=bb)]
         fb, roi = reg
         c = fb.contour + np.array([roi[0], roi[1]], float)
         k = max(1, len(c) // opt.points)
@@ -306,95 +417,170 @@ def detect_silhouette(
     n = ctx.table_normal_base
     p_base0 = transform_points(ctx.T_base_cam, X0)
     yaw0 = _yaw_from_rect(ctx, bl, scale, n, p_base0) if spec.shape == "box" else 0.0
-    outline = outline_points(spec, opt.outline_points)
-    sym = spec.shape == "cylinder"
-    R0 = frame_from_normal(n, yaw0)
-    tau = opt.occlusion_px
+    fit = _Fit(ctx, spec, contours, opt, yaw0, shared)
+    fit.regions = regions  # the score: coverage in both images
+    if shared:  # only the left region must be explained by the model
+        regions = regions[:1]
+    x = fit.solve([p_base0])
+    dets, extra = fit.judge(x, regions, checks, bb)
+    z_c = ctx.table_z + h / 2 if ctx.table_z is not None else float(x[2])
+    for kk in range(2, opt.max_per_region + 1):
+        if all(d.found for d in dets) and extra <= checks.max_area_ratio - 1.0:
+            break
+        # more region than the models explain, or a failed fit: objects of one colour touching; fit kk
+        # jointly
+        inits = _split_inits(ctx, regions[0][0], regions[0][1], kk, z_c)
+        xk = fit.solve(inits)
+        dk, ek = fit.judge(xk, regions, checks, bb)
+        if sum(d.found for d in dk) > sum(d.found for d in dets) or (
+            ek < extra and sum(d.found for d in dk) == sum(d.found for d in dets)
+        ):
+            dets, extra = dk, ek
+    return dets
 
-    def pose(x: NDArray) -> NDArray:
-        if sym:
-            return make_T(R0, x[:3])
-        c, si = np.cos(x[3] - yaw0), np.sin(x[3] - yaw0)
-        return make_T(R0 @ np.array([[c, -si, 0.0], [si, c, 0.0], [0.0, 0.0, 1.0]]), x[:3])
 
-    def hulls(x: NDArray) -> tuple[NDArray, NDArray]:
-        pl, pr = rig.project(transform_points(ctx.T_cam_base @ pose(x), outline))
-        return _hull(pl), _hull(pr)
+class _Fit:
+    """The silhouette fit of ``k`` objects of one kind to one region pair's contours."""
 
-    def raw_resid(x: NDArray) -> NDArray:
-        hl, hr = hulls(x)
-        # boundary pixels' centres lie about half a pixel inside the true outline
-        return (
-            np.concatenate([_dist_to_polygon(contours[0], hl), _dist_to_polygon(contours[1], hr)])
-            + opt.contour_offset_px
-        )
+    def __init__(
+        self,
+        ctx: SilhouetteContext,
+        spec: ObjectSpec,
+        contours: list[NDArray],
+        opt: SilhouetteOptions,
+        yaw0: float,
+        shared: bool = False,
+    ) -> None:
+        self.ctx, self.spec, self.contours, self.opt, self.yaw0 = ctx, spec, contours, opt, yaw0
+        self.shared = shared
+        self.regions: list = []
+        self.outline = outline_points(spec, opt.outline_points)
+        self.sym = spec.shape == "cylinder"
+        self.R0 = frame_from_normal(ctx.table_normal_base, yaw0)
+        self.npar = 3 if self.sym else 4
+        self.height = float(spec.size[2] if spec.shape == "box" else spec.size[1])
 
-    def resid(x: NDArray) -> NDArray:
-        r = raw_resid(x)
+    def pose(self, x: NDArray) -> NDArray:
+        """Base-frame pose (4, 4) of one object's parameters."""
+        if self.sym:
+            return make_T(self.R0, x[:3])
+        c, si = np.cos(x[3] - self.yaw0), np.sin(x[3] - self.yaw0)
+        return make_T(self.R0 @ np.array([[c, -si, 0.0], [si, c, 0.0], [0.0, 0.0, 1.0]]), x[:3])
+
+    def hulls(self, x: NDArray) -> list[tuple[NDArray, NDArray]]:
+        """Per object, its projected outline (left, right)."""
+        out = []
+        for xi in x.reshape(-1, self.npar):
+            pl, pr = self.ctx.rig.project(transform_points(self.ctx.T_cam_base @ self.pose(xi), self.outline))
+            out.append((_hull(pl), _hull(pr)))
+        return out
+
+    def dists(self, x: NDArray) -> tuple[list[NDArray], list[NDArray]]:
+        """Per image: the signed distance of each contour point to the union of the outlines (min over
+        the objects, + the contour offset), and which object is nearest.
+        """
+        hs = self.hulls(x)
+        r, who = [], []
+        for i in (0, 1):
+            d = np.stack([_dist_to_polygon(self.contours[i], h[i]) for h in hs])
+            r.append(d.min(axis=0) + self.opt.contour_offset_px)
+            who.append(d.argmin(axis=0))
+        return r, who
+
+    def resid(self, x: NDArray) -> NDArray:
+        tau = self.opt.occlusion_px
+        rl, rr = self.dists(x)[0]
+        if self.shared:  # right contour points far outside: another object's outline
+            g = self.opt.gate_px
+            rr = np.where(rr > g, g * (1.0 + np.tanh(rr / g - 1.0)), rr)
+        r = np.concatenate([rl, rr])
         # inside the model: perhaps an occlusion edge, so bounded; outside: a plain error
-        return np.where(r < 0, tau * np.tanh(r / tau), r)
+        r = np.where(r < 0, tau * np.tanh(r / tau), r)
+        if self.ctx.table_z is None or self.opt.rest_px_per_mm <= 0:
+            return r
+        # the objects rest on the table: their centre height is known (a partly hidden one's outline
+        # alone would let it rise towards the camera)
+        z = x.reshape(-1, self.npar)[:, :3] @ self.ctx.table_normal_base
+        rest = self.ctx.table_z + self.height / 2
+        return np.concatenate([r, 1000.0 * self.opt.rest_px_per_mm * (z - rest)])
 
-    x0 = np.concatenate([p_base0, [] if sym else [yaw0]])
-    res = least_squares(
-        resid,
-        x0,
-        loss="soft_l1",
-        f_scale=1.5,
-        x_scale=np.r_[[0.01] * 3, [] if sym else [0.1]],
-        diff_step=1e-4,
-        max_nfev=opt.max_nfev,
-    )
-    T_base = pose(res.x)
-    T_cam = ctx.T_cam_base @ T_base
-    r = raw_resid(res.x)
-    nl_ = len(contours[0])
-    # the fit's error over the contour points on (or outside) the model's outline; those well inside
-    # are occlusion edges, and the score counts what they hide
-    rms = []
-    for a in (r[:nl_], r[nl_:]):
-        on = a[a > -2.0 * tau]
-        rms.append(float(np.sqrt(np.mean(on**2))) if len(on) >= 0.25 * len(a) else float("inf"))
-    el, er = rms
-    hl, hr = hulls(res.x)
-    cov = [_coverage(m, roi, h) for (m, roi), h in zip(regions, (hl, hr), strict=True)]
-    reproj = max(el, er)
-    if reproj > checks.max_silhouette_rms_px:
-        return not_found(
-            spec.name,
-            f"silhouette does not fit the {spec.shape} model (RMS {el:.2f} / {er:.2f} px)",
-            "silhouette",
-            blobs=bb,
+    def solve(self, inits: list[NDArray]) -> NDArray:
+        x0 = np.concatenate([np.r_[p[:3], [] if self.sym else [self.yaw0]] for p in inits])
+        scale = np.tile(np.r_[[0.01] * 3, [] if self.sym else [0.1]], len(inits))
+        res = least_squares(
+            self.resid,
+            x0,
+            loss="soft_l1",
+            f_scale=1.5,
+            x_scale=scale,
+            diff_step=1e-4,
+            max_nfev=self.opt.max_nfev * len(inits),
         )
-    extra = max(c[1] for c in cov)
-    if extra > checks.max_area_ratio - 1.0:
-        return not_found(
-            spec.name,
-            f"region {100 * extra:.0f}% larger than the model's silhouette: wrong size, or objects of one "
-            "colour merged",
-            "silhouette",
-            blobs=bb,
-        )
-    score = float(np.mean([c[0] for c in cov]))
-    if score < checks.min_score:
-        return not_found(
-            spec.name,
-            f"score {score:.2f} below {checks.min_score}: the regions confirm too little of the model",
-            "silhouette",
-            blobs=bb,
-        )
-    return Detection(
-        spec.name,
-        True,
-        T_base,
-        T_cam,
-        score,
-        (0, 0),
-        reproj,
-        f"silhouette fit {el:.2f} / {er:.2f} px RMS, model covered {100 * cov[0][0]:.0f}% / "
-        f"{100 * cov[1][0]:.0f}%",
-        "silhouette",
-        "z",
-        0.0 if sym else 180.0,
-        None,
-        bb,
-    )
+        return res.x
+
+    def judge(
+        self, x: NDArray, regions: list, checks: CheckOptions, bb: tuple
+    ) -> tuple[list[Detection], float]:
+        """Detections of the fitted objects (each checked) and the region's share left unexplained."""
+        spec, tau = self.spec, self.opt.occlusion_px
+        hs = self.hulls(x)
+        r, who = self.dists(x)
+        covs = [[_coverage(m, roi, h[i]) for i, (m, roi) in enumerate(self.regions)] for h in hs]
+        extra = _unexplained(regions, hs)
+        out = []
+        for j, xi in enumerate(x.reshape(-1, self.npar)):
+            T_base = self.pose(xi)
+            rms = []
+            for i in (0, 1):
+                a = r[i][who[i] == j]
+                if self.shared and i == 1:
+                    a = a[a < self.opt.gate_px]
+                # the contour points on (or outside) the outline; those well inside are occlusion
+                # edges, and the score counts what they hide
+                on = a[a > -2.0 * tau]
+                rms.append(float(np.sqrt(np.mean(on**2))) if len(on) >= 8 else float("inf"))
+            el, er = rms
+            cov = [c[0] for c in covs[j]]
+            score = float(np.mean(cov))
+            z_off = (
+                abs(float(T_base[:3, 3] @ self.ctx.table_normal_base) - self.ctx.table_z - self.height / 2)
+                if self.ctx.table_z is not None
+                else 0.0
+            )
+            if max(el, er) > checks.max_silhouette_rms_px:
+                why = f"silhouette does not fit the {spec.shape} model (RMS {el:.2f} / {er:.2f} px)"
+            elif z_off > checks.max_height_error * self.height:
+                why = f"the fitted {spec.shape} is {1000 * z_off:.0f} mm off its place on the table"
+            elif extra > checks.max_area_ratio - 1.0:
+                why = (
+                    f"region {100 * extra:.0f}% larger than the model's silhouette: wrong size, or objects "
+                    "of one colour merged"
+                )
+            elif score < checks.min_score:
+                why = (
+                    f"score {score:.2f} below {checks.min_score}: the regions confirm too little of the model"
+                )
+            else:
+                why = ""
+            if why:
+                out.append(not_found(spec.name, why, "silhouette", blobs=bb))
+                continue
+            out.append(
+                Detection(
+                    spec.name,
+                    True,
+                    T_base,
+                    self.ctx.T_cam_base @ T_base,
+                    score,
+                    (0, 0),
+                    max(el, er),
+                    f"silhouette fit {el:.2f} / {er:.2f} px RMS, model covered {100 * cov[0]:.0f}% / "
+                    f"{100 * cov[1]:.0f}%" + (f" ({len(hs)} fitted in one region)" if len(hs) > 1 else ""),
+                    "silhouette",
+                    "z",
+                    0.0 if self.sym else 180.0,
+                    None,
+                    bb,
+                )
+            )
+        return out, extra

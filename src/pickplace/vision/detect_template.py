@@ -135,14 +135,23 @@ def roi_features(
     box: tuple[int, int, int, int],
     s_seg: float,
     opt: TexturedOptions,
+    object_px: float | None = None,
 ) -> Features:
-    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels."""
+    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels.
+
+    ``object_px``: the expected size of one object in the image (pixels), when known; a region holding
+    several touching objects is then upsampled as one holding one, with more features.
+    """
     x0, y0, x1, y1 = box
     crop = gray[y0:y1, x0:x1]
     if crop.size == 0:
         return Features.empty()
+    # the upsampling is set by one object's size, and the feature count grows with the region
     ext = max(x1 - x0, y1 - y0)
+    if object_px is not None and object_px > 0:
+        ext = min(ext, object_px)
     f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
+    n_feat = int(opt.n_roi_features * np.clip((x1 - x0) * (y1 - y0) * f * f / opt.roi_target_px**2, 1.0, 3.0))
     if f > 1.0:
         crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
     hh, ww = crop.shape[:2]
@@ -156,7 +165,7 @@ def roi_features(
     feats = orb_features(
         crop,
         m,
-        opt.n_roi_features,
+        n_feat,
         fast_threshold=opt.fast_threshold,
         edge_threshold=15,
         patch_size=31,

@@ -45,9 +45,10 @@ from pickplace.vision.segment import Blob
 if TYPE_CHECKING:
     from pickplace.workcell import ObjectSpec
 
-__all__ = ["TexturedOptions", "TexturedContext", "FaceHit", "find_faces", "detect_textured"]
+__all__ = ["TexturedOptions", "TexturedContext", "FaceHit", "find_faces", "find_textured"]
 
 _RZ_PI = make_T(np.diag([-1.0, -1.0, 1.0]))
+_ELL3 = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
 
 
 @dataclass(frozen=True)
@@ -81,6 +82,9 @@ class TexturedOptions:
         RANSAC inliers needed in each image.
     max_faces_per_region : int
         Faces looked for in one region (touching boxes of one colour make one region).
+    min_unexplained : float
+        After a face is found, its box's outline is taken out of the region; another face is looked for
+        in what is left when that is at least this fraction of the box's outline.
     stereo_transfer : bool
         Find the texture with ORB in the left image only and predict the right image's homography from
         the left face's monocular pose (``solvePnP``), then refine it by ECC; ORB runs in the right image
@@ -105,6 +109,7 @@ class TexturedOptions:
     homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 12
     max_faces_per_region: int = 3
+    min_unexplained: float = 0.35
     stereo_transfer: bool = True
     transfer_max_shift_px: float = 10.0
     grid: int = 5
@@ -118,6 +123,24 @@ class TexturedContext:
     rig: StereoRig
     imaps: tuple[IdealMap, IdealMap]
     T_base_cam: NDArray[np.float64]
+    table_z: float | None = None
+
+    def object_px(self, k: int, uv: NDArray, spec: ObjectSpec) -> float | None:
+        """Expected size (pixels) in image ``k`` of the object whose region's centroid is at raw pixel
+        ``uv`` (2,), resting on the table; None without a table.
+        """
+        if self.table_z is None:
+            return None
+        cam = self.rig.left if k == 0 else self.rig.right
+        T = self.T_base_cam if k == 0 else self.T_base_cam @ np.linalg.inv(self.rig.T_right_left)
+        n = cv2.undistortPoints(np.asarray(uv, float).reshape(1, 1, 2), cam.K, cam.D).reshape(2)
+        ray = T[:3, :3] @ np.array([n[0], n[1], 1.0])
+        if abs(ray[2]) < 1e-9:
+            return None
+        t = (self.table_z + spec.size[-1] - T[2, 3]) / ray[2]
+        if t <= 0:
+            return None
+        return float(cam.K[0, 0] * 1.3 * max(spec.size) / (t * np.linalg.norm(ray) + 1e-9))
 
 
 @dataclass(frozen=True)
@@ -192,54 +215,98 @@ def find_faces(
         Why nothing was found (the most advanced failure), when ``faces`` is empty.
     """
     cam = ctx.rig.left if k == 0 else ctx.rig.right
-    corners = tm.corners_px()
     faces: list[FaceHit] = []
     why, stage = "no region of the object's colour", 0
     for b in blobs:
         box = blob_box(b, scale, margin_px, gray.shape[:2])
-        feats = roi_features(gray, b.mask, box, scale, opt)
-        m = tm.index.match(feats.descriptors, opt.ratio)
-        if len(m) == 0:
-            if stage == 0:
-                why, stage = "0 template matches in the region", 1
-            continue
-        pts = undistort_pixels(cam, feats.points[m[:, 0]])
-        src = tm.features.points[m[:, 1]]
-        keep = np.ones(len(m), bool)
+        mask = b.mask.copy()
+        obj_px = ctx.object_px(k, (b.centroid + 0.5) / scale - 0.5, spec)
         for _ in range(opt.max_faces_per_region):
-            if keep.sum() < opt.min_inliers:
+            # features of what the faces found so far do not explain (touching boxes make one region)
+            feats = roi_features(gray, mask, box, scale, opt, obj_px)
+            m = tm.index.match(feats.descriptors, opt.ratio)
+            if len(m) < opt.min_inliers:
                 if stage <= 1:
-                    why, stage = f"{int(keep.sum())} template matches in the region", 1
+                    why, stage = f"{len(m)} template matches in the region", 1
                 break
-            idx = np.flatnonzero(keep)
-            hr = find_homography(
-                src[idx], pts[idx], opt.ransac_px, opt.min_inliers, method=opt.homography_method
-            )
-            if not hr.found:
-                if stage <= 2:
-                    why, stage = hr.reason, 2
+            pts = undistort_pixels(cam, feats.points[m[:, 0]])
+            src = tm.features.points[m[:, 1]]
+            hit, why_h, stage_h = _one_face(ctx, tm, gray, k, bgr, spec, src, pts, opt, refine)
+            if hit is None:
+                if stage <= stage_h:
+                    why, stage = why_h, stage_h
                 break
-            quad = perspective_transform(hr.H, corners)
-            if not is_convex_quad(quad, min_area=20.0):
-                if stage <= 3:
-                    why, stage = "matched face is not a convex quadrilateral", 3
+            faces.append(FaceHit(hit[0], hit[1], hit[2], b))
+            hull = _box_silhouette(cam.K, tm, spec, hit[0])
+            if hull is None:
                 break
-            # the matches on this face are spent: the next round looks for another face of the region
-            keep[idx[hr.inliers]] = False
-            keep &= ~_inside_quad(pts, quad, 2.0)
-            H, corr = hr.H, -1.0
-            if refine.ecc and (refine.ecc_left or k != 0):
-                He, corr = ecc_refine(gray, ctx.imaps[k], tm, hr.H, refine, None, bgr, spec)
-                if He is None:
-                    if stage <= 4:
-                        why, stage = (
-                            f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)",
-                            4,
-                        )
-                    continue
-                H = He
-            faces.append(FaceHit(H, hr.n_inliers, corr, b))
+            hs = (hull + 0.5) * scale - 0.5
+            cv2.fillPoly(mask, [np.round(hs * 16).astype(np.int32).reshape(-1, 1, 2)], 0, shift=4)
+            mask = cv2.erode(mask, _ELL3)
+            left = float(np.count_nonzero(mask))
+            if left < opt.min_unexplained * cv2.contourArea(hs.astype(np.float32).reshape(-1, 1, 2)):
+                break
     return faces, why
+
+
+def _one_face(
+    ctx: TexturedContext,
+    tm: TemplateModel,
+    gray: NDArray,
+    k: int,
+    bgr: NDArray,
+    spec: ObjectSpec,
+    src: NDArray,
+    pts: NDArray,
+    opt: TexturedOptions,
+    refine: RefineOptions,
+) -> tuple[tuple[NDArray, int, float] | None, str, int]:
+    """One face from matches (template points ``src``, ideal image points ``pts``): (H, inliers, ECC
+    correlation), or None with the reason and how far it got. A hypothesis ECC rejects gives way to a
+    second one from the other matches.
+    """
+    corners = tm.corners_px()
+    keep = np.ones(len(src), bool)
+    why, stage = "", 1
+    for _ in range(2):
+        idx = np.flatnonzero(keep)
+        if len(idx) < opt.min_inliers:
+            break
+        hr = find_homography(src[idx], pts[idx], opt.ransac_px, opt.min_inliers, method=opt.homography_method)
+        if not hr.found:
+            return None, (why or hr.reason), max(stage, 2)
+        quad = perspective_transform(hr.H, corners)
+        if not is_convex_quad(quad, min_area=20.0):
+            return None, (why or "matched face is not a convex quadrilateral"), max(stage, 3)
+        if not (refine.ecc and (refine.ecc_left or k != 0)):
+            return (hr.H, hr.n_inliers, -1.0), "", 5
+        He, corr = ecc_refine(gray, ctx.imaps[k], tm, hr.H, refine, None, bgr, spec)
+        if He is not None:
+            return (He, hr.n_inliers, corr), "", 5
+        why, stage = f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)", 4
+        keep[idx[hr.inliers]] = False
+        keep &= ~_inside_quad(pts, quad, 2.0)
+    return None, why or f"{int(keep.sum())} template matches in the region", stage
+
+
+def _mono_pose(K: NDArray, tm: TemplateModel, H: NDArray) -> tuple[NDArray, NDArray] | None:
+    """The face's pose (rvec, tvec) in one camera from its homography (IPPE on face points)."""
+    g = tm.grid_px(3, 0.0)
+    ok, rv, tv = cv2.solvePnP(
+        tm.to_object(g), perspective_transform(H, g), K, np.zeros(5), flags=cv2.SOLVEPNP_IPPE
+    )
+    return (rv, tv) if ok else None
+
+
+def _box_silhouette(K: NDArray, tm: TemplateModel, spec: ObjectSpec, H: NDArray) -> NDArray | None:
+    """The whole box's outline (M, 2) in the image, from the top face's homography."""
+    pose = _mono_pose(K, tm, H)
+    if pose is None or spec.shape != "box":
+        return None
+    a, b, c = (v / 2 for v in spec.size)
+    P = np.array([[x, y, z] for x in (-a, a) for y in (-b, b) for z in (-c, c)], float)
+    uv, _ = cv2.projectPoints(P, pose[0], pose[1], K, np.zeros(5))
+    return cv2.convexHull(uv.reshape(-1, 1, 2).astype(np.float32)).reshape(-1, 2).astype(np.float64)
 
 
 def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
@@ -247,12 +314,11 @@ def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
     (IPPE on face points), projected into the right camera.
     """
     g = tm.grid_px(3, 0.0)
-    uv = perspective_transform(H_left, g)
     p = tm.to_object(g)
-    ok, rv, tv = cv2.solvePnP(p, uv, rig.left.K, np.zeros(5), flags=cv2.SOLVEPNP_IPPE)
-    if not ok:
+    pose = _mono_pose(rig.left.K, tm, H_left)
+    if pose is None:
         return H_left
-    X = p @ cv2.Rodrigues(rv)[0].T + tv.ravel()
+    X = p @ cv2.Rodrigues(pose[0])[0].T + pose[1].ravel()
     q = (X @ rig.R.T + rig.T.reshape(3)) @ rig.right.K.T
     uv_r = q[:, :2] / q[:, 2:3]
     H, _ = cv2.findHomography(g.reshape(-1, 1, 2), uv_r.reshape(-1, 1, 2), 0)
@@ -290,7 +356,7 @@ def _right_face(
     return best
 
 
-def detect_textured(
+def find_textured(
     ctx: TexturedContext,
     spec: ObjectSpec,
     tm: TemplateModel,

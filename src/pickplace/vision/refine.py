@@ -57,7 +57,9 @@ class RefineOptions:
         ECC correlation needed to accept the refined homography (else the RANSAC one is kept).
     ecc_max_shift_px : float
         The ECC result may move the face (inner points) at most this much from the RANSAC homography
-        (a poor RANSAC fit on a small, blurred face can be 10+ px off; ECC recovers it).
+        (a poor RANSAC fit on a small, blurred face can be 10+ px off; ECC recovers it) ...
+    ecc_sure_corr : float
+        ... unless it correlates at least this well.
     ecc_oversample : float
         Template pixels per image pixel in the ECC alignment.
     ecc_border_px : float
@@ -84,6 +86,7 @@ class RefineOptions:
     ecc: bool = True
     ecc_left: bool = True
     ecc_min_corr: float = 0.85
+    ecc_sure_corr: float = 0.93
     ecc_max_shift_px: float = 20.0
     ecc_oversample: float = 1.5
     ecc_border_px: float = 1.0
@@ -253,7 +256,8 @@ def ecc_refine(
     # how far the face moved, measured inside it (the corners extrapolate the RANSAC fit)
     inner = tm.grid_px(3, 0.2)
     shift = np.linalg.norm(perspective_transform(Hr, inner) - perspective_transform(H, inner), axis=1).max()
-    if not np.isfinite(corr) or corr < opt.ecc_min_corr or shift > max_shift:
+    # a far move is a drift, unless the texture is plainly there (a poor RANSAC fit on a large region)
+    if not np.isfinite(corr) or corr < opt.ecc_min_corr or (shift > max_shift and corr < opt.ecc_sure_corr):
         return None, float(corr) if np.isfinite(corr) else -1.0
     return Hr, float(corr)
 
