@@ -1,22 +1,24 @@
 """Benchmark of ``pickplace.vision.detect`` on simulated scenes: recall, false positives, pose errors, time.
 
-Presets:
+Presets (``pickplace.sim.scene.scene_preset``, as ``simulate scene --difficulty``):
 
-- ``default``: one instance per object at random poses on the table (``pickplace.sim.scene``), 0.8-1.2 m
-  from the camera, sensor noise sigma 2 grey levels, distractor boxes of other colours; with ``--drop P``
-  every object is left out with probability P (at least one stays), so absent objects are exercised.
-- ``cluttered``: 1-3 instances of each object, about half of them touching another (side by side, in
-  front of one another), so that some are partly hidden; distractors as above.
+- ``easy``: one instance per object at random poses on the table, apart, 0.8-1.2 m from the camera,
+  sensor noise sigma 2 grey levels, distractor boxes of other colours, the arm at home; with
+  ``--drop P`` every object is left out with probability P (at least one stays), so absent objects
+  are exercised (today's default scenes; ``--no-robot`` gives them byte for byte).
+- ``cluttered``: one object three times, the others once or twice, 40 % placed touching another, the
+  gripper over an object in half the scenes, a light gradient and a spot.
+- ``hard``: more of all of that.
 
-Each object's *visible fraction* is its pixels in the left image over its pixels when rendered alone.
-Detections are matched to ground-truth instances of the same name (nearest first, within 25 mm); a
-detection matching none is a false positive. Recall counts the instances at least ``--min-visible``
-visible (default 0.6).
+Each object's *visible fraction* (the ground truth's, per camera) is its pixels in the image over its
+pixels when rendered alone; recall counts the instances at least ``--min-visible`` visible (default
+0.6) in both images. Detections are matched to ground-truth instances of the same name (nearest first,
+within 25 mm); a detection matching none is a false positive.
 
 Usage::
 
     python scripts/bench_detect.py --preset cluttered --seeds 50 [--first-seed 1000] [--out b.json]
-    python scripts/bench_detect.py --preset default --seeds 50 --drop 0.25
+    python scripts/bench_detect.py --preset easy --seeds 50 --drop 0.25 [--no-robot]
 
 Prints per object: recall, false positives, position / rotation error (median, p95, max; a cylinder's
 rotation as its axis' angle), and the detection time per stereo pair (median wall and CPU on one core:
@@ -34,20 +36,19 @@ import time
 import cv2
 import numpy as np
 
-from pickplace.camera import StereoRig
-from pickplace.geometry import make_T, rotation_error_deg, rpy_to_R, translation_error
+from pickplace.geometry import rotation_error_deg, translation_error
 from pickplace.sim.common import scaled_rig
 from pickplace.sim.render import Renderer, RenderOptions
 from pickplace.sim.scene import (
-    PlacedObject,
-    Scene,
     SceneSimOptions,
-    object_prim,
+    place_robot_and_light,
     render_scene,
     sample_scene,
+    scene_preset,
+    visible_fractions,
 )
 from pickplace.vision.detect import DetectOptions, Detector
-from pickplace.workcell import Workcell, load_workcell
+from pickplace.workcell import load_workcell
 
 MATCH_M = 0.025
 
@@ -58,99 +59,9 @@ def axis_error_deg(T1: np.ndarray, T2: np.ndarray) -> float:
     return float(np.degrees(np.arccos(c)))
 
 
-def _footprint(p: PlacedObject, grow: float = 0.0) -> np.ndarray:
-    """Footprint polygon (N, 2) of a placed object on the table (grown by ``grow`` m)."""
-    T = p.T_base_obj
-    if p.shape == "box":
-        a, b = p.size[0] / 2 + grow, p.size[1] / 2 + grow
-        loc = np.array([[-a, -b], [a, -b], [a, b], [-a, b]])
-    else:
-        t = np.linspace(0, 2 * np.pi, 16, endpoint=False)
-        loc = (p.size[0] + grow) / np.cos(np.pi / 16) * np.column_stack([np.cos(t), np.sin(t)])
-    return loc @ T[:2, :2].T + T[:2, 3]
-
-
-def _overlap(a: np.ndarray, b: np.ndarray) -> bool:
-    """Convex polygons intersect (separating axis test)."""
-    for poly in (a, b):
-        e = np.roll(poly, -1, axis=0) - poly
-        for n in np.column_stack([-e[:, 1], e[:, 0]]):
-            pa, pb = a @ n, b @ n
-            if pa.max() < pb.min() or pb.max() < pa.min():
-                return False
-    return True
-
-
-def cluttered_scene(wc: Workcell, rng: np.random.Generator, n_distractors: int = 2) -> Scene:
-    """1-3 instances of each object, about half placed touching an earlier one; a few distractors."""
-    t = wc.table
-    (x0, x1), (y0, y1), z = t.x_range, t.y_range, t.z_top
-    placed: list[PlacedObject] = []
-
-    def h(shape, size):
-        return size[2] if shape == "box" else size[1]
-
-    def try_place(name, shape, size, col, spec) -> bool:
-        for _ in range(400):
-            yaw = rng.uniform(-np.pi, np.pi)
-            if placed and rng.uniform() < 0.5:
-                nb = placed[int(rng.integers(len(placed)))]
-                ang = np.arctan2(nb.T_base_obj[1, 0], nb.T_base_obj[0, 0]) + rng.integers(4) * np.pi / 2
-                r_nb = nb.size[0] / 2 if nb.shape == "box" else nb.size[0]
-                r_new = size[0] / 2 if shape == "box" else size[0]
-                if nb.shape == "box" and rng.integers(4) % 2:
-                    r_nb = nb.size[1] / 2
-                d = r_nb + r_new + 0.002
-                xy = nb.T_base_obj[:2, 3] + d * np.array([np.cos(ang), np.sin(ang)])
-                yaw = ang if rng.uniform() < 0.5 else yaw
-            else:
-                xy = np.array([rng.uniform(x0, x1), rng.uniform(y0, y1)])
-            T = make_T(rpy_to_R([0.0, 0.0, yaw]), [xy[0], xy[1], z + h(shape, size) / 2])
-            p = PlacedObject(name, shape, tuple(size), col, T, spec)
-            fp = _footprint(p)
-            if fp[:, 0].min() < x0 or fp[:, 0].max() > x1 or fp[:, 1].min() < y0 or fp[:, 1].max() > y1:
-                continue
-            if any(_overlap(_footprint(p, 0.0005), _footprint(q, 0.0005)) for q in placed):
-                continue
-            placed.append(p)
-            return True
-        return False
-
-    objs = []
-    for spec in wc.objects:
-        for _ in range(int(rng.integers(1, 4))):
-            if try_place(spec.name, spec.shape, spec.size, spec.color_bgr, spec):
-                objs.append(placed[-1])
-    dis = []
-    base = sample_scene(wc, rng, SceneSimOptions(objects=(), n_distractors=n_distractors))
-    for k, d in enumerate(base.distractors):
-        if try_place(f"distractor_{k}", "box", d.size, d.color_bgr, None):
-            dis.append(placed[-1])
-    return Scene(tuple(objs), tuple(dis))
-
-
-def visible_fractions(
-    wc: Workcell, scene: Scene, rig: StereoRig, ids: np.ndarray, rend: Renderer
-) -> list[float]:
-    """Per object: left-image pixels showing it over its pixels when rendered alone."""
-    from pickplace.geometry import invert
-
-    T_cam_base = invert(wc.T_base_cam)
-    out = []
-    cache: dict = {}
-    for k, p in enumerate(scene.objects):
-        seen = int((ids == k + 1).sum())
-        _, alone = rend.render(
-            [object_prim(p, 1, cache)], T_cam_base, RenderOptions(noise_sigma=0.0), return_ids=True
-        )
-        full = int((alone == 1).sum())
-        out.append(seen / full if full else 0.0)
-    return out
-
-
 def run(
     seeds: int,
-    preset: str = "default",
+    preset: str = "easy",
     first_seed: int = 0,
     drop: float = 0.25,
     distractors: int = 2,
@@ -160,6 +71,7 @@ def run(
     min_visible: float = 0.6,
     options: DetectOptions | None = None,
     verbose: bool = False,
+    robot: bool = True,
 ) -> dict:
     """Detect in ``seeds`` rendered scenes and compare with the ground truth (see the module doc)."""
     cv2.setNumThreads(1)
@@ -184,15 +96,20 @@ def run(
     times, cpu, misses = [], [], []
     for k in range(seeds):
         seed = first_seed + k
-        if preset == "cluttered":
-            scene = cluttered_scene(wc, np.random.default_rng([seed, 18]), distractors)
-        else:
-            rng = np.random.default_rng([seed, 7])
+        rng = np.random.default_rng([seed, 7])
+        keep = None
+        if preset == "easy" and drop > 0:
             keep = tuple(n for n in names if rng.uniform() >= drop) or (names[int(rng.integers(len(names)))],)
-            opt = SceneSimOptions(render=render, objects=keep, n_distractors=distractors)
-            scene = sample_scene(wc, np.random.default_rng(seed), opt)
-        (left, ids), (right, _) = render_scene(wc, scene, rig, rends, render, [seed], return_ids=True)
-        vis = visible_fractions(wc, scene, rig, ids, rends[0])
+        fields = scene_preset(preset)
+        fields.pop("n_distractors", None)  # --distractors decides
+        opt = SceneSimOptions(
+            render=render, objects=keep, n_distractors=distractors, draw_robot=robot, **fields
+        )
+        srng = np.random.default_rng(seed)
+        scene = sample_scene(wc, srng, opt)
+        scene = place_robot_and_light(wc, scene, opt, srng, wc.T_base_cam)
+        (left, ids_l), (right, ids_r) = render_scene(wc, scene, rig, rends, render, [seed], return_ids=True)
+        vis = [min(f) for f in visible_fractions(wc, scene, rig, rends, (ids_l, ids_r), render)]
         t0, c0 = time.perf_counter(), time.process_time()
         dets = det.detect(left, right)
         times.append(time.perf_counter() - t0)
@@ -253,7 +170,8 @@ def run(
         "preset": preset,
         "seeds": seeds,
         "first_seed": first_seed,
-        "drop": drop if preset == "default" else None,
+        "drop": drop if preset == "easy" else None,
+        "robot": robot,
         "distractors": distractors,
         "noise_sigma": noise,
         "scale": scale,
@@ -296,13 +214,14 @@ def det_reason(dets: list, det: Detector, name: str) -> str:
 
 def main(argv: list[str] | None = None) -> int:
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    ap.add_argument("--preset", choices=("default", "cluttered"), default="default")
+    ap.add_argument("--preset", choices=("easy", "cluttered", "hard"), default="easy")
     ap.add_argument("--seeds", type=int, default=50)
     ap.add_argument("--first-seed", type=int, default=0)
     ap.add_argument(
-        "--drop", type=float, default=0.25, help="default preset: probability of leaving an object out"
+        "--drop", type=float, default=0.25, help="easy preset: probability of leaving an object out"
     )
     ap.add_argument("--distractors", type=int, default=2)
+    ap.add_argument("--no-robot", action="store_true", help="leave the arm out of the images")
     ap.add_argument("--noise", type=float, default=2.0, help="sensor noise sigma (grey levels)")
     ap.add_argument("--scale", type=float, default=1.0, help="render a scaled rig (0.5: 640x360)")
     ap.add_argument("--min-visible", type=float, default=0.6, help="recall counts instances this visible")
@@ -321,6 +240,7 @@ def main(argv: list[str] | None = None) -> int:
         a.scale,
         a.min_visible,
         verbose=a.verbose,
+        robot=not a.no_robot,
     )
     print(
         f"{a.preset}: {a.seeds} scenes from seed {a.first_seed}, {a.distractors} distractors, "

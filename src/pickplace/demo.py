@@ -427,7 +427,9 @@ def evaluate_demo(root: Path, wc: Workcell, object_name: str) -> dict[str, Any]:
             v = raw_he[k]
             s["handeye"][k] = len(v) if isinstance(v, list) else v
     gt_sc = _gt(root / "scene" / "ground_truth.yaml")
-    dets = {d["name"]: d for d in json.loads((root / "detections.json").read_text())}
+    # per object its best-scored instance (the one plan picks by name)
+    found = json.loads((root / "detections.json").read_text())
+    dets = {d["name"]: d for d in sorted(found, key=lambda d: d.get("score", 0.0))}
     objs = {}
     for o in gt_sc.get("objects", []):
         name = o["name"]

@@ -160,3 +160,21 @@ def test_every_detection_is_an_obstacle(setup):
     unknown.append(ObjectPose("mystery_mug", make_T(np.eye(3), [0.4, 0.1, wc.table.z_top + 0.05])))
     with pytest.raises(InputError, match="mystery_mug"):
         plan_pick_place(wc, unknown, "red_box", "bin_a")
+
+
+def test_select_target_by_name_or_instance():
+    from pickplace.planning.task import ObjectPose, select_target
+
+    dets = [
+        ObjectPose("red_box", np.eye(4), 0.7, 0),
+        ObjectPose("red_box", np.eye(4), 0.9, 1),
+        ObjectPose("blue_can", np.eye(4), 0.95, 0),
+    ]
+    assert select_target(dets, "red_box") is dets[1]  # the best-scored instance
+    assert select_target(dets, "red_box#0") is dets[0]
+    with pytest.raises(InputError, match=r"no instance 2 of 'red_box' \(detected: red_box#0, red_box#1\)"):
+        select_target(dets, "red_box#2")
+    with pytest.raises(InputError, match="name#k"):
+        select_target(dets, "red_box#x")
+    with pytest.raises(InputError, match="'green_box' was not detected"):
+        select_target(dets, "green_box")

@@ -351,10 +351,10 @@ def test_fifty_seed_benchmark():
     sys.path.insert(0, str(ROOT / "scripts"))
     from bench_detect import run
 
-    res = run(50, 0.25, 2, 2.0, "ur5_table")
+    res = run(50, "easy", drop=0.25, distractors=2)
     for name in ("red_box", "green_box"):
         o = res["objects"][name]
-        assert o["found"] == o["present"] and o["false_detections"] == 0
+        assert o["found"] == o["visible"] and o["false_positives"] == 0
         assert o["pos_mm"]["median"] < 2.0 and o["pos_mm"]["p95"] < 5.0
         assert o["rot_deg"]["median"] < 1.0 and o["rot_deg"]["p95"] < 3.0
-    assert res["objects"]["blue_can"]["false_detections"] == 0
+    assert res["objects"]["blue_can"]["false_positives"] == 0

@@ -15,7 +15,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p = sub.add_parser("plan", help="plan a pick-and-place (home, grasp, lift, place, home) from detections")
     add_workcell_arg(p)
     p.add_argument("--detections", required=True, help="detections.json (name, T_base_obj per object)")
-    p.add_argument("--object", required=True, help="name of the object to pick")
+    p.add_argument(
+        "--object",
+        required=True,
+        help="object to pick: NAME (its best-scored detection) or NAME#K (detected instance K)",
+    )
     p.add_argument("--place", required=True, help="name of the place target (workcell places)")
     p.add_argument(
         "--planner",

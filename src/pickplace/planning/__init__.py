@@ -54,6 +54,7 @@ from pickplace.planning.task import (
     TaskOptions,
     load_detections,
     plan_pick_place,
+    select_target,
 )
 from pickplace.planning.timing import (
     segment_duration,
@@ -102,5 +103,6 @@ __all__ = [
     "PickPlacePlan",
     "TaskOptions",
     "load_detections",
+    "select_target",
     "plan_pick_place",
 ]

@@ -44,7 +44,15 @@ from pickplace.workcell import ObjectSpec, Obstacle, Workcell, temporary_obstacl
 if TYPE_CHECKING:
     from pickplace.planning.roadmap import Roadmap
 
-__all__ = ["ObjectPose", "Segment", "PickPlacePlan", "TaskOptions", "load_detections", "plan_pick_place"]
+__all__ = [
+    "ObjectPose",
+    "Segment",
+    "PickPlacePlan",
+    "TaskOptions",
+    "load_detections",
+    "select_target",
+    "plan_pick_place",
+]
 
 
 @dataclass(frozen=True)
@@ -58,6 +66,7 @@ class ObjectPose:
     name: str
     T_base_obj: NDArray[np.float64]
     score: float = 1.0
+    instance: int = 0
 
 
 @dataclass(frozen=True)
@@ -122,6 +131,7 @@ class PickPlacePlan:
     duration_s: float = 0.0
     dt: float = 0.01
     limits: dict = field(default_factory=dict)
+    object_instance: int = 0
 
     @property
     def length_rad(self) -> float:
@@ -138,6 +148,7 @@ class PickPlacePlan:
         return {
             "joint_names": self.joint_names,
             "object": self.object_name,
+            "instance": self.object_instance,
             "place": self.place_name,
             "grasp": self.grasp,
             "place_pose": self.place,
@@ -169,8 +180,35 @@ def load_detections(path: str | Path) -> list[ObjectPose]:
     from pickplace.vision.detect import read_detections
 
     return [
-        ObjectPose(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0))) for d in read_detections(path)
+        ObjectPose(str(d["name"]), d["T_base_obj"], float(d.get("score", 1.0)), int(d.get("instance", 0)))
+        for d in read_detections(path)
     ]
+
+
+def select_target(detections: Sequence[ObjectPose], target: str) -> ObjectPose:
+    """The detection a pick targets: ``name`` (its best-scored instance) or ``name#k`` (instance k).
+
+    Raises
+    ------
+    InputError
+        No such object or instance among the detections, or a malformed ``#k``.
+    """
+    name, sep, k = target.partition("#")
+    cands = [d for d in detections if d.name == name]
+    if not cands:
+        raise InputError(
+            f"detections: object '{name}' was not detected "
+            f"(detected: {', '.join(sorted({d.name for d in detections})) or 'nothing'})"
+        )
+    if not sep:
+        return max(cands, key=lambda d: d.score)
+    if not k.isdigit():
+        raise InputError(f"`object` {target}: write name#k with k an instance number (0, 1, ...)")
+    hit = [d for d in cands if d.instance == int(k)]
+    if not hit:
+        have = ", ".join(f"{name}#{d.instance}" for d in sorted(cands, key=lambda d: d.instance))
+        raise InputError(f"detections: no instance {k} of '{name}' (detected: {have})")
+    return hit[0]
 
 
 def _object_obstacle(workcell: Workcell, det: ObjectPose, name: str | None = None) -> Obstacle:
@@ -195,7 +233,9 @@ def plan_pick_place(
     ----------
     workcell : Workcell
     detections : list of ObjectPose, or a path to ``detections.json``
-    object_name, place_name : str
+    object_name : str
+        The object to pick: ``name`` (its best-scored detection) or ``name#k`` (detected instance k).
+    place_name : str
     planner : str, optional
         Overrides ``options.planner``. ``prm`` with a ``roadmap`` queries the roadmap.
     roadmap : Roadmap, optional
@@ -214,15 +254,9 @@ def plan_pick_place(
     opt = options or TaskOptions()
     planner = (planner or opt.planner).lower()
     dets = load_detections(detections) if isinstance(detections, str | Path) else list(detections)
-    obj = workcell.object(object_name)
+    obj = workcell.object(object_name.partition("#")[0])
     place = workcell.place(place_name)
-    target = [d for d in dets if d.name == object_name]
-    if not target:
-        raise InputError(
-            f"detections: object '{object_name}' was not detected "
-            f"(detected: {', '.join(d.name for d in dets) or 'nothing'})"
-        )
-    det = max(target, key=lambda d: d.score)
+    det = select_target(dets, object_name)
     known = {o.name for o in workcell.objects}
     unknown = sorted({d.name for d in dets} - known)
     if unknown:
@@ -277,7 +311,7 @@ def plan_pick_place(
         t, q, dur = time_parameterize(W, vmax, amax, opt.dt)
         return PickPlacePlan(
             robot.joint_names,
-            object_name,
+            det.name,
             place_name,
             segs,
             {
@@ -295,6 +329,7 @@ def plan_pick_place(
             dur,
             opt.dt,
             {"velocity_rad_s": vmax.tolist(), "acceleration_rad_s2": amax.tolist()},
+            det.instance,
         )
     raise InputError(
         f"plan: no pick-and-place plan of '{object_name}' to '{place_name}' passed the "

@@ -146,6 +146,7 @@ def write_detect_outputs(
         "workcell": det.workcell.name,
         "options": det.options.to_dict(),
         "timings_s": det.timings,
+        "rejected": [{"name": d.name, "reason": d.reason} for d in det.rejected],
         "T_base_cam": det.T_base_cam.tolist(),
     }
     outputs: dict[str, Path] = {}
@@ -209,14 +210,16 @@ def detect_stage(
         if d.found:
             p, r = d.position_m * 1000, d.rpy_deg
             lines.append(
-                f"{d.name}: found at ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) mm, rpy ({r[0]:.1f}, {r[1]:.1f}, "
-                f"{r[2]:.1f}) deg, score {d.score:.2f}, inliers {d.inliers[0]}/{d.inliers[1]}, "
+                f"{d.name}#{d.instance}: found at ({p[0]:.1f}, {p[1]:.1f}, {p[2]:.1f}) mm, "
+                f"rpy ({r[0]:.1f}, {r[1]:.1f}, {r[2]:.1f}) deg, score {d.score:.2f}, "
+                f"inliers {d.inliers[0]}/{d.inliers[1]}, "
                 f"reprojection {d.reproj_px:.2f} px"
             )
         else:
             lines.append(f"{d.name}: not found — {d.reason}")
     lines.append(
-        f"{sum(d.found for d in dets)}/{len(dets)} objects found in {1000 * det.timings['total_s']:.0f} ms "
+        f"{sum(d.found for d in dets)} instances of {len({d.name for d in dets if d.found})}/"
+        f"{len({d.name for d in dets})} objects found in {1000 * det.timings['total_s']:.0f} ms "
         f"-> {out}"
     )
     return StageResult(outputs, tuple(lines), (), dets)

@@ -51,7 +51,7 @@ def plan_stage(
     detections : path
         ``detections.json`` (name, ``T_base_obj`` per object).
     object_name : str
-        The object to pick.
+        The object to pick: ``name`` (its best-scored detection) or ``name#k`` (detected instance k).
     place : str
         The place target (one of the workcell's places).
     out : path
@@ -102,7 +102,8 @@ def plan_stage(
         outputs["csv"] = atomic_write_text(csv, text)
     segs = ", ".join(f"{s.name} {len(s.waypoints)}" for s in plan.segments)
     line = (
-        f"plan {object_name} -> {place}: grasp {plan.grasp['name']}, {len(plan.segments)} segments "
+        f"plan {plan.object_name}#{plan.object_instance} -> {place}: grasp {plan.grasp['name']}, "
+        f"{len(plan.segments)} segments "
         f"({segs}), {plan.length_rad:.2f} rad, planned in {plan.plan_s:.2f} s, trajectory "
         f"{plan.duration_s:.1f} s at dt {plan.dt} s -> {out}"
     )
