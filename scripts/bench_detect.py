@@ -12,7 +12,8 @@ Presets (``pickplace.sim.scene.scene_preset``, as ``simulate scene --difficulty`
 
 Each object's *visible fraction* (the ground truth's, per camera) is its pixels in the image over its
 pixels when rendered alone; recall counts the instances at least ``--min-visible`` visible (default
-0.6) in both images. Detections are matched to ground-truth instances of the same name (nearest first,
+0.6) in both images (one outside an image counts as not visible). Detections are matched to
+ground-truth instances of the same name (nearest first,
 within 25 mm); a detection matching none is a false positive.
 
 Usage::
@@ -109,7 +110,10 @@ def run(
         scene = sample_scene(wc, srng, opt)
         scene = place_robot_and_light(wc, scene, opt, srng, wc.T_base_cam)
         (left, ids_l), (right, ids_r) = render_scene(wc, scene, rig, rends, render, [seed], return_ids=True)
-        vis = [min(f) for f in visible_fractions(wc, scene, rig, rends, (ids_l, ids_r), render)]
+        fr = visible_fractions(wc, scene, rig, rends, (ids_l, ids_r), render)
+        # an object outside an image has fraction 1.0 there (nothing to hide): it is not seen in stereo
+        seen = [min(int((ids_l == k + 1).sum()), int((ids_r == k + 1).sum())) for k in range(len(fr))]
+        vis = [min(f) if n > 0 else 0.0 for f, n in zip(fr, seen, strict=True)]
         t0, c0 = time.perf_counter(), time.process_time()
         dets = det.detect(left, right)
         times.append(time.perf_counter() - t0)
@@ -208,7 +212,7 @@ def det_reason(dets: list, det: Detector, name: str) -> str:
     for d in dets:
         if d.name == name and not d.found:
             return d.reason
-    rej = [d.reason for d in det.rejected if d.name == name]
+    rej = [d.reason for d in getattr(det, "rejected", []) if d.name == name]  # main's detector has none
     return rej[0] if rej else "no candidate"
 
 

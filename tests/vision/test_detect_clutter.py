@@ -99,7 +99,8 @@ def test_touching_instances_each_found_with_its_pose(wc, detector, renderers):
         assert 0.8 < d.score <= 1.0
     # instances are numbered by base-frame x (then y)
     reds = sorted((d for d in found if d.name == "red_box"), key=lambda d: d.instance)
-    assert [d.T_base_obj[0, 3] for d in reds] == sorted(d.T_base_obj[0, 3] for d in reds)
+    keys = [(round(1000 * d.T_base_obj[0, 3]), round(1000 * d.T_base_obj[1, 3])) for d in reds]
+    assert keys == sorted(keys)
 
 
 def test_partly_hidden_can_and_box_are_found(wc, detector, renderers):

@@ -102,7 +102,7 @@ def plan_stage(
         outputs["csv"] = atomic_write_text(csv, text)
     segs = ", ".join(f"{s.name} {len(s.waypoints)}" for s in plan.segments)
     line = (
-        f"plan {plan.object_name}#{plan.object_instance} -> {place}: grasp {plan.grasp['name']}, "
+        f"plan {object_name} -> {place}: grasp {plan.grasp['name']}, "
         f"{len(plan.segments)} segments "
         f"({segs}), {plan.length_rad:.2f} rad, planned in {plan.plan_s:.2f} s, trajectory "
         f"{plan.duration_s:.1f} s at dt {plan.dt} s -> {out}"

@@ -53,7 +53,7 @@ class CheckOptions:
     min_score: float = 0.3
     max_reproj_px: float = 1.5
     max_size_error: float = 0.5
-    max_register_rms_m: float = 0.004
+    max_register_rms_m: float = 0.012
     max_silhouette_rms_px: float = 2.0
     max_area_ratio: float = 1.35
     max_height_error: float = 0.1

@@ -16,7 +16,7 @@ rejected.
 
 from __future__ import annotations
 
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
 import cv2
@@ -143,20 +143,22 @@ def outline_points(spec: ObjectSpec, n: int = 32) -> NDArray:
 
 
 def _dist_to_polygon(p: NDArray, poly: NDArray) -> NDArray:
-    """Signed distance (N,) of points (N, 2) to the boundary of a convex polygon (M, 2): negative
-    inside.
+    """Signed distance (N,) of points (N, 2) to a convex polygon (M, 2), negative inside: the largest
+    signed distance to its edges' lines (exact inside and off the edges; off a vertex it is the
+    distance to the nearer edge line, a little less than the true one, which at a hull of many short
+    edges such as a cylinder's hardly matters). One matrix product: the fit calls it 40 times.
     """
     a = poly
-    b = np.concatenate([poly[1:], poly[:1]])
-    ab = b - a
-    ap = p[:, None, :] - a[None, :, :]
-    t = np.clip((ap * ab[None]).sum(-1) / np.maximum((ab**2).sum(-1), 1e-12)[None], 0.0, 1.0)
-    d = ap - t[..., None] * ab[None]
-    dist = np.sqrt((d**2).sum(-1)).min(axis=1)
-    cross = ab[None, :, 0] * ap[..., 1] - ab[None, :, 1] * ap[..., 0]
-    area2 = float(np.sum(a[:, 0] * b[:, 1] - a[:, 1] * b[:, 0]))
-    inside = np.all(cross * np.sign(area2) >= 0, axis=1)
-    return np.where(inside, -dist, dist)
+    e = np.roll(poly, -1, axis=0) - a
+    ln = np.hypot(e[:, 0], e[:, 1])
+    ok = ln > 1e-9
+    a, e, ln = a[ok], e[ok], ln[ok]
+    area2 = float(np.sum(a[:, 0] * (a[:, 1] + e[:, 1]) - (a[:, 0] + e[:, 0]) * a[:, 1]))
+    # outward normals: rotate the edge by -90 deg for a counter-clockwise polygon (area > 0)
+    sgn = 1.0 if area2 > 0 else -1.0
+    nrm = sgn * np.column_stack([e[:, 1], -e[:, 0]]) / ln[:, None]
+    off = np.sum(nrm * a, axis=1)
+    return (p @ nrm.T - off[None, :]).max(axis=1)
 
 
 def _hull(uv: NDArray) -> NDArray:
@@ -265,9 +267,14 @@ def _full_res_region(
     near = cv2.dilate(near, _ELL[9])
     m = cv2.morphologyEx(cv2.bitwise_and(raw, near), cv2.MORPH_OPEN, _ELL[3])
     m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL[9])
-    fb = find_blobs(m, SegmentOptions(min_area_px=min_area, min_solidity=0.0, max_aspect=100.0, max_blobs=1))
+    fb = find_blobs(m, SegmentOptions(min_area_px=min_area, min_solidity=0.0, max_aspect=100.0, max_blobs=6))
     if not fb:
         return None
+    if len(fb) > 1:  # objects the downscaled region merged may part at full resolution: keep them all
+        mask = fb[0].mask.copy()
+        for f in fb[1:]:
+            mask |= f.mask
+        fb = [replace(fb[0], contour=np.vstack([f.contour for f in fb]), mask=mask)]
     return fb[0], (x0, y0, x1, y1)
 
 
@@ -404,15 +411,19 @@ def fit_silhouette(
                 blobs=bb,
             )
         ]
-    contours, regions = [], []
-    for im, b in zip(images, pair, strict=True):
+    contours, regions, full, steps = [], [], [], []
+    step = 1
+    for i, (im, b) in enumerate(zip(images, pair, strict=True)):
         reg = _full_res_region(im, b, scale, spec, min_area_px)
         if reg is None:
             return [not_found(spec.name, "region lost at full resolution", "silhouette", blobs=bb)]
         fb, roi = reg
         c = fb.contour + np.array([roi[0], roi[1]], float)
-        k = max(1, len(c) // opt.points)
-        contours.append(c[::k])
+        if i == 0 or not shared:  # a shared right region keeps the left's spacing: more points
+            step = max(1, len(c) // opt.points)
+        contours.append(c[::step])
+        full.append(c)
+        steps.append(step)
         regions.append((fb.mask, roi))
     n = ctx.table_normal_base
     p_base0 = transform_points(ctx.T_base_cam, X0)
@@ -430,8 +441,13 @@ def fit_silhouette(
         # more region than the models explain, or a failed fit: objects of one colour touching; fit kk
         # jointly
         inits = _split_inits(ctx, regions[0][0], regions[0][1], kk, z_c)
-        xk = fit.solve(inits)
-        dk, ek = fit.judge(xk, regions, checks, bb)
+        # as many contour points per object as for one
+        fk = _Fit(
+            ctx, spec, [c[:: max(1, st // kk)] for c, st in zip(full, steps, strict=True)], opt, yaw0, shared
+        )
+        fk.regions = fit.regions
+        xk = fk.solve(inits)
+        dk, ek = fk.judge(xk, regions, checks, bb)
         if sum(d.found for d in dk) > sum(d.found for d in dets) or (
             ek < extra and sum(d.found for d in dk) == sum(d.found for d in dets)
         ):
@@ -514,6 +530,9 @@ class _Fit:
             f_scale=1.5,
             x_scale=scale,
             diff_step=1e-4,
+            # 0.1 mm and 0.1 % of the cost are far below what the contours resolve
+            xtol=2e-4,
+            ftol=1e-3,
             max_nfev=self.opt.max_nfev * len(inits),
         )
         return res.x

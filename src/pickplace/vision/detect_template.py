@@ -29,6 +29,8 @@ class TemplateModel:
     Texture pixel ``(u, v)`` (OpenCV pixel centres, the image spanning ``[-0.5, W - 0.5]``) lies on the
     top face at ``x = (u + 0.5) / W * w - w / 2``, ``y = h / 2 - (v + 0.5) / H * h``, ``z = height / 2``
     (image x along the object's +x, image down along the object's -y, centre at the face centre).
+    ``half_turn_corr`` is the texture's correlation with itself turned by half a turn: low, and a match
+    cannot mistake one for the other.
     """
 
     name: str
@@ -37,6 +39,7 @@ class TemplateModel:
     index: DescriptorIndex = field(repr=False, compare=False)
     size_m: tuple[float, float] = (0.0, 0.0)
     z_top: float = 0.0
+    half_turn_corr: float = 1.0
 
     @property
     def size_px(self) -> tuple[int, int]:
@@ -110,7 +113,17 @@ class TemplateModel:
             DescriptorIndex(feats.descriptors),
             (float(tex.size_m[0]), float(tex.size_m[1])),
             spec.height / 2.0,
+            _half_turn_corr(gray),
         )
+
+
+def _half_turn_corr(gray: NDArray) -> float:
+    """Correlation of a texture with itself turned by half a turn (1: the turn cannot be told)."""
+    g = cv2.resize(gray, (64, 64), interpolation=cv2.INTER_AREA).astype(np.float64)
+    a, b = g.ravel(), g[::-1, ::-1].ravel()
+    if a.std() < 1e-9:
+        return 1.0
+    return float(np.corrcoef(a, b)[0, 1])
 
 
 def gray_image(img: NDArray) -> NDArray[np.uint8]:
@@ -147,11 +160,11 @@ def roi_features(
     if crop.size == 0:
         return Features.empty()
     # the upsampling is set by one object's size, and the feature count grows with the region
-    ext = max(x1 - x0, y1 - y0)
+    ext = long = max(x1 - x0, y1 - y0)
     if object_px is not None and object_px > 0:
-        ext = min(ext, object_px)
+        ext = min(long, object_px)
     f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
-    n_feat = int(opt.n_roi_features * np.clip((x1 - x0) * (y1 - y0) * f * f / opt.roi_target_px**2, 1.0, 3.0))
+    n_feat = int(opt.n_roi_features * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
     if f > 1.0:
         crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
     hh, ww = crop.shape[:2]

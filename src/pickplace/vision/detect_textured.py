@@ -221,6 +221,7 @@ def find_faces(
         box = blob_box(b, scale, margin_px, gray.shape[:2])
         mask = b.mask.copy()
         obj_px = ctx.object_px(k, (b.centroid + 0.5) / scale - 0.5, spec)
+        obj_px = None if obj_px is None else obj_px + 2 * margin_px  # as the region's box has
         for _ in range(opt.max_faces_per_region):
             # features of what the faces found so far do not explain (touching boxes make one region)
             feats = roi_features(gray, mask, box, scale, opt, obj_px)
@@ -488,12 +489,13 @@ def _stereo_pose(
     else:
         crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
         pr = photometric_refine(tm, T, crops, cams, refine)
-        # half a turn about the face normal: the same footprint, the texture decides
-        flip = photometric_refine(tm, pr.T_cam_obj @ _RZ_PI, crops, cams, replace(refine, photo_iters=0))
-        if flip.score > pr.score + 0.1:
-            pr = photometric_refine(tm, flip.T_cam_obj, crops, cams, refine)
-        elif flip.score > pr.score - 0.1:
-            sym = 180.0
+        if tm.half_turn_corr > refine.half_turn_check:
+            # half a turn about the face normal: the same footprint, the texture decides
+            flip = photometric_refine(tm, pr.T_cam_obj @ _RZ_PI, crops, cams, replace(refine, photo_iters=0))
+            if flip.score > pr.score + 0.1:
+                pr = photometric_refine(tm, flip.T_cam_obj, crops, cams, refine)
+            elif flip.score > pr.score - 0.1:
+                sym = 180.0
         T = pr.T_cam_obj
         _, el, er = refine_pose_stereo(rig, T, p_obj, uv_l, uv_r, iterate=False)
     if pr.corr < opt.min_corr:

@@ -81,11 +81,14 @@ class RefineOptions:
         A face sample is *confirmed* by an image when it shows the object's colour there and its
         intensity matches the template's (after gain and bias) within this fraction of the template's
         contrast (standard deviation); the score is the confirmed fraction of the face.
+    half_turn_check : float
+        A texture whose correlation with itself turned by half a turn exceeds this is also scored at
+        the pose turned by half a turn (the better kept; both alike: ``symmetry_deg = 180``).
     """
 
     ecc: bool = True
     ecc_left: bool = True
-    ecc_min_corr: float = 0.85
+    ecc_min_corr: float = 0.75
     ecc_sure_corr: float = 0.93
     ecc_max_shift_px: float = 20.0
     ecc_oversample: float = 1.5
@@ -97,6 +100,7 @@ class RefineOptions:
     photo_oversample: float = 0.75
     photo_iters: int = 3
     confirm_contrast: float = 0.4
+    half_turn_check: float = 0.3
 
 
 @dataclass(frozen=True)
