@@ -73,12 +73,21 @@ def run(
     options: DetectOptions | None = None,
     verbose: bool = False,
     robot: bool = True,
+    blur: float = 0.0,
+    vignetting: float = 0.0,
+    eye_scale: float = 1.0,
 ) -> dict:
     """Detect in ``seeds`` rendered scenes and compare with the ground truth (see the module doc)."""
     cv2.setNumThreads(1)
     wc = load_workcell(workcell, check_home=False)
+    if eye_scale != 1.0:
+        # move the camera along its viewing ray towards (or away from) the table region's centre
+        c = np.array([np.mean(wc.table.x_range), np.mean(wc.table.y_range), wc.table.z_top])
+        T = wc.T_base_cam.copy()
+        T[:3, 3] = c + eye_scale * (T[:3, 3] - c)
+        wc.T_base_cam = T
     rig = scaled_rig(wc.stereo, scale)
-    render = RenderOptions(noise_sigma=noise)
+    render = RenderOptions(noise_sigma=noise, blur_sigma=blur, vignetting=vignetting)
     rends = (Renderer(rig.left, render.supersample), Renderer(rig.right, render.supersample))
     det = Detector(rig, wc.T_base_cam, wc, options=options)
     names = [o.name for o in wc.objects]
@@ -179,6 +188,9 @@ def run(
         "distractors": distractors,
         "noise_sigma": noise,
         "scale": scale,
+        "blur_sigma": blur,
+        "vignetting": vignetting,
+        "eye_scale": eye_scale,
         "min_visible": min_visible,
         "load_avg": os.getloadavg(),
         "time_ms": {
@@ -228,6 +240,14 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("--no-robot", action="store_true", help="leave the arm out of the images")
     ap.add_argument("--noise", type=float, default=2.0, help="sensor noise sigma (grey levels)")
     ap.add_argument("--scale", type=float, default=1.0, help="render a scaled rig (0.5: 640x360)")
+    ap.add_argument("--blur", type=float, default=0.0, help="Gaussian blur sigma (px)")
+    ap.add_argument("--vignetting", type=float, default=0.0, help="relative darkening at the corners")
+    ap.add_argument(
+        "--eye-scale",
+        type=float,
+        default=1.0,
+        help="scale the camera's distance to the table centre (0.75: objects ~0.8 m away)",
+    )
     ap.add_argument("--min-visible", type=float, default=0.6, help="recall counts instances this visible")
     ap.add_argument("--workcell", default="ur5_table")
     ap.add_argument("--out", help="write the numbers as JSON")
@@ -245,6 +265,9 @@ def main(argv: list[str] | None = None) -> int:
         a.min_visible,
         verbose=a.verbose,
         robot=not a.no_robot,
+        blur=a.blur,
+        vignetting=a.vignetting,
+        eye_scale=a.eye_scale,
     )
     print(
         f"{a.preset}: {a.seeds} scenes from seed {a.first_seed}, {a.distractors} distractors, "

@@ -28,7 +28,9 @@ class CheckOptions:
         Least score (fraction of the model confirmed by the images, mean of both) of a reported
         detection. A fully visible object scores 0.9-1; one 60 % visible about 0.5-0.6.
     max_reproj_px : float
-        RMS reprojection error (each image) of the face points above which a detection is rejected.
+        RMS distance (each image) between the face points the homographies give and those of the refined
+        pose, above which a detection is rejected (a partly hidden face's homography extrapolates:
+        1.6 px measured on a 70 %-visible one).
     max_size_error : float
         Relative error allowed between the edge lengths of the face triangulated from the two
         homographies and its physical size. Only a gross check (a left/right mismatch, another object):
@@ -51,7 +53,7 @@ class CheckOptions:
     """
 
     min_score: float = 0.3
-    max_reproj_px: float = 1.5
+    max_reproj_px: float = 3.0
     max_size_error: float = 0.5
     max_register_rms_m: float = 0.012
     max_silhouette_rms_px: float = 2.0

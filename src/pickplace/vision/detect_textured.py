@@ -107,13 +107,13 @@ class TexturedOptions:
     ratio: float = 0.85
     ransac_px: float = 2.0
     homography_method: int = cv2.USAC_ACCURATE
-    min_inliers: int = 12
+    min_inliers: int = 10
     max_faces_per_region: int = 3
     min_unexplained: float = 0.35
     stereo_transfer: bool = True
     transfer_max_shift_px: float = 10.0
     grid: int = 5
-    min_corr: float = 0.6
+    min_corr: float = 0.3
 
 
 @dataclass(frozen=True)
