@@ -196,3 +196,35 @@ def test_options_by_stage_from_a_mapping():
         DetectOptions.from_dict({"checks": {"min_scor": 0.5}})
     with pytest.raises(InputError, match="`textured.min_inliers` must be"):
         DetectOptions.from_dict({"textured": {"min_inliers": "many"}})
+
+
+def test_detect_stage_reads_an_options_file(wc, renderers, tmp_path):
+    from pickplace.stages import detect_stage
+
+    left, right, _ = _render(wc, renderers, [_place(wc, "red_box", 0.45, -0.15, 25)], seed=2)
+    cv2.imwrite(str(tmp_path / "l.png"), left)
+    cv2.imwrite(str(tmp_path / "r.png"), right)
+    (tmp_path / "opt.yaml").write_text("checks: {min_score: 0.99}\ntextured: {min_inliers: 14}\n")
+    res = detect_stage(
+        tmp_path / "l.png",
+        tmp_path / "r.png",
+        tmp_path / "d.json",
+        "ur5_table",
+        objects=["red_box"],
+        options=tmp_path / "opt.yaml",
+    )
+    # a score of 0.99 is more than a visible box gets (0.9-0.97): nothing reported, the reason given
+    assert not any(d.found for d in res.result) and "score" in res.result[0].reason
+    import json
+
+    rep = json.loads((tmp_path / "d.report.json").read_text())
+    assert rep["options"]["checks"]["min_score"] == 0.99 and rep["options"]["textured"]["min_inliers"] == 14
+    (tmp_path / "bad.yaml").write_text("checks: {min_scor: 0.5}\n")
+    with pytest.raises(InputError, match="bad.yaml: unknown key `checks.min_scor`"):
+        detect_stage(
+            tmp_path / "l.png",
+            tmp_path / "r.png",
+            tmp_path / "e.json",
+            "ur5_table",
+            options=tmp_path / "bad.yaml",
+        )

@@ -52,6 +52,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="with an eye-in-hand --handeye (T_tool_cam): the arm's joints (radians) when the pair was taken",
     )
     p.add_argument(
+        "--options",
+        metavar="FILE",
+        help="detection options YAML by stage (textured, refine, silhouette, checks), "
+        "e.g. 'checks: {min_score: 0.5}'; missing keys keep their defaults",
+    )
+    p.add_argument(
         "--stream",
         action="store_true",
         help="read frame pairs from two devices or video files; print one JSON line per pair",
@@ -81,6 +87,7 @@ def run_detect(args: argparse.Namespace) -> int:
         objects=args.object,
         overlay=args.overlay,
         joints=None if args.joints is None else parse_floats(args.joints, "--joints").tolist(),
+        options=args.options,
     )
     return emit(res)
 
@@ -98,6 +105,7 @@ def _run_stream(args: argparse.Namespace) -> int:
         max_frames=args.max_frames,
         out=args.out,
         overlay=args.overlay,
+        options=args.options,
     )
     n = 0
     for frame in frames:

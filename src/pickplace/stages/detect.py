@@ -37,6 +37,7 @@ def make_detector(
     handeye: PathLike | None = None,
     objects: Sequence[str] | None = None,
     joints: Sequence[float] | None = None,
+    options: PathLike | None = None,
 ) -> Detector:
     """A :class:`~pickplace.vision.detect.Detector` from files, every input read and checked.
 
@@ -53,6 +54,9 @@ def make_detector(
     joints : sequence of float, optional
         An eye-in-hand ``handeye`` (``T_tool_cam``): the arm's joints (radians) when the images were
         taken; the camera is then at ``FK(joints) T_tool_cam``.
+    options : path, optional
+        A YAML file of detection options by stage (``DetectOptions.to_dict``'s shape; missing keys keep
+        their defaults), e.g. ``checks: {min_score: 0.5}``.
 
     Returns
     -------
@@ -60,7 +64,8 @@ def make_detector(
     """
     from pickplace.calibration.handeye import read_handeye
     from pickplace.camera import read_stereo_yaml
-    from pickplace.vision.detect import Detector
+    from pickplace.io import read_yaml
+    from pickplace.vision.detect import DetectOptions, Detector
 
     wc = load(workcell, check_home=False)
     rig = read_stereo_yaml(stereo) if stereo else wc.stereo
@@ -86,11 +91,14 @@ def make_detector(
     names = list(objects) if objects else None
     for n in names or ():
         wc.object(n)  # InputError for an unknown name
-    return Detector(rig, T_base_cam, wc, names)
+    opt = DetectOptions.from_dict(read_yaml(options), str(options)) if options else None
+    return Detector(rig, T_base_cam, wc, names, opt)
 
 
-def _inputs(det: Detector, left: PathLike, right: PathLike, stereo, handeye) -> dict[str, str]:
+def _inputs(det: Detector, left: PathLike, right: PathLike, stereo, handeye, options=None) -> dict[str, str]:
     inputs = {"left": str(left), "right": str(right)}
+    if options:
+        inputs["options"] = str(options)
     if stereo:
         inputs["stereo"] = str(stereo)
     if handeye:
@@ -168,6 +176,7 @@ def detect_stage(
     objects: Sequence[str] | None = None,
     overlay: PathLike | None = None,
     joints: Sequence[float] | None = None,
+    options: PathLike | None = None,
 ) -> StageResult:
     """``detect``: the workcell's objects in a stereo pair -> ``detections.json`` (+ report, overlay).
 
@@ -188,14 +197,16 @@ def detect_stage(
         PNG of the left image with masks, matched faces and axes.
     joints : sequence of float, optional
         With an eye-in-hand ``handeye``: the arm's joints (radians) when the pair was taken.
+    options : path, optional
+        Detection options YAML (see :func:`make_detector`).
 
     Returns
     -------
     StageResult
         ``outputs``: ``detections``, ``report`` (+ ``overlay``); ``result``: the list of detections.
     """
-    det = make_detector(workcell, stereo, handeye, objects, joints)
-    inputs = _inputs(det, left, right, stereo, handeye)
+    det = make_detector(workcell, stereo, handeye, objects, joints, options)
+    inputs = _inputs(det, left, right, stereo, handeye, options)
     guarded = list(inputs.values())
     out = guard_output(out, guarded)
     guard_output(out.with_name(out.stem + ".report.json"), guarded)
@@ -260,6 +271,7 @@ def detect_stream(
     max_frames: int = 0,
     out: PathLike | None = None,
     overlay: PathLike | None = None,
+    options: PathLike | None = None,
 ) -> Iterator[StreamFrame]:
     """``detect --stream``: detect in frame pairs from two devices or video files, one pair at a time.
 
@@ -271,7 +283,7 @@ def detect_stream(
     ----------
     left, right : str
         Device indices (``"0"``) or video files.
-    workcell, stereo, handeye, objects
+    workcell, stereo, handeye, objects, options
         As for :func:`detect_stage`.
     max_frames : int
         Stop after this many pairs (0: until a source ends).
@@ -287,8 +299,8 @@ def detect_stream(
     InputError
         A source cannot be opened, or no frame pair could be read.
     """
-    det = make_detector(workcell, stereo, handeye, objects)
-    inputs = _inputs(det, left, right, stereo, handeye)
+    det = make_detector(workcell, stereo, handeye, objects, options=options)
+    inputs = _inputs(det, left, right, stereo, handeye, options)
     guarded = [v for k, v in inputs.items() if k not in ("left", "right") or not v.isdigit()]
     if out is not None:
         guard_output(out, guarded)
