@@ -127,7 +127,8 @@ def demo_stages(
     s = str(opts.seed)
     scale = ["--image-scale", f"{opts.image_scale:g}"] if opts.image_scale != 1.0 else []
     look = {"image_scale": opts.image_scale}
-    cols, rows = (int(v) for v in board.split("x"))
+    # a chessboard "COLSxROWS" (inner corners) or a ChArUco spec (the workcell's marker.board)
+    stereo_board = board if board.startswith("charuco") else tuple(int(v) for v in board.split("x"))
     return [
         DemoStage(
             "simulate stereo-calibration images",
@@ -145,7 +146,7 @@ def demo_stages(
                 "stereo_images",
                 float(f"{square_m:g}"),
                 "stereo.yaml",
-                (cols, rows),
+                stereo_board,
                 report="stereo_report.md",
             ),
         ),
@@ -394,7 +395,8 @@ def run_demo(
         look_q = look_configuration(wc, DEFAULT_T_TOOL_CAM)[0]
     elif opts.setup != "eye-to-hand":
         raise InputError(f"`setup` {opts.setup}: use eye-to-hand or eye-in-hand")
-    stages = demo_stages(opts, obj, place, f"{m.cols}x{m.rows}", m.square_m, look_q)
+    board = m.board.text() if m.is_charuco else f"{m.cols}x{m.rows}"
+    stages = demo_stages(opts, obj, place, board, m.square_m, look_q)
     t_all = time.perf_counter()
     stage_s: dict[str, float] = {}
     outputs: dict[str, str] = {}

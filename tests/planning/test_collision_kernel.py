@@ -90,7 +90,7 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
         b = np.clip(a + rng.uniform(-1.0, 1.0, r.nq), r.lower, r.upper)
         dense = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
         doubt = np.empty(len(interpolate_edge(a, b, STEP)), np.int64)
-        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, *ch._kargs, *ch._kmotion)
+        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, len(doubt), *ch._kargs, *ch._kmotion)
         ok = n_doubt == 0
         assert n >= 1
         assert ch.edge_free(a, b, STEP) == dense, "the checker differs from the dense exact check"

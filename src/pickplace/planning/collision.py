@@ -40,6 +40,7 @@ within its reach along the edge, and where it is 0 the exact ``pin.computeCollis
 from __future__ import annotations
 
 import functools
+import math
 from collections import OrderedDict
 from dataclasses import dataclass
 
@@ -93,6 +94,9 @@ _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres c
 # sphere per 10 cm proved 1, these 23, one per 2 cm 26 at three times the cost per edge)
 _SPHERE_SIZE = 0.03
 _SPHERES_MOST = 40
+# an edge with more samples in doubt than this goes to the distance-anchored search (default cell,
+# demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
+_MOST_DOUBTS = 16
 _PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
@@ -1062,12 +1066,14 @@ class CollisionChecker:
         """The compiled sphere search, then the exact check of the samples it left in doubt."""
         doubt = np.empty(n_fine + 1, np.int64)
         n_doubt, n_states = edge_search(
-            q1, q1 + dq, resolution, coarse_inflation_m, doubt, *self._kargs, *self._kmotion
+            q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kargs, *self._kmotion
         )
         self.stats.edge_states += n_states
         if n_doubt == 0:
             self.stats.sphere_edges += 1
             return True
+        if n_doubt > _MOST_DOUBTS:
+            return self._edge_free_anchored(q1, q1 + dq, n_fine, resolution, coarse_inflation_m)
         idx = np.sort(doubt[:n_doubt])
         tg = _unit_grid(n_fine)[idx]
         Q = q1 + tg[:, None] * dq
@@ -1097,6 +1103,106 @@ class CollisionChecker:
                     continue
                 reach = t + d / L if L > 0 else np.inf
         return True
+
+    def _edge_free_anchored(
+        self, q1: NDArray, q2: NDArray, n_fine: int, resolution: float, coarse_inflation_m: float
+    ) -> bool:
+        """The edge search with the pairs' distance bounds (hulls, pieces, meshes) at every level.
+
+        For edges the spheres leave many samples in doubt (long edges near obstacles, pairs closer than
+        the spheres' slack): there one distance at an interval end clears the whole interval for that
+        pair, where the spheres need every sample. Same answer as the compiled search.
+        """
+        dq = q2 - q1
+        adq = np.abs(dq)
+        psweep = self.Wp @ adq  # (P,) bound on each pair's distance change along the edge
+        psweep_l = psweep.tolist()
+        n = min(max(1, math.ceil(max(psweep_l, default=0.0) / (2 * coarse_inflation_m))), n_fine)
+        # the finest samples are exactly check_path's (interpolate_edge); coarser levels use every
+        # width-th of them, width a power of two
+        total = n_fine
+        tgrid = _unit_grid(n_fine)
+        width = 1 << max(0, int(np.ceil(np.log2(n_fine / n))))
+        ka = np.arange(0, n_fine, width, dtype=np.int64)
+        kb = np.minimum(ka + width, n_fine)
+        marg: dict[int, NDArray] = {}  # point -> sphere lower bounds (P,)
+        anchors: dict[int, list[tuple[float, float]]] = {}  # pair -> [(t, exact distance)]
+        coll: dict[int, bool] = {}
+        placed = [None]
+
+        def place(k: int) -> None:
+            if placed[0] != k:
+                self._place(q1 + tgrid[k] * dq)
+                placed[0] = k
+
+        while True:
+            final = width == 1
+            infl = np.zeros(self.n_pairs) if final else psweep * (width / total) / 2
+            infl_l = infl.tolist()
+            pts = np.array(sorted(set(ka.tolist()) | set(kb.tolist())), dtype=np.int64)
+            new = [int(k) for k in pts if int(k) not in marg]
+            if new:
+                Qn = q1 + tgrid[np.asarray(new)][:, None] * dq
+                mn = self._pair_margins(Qn, None, need=infl)
+                placed[0] = None  # table cells may have moved the geometry placements
+                for i, k in enumerate(new):
+                    marg[k] = mn[i]
+                self.stats.edge_states += len(new)
+            ok_pt = {}
+            for i in _bisection_cached(len(pts)):
+                k = int(pts[i])
+                m = marg[k]
+                cand = np.flatnonzero(m <= infl) if not final else np.flatnonzero(m < 0.0)
+                good = True
+                if final:
+                    if k not in coll:
+                        if len(cand):
+                            place(k)
+                            hit = False
+                            for c in cand[np.argsort(m[cand])]:
+                                self.stats.exact_pairs += 1
+                                if pin.computeCollision(self.cmodel, self.gdata, int(c)):
+                                    hit = True
+                                    break
+                            coll[k] = hit
+                        else:
+                            coll[k] = False
+                        self.stats.states += 1
+                    if coll[k]:
+                        return False
+                    ok_pt[k] = True
+                    continue
+                tk = float(tgrid[k])
+                for c in cand[np.argsort(m[cand])].tolist():
+                    # Lipschitz bound from exact distances already known on this edge: the pair is
+                    # cleared when any anchor's bound exceeds the inflation (the same test as the
+                    # max over the anchors, stopped at the first anchor that suffices)
+                    L, thr = psweep_l[c], infl_l[c]
+                    if any(da - L * abs(tk - ta) > thr for ta, da in anchors.get(c, ())):
+                        continue
+                    place(k)
+                    d = self._distance_lb(c)
+                    if d <= 1e-9:
+                        self.stats.exact_pairs += 1
+                        if pin.computeCollision(self.cmodel, self.gdata, c):
+                            return False
+                    anchors.setdefault(c, []).append((tk, d))
+                    if d <= infl[c]:
+                        good = False
+                        break
+                ok_pt[k] = good
+            if final:
+                return True
+            bad_iv = np.array([not (ok_pt[int(a)] and ok_pt[int(b)]) for a, b in zip(ka, kb, strict=True)])
+            if not bad_iv.any():
+                return True
+            ka, kb = ka[bad_iv], kb[bad_iv]
+            half = width // 2
+            mid = np.minimum(ka + half, kb)
+            ka, kb = np.concatenate([ka, mid]), np.concatenate([mid, kb])
+            keep = kb > ka
+            ka, kb = ka[keep], kb[keep]
+            width = half
 
     def _exact_pairs_collide(self, q: NDArray, pairs: NDArray) -> bool:
         pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)

@@ -474,7 +474,7 @@ def _clear_at(
 
 
 @njit(cache=True, nogil=True)
-def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
+def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     """Clear the edge ``q1 -> q2`` with the spheres, coarse to fine.
 
     The edge is cut into intervals whose ends are samples of the finest grid
@@ -487,6 +487,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
     ----------
     doubt : (n_fine + 1,) int64 array, out
         The samples in doubt, in the order found (bisection-like: coarse ends first).
+    max_doubt : int
+        Stop once more samples than this are in doubt (the count returned then exceeds it).
 
     Returns
     -------
@@ -578,6 +580,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, *model):
                     in_doubt[e] = True
                     doubt[n_doubt] = e
                     n_doubt += 1
+                    if n_doubt > max_doubt:  # the caller takes another route: stop here
+                        return n_doubt, states
                 continue
             if cleared[e] >= w:  # cleared for a half width >= this one already
                 continue
