@@ -7,6 +7,7 @@ The entry points: :func:`run_planners_bench` / :func:`run_mbm_bench` run a bench
 benchmark logs for ``ompl_benchmark_statistics.py`` / Planner Arena; ``parallel`` runs tasks in
 processes with seeds that do not depend on the job count; ``staging`` keeps the partial results of a
 run so that an interrupted one resumes; ``sweep`` expands a sweep file into a grid of runs;
+``narrow`` generates narrow-passage problem sets (box, slot, shelf) for any robot;
 ``validate`` re-checks every returned path densely with the exact collision model.
 
 Every public name of these modules is re-exported here.
@@ -25,6 +26,23 @@ from pickplace.bench.merge import (
     BenchOutput,
     merge_bench_outputs,
     read_bench_output,
+)
+from pickplace.bench.narrow import (
+    NARROW_KINDS,
+    HandModel,
+    NarrowObstacle,
+    NarrowOptions,
+    NarrowProblem,
+    Panel,
+    edge_collides,
+    generate_narrow_problem,
+    generate_narrow_set,
+    hand_model,
+    make_narrow_obstacle,
+    narrow_request,
+    narrow_robot_urdf,
+    narrow_scene,
+    write_narrow_set,
 )
 from pickplace.bench.ompl_log import (
     LogExperiment,
@@ -136,6 +154,22 @@ __all__ = [
     "find_problems",
     "robot_urdf_for",
     "run_mbm_bench",
+    # narrow
+    "NARROW_KINDS",
+    "NarrowOptions",
+    "HandModel",
+    "Panel",
+    "NarrowObstacle",
+    "NarrowProblem",
+    "hand_model",
+    "narrow_robot_urdf",
+    "make_narrow_obstacle",
+    "edge_collides",
+    "generate_narrow_problem",
+    "generate_narrow_set",
+    "narrow_scene",
+    "narrow_request",
+    "write_narrow_set",
     # output
     "write_planners_output",
     "write_mbm_output",

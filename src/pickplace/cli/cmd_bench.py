@@ -195,6 +195,23 @@ def register(sub: argparse._SubParsersAction) -> None:
         "moved to OUT when the grid is done; --resume continues it."
     )
     sw.set_defaults(func=run_sweep)
+    nw = g.add_parser(
+        "narrow",
+        help="narrow-passage problem sets for any robot (box, slot, shelf), in the bench mbm format",
+        description="Generates problems whose goal puts the tool inside a box open towards the robot "
+        "(box), beyond a slot in a wall (slot) or under a low shelf board (shelf), sized from the "
+        "robot's hand and reach; start and goal are collision-free (exact check) and the straight "
+        "joint-space edge between them collides. Writes sceneNNNN.yaml + requestNNNN.yaml and set.yaml "
+        "(the parameters) into OUT, or with --kind all into OUT/<kind>_<robot>/.",
+    )
+    nw.add_argument("--robot-dir", required=True, help="one robot's folder (its URDF + SRDF + meshes)")
+    nw.add_argument("--kind", default="all", help="box, slot, shelf or all (default all)")
+    nw.add_argument("--count", type=int, default=25, help="problems per set (default 25)")
+    nw.add_argument(
+        "--seed", type=int, default=0, help="seed (problem i of a kind does not depend on --count)"
+    )
+    nw.add_argument("--out", required=True, help="the set folder (with --kind all: a folder of three sets)")
+    nw.set_defaults(func=run_narrow)
 
 
 def run_planners(args: argparse.Namespace) -> int:
@@ -267,3 +284,11 @@ def run_sweep(args: argparse.Namespace) -> int:
         progress=_progress(args),
     )
     return emit(res)
+
+
+def run_narrow(args: argparse.Namespace) -> int:
+    from pickplace.bench.narrow import NarrowOptions
+    from pickplace.stages import bench_narrow_stage
+
+    opt = NarrowOptions(kind=args.kind.strip().lower(), count=args.count, seed=args.seed)
+    return emit(bench_narrow_stage(args.out, args.robot_dir, opt))

@@ -15,7 +15,13 @@ backticks (`` `square` ``); the CLI shows the matching flag (``--square``) inste
 from __future__ import annotations
 
 from pickplace.stages._result import StageCheckFailed, StageResult
-from pickplace.stages.bench import bench_mbm_stage, bench_merge_stage, bench_planners_stage, bench_sweep_stage
+from pickplace.stages.bench import (
+    bench_mbm_stage,
+    bench_merge_stage,
+    bench_narrow_stage,
+    bench_planners_stage,
+    bench_sweep_stage,
+)
 from pickplace.stages.calibrate import (
     calibrate_handeye_stage,
     calibrate_stereo_stage,
@@ -100,6 +106,7 @@ __all__ = [
     "bench_mbm_stage",
     "bench_merge_stage",
     "bench_sweep_stage",
+    "bench_narrow_stage",
     "view_stage",
     "read_plan_trajectory",
     "servo_stage",

@@ -11,9 +11,16 @@ from pickplace.stages._result import StageResult
 
 if TYPE_CHECKING:
     from pickplace.bench.mbm import MbmBenchOptions
+    from pickplace.bench.narrow import NarrowOptions
     from pickplace.bench.planners import PlannersBenchOptions
 
-__all__ = ["bench_planners_stage", "bench_mbm_stage", "bench_merge_stage", "bench_sweep_stage"]
+__all__ = [
+    "bench_planners_stage",
+    "bench_mbm_stage",
+    "bench_merge_stage",
+    "bench_sweep_stage",
+    "bench_narrow_stage",
+]
 
 
 def _skipped_warnings(runs: list) -> tuple[str, ...]:
@@ -186,3 +193,47 @@ def bench_sweep_stage(
     table = (Path(res.out) / "summary.md").read_text(encoding="utf-8").split("\n\n")
     lines = (head, *next((t for t in table if t.startswith("| point")), "").splitlines())
     return StageResult({"bench": Path(res.out)}, lines, _skipped_warnings(rows), res)
+
+
+def bench_narrow_stage(
+    out: PathLike, robot_dir: PathLike, options: NarrowOptions | None = None
+) -> StageResult:
+    """``bench narrow``: narrow-passage problem sets for one robot -> ``out/`` (MotionBenchMaker format).
+
+    Parameters
+    ----------
+    out : path
+        The set folder (one kind), or for ``kind="all"`` a folder of three sets ``<kind>_<robot>/``;
+        built in a temporary sibling and moved into place when complete (refused before the work when it
+        is, or lies inside, the robot folder, or is a folder pickplace did not write).
+    robot_dir : path
+        One robot's folder: its URDF (not a ``*spherized*`` one), the SRDF beside it, the meshes.
+    options : NarrowOptions, optional
+        Kind, count, seed and the ranges drawn from (:class:`pickplace.bench.narrow.NarrowOptions`).
+
+    Returns
+    -------
+    StageResult
+        ``outputs["sets"]``: the folder; ``lines``: one per set (problems, placements tried, seconds);
+        ``result``: ``{kind: list of NarrowProblem}``.
+    """
+    from pickplace.bench.narrow import NarrowOptions, generate_narrow_set, narrow_robot_urdf, write_narrow_set
+    from pickplace.io import atomic_output_dir, provenance
+
+    opt = options or NarrowOptions()
+    urdf = narrow_robot_urdf(robot_dir)
+    made = {}
+    with atomic_output_dir(out, [Path(robot_dir)], kind="bench narrow") as tmp:
+        lines = []
+        for kind in opt.kinds:
+            problems, robot, hand, secs = generate_narrow_set(urdf, kind, opt)
+            folder = tmp if opt.kind != "all" else tmp / f"{kind}_{urdf.stem}"
+            write_narrow_set(folder, problems, robot, hand, opt, {"provenance": provenance({"urdf": urdf})})
+            made[kind] = problems
+            tries = sum(p.tries for p in problems)
+            name = Path(out).name if opt.kind != "all" else folder.name
+            lines.append(
+                f"  {name}: {len(problems)} {kind} problems ({tries} placements tried, {secs:.1f} s)"
+            )
+    head = f"bench narrow: {sum(map(len, made.values()))} problems for {urdf.stem} -> {out}"
+    return StageResult({"sets": Path(out)}, (head, *lines), result=made)
