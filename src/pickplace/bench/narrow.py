@@ -39,7 +39,7 @@ from pickplace.errors import CheckFailed, InputError
 
 if TYPE_CHECKING:
     from pickplace.robot import Robot
-    from pickplace.workcell import Obstacle
+    from pickplace.workcell import Obstacle, Workcell
 
 __all__ = [
     "NARROW_KINDS",
@@ -510,7 +510,7 @@ def _ik(robot: Robot, T: NDArray, seed: NDArray | None, rng: np.random.Generator
 
 def generate_narrow_problem(
     robot: Robot,
-    workcell: Any,
+    workcell: Workcell,
     kind: str,
     hand: HandModel,
     rng: np.random.Generator,
