@@ -121,6 +121,7 @@ _LAZY: dict[str, str] = {
     "bench_mbm_stage": "pickplace.stages",
     "bench_merge_stage": "pickplace.stages",
     "bench_sweep_stage": "pickplace.stages",
+    "bench_narrow_stage": "pickplace.stages",
     "view_stage": "pickplace.stages",
     "servo_stage": "pickplace.stages",
     # demo
@@ -161,6 +162,7 @@ if TYPE_CHECKING:
         StageResult,
         bench_mbm_stage,
         bench_merge_stage,
+        bench_narrow_stage,
         bench_planners_stage,
         bench_sweep_stage,
         calibrate_camera_stage,
@@ -285,6 +287,7 @@ __all__ = [
     "bench_mbm_stage",
     "bench_merge_stage",
     "bench_sweep_stage",
+    "bench_narrow_stage",
     "view_stage",
     "servo_stage",
     "DemoOptions",
