@@ -135,3 +135,63 @@ def test_compiled_bounds_for_every_joint_kind(tmp_path):
     fin = np.isfinite(ref)
     assert fin.any() and np.array_equal(fin, np.isfinite(got))
     assert np.allclose(got[fin], ref[fin], atol=1e-9, rtol=0)
+
+
+def _surface_points(geom, rng, per_triangle: int = 3) -> np.ndarray:
+    """Points (N, 3) in the geometry frame on a mesh's triangles (vertices and random points of every
+    triangle) or in a primitive's volume (its corners/ends and random points)."""
+    import coal
+
+    if isinstance(geom, coal.Box):
+        h = np.asarray(geom.halfSide, float)
+        corners = np.array([[sx, sy, sz] for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)]) * h
+        return np.vstack([corners, rng.uniform(-h, h, (500, 3))])
+    if isinstance(geom, (coal.Cylinder, coal.Capsule)):
+        r, hl = float(geom.radius), float(geom.halfLength)
+        a = rng.uniform(0, 2 * np.pi, 800)
+        z = rng.uniform(-hl, hl, 800)
+        pts = np.column_stack([r * np.cos(a), r * np.sin(a), z])
+        if isinstance(geom, coal.Capsule):  # the end caps' poles
+            pts = np.vstack([pts, [[0, 0, hl + r], [0, 0, -hl - r]]])
+        return pts
+    if isinstance(geom, coal.Sphere):
+        d = rng.normal(size=(300, 3))
+        return float(geom.radius) * d / np.linalg.norm(d, axis=1, keepdims=True)
+    from pickplace.planning.collision import _triangles
+
+    tris = _triangles(geom)  # (T, 3, 3)
+    w = rng.dirichlet(np.ones(3), size=(len(tris), per_triangle))  # (T, k, 3)
+    inner = np.einsum("tkv,tvi->tki", w, tris).reshape(-1, 3)
+    return np.vstack([tris.reshape(-1, 3), inner])
+
+
+def _robots_for_containment():
+    for name in ("ur5", "panda"):
+        rd = shared_data("mbm") / "robots" / name
+        urdf = next(p for p in sorted(rd.glob("*.urdf")) if "spherized" not in p.name)
+        yield f"mbm-{name}", Robot(resolve_robot(str(urdf)))
+    for name in ("ur5", "panda"):
+        yield f"erd-{name}", Robot(resolve_robot(name))
+    yield "default-cell", load_workcell().robot  # the arm with the workcell's gripper (tool_*)
+
+
+def test_covers_contain_every_triangle_of_every_moving_geometry():
+    """Containment, by sampling: every vertex and three random points of every triangle of each moving
+    mesh (MBM UR5/Panda, example-robot-data UR5/Panda, the default cell's gripper), and points of each
+    primitive, lie in the union of that geometry's spheres (the construction holds each cluster's
+    vertices in its sphere, so the triangles; this checks the construction and the frames)."""
+    rng = np.random.default_rng(0)
+    seen_tool = False
+    for label, robot in _robots_for_containment():
+        ch = CollisionChecker(robot)
+        objs = list(robot.collision_model.geometryObjects)
+        for gi, rows in ch.g_spheres.items():
+            g = objs[gi]
+            seen_tool |= g.name.startswith("tool_")
+            P = g.placement.homogeneous
+            pts = _surface_points(g.geometry, rng) @ P[:3, :3].T + P[:3, 3]  # in the joint frame
+            C, r = ch.s_center[rows], ch.s_radius[rows]
+            d = np.linalg.norm(pts[:, None, :] - C[None], axis=2) - r[None]  # (N, S)
+            worst = float(d.min(axis=1).max())
+            assert worst <= 1e-9, f"{label} {g.name}: a point {worst * 1e3:.3f} mm outside the spheres"
+    assert seen_tool  # the gripper was among the geometries checked
