@@ -292,17 +292,7 @@ def _margins_at(
         k = tb_pair[i]
         if out[k] > need[k]:
             continue
-        flat = 0
-        lb = 0.0
-        for a in range(tb_nd[i]):
-            j = tb_js[i, a]
-            n = tb_n[i, a]
-            c = math.floor((q[j] - tb_lo[i, a]) / tb_h[i, a] + 0.5)  # rint (ties: up; numpy: even)
-            c = min(max(c, 0.0), n - 1.0)
-            ci = int(c)
-            flat = flat * n + ci
-            lb += abs(q[j] - (tb_lo[i, a] + ci * tb_h[i, a])) * Wp[k, j]
-        lb = tb_vals[tb_off[i] + flat] - lb
+        lb = _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
         if lb > out[k]:
             out[k] = lb
 
