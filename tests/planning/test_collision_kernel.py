@@ -157,7 +157,7 @@ def _surface_points(geom, rng, per_triangle: int = 3) -> np.ndarray:
     if isinstance(geom, coal.Sphere):
         d = rng.normal(size=(300, 3))
         return float(geom.radius) * d / np.linalg.norm(d, axis=1, keepdims=True)
-    from pickplace.planning.collision import _triangles
+    from pickplace.planning.covers import _triangles
 
     tris = _triangles(geom)  # (T, 3, 3)
     w = rng.dirichlet(np.ones(3), size=(len(tris), per_triangle))  # (T, k, 3)

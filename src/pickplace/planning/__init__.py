@@ -1,6 +1,7 @@
 """Motion planning: OMPL setup, collision and motion validation, PRM roadmaps, pick-and-place tasks.
 
 ``collision`` (exact checks accelerated by conservative spheres, whole-edge validation),
+``covers`` (sphere covers, hulls and convex pieces built from the meshes),
 ``collision_kernel`` (its compiled sphere pass and edge search; ``warm_up`` compiles it),
 ``space`` (the OMPL joint space and validators), ``planners`` (``plan_joint_path`` with PRM, RRT,
 RRT-Connect, RRT* and the other bound OMPL planners; ``check_path``, the independent dense check),
@@ -15,9 +16,6 @@ from pickplace.planning.collision import (
     CheckStats,
     CollisionChecker,
     bisection_order,
-    convex_hull,
-    convex_pieces,
-    cover_spheres,
     interpolate_edge,
 )
 from pickplace.planning.collision_kernel import (
@@ -27,6 +25,7 @@ from pickplace.planning.collision_kernel import (
     kernel_margins,
     warm_up,
 )
+from pickplace.planning.covers import convex_hull, convex_pieces, cover_spheres
 from pickplace.planning.planners import (
     DEFAULT_RANGE_RAD,
     FINAL_STEP_RAD,

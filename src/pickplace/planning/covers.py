@@ -1,0 +1,177 @@
+"""Conservative geometry of collision objects, built from the meshes and primitives themselves.
+
+- :func:`cover_spheres`: a few spheres whose union contains a geometry's surface (the checker's
+  coarse model);
+- :func:`convex_hull`, :func:`convex_pieces`: the hull of a mesh and hulls of clusters of its
+  triangles, whose distances bound the mesh's distance from below.
+
+Every sphere encloses the vertices of the triangles it stands for, and a sphere is convex, so it
+contains those triangles: a union of them contains the surface by construction (tested by sampling
+in ``tests/planning/test_collision_kernel.py``).
+"""
+
+from __future__ import annotations
+
+import coal
+import numpy as np
+from numpy.typing import NDArray
+from scipy.cluster.vq import kmeans2
+
+__all__ = ["cover_spheres", "convex_hull", "convex_pieces"]
+
+_SPHERE_SIZE = 0.03  # m: one cover sphere per this much of a geometry's largest extent
+_PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
+
+
+def _triangles(geom) -> NDArray[np.float64]:
+    """Triangles (T, 3, 3) of a BVH mesh, vertices in the geometry frame."""
+    V = np.asarray(geom.vertices(), dtype=float)
+    idx = np.array(
+        [[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))], dtype=np.int64
+    ).reshape(-1, 3)
+    if idx.size == 0:
+        return V[:, None, :].repeat(3, axis=1)
+    return V[idx]
+
+
+def _subdivide(tris: NDArray, max_edge: float) -> NDArray:
+    """Split triangles (4-way) until no edge is longer than ``max_edge``; covers the same surface."""
+    for _ in range(8):
+        e = np.max(np.linalg.norm(tris - np.roll(tris, 1, axis=1), axis=2), axis=1)
+        big = e > max_edge
+        if not big.any():
+            break
+        b = tris[big]
+        a, c, d = b[:, 0], b[:, 1], b[:, 2]
+        ac, cd, da = (a + c) / 2, (c + d) / 2, (d + a) / 2
+        new = np.concatenate(
+            [
+                np.stack([a, ac, da], 1),
+                np.stack([ac, c, cd], 1),
+                np.stack([da, cd, d], 1),
+                np.stack([ac, cd, da], 1),
+            ]
+        )
+        tris = np.concatenate([tris[~big], new])
+    return tris
+
+
+def cover_spheres(geom, n_spheres: int = 10, seed: int = 0) -> tuple[NDArray, NDArray]:
+    """Spheres (centres (S, 3), radii (S,)) in the geometry frame that contain the geometry.
+
+    Meshes: triangles are subdivided, clustered by centroid (k-means), and each sphere encloses all
+    vertices of its triangles (a sphere is convex, so it then contains the triangles). Boxes and
+    cylinders are split into cells along their longest axis, each cell's circumscribed sphere.
+    """
+    if isinstance(geom, coal.Sphere):
+        return np.zeros((1, 3)), np.array([float(geom.radius)])
+    if isinstance(geom, coal.Box):
+        h = np.asarray(geom.halfSide, float)
+        return _box_cells(h, n_spheres)
+    if isinstance(geom, coal.Cylinder):
+        r, hl = float(geom.radius), float(geom.halfLength)
+        k = int(np.clip(np.ceil(hl / max(r, 1e-6)), 1, n_spheres))
+        z = np.linspace(-hl + hl / k, hl - hl / k, k)
+        return np.column_stack([np.zeros(k), np.zeros(k), z]), np.full(k, np.hypot(r, hl / k))
+    if isinstance(geom, coal.Capsule):
+        r, hl = float(geom.radius), float(geom.halfLength)
+        k = max(1, int(np.ceil(hl / max(r, 1e-6))))
+        z = np.linspace(-hl + hl / k, hl - hl / k, k)
+        return np.column_stack([np.zeros(k), np.zeros(k), z]), np.full(k, np.hypot(r, hl / k))
+    if hasattr(geom, "tri_indices") and geom.num_tris > 0:
+        tris = _triangles(geom)
+        ext = float(np.max(np.ptp(tris.reshape(-1, 3), axis=0)))
+        tris = _subdivide(tris, max(ext / (2 * n_spheres), 1e-3))
+        cent = tris.mean(axis=1)
+        k = min(n_spheres, len(cent))
+        rng = np.random.default_rng(seed)
+        _, lab = kmeans2(cent, k, minit="++", seed=rng)
+        C, R = [], []
+        for c in range(k):
+            pts = tris[lab == c].reshape(-1, 3)
+            if len(pts) == 0:
+                continue
+            ctr = (pts.min(0) + pts.max(0)) / 2
+            C.append(ctr)
+            R.append(np.max(np.linalg.norm(pts - ctr, axis=1)) + 1e-6)
+        return np.asarray(C), np.asarray(R)
+    # unknown shape: its local AABB's circumscribed sphere
+    geom.computeLocalAABB()
+    bb = geom.aabb_local
+    lo, hi = np.asarray(bb.min_, float), np.asarray(bb.max_, float)
+    return ((lo + hi) / 2)[None], np.array([np.linalg.norm(hi - lo) / 2 + 1e-6])
+
+
+def _box_cells(h: NDArray, n: int) -> tuple[NDArray, NDArray]:
+    ax = int(np.argmax(h))
+    k = int(np.clip(np.ceil(h[ax] / max(np.sort(h)[1], 1e-6)), 1, n))
+    cell = h.copy()
+    cell[ax] = h[ax] / k
+    c = np.zeros((k, 3))
+    c[:, ax] = np.linspace(-h[ax] + cell[ax], h[ax] - cell[ax], k)
+    return c, np.full(k, np.linalg.norm(cell) + 1e-9)
+
+
+def convex_hull(geom):
+    """The convex hull (``coal.Convex``) of a mesh geometry; primitives (already convex) unchanged.
+
+    A mesh qhull cannot hull (flat, or fewer than four points) is returned as it is: its distance is
+    then the exact one.
+    """
+    if not (hasattr(geom, "buildConvexHull") and getattr(geom, "num_tris", 0) > 0):
+        return geom
+    try:
+        geom.buildConvexHull(True, "Qt")
+        hull = geom.convex
+    except Exception:  # qhull refuses degenerate input  # noqa: BLE001
+        return geom
+    return hull if hull is not None and hull.num_points >= 4 else geom
+
+
+def _radius(geom) -> float:
+    geom.computeLocalAABB()
+    return float(geom.aabb_radius)
+
+
+def convex_pieces(geom, n: int = _PIECES, seed: int = 0, hull=None) -> list:
+    """Hulls of ``n`` clusters of a mesh's triangles (k-means on their centroids); [] when the mesh
+    is convex (its hull keeps nearly all its vertices) or a cluster cannot be hulled (flat).
+
+    Each triangle lies in its cluster's hull, so the pieces together contain the surface. ``hull``:
+    the mesh's :func:`convex_hull` when already made.
+    """
+    if not (hasattr(geom, "tri_indices") and getattr(geom, "num_tris", 0) >= 4 * n):
+        return []
+    hull = convex_hull(geom) if hull is None else hull
+    V = np.asarray(geom.vertices(), dtype=float)
+    if hull is geom or hull.num_points >= 0.9 * len(np.unique(V.round(9), axis=0)):
+        return []
+    idx = np.array(
+        [[t[0], t[1], t[2]] for t in (geom.tri_indices(i) for i in range(geom.num_tris))], dtype=np.int64
+    )
+    _, lab = kmeans2(V[idx].mean(axis=1), n, minit="++", seed=np.random.default_rng(seed))
+    out = []
+    for c in range(n):
+        tri = idx[lab == c]
+        if len(tri) == 0:
+            continue
+        used, local = np.unique(tri, return_inverse=True)
+        bvh = coal.BVHModelOBBRSS()
+        bvh.beginModel(len(tri), len(used))
+        bvh.addVertices(V[used])
+        bvh.addTriangles(local.reshape(-1, 3))
+        bvh.endModel()
+        piece = convex_hull(bvh)
+        if piece is bvh:
+            return []
+        out.append(piece)
+    return out
+
+
+def _sphere_count(geom, most: int, size: float = _SPHERE_SIZE) -> int:
+    """Spheres for a geometry: one per ``size`` (m) of its largest extent, 2 to ``most``."""
+    if not hasattr(geom, "computeLocalAABB"):
+        return most
+    geom.computeLocalAABB()
+    ext = float(np.max(np.asarray(geom.aabb_local.max_) - np.asarray(geom.aabb_local.min_)))
+    return int(np.clip(np.ceil(ext / size), 2, most))
