@@ -1,6 +1,6 @@
 """Quick MotionBenchMaker run: solved %, valid %, median/p95 planning time and collision checks/s.
 
-Usage:
+Usage (``--simplifier ompl`` for OMPL's PathSimplifier, for comparisons):
     python scripts/bench_mbm_quick.py --robot-dir ../shared/data/mbm/robots/panda \
         --problems ../shared/data/mbm/problems/panda/table_pick_panda --planner rrtconnect --time 2 \
         [--n 100] [--exact] [--seed 0]
@@ -40,17 +40,24 @@ def main() -> None:
     ap.add_argument("--exact", action="store_true")
     ap.add_argument("--resolution-deg", type=float, default=0.5)
     ap.add_argument("--no-check", action="store_true")
+    ap.add_argument("--simplifier", default="shortcut", choices=("shortcut", "ompl"))
     a = ap.parse_args()
     rd = Path(a.robot_dir)
     urdf = next(p for p in sorted(rd.glob("*.urdf")) if "spherized" not in p.name)
     robot = Robot(resolve_robot(str(urdf)))
     opt = PlannerOptions(
-        a.planner, a.time, resolution_rad=np.radians(a.resolution_deg), seed=a.seed, use_spheres=not a.exact
+        a.planner,
+        a.time,
+        resolution_rad=np.radians(a.resolution_deg),
+        seed=a.seed,
+        use_spheres=not a.exact,
+        simplifier=a.simplifier,
     )
     for setdir in a.problems:
         sd = Path(setdir)
         scenes = sorted(sd.glob("scene*.yaml"))[: a.n]
         times, solves, solved, valid, checks, covered, cs_time = [], [], 0, 0, 0, 0, 0.0
+        simps, lens = [], []
         for sc in scenes:
             req = sc.with_name(sc.name.replace("scene", "request"))
             wc = make_workcell(robot, load_moveit_scene(sc))
@@ -61,6 +68,8 @@ def main() -> None:
             times.append(t)
             if res.solved:
                 solves.append(res.plan_s)
+                simps.append(res.simplify_s)
+                lens.append(res.length_rad)
             checks += res.collision_checks
             covered += ch.stats.states if a.exact else ch.stats.covered
             cs_time += t + res.check_s
@@ -79,6 +88,8 @@ def main() -> None:
             f"solved {100 * solved / n:.0f}%, valid {100 * valid / n:.0f}%, "
             f"solve median {1000 * statistics.median(ss):.1f} ms "
             f"p95 {1000 * ss[int(0.95 * (len(ss) - 1))]:.1f} ms; "
+            f"simplify median {1000 * statistics.median(simps or [float('nan')]):.1f} ms, "
+            f"length median {statistics.median(lens or [float('nan')]):.2f} rad; "
             f"solve+simplify median {1000 * statistics.median(ts):.1f} ms, "
             f"p95 {1000 * ts[int(0.95 * (n - 1))]:.1f} ms, "
             f"{checks / max(cs_time, 1e-9):,.0f} states decided/s, "

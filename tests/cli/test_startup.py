@@ -62,6 +62,7 @@ def test_parser_constants_match_the_library():
         DEFAULT_RANGE_RAD,
         DISTORTION_MODEL_NAMES,
         PLANNER_NAMES,
+        SIMPLIFIER_NAMES,
         shipped_workcell_names,
     )
     from pickplace.planning import planners
@@ -69,5 +70,6 @@ def test_parser_constants_match_the_library():
 
     assert PLANNER_NAMES == tuple(sorted(planners.PLANNERS))
     assert DEFAULT_RANGE_RAD == planners.DEFAULT_RANGE_RAD
+    assert SIMPLIFIER_NAMES == planners.SIMPLIFIERS
     assert DISTORTION_MODEL_NAMES == tuple(DISTORTION_MODELS)
     assert shipped_workcell_names() == list(shipped_workcells())

@@ -48,6 +48,7 @@ class MbmBenchOptions:
     jobs: int = 1
     simplify: bool = True
     simplify_time_s: float = 0.5
+    simplifier: str = "shortcut"
     resolution_rad: float = DEFAULT_STEP_RAD
     range_rad: float | None = DEFAULT_RANGE_RAD
     check_step_rad: float = DEFAULT_STEP_RAD
@@ -57,8 +58,10 @@ class MbmBenchOptions:
     address: str | None = None
 
     def __post_init__(self) -> None:
-        from pickplace.planning.planners import PLANNERS
+        from pickplace.planning.planners import PLANNERS, SIMPLIFIERS
 
+        if self.simplifier not in SIMPLIFIERS:
+            raise InputError(f"`simplifier`: one of {', '.join(SIMPLIFIERS)}, got '{self.simplifier}'")
         bad = [p for p in self.planners if p not in PLANNERS]
         if bad or not self.planners:
             raise InputError(
@@ -268,6 +271,7 @@ def _solve_problem(task: dict[str, Any]) -> list[tuple[MbmRun, list[list[float]]
                 resolution_rad=o.resolution_rad,
                 simplify=o.simplify,
                 simplify_time_s=o.simplify_time_s,
+                simplifier=o.simplifier,
                 seed=None,
                 range_rad=o.range_rad,
             ),

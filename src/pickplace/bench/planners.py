@@ -58,7 +58,9 @@ class PlannersBenchOptions:
     construct : ``'time'`` (roadmap built for ``time_s``) or ``'first'`` (until query 0 is answered).
     query_time_s : limit of one query on the roadmap (default ``time_s``).
     resolution_rad : joint step of edge validation.
-    simplify, simplify_time_s : OMPL path simplification after each solve.
+    simplify, simplifier, simplify_time_s : path simplification after each solve, ``"shortcut"``
+        (:func:`pickplace.planning.postprocess.simplify_path`) or ``"ompl"`` (OMPL's PathSimplifier
+        for ``simplify_time_s``), the same for every planner.
     pairs : size of the pool of random query pairs (default: one per query, at most 50; run ``i``
         uses pairs ``i*(K+1) .. i*(K+1)+K`` of the pool, cyclically).
     range_rad : extension range of the tree planners, rad (None: OMPL's default, 0.2 x the space
@@ -78,6 +80,7 @@ class PlannersBenchOptions:
     resolution_rad: float = _STEP
     simplify: bool = True
     simplify_time_s: float = 0.5
+    simplifier: str = "shortcut"
     pairs: int | None = None
     home_query: bool = True
     range_rad: float | None = DEFAULT_RANGE_RAD
@@ -85,8 +88,10 @@ class PlannersBenchOptions:
     address: str | None = None
 
     def __post_init__(self) -> None:
-        from pickplace.planning.planners import PLANNERS
+        from pickplace.planning.planners import PLANNERS, SIMPLIFIERS
 
+        if self.simplifier not in SIMPLIFIERS:
+            raise InputError(f"`simplifier`: one of {', '.join(SIMPLIFIERS)}, got '{self.simplifier}'")
         for p in self.planners:
             if p not in PLANNERS and p != "roadmap":
                 raise InputError(f"`planners`: unknown planner '{p}' (one of roadmap, {', '.join(PLANNERS)})")
@@ -414,12 +419,21 @@ def _finish_path(
     path = pdef.getSolutionPath()
     n_before = int(path.getStateCount())
     simplify_s = 0.0
-    if opt.simplify and n_before > 2:
-        t1 = time.perf_counter()
-        og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s))
-        simplify_s = time.perf_counter() - t1
     n = checker.robot.nq
-    W = np.array([from_state(s, n) for s in path.getStates()])
+    if opt.simplify and n_before > 2 and opt.simplifier == "shortcut":
+        from pickplace.planning.planners import _shortcut_rng
+        from pickplace.planning.postprocess import simplify_path
+
+        W = np.array([from_state(s, n) for s in path.getStates()])
+        t1 = time.perf_counter()
+        W = simplify_path(checker, W, opt.resolution_rad, _shortcut_rng(None))
+        simplify_s = time.perf_counter() - t1
+    else:
+        if opt.simplify and n_before > 2:
+            t1 = time.perf_counter()
+            og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s))
+            simplify_s = time.perf_counter() - t1
+        W = np.array([from_state(s, n) for s in path.getStates()])
     ok, _ = checker.path_free(W, _STEP)
     ok = bool(ok and all(checker.robot.within_limits(q) for q in W))
     return QueryRun(
@@ -455,6 +469,7 @@ def _tree_run(task: dict[str, Any]) -> list[QueryRun]:
         resolution_rad=opt.resolution_rad,
         simplify=opt.simplify,
         simplify_time_s=opt.simplify_time_s,
+        simplifier=opt.simplifier,
         seed=None,
         range_rad=opt.range_rad,
     )

@@ -32,6 +32,7 @@ __all__ = [
 # listed here is its own flag with dashes (`estimate_mount` -> --estimate-mount).
 PARAM_FLAGS: dict[str, str] = {
     "time_s": "--time",
+    "simplifier": "--simplifier",
     "object_name": "--object",
     "all_solutions": "--all",
     "n_distractors": "--distractors",
@@ -84,6 +85,7 @@ PLANNER_NAMES: tuple[str, ...] = (
     "sorrtstar",
 )
 DEFAULT_RANGE_RAD = 0.5
+SIMPLIFIER_NAMES: tuple[str, ...] = ("shortcut", "ompl")  # pickplace.planning.planners.SIMPLIFIERS
 SCENE_DIFFICULTIES: tuple[str, ...] = ("easy", "cluttered", "hard")  # pickplace.sim.scene.DIFFICULTIES
 
 

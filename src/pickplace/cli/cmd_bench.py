@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import argparse
 
-from pickplace.cli._common import add_workcell_arg, emit, group
+from pickplace.cli._common import SIMPLIFIER_NAMES, add_workcell_arg, emit, group
 from pickplace.errors import InputError
 
 ORDER = 80
@@ -19,6 +19,16 @@ def _planner_list(text: str) -> tuple[str, ...]:
 
 def _progress(args: argparse.Namespace) -> bool | None:
     return False if args.no_progress else None
+
+
+def _add_simplifier(p: argparse.ArgumentParser) -> None:
+    p.add_argument(
+        "--simplifier",
+        choices=SIMPLIFIER_NAMES,
+        default="shortcut",
+        help="shortcut: vertex reduction and random shortcuts with our edge checks, a bounded number "
+        "(default); ompl: OMPL's PathSimplifier for its time limit",
+    )
 
 
 def _add_range(p: argparse.ArgumentParser) -> None:
@@ -95,6 +105,7 @@ def register(sub: argparse._SubParsersAction) -> None:
         help="PRM construction: for --time seconds, or until it answers query 0",
     )
     p.add_argument("--no-simplify", action="store_true", help="skip path simplification")
+    _add_simplifier(p)
     _add_range(p)
     p.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
     p.add_argument(
@@ -135,6 +146,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     m.add_argument("--time", type=float, default=2.0, dest="time_s", help="time limit per problem, s")
     m.add_argument("--max-problems", type=int, default=None, help="only the first N problems of each set")
     m.add_argument("--no-simplify", action="store_true", help="skip path simplification")
+    _add_simplifier(m)
     _add_range(m)
     m.add_argument("--jobs", type=int, default=1, help="parallel processes (results do not depend on it)")
     m.add_argument(
@@ -230,6 +242,7 @@ def run_planners(args: argparse.Namespace) -> int:
         construct=args.construct,
         query_time_s=args.query_time,
         simplify=not args.no_simplify,
+        simplifier=args.simplifier,
         range_rad=_range(args),
     )
     res = bench_planners_stage(
@@ -250,6 +263,7 @@ def run_mbm(args: argparse.Namespace) -> int:
         executor=args.executor,
         address=args.address,
         simplify=not args.no_simplify,
+        simplifier=args.simplifier,
         save_paths=args.save_paths,
         max_problems=args.max_problems,
         range_rad=_range(args),

@@ -5,9 +5,9 @@
 ``collision_kernel`` (its compiled sphere pass and edge search; ``warm_up`` compiles it),
 ``space`` (the OMPL joint space and validators), ``planners`` (``plan_joint_path`` with PRM, RRT,
 RRT-Connect, RRT* and the other bound OMPL planners; ``check_path``, the independent dense check),
-``postprocess`` (shortcuts, ``path_length``), ``roadmap`` (PRM roadmaps kept in our own file,
-re-queried and revalidated), ``timing`` (trapezoidal time parameterisation, ``time_parameterize``),
-``task`` (``plan_pick_place``).
+``postprocess`` (``simplify_path``, shortcuts, ``path_length``), ``roadmap`` (PRM roadmaps kept in
+our own file, re-queried and revalidated), ``timing`` (trapezoidal time parameterisation,
+``time_parameterize``), ``task`` (``plan_pick_place``).
 
 Every public name of these modules is re-exported here.
 """
@@ -31,6 +31,7 @@ from pickplace.planning.planners import (
     FINAL_STEP_RAD,
     OPTIMIZING,
     PLANNERS,
+    SIMPLIFIERS,
     PlannerOptions,
     PlanResult,
     check_path,
@@ -41,6 +42,7 @@ from pickplace.planning.planners import (
 from pickplace.planning.postprocess import (
     path_length,
     shortcut_path,
+    simplify_path,
 )
 from pickplace.planning.roadmap import (
     Roadmap,
@@ -93,6 +95,7 @@ __all__ = [
     "PlannerOptions",
     "PlanResult",
     "PLANNERS",
+    "SIMPLIFIERS",
     "OPTIMIZING",
     "plan_joint_path",
     "check_path",
@@ -101,6 +104,7 @@ __all__ = [
     "FINAL_STEP_RAD",
     # postprocess
     "shortcut_path",
+    "simplify_path",
     "path_length",
     # roadmap
     "RoadmapOptions",

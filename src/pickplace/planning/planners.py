@@ -32,6 +32,7 @@ __all__ = [
     "PlannerOptions",
     "PlanResult",
     "PLANNERS",
+    "SIMPLIFIERS",
     "OPTIMIZING",
     "plan_joint_path",
     "check_path",
@@ -66,6 +67,8 @@ PLANNERS = {
 # asymptotically optimal planners: given a path-length objective, they use their whole time budget
 OPTIMIZING = {"prmstar", "rrtstar", "bitstar", "fmt", "bfmt", "aorrtc", "informedrrtstar", "sorrtstar"}
 
+SIMPLIFIERS = ("shortcut", "ompl")
+
 _SEEDED: list[int] = []
 
 
@@ -87,8 +90,11 @@ class PlannerOptions:
     time_s : planning time limit (optimizing planners use all of it).
     resolution_rad : largest joint step between the states an edge check samples where the
         conservative sphere sweep test cannot clear it.
-    simplify : run OMPL's PathSimplifier (shortcutting, smoothing) after a solution.
-    simplify_time_s : its time limit.
+    simplify : shorten the path after a solution.
+    simplify_time_s : the time limit of OMPL's PathSimplifier (``simplifier="ompl"``).
+    simplifier : ``"shortcut"`` (:func:`~pickplace.planning.postprocess.simplify_path`: vertex
+        reduction and random shortcuts with our own edge checks, a bounded number of them) or
+        ``"ompl"`` (OMPL's PathSimplifier: shortcutting, B-spline smoothing, until its time limit).
     final_step_rad : largest joint step of the final dense re-validation (<= 0.5 deg).
     seed : OMPL RNG seed (see :func:`seed_ompl`).
     use_spheres : False checks every state exactly (the slow, plain path; for comparisons).
@@ -101,6 +107,7 @@ class PlannerOptions:
     resolution_rad: float = FINAL_STEP_RAD
     simplify: bool = True
     simplify_time_s: float = 0.1
+    simplifier: str = "shortcut"
     final_step_rad: float = FINAL_STEP_RAD
     seed: int | None = None
     use_spheres: bool = True
@@ -113,6 +120,8 @@ class PlannerOptions:
             raise InputError(f"`planner`: unknown planner '{self.planner}' (one of {', '.join(PLANNERS)})")
         if not self.time_s > 0:
             raise InputError(f"`time_s`: must be positive, got {self.time_s}")
+        if self.simplifier not in SIMPLIFIERS:
+            raise InputError(f"`simplifier`: one of {', '.join(SIMPLIFIERS)}, got '{self.simplifier}'")
         if not 0 < self.final_step_rad <= FINAL_STEP_RAD + 1e-12:
             raise InputError("final_step_rad must be in (0, 0.5 deg]")
 
@@ -279,6 +288,13 @@ def plan_joint_path(
     W_raw = np.array([from_state(s, robot.nq) for s in path.getStates()])
     W_raw[0], W_raw[-1] = q_start, q_goal
     simplify_s = 0.0
+    if opt.simplify and n_before > 2 and opt.simplifier == "shortcut":
+        from pickplace.planning.postprocess import simplify_path
+
+        t1 = time.perf_counter()
+        W = simplify_path(checker, W_raw, opt.resolution_rad, _shortcut_rng(opt.seed))
+        simplify_s = time.perf_counter() - t1
+        return _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
     if opt.simplify and n_before > 2:
         t1 = time.perf_counter()
         og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s), False)
@@ -308,6 +324,15 @@ def plan_joint_path(
         "re-simplified with our own edge checks",
     )
     return raw if raw.valid else res
+
+
+def _shortcut_rng(seed: int | None) -> np.random.Generator:
+    """The shortcuts' random source: from ``seed``, else from OMPL's RNG (so a run seeded through
+    :func:`seed_ompl` or ``ou.RNG.setSeed`` stays reproducible).
+    """
+    if seed is not None:
+        return np.random.default_rng(seed)
+    return np.random.default_rng(ou.RNG().uniformInt(0, 2**31 - 2))
 
 
 def _finish(

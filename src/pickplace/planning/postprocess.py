@@ -1,4 +1,4 @@
-"""Path post-processing with our own edge checks: shortcutting."""
+"""Path post-processing with our own edge checks: shortcutting, simplification."""
 
 from __future__ import annotations
 
@@ -7,7 +7,7 @@ from numpy.typing import ArrayLike, NDArray
 
 from pickplace.planning.collision import CollisionChecker
 
-__all__ = ["shortcut_path", "path_length"]
+__all__ = ["shortcut_path", "simplify_path", "path_length"]
 
 
 def path_length(waypoints: ArrayLike) -> float:
@@ -63,3 +63,108 @@ def shortcut_path(
         ):
             W = np.vstack([W[: a + 1], pa, pb, W[b + 1 :]])
     return W
+
+
+def _reduce_vertices(checker: CollisionChecker, W: NDArray, resolution: float) -> NDArray:
+    """From each kept waypoint, jump to the farthest later one it connects to directly."""
+    out = [W[0]]
+    i = 0
+    while i < len(W) - 1:
+        j = len(W) - 1
+        while j > i + 1 and not checker.edge_free(W[i], W[j], resolution):
+            j -= 1
+        out.append(W[j])
+        i = j
+    return np.array(out)
+
+
+def simplify_path(
+    checker: CollisionChecker,
+    W: ArrayLike,
+    resolution: float,
+    rng: np.random.Generator,
+    tries: int = 8,
+    patience: int = 4,
+) -> NDArray:
+    """Shorten a collision-free path with a bounded number of edge checks.
+
+    1. Waypoints: from each kept waypoint, the farthest later waypoint it connects to directly.
+    2. ``tries`` attempts, alternately: a shortcut between two random points of the path (by arc
+       length), and a cut of the corner that would gain the most, between the points at a fraction
+       of its two legs (half, then halved again each time that corner's cut is blocked). An attempt
+       is kept when the new edge is shorter and free, and so are the two pieces of the segments it
+       cuts (they are sampled at other points than their segments were). Stops after ``patience``
+       failed attempts in a row.
+
+    Every edge of the result has been checked by ``checker.edge_free`` at ``resolution``.
+
+    Parameters
+    ----------
+    W : (M, nq) array-like
+        A path whose edges are free.
+    rng : numpy Generator
+        The source of the random shortcuts (a seed reproduces the result).
+
+    Returns
+    -------
+    (K, nq) array
+        The shortened path, same end points.
+    """
+    W = np.asarray(W, float)
+    if len(W) < 3:
+        return W
+    W = _reduce_vertices(checker, W, resolution)
+    frac: dict[bytes, float] = {}  # corner -> fraction of its legs to cut next
+    failed = 0
+    for k in range(tries):
+        if len(W) < 3 or failed >= patience:
+            break
+        seg = np.linalg.norm(np.diff(W, axis=0), axis=1)
+        if k % 2:
+            # the corner with the most to gain: legs l1 + l2 against the chord, times the fraction
+            gain = [
+                frac.get(W[i].tobytes(), 0.5) * (seg[i - 1] + seg[i] - np.linalg.norm(W[i + 1] - W[i - 1]))
+                for i in range(1, len(W) - 1)
+            ]
+            i = 1 + int(np.argmax(gain))
+            f = frac.get(W[i].tobytes(), 0.5)
+            a, b = i - 1, i
+            pa, pb = W[i] + f * (W[i - 1] - W[i]), W[i] + f * (W[i + 1] - W[i])
+            gained = gain[i - 1] > 1e-6
+        else:
+            cum = np.concatenate([[0.0], np.cumsum(seg)])
+            s1, s2 = np.sort(rng.random(2) * cum[-1])
+            a = min(int(np.searchsorted(cum, s1, side="right")) - 1, len(W) - 2)
+            b = min(int(np.searchsorted(cum, s2, side="right")) - 1, len(W) - 2)
+            pa = W[a] + (s1 - cum[a]) / max(seg[a], 1e-12) * (W[a + 1] - W[a])
+            pb = W[b] + (s2 - cum[b]) / max(seg[b], 1e-12) * (W[b + 1] - W[b])
+            gained = a != b and np.linalg.norm(pb - pa) < (s2 - s1) - 1e-6
+        if not gained or not (
+            checker.edge_free(pa, pb, resolution)
+            and checker.edge_free(W[a], pa, resolution)
+            and checker.edge_free(pb, W[b + 1], resolution)
+        ):
+            if k % 2 and gained:
+                frac[W[i].tobytes()] = f / 2
+            failed += 1
+            continue
+        failed = 0
+        W = np.vstack([W[: a + 1], pa, pb, W[b + 1 :]])
+    return _drop_collinear(checker, W, resolution)
+
+
+def _drop_collinear(checker: CollisionChecker, W: NDArray, resolution: float) -> NDArray:
+    """Drop waypoints that (nearly) lie on the segment of their neighbours, where that segment is
+    free (it is then the same motion, give or take the tolerance).
+    """
+    out = [W[0]]
+    for i in range(1, len(W) - 1):
+        u, v = W[i] - out[-1], W[i + 1] - W[i]
+        nu, nv = np.linalg.norm(u), np.linalg.norm(v)
+        if nu < 1e-9 or (
+            nv > 1e-9 and u @ v / (nu * nv) > 1 - 1e-9 and checker.edge_free(out[-1], W[i + 1], resolution)
+        ):
+            continue
+        out.append(W[i])
+    out.append(W[-1])
+    return np.array(out)
