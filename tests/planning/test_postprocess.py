@@ -60,8 +60,8 @@ def test_simplify_keeps_only_checked_segments():
 def test_simplify_around_a_disk_comes_near_the_shortest_path_with_few_checks():
     """From (-1, 0) to (1, 0) past a disk of radius 0.3 at the origin, starting from a detour of
     length 4: the shortest path (two tangents and an arc) is 2.091; the simplified one is within 12 %
-    of it at the median over seeds (20 % at worst), never longer than the input, in a bounded number of checks, and
-    the same for the same seed. Without the disk it is the straight segment."""
+    of it at the median over seeds (20 % at worst), never longer than the input, in a bounded number
+    of checks, and the same for the same seed. Without the disk it is the straight segment."""
     from pickplace.planning.postprocess import path_length, simplify_path
 
     r, d = 0.3, 1.0
