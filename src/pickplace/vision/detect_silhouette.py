@@ -27,6 +27,7 @@ from scipy.optimize import least_squares
 from pickplace.calibration.triangulate import triangulate
 from pickplace.camera import StereoRig
 from pickplace.geometry import make_T, transform_points
+from pickplace.vision._kernels import silhouette_jacobian, silhouette_residuals
 from pickplace.vision.checks import CheckOptions
 from pickplace.vision.detect_template import blob_box
 from pickplace.vision.detection import Detection, not_found
@@ -45,6 +46,7 @@ __all__ = [
     "fit_silhouette",
 ]
 
+_DIFF_STEP = 1e-4  # relative finite-difference step of the fit's Jacobian (0.05 mm at 0.5 m)
 _ELL = {n: cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (n, n)) for n in (3, 5, 9)}
 
 
@@ -475,6 +477,50 @@ class _Fit:
         self.R0 = frame_from_normal(ctx.table_normal_base, yaw0)
         self.npar = 3 if self.sym else 4
         self.height = float(spec.size[2] if spec.shape == "box" else spec.size[1])
+        self._kargs = self._kernel_args()
+
+    def _kernel_args(self) -> tuple | None:
+        """The compiled residuals' arguments after ``x`` (None: a distortion model beyond OpenCV's
+        5 coefficients, which only the numpy path projects).
+        """
+        rig, ctx, opt = self.ctx.rig, self.ctx, self.opt
+        Ds = []
+        for cam in (rig.left, rig.right):
+            D = np.asarray(cam.D, dtype=np.float64).reshape(-1)
+            if D.size > 5 and np.any(D[5:]):
+                return None
+            Ds.append(np.r_[D[:5], np.zeros(5 - min(5, D.size))])
+        rest = ctx.table_z is not None and opt.rest_px_per_mm > 0
+        par = np.array(
+            [
+                opt.contour_offset_px,
+                opt.occlusion_px,
+                opt.gate_px if self.shared else 0.0,
+                1000.0 * opt.rest_px_per_mm if rest else 0.0,
+                (ctx.table_z + self.height / 2) if rest else 0.0,
+                0.0,
+            ]
+        )
+        c = np.ascontiguousarray
+        f = np.float64
+        return (
+            self.npar,
+            float(self.yaw0),
+            c(self.R0, f),
+            c(self.outline, f),
+            c(ctx.T_cam_base[:3, :3], f),
+            c(ctx.T_cam_base[:3, 3], f),
+            c(rig.left.K, f),
+            Ds[0],
+            c(rig.right.K, f),
+            Ds[1],
+            c(rig.R, f),
+            c(np.asarray(rig.T, f).reshape(3)),
+            c(self.contours[0], f),
+            c(self.contours[1], f),
+            par,
+            c(ctx.table_normal_base, f),
+        )
 
     def pose(self, x: NDArray) -> NDArray:
         """Base-frame pose (4, 4) of one object's parameters."""
@@ -504,6 +550,15 @@ class _Fit:
         return r, who
 
     def resid(self, x: NDArray) -> NDArray:
+        """The fit's residuals (contour points of both images, then the rest prior per object)."""
+        if self._kargs is not None:
+            return silhouette_residuals(np.asarray(x, np.float64), *self._kargs)
+        return self._resid_numpy(x)
+
+    def _jac(self, x: NDArray) -> NDArray:
+        return silhouette_jacobian(np.asarray(x, np.float64), *self._kargs, _DIFF_STEP)
+
+    def _resid_numpy(self, x: NDArray) -> NDArray:
         tau = self.opt.occlusion_px
         rl, rr = self.dists(x)[0]
         if self.shared:  # right contour points far outside: another object's outline
@@ -526,10 +581,11 @@ class _Fit:
         res = least_squares(
             self.resid,
             x0,
+            jac=self._jac if self._kargs is not None else "2-point",
             loss="soft_l1",
             f_scale=1.5,
             x_scale=scale,
-            diff_step=1e-4,
+            diff_step=_DIFF_STEP,
             # 0.1 mm and 0.1 % of the cost are far below what the contours resolve
             xtol=2e-4,
             ftol=1e-3,

@@ -24,6 +24,7 @@ from scipy.optimize import least_squares
 
 from pickplace.camera import Camera, StereoRig
 from pickplace.geometry import make_T, rotvec_to_R, transform_points
+from pickplace.vision._kernels import photo_image_pass
 from pickplace.vision.features import perspective_transform
 from pickplace.vision.segment import hsv_mask
 
@@ -345,8 +346,9 @@ def photometric_refine(
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
         gy = cv2.Sobel(img, cv2.CV_32F, 0, 1, ksize=3, scale=1 / 8)
         grads.append((gx, gy))
+    cams = [tuple(np.ascontiguousarray(a, dtype=np.float64) for a in c) for c in cams]
     T = T0.copy()
-    ab = [np.array([1.0, 0.0]) for _ in crops]
+    ab = [np.array([1.0, 0.0]) for _ in crops]  # gain, bias per image (updated in place)
     corr = -1.0
     confirmed: list[float] = []
     t_std = float(np.std(tvals)) + 1e-6
@@ -355,56 +357,24 @@ def photometric_refine(
         JtJ = np.zeros((10, 10))
         Jtr = np.zeros(10)
         corrs = []
-        X = transform_points(T, P)
+        X = np.ascontiguousarray(transform_points(T, P))
+        t_obj = np.ascontiguousarray(T[:3, 3])
         for k, ((img, x0, y0, vmask), (K, Rk, tk), (gx, gy)) in enumerate(
             zip(crops, cams, grads, strict=True)
         ):
-            Xk = X @ Rk.T + tk
-            Z = Xk[:, 2]
-            iz = 1.0 / Z
-            u = K[0, 0] * Xk[:, 0] * iz + K[0, 2] - x0
-            v = K[1, 1] * Xk[:, 1] * iz + K[1, 2] - y0
-            mx = u.astype(np.float32).reshape(-1, 1)
-            my = v.astype(np.float32).reshape(-1, 1)
-            val = (
-                cv2.remap(img, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE)
-                .ravel()
-                .astype(np.float64)
-            )
-            inside = (u >= 1) & (v >= 1) & (u < img.shape[1] - 2) & (v < img.shape[0] - 2)
-            inside &= cv2.remap(vmask, mx, my, cv2.INTER_NEAREST).ravel() > 0
-            if inside.sum() < 10:
+            # the gain and bias of the image against the template by regression first; the Huber
+            # weights' scale from the median absolute residual; the perturbation (v, w) moves X by
+            # v + w x (X - t) (a rotation about the object's origin t decouples the two better than
+            # one about the camera's)
+            n_in, c_k, n_conf = photo_image_pass(
+                img, gx, gy, vmask, float(x0), float(y0), K, Rk, tk, X, t_obj, tvals, ab[k], k, it == 0,
+                last, t_std, opt.confirm_contrast, JtJ, Jtr,
+            )  # fmt: skip
+            if n_in < 10:
                 return PhotometricResult(T, -1.0, tuple(0.0 for _ in crops))
-            if it == 0:  # gain and bias of the image against the template, by regression
-                A = np.column_stack([tvals[inside], np.ones(int(inside.sum()))])
-                ab[k] = np.linalg.lstsq(A, val[inside], rcond=None)[0]
-            r = val - (ab[k][0] * tvals + ab[k][1])
             if last:
-                corrs.append(float(np.corrcoef(val[inside], tvals[inside])[0, 1]))
-                tol = opt.confirm_contrast * max(float(ab[k][0]), 0.0) * t_std
-                confirmed.append(float(np.count_nonzero(inside & (np.abs(r) < tol))) / len(P))
-                continue
-            Gx = cv2.remap(gx, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel()
-            Gy = cv2.remap(gy, mx, my, cv2.INTER_LINEAR, borderMode=cv2.BORDER_REPLICATE).ravel()
-            # dI/dX_k through the pinhole, rotated back into the left camera frame; the perturbation
-            # (v, w) moves X by v + w x (X - t) (a rotation about the object's origin t decouples the
-            # two better than one about the camera's), so dI/dw = (X - t) x dI/dX
-            fu = Gx * K[0, 0] * iz
-            fv = Gy * K[1, 1] * iz
-            gk = np.column_stack([fu, fv, -(fu * Xk[:, 0] + fv * Xk[:, 1]) * iz])
-            gX = gk @ Rk
-            J = np.empty((len(P), 10))
-            J[:, 0:3] = gX
-            J[:, 3:6] = np.cross(X - T[:3, 3], gX)
-            J[:, 6:] = 0.0
-            J[:, 6 + 2 * k] = -tvals
-            J[:, 7 + 2 * k] = -1.0
-            ar = np.abs(r)
-            sig = 1.4826 * np.median(ar[inside]) + 1e-6
-            wgt = np.where(ar <= 1.5 * sig, 1.0, 1.5 * sig / np.maximum(ar, 1e-12)) * inside
-            Jw = J * wgt[:, None]
-            JtJ += Jw.T @ J
-            Jtr += Jw.T @ r
+                corrs.append(c_k)
+                confirmed.append(n_conf / len(P))
         if last:
             corr = min(corrs) if np.all(np.isfinite(corrs)) else -1.0
             break
@@ -415,7 +385,7 @@ def photometric_refine(
         dR = rotvec_to_R(d[3:6])
         T = make_T(dR @ T[:3, :3], T[:3, 3] + d[0:3])
         for k in range(len(crops)):
-            ab[k] = ab[k] + d[6 + 2 * k : 8 + 2 * k]
+            ab[k] += d[6 + 2 * k : 8 + 2 * k]
         if np.linalg.norm(d[0:3]) < 2e-6 and np.linalg.norm(d[3:6]) < 2e-5:
             # converged: one more pass computes the correlations
             opt = replace(opt, photo_iters=it + 1)

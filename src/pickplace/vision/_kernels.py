@@ -1,0 +1,366 @@
+"""Compiled (numba) inner loops of the detection stages.
+
+- :func:`silhouette_residuals` / :func:`silhouette_jacobian`: the residuals of the silhouette fit of
+  :mod:`pickplace.vision.detect_silhouette` (the objects' outlines projected through both cameras with
+  OpenCV's 5-coefficient distortion, their convex hulls, the signed distance of each contour point to
+  the union of the hulls, bounded as that module describes) and their forward-difference Jacobian with
+  the step rule of ``scipy.optimize.least_squares(diff_step=...)``, in one call each: the numpy version
+  spent 1 ms of Python per residual evaluation, and the fit makes ~40.
+
+Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``).
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+from numba import njit
+
+__all__ = ["silhouette_residuals", "silhouette_jacobian", "photo_image_pass"]
+
+
+@njit(cache=True)
+def _project(P, R, t, K, D):  # pragma: no cover - compiled
+    """Points (N, 3) in the left camera frame -> distorted pixels (N, 2) of a camera at ``x = R p + t``."""
+    n = P.shape[0]
+    out = np.empty((n, 2))
+    k1, k2, p1, p2, k3 = D[0], D[1], D[2], D[3], D[4]
+    for i in range(n):
+        X = R[0, 0] * P[i, 0] + R[0, 1] * P[i, 1] + R[0, 2] * P[i, 2] + t[0]
+        Y = R[1, 0] * P[i, 0] + R[1, 1] * P[i, 1] + R[1, 2] * P[i, 2] + t[1]
+        Z = R[2, 0] * P[i, 0] + R[2, 1] * P[i, 1] + R[2, 2] * P[i, 2] + t[2]
+        iz = 1.0 / Z if Z != 0.0 else 1.0
+        x = X * iz
+        y = Y * iz
+        r2 = x * x + y * y
+        radial = 1.0 + r2 * (k1 + r2 * (k2 + r2 * k3))
+        xd = x * radial + 2.0 * p1 * x * y + p2 * (r2 + 2.0 * x * x)
+        yd = y * radial + p1 * (r2 + 2.0 * y * y) + 2.0 * p2 * x * y
+        out[i, 0] = K[0, 0] * xd + K[0, 1] * yd + K[0, 2]
+        out[i, 1] = K[1, 1] * yd + K[1, 2]
+    return out
+
+
+@njit(cache=True)
+def _hull(uv):  # pragma: no cover - compiled
+    """Convex hull (M, 2) of points (N, 2), counter-clockwise in (x, y) (Andrew's monotone chain)."""
+    n = uv.shape[0]
+    o1 = np.argsort(uv[:, 1], kind="mergesort")
+    o2 = np.argsort(uv[o1, 0], kind="mergesort")  # stable: by x, then y
+    p = uv[o1[o2]]
+    h = np.empty((2 * n, 2))
+    k = 0
+    for i in range(n):  # lower chain
+        while k >= 2:
+            cr = (h[k - 1, 0] - h[k - 2, 0]) * (p[i, 1] - h[k - 2, 1]) - (h[k - 1, 1] - h[k - 2, 1]) * (
+                p[i, 0] - h[k - 2, 0]
+            )
+            if cr > 0.0:
+                break
+            k -= 1
+        h[k, 0] = p[i, 0]
+        h[k, 1] = p[i, 1]
+        k += 1
+    lo = k + 1
+    for i in range(n - 2, -1, -1):  # upper chain
+        while k >= lo:
+            cr = (h[k - 1, 0] - h[k - 2, 0]) * (p[i, 1] - h[k - 2, 1]) - (h[k - 1, 1] - h[k - 2, 1]) * (
+                p[i, 0] - h[k - 2, 0]
+            )
+            if cr > 0.0:
+                break
+            k -= 1
+        h[k, 0] = p[i, 0]
+        h[k, 1] = p[i, 1]
+        k += 1
+    return h[: max(k - 1, 1)].copy()
+
+
+@njit(cache=True)
+def _dist_to_hull(c, hull, out):  # pragma: no cover - compiled
+    """``out[i] = min(out[i], signed distance of c[i] to the convex hull)`` (negative inside): the
+    largest signed distance to the edge lines, as ``detect_silhouette._dist_to_polygon``.
+    """
+    m = hull.shape[0]
+    nx = np.empty(m)
+    ny = np.empty(m)
+    off = np.empty(m)
+    q = 0
+    for j in range(m):
+        ax, ay = hull[j, 0], hull[j, 1]
+        bx, by = hull[(j + 1) % m, 0], hull[(j + 1) % m, 1]
+        ex, ey = bx - ax, by - ay
+        ln = math.hypot(ex, ey)
+        if ln <= 1e-9:
+            continue
+        # outward normal of a counter-clockwise (x, y) polygon
+        nx[q] = ey / ln
+        ny[q] = -ex / ln
+        off[q] = nx[q] * ax + ny[q] * ay
+        q += 1
+    for i in range(c.shape[0]):
+        d = -1e300
+        for j in range(q):
+            v = nx[j] * c[i, 0] + ny[j] * c[i, 1] - off[j]
+            if v > d:
+                d = v
+        if q == 0:
+            d = math.hypot(c[i, 0] - hull[0, 0], c[i, 1] - hull[0, 1])
+        if d < out[i]:
+            out[i] = d
+
+
+@njit(cache=True)
+def silhouette_residuals(
+    x, npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal
+):  # pragma: no cover - compiled
+    """Residuals of the silhouette fit of ``k = len(x) // npar`` objects of one kind.
+
+    Parameters
+    ----------
+    x : ndarray, shape (k * npar,)
+        Per object its base-frame position (3) and, for a box (``npar = 4``), its yaw.
+    npar : int
+        3 (cylinder: the rotation about the axis is arbitrary) or 4.
+    yaw0 : float
+    R0 : ndarray, shape (3, 3)
+        The objects' rotation in the base frame at yaw ``yaw0`` (z along the table normal).
+    outline : ndarray, shape (M, 3)
+        Outline points in the object frame (``detect_silhouette.outline_points``).
+    R_cb, t_cb : ndarray, shape (3, 3), (3,)
+        ``T_cam_base`` (left camera).
+    Kl, Dl, Kr, Dr : ndarray, shape (3, 3), (5,)
+        Intrinsics and distortion of both cameras.
+    R_rl, t_rl : ndarray, shape (3, 3), (3,)
+        The left camera frame in the right one.
+    c_left, c_right : ndarray, shape (N, 2), (N', 2)
+        Contour points.
+    par : ndarray, shape (6,)
+        ``contour_offset_px, occlusion_px, gate_px (<= 0: right region not shared), rest weight
+        (px per m; 0: no prior), rest height, 0``.
+    normal : ndarray, shape (3,)
+        Table normal in the base frame.
+
+    Returns
+    -------
+    ndarray, shape (N + N' [+ k],)
+    """
+    k = x.shape[0] // npar
+    nl, nr = c_left.shape[0], c_right.shape[0]
+    dl = np.full(nl, 1e300)
+    dr = np.full(nr, 1e300)
+    M = outline.shape[0]
+    P = np.empty((M, 3))
+    I3 = np.eye(3)
+    z3 = np.zeros(3)
+    for o in range(k):
+        xo = x[o * npar : (o + 1) * npar]
+        if npar == 4:
+            c, s = math.cos(xo[3] - yaw0), math.sin(xo[3] - yaw0)
+        else:
+            c, s = 1.0, 0.0
+        # R_base_obj = R0 @ Rz; camera points: R_cb @ (R_base_obj @ p + x) + t_cb
+        Rb = np.empty((3, 3))
+        for a in range(3):
+            Rb[a, 0] = R0[a, 0] * c + R0[a, 1] * s
+            Rb[a, 1] = -R0[a, 0] * s + R0[a, 1] * c
+            Rb[a, 2] = R0[a, 2]
+        Rc = np.empty((3, 3))
+        tc = np.empty(3)
+        for a in range(3):
+            for b in range(3):
+                Rc[a, b] = R_cb[a, 0] * Rb[0, b] + R_cb[a, 1] * Rb[1, b] + R_cb[a, 2] * Rb[2, b]
+            tc[a] = R_cb[a, 0] * xo[0] + R_cb[a, 1] * xo[1] + R_cb[a, 2] * xo[2] + t_cb[a]
+        for i in range(M):
+            for a in range(3):
+                P[i, a] = (
+                    Rc[a, 0] * outline[i, 0] + Rc[a, 1] * outline[i, 1] + Rc[a, 2] * outline[i, 2] + tc[a]
+                )
+        _dist_to_hull(c_left, _hull(_project(P, I3, z3, Kl, Dl)), dl)
+        _dist_to_hull(c_right, _hull(_project(P, R_rl, t_rl, Kr, Dr)), dr)
+    offset, tau, gate, w_rest, rest = par[0], par[1], par[2], par[3], par[4]
+    n_rest = k if w_rest > 0.0 else 0
+    r = np.empty(nl + nr + n_rest)
+    for i in range(nl + nr):
+        v = (dl[i] if i < nl else dr[i - nl]) + offset
+        if i >= nl and gate > 0.0 and v > gate:  # a shared right region: another object's outline
+            v = gate * (1.0 + math.tanh(v / gate - 1.0))
+        if v < 0.0:  # inside the model: perhaps an occlusion edge, so bounded
+            v = tau * math.tanh(v / tau)
+        r[i] = v
+    for o in range(n_rest):
+        z = x[o * npar] * normal[0] + x[o * npar + 1] * normal[1] + x[o * npar + 2] * normal[2]
+        r[nl + nr + o] = w_rest * (z - rest)
+    return r
+
+
+@njit(cache=True)
+def silhouette_jacobian(
+    x, npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal, rel_step
+):  # pragma: no cover - compiled
+    """Forward-difference Jacobian (len(r), len(x)) of :func:`silhouette_residuals`, with the steps of
+    ``scipy.optimize.least_squares(diff_step=rel_step)``: ``rel_step * sign(x) * |x|`` (``sign(0) = 1``),
+    ``sqrt(eps) * max(1, |x|)`` where that step vanishes.
+    """
+    args = (npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal)
+    f0 = silhouette_residuals(x, *args)
+    n = x.shape[0]
+    J = np.empty((f0.shape[0], n))
+    x1 = x.copy()
+    for j in range(n):
+        sg = 1.0 if x[j] >= 0.0 else -1.0
+        h = rel_step * sg * abs(x[j])
+        if (x[j] + h) - x[j] == 0.0:
+            h = 1.4901161193847656e-08 * sg * max(1.0, abs(x[j]))
+        x1[j] = x[j] + h
+        dx = x1[j] - x[j]
+        f1 = silhouette_residuals(x1, *args)
+        for i in range(f0.shape[0]):
+            J[i, j] = (f1[i] - f0[i]) / dx
+        x1[j] = x[j]
+    return J
+
+
+@njit(cache=True)
+def _bilinear(img, x, y):  # pragma: no cover - compiled
+    """``img`` (H, W) at (x, y), bilinear, coordinates clamped to the image (border replicated)."""
+    h, w = img.shape
+    xf = math.floor(x)
+    yf = math.floor(y)
+    ax = x - xf
+    ay = y - yf
+    x0 = min(max(int(xf), 0), w - 1)
+    x1 = min(max(int(xf) + 1, 0), w - 1)
+    y0 = min(max(int(yf), 0), h - 1)
+    y1 = min(max(int(yf) + 1, 0), h - 1)
+    top = img[y0, x0] + ax * (img[y0, x1] - img[y0, x0])
+    bot = img[y1, x0] + ax * (img[y1, x1] - img[y1, x0])
+    return top + ay * (bot - top)
+
+
+@njit(cache=True)
+def photo_image_pass(
+    img, gx, gy, vmask, x0, y0, K, R, t, X, t_obj, tvals, ab, k, fit_gain, measure, t_std, confirm, JtJ, Jtr
+):  # pragma: no cover - compiled
+    """One image's part of one iteration of ``refine.photometric_refine``.
+
+    The template's samples, at points ``X`` (N, 3) of the left camera frame, are seen by the camera at
+    ``x = R X + t`` on its ideal-image crop ``img`` (float32, top-left corner ``(x0, y0)``; ``gx, gy``
+    its gradients, ``vmask`` the pixels that may be compared). A sample is compared when it lies at
+    least a pixel inside the crop (two from the far edges) and on the mask (nearest pixel); its image
+    value is bilinear (border replicated).
+
+    ``fit_gain``: first fit the image's gain and bias ``ab`` (2,) to the template values ``tvals``
+    (N,) by regression (``ab`` is updated). Then, with ``measure``, only measure; otherwise add the
+    Huber-weighted Gauss-Newton terms to ``JtJ`` (10, 10) and ``Jtr`` (10,): 6 pose terms
+    (translation, then rotation about the object's origin ``t_obj``, both in the left camera frame)
+    and a gain and bias per image (``6 + 2k``, ``7 + 2k``).
+
+    Returns
+    -------
+    n_inside : int
+        Samples compared.
+    corr : float
+        Their correlation with the template (with ``measure``; else 0).
+    confirmed : int
+        Compared samples whose residual is below ``confirm * gain * t_std`` (with ``measure``; else 0).
+    """
+    n = X.shape[0]
+    h, w = img.shape
+    u = np.empty(n)
+    v = np.empty(n)
+    val = np.empty(n)
+    inside = np.zeros(n, np.bool_)
+    n_in = 0
+    for i in range(n):
+        Xk = R[0, 0] * X[i, 0] + R[0, 1] * X[i, 1] + R[0, 2] * X[i, 2] + t[0]
+        Yk = R[1, 0] * X[i, 0] + R[1, 1] * X[i, 1] + R[1, 2] * X[i, 2] + t[1]
+        Zk = R[2, 0] * X[i, 0] + R[2, 1] * X[i, 1] + R[2, 2] * X[i, 2] + t[2]
+        iz = 1.0 / Zk
+        ui = K[0, 0] * Xk * iz + K[0, 2] - x0
+        vi = K[1, 1] * Yk * iz + K[1, 2] - y0
+        u[i] = ui
+        v[i] = vi
+        val[i] = _bilinear(img, ui, vi)
+        if ui >= 1.0 and vi >= 1.0 and ui < w - 2 and vi < h - 2:
+            if vmask[int(math.floor(vi + 0.5)), int(math.floor(ui + 0.5))] != 0:
+                inside[i] = True
+                n_in += 1
+    if n_in < 10:
+        return n_in, 0.0, 0
+    if fit_gain or measure:
+        st = sv = stt = stv = svv = 0.0
+        for i in range(n):
+            if inside[i]:
+                a, b = tvals[i], val[i]
+                st += a
+                sv += b
+                stt += a * a
+                stv += a * b
+                svv += b * b
+        ct = stt - st * st / n_in
+        cv = stv - st * sv / n_in
+        cvv = svv - sv * sv / n_in
+        if fit_gain:
+            gain = cv / ct if ct > 0.0 else 0.0
+            ab[0] = gain
+            ab[1] = (sv - gain * st) / n_in
+        if measure:
+            corr = cv / math.sqrt(ct * cvv) if ct > 0.0 and cvv > 0.0 else math.nan
+            tol = confirm * max(ab[0], 0.0) * t_std
+            nc = 0
+            for i in range(n):
+                if inside[i] and abs(val[i] - (ab[0] * tvals[i] + ab[1])) < tol:
+                    nc += 1
+            return n_in, corr, nc
+    r = np.empty(n)
+    ar = np.empty(n_in)
+    q = 0
+    for i in range(n):
+        r[i] = val[i] - (ab[0] * tvals[i] + ab[1])
+        if inside[i]:
+            ar[q] = abs(r[i])
+            q += 1
+    sig = 1.4826 * np.median(ar) + 1e-6
+    ig = 6 + 2 * k
+    idx = np.array([0, 1, 2, 3, 4, 5, ig, ig + 1])
+    J = np.empty(8)
+    H = np.zeros((8, 8))
+    g = np.zeros(8)
+    for i in range(n):
+        if not inside[i]:
+            continue
+        ri = r[i]
+        ari = abs(ri)
+        wi = 1.0 if ari <= 1.5 * sig else 1.5 * sig / max(ari, 1e-12)
+        Xk = R[0, 0] * X[i, 0] + R[0, 1] * X[i, 1] + R[0, 2] * X[i, 2] + t[0]
+        Yk = R[1, 0] * X[i, 0] + R[1, 1] * X[i, 1] + R[1, 2] * X[i, 2] + t[1]
+        Zk = R[2, 0] * X[i, 0] + R[2, 1] * X[i, 1] + R[2, 2] * X[i, 2] + t[2]
+        iz = 1.0 / Zk
+        # dI/dX_k through the pinhole, rotated back into the left camera frame
+        fu = _bilinear(gx, u[i], v[i]) * K[0, 0] * iz
+        fv = _bilinear(gy, u[i], v[i]) * K[1, 1] * iz
+        g0, g1, g2 = fu, fv, -(fu * Xk + fv * Yk) * iz
+        a0 = g0 * R[0, 0] + g1 * R[1, 0] + g2 * R[2, 0]
+        a1 = g0 * R[0, 1] + g1 * R[1, 1] + g2 * R[2, 1]
+        a2 = g0 * R[0, 2] + g1 * R[1, 2] + g2 * R[2, 2]
+        d0, d1, d2 = X[i, 0] - t_obj[0], X[i, 1] - t_obj[1], X[i, 2] - t_obj[2]
+        J[0], J[1], J[2] = a0, a1, a2
+        J[3] = d1 * a2 - d2 * a1
+        J[4] = d2 * a0 - d0 * a2
+        J[5] = d0 * a1 - d1 * a0
+        J[6] = -tvals[i]
+        J[7] = -1.0
+        for p in range(8):
+            jp = J[p] * wi
+            g[p] += jp * ri
+            for q in range(p, 8):
+                H[p, q] += jp * J[q]
+    for p in range(8):
+        Jtr[idx[p]] += g[p]
+        for q in range(p, 8):
+            JtJ[idx[p], idx[q]] += H[p, q]
+            if q != p:
+                JtJ[idx[q], idx[p]] += H[p, q]
+    return n_in, 0.0, 0
