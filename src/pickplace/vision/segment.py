@@ -170,7 +170,14 @@ def find_blobs(mask: NDArray, options: SegmentOptions | None = None) -> list[Blo
     """
     opt = options or SegmentOptions()
     m = (np.asarray(mask) > 0).astype(np.uint8)
-    contours, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    # contours of the part holding the foreground only (a pixel of background around it: the same
+    # contours as of the whole image, found in a fraction of its pixels)
+    x, y, w, h = _grown_box(m, 1)
+    if w == 0:
+        return []
+    contours, _ = cv2.findContours(
+        np.ascontiguousarray(m[y : y + h, x : x + w]), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE, offset=(x, y)
+    )
     cands = []
     for c in contours:
         area = float(cv2.contourArea(c))
@@ -243,5 +250,23 @@ def segment(
     """
     opt = options or SegmentOptions()
     raw = hsv_mask(image_bgr, lower, upper, hsv=hsv)
-    m = clean_mask(raw, opt.open_px, opt.close_px)
+    # the morphology on the part that holds the colour only: with a margin of the opening's size plus
+    # twice the closing's, the result is the whole image's (outside it both steps give background)
+    x, y, w, h = _grown_box(raw, max(opt.open_px, 0) + 2 * max(opt.close_px, 0) + 2)
+    m = np.zeros_like(raw)
+    if w == 0:
+        return m, []
+    m[y : y + h, x : x + w] = clean_mask(raw[y : y + h, x : x + w], opt.open_px, opt.close_px)
     return m, find_blobs(m, opt)
+
+
+def _grown_box(mask: NDArray, margin: int) -> tuple[int, int, int, int]:
+    """``(x, y, w, h)`` of the non-zero pixels of a mask (H, W), grown by ``margin`` within the image
+    (empty when there are none).
+    """
+    x, y, w, h = cv2.boundingRect(mask)
+    if w == 0 or h == 0:
+        return 0, 0, 0, 0
+    H, W = mask.shape[:2]
+    x0, y0 = max(0, x - margin), max(0, y - margin)
+    return x0, y0, min(W, x + w + margin) - x0, min(H, y + h + margin) - y0
