@@ -130,3 +130,26 @@ def test_convex_quad_and_feature_transforms():
     g = f.transformed(0.5, (10, 20))
     assert np.allclose(g.points, [[10.5, 21.0]]) and np.allclose(g.sizes, [2.0])
     assert len(Features.concatenate([Features.empty(), f, f])) == 2
+
+
+def test_exact_index_finds_the_true_two_nearest_neighbours():
+    rng = np.random.default_rng(3)
+    train = rng.integers(0, 256, (300, 32), dtype=np.uint8)
+    # queries: train descriptors with a few bits flipped (a clear nearest one), and random ones
+    near = train[:40].copy()
+    near[:, :2] ^= rng.integers(0, 256, (40, 2), dtype=np.uint8)
+    query = np.vstack([near, rng.integers(0, 256, (60, 32), dtype=np.uint8)])
+    bits = np.unpackbits(query[:, None, :] ^ train[None, :, :], axis=2).sum(axis=2)  # (Q, T) oracle
+    order = np.argsort(bits, axis=1, kind="stable")
+    d1 = bits[np.arange(len(query)), order[:, 0]]
+    d2 = bits[np.arange(len(query)), order[:, 1]]
+    want = np.flatnonzero(d1 < 0.8 * d2)
+    m = DescriptorIndex(train, exact=True).match(query, ratio=0.8)
+    assert m[:, 0].tolist() == want.tolist()
+    assert np.array_equal(bits[m[:, 0], m[:, 1]], d1[want])  # the nearest (any of equal distance)
+    assert set(range(40)) <= set(m[:, 0].tolist())  # every near copy passes the ratio test
+    assert (m[:40, 1] == np.arange(40)).all()
+    # one-to-one keeps the nearest query per train descriptor
+    dup = np.vstack([train[:1], train[:1] ^ np.uint8(1)])
+    assert DescriptorIndex(train, exact=True).match(dup, 0.9, one_to_one=True).tolist() == [[0, 0]]
+    assert DescriptorIndex(train[:1], exact=True).match(query).shape == (0, 2)

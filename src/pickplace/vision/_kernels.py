@@ -6,6 +6,9 @@
   the union of the hulls, bounded as that module describes) and their forward-difference Jacobian with
   the step rule of ``scipy.optimize.least_squares(diff_step=...)``, in one call each: the numpy version
   spent 1 ms of Python per residual evaluation, and the fit makes ~40.
+- :func:`photo_image_pass`: one image's part of an iteration of ``refine.photometric_refine``.
+- :func:`hamming_knn2`: exact two nearest neighbours of binary descriptors (``features.DescriptorIndex``
+  with ``exact=True``).
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``).
 """
@@ -15,9 +18,10 @@ from __future__ import annotations
 import math
 
 import numpy as np
-from numba import njit
+from numba import njit, types
+from numba.extending import intrinsic
 
-__all__ = ["silhouette_residuals", "silhouette_jacobian", "photo_image_pass"]
+__all__ = ["silhouette_residuals", "silhouette_jacobian", "photo_image_pass", "hamming_knn2"]
 
 
 @njit(cache=True)
@@ -364,3 +368,53 @@ def photo_image_pass(
             if q != p:
                 JtJ[idx[q], idx[p]] += H[p, q]
     return n_in, 0.0, 0
+
+
+@intrinsic
+def _popcount(typingctx, x):  # pragma: no cover - compiled
+    """Set bits of a uint64 (LLVM's ctpop: one instruction where the CPU has it)."""
+    sig = types.uint64(types.uint64)
+
+    def codegen(context, builder, signature, args):
+        return builder.ctpop(args[0])
+
+    return sig, codegen
+
+
+@njit(cache=True)
+def hamming_knn2(query, train):  # pragma: no cover - compiled
+    """The two nearest train descriptors of each query descriptor, exactly (Hamming distance).
+
+    Parameters
+    ----------
+    query, train : ndarray, shape (Q, W), (T, W), uint64
+        Binary descriptors as W 64-bit words each (ORB's 32 bytes: W = 4), T >= 2.
+
+    Returns
+    -------
+    ndarray, shape (Q, 4), int64
+        Per query: nearest index, its distance, second-nearest index, its distance (the lower index
+        first among equal distances).
+    """
+    nq, nt, nw = query.shape[0], train.shape[0], query.shape[1]
+    out = np.empty((nq, 4), np.int64)
+    for i in range(nq):
+        b1 = 1 << 30
+        b2 = 1 << 30
+        i1 = -1
+        i2 = -1
+        for j in range(nt):
+            d = 0
+            for w in range(nw):
+                d += _popcount(query[i, w] ^ train[j, w])
+            if d < b2:
+                if d < b1:
+                    b2, i2 = b1, i1
+                    b1, i1 = d, j
+                else:
+                    b2, i2 = d, j
+        out[i, 0] = i1
+        out[i, 1] = b1
+        out[i, 2] = i2
+        out[i, 3] = b2
+    return out

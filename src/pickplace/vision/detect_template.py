@@ -110,7 +110,7 @@ class TemplateModel:
             spec.name,
             gray,
             feats,
-            DescriptorIndex(feats.descriptors),
+            DescriptorIndex(feats.descriptors, exact=opt.exact_matching),
             (float(tex.size_m[0]), float(tex.size_m[1])),
             spec.height / 2.0,
             _half_turn_corr(gray),

@@ -73,6 +73,10 @@ class TexturedOptions:
         ORB FAST threshold (regions and template).
     ratio : float
         Lowe ratio.
+    exact_matching : bool
+        Match against the template by exact nearest neighbours (compiled brute-force Hamming search:
+        faster than FLANN-LSH on a template's ~900 descriptors, and the ratio test sees the true
+        second neighbour); False: FLANN-LSH.
     ransac_px : float
         RANSAC threshold in full-size image pixels.
     homography_method : int
@@ -105,6 +109,7 @@ class TexturedOptions:
     n_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
+    exact_matching: bool = True
     ransac_px: float = 2.0
     homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 10
