@@ -74,9 +74,11 @@ class TexturedOptions:
     ratio : float
         Lowe ratio.
     exact_matching : bool
-        Match against the template by exact nearest neighbours (compiled brute-force Hamming search:
-        faster than FLANN-LSH on a template's ~900 descriptors, and the ratio test sees the true
-        second neighbour); False: FLANN-LSH.
+        Match against the template by exact nearest neighbours (compiled brute-force Hamming search,
+        half FLANN-LSH's time on a template's ~900 descriptors) instead of FLANN-LSH. Off: measured on
+        the held-out cluttered scenes (seeds 1000-1049) it found one instance more but moved the
+        position median from 0.39 to 0.42 mm and the rotation median from 0.27 to 0.30 deg (easy
+        scenes: rotation 0.25 -> 0.31 deg); the refinements start from the matches' homography.
     ransac_px : float
         RANSAC threshold in full-size image pixels.
     homography_method : int
@@ -109,7 +111,7 @@ class TexturedOptions:
     n_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
-    exact_matching: bool = True
+    exact_matching: bool = False
     ransac_px: float = 2.0
     homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 10
