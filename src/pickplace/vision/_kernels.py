@@ -21,7 +21,7 @@ import numpy as np
 from numba import njit, types
 from numba.extending import intrinsic
 
-__all__ = ["silhouette_residuals", "silhouette_jacobian", "photo_image_pass", "hamming_knn2"]
+__all__: list[str] = []  # compiled helpers of the vision modules; nothing public here
 
 
 @njit(cache=True)
