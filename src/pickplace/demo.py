@@ -329,14 +329,23 @@ def _cwd(path: Path):
 
 @contextlib.contextmanager
 def _kernel_warm_up():
-    """Compile the collision kernel (once per machine: numba's on-disk cache) in a second process
-    while the first stages run, so that a fresh machine does not wait for it when the demo plans.
+    """Compile the detection kernels, then the collision kernel (once per machine: numba's on-disk
+    cache) in a second process while the first stages run, so that a fresh machine does not wait for
+    them when the demo detects and plans.
     """
     import subprocess
     import sys
 
+    code = (  # a failed detection warm-up (its kernels then compile when used) must not stop the other
+        "import contextlib\n"
+        "from pickplace.planning.collision_kernel import warm_up as collision\n"
+        "with contextlib.suppress(Exception):\n"
+        "    from pickplace.vision._kernels import warm_up as detection\n"
+        "    detection()\n"
+        "collision()\n"
+    )
     proc = subprocess.Popen(
-        [sys.executable, "-m", "pickplace.planning.collision_kernel"],
+        [sys.executable, "-c", code],
         stdin=subprocess.DEVNULL,
         stdout=subprocess.DEVNULL,
         stderr=subprocess.DEVNULL,

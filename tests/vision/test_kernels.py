@@ -157,3 +157,11 @@ def test_photometric_pass_matches_numpy():
                 t_std, 0.4, JtJ, Jtr,
             )  # fmt: skip
             assert m_in == n_in and abs(corr - ref[2]) < 1e-9 and conf == ref[3]
+
+
+def test_warm_up_compiles_what_detection_calls():
+    from pickplace.vision import _kernels
+
+    _kernels.warm_up()  # the demo runs it in a second process, where an error would go unseen
+    assert _kernels.silhouette_residuals.signatures and _kernels.photo_image_pass.signatures
+    assert len(_kernels.photo_image_pass.signatures) == 1  # one specialisation: the detection's types

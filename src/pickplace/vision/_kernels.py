@@ -418,3 +418,50 @@ def hamming_knn2(query, train):  # pragma: no cover - compiled
         out[i, 2] = i2
         out[i, 3] = b2
     return out
+
+
+def warm_up() -> None:
+    """Compile the detection kernels into numba's on-disk cache (~15 s on a fresh machine; a no-op,
+    apart from loading, once cached), with the argument types the detection passes them.
+
+    ``python -m pickplace.vision._kernels`` runs it; the demo runs it in its warm-up process.
+    """
+    from pickplace.geometry import make_T, transform_points
+    from pickplace.vision.detect_silhouette import (
+        SilhouetteContext,
+        SilhouetteOptions,
+        _Fit,
+        frame_from_normal,
+        outline_points,
+        table_frame,
+    )
+    from pickplace.workcell import load_workcell
+
+    wc = load_workcell(check_home=False)
+    n, z = table_frame(wc)
+    ctx = SilhouetteContext(wc.stereo, wc.T_base_cam, np.linalg.inv(wc.T_base_cam), n, z)
+    for spec in wc.objects:
+        h = spec.size[2] if spec.shape == "box" else spec.size[1]
+        T = make_T(frame_from_normal(n, 0.0), [0.45, -0.1, (z or 0.0) + h / 2])
+        uv = ctx.rig.project(transform_points(ctx.T_cam_base @ T, outline_points(spec, 8)))
+        fit = _Fit(ctx, spec, [np.asarray(p, np.float64) for p in uv], SilhouetteOptions(), 0.0)
+        if fit._kargs is not None:
+            x = np.r_[T[:3, 3], [] if fit.sym else [0.0]]
+            fit.resid(x)
+            fit._jac(x)
+    img = np.zeros((8, 8), np.float32)
+    m = np.full((8, 8), 255, np.uint8)
+    X = np.array([[0.0, 0.0, 1.0], [0.001, 0.0, 1.0]])
+    K = np.array([[100.0, 0, 4], [0, 100.0, 4], [0, 0, 1]])
+    ab = np.array([1.0, 0.0])
+    for fit_gain, measure in ((True, False), (False, True)):
+        photo_image_pass(
+            img, img, img, m, 0.0, 0.0, K, np.eye(3), np.zeros(3), X, np.zeros(3), np.zeros(2), ab, 0,
+            fit_gain, measure, 1.0, 0.4, np.zeros((10, 10)), np.zeros(10),
+        )  # fmt: skip
+    words = np.zeros((2, 4), np.uint64)
+    hamming_knn2(words, words)
+
+
+if __name__ == "__main__":
+    warm_up()
