@@ -5,16 +5,20 @@ For each seed: a scene of the workcell's objects (``pickplace.sim.scene.sample_s
 table top, pointing down within 15 deg, any turn, its board seen by both cameras and not hiding the
 target), and two runs from it: the measurer with the true ``T_base_cam`` and with one off by
 ``--calib-error-mm`` / ``--calib-error-deg`` (seeded random directions). The images are rendered at
-the rig's size times ``--image-scale`` (1280x720 at 1), supersample 2, noise sigma 2.
+the rig's size times ``--image-scale`` (1280x720 at 1), supersample 2, noise sigma 2. ``--table-from
+calibration`` measures the target on the table through ``T_base_cam`` (the detector's own way) instead
+of through the tool's board and the joints (``tool``, the default).
 
 Usage::
 
-    python scripts/bench_servo.py --seeds 20 [--law p] [--image-scale 1.0] [--out bench_servo.json]
+    python scripts/bench_servo.py --seeds 20 [--law p] [--image-scale 1.0] [--table-from tool]
+        [--out bench_servo.json]
 
 Prints, per condition: runs converged (measured error within the tolerance), runs whose true final
-error is within it, median steps, loop rate (controller only: measurement + law + IK + collision check,
-and with the rendering; one core, cv2.setNumThreads(1)), true final error (median, p95, max) and the
-open-loop error (measure the target once, go there by IK: median, min).
+error is within it, runs that never saw their target, median steps, loop rate (controller only:
+measurement + law + IK + collision check, and with the rendering; by wall clock and by CPU time, one
+process, cv2.setNumThreads(1)), true final error (median, p95, max) and the open-loop error (measure the
+target once, go there by IK: median, min).
 """
 
 from __future__ import annotations
@@ -55,7 +59,7 @@ def run(args: argparse.Namespace) -> dict:
             wc.T_base_cam, args.calib_error_mm / 1000, np.radians(args.calib_error_deg), rng
         )
         for cond, T in (("true", wc.T_base_cam), ("injected", T_bad)):
-            meas = StereoMeasurer(world.rig, T, wc, target, marker)
+            meas = StereoMeasurer(world.rig, T, wc, target, marker, table_from=args.table_from)
             t0 = time.perf_counter()
             res = run_servo(wc, world.images, meas, q0, opt, world.T_base_obj(target))
             rec = {
@@ -70,7 +74,8 @@ def run(args: argparse.Namespace) -> dict:
                 f"seed {seed:2d} {target:9s} {cond:8s} {rec['reason']:9s} steps {rec['steps']:3d} "
                 f"measured {rec['final_error_mm']} mm true {rec['final_true_error_mm']} mm "
                 f"open-loop {rec['open_loop_error_mm']} mm  {rec['loop_rate_hz']:.1f} Hz "
-                f"({rec['step_rate_with_render_hz']:.2f} Hz with render)",
+                f"({rec['step_rate_with_render_hz']:.2f} Hz with render; CPU {rec['loop_rate_cpu_hz']:.1f} / "
+                f"{rec['step_rate_with_render_cpu_hz']:.2f} Hz)",
                 flush=True,
             )
     return {"runs": runs, "summary": summarize(runs, args.tol_mm)}
@@ -91,9 +96,12 @@ def summarize(runs: list[dict], tol_mm: float) -> dict:
             "runs": len(rs),
             "converged": len(conv),
             "true_error_within_tol": int(np.sum(true_err <= tol_mm)),
+            "target_never_seen": sum(r["grasp"] == "" for r in rs),
             "median_steps": float(np.median([r["steps"] for r in conv])) if conv else None,
             "loop_rate_hz_median": float(np.nanmedian(col("loop_rate_hz"))),
             "step_rate_with_render_hz_median": float(np.nanmedian(col("step_rate_with_render_hz"))),
+            "loop_rate_cpu_hz_median": float(np.nanmedian(col("loop_rate_cpu_hz"))),
+            "step_rate_with_render_cpu_hz_median": float(np.nanmedian(col("step_rate_with_render_cpu_hz"))),
             "final_true_error_mm": {
                 "median": float(np.nanmedian(true_err)),
                 "p95": float(np.nanpercentile(true_err, 95)),
@@ -123,6 +131,7 @@ def main() -> int:
     p.add_argument("--calib-error-mm", type=float, default=5.0)
     p.add_argument("--calib-error-deg", type=float, default=0.5)
     p.add_argument("--image-scale", type=float, default=1.0)
+    p.add_argument("--table-from", default="tool", choices=("tool", "calibration"))
     p.add_argument("--out", default=None, help="JSON with every run and the summary")
     args = p.parse_args()
     cv2.setNumThreads(1)

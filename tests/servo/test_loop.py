@@ -10,9 +10,9 @@ from pickplace.servo.loop import ServoResult
 from pickplace.stages import servo_stage
 from pickplace.workcell import load_workcell
 
-# bounds on the TRUE final error: the loop stops on its measured error (<= 1 mm); the measurements
-# themselves are off by 0.1-0.4 mm (tool board) plus 0.3-1.5 mm (detector, goal) on seeds 1-3
-TRUE_BOUND_M = 2.0e-3
+# the bound on the TRUE final error (FK against the true goal): the loop settles to 0.2 mm measured; the
+# measurements themselves leave 0.1-0.8 mm (the tool-to-goal difference at the goal, seeds 0-19)
+TRUE_BOUND_M = 1.0e-3
 
 
 def _check_run(res: ServoResult, robot) -> None:
@@ -56,7 +56,20 @@ def test_servo_with_calibration_error_converges_where_open_loop_misses(tmp_path)
     res = r.result
     _check_run(res, load_workcell("ur5_table").robot)
     assert res.open_loop_error_m >= 4e-3
-    assert res.final_true_error_m < res.open_loop_error_m / 2
+    assert res.final_true_error_m < res.open_loop_error_m / 4
+
+
+def test_servo_to_the_can_with_calibration_error_ends_within_1mm_of_the_truth(tmp_path):
+    # the untextured can is fitted on the table, which the measurer takes through the tool's board and
+    # the joints: through the wrong T_base_cam it was 2-6 mm off
+    r = servo_stage(
+        tmp_path / "s", "ur5_table", "blue_can", start="near", seed=5, calib_error_mm=5.0, calib_error_deg=0.5
+    )
+    res = r.result
+    _check_run(res, load_workcell("ur5_table").robot)
+    assert res.final_error_m <= 0.2e-3  # settled well inside the tolerance
+    assert res.open_loop_error_m >= 4e-3
+    assert res.final_true_error_m < 1e-3
 
 
 @pytest.mark.slow

@@ -15,9 +15,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "servo",
         help="visual servoing in simulation: stereo-measured tool over a grasp of a target",
         description="Servo the tool over a top grasp of a target object in the simulated cell: each step "
-        "renders the stereo pair, measures the tool's board and the target by stereo through T_base_cam, "
-        "and moves the arm by a P, PI or PID law (damped least-squares IK Jacobian, joint-velocity limits, "
-        "collision-checked). Writes steps.csv, error.png and summary.yaml into --out.",
+        "renders the stereo pair, measures the tool's board and the target by stereo in the camera frame "
+        "(reported through T_base_cam), and moves the arm by a P, PI or PID law (damped least-squares IK "
+        "Jacobian, joint-velocity limits, collision-checked). Writes steps.csv, error.png and summary.yaml "
+        "into --out.",
     )
     add_workcell_arg(p)
     p.add_argument("--target", required=True, metavar="OBJ", help="the object to servo to")

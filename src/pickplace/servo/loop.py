@@ -3,11 +3,15 @@
 Each step (:func:`run_servo`):
 
 1. takes a stereo pair at the arm's present joints (``grab``: the simulator, or cameras);
-2. measures the tool (its board) and the target (:class:`~pickplace.servo.measure.StereoMeasurer`),
-   both through the same, possibly wrong, ``T_base_cam``; the target estimate is the mean of every
-   measurement so far (the target does not move), the tool's is this step's;
+2. measures the tool (its board; the joints' forward kinematics go with it, for the table in the
+   camera frame) and the target (:class:`~pickplace.servo.measure.StereoMeasurer`), both in the camera
+   frame and reported through the same, possibly wrong, ``T_base_cam``; the target estimate is the
+   mean of every measurement so far (the target does not move), the tool's is this step's;
 3. the error ``e = [p_goal - p_tool, rotvec(R_goal R_tool^T)]`` (base frame; only the approach axis
-   for a grasp that leaves the turn about it free) is checked against the tolerance;
+   for a grasp that leaves the turn about it free) is checked against the tolerance: the loop stops
+   once it is within ``settle_fraction`` of it (the true error is the measured one plus the
+   measurements' own errors, so the tolerance is not all the loop's), or ``settle_steps`` steps after it
+   first came within the tolerance;
 4. the law (:class:`~pickplace.servo.laws.ControlLaw`) turns it into a tool velocity (saturated:
    ``max_speed_m_s``, ``max_rot_rad_s``), which the damped least-squares inverse of the tool Jacobian
    (Pinocchio, ``LOCAL_WORLD_ALIGNED``) turns into joint velocities; these are scaled down together
@@ -37,11 +41,11 @@ from pickplace.geometry import as_transform, make_T
 from pickplace.grasp import Grasp, object_geometry
 from pickplace.robot import Robot
 from pickplace.servo.laws import ControlLaw, Gains, default_gains
-from pickplace.servo.measure import StereoMeasurer, pose_error
+from pickplace.servo.measure import StereoMeasurer, mean_pose, pose_error
 from pickplace.servo.world import choose_grasp, goal_pose, top_grasps
 from pickplace.workcell import Workcell
 
-__all__ = ["ServoOptions", "ServoStep", "ServoResult", "run_servo", "open_loop_error", "mean_pose"]
+__all__ = ["ServoOptions", "ServoStep", "ServoResult", "run_servo", "open_loop_error"]
 
 _PLATE = "servo_marker_plate"
 _TARGET = "servo_target"
@@ -60,6 +64,11 @@ class ServoOptions:
         Control period (the simulated time of one step), s.
     tol_m, tol_rad : float
         Converged when the measured position and orientation errors are both within these.
+    settle_fraction : float
+        The loop goes on moving until the measured errors are within this fraction of the tolerances
+        (1: stop as soon as they are within the tolerances), in (0, 1].
+    settle_steps : int
+        ... or for at most this many steps after they first came within the tolerances.
     max_steps : int
         Moves allowed before the run gives up.
     max_speed_m_s, max_rot_rad_s : float
@@ -81,6 +90,8 @@ class ServoOptions:
     dt_s: float = 0.05
     tol_m: float = 0.001
     tol_rad: float = float(np.radians(1.0))
+    settle_fraction: float = 0.2
+    settle_steps: int = 5
     max_steps: int = 150
     max_speed_m_s: float = 0.5
     max_rot_rad_s: float = 1.0
@@ -146,11 +157,13 @@ class ServoResult:
         Error of the open-loop approach against the truth (nan without truth or without IK solution).
     loop_rate_hz : float
         Steps per second of the controller's own work (measurement + law + IK + collision check),
-        median over the steps, one core.
+        median over the steps, wall clock.
     step_rate_hz : float
         The same with the simulator's rendering included.
     q_final : ndarray, shape (nq,)
     options : ServoOptions
+    loop_rate_cpu_hz, step_rate_cpu_hz : float
+        The two rates by the process's CPU time (what the work costs, whatever else the machine runs).
     """
 
     converged: bool
@@ -167,6 +180,8 @@ class ServoResult:
     step_rate_hz: float
     q_final: NDArray[np.float64]
     options: ServoOptions = field(default_factory=ServoOptions)
+    loop_rate_cpu_hz: float = float("nan")
+    step_rate_cpu_hz: float = float("nan")
 
     @property
     def n_steps(self) -> int:
@@ -196,22 +211,17 @@ class ServoResult:
             "open_loop_error_deg": deg(self.open_loop_error_rad),
             "loop_rate_hz": round(float(self.loop_rate_hz), 3),
             "step_rate_with_render_hz": round(float(self.step_rate_hz), 3),
+            "loop_rate_cpu_hz": round(float(self.loop_rate_cpu_hz), 3),
+            "step_rate_with_render_cpu_hz": round(float(self.step_rate_cpu_hz), 3),
             "law": o.law,
             "gains": o.resolved_gains().to_dict(),
             "dt_s": o.dt_s,
             "tol_mm": o.tol_m * 1000,
             "tol_deg": float(np.degrees(o.tol_rad)),
+            "settle_fraction": o.settle_fraction,
             "standoff_mm": o.standoff_m * 1000,
             "lost_steps": int(sum(not s.tool_found for s in self.steps)),
         }
-
-
-def mean_pose(Ts: list[NDArray]) -> NDArray[np.float64]:
-    """Mean of poses: mean translation, chordal mean rotation (SVD projection of the mean matrix)."""
-    R = np.mean([T[:3, :3] for T in Ts], axis=0)
-    U, _, Vt = np.linalg.svd(R)
-    Rm = U @ np.diag([1.0, 1.0, np.linalg.det(U @ Vt)]) @ Vt
-    return make_T(Rm, np.mean([T[:3, 3] for T in Ts], axis=0))
 
 
 def _dls(J: NDArray, u: NDArray, lam: float) -> NDArray:
@@ -305,6 +315,8 @@ def run_servo(
     q = robot.check_q(q0).copy()
     if not 0 < o.velocity_scale <= 1:
         raise InputError(f"`velocity_scale`: must be in (0, 1], got {o.velocity_scale}")
+    if not 0 < o.settle_fraction <= 1:
+        raise InputError(f"`settle_fraction`: must be in (0, 1], got {o.settle_fraction}")
     law = ControlLaw(
         o.law, o.resolved_gains(), o.dt_s, (3, 3), (o.max_speed_m_s, o.max_rot_rad_s), o.anti_windup
     )
@@ -317,15 +329,23 @@ def run_servo(
     grasp: Grasp | None = None
     T_goal = None
     ol = (float("nan"), float("nan"))
-    reason, lost = "max_steps", 0
-    t_loop, t_step = [], []
+    reason, lost, n_within = "max_steps", 0, 0
+    t_loop, t_step, c_loop, c_step = [], [], [], []
     nan = float("nan")
+
+    def clock() -> None:
+        t, c = time.perf_counter(), time.process_time()
+        t_step.append(t - t0)
+        t_loop.append(t - t1)
+        c_step.append(c - c0)
+        c_loop.append(c - c1)
+
     with _WorldGeometry(workcell, measurer) as world:
         for k in range(o.max_steps + 1):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             left, right = grab(q, k)
-            t1 = time.perf_counter()
-            tool = measurer.measure_tool(left, right)
+            t1, c1 = time.perf_counter(), time.process_time()
+            tool = measurer.measure_tool(left, right, robot.fk_tool(q))
             T_obj = measurer.measure_target(left, right)
             if T_obj is not None:
                 targets.append(T_obj)
@@ -349,8 +369,7 @@ def run_servo(
                         k, k * o.dt_s, nan, nan, nan, nan, q.copy(), tool is not None, T_obj is not None
                     )
                 )
-                t_step.append(time.perf_counter() - t0)
-                t_loop.append(time.perf_counter() - t1)
+                clock()
                 if lost > o.max_lost:
                     reason = "lost"
                     break
@@ -364,10 +383,12 @@ def run_servo(
                 et = pose_error(robot.fk_tool(q), goal_pose(T_base_obj_true, grasp, o.standoff_m), axis_only)
                 te = (float(np.linalg.norm(et[:3])), float(np.linalg.norm(et[3:])))
             ep, er = float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))
-            if ep <= o.tol_m and er <= o.tol_rad:
+            within = ep <= o.tol_m and er <= o.tol_rad
+            n_within += within
+            settled = ep <= o.settle_fraction * o.tol_m and er <= o.settle_fraction * o.tol_rad
+            if within and (settled or n_within > o.settle_steps or k == o.max_steps):
                 steps.append(ServoStep(k, k * o.dt_s, ep, er, *te, q.copy(), True, T_obj is not None))
-                t_step.append(time.perf_counter() - t0)
-                t_loop.append(time.perf_counter() - t1)
+                clock()
                 reason = "converged"
                 break
             if k == o.max_steps:
@@ -385,8 +406,7 @@ def run_servo(
                 )
             )
             ok, _ = check_path(robot, np.vstack([q, qn]))
-            t_step.append(time.perf_counter() - t0)
-            t_loop.append(time.perf_counter() - t1)
+            clock()
             if not ok:
                 reason = "collision"
                 break
@@ -407,4 +427,6 @@ def run_servo(
         step_rate_hz=1.0 / float(np.median(t_step)) if t_step else nan,
         q_final=q.copy(),
         options=o,
+        loop_rate_cpu_hz=1.0 / max(float(np.median(c_loop)), 1e-9) if c_loop else nan,
+        step_rate_cpu_hz=1.0 / max(float(np.median(c_step)), 1e-9) if c_step else nan,
     )

@@ -2,7 +2,7 @@
 
 Writes one output folder, built aside and moved into place whole (:func:`pickplace.io.atomic_output_dir`):
 ``steps.csv`` (one row per step: time, measured and true errors, joints), ``error.png`` (the errors
-over time) and ``summary.yaml`` (converged, steps, final and open-loop errors, loop rate, law, gains,
+over time) and ``summary.yaml`` (converged, steps, final and open-loop errors, loop rates, law, gains,
 the injected calibration error, provenance). A run that does not converge still writes them and fails
 its check (exit 1); when the output folder already holds an earlier run, such a failed run writes next
 to it, into ``<out>.failed``, and leaves the earlier one as it was.
@@ -254,7 +254,8 @@ def servo_stage(
         f"{fmt(summary['final_error_deg'], 'deg')} measured, "
         f"{fmt(summary['final_true_error_mm'], 'mm')} / {fmt(summary['final_true_error_deg'], 'deg')} true",
         f"  open loop (measure once, go by kinematics): {fmt(summary['open_loop_error_mm'], 'mm')} true",
-        f"  loop rate {res.loop_rate_hz:.1f} Hz (with rendering {res.step_rate_hz:.2f} Hz), "
+        f"  loop rate {res.loop_rate_hz:.1f} Hz (with rendering {res.step_rate_hz:.2f} Hz; by CPU time "
+        f"{res.loop_rate_cpu_hz:.1f} / {res.step_rate_cpu_hz:.2f} Hz), "
         f"calibration error injected {calib_error_mm:g} mm / {calib_error_deg:g} deg",
         f"wrote steps.csv, error.png, summary.yaml to {dest}",
     )
