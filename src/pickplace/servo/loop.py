@@ -10,8 +10,9 @@ Each step (:func:`run_servo`):
 3. the error ``e = [p_goal - p_tool, rotvec(R_goal R_tool^T)]`` (base frame; only the approach axis
    for a grasp that leaves the turn about it free) is checked against the tolerance: the loop stops
    once it is within ``settle_fraction`` of it (the true error is the measured one plus the
-   measurements' own errors, so the tolerance is not all the loop's), or ``settle_steps`` steps after it
-   first came within the tolerance;
+   measurements' own errors, so the tolerance is not all the loop's), or, within the tolerance, when
+   ``settle_steps`` steps have not improved on it by 5 % (a noise floor; a slow law's tail still
+   improves and goes on);
 4. the law (:class:`~pickplace.servo.laws.ControlLaw`) turns it into a tool velocity (saturated:
    ``max_speed_m_s``, ``max_rot_rad_s``), which the damped least-squares inverse of the tool Jacobian
    (Pinocchio, ``LOCAL_WORLD_ALIGNED``) turns into joint velocities; these are scaled down together
@@ -68,7 +69,8 @@ class ServoOptions:
         The loop goes on moving until the measured errors are within this fraction of the tolerances
         (1: stop as soon as they are within the tolerances), in (0, 1].
     settle_steps : int
-        ... or for at most this many steps after they first came within the tolerances.
+        ... or, within the tolerances, until this many steps have not brought the larger of the two
+        (as a fraction of its tolerance) 5 % below its last improvement.
     max_steps : int
         Moves allowed before the run gives up.
     max_speed_m_s, max_rot_rad_s : float
@@ -329,7 +331,7 @@ def run_servo(
     grasp: Grasp | None = None
     T_goal = None
     ol = (float("nan"), float("nan"))
-    reason, lost, n_within = "max_steps", 0, 0
+    reason, lost, best, since_best = "max_steps", 0, float("inf"), 0
     t_loop, t_step, c_loop, c_step = [], [], [], []
     nan = float("nan")
 
@@ -383,10 +385,14 @@ def run_servo(
                 et = pose_error(robot.fk_tool(q), goal_pose(T_base_obj_true, grasp, o.standoff_m), axis_only)
                 te = (float(np.linalg.norm(et[:3])), float(np.linalg.norm(et[3:])))
             ep, er = float(np.linalg.norm(e[:3])), float(np.linalg.norm(e[3:]))
-            within = ep <= o.tol_m and er <= o.tol_rad
-            n_within += within
-            settled = ep <= o.settle_fraction * o.tol_m and er <= o.settle_fraction * o.tol_rad
-            if within and (settled or n_within > o.settle_steps or k == o.max_steps):
+            r = max(ep / o.tol_m, er / o.tol_rad)  # within the tolerances: r <= 1
+            if r > 1:  # the noise floor is looked for within the tolerances only
+                best, since_best = float("inf"), 0
+            elif r < 0.95 * best:  # a real improvement: 5 % below the last one
+                best, since_best = r, 0
+            else:
+                since_best += 1
+            if r <= 1 and (r <= o.settle_fraction or since_best >= o.settle_steps or k == o.max_steps):
                 steps.append(ServoStep(k, k * o.dt_s, ep, er, *te, q.copy(), True, T_obj is not None))
                 clock()
                 reason = "converged"
