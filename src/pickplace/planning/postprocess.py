@@ -85,6 +85,7 @@ def simplify_path(
     rng: np.random.Generator,
     tries: int = 8,
     patience: int = 4,
+    min_gain: float = 0.001,
 ) -> NDArray:
     """Shorten a collision-free path with a bounded number of edge checks.
 
@@ -93,8 +94,9 @@ def simplify_path(
        length), and a cut of the corner that would gain the most, between the points at a fraction
        of its two legs (half, then halved again each time that corner's cut is blocked). An attempt
        is kept when the new edge is shorter and free, and so are the two pieces of the segments it
-       cuts (they are sampled at other points than their segments were). Stops after ``patience``
-       failed attempts in a row.
+       cuts (they are sampled at other points than their segments were). An attempt that would
+       shorten the path by less than ``min_gain`` of its length is not checked and counts as failed;
+       stops after ``patience`` failed attempts in a row.
 
     Every edge of the result has been checked by ``checker.edge_free`` at ``resolution``.
 
@@ -120,6 +122,7 @@ def simplify_path(
         if len(W) < 3 or failed >= patience:
             break
         seg = np.linalg.norm(np.diff(W, axis=0), axis=1)
+        least = max(1e-6, min_gain * float(seg.sum()))
         if k % 2:
             # the corner with the most to gain: legs l1 + l2 against the chord, times the fraction
             gain = [
@@ -130,7 +133,7 @@ def simplify_path(
             f = frac.get(W[i].tobytes(), 0.5)
             a, b = i - 1, i
             pa, pb = W[i] + f * (W[i - 1] - W[i]), W[i] + f * (W[i + 1] - W[i])
-            gained = gain[i - 1] > 1e-6
+            gained = gain[i - 1] > least
         else:
             cum = np.concatenate([[0.0], np.cumsum(seg)])
             s1, s2 = np.sort(rng.random(2) * cum[-1])
@@ -138,7 +141,7 @@ def simplify_path(
             b = min(int(np.searchsorted(cum, s2, side="right")) - 1, len(W) - 2)
             pa = W[a] + (s1 - cum[a]) / max(seg[a], 1e-12) * (W[a + 1] - W[a])
             pb = W[b] + (s2 - cum[b]) / max(seg[b], 1e-12) * (W[b + 1] - W[b])
-            gained = a != b and np.linalg.norm(pb - pa) < (s2 - s1) - 1e-6
+            gained = a != b and np.linalg.norm(pb - pa) < (s2 - s1) - least
         if not gained or not (
             checker.edge_free(pa, pb, resolution)
             and checker.edge_free(W[a], pa, resolution)
