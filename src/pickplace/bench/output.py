@@ -100,8 +100,13 @@ def write_planners_output(
         "Cells are `median (IQR)`, IQR = q75 - q25. *creation*: roadmap construction (PRM family) or "
         "the solve of query 0 (tree planners), one value per run. *query*: queries 1..K on the reused "
         "roadmap (PRM) or solved from scratch (tree planners), solved queries only. *configurations*: "
-        "states on the path as the planner returned it; *after simplify*: after OMPL's path "
-        "simplification. *checks / query*: state validity decisions per solved query. *solved %*: all "
+        "states on the path as the planner returned it; *after simplify*: after "
+        + (
+            "OMPL's path simplification"
+            if o.simplifier == "ompl"
+            else "our simplification (vertex reduction, shortcuts and corner cuts with our edge checks)"
+        )
+        + ". *checks / query*: state validity decisions per solved query. *solved %*: all "
         "queries; *valid %*: solved paths that passed the dense final check (0.5 deg joint steps, "
         "exact meshes).",
         "",
@@ -143,6 +148,7 @@ def write_planners_output(
             "queries": k,
             "resolution_rad": o.resolution_rad,
             "simplify": o.simplify,
+            "simplifier": o.simplifier,
         }
         write_ompl_log(
             tmp / "ompl" / f"{result.workcell}.log",
@@ -169,7 +175,7 @@ def write_mbm_output(out: str | Path, result: MbmBenchResult, inputs: dict[str, 
         "# MotionBenchMaker benchmark",
         "",
         f"Planners {', '.join(o.planners)}; time limit {o.time_s:g} s per problem; simplification "
-        f"{'on' if o.simplify else 'off'}; seed {o.seed}; {o.jobs} job(s).",
+        f"{o.simplifier if o.simplify else 'off'}; seed {o.seed}; {o.jobs} job(s).",
         "",
         mbm_table_md(summaries),
         "",
@@ -204,7 +210,7 @@ def write_mbm_output(out: str | Path, result: MbmBenchResult, inputs: dict[str, 
         )
         counted = [r for r in result.runs if not is_skipped(r)]  # the figures leave skipped problems out
         mbm_boxplots(tmp / "boxplots.png", counted)
-        settings = {"time_limit": o.time_s, "simplify": o.simplify}
+        settings = {"time_limit": o.time_s, "simplify": o.simplify, "simplifier": o.simplifier}
         for s in dict.fromkeys(r.set for r in counted):
             write_ompl_log(
                 tmp / "ompl" / f"{s}.log",
