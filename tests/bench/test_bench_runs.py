@@ -208,3 +208,21 @@ def test_cli_bench_bad_input_exit_2(tmp_path, capsys):
         == 2
     )
     assert not (tmp_path / "x").exists() and not (tmp_path / "y").exists()
+
+
+def test_bad_simplifier_is_refused_before_anything_runs(tmp_path, capsys):
+    """`--simplifier` outside shortcut|ompl: argparse exit 2 on both bench verbs, nothing written; the
+    library options refuse it in one line naming the parameter."""
+    from pickplace.bench.mbm import MbmBenchOptions
+    from pickplace.errors import InputError
+    from pickplace.planning.planners import PlannerOptions
+
+    for verb in (["planners"], ["mbm", "--robot-dir", str(tmp_path), "--problems", str(tmp_path)]):
+        with pytest.raises(SystemExit) as e:
+            main(["bench", *verb, "--simplifier", "bspline", "--out", str(tmp_path / "o")])
+        assert e.value.code == 2 and "--simplifier" in capsys.readouterr().err
+    assert not (tmp_path / "o").exists()
+    for make in (PlannerOptions, PlannersBenchOptions, MbmBenchOptions):
+        with pytest.raises(InputError, match="`simplifier`.*bspline") as e:
+            make(simplifier="bspline")
+        assert "\n" not in str(e.value)

@@ -33,16 +33,7 @@ def shortcut_path(
     """Shortcut a path: drop intermediate waypoints whose neighbours connect directly (greedy from
     the start), then ``iters`` random shortcuts between points on segments.
     """
-    W = np.asarray(W, float)
-    out = [W[0]]
-    i = 0
-    while i < len(W) - 1:
-        j = len(W) - 1
-        while j > i + 1 and not checker.edge_free(W[i], W[j], resolution):
-            j -= 1
-        out.append(W[j])
-        i = j
-    W = np.array(out)
+    W = _reduce_vertices(checker, np.asarray(W, float), resolution)
     for _ in range(iters):
         if len(W) < 3:
             break

@@ -46,6 +46,14 @@ def _project(P, R, t, K, D):  # pragma: no cover - compiled
     return out
 
 
+@njit(cache=True, inline="always")
+def _turn(h, k, p, i):  # pragma: no cover - compiled
+    """Cross product of the hull's last edge ``h[k-2] -> h[k-1]`` with ``h[k-2] -> p[i]`` (> 0: left)."""
+    return (h[k - 1, 0] - h[k - 2, 0]) * (p[i, 1] - h[k - 2, 1]) - (h[k - 1, 1] - h[k - 2, 1]) * (
+        p[i, 0] - h[k - 2, 0]
+    )
+
+
 @njit(cache=True)
 def _hull(uv):  # pragma: no cover - compiled
     """Convex hull (M, 2) of points (N, 2), counter-clockwise in (x, y) (Andrew's monotone chain)."""
@@ -56,24 +64,14 @@ def _hull(uv):  # pragma: no cover - compiled
     h = np.empty((2 * n, 2))
     k = 0
     for i in range(n):  # lower chain
-        while k >= 2:
-            cr = (h[k - 1, 0] - h[k - 2, 0]) * (p[i, 1] - h[k - 2, 1]) - (h[k - 1, 1] - h[k - 2, 1]) * (
-                p[i, 0] - h[k - 2, 0]
-            )
-            if cr > 0.0:
-                break
+        while k >= 2 and _turn(h, k, p, i) <= 0.0:
             k -= 1
         h[k, 0] = p[i, 0]
         h[k, 1] = p[i, 1]
         k += 1
     lo = k + 1
     for i in range(n - 2, -1, -1):  # upper chain
-        while k >= lo:
-            cr = (h[k - 1, 0] - h[k - 2, 0]) * (p[i, 1] - h[k - 2, 1]) - (h[k - 1, 1] - h[k - 2, 1]) * (
-                p[i, 0] - h[k - 2, 0]
-            )
-            if cr > 0.0:
-                break
+        while k >= lo and _turn(h, k, p, i) <= 0.0:
             k -= 1
         h[k, 0] = p[i, 0]
         h[k, 1] = p[i, 1]
