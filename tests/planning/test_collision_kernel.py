@@ -195,3 +195,98 @@ def test_covers_contain_every_triangle_of_every_moving_geometry():
             worst = float(d.min(axis=1).max())
             assert worst <= 1e-9, f"{label} {g.name}: a point {worst * 1e3:.3f} mm outside the spheres"
     assert seen_tool  # the gripper was among the geometries checked
+
+
+def _odd_robot(tmp_path):
+    from test_collision_fk import ODD_URDF
+
+    path = tmp_path / "odd.urdf"
+    path.write_text(ODD_URDF)
+    return "odd", Robot(resolve_robot(str(path)))
+
+
+def test_motion_bounds_hold_along_edges(tmp_path):
+    """``L`` (S, nq) bounds each sphere's motion per unit of each joint in any configuration (its
+    distance from the joint's axis line): along straight joint-space edges, no sphere centre moves
+    farther from where it started than ``L @ |dq|`` times the fraction of the edge travelled. The MBM
+    and example-robot-data arms, the default cell's arm with its gripper, and a robot with oblique
+    and prismatic joints in the middle of its chain (whose travel counts for the joints before it)."""
+    rng = np.random.default_rng(4)
+    robots = [*_robots_for_containment(), _odd_robot(tmp_path)]
+    for label, robot in robots:
+        ch = CollisionChecker(robot)
+        worst = 0.0
+        for _ in range(40):
+            a = robot.random_q(rng)
+            b = np.clip(a + rng.uniform(-1.5, 1.5, robot.nq), robot.lower, robot.upper)
+            t = np.linspace(0.0, 1.0, 41)
+            X = ch.sphere_centers(a + t[:, None] * (b - a))  # (41, S, 3)
+            moved = np.linalg.norm(X - X[0], axis=2)  # (41, S)
+            bound = t[:, None] * (ch.L @ np.abs(b - a))[None]
+            assert np.all(moved <= bound + 1e-9), f"{label}: a sphere moved past its bound"
+            worst = max(worst, float(np.max(moved[1:] / bound[1:])))
+        assert worst > 0.3, f"{label}: the bounds are never approached ({worst:.2f}), check the test"
+
+
+def test_pair_motion_bounds_hold_for_the_exact_distance():
+    """``Wp`` (P, nq) bounds how fast each pair's exact (mesh) distance changes, self pairs through
+    the joints that move one geometry relative to the other only: ``|d(b) - d(a)| <= Wp @ |b - a|``
+    for random nearby states of the MBM UR5 (where the arm's own links are always close)."""
+    wc = _mbm("ur5")
+    r = wc.robot
+    try:
+        ch = CollisionChecker(r)
+        cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+        rng = np.random.default_rng(5)
+        checked = 0
+        for _ in range(12):
+            a = r.random_q(rng)
+            b = np.clip(a + rng.uniform(-0.05, 0.05, r.nq), r.lower, r.upper)
+            d = []
+            for q in (a, b):
+                pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+                d.append(np.array([pin.computeDistance(cm, gd, k).min_distance for k in range(ch.n_pairs)]))
+            mov = ch.Wp @ np.abs(b - a)
+            both = (d[0] > 0) & (d[1] > 0) & (mov > 0)  # penetration depths are not distances
+            assert np.all(np.abs(d[1] - d[0])[both] <= mov[both] + 1e-6)
+            checked += int(both.sum())
+        assert checked > 300
+    finally:
+        for o in list(wc.obstacles):
+            r.remove_geometry(o.name)
+
+
+def test_distance_tables_bound_the_exact_distance_at_their_cells_corners():
+    """The 2-D tables of the MBM UR5's always-close pairs (fixed base / upper arm, forearm / wrist 2:
+    closer than the spheres' slack everywhere) give lower bounds on the exact distance at the worst
+    places of their cells (half a step off a grid point in both joints), with each grid point's own
+    slope bound, and clear those pairs where they are a few mm apart (else the spheres' doubt
+    would go on to the exact check at every state of every edge)."""
+    wc = _mbm("ur5")
+    r = wc.robot
+    try:
+        ch = CollisionChecker(r)
+        objs = list(r.collision_model.geometryObjects)
+        two = [t for t in ch._tables if len(t[1]) == 2]
+        names = {frozenset((objs[ch.pairs[t[0]][0]].name, objs[ch.pairs[t[0]][1]].name)) for t in two}
+        assert {"base_link_0", "upper_arm_link_0"} in names and {"forearm_link_0", "wrist_2_link_0"} in names
+        cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+        rng = np.random.default_rng(6)
+        for k, js, lo, h, tab, _slope in two:
+            Q = np.array([r.random_q(rng) for _ in range(60)])
+            cells = np.stack([rng.integers(0, n, len(Q)) for n in tab.shape], axis=1)
+            corner = rng.choice([-0.499, 0.499], size=(len(Q), 2))
+            Q[:, js] = np.clip(lo + (cells + corner) * h, r.lower[js], r.upper[js])
+            lb = ch._pair_margins(Q, need=np.full(ch.n_pairs, np.inf))[:, k]
+            d = []
+            for q in Q:
+                pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+                d.append(pin.computeDistance(cm, gd, k).min_distance)
+            d = np.asarray(d)
+            assert np.all(lb <= d + 1e-9), (objs[ch.pairs[k][0]].name, float(np.max(lb - d)))
+            apart = d > 0.008
+            if apart.sum() >= 10:
+                assert np.mean(lb[apart] > 0) >= 0.5, (objs[ch.pairs[k][0]].name, np.mean(lb[apart] > 0))
+    finally:
+        for o in list(wc.obstacles):
+            r.remove_geometry(o.name)

@@ -93,6 +93,7 @@ _SPHERES_MOST = 40
 # an edge with more samples in doubt than this goes to the distance-anchored search (default cell,
 # demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
 _MOST_DOUBTS = 16
+_FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps checked exactly first
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -205,8 +206,10 @@ class CollisionChecker:
     use_spheres : bool
         False: every state runs the plain exact check (``pin.computeCollisions``), for comparison.
     tables_2d : bool
-        Also tabulate exact distances of the self pairs moved by two joints (a few seconds per
-        robot and process for mesh pairs; off by default). Pairs moved by one joint always get a
+        Also tabulate exact distances of the robot's own pairs moved by two joints where the
+        spheres are weak (a wrist link and the forearm, the fixed base and the upper arm: pairs
+        always closer than the spheres' slack). Made once per robot and process (MBM UR5 1.2 s, Panda
+        0.2 s, the default cell 0.4 s); False for comparisons. Pairs moved by one joint always get a
         cheap 1-D table where the spheres are weak.
     """
 
@@ -215,7 +218,7 @@ class CollisionChecker:
         robot: Robot,
         spheres_per_geometry: int = _SPHERES_MOST,
         use_spheres: bool = True,
-        tables_2d: bool = False,
+        tables_2d: bool = True,
     ) -> None:
         self.robot = robot
         self.tables_2d = tables_2d
@@ -303,19 +306,7 @@ class CollisionChecker:
         self.s_center = np.vstack(centers) if centers else np.zeros((0, 3))
         self.s_radius = np.asarray(radii, float)
         self.s_joint = np.asarray(sjoint, dtype=np.int64)
-        S = len(self.s_radius)
-        # motion bound: L[s, j] >= distance of sphere s's points from joint j's origin, any config
-        tlen = np.linalg.norm(self.M[:, :3, 3], axis=1)
-        self.L = np.zeros((S, m.nq))
-        for s in range(S):
-            jj = self.s_joint[s]
-            ch = self.chain[jj]
-            for a, j in enumerate(ch):
-                if self.kinds[j] == "P":
-                    self.L[s, self.idx_q[j]] = 1.0
-                else:
-                    d = sum(tlen[k] for k in ch[a + 1 :]) + np.linalg.norm(self.s_center[s])
-                    self.L[s, self.idx_q[j]] = d + self.s_radius[s]
+        self.L = self._motion_bounds()
         # pair tests. Static-vs-moving: every moving sphere against every static shape of a kind at
         # once (one matmul), then the smallest clearance per (geometry, shape). Moving-vs-moving: the
         # geometries' bounding spheres first, sphere-level tests only for the pairs they cannot clear.
@@ -419,6 +410,51 @@ class CollisionChecker:
         km = build_kernel_model(self)
         self._kargs = km.args()
         self._kmotion = km.motion()
+
+    def _motion_bounds(self) -> NDArray:
+        """L (S, nq): how far any point of sphere s moves per unit of joint j, in any configuration.
+
+        A revolute joint moves a point at its distance from the joint's *axis line*; a prismatic
+        joint at unit speed. Along the chain from joint j to the sphere, the next joint's origin sits
+        at a fixed offset ``t`` in j's frame (plus the travel of a prismatic joint), so the point's
+        distance from j's axis is at most ``|u_j x t| + travel + D``, with D the bound on its distance
+        from that next origin (``|t'| + travel' + ...`` down to the sphere's centre and radius).
+        The distance from the axis, not from the joint's origin: for a wrist link whose next joint
+        sits on the previous axis (UR5, Panda) this is several times tighter, and every sphere
+        inflation, pair bound and table penalty along an edge shrinks with it.
+        """
+        m = self.model
+        S = len(self.s_radius)
+        L = np.zeros((S, m.nq))
+        t = self.M[:, :3, 3]
+        travel = np.zeros(len(self.parents))
+        for j in range(1, len(self.parents)):
+            if self.kinds[j] == "P":
+                i = self.idx_q[j]
+                lim = max(abs(float(self.robot.lower[i])), abs(float(self.robot.upper[i])))
+                if not np.isfinite(lim):
+                    raise ValueError(f"prismatic joint {m.names[j]} needs finite limits for the motion bound")
+                travel[j] = lim
+        for s in range(S):
+            ch = self.chain[self.s_joint[s]]
+            c = self.s_center[s]
+            r = float(self.s_radius[s])
+            D = float(np.linalg.norm(c)) + r  # from the origin of the next joint's (moved) frame
+            for a in range(len(ch) - 1, -1, -1):
+                j = ch[a]
+                if a == len(ch) - 1:
+                    L[s, self.idx_q[j]] = (
+                        1.0 if self.kinds[j] == "P" else float(np.linalg.norm(np.cross(self.axes[j], c))) + r
+                    )
+                    continue
+                nxt = ch[a + 1]
+                if self.kinds[j] == "P":
+                    L[s, self.idx_q[j]] = 1.0
+                else:
+                    off = float(np.linalg.norm(np.cross(self.axes[j], t[nxt]))) + travel[nxt]
+                    L[s, self.idx_q[j]] = off + D
+                D = float(np.linalg.norm(t[nxt])) + travel[nxt] + D  # now from joint j's origin
+        return L
 
     def _build_hulls(self) -> None:
         """A geometry model like the collision model (same objects, same pair order) with every mesh
@@ -544,14 +580,15 @@ class CollisionChecker:
         for k, (a, b) in enumerate(self.pairs):
             world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
             js = np.flatnonzero(self.Wp[k] > 0)
-            # world pairs: only those moved by one joint (a 1-D table is cheap to make per world)
-            if not 1 <= len(js) <= (1 if world else 2) or not weak[k]:
-                continue
             ga, gb = objs[a], objs[b]
-            if len(js) == 2 and not (self._lasting(ga) and self._lasting(gb)):
-                continue  # 2-D tables only for the robot's own (and its tool's) geometries
+            # 2-D tables only for the robot's own (and its tool's) geometries, its fixed base links
+            # included: made once per process and robot; other world pairs only those moved by one
+            # joint (a 1-D table is cheap to make per world)
+            lasting = self._lasting(ga) and self._lasting(gb)
+            if not 1 <= len(js) <= (2 if lasting else 1) or not weak[k]:
+                continue
             key = None
-            if not world:
+            if not world or lasting:
                 key = (
                     "table",
                     str(self.robot.source.urdf),
@@ -563,27 +600,101 @@ class CollisionChecker:
                     gb.placement.homogeneous.round(12).tobytes(),
                 )
             if key is not None and key in _SPHERE_CACHE:
-                lo, h, tab = _SPHERE_CACHE[key]
+                lo, h, tab, slope = _SPHERE_CACHE[key]
             else:
-                lo = self.robot.lower[js]
-                hi = self.robot.upper[js]
                 step = _TABLE_STEP if len(js) == 1 else _TABLE_STEP_2D
-                n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
-                h = (hi - lo) / (n - 1)
-                axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
-                grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
-                tab = np.empty(len(grid))
-                q = q0.copy()
-                for i, g in enumerate(grid):
-                    q[js] = g
-                    self._place(q)
-                    tab[i] = self._distance_lb(k)
-                tab = np.where(tab > 0, tab, -1.0).reshape(tuple(n))  # contact: no bound
+                lo, h, tab, slope = self._build_table(k, js, q0, step)
+                ok = tab > 0
+                pen = (slope * (h / 2)).sum(axis=-1)
+                if len(js) == 2 and ok.any() and np.median(pen[ok]) > 0.5 * np.median(tab[ok]):
+                    # the cells' slack would eat most of the distance: half the step, once
+                    lo, h, tab, slope = self._build_table(k, js, q0, step / 2)
                 if key is not None:
-                    _SPHERE_CACHE[key] = (lo, h, tab)
-            out.append((k, js, lo, h, tab))
+                    _SPHERE_CACHE[key] = (lo, h, tab, slope)
+            out.append((k, js, lo, h, tab, slope))
         self._q0 = q0
         return out
+
+    def _build_table(self, k: int, js: NDArray, q0: NDArray, step: float) -> tuple:
+        """Pair ``k``'s distance table over joints ``js`` (grid step at most ``step``): the grid's
+        start ``lo`` and steps ``h``, the lower bounds at the grid points (-1: in contact) and
+        their slope bounds (see :meth:`_table_slopes`).
+        """
+        lo = self.robot.lower[js]
+        hi = self.robot.upper[js]
+        n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
+        h = (hi - lo) / (n - 1)
+        axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
+        grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
+        tab = np.empty(len(grid))
+        q = q0.copy()
+        for i, g in enumerate(grid):
+            q[js] = g
+            self._place(q)
+            tab[i] = self._distance_lb(k)
+        tab = np.where(tab > 0, tab, -1.0)  # contact: no bound
+        slope = self._table_slopes(k, js, q0, grid, tab, h).reshape(tuple(n) + (len(js),))
+        return lo, h, tab.reshape(tuple(n)), slope
+
+    def _table_slopes(
+        self, k: int, js: NDArray, q0: NDArray, grid: NDArray, tab: NDArray, h: NDArray
+    ) -> NDArray:
+        """Per grid point (N, len(js)), how fast pair ``k``'s distance can fall per unit of each
+        table joint within half a grid step of the point: tighter than the pair's ``Wp``.
+
+        Split both geometries into the parts their covering spheres hold. A pair of parts ``(a, b)``
+        is at least ``delta_ab`` (the spheres' gap) apart and moves apart at most ``W_ab`` (the two
+        spheres' motion bounds); within half a step ``h / 2`` of the grid point, parts with
+        ``delta_ab - W_ab . h / 2 >= d`` (``d`` the pair's distance there) cannot come closer than
+        ``d``, so only the others' ``W_ab`` bound the fall of the distance: the largest of those,
+        joint by joint. For a link next to a joint, the near parts are the ones close to the axis.
+        """
+        objs = list(self.cmodel.geometryObjects)
+        a, b = self.pairs[k]
+        Wfull = self.Wp[k, js]
+        sides = []
+        for gi, mask in zip((a, b), self._rel_masks.get(k, (None, None)), strict=True):
+            g = objs[gi]
+            if g.parentJoint == 0:  # static: its own cover, placed in the world
+                c, rad = self._static_cover(g)
+                sides.append((None, c, rad, np.zeros((len(rad), len(js)))))
+            else:
+                rows = self.g_spheres[gi]
+                Lr = self.L[rows]
+                if mask is not None:
+                    Lr = Lr * mask
+                sides.append((rows, None, self.s_radius[rows], Lr[:, js]))
+        W = sides[0][3][:, None, :] + sides[1][3][None, :, :]  # (na, nb, d)
+        pen = W @ (h / 2)  # (na, nb)
+        rsum = sides[0][2][:, None] + sides[1][2][None, :]
+        out = np.tile(Wfull, (len(grid), 1))
+        for c0 in range(0, len(grid), 512):
+            Q = np.repeat(q0[None], min(512, len(grid) - c0), axis=0)
+            Q[:, js] = grid[c0 : c0 + len(Q)]
+            C = self.sphere_centers(Q) if any(sd[0] is not None for sd in sides) else None
+            ca, cb = (
+                C[:, sd[0]] if sd[0] is not None else np.broadcast_to(sd[1], (len(Q), *sd[1].shape))
+                for sd in sides
+            )
+            gap = np.linalg.norm(ca[:, :, None, :] - cb[:, None, :, :], axis=-1) - rsum  # (n, na, nb)
+            d = tab[c0 : c0 + len(Q)]
+            active = gap - pen[None] < d[:, None, None]
+            Wa = np.where(active[..., None], W[None], 0.0).max(axis=(1, 2))  # (n, d)
+            ok = d > 0
+            out[c0 : c0 + len(Q)][ok] = np.minimum(Wa[ok], Wfull)
+        return out
+
+    def _static_cover(self, g) -> tuple[NDArray, NDArray]:
+        """World sphere cover (centres (n, 3), radii (n,)) of a fixed geometry."""
+        key = (self._geom_key(g), self.spheres_per_geometry)
+        if key[0] is not None and key in _SPHERE_CACHE:
+            c, rad = _SPHERE_CACHE[key]
+        else:
+            c, rad = cover_spheres(g.geometry, _sphere_count(g.geometry, self.spheres_per_geometry))
+            if key[0] is not None:
+                _SPHERE_CACHE[key] = (c, rad)
+        P = g.placement.homogeneous
+        return c @ P[:3, :3].T + P[:3, 3], rad
 
     def _lasting(self, g) -> bool:
         """Robot link geometries and the workcell's tool geometries (``tool_<i>``) stay for good."""
@@ -753,7 +864,7 @@ class CollisionChecker:
                 diff = C[:, ra] - C[:, rb]
                 dd = np.sqrt(np.einsum("nki,nki->nk", diff, diff)) - (rad[ra] + rad[rb])[None]
                 out[:, sp[near, 0]] = np.minimum.reduceat(dd, starts, axis=1)
-        for k, js, lo, h, tab in self._tables:
+        for k, js, lo, h, tab, slope in self._tables:
             rows = np.flatnonzero(out[:, k] <= need[k])
             if len(rows) == 0:
                 continue
@@ -761,8 +872,9 @@ class CollisionChecker:
             i = np.clip(np.rint(x), 0, np.array(tab.shape) - 1).astype(np.int64)
             cells = tuple(i.T)
             vals = tab[cells]
-            g = lo + i * h
-            lb = vals - np.abs(Q[rows][:, js] - g) @ self.Wp[k, js]
+            off = np.abs(Q[rows][:, js] - (lo + i * h))
+            near = np.minimum(off, h / 2)
+            lb = vals - np.sum(slope[cells] * near, axis=1) - (off - near) @ self.Wp[k, js]
             out[rows, k] = np.maximum(out[rows, k], lb)
         return out
 
@@ -913,13 +1025,22 @@ class CollisionChecker:
         if n_doubt == 0:
             self.stats.sphere_edges += 1
             return True
-        if n_doubt > _MOST_DOUBTS:
-            return self._edge_free_anchored(q1, q1 + dq, n_fine, resolution, coarse_inflation_m)
-        idx = np.sort(doubt[:n_doubt])
+        idx = np.sort(doubt[: min(n_doubt, _MOST_DOUBTS + 1)])
         tg = _unit_grid(n_fine)[idx]
         Q = q1 + tg[:, None] * dq
         M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (D, P)
-        self.stats.states += n_doubt
+        self.stats.states += len(idx)
+        if n_doubt > _MOST_DOUBTS:
+            # many samples in doubt: often a blocked edge, whose deepest sphere overlaps are in the
+            # collision. A few exact checks there end it early; else the distance-anchored search
+            for r in np.argsort(M.min(axis=1))[:_FIRST_EXACT]:
+                cand = np.flatnonzero(M[r] < 0.0)
+                pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, Q[r])
+                for c in cand[np.argsort(M[r, cand])]:
+                    self.stats.exact_pairs += 1
+                    if pin.computeCollision(self.cmodel, self.gdata, int(c)):
+                        return False
+            return self._edge_free_anchored(q1, q1 + dq, n_fine, resolution, coarse_inflation_m)
         psweep = self.Wp @ np.abs(dq)  # (P,) bound on each pair's distance change per unit of t
         cand = np.flatnonzero((M < 0.0).any(axis=0))
         placed = [-1]

@@ -66,7 +66,7 @@ class KernelModel:
     tb_h: NDArray[np.float64]  # (T, 2) grid steps
     tb_n: NDArray[np.int64]  # (T, 2) grid sizes
     tb_off: NDArray[np.int64]  # (T,) offset of each table in ``tb_vals`` (row-major)
-    tb_vals: NDArray[np.float64]  # (sum of table sizes,)
+    tb_vals: NDArray[np.float64]  # (sum of table sizes, 3) each grid point's distance, slope bounds
     Wp: NDArray[np.float64]  # (P, nq) motion bound of each pair's distance per joint
     L: NDArray[np.float64]  # (S, nq) motion bound of each sphere per joint (lever arm)
     Lg: NDArray[np.float64]  # (G, nq) the same for each geometry (max over its spheres)
@@ -115,7 +115,7 @@ def build_kernel_model(ch) -> KernelModel:
     ss = np.asarray(ch._self, dtype=np.int64).reshape(-1, 3)
     tp, tnd, tjs, tlo, th, tn, toff, tv = [], [], [], [], [], [], [], []
     off = 0
-    for k, js, lo, h, tab in ch._tables:
+    for k, js, lo, h, tab, slope in ch._tables:
         d = len(js)
         tp.append(k)
         tnd.append(d)
@@ -124,7 +124,10 @@ def build_kernel_model(ch) -> KernelModel:
         th.append(list(np.ravel(h)) + [1.0] * (2 - d))
         tn.append(list(tab.shape) + [1] * (2 - d))
         toff.append(off)
-        tv.append(np.ravel(tab))
+        v = np.zeros((tab.size, 3))
+        v[:, 0] = np.ravel(tab)
+        v[:, 1 : 1 + d] = slope.reshape(tab.size, d)
+        tv.append(v)
         off += tab.size
 
     def i64(x, *shape):
@@ -162,7 +165,7 @@ def build_kernel_model(ch) -> KernelModel:
         tb_h=f64(th, -1, 2),
         tb_n=i64(tn, -1, 2),
         tb_off=i64(toff, -1),
-        tb_vals=f64(np.concatenate(tv) if tv else np.zeros(0), -1),
+        tb_vals=f64(np.concatenate(tv) if tv else np.zeros((0, 3)), -1, 3),
         Wp=f64(ch.Wp, ch.n_pairs, -1),
         L=f64(ch.L, S, -1),
         Lg=f64(ch.Lg, G, -1),
@@ -323,18 +326,28 @@ def _rowdot(A, x):
 
 @njit(cache=True, inline="always")
 def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
-    """Table ``i``'s lower bound on pair ``k``'s distance at ``q`` (nearest grid point, Lipschitz)."""
+    """Table ``i``'s lower bound on pair ``k``'s distance at ``q``: the nearest grid point's distance
+    less its own slope bounds times the offset (within half a step; ``Wp`` beyond, off the grid).
+    """
     flat = 0
-    pen = 0.0
     for a in range(tb_nd[i]):
         j = tb_js[i, a]
         n = tb_n[i, a]
         c = math.floor((q[j] - tb_lo[i, a]) / tb_h[i, a] + 0.5)  # rint (ties up; numpy: to even)
         c = min(max(c, 0.0), n - 1.0)
-        ci = int(c)
-        flat = flat * n + ci
-        pen += abs(q[j] - (tb_lo[i, a] + ci * tb_h[i, a])) * Wp[k, j]
-    return tb_vals[tb_off[i] + flat] - pen
+        flat = flat * n + int(c)
+    cell = tb_off[i] + flat
+    pen = 0.0
+    rest = flat
+    for a in range(tb_nd[i] - 1, -1, -1):  # the grid index of each axis, last axis first
+        n = tb_n[i, a]
+        ci = rest % n
+        rest //= n
+        j = tb_js[i, a]
+        off = abs(q[j] - (tb_lo[i, a] + ci * tb_h[i, a]))
+        near = min(off, 0.5 * tb_h[i, a])
+        pen += near * tb_vals[cell, 1 + a] + (off - near) * Wp[k, j]
+    return tb_vals[cell, 0] - pen
 
 
 @njit(cache=True, inline="always")
@@ -348,14 +361,15 @@ def _static_clear(
     m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
     if m - gb_radius[g] - delta * ginf[g] >= 0.0:
         return True
+    t = tb_of[k]
+    if t >= 0:  # a table is one lookup: before the spheres, which are many
+        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+        if lb - delta * psweep[k] >= 0.0:
+            return True
     for s in range(g_first[g], g_first[g] + g_count[g]):
         d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
         if d - s_radius[s] - delta * sinf[s] < 0.0:
-            t = tb_of[k]
-            if t < 0:
-                return False
-            lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-            return lb - delta * psweep[k] >= 0.0
+            return False
     return True
 
 
@@ -379,6 +393,11 @@ def _self_clear(
     d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
     if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= Ra + Rb:
         return True
+    t = tb_of[k]
+    if t >= 0:  # a table is one lookup: before the sphere pairs, which are many
+        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+        if lb - delta * psweep[k] >= 0.0:
+            return True
     fb, nb = g_first[b], g_count[b]
     n_c = 0
     for sb in range(nb):  # b's spheres (inflated by their motion relative to a) near a's sphere
@@ -407,17 +426,14 @@ def _self_clear(
                 d0, d1, d2 = X[sa, 0] - X[sb, 0], X[sa, 1] - X[sb, 1], X[sa, 2] - X[sb, 2]
                 rr = ra + scratch[c]
                 if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
-                    t = tb_of[k]
-                    if t < 0:
-                        return False
-                    lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                    return lb - delta * psweep[k] >= 0.0
+                    return False
     return True
 
 
 @njit(cache=True, nogil=True)
 def _clear_at(
-    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X,
+    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, sp_rows, ss_rows,
+    R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
@@ -446,14 +462,14 @@ def _clear_at(
                            S, s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd,
                            tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb):  # fmt: skip
             return hint
-    for i in range(sp_pair.shape[0]):
+    for i in sp_rows:
         if i != hint and not _static_clear(
             i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
             sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
             tb_off, tb_vals, Wp,
         ):  # fmt: skip
             return i
-    for i in range(ss_pair.shape[0]):
+    for i in ss_rows:
         if -(i + 2) != hint and not _self_clear(
             i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
             g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
@@ -531,9 +547,40 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     R = np.empty((nj, 3, 3))
     p = np.empty((nj, 3))
     X = np.empty((pt_joint.shape[0], 3))
+    q = np.empty(nq)
+    # the pairs that the spheres (or tables) clear for the whole edge from its middle drop out of
+    # every later test: on a free edge most pairs are far from each other
+    for i in range(nq):
+        q[i] = q1[i] + 0.5 * dq[i]
+    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+    S = s_radius.shape[0]
+    sp_rows = np.empty(sp_pair.shape[0], np.int64)
+    n_sp = 0
+    for i in range(sp_pair.shape[0]):
+        if not _static_clear(
+            i, q, 0.5, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
+            sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
+            tb_off, tb_vals, Wp,
+        ):  # fmt: skip
+            sp_rows[n_sp] = i
+            n_sp += 1
+    ss_rows = np.empty(Pm, np.int64)
+    n_ss = 0
+    for i in range(Pm):
+        if not _self_clear(
+            i, q, 0.5, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
+            g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
+            Wp, L, ss_ma, ss_mb,
+        ):  # fmt: skip
+            ss_rows[n_ss] = i
+            n_ss += 1
+    sp_rows = sp_rows[:n_sp]
+    ss_rows = ss_rows[:n_ss]
+    states = 1
+    if n_sp + n_ss == 0:
+        return 0, states
     # state of each sample: the smallest half width (in steps) it was cleared for, or -1
     cleared = np.full(n_fine + 1, -1, np.int64)
-    q = np.empty(nq)
     ka = np.empty(2 * (n_fine + 2), np.int64)
     kw = np.empty(2 * (n_fine + 2), np.int64)
     m_iv = 0
@@ -543,7 +590,6 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         kw[m_iv] = width
         m_iv += 1
         a -= width
-    states = 0
     hint = -1
     n_doubt = 0
     in_doubt = np.zeros(n_fine + 1, np.bool_)
@@ -562,7 +608,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                     q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
                 code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
-                                 scratch, cand, R, p, X, *model)  # fmt: skip
+                                 scratch, cand, sp_rows, ss_rows, R, p, X, *model)  # fmt: skip
                 if code == -1:
                     cleared[e] = 0
                 else:
@@ -579,7 +625,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 q[i] = q1[i] + (e / n_fine) * dq[i]
             states += 1
             code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of,
-                             absdq, scratch, cand, R, p, X, *model)  # fmt: skip
+                             absdq, scratch, cand, sp_rows, ss_rows, R, p, X, *model)  # fmt: skip
             if code == -1:
                 cleared[e] = w
             else:
