@@ -94,6 +94,7 @@ _SPHERES_MOST = 40
 # demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
 _MOST_DOUBTS = 16
 _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps checked exactly first
+_PROBES = 7  # samples spread along an edge checked exactly where in doubt, before the search
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -1013,10 +1014,33 @@ class CollisionChecker:
         self.stats.covered += n_fine + 1
         return self._edge_free_compiled(q1, dq, n_fine, float(resolution), float(coarse_inflation_m))
 
+    def _probe_hits(self, q1: NDArray, dq: NDArray, n_fine: int) -> bool:
+        """Whether one of a few samples spread along the edge (its middle, quarters, eighths) is in
+        collision: the exact check of the pairs the spheres leave in doubt there. A blocked edge
+        usually collides over a stretch that one of them meets, which ends the check before the
+        search works its way there from the start.
+        """
+        idx = np.flatnonzero(_bisection_rank(n_fine + 1) < _PROBES)
+        Q = q1 + _unit_grid(n_fine)[idx][:, None] * dq
+        M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (probes, P)
+        for r in np.argsort(M.min(axis=1)):
+            cand = np.flatnonzero(M[r] < 0.0)
+            if len(cand) == 0:
+                break  # sorted: the rest are clear too
+            self.stats.states += 1
+            pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, Q[r])
+            for c in cand[np.argsort(M[r, cand])]:
+                self.stats.exact_pairs += 1
+                if pin.computeCollision(self.cmodel, self.gdata, int(c)):
+                    return True
+        return False
+
     def _edge_free_compiled(
         self, q1: NDArray, dq: NDArray, n_fine: int, resolution: float, coarse_inflation_m: float
     ) -> bool:
         """The compiled sphere search, then the exact check of the samples it left in doubt."""
+        if _PROBES and n_fine >= 2 * _PROBES and self._probe_hits(q1, dq, n_fine):
+            return False
         doubt = np.empty(n_fine + 1, np.int64)
         n_doubt, n_states = edge_search(
             q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kargs, *self._kmotion
