@@ -159,9 +159,18 @@ def _bisection_rank(n: int) -> NDArray[np.int64]:
     return rank
 
 
+@functools.lru_cache(maxsize=4096)
 def _unit_grid(n: int) -> NDArray[np.float64]:
     """``np.linspace(0, 1, n + 1)`` (the parameters of :func:`interpolate_edge`), read-only."""
     t = np.linspace(0.0, 1.0, n + 1)
+    t.flags.writeable = False
+    return t
+
+
+@functools.lru_cache(maxsize=4096)
+def _probe_params(n: int) -> NDArray[np.float64]:
+    """Edge parameters of the probe samples of an edge of ``n`` steps (bisection order), read-only."""
+    t = _unit_grid(n)[np.flatnonzero(_bisection_rank(n + 1) < _PROBES)]
     t.flags.writeable = False
     return t
 
@@ -436,24 +445,23 @@ class CollisionChecker:
                 if not np.isfinite(lim):
                     raise ValueError(f"prismatic joint {m.names[j]} needs finite limits for the motion bound")
                 travel[j] = lim
-        for s in range(S):
-            ch = self.chain[self.s_joint[s]]
-            c = self.s_center[s]
-            r = float(self.s_radius[s])
-            D = float(np.linalg.norm(c)) + r  # from the origin of the next joint's (moved) frame
+        for jj in np.unique(self.s_joint):  # spheres of one joint share its chain
+            rows = np.flatnonzero(self.s_joint == jj)
+            ch = self.chain[jj]
+            c, r = self.s_center[rows], self.s_radius[rows]
+            D = np.linalg.norm(c, axis=1) + r  # from the origin of the next joint's (moved) frame
             for a in range(len(ch) - 1, -1, -1):
                 j = ch[a]
                 if a == len(ch) - 1:
-                    L[s, self.idx_q[j]] = (
-                        1.0 if self.kinds[j] == "P" else float(np.linalg.norm(np.cross(self.axes[j], c))) + r
-                    )
+                    own = np.linalg.norm(np.cross(self.axes[j], c), axis=1) + r
+                    L[rows, self.idx_q[j]] = 1.0 if self.kinds[j] == "P" else own
                     continue
                 nxt = ch[a + 1]
                 if self.kinds[j] == "P":
-                    L[s, self.idx_q[j]] = 1.0
+                    L[rows, self.idx_q[j]] = 1.0
                 else:
                     off = float(np.linalg.norm(np.cross(self.axes[j], t[nxt]))) + travel[nxt]
-                    L[s, self.idx_q[j]] = off + D
+                    L[rows, self.idx_q[j]] = off + D
                 D = float(np.linalg.norm(t[nxt])) + travel[nxt] + D  # now from joint j's origin
         return L
 
@@ -1020,18 +1028,20 @@ class CollisionChecker:
         usually collides over a stretch that one of them meets, which ends the check before the
         search works its way there from the start.
         """
-        idx = np.flatnonzero(_bisection_rank(n_fine + 1) < _PROBES)
-        Q = q1 + _unit_grid(n_fine)[idx][:, None] * dq
+        Q = q1 + _probe_params(n_fine)[:, None] * dq
         M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (probes, P)
         for r in np.argsort(M.min(axis=1)):
             cand = np.flatnonzero(M[r] < 0.0)
             if len(cand) == 0:
                 break  # sorted: the rest are clear too
             self.stats.states += 1
-            pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, Q[r])
-            for c in cand[np.argsort(M[r, cand])]:
+            self._place(Q[r])
+            for c in cand[np.argsort(M[r, cand])].tolist():
+                self.stats.hull_pairs += 1
+                if pin.computeDistance(self.hmodel, self.hdata, c).min_distance > _GJK_TOL:
+                    continue  # the convex hulls are apart (cheap); else the exact check decides
                 self.stats.exact_pairs += 1
-                if pin.computeCollision(self.cmodel, self.gdata, int(c)):
+                if pin.computeCollision(self.cmodel, self.gdata, c):
                     return True
         return False
 
