@@ -86,6 +86,7 @@ class _BoundedCache(OrderedDict):
 _SPHERE_CACHE: _BoundedCache = _BoundedCache(maxsize=2048)
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
+_TABLE_WEAK_SHARE = 0.5  # a 2-D table where the spheres leave at least this share of its grid weak
 # One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
 # most free edges on its own (default cell, 40 random free 1-rad edges: 1 cm-coarser covers of one
 # sphere per 10 cm proved 1, these 23, one per 2 cm 26 at three times the cost per edge)
@@ -218,8 +219,9 @@ class CollisionChecker:
     tables_2d : bool
         Also tabulate exact distances of the robot's own pairs moved by two joints where the
         spheres are weak (a wrist link and the forearm, the fixed base and the upper arm: pairs
-        always closer than the spheres' slack). Made once per robot and process (MBM UR5 1.2 s, Panda
-        0.2 s, the default cell 0.4 s); False for comparisons. Pairs moved by one joint always get a
+        always closer than the spheres' slack: weak on at least half of the two joints' grid). Made
+        once per robot and process (MBM UR5 5.0 s, Panda 0.5 s; the default cell has none); False for
+        comparisons. Pairs moved by one joint always get a
         cheap 1-D table where the spheres are weak.
     """
 
@@ -554,7 +556,8 @@ class CollisionChecker:
 
         Such pairs (e.g. a wrist link and the hand) are often closer than the spheres' slack, so
         the spheres never clear them; a table over those joints (coal distances on a grid) gives a
-        lower bound anywhere: ``d(grid point) - sum_j Wp_j |q_j - g_j|``.
+        lower bound anywhere: ``d(grid point) - sum_j w_j |q_j - g_j|``, ``w`` the grid point's slope
+        bounds (:meth:`_table_slopes`) within half a step, the pair's ``Wp`` beyond.
         """
         out = []
         m = self.model
@@ -570,44 +573,43 @@ class CollisionChecker:
             sel = np.zeros(self.n_pairs, bool)
             sel[[k for k in one if self.Wp[k, j] > 0]] = True
             weak |= sel & (mg < 0.05)
-        two = (
-            [k for k in range(self.n_pairs) if np.count_nonzero(self.Wp[k] > 0) == 2]
+        # 2-D tables only for the robot's own (and its tool's) geometries, its fixed base links
+        # included: the verdict and the table are made once per process and robot
+        two = [
+            k
+            for k in range(self.n_pairs)
             if self.tables_2d
-            else []
-        )
-        for jj in sorted({tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) for k in two}):
+            and np.count_nonzero(self.Wp[k] > 0) == 2
+            and self._lasting(objs[self.pairs[k][0]])
+            and self._lasting(objs[self.pairs[k][1]])
+        ]
+        pending = [k for k in two if ("weak", *self._table_key(k)) not in _SPHERE_CACHE]
+        for jj in sorted({tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) for k in pending}):
             g = np.meshgrid(
                 *[np.linspace(self.robot.lower[j], self.robot.upper[j], 16) for j in jj], indexing="ij"
             )
             Qg = np.repeat(q0[None], g[0].size, axis=0)
             for j, gj in zip(jj, g, strict=True):
                 Qg[:, j] = gj.ravel()
-            mg = self._pair_margins(Qg, need=0.05).min(axis=0)
-            sel = np.zeros(self.n_pairs, bool)
-            sel[[k for k in two if tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) == jj]] = True
-            weak |= sel & (mg < 0.02)
+            # a 2-D table where the spheres are weak over most of the two joints' grid (pairs that
+            # are always close): one near only where the arm folds onto itself is left to the
+            # exact path, which meets it on few edges
+            share = np.mean(self._pair_margins(Qg, need=0.05) < 0.02, axis=0)
+            for k in pending:
+                if tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) == jj:
+                    _SPHERE_CACHE[("weak", *self._table_key(k))] = bool(share[k] >= _TABLE_WEAK_SHARE)
+        for k in two:
+            weak[k] = _SPHERE_CACHE.get(("weak", *self._table_key(k)), False)
         for k, (a, b) in enumerate(self.pairs):
             world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
             js = np.flatnonzero(self.Wp[k] > 0)
             ga, gb = objs[a], objs[b]
-            # 2-D tables only for the robot's own (and its tool's) geometries, its fixed base links
-            # included: made once per process and robot; other world pairs only those moved by one
-            # joint (a 1-D table is cheap to make per world)
+            # world pairs other than the robot's fixed links: only those moved by one joint (a 1-D
+            # table is cheap to make per world)
             lasting = self._lasting(ga) and self._lasting(gb)
             if not 1 <= len(js) <= (2 if lasting else 1) or not weak[k]:
                 continue
-            key = None
-            if not world or lasting:
-                key = (
-                    "table",
-                    str(self.robot.source.urdf),
-                    tuple(self.robot.joint_names),
-                    self._shape_key(ga),
-                    self._shape_key(gb),
-                    tuple(js.tolist()),
-                    ga.placement.homogeneous.round(12).tobytes(),
-                    gb.placement.homogeneous.round(12).tobytes(),
-                )
+            key = ("table", *self._table_key(k)) if not world or lasting else None
             if key is not None and key in _SPHERE_CACHE:
                 lo, h, tab, slope = _SPHERE_CACHE[key]
             else:
@@ -623,6 +625,19 @@ class CollisionChecker:
             out.append((k, js, lo, h, tab, slope))
         self._q0 = q0
         return out
+
+    def _table_key(self, k: int) -> tuple:
+        """What pair ``k``'s distance table depends on: the robot, both shapes and placements."""
+        ga, gb = (self.cmodel.geometryObjects[i] for i in self.pairs[k])
+        return (
+            str(self.robot.source.urdf),
+            tuple(self.robot.joint_names),
+            self._shape_key(ga),
+            self._shape_key(gb),
+            tuple(np.flatnonzero(self.Wp[k] > 0).tolist()),
+            ga.placement.homogeneous.round(12).tobytes(),
+            gb.placement.homogeneous.round(12).tobytes(),
+        )
 
     def _build_table(self, k: int, js: NDArray, q0: NDArray, step: float) -> tuple:
         """Pair ``k``'s distance table over joints ``js`` (grid step at most ``step``): the grid's
