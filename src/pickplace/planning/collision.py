@@ -86,6 +86,7 @@ class _BoundedCache(OrderedDict):
 _SPHERE_CACHE: _BoundedCache = _BoundedCache(maxsize=2048)
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
+_TABLE_MOST_POINTS = 20_000  # grid points of one table at most (a 2-D build ~1-3 s at that size)
 _TABLE_WEAK_SHARE = 0.5  # a 2-D table where the spheres leave at least this share of its grid weak
 # One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
 # most free edges on its own (default cell, 40 random free 1-rad edges: 1 cm-coarser covers of one
@@ -647,6 +648,8 @@ class CollisionChecker:
         lo = self.robot.lower[js]
         hi = self.robot.upper[js]
         n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
+        if np.prod(n) > _TABLE_MOST_POINTS:  # wide limits (+-2 pi): a coarser grid, not a slower build
+            n = np.maximum(2, (n * (_TABLE_MOST_POINTS / np.prod(n)) ** (1 / len(n))).astype(int))
         h = (hi - lo) / (n - 1)
         axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
         grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
