@@ -84,6 +84,7 @@ class _BoundedCache(OrderedDict):
 # (not by robot or world: a scene rebuilt with the same obstacles reuses them); bounded so that a
 # long sweep over many worlds does not grow without end
 _SPHERE_CACHE: _BoundedCache = _BoundedCache(maxsize=2048)
+_WORLD_TABLES: _BoundedCache = _BoundedCache(maxsize=64)  # obstacle pairs' tables, last worlds
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 _TABLE_MOST_POINTS = 20_000  # grid points of one table at most (a 2-D build ~1-3 s at that size)
@@ -574,17 +575,15 @@ class CollisionChecker:
             sel = np.zeros(self.n_pairs, bool)
             sel[[k for k in one if self.Wp[k, j] > 0]] = True
             weak |= sel & (mg < 0.05)
-        # 2-D tables only for the robot's own (and its tool's) geometries, its fixed base links
-        # included: the verdict and the table are made once per process and robot
+        # 2-D tables only for the pairs whose tables are kept for the process (the robot's own and
+        # its tool's geometries, its fixed base links, and them against fixed primitives: a cell's
+        # table): the verdict and the table are made once per process
         two = [
             k
             for k in range(self.n_pairs)
-            if self.tables_2d
-            and np.count_nonzero(self.Wp[k] > 0) == 2
-            and self._lasting(objs[self.pairs[k][0]])
-            and self._lasting(objs[self.pairs[k][1]])
+            if self.tables_2d and np.count_nonzero(self.Wp[k] > 0) == 2 and self._cached_table(k)
         ]
-        pending = [k for k in two if ("weak", *self._table_key(k)) not in _SPHERE_CACHE]
+        pending = [k for k in two if ("weak", *self._table_key(k)) not in self._tcache(k)]
         for jj in sorted({tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) for k in pending}):
             g = np.meshgrid(
                 *[np.linspace(self.robot.lower[j], self.robot.upper[j], 16) for j in jj], indexing="ij"
@@ -598,21 +597,20 @@ class CollisionChecker:
             share = np.mean(self._pair_margins(Qg, need=0.05) < 0.02, axis=0)
             for k in pending:
                 if tuple(np.flatnonzero(self.Wp[k] > 0).tolist()) == jj:
-                    _SPHERE_CACHE[("weak", *self._table_key(k))] = bool(share[k] >= _TABLE_WEAK_SHARE)
+                    self._tcache(k)[("weak", *self._table_key(k))] = bool(share[k] >= _TABLE_WEAK_SHARE)
         for k in two:
-            weak[k] = _SPHERE_CACHE.get(("weak", *self._table_key(k)), False)
+            weak[k] = self._tcache(k).get(("weak", *self._table_key(k)), False)
         for k, (a, b) in enumerate(self.pairs):
             world = objs[a].parentJoint == 0 or objs[b].parentJoint == 0
             js = np.flatnonzero(self.Wp[k] > 0)
-            ga, gb = objs[a], objs[b]
-            # world pairs other than the robot's fixed links: only those moved by one joint (a 1-D
-            # table is cheap to make per world)
-            lasting = self._lasting(ga) and self._lasting(gb)
-            if not 1 <= len(js) <= (2 if lasting else 1) or not weak[k]:
+            # other world pairs (a mesh obstacle: its key would be its name): only those moved by
+            # one joint (a 1-D table is cheap to make per world)
+            cached = self._cached_table(k)
+            if not 1 <= len(js) <= (2 if cached else 1) or not weak[k]:
                 continue
-            key = ("table", *self._table_key(k)) if not world or lasting else None
-            if key is not None and key in _SPHERE_CACHE:
-                lo, h, tab, slope = _SPHERE_CACHE[key]
+            key = ("table", *self._table_key(k)) if not world or cached else None
+            if key is not None and key in self._tcache(k):
+                lo, h, tab, slope = self._tcache(k)[key]
             else:
                 step = _TABLE_STEP if len(js) == 1 else _TABLE_STEP_2D
                 lo, h, tab, slope = self._build_table(k, js, q0, step)
@@ -622,10 +620,30 @@ class CollisionChecker:
                     # the cells' slack would eat most of the distance: half the step, once
                     lo, h, tab, slope = self._build_table(k, js, q0, step / 2)
                 if key is not None:
-                    _SPHERE_CACHE[key] = (lo, h, tab, slope)
+                    self._tcache(k)[key] = (lo, h, tab, slope)
             out.append((k, js, lo, h, tab, slope))
         self._q0 = q0
         return out
+
+    def _tcache(self, k: int) -> _BoundedCache:
+        """Where pair ``k``'s table is kept: with the shapes (the robot's own pairs), or among the
+        few last worlds' (a pair with an obstacle: a sweep over many worlds must not pile them up).
+        """
+        ga, gb = (self.cmodel.geometryObjects[i] for i in self.pairs[k])
+        return _SPHERE_CACHE if self._lasting(ga) and self._lasting(gb) else _WORLD_TABLES
+
+    def _cached_table(self, k: int) -> bool:
+        """Whether pair ``k``'s table is kept for the process: both geometries the robot's (or its
+        tool's), or one of them and a fixed primitive (its key holds its exact parameters).
+        """
+        ga, gb = (self.cmodel.geometryObjects[i] for i in self.pairs[k])
+        if self._lasting(ga) and self._lasting(gb):
+            return True
+        prim = coal.Box | coal.Cylinder | coal.Sphere | coal.Capsule
+        return any(
+            g.parentJoint == 0 and isinstance(g.geometry, prim) and self._lasting(o)
+            for g, o in ((ga, gb), (gb, ga))
+        )
 
     def _table_key(self, k: int) -> tuple:
         """What pair ``k``'s distance table depends on: the robot, both shapes and placements."""
