@@ -616,9 +616,14 @@ class CollisionChecker:
                 lo, h, tab, slope = self._build_table(k, js, q0, step)
                 ok = tab > 0
                 pen = (slope * (h / 2)).sum(axis=-1)
-                if len(js) == 2 and ok.any() and np.median(pen[ok]) > 0.5 * np.median(tab[ok]):
+                if (
+                    len(js) == 2
+                    and ok.any()
+                    and np.median(pen[ok]) > 0.5 * np.median(tab[ok])
+                    and np.prod(2 * np.array(tab.shape) - 1) <= _TABLE_MOST_POINTS
+                ):
                     # the cells' slack would eat most of the distance: half the step, once
-                    lo, h, tab, slope = self._build_table(k, js, q0, step / 2)
+                    lo, h, tab, slope = self._build_table(k, js, q0, step / 2, coarse=tab)
                 if key is not None:
                     self._tcache(k)[key] = (lo, h, tab, slope)
             out.append((k, js, lo, h, tab, slope))
@@ -658,23 +663,32 @@ class CollisionChecker:
             gb.placement.homogeneous.round(12).tobytes(),
         )
 
-    def _build_table(self, k: int, js: NDArray, q0: NDArray, step: float) -> tuple:
+    def _build_table(
+        self, k: int, js: NDArray, q0: NDArray, step: float, coarse: NDArray | None = None
+    ) -> tuple:
         """Pair ``k``'s distance table over joints ``js`` (grid step at most ``step``): the grid's
         start ``lo`` and steps ``h``, the lower bounds at the grid points (-1: in contact) and
-        their slope bounds (see :meth:`_table_slopes`).
+        their slope bounds (see :meth:`_table_slopes`). ``coarse``: a table of this pair at twice
+        the step, whose points are every other point of this one (not computed again).
         """
         lo = self.robot.lower[js]
         hi = self.robot.upper[js]
-        n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
-        if np.prod(n) > _TABLE_MOST_POINTS:  # wide limits (+-2 pi): a coarser grid, not a slower build
-            n = np.maximum(2, (n * (_TABLE_MOST_POINTS / np.prod(n)) ** (1 / len(n))).astype(int))
+        if coarse is not None:
+            n = 2 * np.array(coarse.shape) - 1
+        else:
+            n = np.maximum(2, np.ceil((hi - lo) / step).astype(int) + 1)
+            if np.prod(n) > _TABLE_MOST_POINTS:  # wide limits (+-2 pi): coarser, not slower to build
+                n = np.maximum(2, (n * (_TABLE_MOST_POINTS / np.prod(n)) ** (1 / len(n))).astype(int))
         h = (hi - lo) / (n - 1)
         axes = [lo[i] + h[i] * np.arange(n[i]) for i in range(len(js))]
         grid = np.stack(np.meshgrid(*axes, indexing="ij"), axis=-1).reshape(-1, len(js))
-        tab = np.empty(len(grid))
+        tab = np.full(tuple(n), np.nan)
+        if coarse is not None:
+            tab[tuple(slice(None, None, 2) for _ in js)] = coarse
+        tab = tab.ravel()
         q = q0.copy()
-        for i, g in enumerate(grid):
-            q[js] = g
+        for i in np.flatnonzero(np.isnan(tab)):
+            q[js] = grid[i]
             self._place(q)
             tab[i] = self._distance_lb(k)
         tab = np.where(tab > 0, tab, -1.0)  # contact: no bound
