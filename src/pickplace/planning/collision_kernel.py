@@ -579,60 +579,96 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     states = 1
     if n_sp + n_ss == 0:
         return 0, states
-    # state of each sample: the smallest half width (in steps) it was cleared for, or -1
+    # state of each sample: the smallest half width (in steps) it was cleared for, or -1, and with
+    # which pair lists (the top interval whose lists were used; -1 the edge's)
     cleared = np.full(n_fine + 1, -1, np.int64)
+    cleared_top = np.full(n_fine + 1, -1, np.int64)
+    in_doubt = np.zeros(n_fine + 1, np.bool_)
     ka = np.empty(2 * (n_fine + 2), np.int64)
     kw = np.empty(2 * (n_fine + 2), np.int64)
-    m_iv = 0
-    a = ((n_fine - 1) // width) * width  # pushed last-first: the stack pops the first interval first
-    while a >= 0:
-        ka[m_iv] = a
-        kw[m_iv] = width
-        m_iv += 1
-        a -= width
+    sp_top = np.empty(n_sp, np.int64)
+    ss_top = np.empty(n_ss, np.int64)
     hint = -1
     n_doubt = 0
-    in_doubt = np.zeros(n_fine + 1, np.bool_)
-    while m_iv > 0:
-        m_iv -= 1
-        a, w = ka[m_iv], kw[m_iv]
-        if a >= n_fine:
-            continue
-        b = min(a + w, n_fine)
-        ok = True
-        for e in (a, b):
-            if w == 1:
-                if cleared[e] >= 0 or in_doubt[e]:
+    for ti in range((n_fine + width - 1) // width):  # the top intervals, first to last
+        # a top interval whose ends do not clear it is halved; before that, the pairs its middle
+        # clears for the whole of it drop out of its halves' tests (an edge far from everything in
+        # one stretch and near something in another tests only the near pairs there)
+        top = -1
+        sp_cur, ss_cur = sp_rows, ss_rows
+        ka[0], kw[0] = ti * width, width
+        m_iv = 1
+        while m_iv > 0:
+            m_iv -= 1
+            a, w = ka[m_iv], kw[m_iv]
+            if a >= n_fine:
+                continue
+            b = min(a + w, n_fine)
+            ok = True
+            for e in (a, b):
+                if w == 1:
+                    if cleared[e] >= 0 or in_doubt[e]:  # at a sample: valid for every pair list
+                        continue
+                    for i in range(nq):
+                        q[i] = q1[i] + (e / n_fine) * dq[i]
+                    states += 1
+                    code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
+                                     scratch, cand, sp_cur, ss_cur, R, p, X, *model)  # fmt: skip
+                    if code == -1:
+                        cleared[e] = 0
+                    else:
+                        hint = code
+                        in_doubt[e] = True
+                        doubt[n_doubt] = e
+                        n_doubt += 1
+                        if n_doubt > max_doubt:  # the caller takes another route: stop here
+                            return n_doubt, states
                     continue
+                if cleared[e] >= w and (cleared_top[e] == -1 or cleared_top[e] == top):
+                    continue  # cleared for a half width >= this one already, for these pairs
                 for i in range(nq):
                     q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
-                code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
-                                 scratch, cand, sp_rows, ss_rows, R, p, X, *model)  # fmt: skip
+                code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep,
+                                 tb_of, absdq, scratch, cand, sp_cur, ss_cur, R, p, X, *model)  # fmt: skip
                 if code == -1:
-                    cleared[e] = 0
+                    cleared[e] = w
+                    cleared_top[e] = top
                 else:
                     hint = code
-                    in_doubt[e] = True
-                    doubt[n_doubt] = e
-                    n_doubt += 1
-                    if n_doubt > max_doubt:  # the caller takes another route: stop here
-                        return n_doubt, states
+                    ok = False
+                    break
+            if ok:
                 continue
-            if cleared[e] >= w:  # cleared for a half width >= this one already
-                continue
-            for i in range(nq):
-                q[i] = q1[i] + (e / n_fine) * dq[i]
-            states += 1
-            code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of,
-                             absdq, scratch, cand, sp_rows, ss_rows, R, p, X, *model)  # fmt: skip
-            if code == -1:
-                cleared[e] = w
-            else:
-                hint = code
-                ok = False
-                break
-        if not ok:
+            if top == -1 and w >= 4:
+                top = ti
+                for i in range(nq):
+                    q[i] = q1[i] + ((a + b) / (2.0 * n_fine)) * dq[i]
+                _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+                states += 1
+                half = (b - a) / (2.0 * n_fine)
+                n_t = 0
+                for i in sp_rows:
+                    if not _static_clear(
+                        i, q, half, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first,
+                        g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo,
+                        tb_h, tb_n, tb_off, tb_vals, Wp,
+                    ):  # fmt: skip
+                        sp_top[n_t] = i
+                        n_t += 1
+                sp_cur = sp_top[:n_t]
+                n_t = 0
+                for i in ss_rows:
+                    if not _self_clear(
+                        i, q, half, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S,
+                        s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo,
+                        tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb,
+                    ):  # fmt: skip
+                        ss_top[n_t] = i
+                        n_t += 1
+                ss_cur = ss_top[:n_t]
+                if len(sp_cur) + len(ss_cur) == 0:
+                    continue  # the middle clears the whole top interval
             h = w // 2
             ka[m_iv], kw[m_iv] = a + h, h
             ka[m_iv + 1], kw[m_iv + 1] = a, h
