@@ -133,6 +133,7 @@ def test_photometric_pass_matches_numpy():
     uv = np.column_stack([rng.uniform(-0.03, 0.03, 2000), rng.uniform(-0.025, 0.025, 2000)])
     X = transform_points(T, np.column_stack([uv, np.zeros(len(uv))]))
     tvals = rng.uniform(0, 200, len(X))
+    tvals.setflags(write=False)  # as the detection passes them (the template's shared samples)
     t_std = float(np.std(tvals))
     for k, (R, t) in enumerate(
         [(np.eye(3), np.zeros(3)), (rotvec_to_R([0, 0.05, 0]), np.array([-0.01, 0, 0]))]

@@ -452,9 +452,11 @@ def warm_up() -> None:
     X = np.array([[0.0, 0.0, 1.0], [0.001, 0.0, 1.0]])
     K = np.array([[100.0, 0, 4], [0, 100.0, 4], [0, 0, 1]])
     ab = np.array([1.0, 0.0])
+    tvals = np.zeros(2)
+    tvals.setflags(write=False)  # the template's samples are shared, read-only arrays
     for fit_gain, measure in ((True, False), (False, True)):
         photo_image_pass(
-            img, img, img, m, 0.0, 0.0, K, np.eye(3), np.zeros(3), X, np.zeros(3), np.zeros(2), ab, 0,
+            img, img, img, m, 0.0, 0.0, K, np.eye(3), np.zeros(3), X, np.zeros(3), tvals, ab, 0,
             fit_gain, measure, 1.0, 0.4, np.zeros((10, 10)), np.zeros(10),
         )  # fmt: skip
     words = np.zeros((2, 4), np.uint64)

@@ -21,6 +21,8 @@ if TYPE_CHECKING:
 
 __all__ = ["TemplateModel", "gray_image", "blob_box", "roi_features"]
 
+_MEMO_MAX = 512  # grids and resized textures kept per template (a few MB at most)
+
 
 @dataclass(frozen=True)
 class TemplateModel:
@@ -30,7 +32,8 @@ class TemplateModel:
     top face at ``x = (u + 0.5) / W * w - w / 2``, ``y = h / 2 - (v + 0.5) / H * h``, ``z = height / 2``
     (image x along the object's +x, image down along the object's -y, centre at the face centre).
     ``half_turn_corr`` is the texture's correlation with itself turned by half a turn: low, and a match
-    cannot mistake one for the other.
+    cannot mistake one for the other. Grids and resized copies of the texture are computed once and kept
+    (:meth:`grid_px`, :meth:`resized`): the detection asks for the same ones for every face.
     """
 
     name: str
@@ -40,6 +43,18 @@ class TemplateModel:
     size_m: tuple[float, float] = (0.0, 0.0)
     z_top: float = 0.0
     half_turn_corr: float = 1.0
+    _memo: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def _cached(self, key: tuple, make):
+        out = self._memo.get(key)
+        if out is None:
+            if len(self._memo) >= _MEMO_MAX:  # many sizes seen: start again rather than grow
+                self._memo.clear()
+            out = make()
+            for a in out if isinstance(out, tuple) else (out,):
+                a.setflags(write=False)  # shared by every caller
+            self._memo[key] = out
+        return out
 
     @property
     def size_px(self) -> tuple[int, int]:
@@ -47,17 +62,50 @@ class TemplateModel:
         return int(self.gray.shape[1]), int(self.gray.shape[0])
 
     def corners_px(self) -> NDArray[np.float64]:
-        """Texture image corners (4, 2): top-left, top-right, bottom-right, bottom-left."""
+        """Texture image corners (4, 2): top-left, top-right, bottom-right, bottom-left (read-only)."""
         w, h = self.size_px
-        return np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
+        return self._cached(
+            ("corners",),
+            lambda: np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]]),
+        )
 
     def grid_px(self, n: int, inset: float = 0.06) -> NDArray[np.float64]:
-        """An ``n x n`` grid of texture points (n*n, 2), inset from the edges by a fraction."""
-        w, h = self.size_px
-        u = np.linspace(-0.5 + inset * w, w - 0.5 - inset * w, n)
-        v = np.linspace(-0.5 + inset * h, h - 0.5 - inset * h, n)
-        uu, vv = np.meshgrid(u, v)
-        return np.column_stack([uu.ravel(), vv.ravel()])
+        """An ``n x n`` grid of texture points (n*n, 2), inset from the edges by a fraction (read-only)."""
+
+        def make() -> NDArray[np.float64]:
+            w, h = self.size_px
+            u = np.linspace(-0.5 + inset * w, w - 0.5 - inset * w, n)
+            v = np.linspace(-0.5 + inset * h, h - 0.5 - inset * h, n)
+            uu, vv = np.meshgrid(u, v)
+            return np.column_stack([uu.ravel(), vv.ravel()])
+
+        return self._cached(("grid", int(n), float(inset)), make)
+
+    def resized(self, size: tuple[int, int]) -> NDArray[np.uint8]:
+        """The grey texture resized to ``size`` = ``(width, height)`` pixels (``INTER_AREA``; read-only)."""
+        sw, sh = int(size[0]), int(size[1])
+        if (sw, sh) == self.size_px:
+            return self.gray
+        return self._cached(
+            ("resized", sw, sh), lambda: cv2.resize(self.gray, (sw, sh), interpolation=cv2.INTER_AREA)
+        )
+
+    def samples(self, size: tuple[int, int], border: int) -> tuple[NDArray, NDArray]:
+        """The texture resized to ``size`` = ``(width, height)`` without a border of ``border`` pixels:
+        its values (N,) float64 and their points on the face in the object frame (N, 3) (read-only).
+        """
+
+        def make() -> tuple[NDArray, NDArray]:
+            w, h = self.size_px
+            b = int(border)
+            small = self.resized(size)
+            sh, sw = small.shape
+            jj, ii = np.mgrid[b : sh - b, b : sw - b]
+            vals = small[jj, ii].ravel().astype(np.float64)
+            uv = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
+            return vals, np.ascontiguousarray(self.to_object(uv))
+
+        return self._cached(("samples", int(size[0]), int(size[1]), int(border)), make)
 
     def to_object(self, uv: ArrayLike) -> NDArray[np.float64]:
         """Texture pixels (N, 2) -> points on the top face in the object frame (N, 3)."""

@@ -468,17 +468,20 @@ def _stereo_pose(
         return not_found(spec.name, reason, "texture", inl, bb)
 
     # homographies are in ideal pixels; the rig's functions take raw (distorted) pixels
+    # the grid and the corners (for a gross size check before any model is imposed: face edge
+    # lengths) in one triangulation
     g = tm.grid_px(opt.grid)
-    uv_l = distort(rig.left, perspective_transform(fl.H, g))
-    uv_r = distort(rig.right, perspective_transform(fr.H, g))
+    gc = np.vstack([g, tm.corners_px()])
+    n = len(g)
+    uvc_l = distort(rig.left, perspective_transform(fl.H, gc))
+    uvc_r = distort(rig.right, perspective_transform(fr.H, gc))
+    uv_l, uv_r, c_l, c_r = uvc_l[:n], uvc_r[:n], uvc_l[n:], uvc_r[n:]
     p_obj = tm.to_object(g)
-    X = triangulate(rig, uv_l, uv_r)
+    Xc = triangulate(rig, uvc_l, uvc_r)
+    X = Xc[:n]
     if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):
         return reject("triangulated face behind the camera (left/right mismatch)")
-    # a gross size check before any model is imposed: face edge lengths from the corner points
-    c_l = distort(rig.left, perspective_transform(fl.H, tm.corners_px()))
-    c_r = distort(rig.right, perspective_transform(fr.H, tm.corners_px()))
-    size_err, edges, expect = face_size_error(triangulate(rig, c_l, c_r), tm.size_m)
+    size_err, edges, expect = face_size_error(Xc[n:], tm.size_m)
     if size_err > checks.max_size_error:
         return reject(
             f"face size off by {100 * size_err:.0f}% (edges {np.round(edges * 1000, 1).tolist()} mm, "

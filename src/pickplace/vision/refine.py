@@ -23,7 +23,7 @@ from numpy.typing import NDArray
 from scipy.optimize import least_squares
 
 from pickplace.camera import Camera, StereoRig
-from pickplace.geometry import make_T, rotvec_to_R, transform_points
+from pickplace.geometry import make_T, transform_points
 from pickplace.vision._kernels import photo_image_pass
 from pickplace.vision.features import perspective_transform
 from pickplace.vision.segment import hsv_mask
@@ -228,7 +228,7 @@ def ecc_refine(
     quad_area = cv2.contourArea(corners.astype(np.float32).reshape(-1, 1, 2))
     # the template at about the face's resolution in the image (oversampled, never above the texture's)
     s = float(np.clip(opt.ecc_oversample * np.sqrt(max(quad_area, 1.0) / (w * h)), 0.05, 1.0))
-    small = cv2.resize(tm.gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA) if s < 1 else tm.gray
+    small = tm.resized((round(w * s), round(h * s))) if s < 1 else tm.gray
     sh, sw = small.shape
     sx, sy = sw / w, sh / h
     # texture px -> small px: p_s = (p + 0.5) * s - 0.5 ; a border is dropped (the face edge mixes
@@ -291,10 +291,14 @@ def refine_pose_stereo(
     x = x0
     if iterate:
         x = least_squares(lambda x: proj(x) - obs, x0, method="lm", x_scale="jac", max_nfev=200).x
-    T = make_T(rotvec_to_R(x[:3]), x[3:])
+    T = make_T(_rodrigues(x[:3]), x[3:])
     r = (proj(x) - obs).reshape(2, -1, 2)
     rms = np.sqrt((r**2).sum(axis=2).mean(axis=1))
     return T, float(rms[0]), float(rms[1])
+
+
+def _rodrigues(v: NDArray) -> NDArray:
+    return cv2.Rodrigues(np.asarray(v, dtype=np.float64).reshape(3, 1))[0]
 
 
 def photometric_refine(
@@ -334,13 +338,8 @@ def photometric_refine(
     uv = q[:, :2] / q[:, 2:3]
     side = np.linalg.norm(np.roll(uv, -1, axis=0) - uv, axis=1)
     s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
-    small = cv2.resize(tm.gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA).astype(np.float32)
-    sh, sw = small.shape
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
-    jj, ii = np.mgrid[b : sh - b, b : sw - b]
-    tvals = small[jj, ii].ravel().astype(np.float64)
-    uv_t = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
-    P = tm.to_object(uv_t)
+    tvals, P = tm.samples((round(w * s), round(h * s)), b)
     grads = []
     for img, _, _, _ in crops:
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
@@ -382,7 +381,7 @@ def photometric_refine(
             d = -np.linalg.solve(JtJ + 1e-9 * np.eye(10), Jtr)
         except np.linalg.LinAlgError:
             break
-        dR = rotvec_to_R(d[3:6])
+        dR = _rodrigues(d[3:6])
         T = make_T(dR @ T[:3, :3], T[:3, 3] + d[0:3])
         for k in range(len(crops)):
             ab[k] += d[6 + 2 * k : 8 + 2 * k]
