@@ -157,20 +157,20 @@ def test_nothing_reported_on_an_empty_table(wc, detector, renderers):
 
 def test_score_drops_for_a_wrong_pose(wc, detector, renderers):
     from pickplace.vision.detect_textured import _crops
-    from pickplace.vision.refine import photometric_refine
+    from pickplace.vision.refine import IdealView, photometric_refine
 
     objs = [_place(wc, "red_box", 0.45, -0.15, 25)]
     left, right, _ = _render(wc, renderers, objs, seed=11)
     d = next(d for d in detector.detect(left, right) if d.name == "red_box")
     assert d.found and d.score > 0.85
     tm = detector.templates["red_box"]
-    gray = [cv2.cvtColor(im, cv2.COLOR_BGR2GRAY) for im in (left, right)]
     ctx = detector._textured
+    views = (IdealView(ctx.imaps[0], left), IdealView(ctx.imaps[1], right))
     spec = wc.object("red_box")
     evaluate = replace(detector.options.refine, photo_iters=0)
 
     def score(T):
-        crops, cams = _crops(ctx, tm, T, gray, (left, right), spec)
+        crops, cams = _crops(ctx, tm, T, views, spec)
         return photometric_refine(tm, T, crops, cams, evaluate).score
 
     T_true = invert(wc.T_base_cam) @ objs[0].T_base_obj

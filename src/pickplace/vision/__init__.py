@@ -69,6 +69,7 @@ from pickplace.vision.overlay import (
 )
 from pickplace.vision.refine import (
     IdealMap,
+    IdealView,
     PhotometricResult,
     RefineOptions,
     distort,
@@ -134,6 +135,7 @@ __all__ = [
     "RefineOptions",
     "PhotometricResult",
     "IdealMap",
+    "IdealView",
     "distort",
     "ecc_refine",
     "photometric_refine",

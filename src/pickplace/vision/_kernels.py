@@ -396,21 +396,40 @@ def hamming_knn2(query, train):  # pragma: no cover - compiled
     """
     nq, nt, nw = query.shape[0], train.shape[0], query.shape[1]
     out = np.empty((nq, 4), np.int64)
+    # one query's distances to all train descriptors first, in a loop without branches that LLVM
+    # vectorises (ORB's four words unrolled, the train words word by word: twice as fast as the
+    # two-best search in the same loop), then the two best
+    words = np.empty((max(nw, 4), nt), np.uint64)
+    for j in range(nt):
+        for w in range(nw):
+            words[w, j] = train[j, w]
+    w0, w1, w2, w3 = words[0], words[1], words[2], words[3]
+    d = np.zeros(nt, np.int32)
     for i in range(nq):
+        if nw == 4:
+            q0, q1, q2, q3 = query[i, 0], query[i, 1], query[i, 2], query[i, 3]
+            for j in range(nt):
+                a = _popcount(q0 ^ w0[j]) + _popcount(q1 ^ w1[j])
+                d[j] = np.int32(a + _popcount(q2 ^ w2[j]) + _popcount(q3 ^ w3[j]))
+        else:
+            d[:] = 0
+            for w in range(nw):
+                qw = query[i, w]
+                tw = words[w]
+                for j in range(nt):
+                    d[j] += np.int32(_popcount(qw ^ tw[j]))
         b1 = 1 << 30
         b2 = 1 << 30
         i1 = -1
         i2 = -1
         for j in range(nt):
-            d = 0
-            for w in range(nw):
-                d += _popcount(query[i, w] ^ train[j, w])
-            if d < b2:
-                if d < b1:
+            dj = d[j]
+            if dj < b2:
+                if dj < b1:
                     b2, i2 = b1, i1
-                    b1, i1 = d, j
+                    b1, i1 = dj, j
                 else:
-                    b2, i2 = d, j
+                    b2, i2 = dj, j
         out[i, 0] = i1
         out[i, 1] = b1
         out[i, 2] = i2

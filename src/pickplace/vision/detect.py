@@ -47,7 +47,7 @@ from pickplace.vision.detect_silhouette import (
     pair_regions,
     table_frame,
 )
-from pickplace.vision.detect_template import TemplateModel, gray_image
+from pickplace.vision.detect_template import TemplateModel
 from pickplace.vision.detect_textured import TexturedContext, TexturedOptions, find_textured
 from pickplace.vision.detection import (
     Detection,
@@ -57,7 +57,7 @@ from pickplace.vision.detection import (
     read_detections,
     write_detections,
 )
-from pickplace.vision.refine import IdealMap, RefineOptions
+from pickplace.vision.refine import IdealMap, IdealView, RefineOptions
 from pickplace.vision.segment import SegmentOptions, segment
 
 if TYPE_CHECKING:
@@ -253,7 +253,12 @@ class Detector:
             for im in (left, right)
         ]
         hsv = [cv2.cvtColor(im, cv2.COLOR_BGR2HSV) for im in small]
-        gray = [gray_image(left), gray_image(right)] if self.templates else []
+        # the textured objects' ideal-image crops, made as they are asked for and shared
+        views = (
+            (IdealView(self._textured.imaps[0], left), IdealView(self._textured.imaps[1], right))
+            if self._textured is not None
+            else None
+        )
         self.timings = {"prepare_s": time.perf_counter() - t0}
         self.rejected = []
         out: list[Detection] = []
@@ -279,8 +284,7 @@ class Detector:
                     self._textured,
                     spec,
                     self.templates[spec.name],
-                    gray,
-                    (left, right),
+                    views,
                     blobs,
                     s,
                     opt.roi_margin_px,

@@ -197,7 +197,7 @@ def pair_regions(
     rig = ctx.rig
     F = rig.fundamental()
     h = float(spec.size[2] if spec.shape == "box" else spec.size[1])
-    cands = []
+    cands, ends = [], []
     for i, bl in enumerate(left):
         cl = (bl.centroid + 0.5) / scale - 0.5
         line = F @ np.array([cl[0], cl[1], 1.0])
@@ -208,13 +208,15 @@ def pair_regions(
             ratio = max(bl.area, br.area) / max(min(bl.area, br.area), 1e-9)
             if d > opt.max_epipolar_px or ratio > opt.max_pair_area_ratio:
                 continue
-            if ctx.table_z is not None:
-                # a region's centroid lies within the object, which rests on the table
-                X = triangulate(rig, cl.reshape(1, 2), cr.reshape(1, 2))[0]
-                z = float(transform_points(ctx.T_base_cam, X)[2]) if np.all(np.isfinite(X)) else np.nan
-                if not (ctx.table_z - 0.3 * h <= z <= ctx.table_z + 1.3 * h):
-                    continue
             cands.append((d / 10.0 + ratio, i, j))
+            ends.append((cl, cr))
+    if cands and ctx.table_z is not None:
+        # a region's centroid lies within the object, which rests on the table (all the pairs'
+        # centroids triangulated in one call)
+        X = triangulate(rig, np.array([e[0] for e in ends]), np.array([e[1] for e in ends]))
+        z = transform_points(ctx.T_base_cam, X)[:, 2]
+        ok = np.isfinite(X).all(axis=1) & (z >= ctx.table_z - 0.3 * h) & (z <= ctx.table_z + 1.3 * h)
+        cands = [c for c, k in zip(cands, ok, strict=True) if k]
     cands.sort()
     used_l, used_r, out = set(), set(), []
     for _, i, j in cands:

@@ -191,7 +191,7 @@ def blob_box(b: Blob, s: float, margin: int, shape: tuple[int, int]) -> tuple[in
 
 
 def roi_features(
-    gray: NDArray,
+    image: NDArray,
     blob_mask_small: NDArray,
     box: tuple[int, int, int, int],
     s_seg: float,
@@ -200,13 +200,15 @@ def roi_features(
 ) -> Features:
     """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels.
 
-    ``object_px``: the expected size of one object in the image (pixels), when known; a region holding
-    several touching objects is then upsampled as one holding one, with more features.
+    ``image`` is grey (H, W) or BGR (H, W, 3) (then only the ROI is converted). ``object_px``: the
+    expected size of one object in the image (pixels), when known; a region holding several touching
+    objects is then upsampled as one holding one, with more features.
     """
     x0, y0, x1, y1 = box
-    crop = gray[y0:y1, x0:x1]
+    crop = image[y0:y1, x0:x1]
     if crop.size == 0:
         return Features.empty()
+    crop = gray_image(crop)  # only the region is converted
     # the upsampling is set by one object's size, and the feature count grows with the region
     ext = long = max(x1 - x0, y1 - y0)
     if object_px is not None and object_px > 0:

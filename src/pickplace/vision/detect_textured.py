@@ -33,6 +33,7 @@ from pickplace.vision.detection import Detection, not_found
 from pickplace.vision.features import find_homography, is_convex_quad, perspective_transform
 from pickplace.vision.refine import (
     IdealMap,
+    IdealView,
     PhotometricResult,
     RefineOptions,
     distort,
@@ -75,10 +76,11 @@ class TexturedOptions:
         Lowe ratio.
     exact_matching : bool
         Match against the template by exact nearest neighbours (compiled brute-force Hamming search,
-        half FLANN-LSH's time on a template's ~900 descriptors) instead of FLANN-LSH. Off: measured on
-        the held-out cluttered scenes (seeds 1000-1049) it found one instance more but moved the
-        position median from 0.39 to 0.42 mm and the rotation median from 0.27 to 0.30 deg (easy
-        scenes: rotation 0.25 -> 0.31 deg); the refinements start from the matches' homography.
+        ~1 ms for 600 queries against a template's ~900 descriptors, where FLANN-LSH and its Python
+        ratio test take ~4 ms) instead of FLANN-LSH. Before the template resize was made exact
+        (branch detect-fast) it moved the held-out position median from 0.39 to 0.42 mm; since then
+        the refinements do not depend on it measurably (development seeds 400-429, cluttered: the
+        same 155/156 found, position median 0.16 mm either way).
     ransac_px : float
         RANSAC threshold in full-size image pixels.
     homography_method : int
@@ -111,7 +113,7 @@ class TexturedOptions:
     n_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
-    exact_matching: bool = False
+    exact_matching: bool = True
     ransac_px: float = 2.0
     homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 10
@@ -186,9 +188,8 @@ def _inside_quad(p: NDArray, quad: NDArray, margin: float) -> NDArray:
 def find_faces(
     ctx: TexturedContext,
     tm: TemplateModel,
-    gray: NDArray,
+    view: IdealView,
     k: int,
-    bgr: NDArray,
     spec: ObjectSpec,
     blobs: list[Blob],
     scale: float,
@@ -202,8 +203,8 @@ def find_faces(
     ----------
     ctx : TexturedContext
     tm : TemplateModel
-    gray, bgr : ndarray
-        The image, grey (H, W) and BGR (H, W, 3).
+    view : IdealView
+        The image (BGR, ``view.image``) and its ideal crops.
     k : int
         0 for the left image, 1 for the right.
     spec : ObjectSpec
@@ -225,13 +226,13 @@ def find_faces(
     faces: list[FaceHit] = []
     why, stage = "no region of the object's colour", 0
     for b in blobs:
-        box = blob_box(b, scale, margin_px, gray.shape[:2])
+        box = blob_box(b, scale, margin_px, view.image.shape[:2])
         mask = b.mask.copy()
         obj_px = ctx.object_px(k, (b.centroid + 0.5) / scale - 0.5, spec)
         obj_px = None if obj_px is None else obj_px + 2 * margin_px  # as the region's box has
         for _ in range(opt.max_faces_per_region):
             # features of what the faces found so far do not explain (touching boxes make one region)
-            feats = roi_features(gray, mask, box, scale, opt, obj_px)
+            feats = roi_features(view.image, mask, box, scale, opt, obj_px)
             m = tm.index.match(feats.descriptors, opt.ratio)
             if len(m) < opt.min_inliers:
                 if stage <= 1:
@@ -239,7 +240,7 @@ def find_faces(
                 break
             pts = undistort_pixels(cam, feats.points[m[:, 0]])
             src = tm.features.points[m[:, 1]]
-            hit, why_h, stage_h = _one_face(ctx, tm, gray, k, bgr, spec, src, pts, opt, refine)
+            hit, why_h, stage_h = _one_face(tm, view, k, spec, src, pts, opt, refine)
             if hit is None:
                 if stage <= stage_h:
                     why, stage = why_h, stage_h
@@ -258,11 +259,9 @@ def find_faces(
 
 
 def _one_face(
-    ctx: TexturedContext,
     tm: TemplateModel,
-    gray: NDArray,
+    view: IdealView,
     k: int,
-    bgr: NDArray,
     spec: ObjectSpec,
     src: NDArray,
     pts: NDArray,
@@ -288,7 +287,7 @@ def _one_face(
             return None, (why or "matched face is not a convex quadrilateral"), max(stage, 3)
         if not (refine.ecc and (refine.ecc_left or k != 0)):
             return (hr.H, hr.n_inliers, -1.0), "", 5
-        He, corr = ecc_refine(gray, ctx.imaps[k], tm, hr.H, refine, None, bgr, spec)
+        He, corr = ecc_refine(view, tm, hr.H, refine, None, spec)
         if He is not None:
             return (He, hr.n_inliers, corr), "", 5
         why, stage = f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)", 4
@@ -334,20 +333,22 @@ def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
 
 
 def _crops(
-    ctx: TexturedContext, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple, spec: ObjectSpec
+    ctx: TexturedContext, tm: TemplateModel, T: NDArray, views: tuple[IdealView, IdealView], spec: ObjectSpec
 ) -> tuple[list, list]:
+    """The ideal crops (and colour masks) around the face at pose ``T`` in both images, and the
+    cameras, as :func:`photometric_refine` takes them.
+    """
     rig = ctx.rig
     cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
     Xc = transform_points(T, tm.to_object(tm.corners_px()))
     crops = []
-    for (K, Rk, tk), imap, g, im in zip(cams, ctx.imaps, gray, bgr, strict=True):
+    for (K, Rk, tk), view in zip(cams, views, strict=True):
         q = (Xc @ Rk.T + tk) @ K.T
         uv = q[:, :2] / q[:, 2:3]
-        x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
-        x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
-        crops.append(
-            (imap.crop(g, x0, y0, x1, y1), int(x0), int(y0), imap.color_mask(im, spec, x0, y0, x1, y1))
-        )
+        x0, y0 = (int(v) - 6 for v in np.floor(uv.min(axis=0)))
+        x1, y1 = (int(v) + 6 for v in np.ceil(uv.max(axis=0)))
+        c = np.ascontiguousarray
+        crops.append((c(view.crop(x0, y0, x1, y1)), x0, y0, c(view.color_mask(spec, x0, y0, x1, y1))))
     return crops, cams
 
 
@@ -368,8 +369,7 @@ def find_textured(
     ctx: TexturedContext,
     spec: ObjectSpec,
     tm: TemplateModel,
-    gray: list[NDArray],
-    bgr: tuple[NDArray, NDArray],
+    views: tuple[IdealView, IdealView],
     blobs: list[list[Blob]],
     scale: float,
     margin_px: int,
@@ -384,10 +384,9 @@ def find_textured(
     ctx : TexturedContext
     spec : ObjectSpec
     tm : TemplateModel
-    gray : list of ndarray, shape (H, W), uint8
-        Left and right grey images.
-    bgr : tuple of ndarray, shape (H, W, 3), uint8
-        Left and right colour images.
+    views : tuple of IdealView
+        The left and right BGR images (``view.image``) and their ideal crops (shared by the objects of
+        one detection).
     blobs : list of list of Blob
         The object's colour regions, left and right (found at ``scale``).
     scale : float
@@ -403,7 +402,7 @@ def find_textured(
     rejected : list of Detection
         ``found=False`` candidates with their reasons (one when no face was found at all).
     """
-    faces_l, why_l = find_faces(ctx, tm, gray[0], 0, bgr[0], spec, blobs[0], scale, margin_px, opt, refine)
+    faces_l, why_l = find_faces(ctx, tm, views[0], 0, spec, blobs[0], scale, margin_px, opt, refine)
     if not faces_l:
         return [], [not_found(spec.name, f"texture not found in the left image: {why_l}", "texture")]
     found, rejected = [], []
@@ -413,21 +412,14 @@ def find_textured(
         fr, how = None, "ORB left, predicted + ECC right"
         if opt.stereo_transfer and refine.ecc:
             HR, cr = ecc_refine(
-                gray[1],
-                ctx.imaps[1],
-                tm,
-                _transfer(ctx.rig, tm, fl.H),
-                refine,
-                opt.transfer_max_shift_px,
-                bgr[1],
-                spec,
+                views[1], tm, _transfer(ctx.rig, tm, fl.H), refine, opt.transfer_max_shift_px, spec
             )
             if HR is not None:
                 fr = FaceHit(HR, 0, cr, None)
         if fr is None:
             if right_faces is None:
                 right_faces, why_r = find_faces(
-                    ctx, tm, gray[1], 1, bgr[1], spec, blobs[1], scale, margin_px, opt, refine
+                    ctx, tm, views[1], 1, spec, blobs[1], scale, margin_px, opt, refine
                 )
             fr, how = _right_face(ctx, tm, fl.H, right_faces), "ORB in both images"
         if fr is None:
@@ -441,7 +433,7 @@ def find_textured(
                 )
             )
             continue
-        d = _stereo_pose(ctx, spec, tm, fl, fr, how, gray, bgr, opt, refine, checks)
+        d = _stereo_pose(ctx, spec, tm, fl, fr, how, views, opt, refine, checks)
         (found if d.found else rejected).append(d)
     return found, rejected
 
@@ -453,8 +445,7 @@ def _stereo_pose(
     fl: FaceHit,
     fr: FaceHit,
     how: str,
-    gray: list[NDArray],
-    bgr: tuple[NDArray, NDArray],
+    views: tuple[IdealView, IdealView],
     opt: TexturedOptions,
     refine: RefineOptions,
     checks: CheckOptions,
@@ -494,10 +485,10 @@ def _stereo_pose(
     sym = None
     if not refine.photometric:
         T, el, er = refine_pose_stereo(rig, T, p_obj, uv_l, uv_r)
-        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        crops, cams = _crops(ctx, tm, T, views, spec)
         pr = photometric_refine(tm, T, crops, cams, replace(refine, photo_iters=0))
     else:
-        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        crops, cams = _crops(ctx, tm, T, views, spec)
         pr = photometric_refine(tm, T, crops, cams, refine)
         if tm.half_turn_corr > refine.half_turn_check:
             # half a turn about the face normal: the same footprint, the texture decides

@@ -181,9 +181,10 @@ def orb_features(
     kps, desc = orb.detectAndCompute(gray, m)
     if desc is None or not kps:
         return Features.empty()
-    pts = np.array([k.pt for k in kps], dtype=np.float64).reshape(-1, 2)
-    sizes = np.array([k.size for k in kps], dtype=np.float64)
-    angles = np.array([k.angle for k in kps], dtype=np.float64)
+    # KeyPoint_convert in C++: a Python loop over k.pt costs ~1 ms per thousand keypoints
+    pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
+    sizes = np.fromiter((k.size for k in kps), np.float64, len(kps))
+    angles = np.fromiter((k.angle for k in kps), np.float64, len(kps))
     return Features(pts, np.ascontiguousarray(desc, dtype=np.uint8), sizes, angles)
 
 
@@ -287,9 +288,9 @@ class DescriptorIndex:
         Seeds OpenCV's RNG before the index is built (LSH draws its hash functions from it), so that
         the same descriptors give the same matches; None leaves the RNG alone.
     exact : bool
-        Exact search instead of LSH: on a template's ~900 descriptors it takes half LSH's time (600
-        queries: 1.9 vs ~4 ms; ``cv2.BFMatcher`` 9.7 ms), and the ratio test sees the true second
-        neighbour (LSH may miss it, and then passes or drops a match wrongly).
+        Exact search instead of LSH: on a template's ~900 descriptors it takes a quarter of LSH's time
+        with its ratio test (600 queries: ~1 vs ~4 ms; ``cv2.BFMatcher`` 9.7 ms), and the ratio test
+        sees the true second neighbour (LSH may miss it, and then passes or drops a match wrongly).
     """
 
     def __init__(

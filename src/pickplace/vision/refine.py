@@ -4,7 +4,8 @@ Homographies are exact only without lens distortion, so every alignment here run
 *ideal* image (the raw image remapped to the distortion-free camera with the same K, :class:`IdealMap`).
 
 - :func:`ecc_refine`: one image, a texture -> ideal-pixel homography refined by ECC
-  (``cv2.findTransformECC``, homography model; occluders masked out by colour).
+  (``cv2.findTransformECC``, homography model; occluders masked out by colour), on the crops of an
+  :class:`IdealView` (one image's ideal-image regions, made once per detection).
 - :func:`photometric_refine`: both images at once, the face pose (6 DoF + gain/bias per image) by
   Gauss-Newton on the template's intensities; it also measures the fraction of the face that the images
   confirm (the detection score).
@@ -36,6 +37,7 @@ __all__ = [
     "RefineOptions",
     "PhotometricResult",
     "IdealMap",
+    "IdealView",
     "distort",
     "ecc_refine",
     "photometric_refine",
@@ -201,26 +203,100 @@ class IdealMap:
         """Where the ideal crop shows the object's colour (255), closed over dark texture strokes and
         slightly dilated: pixels outside are other things (an occluder) and are not compared.
         """
-        c = self.crop(bgr, x0, y0, x1, y1, as_float=False)
-        m = hsv_mask(c, spec.hsv_lower, spec.hsv_upper)
-        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
-        return cv2.dilate(m, _ELL3)
+        return _color_mask(self.crop(bgr, x0, y0, x1, y1, as_float=False), spec)
+
+
+class IdealView:
+    """One raw BGR image seen through its camera's :class:`IdealMap`, for one detection: the ideal-image
+    regions asked for are remapped once (colour), with ``pad`` pixels more on each side, and a region
+    inside one already made is cut from it (the same pixels). The ECC of a face and the stereo
+    alignment after it ask for nearly the same region; the grey crop and every object's colour mask
+    come from the one colour remap.
+
+    Parameters
+    ----------
+    imap : IdealMap
+        The camera's remap tables.
+    image : ndarray, shape (H, W, 3), uint8
+        The raw BGR image.
+    pad : int
+        Pixels added on each side of a region made.
+    """
+
+    def __init__(self, imap: IdealMap, image: NDArray, pad: int = 4) -> None:
+        self.imap = imap
+        self.image = image
+        self.pad = int(pad)
+        self._regions: list[tuple[tuple[int, int, int, int], NDArray, dict]] = []
+
+    @property
+    def cam(self) -> Camera:
+        """The camera."""
+        return self.imap.cam
+
+    def _region(self, x0: int, y0: int, x1: int, y1: int) -> tuple[tuple[int, int, int, int], NDArray, dict]:
+        for r in self._regions:
+            a, b, c, d = r[0]
+            if a <= x0 and b <= y0 and x1 <= c and y1 <= d:
+                return r
+        p = self.pad
+        box = (x0 - p, y0 - p, x1 + p, y1 + p)
+        r = (box, self.imap.crop(self.image, *box, as_float=False), {})
+        self._regions.append(r)
+        return r
+
+    def crop(self, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
+        """The grey region ``[x0, x1) x [y0, y1)`` of the ideal image (float32)."""
+        box, bgr, made = self._region(x0, y0, x1, y1)
+        if "gray" not in made:
+            made["gray"] = cv2.cvtColor(bgr, cv2.COLOR_BGR2GRAY).astype(np.float32)
+        return made["gray"][y0 - box[1] : y1 - box[1], x0 - box[0] : x1 - box[0]]
+
+    def color_mask(self, spec: ObjectSpec, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.uint8]:
+        """:meth:`IdealMap.color_mask` of the region (made over the whole padded region, then cut)."""
+        box, bgr, made = self._region(x0, y0, x1, y1)
+        key = ("mask", tuple(spec.hsv_lower), tuple(spec.hsv_upper))
+        if key not in made:
+            made[key] = _color_mask(bgr, spec)
+        return made[key][y0 - box[1] : y1 - box[1], x0 - box[0] : x1 - box[0]]
+
+
+def _color_mask(bgr_ideal: NDArray, spec: ObjectSpec) -> NDArray[np.uint8]:
+    m = hsv_mask(bgr_ideal, spec.hsv_lower, spec.hsv_upper)
+    m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
+    return cv2.dilate(m, _ELL3)
 
 
 def ecc_refine(
-    gray: NDArray,
-    imap: IdealMap,
+    view: IdealView,
     tm: TemplateModel,
     H: NDArray,
     opt: RefineOptions,
     max_shift_px: float | None = None,
-    bgr: NDArray | None = None,
     spec: ObjectSpec | None = None,
 ) -> tuple[NDArray | None, float]:
     """Photometric (ECC) refinement of a texture -> *ideal* image pixel homography.
 
-    Returns the refined H and its ECC correlation, or ``(None, corr)`` when ECC fails, correlates below
-    ``opt.ecc_min_corr`` or moves a corner more than ``max_shift_px`` (default ``opt.ecc_max_shift_px``).
+    Parameters
+    ----------
+    view : IdealView
+        The image (its ideal crops).
+    tm : TemplateModel
+    H : ndarray, shape (3, 3)
+        Texture pixels -> ideal image pixels, the start.
+    opt : RefineOptions
+    max_shift_px : float, optional
+        Default ``opt.ecc_max_shift_px``.
+    spec : ObjectSpec, optional
+        Given, only pixels of the object's colour are compared (occluders left out).
+
+    Returns
+    -------
+    H : ndarray, shape (3, 3) or None
+        The refined homography; None when ECC fails, correlates below ``opt.ecc_min_corr`` or moves
+        the face more than ``max_shift_px``.
+    corr : float
+        The ECC correlation (-1 when it failed).
     """
     max_shift = opt.ecc_max_shift_px if max_shift_px is None else max_shift_px
     corners = perspective_transform(H, tm.corners_px())
@@ -239,11 +315,11 @@ def ecc_refine(
     W0 = H @ np.linalg.inv(S)
     x0, y0 = np.floor(corners.min(axis=0)).astype(int) - 6
     x1, y1 = np.ceil(corners.max(axis=0)).astype(int) + 6
-    W_img, H_img = imap.cam.image_size
+    W_img, H_img = view.cam.image_size
     if x1 <= 0 or y1 <= 0 or x0 >= W_img or y0 >= H_img or x1 - x0 < 8 or y1 - y0 < 8:
         return None, -1.0
-    crop = imap.crop(gray, x0, y0, x1, y1)
-    mask = imap.color_mask(bgr, spec, x0, y0, x1, y1) if bgr is not None else None
+    crop = view.crop(x0, y0, x1, y1)
+    mask = view.color_mask(spec, x0, y0, x1, y1) if spec is not None else None
     Tsh = np.array([[1.0, 0, -x0], [0, 1.0, -y0], [0, 0, 1.0]])
     W = Tsh @ W0
     W = (W / W[2, 2]).astype(np.float32)

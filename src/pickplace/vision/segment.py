@@ -169,15 +169,16 @@ def find_blobs(mask: NDArray, options: SegmentOptions | None = None) -> list[Blo
     list of Blob
     """
     opt = options or SegmentOptions()
-    m = (np.asarray(mask) > 0).astype(np.uint8)
+    m = np.asarray(mask)
+    if m.dtype != np.uint8:
+        m = (m > 0).astype(np.uint8)
     # contours of the part holding the foreground only (a pixel of background around it: the same
-    # contours as of the whole image, found in a fraction of its pixels)
+    # contours as of the whole image, found in a fraction of its pixels); only that part is made binary
     x, y, w, h = _grown_box(m, 1)
     if w == 0:
         return []
-    contours, _ = cv2.findContours(
-        np.ascontiguousarray(m[y : y + h, x : x + w]), cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE, offset=(x, y)
-    )
+    sub = (m[y : y + h, x : x + w] > 0).astype(np.uint8)
+    contours, _ = cv2.findContours(sub, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE, offset=(x, y))
     cands = []
     for c in contours:
         area = float(cv2.contourArea(c))
@@ -199,7 +200,8 @@ def find_blobs(mask: NDArray, options: SegmentOptions | None = None) -> list[Blo
             cv2.drawContours(bm, [c], -1, 255, thickness=cv2.FILLED)
         else:
             cv2.drawContours(bm, [c], -1, 1, thickness=cv2.FILLED)
-            bm = (bm & m) * 255
+            bm[y : y + h, x : x + w] &= sub
+            bm *= 255
         mom = cv2.moments(c)
         cen = (
             np.array([mom["m10"] / mom["m00"], mom["m01"] / mom["m00"]])
