@@ -66,10 +66,12 @@ class TexturedOptions:
     n_template_features : int
         ORB features per template scale.
     n_roi_features : int
-        ORB features per region of interest.
+        ORB features per region of interest (300: as many instances found as with 600 on the
+        cluttered development seeds 300-319 and 400-429, with exact matching, at half ORB's and the
+        matching's time).
     n_levels : int
         ORB pyramid levels in the regions (the upsampling already brings the face near the template's
-        scales).
+        scales; 3 found as many as 5).
     fast_threshold : int
         ORB FAST threshold (regions and template).
     ratio : float
@@ -109,8 +111,8 @@ class TexturedOptions:
     max_roi_upscale: float = 4.0
     template_scales: tuple[float, ...] = (0.6, 0.35)
     n_template_features: int = 800
-    n_roi_features: int = 600
-    n_levels: int = 5
+    n_roi_features: int = 300
+    n_levels: int = 3
     fast_threshold: int = 7
     ratio: float = 0.85
     exact_matching: bool = True
