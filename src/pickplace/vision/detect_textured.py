@@ -66,9 +66,10 @@ class TexturedOptions:
     n_template_features : int
         ORB features per template scale.
     n_roi_features : int
-        ORB features per region of interest (300: as many instances found as with 600 on the
-        cluttered development seeds 300-319 and 400-429, with exact matching, at half ORB's and the
-        matching's time).
+        ORB features per region of interest (400: as many instances found as with 600 on the
+        cluttered development seeds 300-319 and 400-429, with exact matching, in two thirds of ORB's
+        and the matching's time; 300 found as many there but lost the lone green box of
+        ``tests/vision/test_detect_clutter.py``: too few matches for a good first homography).
     n_levels : int
         ORB pyramid levels in the regions (the upsampling already brings the face near the template's
         scales; 3 found as many as 5).
@@ -111,7 +112,7 @@ class TexturedOptions:
     max_roi_upscale: float = 4.0
     template_scales: tuple[float, ...] = (0.6, 0.35)
     n_template_features: int = 800
-    n_roi_features: int = 300
+    n_roi_features: int = 400
     n_levels: int = 3
     fast_threshold: int = 7
     ratio: float = 0.85
