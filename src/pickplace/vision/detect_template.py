@@ -81,6 +81,15 @@ class TemplateModel:
 
         return self._cached(("grid", int(n), float(inset)), make)
 
+    def size_at(self, scale: float, step: int = 4) -> tuple[int, int]:
+        """``(width, height)`` of the texture resized by about ``scale``: the width rounded to a multiple
+        of ``step`` pixels (so that the faces of a stream of images ask for a few sizes, each made
+        once: :meth:`resized`), the height keeping the aspect; at most the texture's own size.
+        """
+        w, h = self.size_px
+        sw = min(w, max(step, step * round(w * scale / step)))
+        return sw, (h if sw == w else max(1, round(sw * h / w)))
+
     def resized(self, size: tuple[int, int]) -> NDArray[np.uint8]:
         """The grey texture resized to ``size`` = ``(width, height)`` pixels (``INTER_AREA``; read-only)."""
         sw, sh = int(size[0]), int(size[1])

@@ -305,7 +305,7 @@ def ecc_refine(
     quad_area = cv2.contourArea(corners.astype(np.float32).reshape(-1, 1, 2))
     # the template at about the face's resolution in the image (oversampled, never above the texture's)
     s = float(np.clip(opt.ecc_oversample * np.sqrt(max(quad_area, 1.0) / (w * h)), 0.05, 1.0))
-    small = tm.resized((round(w * s), round(h * s))) if s < 1 else tm.gray
+    small = tm.resized(tm.size_at(s))
     sh, sw = small.shape
     sx, sy = sw / w, sh / h
     # texture px -> small px: p_s = (p + 0.5) * s - 0.5 ; a border is dropped (the face edge mixes
@@ -416,7 +416,7 @@ def photometric_refine(
     side = np.linalg.norm(np.roll(uv, -1, axis=0) - uv, axis=1)
     s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
-    tvals, P = tm.samples((round(w * s), round(h * s)), b)
+    tvals, P = tm.samples(tm.size_at(s), b)
     grads = []
     for img, _, _, _ in crops:
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
