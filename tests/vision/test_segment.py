@@ -6,7 +6,14 @@ import cv2
 import numpy as np
 import pytest
 
-from pickplace.vision.segment import SegmentOptions, clean_mask, find_blobs, hsv_mask, segment
+from pickplace.vision.segment import (
+    SegmentOptions,
+    clean_mask,
+    find_blobs,
+    hsv_mask,
+    hsv_masks,
+    segment,
+)
 
 
 def _bgr_of_hsv(h: int, s: int, v: int) -> tuple[int, int, int]:
@@ -47,6 +54,29 @@ def test_hue_wrap_around_keeps_both_ends():
     assert hsv_mask(img, (8, 120, 50), (170, 255, 255))[0, 0] == 0
     with pytest.raises(ValueError):
         hsv_mask(img[..., 0], (0, 0, 0), (10, 255, 255))
+
+
+def test_hsv_masks_in_one_pass_equal_hsv_mask_each():
+    # every hue, saturation and value against ranges with and without the hue wrap, at the bounds,
+    # more than eight of them (two passes)
+    rng = np.random.default_rng(4)
+    hsv = np.stack(
+        [rng.integers(0, 180, (64, 80)), rng.integers(0, 256, (64, 80)), rng.integers(0, 256, (64, 80))],
+        axis=2,
+    ).astype(np.uint8)
+    hsv[0, :3] = [[170, 120, 50], [8, 255, 255], [9, 120, 50]]  # on and just off the red range's bounds
+    ranges = [((170, 120, 50), (8, 255, 255)), ((50, 120, 50), (70, 255, 255)), ((0, 0, 0), (179, 255, 255))]
+    ranges += [((int(a), int(b), 40), (int(a) + 25, 255, int(c))) for a, b, c in rng.integers(0, 160, (7, 3))]
+    ranges += [((175, 0, 0), (3, 80, 200))]
+    img = cv2.cvtColor(hsv, cv2.COLOR_HSV2BGR)
+    got = hsv_masks(hsv, ranges)
+    assert len(got) == len(ranges) == 11
+    for (lo, hi), m in zip(ranges, got, strict=True):
+        ref = hsv_mask(img, lo, hi, hsv=hsv)
+        assert m.dtype == np.uint8 and m.shape == ref.shape
+        assert np.array_equal(m, ref), (lo, hi)
+    assert got[0][0, :3].tolist() == [255, 255, 0]
+    assert got[2].all() and 0 < np.count_nonzero(got[0]) < got[0].size
 
 
 def test_segment_red_wraps_fills_holes_and_drops_specks():

@@ -83,6 +83,7 @@ from pickplace.vision.segment import (
     clean_mask,
     find_blobs,
     hsv_mask,
+    hsv_masks,
     segment,
 )
 from pickplace.vision.template import (
@@ -97,6 +98,7 @@ __all__ = [
     "SegmentOptions",
     "Blob",
     "hsv_mask",
+    "hsv_masks",
     "clean_mask",
     "find_blobs",
     "segment",

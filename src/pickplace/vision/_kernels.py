@@ -9,6 +9,7 @@
 - :func:`photo_image_pass`: one image's part of an iteration of ``refine.photometric_refine``.
 - :func:`hamming_knn2`: exact two nearest neighbours of binary descriptors (``features.DescriptorIndex``
   with ``exact=True``).
+- :func:`hsv_lut_masks`: several objects' HSV range masks in one pass (``segment.hsv_masks``).
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``).
 """
@@ -437,6 +438,24 @@ def hamming_knn2(query, train):  # pragma: no cover - compiled
     return out
 
 
+@njit(cache=True)
+def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
+    """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3):
+    pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in ``lut[h, 0] & lut[s, 1] & lut[v, 2]``
+    (``lut`` (256, 3) uint8, ``segment.hsv_masks``).
+    """
+    H, W = hsv.shape[0], hsv.shape[1]
+    out = np.zeros((k, H, W), np.uint8)
+    for y in range(H):
+        for x in range(W):
+            c = lut[hsv[y, x, 0], 0] & lut[hsv[y, x, 1], 1] & lut[hsv[y, x, 2], 2]
+            if c:
+                for j in range(k):
+                    if c & (1 << j):
+                        out[j, y, x] = 255
+    return out
+
+
 def warm_up() -> None:
     """Compile the detection kernels into numba's on-disk cache (~15 s on a fresh machine; a no-op,
     apart from loading, once cached), with the argument types the detection passes them.
@@ -480,6 +499,7 @@ def warm_up() -> None:
         )  # fmt: skip
     words = np.zeros((2, 4), np.uint64)
     hamming_knn2(words, words)
+    hsv_lut_masks(np.zeros((2, 2, 3), np.uint8), np.zeros((256, 3), np.uint8), 1)
 
 
 if __name__ == "__main__":

@@ -58,7 +58,7 @@ from pickplace.vision.detection import (
     write_detections,
 )
 from pickplace.vision.refine import IdealMap, IdealView, RefineOptions
-from pickplace.vision.segment import SegmentOptions, segment
+from pickplace.vision.segment import SegmentOptions, hsv_masks, segment
 
 if TYPE_CHECKING:
     from pickplace.workcell import ObjectSpec, Workcell
@@ -253,6 +253,9 @@ class Detector:
             for im in (left, right)
         ]
         hsv = [cv2.cvtColor(im, cv2.COLOR_BGR2HSV) for im in small]
+        # every object's colour mask of an image in one pass
+        ranges = [(sp.hsv_lower, sp.hsv_upper) for sp in self.specs]
+        raw = [hsv_masks(h, ranges) for h in hsv]
         # the textured objects' ideal-image crops, made as they are asked for and shared
         views = (
             (IdealView(self._textured.imaps[0], left), IdealView(self._textured.imaps[1], right))
@@ -262,12 +265,12 @@ class Detector:
         self.timings = {"prepare_s": time.perf_counter() - t0}
         self.rejected = []
         out: list[Detection] = []
-        for spec in self.specs:
+        for j, spec in enumerate(self.specs):
             t1 = time.perf_counter()
             textured = spec.name in self.templates
             method = "texture" if textured else "silhouette"
             blobs = [
-                segment(small[i], spec.hsv_lower, spec.hsv_upper, opt.segment, hsv=hsv[i])[1][
+                segment(small[i], spec.hsv_lower, spec.hsv_upper, opt.segment, raw=raw[i][j])[1][
                     : opt.max_instances
                 ]
                 for i in (0, 1)

@@ -13,7 +13,7 @@ import cv2
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
-__all__ = ["SegmentOptions", "Blob", "hsv_mask", "clean_mask", "find_blobs", "segment"]
+__all__ = ["SegmentOptions", "Blob", "hsv_mask", "hsv_masks", "clean_mask", "find_blobs", "segment"]
 
 
 @dataclass(frozen=True)
@@ -141,6 +141,45 @@ def hsv_mask(
     return cv2.bitwise_or(a, b)
 
 
+def hsv_masks(hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]]) -> list[NDArray[np.uint8]]:
+    """The masks of several HSV ranges, each as :func:`hsv_mask` gives it, from one pass over the image
+    per eight ranges (a compiled loop over three lookup tables: one test per pixel for all objects,
+    where ``cv2.inRange`` passes over the image once per range, twice for a hue wrapping through 0).
+
+    Parameters
+    ----------
+    hsv : ndarray, shape (H, W, 3), uint8
+        The image converted with ``cv2.COLOR_BGR2HSV``.
+    ranges : list of (lower, upper)
+        HSV bounds as for :func:`hsv_mask`.
+
+    Returns
+    -------
+    list of ndarray, shape (H, W), uint8
+        One mask per range.
+    """
+    from pickplace.vision._kernels import hsv_lut_masks
+
+    hsv = np.ascontiguousarray(hsv, dtype=np.uint8)
+    v = np.arange(256)
+    out: list[NDArray[np.uint8]] = []
+    for g in range(0, len(ranges), 8):
+        group = ranges[g : g + 8]
+        lut = np.zeros((256, 3), np.uint8)
+        for j, (lower, upper) in enumerate(group):
+            # the bounds as hsv_mask casts them
+            lo = np.asarray(lower, dtype=np.int64).reshape(3).astype(np.uint8).astype(np.int64)
+            hi = np.asarray(upper, dtype=np.int64).reshape(3).astype(np.uint8).astype(np.int64)
+            if lo[0] <= hi[0]:
+                h_ok = (v >= lo[0]) & (v <= hi[0])
+            else:  # through 0: lo..179 or 0..hi
+                h_ok = ((v >= lo[0]) & (v <= 179)) | (v <= hi[0])
+            for c, ok in enumerate((h_ok, (v >= lo[1]) & (v <= hi[1]), (v >= lo[2]) & (v <= hi[2]))):
+                lut[ok, c] |= np.uint8(1 << j)
+        out.extend(hsv_lut_masks(hsv, lut, len(group)))
+    return out
+
+
 def _kernel(n: int) -> NDArray[np.uint8]:
     return cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (int(n), int(n)))
 
@@ -231,6 +270,7 @@ def segment(
     options: SegmentOptions | None = None,
     *,
     hsv: NDArray | None = None,
+    raw: NDArray | None = None,
 ) -> tuple[NDArray[np.uint8], list[Blob]]:
     """HSV threshold + morphology + contour filtering for one colour range.
 
@@ -242,6 +282,8 @@ def segment(
     options : SegmentOptions, optional
     hsv : ndarray, shape (H, W, 3), optional
         Precomputed HSV image.
+    raw : ndarray, shape (H, W), uint8, optional
+        The range's mask already made (:func:`hsv_masks`); then ``hsv`` is not needed.
 
     Returns
     -------
@@ -251,7 +293,8 @@ def segment(
         Accepted regions, largest first.
     """
     opt = options or SegmentOptions()
-    raw = hsv_mask(image_bgr, lower, upper, hsv=hsv)
+    if raw is None:
+        raw = hsv_mask(image_bgr, lower, upper, hsv=hsv)
     # the morphology on the part that holds the colour only: with a margin of the opening's size plus
     # twice the closing's, the result is the whole image's (outside it both steps give background)
     x, y, w, h = _grown_box(raw, max(opt.open_px, 0) + 2 * max(opt.close_px, 0) + 2)
