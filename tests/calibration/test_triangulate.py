@@ -11,6 +11,7 @@ from pickplace.calibration.triangulate import (
     epipolar_distances,
     reprojection_errors,
     triangulate,
+    triangulate_ideal,
     triangulate_rectified,
     undistort_pixels,
 )
@@ -36,6 +37,20 @@ def test_exact_pixels_give_exact_points(scene):
         assert np.abs(Y - X).max() < 1e-7
     np.testing.assert_allclose(reprojection_errors(rig, X, ul, ur), 0.0, atol=1e-7)
     assert epipolar_distances(rig, ul, ur).max() < 1e-6
+
+
+def test_ideal_pixels_triangulate_as_the_raw_ones(scene):
+    rig, X, ul, ur, rng = scene
+    nl, nr = ul + rng.normal(0, 0.3, ul.shape), ur + rng.normal(0, 0.3, ur.shape)
+    il, ir = undistort_pixels(rig.left, nl), undistort_pixels(rig.right, nr)
+    for correct in (True, False):
+        Y = triangulate_ideal(rig, il, ir, correct=correct)
+        assert np.abs(Y - triangulate(rig, nl, nr, correct=correct)).max() < 1e-12
+    Y = triangulate_ideal(rig, undistort_pixels(rig.left, ul), undistort_pixels(rig.right, ur))
+    assert np.abs(Y - X).max() < 1e-7
+    assert triangulate_ideal(rig, np.zeros((0, 2)), np.zeros((0, 2))).shape == (0, 3)
+    with pytest.raises(ValueError, match="differ in shape"):
+        triangulate_ideal(rig, il[:3], ir[:2])
 
 
 def test_noisy_pixels(scene):

@@ -192,6 +192,7 @@ from pickplace.calibration.triangulate import (
     epipolar_distances,
     reprojection_errors,
     triangulate,
+    triangulate_ideal,
     triangulate_rectified,
     undistort_pixels,
 )
@@ -265,6 +266,7 @@ __all__ = [
     "undistort_pixels",
     "correct_matches",
     "triangulate",
+    "triangulate_ideal",
     "triangulate_rectified",
     "reprojection_errors",
     "epipolar_distances",

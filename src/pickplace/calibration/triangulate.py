@@ -25,6 +25,7 @@ __all__ = [
     "undistort_pixels",
     "correct_matches",
     "triangulate",
+    "triangulate_ideal",
     "triangulate_rectified",
     "reprojection_errors",
     "epipolar_distances",
@@ -153,8 +154,39 @@ def triangulate(
         raise ValueError(f"uv_left {ul.shape} and uv_right {ur.shape} differ in shape")
     if len(ul) == 0:
         return np.zeros((0, 3))
-    il = undistort_pixels(rig.left, ul)
-    ir = undistort_pixels(rig.right, ur)
+    return triangulate_ideal(
+        rig, undistort_pixels(rig.left, ul), undistort_pixels(rig.right, ur), correct, method
+    )
+
+
+def triangulate_ideal(
+    rig: StereoRig,
+    ideal_left: ArrayLike,
+    ideal_right: ArrayLike,
+    correct: bool = True,
+    method: str = "niter2",
+) -> NDArray[np.float64]:
+    """:func:`triangulate` of points already in ideal (undistorted) pixels of both cameras.
+
+    Parameters
+    ----------
+    rig : StereoRig
+    ideal_left, ideal_right : array-like, shape (N, 2)
+        Ideal pixel coordinates (``undistort_pixels``), e.g. mapped by homographies of ideal images.
+    correct, method
+        As for :func:`triangulate`.
+
+    Returns
+    -------
+    ndarray, shape (N, 3), float64
+        Points in the left camera frame.
+    """
+    il = _pts2(ideal_left, "ideal_left")
+    ir = _pts2(ideal_right, "ideal_right")
+    if il.shape != ir.shape:
+        raise ValueError(f"ideal_left {il.shape} and ideal_right {ir.shape} differ in shape")
+    if len(il) == 0:
+        return np.zeros((0, 3))
     if correct:
         cl, cr = correct_matches(_fundamental_ideal(rig), il, ir, method)
         # guard against degenerate rows (e.g. a point at an epipole)

@@ -24,7 +24,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from pickplace.calibration.triangulate import triangulate, undistort_pixels
+from pickplace.calibration.triangulate import triangulate_ideal, undistort_pixels
 from pickplace.camera import StereoRig
 from pickplace.geometry import make_T, rigid_register, transform_points
 from pickplace.vision.checks import CheckOptions, face_size_error
@@ -467,11 +467,11 @@ def _stereo_pose(
     g = tm.grid_px(opt.grid)
     gc = np.vstack([g, tm.corners_px()])
     n = len(g)
-    uvc_l = distort(rig.left, perspective_transform(fl.H, gc))
-    uvc_r = distort(rig.right, perspective_transform(fr.H, gc))
+    ideal_l, ideal_r = perspective_transform(fl.H, gc), perspective_transform(fr.H, gc)
+    uvc_l, uvc_r = distort(rig.left, ideal_l), distort(rig.right, ideal_r)
     uv_l, uv_r, c_l, c_r = uvc_l[:n], uvc_r[:n], uvc_l[n:], uvc_r[n:]
     p_obj = tm.to_object(g)
-    Xc = triangulate(rig, uvc_l, uvc_r)
+    Xc = triangulate_ideal(rig, ideal_l, ideal_r)
     X = Xc[:n]
     if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):
         return reject("triangulated face behind the camera (left/right mismatch)")
