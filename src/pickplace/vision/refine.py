@@ -80,7 +80,8 @@ class RefineOptions:
     photo_oversample : float
         Template samples per image pixel in that alignment.
     photo_iters : int
-        Gauss-Newton iterations.
+        Gauss-Newton iterations (2: the same instances found as with 3 on the cluttered development
+        seeds 300-319 and 400-429, position medians 0.18 / 0.16 mm either way).
     confirm_contrast : float
         A face sample is *confirmed* by an image when it shows the object's colour there and its
         intensity matches the template's (after gain and bias) within this fraction of the template's
@@ -102,7 +103,7 @@ class RefineOptions:
     ecc_blur: int = 3
     photometric: bool = True
     photo_oversample: float = 0.75
-    photo_iters: int = 3
+    photo_iters: int = 2
     confirm_contrast: float = 0.4
     half_turn_check: float = 0.3
 
