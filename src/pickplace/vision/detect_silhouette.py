@@ -539,11 +539,14 @@ class _Fit:
             out.append((_hull(pl), _hull(pr)))
         return out
 
-    def dists(self, x: NDArray) -> tuple[list[NDArray], list[NDArray]]:
+    def dists(
+        self, x: NDArray, hs: list[tuple[NDArray, NDArray]] | None = None
+    ) -> tuple[list[NDArray], list[NDArray]]:
         """Per image: the signed distance of each contour point to the union of the outlines (min over
-        the objects, + the contour offset), and which object is nearest.
+        the objects, + the contour offset), and which object is nearest (``hs``: the outlines,
+        :meth:`hulls` of ``x``, when already made).
         """
-        hs = self.hulls(x)
+        hs = self.hulls(x) if hs is None else hs
         r, who = [], []
         for i in (0, 1):
             d = np.stack([_dist_to_polygon(self.contours[i], h[i]) for h in hs])
@@ -601,7 +604,7 @@ class _Fit:
         """Detections of the fitted objects (each checked) and the region's share left unexplained."""
         spec, tau = self.spec, self.opt.occlusion_px
         hs = self.hulls(x)
-        r, who = self.dists(x)
+        r, who = self.dists(x, hs)
         covs = [[_coverage(m, roi, h[i]) for i, (m, roi) in enumerate(self.regions)] for h in hs]
         extra = _unexplained(regions, hs)
         out = []

@@ -223,7 +223,13 @@ def roi_features(
     if object_px is not None and object_px > 0:
         ext = min(long, object_px)
     f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
-    n_feat = int(opt.n_roi_features * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
+    # a face the largest upsampling does not bring to the working size is blurred by it: more
+    # features, found on more (coarser) levels
+    small = opt.roi_target_px / max(ext, 1) > opt.max_roi_upscale
+    n_base, n_levels = (
+        (opt.small_roi_features, opt.small_roi_levels) if small else (opt.n_roi_features, opt.n_levels)
+    )
+    n_feat = int(n_base * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
     if f > 1.0:
         crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
     hh, ww = crop.shape[:2]
@@ -241,7 +247,7 @@ def roi_features(
         fast_threshold=opt.fast_threshold,
         edge_threshold=15,
         patch_size=31,
-        n_levels=opt.n_levels,
+        n_levels=n_levels,
     )
     pts = np.column_stack(
         [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]

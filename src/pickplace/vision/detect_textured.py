@@ -73,6 +73,10 @@ class TexturedOptions:
     n_levels : int
         ORB pyramid levels in the regions (the upsampling already brings the face near the template's
         scales; 3 found as many as 5).
+    small_roi_features, small_roi_levels : int
+        The same for a region that even ``max_roi_upscale`` does not bring to ``roi_target_px`` (a
+        small face, blurred by the upsampling: 640x360 images): there 600 features on 5 levels find
+        more faces than 400 on 3 (easy seeds 0-9 at half scale: 23 vs 20 of 29).
     fast_threshold : int
         ORB FAST threshold (regions and template).
     ratio : float
@@ -114,6 +118,8 @@ class TexturedOptions:
     n_template_features: int = 800
     n_roi_features: int = 400
     n_levels: int = 3
+    small_roi_features: int = 600
+    small_roi_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
     exact_matching: bool = True
