@@ -83,11 +83,11 @@ class TexturedOptions:
         Lowe ratio.
     exact_matching : bool
         Match against the template by exact nearest neighbours (compiled brute-force Hamming search,
-        ~1 ms for 600 queries against a template's ~900 descriptors, where FLANN-LSH and its Python
-        ratio test take ~4 ms) instead of FLANN-LSH. Before the template resize was made exact
-        (branch detect-fast) it moved the held-out position median from 0.39 to 0.42 mm; since then
-        the refinements do not depend on it measurably (development seeds 400-429, cluttered: the
-        same 155/156 found, position median 0.16 mm either way).
+        ~1 ms for 600 queries against a template's ~900 descriptors, where FLANN-LSH and its ratio
+        test take ~3 ms) instead of FLANN-LSH. Off: the ratio test against the true second neighbour
+        is stricter than LSH's and keeps fewer matches, and a face with few loses its homography
+        (cluttered development seeds 500-579: 403 of 411 found exact, 404 with LSH; held-out
+        1000-1049, branch detect-fast: 262/268 exact, below the issue's 98 %).
     ransac_px : float
         RANSAC threshold in full-size image pixels.
     homography_method : int
@@ -122,7 +122,7 @@ class TexturedOptions:
     small_roi_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
-    exact_matching: bool = True
+    exact_matching: bool = False
     ransac_px: float = 2.0
     homography_method: int = cv2.USAC_ACCURATE
     min_inliers: int = 10
