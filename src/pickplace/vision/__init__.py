@@ -69,6 +69,7 @@ from pickplace.vision.overlay import (
 )
 from pickplace.vision.refine import (
     IdealMap,
+    IdealView,
     PhotometricResult,
     RefineOptions,
     distort,
@@ -82,6 +83,7 @@ from pickplace.vision.segment import (
     clean_mask,
     find_blobs,
     hsv_mask,
+    hsv_masks,
     segment,
 )
 from pickplace.vision.template import (
@@ -96,6 +98,7 @@ __all__ = [
     "SegmentOptions",
     "Blob",
     "hsv_mask",
+    "hsv_masks",
     "clean_mask",
     "find_blobs",
     "segment",
@@ -134,6 +137,7 @@ __all__ = [
     "RefineOptions",
     "PhotometricResult",
     "IdealMap",
+    "IdealView",
     "distort",
     "ecc_refine",
     "photometric_refine",

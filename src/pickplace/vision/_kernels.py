@@ -9,6 +9,7 @@
 - :func:`photo_image_pass`: one image's part of an iteration of ``refine.photometric_refine``.
 - :func:`hamming_knn2`: exact two nearest neighbours of binary descriptors (``features.DescriptorIndex``
   with ``exact=True``).
+- :func:`hsv_lut_masks`: several objects' HSV range masks in one pass (``segment.hsv_masks``).
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``).
 """
@@ -396,25 +397,62 @@ def hamming_knn2(query, train):  # pragma: no cover - compiled
     """
     nq, nt, nw = query.shape[0], train.shape[0], query.shape[1]
     out = np.empty((nq, 4), np.int64)
+    # one query's distances to all train descriptors first, in a loop without branches that LLVM
+    # vectorises (ORB's four words unrolled, the train words word by word: twice as fast as the
+    # two-best search in the same loop), then the two best
+    words = np.empty((max(nw, 4), nt), np.uint64)
+    for j in range(nt):
+        for w in range(nw):
+            words[w, j] = train[j, w]
+    w0, w1, w2, w3 = words[0], words[1], words[2], words[3]
+    d = np.zeros(nt, np.int32)
     for i in range(nq):
+        if nw == 4:
+            q0, q1, q2, q3 = query[i, 0], query[i, 1], query[i, 2], query[i, 3]
+            for j in range(nt):
+                a = _popcount(q0 ^ w0[j]) + _popcount(q1 ^ w1[j])
+                d[j] = np.int32(a + _popcount(q2 ^ w2[j]) + _popcount(q3 ^ w3[j]))
+        else:
+            d[:] = 0
+            for w in range(nw):
+                qw = query[i, w]
+                tw = words[w]
+                for j in range(nt):
+                    d[j] += np.int32(_popcount(qw ^ tw[j]))
         b1 = 1 << 30
         b2 = 1 << 30
         i1 = -1
         i2 = -1
         for j in range(nt):
-            d = 0
-            for w in range(nw):
-                d += _popcount(query[i, w] ^ train[j, w])
-            if d < b2:
-                if d < b1:
+            dj = d[j]
+            if dj < b2:
+                if dj < b1:
                     b2, i2 = b1, i1
-                    b1, i1 = d, j
+                    b1, i1 = dj, j
                 else:
-                    b2, i2 = d, j
+                    b2, i2 = dj, j
         out[i, 0] = i1
         out[i, 1] = b1
         out[i, 2] = i2
         out[i, 3] = b2
+    return out
+
+
+@njit(cache=True)
+def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
+    """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3):
+    pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in ``lut[h, 0] & lut[s, 1] & lut[v, 2]``
+    (``lut`` (256, 3) uint8, ``segment.hsv_masks``).
+    """
+    H, W = hsv.shape[0], hsv.shape[1]
+    out = np.zeros((k, H, W), np.uint8)
+    for y in range(H):
+        for x in range(W):
+            c = lut[hsv[y, x, 0], 0] & lut[hsv[y, x, 1], 1] & lut[hsv[y, x, 2], 2]
+            if c:
+                for j in range(k):
+                    if c & (1 << j):
+                        out[j, y, x] = 255
     return out
 
 
@@ -452,13 +490,16 @@ def warm_up() -> None:
     X = np.array([[0.0, 0.0, 1.0], [0.001, 0.0, 1.0]])
     K = np.array([[100.0, 0, 4], [0, 100.0, 4], [0, 0, 1]])
     ab = np.array([1.0, 0.0])
+    tvals = np.zeros(2)
+    tvals.setflags(write=False)  # the template's samples are shared, read-only arrays
     for fit_gain, measure in ((True, False), (False, True)):
         photo_image_pass(
-            img, img, img, m, 0.0, 0.0, K, np.eye(3), np.zeros(3), X, np.zeros(3), np.zeros(2), ab, 0,
+            img, img, img, m, 0.0, 0.0, K, np.eye(3), np.zeros(3), X, np.zeros(3), tvals, ab, 0,
             fit_gain, measure, 1.0, 0.4, np.zeros((10, 10)), np.zeros(10),
         )  # fmt: skip
     words = np.zeros((2, 4), np.uint64)
     hamming_knn2(words, words)
+    hsv_lut_masks(np.zeros((2, 2, 3), np.uint8), np.zeros((256, 3), np.uint8), 1)
 
 
 if __name__ == "__main__":

@@ -21,6 +21,8 @@ if TYPE_CHECKING:
 
 __all__ = ["TemplateModel", "gray_image", "blob_box", "roi_features"]
 
+_MEMO_MAX = 512  # grids and resized textures kept per template (a few MB at most)
+
 
 @dataclass(frozen=True)
 class TemplateModel:
@@ -30,7 +32,8 @@ class TemplateModel:
     top face at ``x = (u + 0.5) / W * w - w / 2``, ``y = h / 2 - (v + 0.5) / H * h``, ``z = height / 2``
     (image x along the object's +x, image down along the object's -y, centre at the face centre).
     ``half_turn_corr`` is the texture's correlation with itself turned by half a turn: low, and a match
-    cannot mistake one for the other.
+    cannot mistake one for the other. Grids and resized copies of the texture are computed once and kept
+    (:meth:`grid_px`, :meth:`resized`): the detection asks for the same ones for every face.
     """
 
     name: str
@@ -40,6 +43,18 @@ class TemplateModel:
     size_m: tuple[float, float] = (0.0, 0.0)
     z_top: float = 0.0
     half_turn_corr: float = 1.0
+    _memo: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def _cached(self, key: tuple, make):
+        out = self._memo.get(key)
+        if out is None:
+            if len(self._memo) >= _MEMO_MAX:  # many sizes seen: start again rather than grow
+                self._memo.clear()
+            out = make()
+            for a in out if isinstance(out, tuple) else (out,):
+                a.setflags(write=False)  # shared by every caller
+            self._memo[key] = out
+        return out
 
     @property
     def size_px(self) -> tuple[int, int]:
@@ -47,17 +62,59 @@ class TemplateModel:
         return int(self.gray.shape[1]), int(self.gray.shape[0])
 
     def corners_px(self) -> NDArray[np.float64]:
-        """Texture image corners (4, 2): top-left, top-right, bottom-right, bottom-left."""
+        """Texture image corners (4, 2): top-left, top-right, bottom-right, bottom-left (read-only)."""
         w, h = self.size_px
-        return np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]])
+        return self._cached(
+            ("corners",),
+            lambda: np.array([[-0.5, -0.5], [w - 0.5, -0.5], [w - 0.5, h - 0.5], [-0.5, h - 0.5]]),
+        )
 
     def grid_px(self, n: int, inset: float = 0.06) -> NDArray[np.float64]:
-        """An ``n x n`` grid of texture points (n*n, 2), inset from the edges by a fraction."""
+        """An ``n x n`` grid of texture points (n*n, 2), inset from the edges by a fraction (read-only)."""
+
+        def make() -> NDArray[np.float64]:
+            w, h = self.size_px
+            u = np.linspace(-0.5 + inset * w, w - 0.5 - inset * w, n)
+            v = np.linspace(-0.5 + inset * h, h - 0.5 - inset * h, n)
+            uu, vv = np.meshgrid(u, v)
+            return np.column_stack([uu.ravel(), vv.ravel()])
+
+        return self._cached(("grid", int(n), float(inset)), make)
+
+    def size_at(self, scale: float, step: int = 4) -> tuple[int, int]:
+        """``(width, height)`` of the texture resized by about ``scale``: the width rounded to a multiple
+        of ``step`` pixels (so that the faces of a stream of images ask for a few sizes, each made
+        once: :meth:`resized`), the height keeping the aspect; at most the texture's own size.
+        """
         w, h = self.size_px
-        u = np.linspace(-0.5 + inset * w, w - 0.5 - inset * w, n)
-        v = np.linspace(-0.5 + inset * h, h - 0.5 - inset * h, n)
-        uu, vv = np.meshgrid(u, v)
-        return np.column_stack([uu.ravel(), vv.ravel()])
+        sw = min(w, max(step, step * round(w * scale / step)))
+        return sw, (h if sw == w else max(1, round(sw * h / w)))
+
+    def resized(self, size: tuple[int, int]) -> NDArray[np.uint8]:
+        """The grey texture resized to ``size`` = ``(width, height)`` pixels (``INTER_AREA``; read-only)."""
+        sw, sh = int(size[0]), int(size[1])
+        if (sw, sh) == self.size_px:
+            return self.gray
+        return self._cached(
+            ("resized", sw, sh), lambda: cv2.resize(self.gray, (sw, sh), interpolation=cv2.INTER_AREA)
+        )
+
+    def samples(self, size: tuple[int, int], border: int) -> tuple[NDArray, NDArray]:
+        """The texture resized to ``size`` = ``(width, height)`` without a border of ``border`` pixels:
+        its values (N,) float64 and their points on the face in the object frame (N, 3) (read-only).
+        """
+
+        def make() -> tuple[NDArray, NDArray]:
+            w, h = self.size_px
+            b = int(border)
+            small = self.resized(size)
+            sh, sw = small.shape
+            jj, ii = np.mgrid[b : sh - b, b : sw - b]
+            vals = small[jj, ii].ravel().astype(np.float64)
+            uv = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
+            return vals, np.ascontiguousarray(self.to_object(uv))
+
+        return self._cached(("samples", int(size[0]), int(size[1]), int(border)), make)
 
     def to_object(self, uv: ArrayLike) -> NDArray[np.float64]:
         """Texture pixels (N, 2) -> points on the top face in the object frame (N, 3)."""
@@ -143,7 +200,7 @@ def blob_box(b: Blob, s: float, margin: int, shape: tuple[int, int]) -> tuple[in
 
 
 def roi_features(
-    gray: NDArray,
+    image: NDArray,
     blob_mask_small: NDArray,
     box: tuple[int, int, int, int],
     s_seg: float,
@@ -152,19 +209,27 @@ def roi_features(
 ) -> Features:
     """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels.
 
-    ``object_px``: the expected size of one object in the image (pixels), when known; a region holding
-    several touching objects is then upsampled as one holding one, with more features.
+    ``image`` is grey (H, W) or BGR (H, W, 3) (then only the ROI is converted). ``object_px``: the
+    expected size of one object in the image (pixels), when known; a region holding several touching
+    objects is then upsampled as one holding one, with more features.
     """
     x0, y0, x1, y1 = box
-    crop = gray[y0:y1, x0:x1]
+    crop = image[y0:y1, x0:x1]
     if crop.size == 0:
         return Features.empty()
+    crop = gray_image(crop)  # only the region is converted
     # the upsampling is set by one object's size, and the feature count grows with the region
     ext = long = max(x1 - x0, y1 - y0)
     if object_px is not None and object_px > 0:
         ext = min(long, object_px)
     f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
-    n_feat = int(opt.n_roi_features * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
+    # a face the largest upsampling does not bring to the working size is blurred by it: more
+    # features, found on more (coarser) levels
+    small = opt.roi_target_px / max(ext, 1) > opt.max_roi_upscale
+    n_base, n_levels = (
+        (opt.small_roi_features, opt.small_roi_levels) if small else (opt.n_roi_features, opt.n_levels)
+    )
+    n_feat = int(n_base * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
     if f > 1.0:
         crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
     hh, ww = crop.shape[:2]
@@ -182,7 +247,7 @@ def roi_features(
         fast_threshold=opt.fast_threshold,
         edge_threshold=15,
         patch_size=31,
-        n_levels=opt.n_levels,
+        n_levels=n_levels,
     )
     pts = np.column_stack(
         [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]

@@ -24,7 +24,7 @@ import cv2
 import numpy as np
 from numpy.typing import NDArray
 
-from pickplace.calibration.triangulate import triangulate, undistort_pixels
+from pickplace.calibration.triangulate import triangulate_ideal, undistort_pixels
 from pickplace.camera import StereoRig
 from pickplace.geometry import make_T, rigid_register, transform_points
 from pickplace.vision.checks import CheckOptions, face_size_error
@@ -33,6 +33,7 @@ from pickplace.vision.detection import Detection, not_found
 from pickplace.vision.features import find_homography, is_convex_quad, perspective_transform
 from pickplace.vision.refine import (
     IdealMap,
+    IdealView,
     PhotometricResult,
     RefineOptions,
     distort,
@@ -65,20 +66,28 @@ class TexturedOptions:
     n_template_features : int
         ORB features per template scale.
     n_roi_features : int
-        ORB features per region of interest.
+        ORB features per region of interest (400: as many instances found as with 600 on the
+        cluttered development seeds 300-319 and 400-429, with exact matching, in two thirds of ORB's
+        and the matching's time; 300 found as many there but lost the lone green box of
+        ``tests/vision/test_detect_clutter.py``: too few matches for a good first homography).
     n_levels : int
         ORB pyramid levels in the regions (the upsampling already brings the face near the template's
-        scales).
+        scales; 3 found as many as 5).
+    small_roi_features, small_roi_levels : int
+        The same for a region that even ``max_roi_upscale`` does not bring to ``roi_target_px`` (a
+        small face, blurred by the upsampling: 640x360 images): there 600 features on 5 levels find
+        more faces than 400 on 3 (easy seeds 0-9 at half scale: 23 vs 20 of 29).
     fast_threshold : int
         ORB FAST threshold (regions and template).
     ratio : float
         Lowe ratio.
     exact_matching : bool
         Match against the template by exact nearest neighbours (compiled brute-force Hamming search,
-        half FLANN-LSH's time on a template's ~900 descriptors) instead of FLANN-LSH. Off: measured on
-        the held-out cluttered scenes (seeds 1000-1049) it found one instance more but moved the
-        position median from 0.39 to 0.42 mm and the rotation median from 0.27 to 0.30 deg (easy
-        scenes: rotation 0.25 -> 0.31 deg); the refinements start from the matches' homography.
+        ~1 ms for 600 queries against a template's ~900 descriptors, where FLANN-LSH and its ratio
+        test take ~3 ms) instead of FLANN-LSH. Off: the ratio test against the true second neighbour
+        is stricter than LSH's and keeps fewer matches, and a face with few loses its homography
+        (cluttered development seeds 500-579: 403 of 411 found exact, 404 with LSH; held-out
+        1000-1049, branch detect-fast: 262/268 exact, below the issue's 98 %).
     ransac_px : float
         RANSAC threshold in full-size image pixels.
     homography_method : int
@@ -107,8 +116,10 @@ class TexturedOptions:
     max_roi_upscale: float = 4.0
     template_scales: tuple[float, ...] = (0.6, 0.35)
     n_template_features: int = 800
-    n_roi_features: int = 600
-    n_levels: int = 5
+    n_roi_features: int = 400
+    n_levels: int = 3
+    small_roi_features: int = 600
+    small_roi_levels: int = 5
     fast_threshold: int = 7
     ratio: float = 0.85
     exact_matching: bool = False
@@ -186,9 +197,8 @@ def _inside_quad(p: NDArray, quad: NDArray, margin: float) -> NDArray:
 def find_faces(
     ctx: TexturedContext,
     tm: TemplateModel,
-    gray: NDArray,
+    view: IdealView,
     k: int,
-    bgr: NDArray,
     spec: ObjectSpec,
     blobs: list[Blob],
     scale: float,
@@ -202,8 +212,8 @@ def find_faces(
     ----------
     ctx : TexturedContext
     tm : TemplateModel
-    gray, bgr : ndarray
-        The image, grey (H, W) and BGR (H, W, 3).
+    view : IdealView
+        The image (BGR, ``view.image``) and its ideal crops.
     k : int
         0 for the left image, 1 for the right.
     spec : ObjectSpec
@@ -225,13 +235,13 @@ def find_faces(
     faces: list[FaceHit] = []
     why, stage = "no region of the object's colour", 0
     for b in blobs:
-        box = blob_box(b, scale, margin_px, gray.shape[:2])
+        box = blob_box(b, scale, margin_px, view.image.shape[:2])
         mask = b.mask.copy()
         obj_px = ctx.object_px(k, (b.centroid + 0.5) / scale - 0.5, spec)
         obj_px = None if obj_px is None else obj_px + 2 * margin_px  # as the region's box has
         for _ in range(opt.max_faces_per_region):
             # features of what the faces found so far do not explain (touching boxes make one region)
-            feats = roi_features(gray, mask, box, scale, opt, obj_px)
+            feats = roi_features(view.image, mask, box, scale, opt, obj_px)
             m = tm.index.match(feats.descriptors, opt.ratio)
             if len(m) < opt.min_inliers:
                 if stage <= 1:
@@ -239,7 +249,7 @@ def find_faces(
                 break
             pts = undistort_pixels(cam, feats.points[m[:, 0]])
             src = tm.features.points[m[:, 1]]
-            hit, why_h, stage_h = _one_face(ctx, tm, gray, k, bgr, spec, src, pts, opt, refine)
+            hit, why_h, stage_h = _one_face(tm, view, k, spec, src, pts, opt, refine)
             if hit is None:
                 if stage <= stage_h:
                     why, stage = why_h, stage_h
@@ -258,11 +268,9 @@ def find_faces(
 
 
 def _one_face(
-    ctx: TexturedContext,
     tm: TemplateModel,
-    gray: NDArray,
+    view: IdealView,
     k: int,
-    bgr: NDArray,
     spec: ObjectSpec,
     src: NDArray,
     pts: NDArray,
@@ -288,7 +296,7 @@ def _one_face(
             return None, (why or "matched face is not a convex quadrilateral"), max(stage, 3)
         if not (refine.ecc and (refine.ecc_left or k != 0)):
             return (hr.H, hr.n_inliers, -1.0), "", 5
-        He, corr = ecc_refine(gray, ctx.imaps[k], tm, hr.H, refine, None, bgr, spec)
+        He, corr = ecc_refine(view, tm, hr.H, refine, None, spec)
         if He is not None:
             return (He, hr.n_inliers, corr), "", 5
         why, stage = f"ECC alignment rejected (correlation {corr:.2f}, or it moved the face too far)", 4
@@ -334,20 +342,22 @@ def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
 
 
 def _crops(
-    ctx: TexturedContext, tm: TemplateModel, T: NDArray, gray: list[NDArray], bgr: tuple, spec: ObjectSpec
+    ctx: TexturedContext, tm: TemplateModel, T: NDArray, views: tuple[IdealView, IdealView], spec: ObjectSpec
 ) -> tuple[list, list]:
+    """The ideal crops (and colour masks) around the face at pose ``T`` in both images, and the
+    cameras, as :func:`photometric_refine` takes them.
+    """
     rig = ctx.rig
     cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
     Xc = transform_points(T, tm.to_object(tm.corners_px()))
     crops = []
-    for (K, Rk, tk), imap, g, im in zip(cams, ctx.imaps, gray, bgr, strict=True):
+    for (K, Rk, tk), view in zip(cams, views, strict=True):
         q = (Xc @ Rk.T + tk) @ K.T
         uv = q[:, :2] / q[:, 2:3]
-        x0, y0 = np.floor(uv.min(axis=0)).astype(int) - 6
-        x1, y1 = np.ceil(uv.max(axis=0)).astype(int) + 6
-        crops.append(
-            (imap.crop(g, x0, y0, x1, y1), int(x0), int(y0), imap.color_mask(im, spec, x0, y0, x1, y1))
-        )
+        x0, y0 = (int(v) - 6 for v in np.floor(uv.min(axis=0)))
+        x1, y1 = (int(v) + 6 for v in np.ceil(uv.max(axis=0)))
+        c = np.ascontiguousarray
+        crops.append((c(view.crop(x0, y0, x1, y1)), x0, y0, c(view.color_mask(spec, x0, y0, x1, y1))))
     return crops, cams
 
 
@@ -368,8 +378,7 @@ def find_textured(
     ctx: TexturedContext,
     spec: ObjectSpec,
     tm: TemplateModel,
-    gray: list[NDArray],
-    bgr: tuple[NDArray, NDArray],
+    views: tuple[IdealView, IdealView],
     blobs: list[list[Blob]],
     scale: float,
     margin_px: int,
@@ -384,10 +393,9 @@ def find_textured(
     ctx : TexturedContext
     spec : ObjectSpec
     tm : TemplateModel
-    gray : list of ndarray, shape (H, W), uint8
-        Left and right grey images.
-    bgr : tuple of ndarray, shape (H, W, 3), uint8
-        Left and right colour images.
+    views : tuple of IdealView
+        The left and right BGR images (``view.image``) and their ideal crops (shared by the objects of
+        one detection).
     blobs : list of list of Blob
         The object's colour regions, left and right (found at ``scale``).
     scale : float
@@ -403,7 +411,7 @@ def find_textured(
     rejected : list of Detection
         ``found=False`` candidates with their reasons (one when no face was found at all).
     """
-    faces_l, why_l = find_faces(ctx, tm, gray[0], 0, bgr[0], spec, blobs[0], scale, margin_px, opt, refine)
+    faces_l, why_l = find_faces(ctx, tm, views[0], 0, spec, blobs[0], scale, margin_px, opt, refine)
     if not faces_l:
         return [], [not_found(spec.name, f"texture not found in the left image: {why_l}", "texture")]
     found, rejected = [], []
@@ -413,21 +421,14 @@ def find_textured(
         fr, how = None, "ORB left, predicted + ECC right"
         if opt.stereo_transfer and refine.ecc:
             HR, cr = ecc_refine(
-                gray[1],
-                ctx.imaps[1],
-                tm,
-                _transfer(ctx.rig, tm, fl.H),
-                refine,
-                opt.transfer_max_shift_px,
-                bgr[1],
-                spec,
+                views[1], tm, _transfer(ctx.rig, tm, fl.H), refine, opt.transfer_max_shift_px, spec
             )
             if HR is not None:
                 fr = FaceHit(HR, 0, cr, None)
         if fr is None:
             if right_faces is None:
                 right_faces, why_r = find_faces(
-                    ctx, tm, gray[1], 1, bgr[1], spec, blobs[1], scale, margin_px, opt, refine
+                    ctx, tm, views[1], 1, spec, blobs[1], scale, margin_px, opt, refine
                 )
             fr, how = _right_face(ctx, tm, fl.H, right_faces), "ORB in both images"
         if fr is None:
@@ -441,7 +442,7 @@ def find_textured(
                 )
             )
             continue
-        d = _stereo_pose(ctx, spec, tm, fl, fr, how, gray, bgr, opt, refine, checks)
+        d = _stereo_pose(ctx, spec, tm, fl, fr, how, views, opt, refine, checks)
         (found if d.found else rejected).append(d)
     return found, rejected
 
@@ -453,8 +454,7 @@ def _stereo_pose(
     fl: FaceHit,
     fr: FaceHit,
     how: str,
-    gray: list[NDArray],
-    bgr: tuple[NDArray, NDArray],
+    views: tuple[IdealView, IdealView],
     opt: TexturedOptions,
     refine: RefineOptions,
     checks: CheckOptions,
@@ -468,17 +468,20 @@ def _stereo_pose(
         return not_found(spec.name, reason, "texture", inl, bb)
 
     # homographies are in ideal pixels; the rig's functions take raw (distorted) pixels
+    # the grid and the corners (for a gross size check before any model is imposed: face edge
+    # lengths) in one triangulation
     g = tm.grid_px(opt.grid)
-    uv_l = distort(rig.left, perspective_transform(fl.H, g))
-    uv_r = distort(rig.right, perspective_transform(fr.H, g))
+    gc = np.vstack([g, tm.corners_px()])
+    n = len(g)
+    ideal_l, ideal_r = perspective_transform(fl.H, gc), perspective_transform(fr.H, gc)
+    uvc_l, uvc_r = distort(rig.left, ideal_l), distort(rig.right, ideal_r)
+    uv_l, uv_r, c_l, c_r = uvc_l[:n], uvc_r[:n], uvc_l[n:], uvc_r[n:]
     p_obj = tm.to_object(g)
-    X = triangulate(rig, uv_l, uv_r)
+    Xc = triangulate_ideal(rig, ideal_l, ideal_r)
+    X = Xc[:n]
     if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):
         return reject("triangulated face behind the camera (left/right mismatch)")
-    # a gross size check before any model is imposed: face edge lengths from the corner points
-    c_l = distort(rig.left, perspective_transform(fl.H, tm.corners_px()))
-    c_r = distort(rig.right, perspective_transform(fr.H, tm.corners_px()))
-    size_err, edges, expect = face_size_error(triangulate(rig, c_l, c_r), tm.size_m)
+    size_err, edges, expect = face_size_error(Xc[n:], tm.size_m)
     if size_err > checks.max_size_error:
         return reject(
             f"face size off by {100 * size_err:.0f}% (edges {np.round(edges * 1000, 1).tolist()} mm, "
@@ -491,10 +494,10 @@ def _stereo_pose(
     sym = None
     if not refine.photometric:
         T, el, er = refine_pose_stereo(rig, T, p_obj, uv_l, uv_r)
-        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        crops, cams = _crops(ctx, tm, T, views, spec)
         pr = photometric_refine(tm, T, crops, cams, replace(refine, photo_iters=0))
     else:
-        crops, cams = _crops(ctx, tm, T, gray, bgr, spec)
+        crops, cams = _crops(ctx, tm, T, views, spec)
         pr = photometric_refine(tm, T, crops, cams, refine)
         if tm.half_turn_corr > refine.half_turn_check:
             # half a turn about the face normal: the same footprint, the texture decides

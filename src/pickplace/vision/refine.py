@@ -4,7 +4,8 @@ Homographies are exact only without lens distortion, so every alignment here run
 *ideal* image (the raw image remapped to the distortion-free camera with the same K, :class:`IdealMap`).
 
 - :func:`ecc_refine`: one image, a texture -> ideal-pixel homography refined by ECC
-  (``cv2.findTransformECC``, homography model; occluders masked out by colour).
+  (``cv2.findTransformECC``, homography model; occluders masked out by colour), on the crops of an
+  :class:`IdealView` (one image's ideal-image regions, made once per detection).
 - :func:`photometric_refine`: both images at once, the face pose (6 DoF + gain/bias per image) by
   Gauss-Newton on the template's intensities; it also measures the fraction of the face that the images
   confirm (the detection score).
@@ -23,7 +24,7 @@ from numpy.typing import NDArray
 from scipy.optimize import least_squares
 
 from pickplace.camera import Camera, StereoRig
-from pickplace.geometry import make_T, rotvec_to_R, transform_points
+from pickplace.geometry import make_T, transform_points
 from pickplace.vision._kernels import photo_image_pass
 from pickplace.vision.features import perspective_transform
 from pickplace.vision.segment import hsv_mask
@@ -36,6 +37,7 @@ __all__ = [
     "RefineOptions",
     "PhotometricResult",
     "IdealMap",
+    "IdealView",
     "distort",
     "ecc_refine",
     "photometric_refine",
@@ -62,7 +64,8 @@ class RefineOptions:
     ecc_sure_corr : float
         ... unless it correlates at least this well.
     ecc_oversample : float
-        Template pixels per image pixel in the ECC alignment.
+        Template pixels per image pixel in the ECC alignment (1.0: the same poses as 1.5 after the
+        photometric stereo refinement, to 0.01 mm in the median, at half the ECC time).
     ecc_border_px : float
         Border of the face (image pixels) left out of the ECC and photometric alignments.
     ecc_iters : int
@@ -77,7 +80,8 @@ class RefineOptions:
     photo_oversample : float
         Template samples per image pixel in that alignment.
     photo_iters : int
-        Gauss-Newton iterations.
+        Gauss-Newton iterations (2: the same instances found as with 3 on the cluttered development
+        seeds 300-319 and 400-429, position medians 0.18 / 0.16 mm either way).
     confirm_contrast : float
         A face sample is *confirmed* by an image when it shows the object's colour there and its
         intensity matches the template's (after gain and bias) within this fraction of the template's
@@ -92,14 +96,14 @@ class RefineOptions:
     ecc_min_corr: float = 0.75
     ecc_sure_corr: float = 0.93
     ecc_max_shift_px: float = 20.0
-    ecc_oversample: float = 1.5
+    ecc_oversample: float = 1.0
     ecc_border_px: float = 1.0
     ecc_iters: int = 30
     ecc_eps: float = 1e-3
     ecc_blur: int = 3
     photometric: bool = True
     photo_oversample: float = 0.75
-    photo_iters: int = 3
+    photo_iters: int = 2
     confirm_contrast: float = 0.4
     half_turn_check: float = 0.3
 
@@ -201,26 +205,100 @@ class IdealMap:
         """Where the ideal crop shows the object's colour (255), closed over dark texture strokes and
         slightly dilated: pixels outside are other things (an occluder) and are not compared.
         """
-        c = self.crop(bgr, x0, y0, x1, y1, as_float=False)
-        m = hsv_mask(c, spec.hsv_lower, spec.hsv_upper)
-        m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
-        return cv2.dilate(m, _ELL3)
+        return _color_mask(self.crop(bgr, x0, y0, x1, y1, as_float=False), spec)
+
+
+class IdealView:
+    """One raw BGR image seen through its camera's :class:`IdealMap`, for one detection: the ideal-image
+    regions asked for are remapped once (colour), with ``pad`` pixels more on each side, and a region
+    inside one already made is cut from it (the same pixels). The ECC of a face and the stereo
+    alignment after it ask for nearly the same region; the grey crop and every object's colour mask
+    come from the one colour remap.
+
+    Parameters
+    ----------
+    imap : IdealMap
+        The camera's remap tables.
+    image : ndarray, shape (H, W, 3), uint8
+        The raw BGR image.
+    pad : int
+        Pixels added on each side of a region made.
+    """
+
+    def __init__(self, imap: IdealMap, image: NDArray, pad: int = 4) -> None:
+        self.imap = imap
+        self.image = image
+        self.pad = int(pad)
+        self._regions: list[tuple[tuple[int, int, int, int], NDArray, dict]] = []
+
+    @property
+    def cam(self) -> Camera:
+        """The camera."""
+        return self.imap.cam
+
+    def _region(self, x0: int, y0: int, x1: int, y1: int) -> tuple[tuple[int, int, int, int], NDArray, dict]:
+        for r in self._regions:
+            a, b, c, d = r[0]
+            if a <= x0 and b <= y0 and x1 <= c and y1 <= d:
+                return r
+        p = self.pad
+        box = (x0 - p, y0 - p, x1 + p, y1 + p)
+        r = (box, self.imap.crop(self.image, *box, as_float=False), {})
+        self._regions.append(r)
+        return r
+
+    def crop(self, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.float32]:
+        """The grey region ``[x0, x1) x [y0, y1)`` of the ideal image (float32)."""
+        box, bgr, made = self._region(x0, y0, x1, y1)
+        if "gray" not in made:
+            made["gray"] = cv2.cvtColor(bgr, cv2.COLOR_BGR2GRAY).astype(np.float32)
+        return made["gray"][y0 - box[1] : y1 - box[1], x0 - box[0] : x1 - box[0]]
+
+    def color_mask(self, spec: ObjectSpec, x0: int, y0: int, x1: int, y1: int) -> NDArray[np.uint8]:
+        """:meth:`IdealMap.color_mask` of the region (made over the whole padded region, then cut)."""
+        box, bgr, made = self._region(x0, y0, x1, y1)
+        key = ("mask", tuple(spec.hsv_lower), tuple(spec.hsv_upper))
+        if key not in made:
+            made[key] = _color_mask(bgr, spec)
+        return made[key][y0 - box[1] : y1 - box[1], x0 - box[0] : x1 - box[0]]
+
+
+def _color_mask(bgr_ideal: NDArray, spec: ObjectSpec) -> NDArray[np.uint8]:
+    m = hsv_mask(bgr_ideal, spec.hsv_lower, spec.hsv_upper)
+    m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL5)
+    return cv2.dilate(m, _ELL3)
 
 
 def ecc_refine(
-    gray: NDArray,
-    imap: IdealMap,
+    view: IdealView,
     tm: TemplateModel,
     H: NDArray,
     opt: RefineOptions,
     max_shift_px: float | None = None,
-    bgr: NDArray | None = None,
     spec: ObjectSpec | None = None,
 ) -> tuple[NDArray | None, float]:
     """Photometric (ECC) refinement of a texture -> *ideal* image pixel homography.
 
-    Returns the refined H and its ECC correlation, or ``(None, corr)`` when ECC fails, correlates below
-    ``opt.ecc_min_corr`` or moves a corner more than ``max_shift_px`` (default ``opt.ecc_max_shift_px``).
+    Parameters
+    ----------
+    view : IdealView
+        The image (its ideal crops).
+    tm : TemplateModel
+    H : ndarray, shape (3, 3)
+        Texture pixels -> ideal image pixels, the start.
+    opt : RefineOptions
+    max_shift_px : float, optional
+        Default ``opt.ecc_max_shift_px``.
+    spec : ObjectSpec, optional
+        Given, only pixels of the object's colour are compared (occluders left out).
+
+    Returns
+    -------
+    H : ndarray, shape (3, 3) or None
+        The refined homography; None when ECC fails, correlates below ``opt.ecc_min_corr`` or moves
+        the face more than ``max_shift_px``.
+    corr : float
+        The ECC correlation (-1 when it failed).
     """
     max_shift = opt.ecc_max_shift_px if max_shift_px is None else max_shift_px
     corners = perspective_transform(H, tm.corners_px())
@@ -228,7 +306,7 @@ def ecc_refine(
     quad_area = cv2.contourArea(corners.astype(np.float32).reshape(-1, 1, 2))
     # the template at about the face's resolution in the image (oversampled, never above the texture's)
     s = float(np.clip(opt.ecc_oversample * np.sqrt(max(quad_area, 1.0) / (w * h)), 0.05, 1.0))
-    small = cv2.resize(tm.gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA) if s < 1 else tm.gray
+    small = tm.resized(tm.size_at(s))
     sh, sw = small.shape
     sx, sy = sw / w, sh / h
     # texture px -> small px: p_s = (p + 0.5) * s - 0.5 ; a border is dropped (the face edge mixes
@@ -239,11 +317,11 @@ def ecc_refine(
     W0 = H @ np.linalg.inv(S)
     x0, y0 = np.floor(corners.min(axis=0)).astype(int) - 6
     x1, y1 = np.ceil(corners.max(axis=0)).astype(int) + 6
-    W_img, H_img = imap.cam.image_size
+    W_img, H_img = view.cam.image_size
     if x1 <= 0 or y1 <= 0 or x0 >= W_img or y0 >= H_img or x1 - x0 < 8 or y1 - y0 < 8:
         return None, -1.0
-    crop = imap.crop(gray, x0, y0, x1, y1)
-    mask = imap.color_mask(bgr, spec, x0, y0, x1, y1) if bgr is not None else None
+    crop = view.crop(x0, y0, x1, y1)
+    mask = view.color_mask(spec, x0, y0, x1, y1) if spec is not None else None
     Tsh = np.array([[1.0, 0, -x0], [0, 1.0, -y0], [0, 0, 1.0]])
     W = Tsh @ W0
     W = (W / W[2, 2]).astype(np.float32)
@@ -291,10 +369,14 @@ def refine_pose_stereo(
     x = x0
     if iterate:
         x = least_squares(lambda x: proj(x) - obs, x0, method="lm", x_scale="jac", max_nfev=200).x
-    T = make_T(rotvec_to_R(x[:3]), x[3:])
+    T = make_T(_rodrigues(x[:3]), x[3:])
     r = (proj(x) - obs).reshape(2, -1, 2)
     rms = np.sqrt((r**2).sum(axis=2).mean(axis=1))
     return T, float(rms[0]), float(rms[1])
+
+
+def _rodrigues(v: NDArray) -> NDArray:
+    return cv2.Rodrigues(np.asarray(v, dtype=np.float64).reshape(3, 1))[0]
 
 
 def photometric_refine(
@@ -334,13 +416,8 @@ def photometric_refine(
     uv = q[:, :2] / q[:, 2:3]
     side = np.linalg.norm(np.roll(uv, -1, axis=0) - uv, axis=1)
     s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
-    small = cv2.resize(tm.gray, None, fx=s, fy=s, interpolation=cv2.INTER_AREA).astype(np.float32)
-    sh, sw = small.shape
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
-    jj, ii = np.mgrid[b : sh - b, b : sw - b]
-    tvals = small[jj, ii].ravel().astype(np.float64)
-    uv_t = np.column_stack([(ii.ravel() + 0.5) * (w / sw) - 0.5, (jj.ravel() + 0.5) * (h / sh) - 0.5])
-    P = tm.to_object(uv_t)
+    tvals, P = tm.samples(tm.size_at(s), b)
     grads = []
     for img, _, _, _ in crops:
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
@@ -382,7 +459,7 @@ def photometric_refine(
             d = -np.linalg.solve(JtJ + 1e-9 * np.eye(10), Jtr)
         except np.linalg.LinAlgError:
             break
-        dR = rotvec_to_R(d[3:6])
+        dR = _rodrigues(d[3:6])
         T = make_T(dR @ T[:3, :3], T[:3, 3] + d[0:3])
         for k in range(len(crops)):
             ab[k] += d[6 + 2 * k : 8 + 2 * k]
