@@ -127,6 +127,14 @@ def correct_matches(
     return x1 - lam[:, None] * n_, x2 - lam[:, None] * n
 
 
+def _matched(a: ArrayLike, b: ArrayLike, name_a: str, name_b: str) -> tuple[NDArray, NDArray]:
+    """Two (N, 2) point sets of the same shape (their parameter names in the error)."""
+    pa, pb = _pts2(a, name_a), _pts2(b, name_b)
+    if pa.shape != pb.shape:
+        raise ValueError(f"{name_a} {pa.shape} and {name_b} {pb.shape} differ in shape")
+    return pa, pb
+
+
 def triangulate(
     rig: StereoRig, uv_left: ArrayLike, uv_right: ArrayLike, correct: bool = True, method: str = "niter2"
 ) -> NDArray[np.float64]:
@@ -148,10 +156,7 @@ def triangulate(
     ndarray, shape (N, 3), float64
         Points in the left camera frame, in the units of ``rig.T``.
     """
-    ul = _pts2(uv_left, "uv_left")
-    ur = _pts2(uv_right, "uv_right")
-    if ul.shape != ur.shape:
-        raise ValueError(f"uv_left {ul.shape} and uv_right {ur.shape} differ in shape")
+    ul, ur = _matched(uv_left, uv_right, "uv_left", "uv_right")
     if len(ul) == 0:
         return np.zeros((0, 3))
     return triangulate_ideal(
@@ -181,10 +186,7 @@ def triangulate_ideal(
     ndarray, shape (N, 3), float64
         Points in the left camera frame.
     """
-    il = _pts2(ideal_left, "ideal_left")
-    ir = _pts2(ideal_right, "ideal_right")
-    if il.shape != ir.shape:
-        raise ValueError(f"ideal_left {il.shape} and ideal_right {ir.shape} differ in shape")
+    il, ir = _matched(ideal_left, ideal_right, "ideal_left", "ideal_right")
     if len(il) == 0:
         return np.zeros((0, 3))
     if correct:
