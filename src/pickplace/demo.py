@@ -360,6 +360,16 @@ def _kernel_warm_up():
             proc.wait()
 
 
+def _await_warm_up(proc, timeout_s: float = 120.0) -> None:
+    """Let the warm-up process finish before a stage that needs its kernels: a kernel not yet in
+    numba's cache would be compiled a second time here, beside the warm-up on the other core.
+    """
+    import subprocess
+
+    with contextlib.suppress(subprocess.TimeoutExpired):
+        proc.wait(timeout=timeout_s)
+
+
 def _run_stage(stage: DemoStage) -> str:
     """Run one stage's function, recording the stage's own command; the last line it has to say."""
     if stage.call is None:
@@ -409,10 +419,12 @@ def run_demo(
     t_all = time.perf_counter()
     stage_s: dict[str, float] = {}
     outputs: dict[str, str] = {}
-    with _kernel_warm_up(), atomic_output_dir(out_dir, [wc.path], kind="demo") as tmp, _cwd(tmp):
+    with _kernel_warm_up() as warm, atomic_output_dir(out_dir, [wc.path], kind="demo") as tmp, _cwd(tmp):
         for k, st in enumerate(stages, start=1):
             log(f"[{k}/{len(stages) + 1}] {st.title} ...")
             t0 = time.perf_counter()
+            if st.argv[:1] in (("detect",), ("roadmap",), ("plan",)):
+                _await_warm_up(warm)
             outputs[st.title] = _run_stage(st)
             stage_s[st.title] = time.perf_counter() - t0
             log(f"      {stage_s[st.title]:.1f} s  {outputs[st.title][:150]}")

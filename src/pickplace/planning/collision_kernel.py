@@ -452,31 +452,64 @@ def _clear_at(
     """
     _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
     S = s_radius.shape[0]
-    if hint >= 0:
-        if not _static_clear(hint, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius,
-                             g_first, g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o,
-                             tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):  # fmt: skip
-            return hint
-    elif hint <= -2:
-        if not _self_clear(-hint - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X,
-                           S, s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd,
-                           tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb):  # fmt: skip
-            return hint
-    for i in sp_rows:
-        if i != hint and not _static_clear(
+    # the hint first, then the static rows, then the self rows: one call site per pair kind (each
+    # inlines a whole test, and the kernels' compile time grows with every copy)
+    n_s = sp_rows.shape[0]
+    for c in range(-1 if hint != -1 else 0, n_s + ss_rows.shape[0]):
+        if c < 0:
+            code = hint
+        else:
+            code = sp_rows[c] if c < n_s else -(ss_rows[c - n_s] + 2)
+            if code == hint:
+                continue
+        if code >= 0:
+            ok = _static_clear(
+                code, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first,
+                g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h,
+                tb_n, tb_off, tb_vals, Wp,
+            )  # fmt: skip
+        else:
+            ok = _self_clear(
+                -code - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S,
+                s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h,
+                tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb,
+            )  # fmt: skip
+        if not ok:
+            return code
+    return -1
+
+
+@njit(cache=True, nogil=True)
+def _cull(
+    q, delta, sp_in, ss_in, sp_out, ss_out, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
+    scratch, cand, R, p, X, parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius,
+    g_first, g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
+    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
+):  # fmt: skip
+    """The static rows ``sp_in`` and self rows ``ss_in`` that ``q`` does not clear for ``delta`` of
+    the edge (see :func:`_clear_at`), written to ``sp_out`` / ``ss_out``; returns their counts.
+    """
+    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+    S = s_radius.shape[0]
+    n_sp = 0
+    for i in sp_in:
+        if not _static_clear(
             i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
             sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
             tb_off, tb_vals, Wp,
         ):  # fmt: skip
-            return i
-    for i in ss_rows:
-        if -(i + 2) != hint and not _self_clear(
-            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
-            g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
-            Wp, L, ss_ma, ss_mb,
+            sp_out[n_sp] = i
+            n_sp += 1
+    n_ss = 0
+    for i in ss_in:
+        if not _self_clear(
+            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius,
+            gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
+            tb_vals, Wp, L, ss_ma, ss_mb,
         ):  # fmt: skip
-            return -(i + 2)
-    return -1
+            ss_out[n_ss] = i
+            n_ss += 1
+    return n_sp, n_ss
 
 
 @njit(cache=True, nogil=True)
@@ -552,28 +585,10 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     # every later test: on a free edge most pairs are far from each other
     for i in range(nq):
         q[i] = q1[i] + 0.5 * dq[i]
-    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
-    S = s_radius.shape[0]
     sp_rows = np.empty(sp_pair.shape[0], np.int64)
-    n_sp = 0
-    for i in range(sp_pair.shape[0]):
-        if not _static_clear(
-            i, q, 0.5, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
-            sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
-            tb_off, tb_vals, Wp,
-        ):  # fmt: skip
-            sp_rows[n_sp] = i
-            n_sp += 1
     ss_rows = np.empty(Pm, np.int64)
-    n_ss = 0
-    for i in range(Pm):
-        if not _self_clear(
-            i, q, 0.5, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
-            g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals,
-            Wp, L, ss_ma, ss_mb,
-        ):  # fmt: skip
-            ss_rows[n_ss] = i
-            n_ss += 1
+    n_sp, n_ss = _cull(q, 0.5, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows, ss_rows, sinf, ginf,
+                       ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X, *model)  # fmt: skip
     sp_rows = sp_rows[:n_sp]
     ss_rows = ss_rows[:n_ss]
     states = 1
@@ -644,29 +659,11 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 top = ti
                 for i in range(nq):
                     q[i] = q1[i] + ((a + b) / (2.0 * n_fine)) * dq[i]
-                _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
                 states += 1
-                half = (b - a) / (2.0 * n_fine)
-                n_t = 0
-                for i in sp_rows:
-                    if not _static_clear(
-                        i, q, half, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first,
-                        g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo,
-                        tb_h, tb_n, tb_off, tb_vals, Wp,
-                    ):  # fmt: skip
-                        sp_top[n_t] = i
-                        n_t += 1
-                sp_cur = sp_top[:n_t]
-                n_t = 0
-                for i in ss_rows:
-                    if not _self_clear(
-                        i, q, half, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S,
-                        s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo,
-                        tb_h, tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb,
-                    ):  # fmt: skip
-                        ss_top[n_t] = i
-                        n_t += 1
-                ss_cur = ss_top[:n_t]
+                n_t, m_t = _cull(q, (b - a) / (2.0 * n_fine), sp_rows, ss_rows, sp_top, ss_top, sinf,
+                                 ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X,
+                                 *model)  # fmt: skip
+                sp_cur, ss_cur = sp_top[:n_t], ss_top[:m_t]
                 if len(sp_cur) + len(ss_cur) == 0:
                     continue  # the middle clears the whole top interval
             h = w // 2
