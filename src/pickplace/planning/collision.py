@@ -443,12 +443,9 @@ class CollisionChecker:
         t = self.M[:, :3, 3]
         travel = np.zeros(len(self.parents))
         for j in range(1, len(self.parents)):
-            if self.kinds[j] == "P":
+            if self.kinds[j] == "P":  # limits are finite (Robot clamps unbounded ones)
                 i = self.idx_q[j]
-                lim = max(abs(float(self.robot.lower[i])), abs(float(self.robot.upper[i])))
-                if not np.isfinite(lim):
-                    raise ValueError(f"prismatic joint {m.names[j]} needs finite limits for the motion bound")
-                travel[j] = lim
+                travel[j] = max(abs(float(self.robot.lower[i])), abs(float(self.robot.upper[i])))
         for jj in np.unique(self.s_joint):  # spheres of one joint share its chain
             rows = np.flatnonzero(self.s_joint == jj)
             ch = self.chain[jj]
@@ -1080,7 +1077,14 @@ class CollisionChecker:
         """
         Q = q1 + _probe_params(n_fine)[:, None] * dq
         M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (probes, P)
-        for r in np.argsort(M.min(axis=1)):
+        return self._some_state_collides(Q, M, len(Q))
+
+    def _some_state_collides(self, Q: NDArray, M: NDArray, most: int) -> bool:
+        """Whether one of the ``most`` states of ``Q`` (N, nq) with the deepest sphere overlaps
+        (bounds ``M`` (N, P)) collides: per state its pairs in doubt, deepest first, the convex hulls'
+        distance (cheap) and, where they touch, the exact check (counted in ``stats.states``).
+        """
+        for r in np.argsort(M.min(axis=1))[:most]:
             cand = np.flatnonzero(M[r] < 0.0)
             if len(cand) == 0:
                 break  # sorted: the rest are clear too
@@ -1089,7 +1093,7 @@ class CollisionChecker:
             for c in cand[np.argsort(M[r, cand])].tolist():
                 self.stats.hull_pairs += 1
                 if pin.computeDistance(self.hmodel, self.hdata, c).min_distance > _GJK_TOL:
-                    continue  # the convex hulls are apart (cheap); else the exact check decides
+                    continue
                 self.stats.exact_pairs += 1
                 if pin.computeCollision(self.cmodel, self.gdata, c):
                     return True
@@ -1117,13 +1121,8 @@ class CollisionChecker:
         if n_doubt > _MOST_DOUBTS:
             # many samples in doubt: often a blocked edge, whose deepest sphere overlaps are in the
             # collision. A few exact checks there end it early; else the distance-anchored search
-            for r in np.argsort(M.min(axis=1))[:_FIRST_EXACT]:
-                cand = np.flatnonzero(M[r] < 0.0)
-                pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, Q[r])
-                for c in cand[np.argsort(M[r, cand])]:
-                    self.stats.exact_pairs += 1
-                    if pin.computeCollision(self.cmodel, self.gdata, int(c)):
-                        return False
+            if self._some_state_collides(Q, M, _FIRST_EXACT):
+                return False
             return self._edge_free_anchored(q1, q1 + dq, n_fine, resolution, coarse_inflation_m)
         psweep = self.Wp @ np.abs(dq)  # (P,) bound on each pair's distance change per unit of t
         cand = np.flatnonzero((M < 0.0).any(axis=0))
