@@ -350,166 +350,115 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     return tb_vals[cell, 0] - pen
 
 
-@njit(cache=True, inline="always")
-def _static_clear(
-    i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
-    sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
-    tb_vals, Wp,
-):  # fmt: skip
-    """Static pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`)."""
-    k, g, o = sp_pair[i], sp_g[i], sp_o[i]
-    m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
-    if m - gb_radius[g] - delta * ginf[g] >= 0.0:
-        return True
-    t = tb_of[k]
-    if t >= 0:  # a table is one lookup: before the spheres, which are many
-        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-        if lb - delta * psweep[k] >= 0.0:
-            return True
-    for s in range(g_first[g], g_first[g] + g_count[g]):
-        d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
-        if d - s_radius[s] - delta * sinf[s] < 0.0:
-            return False
-    return True
-
-
-@njit(cache=True, inline="always")
-def _self_clear(
-    i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius, gb_radius,
-    g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L,
-    ss_ma, ss_mb,
-):  # fmt: skip
-    """Self pair row ``i`` cleared at ``q`` for ``delta`` of the edge (see :func:`_clear_at`).
-
-    Geometry spheres first, then each geometry's spheres against the other's bounding sphere, and
-    only the sphere pairs that both of those leave are tested one by one.
-    """
-    k, a, b = ss_pair[i], ss_a[i], ss_b[i]
-    nq = q.shape[0]
-    xa0, xa1, xa2 = X[S + a, 0], X[S + a, 1], X[S + a, 2]
-    xb0, xb1, xb2 = X[S + b, 0], X[S + b, 1], X[S + b, 2]
-    Ra = gb_radius[a] + delta * ssa_inf[i]
-    Rb = gb_radius[b] + delta * ssb_inf[i]
-    d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
-    if math.sqrt(d0 * d0 + d1 * d1 + d2 * d2) >= Ra + Rb:
-        return True
-    t = tb_of[k]
-    if t >= 0:  # a table is one lookup: before the sphere pairs, which are many
-        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-        if lb - delta * psweep[k] >= 0.0:
-            return True
-    fb, nb = g_first[b], g_count[b]
-    n_c = 0
-    for sb in range(nb):  # b's spheres (inflated by their motion relative to a) near a's sphere
-        x = 0.0
-        if delta > 0.0:
-            for j in range(nq):
-                x += ss_mb[i, j] * L[fb + sb, j] * absdq[j]
-        rb = s_radius[fb + sb] + delta * x
-        d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
-        if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
-            scratch[n_c] = rb
-            cand[n_c] = fb + sb
-            n_c += 1
-    if n_c > 0:
-        for sa in range(g_first[a], g_first[a] + g_count[a]):
-            x = 0.0
-            if delta > 0.0:
-                for j in range(nq):
-                    x += ss_ma[i, j] * L[sa, j] * absdq[j]
-            ra = s_radius[sa] + delta * x
-            d0, d1, d2 = X[sa, 0] - xb0, X[sa, 1] - xb1, X[sa, 2] - xb2
-            if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
-                continue
-            for c in range(n_c):
-                sb = cand[c]
-                d0, d1, d2 = X[sa, 0] - X[sb, 0], X[sa, 1] - X[sb, 1], X[sa, 2] - X[sb, 2]
-                rr = ra + scratch[c]
-                if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
-                    return False
-    return True
-
-
 @njit(cache=True, nogil=True)
-def _clear_at(
-    q, delta, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, sp_rows, ss_rows,
-    R, p, X,
+def _test_pairs(
+    q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, sinf, ginf, ssa_inf, ssb_inf, ssa_rate,
+    ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
 ):  # fmt: skip
-    """Whether every pair is apart at ``q`` by more than its motion over ``delta`` of the edge.
+    """Test the static rows ``sp_in`` and the self rows ``ss_in`` at ``q`` for ``delta`` of the edge.
 
-    Each sphere is inflated by ``delta`` times its own motion bound per unit of edge parameter
-    (``sinf`` (S,), geometry spheres ``ginf`` (G,); for a self pair, only the joints that move the
-    two geometries apart count), so a pass covers every state within ``delta`` of ``q`` on the
-    edge. ``delta`` 0: the plain test at ``q``. A pair the spheres cannot clear may be cleared by its
-    distance table (``tb_of`` (P,): table index or -1).
+    A pair is cleared when it is apart at ``q`` by more than its motion over ``delta`` of the edge:
+    each sphere is inflated by ``delta`` times its own motion bound per unit of edge parameter
+    (``sinf`` (S,), geometry spheres ``ginf`` (G,); for a self pair only the joints that move the
+    two geometries apart count: ``ssa_inf``/``ssb_inf`` (Pm,) for the geometry spheres,
+    ``ssa_rate``/``ssb_rate`` (Pm, most) for their spheres), so a pass covers every state within
+    ``delta`` of ``q``. ``delta`` 0: the plain test at ``q``. A pair the spheres cannot clear may be
+    cleared by its distance table (``tb_of`` (P,): table index or -1), looked up before the
+    spheres, which are many.
 
-    Returns -1 when every pair is cleared, else the first pair row not cleared: ``r >= 0`` static row
-    ``r``, ``-(r + 2)`` self row ``r``. ``hint`` (such a code, or -1) is tested first: the pair that
-    stopped the last test usually stops the next one.
+    Returns ``(code, n_sp, n_ss)``. ``collect`` False: ``code`` -1 when every pair is cleared, else
+    the first row not cleared (``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``), with
+    ``hint`` (such a code, or -1) tested first: the pair that stopped the last test usually stops
+    the next one. ``collect`` True: every row is tested and the rows not cleared are written to
+    ``sp_out[:n_sp]`` / ``ss_out[:n_ss]``.
+
+    The pair tests are written out here rather than called: an inlined numba function taking the
+    model's arrays costs an increment and a decrement of each array's reference count per call
+    (about 0.3 us per static pair, measured: 8x the test itself).
     """
     _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
     S = s_radius.shape[0]
-    # the hint first, then the static rows, then the self rows: one call site per pair kind (each
-    # inlines a whole test, and the kernels' compile time grows with every copy)
-    n_s = sp_rows.shape[0]
-    for c in range(-1 if hint != -1 else 0, n_s + ss_rows.shape[0]):
+    n_s = sp_in.shape[0]
+    n_sp = 0
+    n_ss = 0
+    for c in range(-1 if (hint != -1 and not collect) else 0, n_s + ss_in.shape[0]):
         if c < 0:
             code = hint
         else:
-            code = sp_rows[c] if c < n_s else -(ss_rows[c - n_s] + 2)
-            if code == hint:
+            code = sp_in[c] if c < n_s else -(ss_in[c - n_s] + 2)
+            if code == hint and not collect:
                 continue
-        if code >= 0:
-            ok = _static_clear(
-                code, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first,
-                g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h,
-                tb_n, tb_off, tb_vals, Wp,
-            )  # fmt: skip
-        else:
-            ok = _self_clear(
-                -code - 2, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S,
-                s_radius, gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h,
-                tb_n, tb_off, tb_vals, Wp, L, ss_ma, ss_mb,
-            )  # fmt: skip
+        ok = True
+        if code >= 0:  # static row: the geometry's sphere, its table, its spheres
+            k, g, o = sp_pair[code], sp_g[code], sp_o[code]
+            m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
+            if m - gb_radius[g] - delta * ginf[g] < 0.0:
+                t = tb_of[k]
+                if t < 0 or (
+                    _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                    - delta * psweep[k]
+                    < 0.0
+                ):
+                    for s in range(g_first[g], g_first[g] + g_count[g]):
+                        d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
+                        if d - s_radius[s] - delta * sinf[s] < 0.0:
+                            ok = False
+                            break
+        else:  # self row: geometry spheres, table, each geometry's spheres against the other's
+            i = -code - 2
+            k, a, b = ss_pair[i], ss_a[i], ss_b[i]
+            xa0, xa1, xa2 = X[S + a, 0], X[S + a, 1], X[S + a, 2]
+            xb0, xb1, xb2 = X[S + b, 0], X[S + b, 1], X[S + b, 2]
+            Ra = gb_radius[a] + delta * ssa_inf[i]
+            Rb = gb_radius[b] + delta * ssb_inf[i]
+            d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
+            if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + Rb) * (Ra + Rb):
+                t = tb_of[k]
+                if t < 0 or (
+                    _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                    - delta * psweep[k]
+                    < 0.0
+                ):
+                    # b's spheres near a's geometry sphere, then a's spheres near b's against those
+                    fb = g_first[b]
+                    n_c = 0
+                    for sb in range(g_count[b]):
+                        rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
+                        d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
+                        if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
+                            scratch[n_c] = rb
+                            cand[n_c] = fb + sb
+                            n_c += 1
+                    fa = g_first[a]
+                    for sa in range(g_count[a] if n_c > 0 else 0):
+                        ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
+                        d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
+                        if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
+                            continue
+                        for cc in range(n_c):
+                            sb = cand[cc]
+                            d0 = X[fa + sa, 0] - X[sb, 0]
+                            d1 = X[fa + sa, 1] - X[sb, 1]
+                            d2 = X[fa + sa, 2] - X[sb, 2]
+                            rr = ra + scratch[cc]
+                            if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                                ok = False
+                                break
+                        if not ok:
+                            break
         if not ok:
-            return code
-    return -1
-
-
-@njit(cache=True, nogil=True)
-def _cull(
-    q, delta, sp_in, ss_in, sp_out, ss_out, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
-    scratch, cand, R, p, X, parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius,
-    g_first, g_count, sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
-    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
-):  # fmt: skip
-    """The static rows ``sp_in`` and self rows ``ss_in`` that ``q`` does not clear for ``delta`` of
-    the edge (see :func:`_clear_at`), written to ``sp_out`` / ``ss_out``; returns their counts.
-    """
-    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
-    S = s_radius.shape[0]
-    n_sp = 0
-    for i in sp_in:
-        if not _static_clear(
-            i, q, delta, sinf, ginf, psweep, tb_of, X, S, s_radius, gb_radius, g_first, g_count,
-            sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, tb_nd, tb_js, tb_lo, tb_h, tb_n,
-            tb_off, tb_vals, Wp,
-        ):  # fmt: skip
-            sp_out[n_sp] = i
-            n_sp += 1
-    n_ss = 0
-    for i in ss_in:
-        if not _self_clear(
-            i, q, delta, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, X, S, s_radius,
-            gb_radius, g_first, g_count, ss_pair, ss_a, ss_b, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
-            tb_vals, Wp, L, ss_ma, ss_mb,
-        ):  # fmt: skip
-            ss_out[n_ss] = i
-            n_ss += 1
-    return n_sp, n_ss
+            if not collect:
+                return code, 0, 0
+            if code >= 0:
+                sp_out[n_sp] = code
+                n_sp += 1
+            else:
+                ss_out[n_ss] = -code - 2
+                n_ss += 1
+    return -1, n_sp, n_ss
 
 
 @njit(cache=True, nogil=True)
@@ -554,23 +503,36 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         pmax = max(pmax, psweep[k])
     sinf = _rowdot(L, absdq)
     ginf = _rowdot(Lg, absdq)
-    Pm = ss_pair.shape[0]
-    ssa_inf = np.empty(Pm)
-    ssb_inf = np.empty(Pm)
-    for i in range(Pm):
-        xa = 0.0
-        xb = 0.0
-        for j in range(nq):
-            xa += ss_ma[i, j] * Lg[ss_a[i], j] * absdq[j]
-            xb += ss_mb[i, j] * Lg[ss_b[i], j] * absdq[j]
-        ssa_inf[i] = xa
-        ssb_inf[i] = xb
-    tb_of = np.full(P, -1, np.int64)
-    for i in range(tb_pair.shape[0]):
-        tb_of[tb_pair[i]] = i
     most = 1
     for g in range(G):
         most = max(most, g_count[g])
+    Pm = ss_pair.shape[0]
+    ssa_inf = np.empty(Pm)
+    ssb_inf = np.empty(Pm)
+    ssa_rate = np.zeros((Pm, most))  # per self row, each sphere's motion relative to the other side
+    ssb_rate = np.zeros((Pm, most))
+    for i in range(Pm):
+        a, b = ss_a[i], ss_b[i]
+        xa = 0.0
+        xb = 0.0
+        for j in range(nq):
+            xa += ss_ma[i, j] * Lg[a, j] * absdq[j]
+            xb += ss_mb[i, j] * Lg[b, j] * absdq[j]
+        ssa_inf[i] = xa
+        ssb_inf[i] = xb
+        for s in range(g_count[a]):
+            x = 0.0
+            for j in range(nq):
+                x += ss_ma[i, j] * L[g_first[a] + s, j] * absdq[j]
+            ssa_rate[i, s] = x
+        for s in range(g_count[b]):
+            x = 0.0
+            for j in range(nq):
+                x += ss_mb[i, j] * L[g_first[b] + s, j] * absdq[j]
+            ssb_rate[i, s] = x
+    tb_of = np.full(P, -1, np.int64)
+    for i in range(tb_pair.shape[0]):
+        tb_of[tb_pair[i]] = i
     scratch = np.empty(most)
     cand = np.empty(most, np.int64)
     n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
@@ -587,8 +549,9 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         q[i] = q1[i] + 0.5 * dq[i]
     sp_rows = np.empty(sp_pair.shape[0], np.int64)
     ss_rows = np.empty(Pm, np.int64)
-    n_sp, n_ss = _cull(q, 0.5, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows, ss_rows, sinf, ginf,
-                       ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X, *model)  # fmt: skip
+    _, n_sp, n_ss = _test_pairs(q, 0.5, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows, ss_rows,
+                                True, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep, tb_of,
+                                scratch, cand, R, p, X, *model)  # fmt: skip
     sp_rows = sp_rows[:n_sp]
     ss_rows = ss_rows[:n_ss]
     states = 1
@@ -627,8 +590,9 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                     for i in range(nq):
                         q[i] = q1[i] + (e / n_fine) * dq[i]
                     states += 1
-                    code = _clear_at(q, 0.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq,
-                                     scratch, cand, sp_cur, ss_cur, R, p, X, *model)  # fmt: skip
+                    code, _, _ = _test_pairs(q, 0.0, hint, sp_cur, ss_cur, sp_rows, ss_rows, False, sinf,
+                                             ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep, tb_of,
+                                             scratch, cand, R, p, X, *model)  # fmt: skip
                     if code == -1:
                         cleared[e] = 0
                     else:
@@ -644,8 +608,9 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 for i in range(nq):
                     q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
-                code = _clear_at(q, (w / n_fine) / 2.0, hint, sinf, ginf, ssa_inf, ssb_inf, psweep,
-                                 tb_of, absdq, scratch, cand, sp_cur, ss_cur, R, p, X, *model)  # fmt: skip
+                code, _, _ = _test_pairs(q, (w / n_fine) / 2.0, hint, sp_cur, ss_cur, sp_rows, ss_rows,
+                                         False, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep,
+                                         tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
                 if code == -1:
                     cleared[e] = w
                     cleared_top[e] = top
@@ -660,9 +625,9 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 for i in range(nq):
                     q[i] = q1[i] + ((a + b) / (2.0 * n_fine)) * dq[i]
                 states += 1
-                n_t, m_t = _cull(q, (b - a) / (2.0 * n_fine), sp_rows, ss_rows, sp_top, ss_top, sinf,
-                                 ginf, ssa_inf, ssb_inf, psweep, tb_of, absdq, scratch, cand, R, p, X,
-                                 *model)  # fmt: skip
+                _, n_t, m_t = _test_pairs(q, (b - a) / (2.0 * n_fine), -1, sp_rows, ss_rows, sp_top, ss_top,
+                                          True, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep,
+                                          tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
                 sp_cur, ss_cur = sp_top[:n_t], ss_top[:m_t]
                 if len(sp_cur) + len(ss_cur) == 0:
                     continue  # the middle clears the whole top interval
