@@ -95,6 +95,7 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
         assert n >= 1
         assert ch.edge_free(a, b, STEP) == dense, "the checker differs from the dense exact check"
         assert dense or not ok, "the sphere pass proved an edge that collides at 0.5 deg"
+        assert n_doubt >= 0 or not dense, "a vertex hit on an edge that is free at 0.5 deg"
         proved += ok
         dense_free += dense
         blocked += not dense
@@ -290,3 +291,47 @@ def test_distance_tables_bound_the_exact_distance_at_their_cells_corners():
     finally:
         for o in list(wc.obstacles):
             r.remove_geometry(o.name)
+
+
+def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
+    """The hulls' vertices in the compiled pass: the separating-direction gap of a geometry to a
+    static shape never exceeds the pair's exact distance, a vertex inside a static solid is a real
+    collision, and the state test (then the exact check of what it leaves) answers as the plain
+    exact check; both the gaps and the hits are exercised.
+    """
+    from pickplace.planning.collision_kernel import _fk_points, _hull_gap, state_search
+
+    r = world.robot
+    ch = CollisionChecker(r)
+    A = ch._kargs
+    hv_first, hv_count, hv_local = ch._kmotion[4:7]
+    S, sp_pair, sp_g, sp_o = len(A[7]), A[15], A[16], A[17]
+    nj = len(A[0])
+    R, p, X = np.empty((nj, 3, 3)), np.empty((nj, 3)), np.empty((len(A[5]), 3))
+    hd, data = ch.hmodel.createData(), r.model.createData()
+    cm, gd = r.collision_model, r.collision_model.createData()
+    hits = gaps = 0
+    for q in _states(r, 5, 100):
+        exact = r.in_collision(q)
+        assert ch.in_collision(q) == exact
+        so, ss = np.empty(len(sp_pair), np.int64), np.empty(len(A[18]), np.int64)
+        hit, _, _ = state_search(q, so, ss, *A, *ch._kmotion)
+        assert exact or not hit, "a vertex hit where the exact check finds no collision"
+        hits += hit
+        _fk_points(q, *A[:7], R, p, X)
+        pin.updateGeometryPlacements(r.model, data, ch.hmodel, hd, q)
+        pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+        for row in range(len(sp_pair)):
+            g, o = sp_g[row], sp_o[row]
+            if hv_count[g] == 0:
+                continue
+            c = X[S + g]
+            gap, _ = _hull_gap(o, A[5][S + g], hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
+            if gap > 0:  # the hulls' distance is at most the meshes' (the meshes' only where needed)
+                k = int(sp_pair[row])
+                d = pin.computeDistance(ch.hmodel, hd, k).min_distance
+                if gap > d:
+                    d = pin.computeDistance(cm, gd, k).min_distance
+                assert gap <= d + 1e-9, (row, gap, d)
+                gaps += 1
+    assert gaps > 0 and hits > 0

@@ -23,9 +23,10 @@ from pickplace.planning.collision_kernel import (
     build_kernel_model,
     edge_search,
     kernel_margins,
+    state_search,
     warm_up,
 )
-from pickplace.planning.covers import convex_hull, convex_pieces, cover_spheres
+from pickplace.planning.covers import convex_hull, convex_pieces, cover_spheres, hull_vertices
 from pickplace.planning.planners import (
     DEFAULT_RANGE_RAD,
     FINAL_STEP_RAD,
@@ -77,6 +78,7 @@ __all__ = [
     "build_kernel_model",
     "edge_search",
     "kernel_margins",
+    "state_search",
     "warm_up",
     "CheckStats",
     "interpolate_edge",
@@ -84,6 +86,7 @@ __all__ = [
     "cover_spheres",
     "convex_hull",
     "convex_pieces",
+    "hull_vertices",
     # space
     "make_space_information",
     "JointValidityChecker",

@@ -49,8 +49,15 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
-from pickplace.planning.collision_kernel import build_kernel_model, edge_search, kernel_margins
-from pickplace.planning.covers import _radius, _sphere_count, convex_hull, convex_pieces, cover_spheres
+from pickplace.planning.collision_kernel import build_kernel_model, edge_search, kernel_margins, state_search
+from pickplace.planning.covers import (
+    _radius,
+    _sphere_count,
+    convex_hull,
+    convex_pieces,
+    cover_spheres,
+    hull_vertices,
+)
 from pickplace.robot import Robot, disable_cached_gjk_guess
 
 __all__ = [
@@ -114,6 +121,7 @@ class CheckStats:
     #                          state-by-state validator would have checked; a colliding edge counts
     #                          up to its end)
     sphere_edges: int = 0  # edges the compiled sphere pass proved free on its own
+    vertex_hits: int = 0  # states and edges the compiled pass proved in collision (a hull vertex)
 
     def to_dict(self) -> dict:
         """The counters as a plain dict."""
@@ -125,14 +133,12 @@ class CheckStats:
             "edge_states": self.edge_states,
             "covered": self.covered,
             "sphere_edges": self.sphere_edges,
+            "vertex_hits": self.vertex_hits,
         }
 
 
-def bisection_order(n: int) -> NDArray[np.int64]:
-    """Indices ``0..n-1`` in bisection (van der Corput-like) order: middle first, then quarters ..."""
-    if n <= 0:
-        return np.zeros(0, dtype=np.int64)
-    out, seen = [], np.zeros(n, bool)
+def _bisection_iter(n: int):
+    """Indices ``0..n-1`` in bisection order, lazily (see :func:`bisection_order`)."""
     queue = [(0, n - 1)]
     while queue:
         nxt = []
@@ -140,26 +146,19 @@ def bisection_order(n: int) -> NDArray[np.int64]:
             if lo > hi:
                 continue
             mid = (lo + hi) // 2
-            if not seen[mid]:
-                seen[mid] = True
-                out.append(mid)
+            yield mid
             nxt += [(lo, mid - 1), (mid + 1, hi)]
         queue = nxt
-    return np.asarray(out, dtype=np.int64)
+
+
+def bisection_order(n: int) -> NDArray[np.int64]:
+    """Indices ``0..n-1`` in bisection (van der Corput-like) order: middle first, then quarters ..."""
+    return np.fromiter(_bisection_iter(max(n, 0)), dtype=np.int64, count=max(n, 0))
 
 
 @functools.lru_cache(maxsize=4096)
 def _bisection_cached(n: int) -> tuple[int, ...]:
     return tuple(bisection_order(n).tolist())
-
-
-@functools.lru_cache(maxsize=4096)
-@functools.lru_cache(maxsize=64)
-def _bisection_rank(n: int) -> NDArray[np.int64]:
-    """Position of each index 0..n-1 in :func:`bisection_order` (n)."""
-    rank = np.empty(n, np.int64)
-    rank[bisection_order(n)] = np.arange(n)
-    return rank
 
 
 @functools.lru_cache(maxsize=4096)
@@ -173,7 +172,8 @@ def _unit_grid(n: int) -> NDArray[np.float64]:
 @functools.lru_cache(maxsize=4096)
 def _probe_params(n: int) -> NDArray[np.float64]:
     """Edge parameters of the probe samples of an edge of ``n`` steps (bisection order), read-only."""
-    t = _unit_grid(n)[np.flatnonzero(_bisection_rank(n + 1) < _PROBES)]
+    idx = np.sort(np.fromiter(_bisection_iter(n + 1), dtype=np.int64, count=min(_PROBES, n + 1)))
+    t = _unit_grid(n)[idx]
     t.flags.writeable = False
     return t
 
@@ -320,7 +320,7 @@ class CollisionChecker:
         self.s_center = np.vstack(centers) if centers else np.zeros((0, 3))
         self.s_radius = np.asarray(radii, float)
         self.s_joint = np.asarray(sjoint, dtype=np.int64)
-        self.L = self._motion_bounds()
+        self.L = self._motion_bounds(self.s_center, self.s_radius, self.s_joint)
         # pair tests. Static-vs-moving: every moving sphere against every static shape of a kind at
         # once (one matmul), then the smallest clearance per (geometry, shape). Moving-vs-moving: the
         # geometries' bounding spheres first, sphere-level tests only for the pairs they cannot clear.
@@ -349,6 +349,9 @@ class CollisionChecker:
         spairs: dict[str, list] = {"box": [], "cyl": [], "sph": []}  # (pair, geometry row, shape col)
         self_pairs = []
         static_col: dict[int, tuple[str, int]] = {}
+        # per kind, whether each static shape is the geometry itself (a primitive), not a box around
+        # a mesh: only inside a solid that is the geometry does a vertex prove a collision
+        self._st_solid: dict[str, list[bool]] = {"box": [], "cyl": [], "sph": []}
         for k, (a, b) in enumerate(self.pairs):
             ga, gb = objs[a], objs[b]
             if ga.parentJoint == 0 and gb.parentJoint == 0:
@@ -359,6 +362,9 @@ class CollisionChecker:
                     kind, T_inv, par = self._static_shape(objs[st])
                     static_col[st] = (kind, len(statics[kind]))
                     statics[kind].append((T_inv, par))
+                    self._st_solid[kind].append(
+                        isinstance(objs[st].geometry, (coal.Box, coal.Cylinder, coal.Sphere))
+                    )
                 kind, col = static_col[st]
                 spairs[kind].append((k, self.g_index[mv], col))
             else:
@@ -391,6 +397,7 @@ class CollisionChecker:
         for i, g in enumerate(moving):
             Lg[i] = self.L[self.g_spheres[g]].max(axis=0)
         self.Lg = Lg
+        self._vertex_sets(objs, moving)
         self.Wp = np.zeros((self.n_pairs, m.nq))
         self._rel_masks: dict[int, tuple[NDArray, NDArray]] = {}  # self pair -> joints moving a, b apart
 
@@ -425,8 +432,45 @@ class CollisionChecker:
         self._kargs = km.args()
         self._kmotion = km.motion()
 
-    def _motion_bounds(self) -> NDArray:
-        """L (S, nq): how far any point of sphere s moves per unit of joint j, in any configuration.
+    def _vertex_sets(self, objs: list, moving: list[int]) -> None:
+        """Per moving geometry, vertices whose hull contains it (in its joint's frame; see
+        :func:`~pickplace.planning.covers.hull_vertices`): ``hv_first``/``hv_count`` (G,),
+        ``hv_local`` (H, 3), ``hv_surf`` (G,) 1 where they lie on the geometry's surface, and ``Lh``
+        (G, nq) the motion bound of any of them per unit of each joint.
+        """
+        first, count, local, surf = [], [], [], []
+        Lh = np.zeros((len(moving), self.model.nq))
+        for i, g in enumerate(moving):
+            go = objs[g]
+            key = self._geom_key(go)
+            vkey = None if key is None else ("vertices", *key)
+            if vkey is not None and vkey in _SPHERE_CACHE:
+                V, on_surface = _SPHERE_CACHE[vkey]
+            else:
+                V, on_surface = hull_vertices(go.geometry)
+                if vkey is not None:
+                    _SPHERE_CACHE[vkey] = (V, on_surface)
+            P = go.placement.homogeneous
+            Vj = V @ P[:3, :3].T + P[:3, 3]
+            first.append(sum(count))
+            count.append(len(Vj))
+            local.append(Vj)
+            surf.append(int(on_surface and len(Vj) > 0))
+            if len(Vj):
+                c = (Vj.min(axis=0) + Vj.max(axis=0)) / 2
+                r = float(np.max(np.linalg.norm(Vj - c, axis=1)))
+                b = self._motion_bounds(c[None], np.array([r]), np.array([go.parentJoint]))[0]
+                # surface vertices lie inside the geometry's spheres, whose bound holds for them too
+                Lh[i] = np.minimum(b, self.Lg[i]) if on_surface else b
+        self.hv_first = np.asarray(first, dtype=np.int64)
+        self.hv_count = np.asarray(count, dtype=np.int64)
+        self.hv_local = np.vstack(local) if sum(count) else np.zeros((0, 3))
+        self.hv_surf = np.asarray(surf, dtype=np.int64)
+        self.Lh = Lh
+
+    def _motion_bounds(self, centers: NDArray, radii: NDArray, joints: NDArray) -> NDArray:
+        """L (S, nq): how far any point of sphere s (``centers`` (S, 3) in the frame of joint
+        ``joints[s]``, ``radii`` (S,)) moves per unit of joint j, in any configuration.
 
         A revolute joint moves a point at its distance from the joint's *axis line*; a prismatic
         joint at unit speed. Along the chain from joint j to the sphere, the next joint's origin sits
@@ -438,7 +482,7 @@ class CollisionChecker:
         inflation, pair bound and table penalty along an edge shrinks with it.
         """
         m = self.model
-        S = len(self.s_radius)
+        S = len(radii)
         L = np.zeros((S, m.nq))
         t = self.M[:, :3, 3]
         travel = np.zeros(len(self.parents))
@@ -446,10 +490,10 @@ class CollisionChecker:
             if self.kinds[j] == "P":  # limits are finite (Robot clamps unbounded ones)
                 i = self.idx_q[j]
                 travel[j] = max(abs(float(self.robot.lower[i])), abs(float(self.robot.upper[i])))
-        for jj in np.unique(self.s_joint):  # spheres of one joint share its chain
-            rows = np.flatnonzero(self.s_joint == jj)
+        for jj in np.unique(joints):  # spheres of one joint share its chain
+            rows = np.flatnonzero(joints == jj)
             ch = self.chain[jj]
-            c, r = self.s_center[rows], self.s_radius[rows]
+            c, r = centers[rows], radii[rows]
             D = np.linalg.norm(c, axis=1) + r  # from the origin of the next joint's (moved) frame
             for a in range(len(ch) - 1, -1, -1):
                 j = ch[a]
@@ -969,11 +1013,46 @@ class CollisionChecker:
 
     # ------------------------------------------------------------------ public API
     def in_collision(self, q: ArrayLike) -> bool:
-        """True when any checked pair collides at ``q`` (same answer as ``Robot.in_collision``)."""
+        """True when any checked pair collides at ``q`` (same answer as ``Robot.in_collision``).
+
+        The compiled sphere pass first; the pairs it leaves in doubt, deepest overlap first, by
+        their convex hulls' distance and, where the hulls touch, the exact check.
+        """
         self._ensure_current()
         q = np.asarray(q, float).reshape(1, -1)
-        m = self._pair_margins(q)[0] if self.use_spheres else None
-        return self._exact_state(q[0], m)
+        if not self.use_spheres or self._kargs is None:
+            return self._exact_state(q[0], self._pair_margins(q)[0] if self.use_spheres else None)
+        if len(self._always_exact):
+            if self._static_hit is None:
+                self._static_hit = self._exact_pairs_collide(q[0], self._always_exact)
+            if self._static_hit:
+                self.stats.states += 1
+                return True
+        sp_out = np.empty(len(self._kargs[15]), np.int64)
+        ss_out = np.empty(len(self._kargs[18]), np.int64)
+        hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kargs, *self._kmotion)
+        self.stats.states += 1
+        if hit:
+            self.stats.vertex_hits += 1
+            return True
+        if n_sp + n_ss == 0:
+            return False
+        cand = np.concatenate([self._kargs[15][sp_out[:n_sp]], self._kargs[18][ss_out[:n_ss]]])
+        self._place(q[0])
+        return self._pairs_collide(cand.tolist())
+
+    def _pairs_collide(self, cand: list[int]) -> bool:
+        """Whether one of the pairs ``cand`` collides at the placed state (:meth:`_place`): the convex
+        hulls' distance (cheap) and, where they touch, the exact check.
+        """
+        for c in cand:
+            self.stats.hull_pairs += 1
+            if pin.computeDistance(self.hmodel, self.hdata, c).min_distance > _GJK_TOL:
+                continue
+            self.stats.exact_pairs += 1
+            if pin.computeCollision(self.cmodel, self.gdata, c):
+                return True
+        return False
 
     def distance_lower_bounds(self, q: ArrayLike) -> NDArray[np.float64]:
         """Per checked pair (P,), the lower bound on its distance at ``q`` that edges are cleared
@@ -1090,13 +1169,8 @@ class CollisionChecker:
                 break  # sorted: the rest are clear too
             self.stats.states += 1
             self._place(Q[r])
-            for c in cand[np.argsort(M[r, cand])].tolist():
-                self.stats.hull_pairs += 1
-                if pin.computeDistance(self.hmodel, self.hdata, c).min_distance > _GJK_TOL:
-                    continue
-                self.stats.exact_pairs += 1
-                if pin.computeCollision(self.cmodel, self.gdata, c):
-                    return True
+            if self._pairs_collide(cand[np.argsort(M[r, cand])].tolist()):
+                return True
         return False
 
     def _edge_free_compiled(
@@ -1110,6 +1184,9 @@ class CollisionChecker:
             q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kargs, *self._kmotion
         )
         self.stats.edge_states += n_states
+        if n_doubt < 0:
+            self.stats.vertex_hits += 1
+            return False
         if n_doubt == 0:
             self.stats.sphere_edges += 1
             return True

@@ -5,11 +5,14 @@ the same sphere model, computed state by state in one compiled call: batched for
 the geometries' bounding spheres and then their covering spheres against the static boxes,
 cylinders and spheres, sphere-vs-sphere for the self pairs, and the 1-D/2-D distance tables.
 
-:func:`edge_search` runs the checker's coarse-to-fine edge search on the spheres alone, each sphere
-inflated by its own motion bound over the interval it must cover: it clears intervals of the edge
-and, at the finest level, single samples at the stated resolution, and returns the samples it could
-not clear (*in doubt*). It never declares a collision: the checker decides the samples in doubt with
-the exact (coal) check, so its answer never differs from the exact check at those samples.
+:func:`edge_search` runs the checker's coarse-to-fine edge search on the spheres (and, for a
+robot geometry near a static shape, its hull's vertices), each inflated by its own motion bound over
+the interval it must cover: it clears intervals of the edge and, at the finest level, single samples
+at the stated resolution, and returns the samples it could not clear (*in doubt*). It declares a
+collision only where a vertex on a geometry's surface lies strictly inside a static solid at a
+sample (the exact check reports that too); the checker decides the samples in doubt with the exact
+(coal) check, so its answer never differs from the exact check at those samples.
+:func:`state_search` is the same test at one state.
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``);
 :class:`KernelModel` holds the flat arrays the kernels read.
@@ -24,7 +27,7 @@ import numpy as np
 from numba import njit
 from numpy.typing import NDArray
 
-__all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "warm_up"]
+__all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "state_search", "warm_up"]
 
 _BOX, _CYL, _SPH = 0, 1, 2
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
@@ -72,6 +75,12 @@ class KernelModel:
     Lg: NDArray[np.float64]  # (G, nq) the same for each geometry (max over its spheres)
     ss_ma: NDArray[np.float64]  # (Pm, nq) 1 for the joints that move a self pair's a relative to b
     ss_mb: NDArray[np.float64]  # (Pm, nq) and b relative to a
+    hv_first: NDArray[np.int64]  # (G,) first hull vertex of each geometry
+    hv_count: NDArray[np.int64]  # (G,) (0: none)
+    hv_local: NDArray[np.float64]  # (H, 3) hull vertices in their geometry's joint frame
+    hv_surf: NDArray[np.int64]  # (G,) 1: the vertices lie on the geometry's surface
+    sh_solid: NDArray[np.int64]  # (O,) 1: the static shape is the geometry itself (not a box around it)
+    Lh: NDArray[np.float64]  # (G, nq) motion bound of the hull vertices per joint
     n_pairs: int
 
     def args(self) -> tuple:
@@ -85,8 +94,9 @@ class KernelModel:
         )  # fmt: skip
 
     def motion(self) -> tuple:
-        """The motion bounds the edge search reads (after :meth:`args`)."""
-        return (self.L, self.Lg, self.ss_ma, self.ss_mb)
+        """The motion bounds and hull vertices the edge search reads (after :meth:`args`)."""
+        return (self.L, self.Lg, self.ss_ma, self.ss_mb, self.hv_first, self.hv_count, self.hv_local,
+                self.hv_surf, self.sh_solid, self.Lh)  # fmt: skip
 
 
 def build_kernel_model(ch) -> KernelModel:
@@ -98,11 +108,12 @@ def build_kernel_model(ch) -> KernelModel:
     pt_local = np.vstack([ch.s_center, ch.gb_center]).reshape(S + G, 3)
     g_first = np.array([r[0] for r in ch.g_rows], dtype=np.int64).reshape(G)
     g_count = np.asarray(ch.g_nspheres, dtype=np.int64).reshape(G)
-    kinds, Rs, ts, pars, pp, pg, po = [], [], [], [], [], [], []
+    kinds, Rs, ts, pars, pp, pg, po, solid = [], [], [], [], [], [], [], []
     for kind, (_Rt, _t, par, sp, Rk, tk) in ch._st.items():
         base = len(kinds)
         for o in range(len(par)):
             kinds.append(_KIND_CODE[kind])
+            solid.append(int(ch._st_solid[kind][o]))
             Rs.append(Rk[o])
             ts.append(tk[o])
             p3 = np.zeros(3)
@@ -171,6 +182,12 @@ def build_kernel_model(ch) -> KernelModel:
         Lg=f64(ch.Lg, G, -1),
         ss_ma=f64([ch._rel_masks[int(k)][0] for k in ss[:, 0]], len(ss), -1),
         ss_mb=f64([ch._rel_masks[int(k)][1] for k in ss[:, 0]], len(ss), -1),
+        hv_first=i64(ch.hv_first, G),
+        hv_count=i64(ch.hv_count, G),
+        hv_local=f64(ch.hv_local, -1, 3),
+        hv_surf=i64(ch.hv_surf, G),
+        sh_solid=i64(solid, -1),
+        Lh=f64(ch.Lh, G, -1),
         n_pairs=int(ch.n_pairs),
     )
 
@@ -351,12 +368,82 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
 
 
 @njit(cache=True, nogil=True)
+def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, cx, cy, cz):
+    """A lower bound on the distance between the hull of a geometry's vertices and static shape
+    ``o``, and whether one of the vertices lies strictly inside the shape.
+
+    The vertices ``hv_local[first:first + count]`` are in joint ``j``'s frame (``R[j]``, ``p[j]``);
+    ``(cx, cy, cz)`` is a point of the geometry (its centre, world frame). Along a unit direction
+    ``n`` the two are at least ``min_v n.v - max_x n.x`` apart (the shape's support), for any
+    ``n``: the shape's axes and the direction from it to the geometry's centre (a box), the axis
+    and the radial direction to the centre (a cylinder), the direction to the centre (a sphere).
+    """
+    # vertex y = A v + b in the shape's frame: A = sh_R[o] R[j], b = sh_R[o] p[j] + sh_t[o]
+    a00 = sh_R[o, 0, 0] * R[j, 0, 0] + sh_R[o, 0, 1] * R[j, 1, 0] + sh_R[o, 0, 2] * R[j, 2, 0]
+    a01 = sh_R[o, 0, 0] * R[j, 0, 1] + sh_R[o, 0, 1] * R[j, 1, 1] + sh_R[o, 0, 2] * R[j, 2, 1]
+    a02 = sh_R[o, 0, 0] * R[j, 0, 2] + sh_R[o, 0, 1] * R[j, 1, 2] + sh_R[o, 0, 2] * R[j, 2, 2]
+    a10 = sh_R[o, 1, 0] * R[j, 0, 0] + sh_R[o, 1, 1] * R[j, 1, 0] + sh_R[o, 1, 2] * R[j, 2, 0]
+    a11 = sh_R[o, 1, 0] * R[j, 0, 1] + sh_R[o, 1, 1] * R[j, 1, 1] + sh_R[o, 1, 2] * R[j, 2, 1]
+    a12 = sh_R[o, 1, 0] * R[j, 0, 2] + sh_R[o, 1, 1] * R[j, 1, 2] + sh_R[o, 1, 2] * R[j, 2, 2]
+    a20 = sh_R[o, 2, 0] * R[j, 0, 0] + sh_R[o, 2, 1] * R[j, 1, 0] + sh_R[o, 2, 2] * R[j, 2, 0]
+    a21 = sh_R[o, 2, 0] * R[j, 0, 1] + sh_R[o, 2, 1] * R[j, 1, 1] + sh_R[o, 2, 2] * R[j, 2, 1]
+    a22 = sh_R[o, 2, 0] * R[j, 0, 2] + sh_R[o, 2, 1] * R[j, 1, 2] + sh_R[o, 2, 2] * R[j, 2, 2]
+    b0 = sh_R[o, 0, 0] * p[j, 0] + sh_R[o, 0, 1] * p[j, 1] + sh_R[o, 0, 2] * p[j, 2] + sh_t[o, 0]
+    b1 = sh_R[o, 1, 0] * p[j, 0] + sh_R[o, 1, 1] * p[j, 1] + sh_R[o, 1, 2] * p[j, 2] + sh_t[o, 1]
+    b2 = sh_R[o, 2, 0] * p[j, 0] + sh_R[o, 2, 1] * p[j, 1] + sh_R[o, 2, 2] * p[j, 2] + sh_t[o, 2]
+    # the geometry's centre in the shape's frame: the last direction
+    c0 = sh_R[o, 0, 0] * cx + sh_R[o, 0, 1] * cy + sh_R[o, 0, 2] * cz + sh_t[o, 0]
+    c1 = sh_R[o, 1, 0] * cx + sh_R[o, 1, 1] * cy + sh_R[o, 1, 2] * cz + sh_t[o, 1]
+    c2 = sh_R[o, 2, 0] * cx + sh_R[o, 2, 1] * cy + sh_R[o, 2, 2] * cz + sh_t[o, 2]
+    k = sh_kind[o]
+    h0, h1, h2 = sh_par[o, 0], sh_par[o, 1], sh_par[o, 2]
+    if k == 1:
+        c2 = 0.0  # a cylinder: the radial direction
+    nc = math.sqrt(c0 * c0 + c1 * c1 + c2 * c2)
+    if nc > 1e-12:
+        n0, n1, n2 = c0 / nc, c1 / nc, c2 / nc
+    else:
+        n0, n1, n2 = 0.0, 0.0, 1.0
+    if k == 0:
+        sup = abs(n0) * h0 + abs(n1) * h1 + abs(n2) * h2
+    else:
+        sup = h0  # the radius (sphere; cylinder across its axis)
+    lo0 = lo1 = lo2 = lon = np.inf
+    hi0 = hi1 = hi2 = -np.inf
+    inside = False
+    eps = 1e-5
+    for v in range(first, first + count):
+        x, y, z = hv_local[v, 0], hv_local[v, 1], hv_local[v, 2]
+        y0 = a00 * x + a01 * y + a02 * z + b0
+        y1 = a10 * x + a11 * y + a12 * z + b1
+        y2 = a20 * x + a21 * y + a22 * z + b2
+        lo0, hi0 = min(lo0, y0), max(hi0, y0)
+        lo1, hi1 = min(lo1, y1), max(hi1, y1)
+        lo2, hi2 = min(lo2, y2), max(hi2, y2)
+        lon = min(lon, n0 * y0 + n1 * y1 + n2 * y2)
+        if not inside:
+            if k == 0:
+                inside = abs(y0) < h0 - eps and abs(y1) < h1 - eps and abs(y2) < h2 - eps
+            elif k == 1:
+                inside = y0 * y0 + y1 * y1 < (h0 - eps) * (h0 - eps) and abs(y2) < h1 - eps
+            else:
+                inside = y0 * y0 + y1 * y1 + y2 * y2 < (h0 - eps) * (h0 - eps)
+    gap = lon - sup
+    if k == 0:
+        gap = max(gap, lo0 - h0, -h0 - hi0, lo1 - h1, -h1 - hi1, lo2 - h2, -h2 - hi2)
+    elif k == 1:
+        gap = max(gap, lo2 - h1, -h1 - hi2)
+    return gap, inside
+
+
+@njit(cache=True, nogil=True)
 def _test_pairs(
-    q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, sinf, ginf, ssa_inf, ssb_inf, ssa_rate,
-    ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+    q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, at_sample, sinf, ginf, hinf, ssa_inf,
+    ssb_inf, ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
+    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh,
 ):  # fmt: skip
     """Test the static rows ``sp_in`` and the self rows ``ss_in`` at ``q`` for ``delta`` of the edge.
 
@@ -367,13 +454,17 @@ def _test_pairs(
     ``ssa_rate``/``ssb_rate`` (Pm, most) for their spheres), so a pass covers every state within
     ``delta`` of ``q``. ``delta`` 0: the plain test at ``q``. A pair the spheres cannot clear may be
     cleared by its distance table (``tb_of`` (P,): table index or -1), looked up before the
-    spheres, which are many.
+    spheres, which are many; a static pair the spheres leave, by its hull's vertices (separating
+    directions, each vertex inflated by ``delta * hinf`` (G,); see :func:`_hull_gap`).
 
-    Returns ``(code, n_sp, n_ss)``. ``collect`` False: ``code`` -1 when every pair is cleared, else
-    the first row not cleared (``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``), with
+    Returns ``(code, n_sp, n_ss, hit)``. ``collect`` False: ``code`` -1 when every pair is cleared,
+    else the first row not cleared (``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``), with
     ``hint`` (such a code, or -1) tested first: the pair that stopped the last test usually stops
     the next one. ``collect`` True: every row is tested and the rows not cleared are written to
-    ``sp_out[:n_sp]`` / ``ss_out[:n_ss]``.
+    ``sp_out[:n_sp]`` / ``ss_out[:n_ss]``. ``hit``: a surface vertex of a geometry lies strictly
+    inside a static solid that is the geometry itself (``sh_solid``; not the box around a static
+    mesh) at ``q`` (a collision the exact check reports too); only looked for when
+    ``at_sample`` (``q`` is one of the samples the answer is about), and it ends the test.
 
     The pair tests are written out here rather than called: an inlined numba function taking the
     model's arrays costs an increment and a decrement of each array's reference count per call
@@ -407,6 +498,13 @@ def _test_pairs(
                         if d - s_radius[s] - delta * sinf[s] < 0.0:
                             ok = False
                             break
+                    if not ok and hv_count[g] > 0:
+                        gap, inside = _hull_gap(o, pt_joint[S + g], hv_first[g], hv_count[g], R, p,
+                                                hv_local, sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
+                                                X[S + g, 1], X[S + g, 2])  # fmt: skip
+                        if inside and at_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
+                            return code, n_sp, n_ss, True
+                        ok = gap - delta * hinf[g] > 0.0
         else:  # self row: geometry spheres, table, each geometry's spheres against the other's
             i = -code - 2
             k, a, b = ss_pair[i], ss_a[i], ss_b[i]
@@ -451,14 +549,43 @@ def _test_pairs(
                             break
         if not ok:
             if not collect:
-                return code, 0, 0
+                return code, 0, 0, False
             if code >= 0:
                 sp_out[n_sp] = code
                 n_sp += 1
             else:
                 ss_out[n_ss] = -code - 2
                 n_ss += 1
-    return -1, n_sp, n_ss
+    return -1, n_sp, n_ss, False
+
+
+@njit(cache=True, nogil=True)
+def state_search(q, sp_out, ss_out, *model):
+    """The edge search's test at one state ``q`` (nq,), every pair (see :func:`_test_pairs`).
+
+    Returns ``(hit, n_sp, n_ss)``: ``hit`` a collision proven (a surface vertex strictly inside a
+    static solid), else the static rows ``sp_out[:n_sp]`` and self rows ``ss_out[:n_ss]`` that the
+    spheres, tables and hulls could not clear (only the exact check can decide those).
+    """
+    parents, pt_joint, s_radius, gb_radius, g_count = model[0], model[5], model[7], model[8], model[10]
+    sp_pair, ss_pair, Wp = model[15], model[18], model[29]
+    nj = parents.shape[0]
+    S, G, Pm = s_radius.shape[0], gb_radius.shape[0], ss_pair.shape[0]
+    most = 1
+    for g in range(G):
+        most = max(most, g_count[g])
+    R = np.empty((nj, 3, 3))
+    p = np.empty((nj, 3))
+    X = np.empty((pt_joint.shape[0], 3))
+    zs, zg, zm, zr, zp = np.zeros(S), np.zeros(G), np.zeros(Pm), np.zeros((Pm, most)), np.zeros(Wp.shape[0])
+    tb_pair = model[21]
+    tb_of = np.full(Wp.shape[0], -1, np.int64)
+    for i in range(tb_pair.shape[0]):
+        tb_of[tb_pair[i]] = i
+    _, n_sp, n_ss, hit = _test_pairs(q, 0.0, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_out, ss_out,
+                                     True, True, zs, zg, zg, zm, zm, zr, zr, zp, tb_of, np.empty(most),
+                                     np.empty(most, np.int64), R, p, X, *model)  # fmt: skip
+    return hit, n_sp, n_ss
 
 
 @njit(cache=True, nogil=True)
@@ -482,11 +609,13 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     -------
     (n_doubt, states) : (int, int)
         ``n_doubt`` 0: the edge is free (every sample and, where cleared continuously, every state
-        in between). ``states``: samples whose spheres were tested.
+        in between); -1: a sample is in collision (a surface vertex inside a static solid there,
+        which the exact check reports too). ``states``: samples whose spheres were tested.
     """
     (parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
-     tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb) = model  # fmt: skip
+     tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb, hv_first, hv_count, hv_local,
+     hv_surf, sh_solid, Lh) = model  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
     G = gb_radius.shape[0]
@@ -503,6 +632,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         pmax = max(pmax, psweep[k])
     sinf = _rowdot(L, absdq)
     ginf = _rowdot(Lg, absdq)
+    hinf = _rowdot(Lh, absdq)
     most = 1
     for g in range(G):
         most = max(most, g_count[g])
@@ -549,9 +679,12 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         q[i] = q1[i] + 0.5 * dq[i]
     sp_rows = np.empty(sp_pair.shape[0], np.int64)
     ss_rows = np.empty(Pm, np.int64)
-    _, n_sp, n_ss = _test_pairs(q, 0.5, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows, ss_rows,
-                                True, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep, tb_of,
-                                scratch, cand, R, p, X, *model)  # fmt: skip
+    _, n_sp, n_ss, hit = _test_pairs(q, 0.5, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows,
+                                     ss_rows, True, n_fine % 2 == 0, sinf, ginf, hinf, ssa_inf, ssb_inf,
+                                     ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+                                     *model)  # fmt: skip
+    if hit:
+        return -1, 1
     sp_rows = sp_rows[:n_sp]
     ss_rows = ss_rows[:n_ss]
     states = 1
@@ -590,9 +723,12 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                     for i in range(nq):
                         q[i] = q1[i] + (e / n_fine) * dq[i]
                     states += 1
-                    code, _, _ = _test_pairs(q, 0.0, hint, sp_cur, ss_cur, sp_rows, ss_rows, False, sinf,
-                                             ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep, tb_of,
-                                             scratch, cand, R, p, X, *model)  # fmt: skip
+                    code, _, _, hit = _test_pairs(q, 0.0, hint, sp_cur, ss_cur, sp_rows, ss_rows, False,
+                                                  True, sinf, ginf, hinf, ssa_inf, ssb_inf, ssa_rate,
+                                                  ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+                                                  *model)  # fmt: skip
+                    if hit:
+                        return -1, states
                     if code == -1:
                         cleared[e] = 0
                     else:
@@ -608,9 +744,12 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 for i in range(nq):
                     q[i] = q1[i] + (e / n_fine) * dq[i]
                 states += 1
-                code, _, _ = _test_pairs(q, (w / n_fine) / 2.0, hint, sp_cur, ss_cur, sp_rows, ss_rows,
-                                         False, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep,
-                                         tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
+                code, _, _, hit = _test_pairs(q, (w / n_fine) / 2.0, hint, sp_cur, ss_cur, sp_rows,
+                                              ss_rows, False, True, sinf, ginf, hinf, ssa_inf, ssb_inf,
+                                              ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+                                              *model)  # fmt: skip
+                if hit:
+                    return -1, states
                 if code == -1:
                     cleared[e] = w
                     cleared_top[e] = top
@@ -625,9 +764,12 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 for i in range(nq):
                     q[i] = q1[i] + ((a + b) / (2.0 * n_fine)) * dq[i]
                 states += 1
-                _, n_t, m_t = _test_pairs(q, (b - a) / (2.0 * n_fine), -1, sp_rows, ss_rows, sp_top, ss_top,
-                                          True, sinf, ginf, ssa_inf, ssb_inf, ssa_rate, ssb_rate, psweep,
-                                          tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
+                _, n_t, m_t, hit = _test_pairs(q, (b - a) / (2.0 * n_fine), -1, sp_rows, ss_rows, sp_top,
+                                               ss_top, True, (a + b) % 2 == 0, sinf, ginf, hinf, ssa_inf,
+                                               ssb_inf, ssa_rate, ssb_rate, psweep, tb_of, scratch, cand,
+                                               R, p, X, *model)  # fmt: skip
+                if hit:
+                    return -1, states
                 sp_cur, ss_cur = sp_top[:n_t], ss_top[:m_t]
                 if len(sp_cur) + len(ss_cur) == 0:
                     continue  # the middle clears the whole top interval

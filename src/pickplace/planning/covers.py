@@ -17,8 +17,9 @@ import numpy as np
 from numpy.typing import NDArray
 from scipy.cluster.vq import kmeans2
 
-__all__ = ["cover_spheres", "convex_hull", "convex_pieces"]
+__all__ = ["cover_spheres", "convex_hull", "convex_pieces", "hull_vertices"]
 
+_HULL_MOST = 256  # hull vertices kept per geometry; above, the corners of a box around them
 _SPHERE_SIZE = 0.03  # m: one cover sphere per this much of a geometry's largest extent
 _PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
 
@@ -175,3 +176,42 @@ def _sphere_count(geom, most: int, size: float = _SPHERE_SIZE) -> int:
     geom.computeLocalAABB()
     ext = float(np.max(np.asarray(geom.aabb_local.max_) - np.asarray(geom.aabb_local.min_)))
     return int(np.clip(np.ceil(ext / size), 2, most))
+
+
+def hull_vertices(geom) -> tuple[NDArray[np.float64], bool]:
+    """Vertices (n, 3) in the geometry frame whose convex hull contains the geometry, and whether
+    they lie on its surface.
+
+    A mesh: the vertices of its convex hull (mesh vertices that its triangles use, so on its
+    surface), or, above ``_HULL_MOST`` of them, the 8 corners of a box around them along their
+    principal axes (not on the surface). A box: its corners. Other shapes: none (0, 3).
+
+    The hull bounds the geometry's distance to any convex shape from below along any direction (a
+    linear function's smallest value over the hull is at a vertex), and a surface vertex strictly
+    inside a solid shape proves a collision with it.
+    """
+    if isinstance(geom, coal.Box):
+        h = np.asarray(geom.halfSide, float)
+        s = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
+        return s * h, True
+    if not (hasattr(geom, "tri_indices") and geom.num_tris > 0):
+        return np.zeros((0, 3)), False
+    V = _triangles(geom).reshape(-1, 3)
+    V = np.unique(V, axis=0)
+    if len(V) < 4:
+        return np.zeros((0, 3)), False
+    try:
+        from scipy.spatial import ConvexHull
+
+        V = V[ConvexHull(V).vertices]
+    except Exception:  # qhull refuses flat input: keep every vertex  # noqa: BLE001
+        pass
+    if len(V) <= _HULL_MOST:
+        return np.ascontiguousarray(V), True
+    c = V.mean(axis=0)
+    _, _, axes = np.linalg.svd(V - c, full_matrices=False)
+    y = (V - c) @ axes.T
+    lo, hi = y.min(axis=0), y.max(axis=0)
+    b = (lo, hi)
+    corners = np.array([[b[i][0], b[j][1], b[k][2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
+    return corners @ axes + c, False

@@ -45,7 +45,7 @@ class JointValidityChecker(ob.StateValidityChecker):
         q = np.asarray(s[0 : self.n], dtype=float)
         if np.any(q < self.lo) or np.any(q > self.hi):
             return False
-        return not self.checker.in_collision_exact(q)
+        return not self.checker.in_collision(q)
 
 
 class EdgeMotionValidator(ob.MotionValidator):
