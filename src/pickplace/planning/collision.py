@@ -104,7 +104,6 @@ _SPHERES_MOST = 40
 # demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
 _MOST_DOUBTS = 16
 _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps checked exactly first
-_PROBES = 7  # samples spread along an edge checked exactly where in doubt, before the search
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -165,15 +164,6 @@ def _bisection_cached(n: int) -> tuple[int, ...]:
 def _unit_grid(n: int) -> NDArray[np.float64]:
     """``np.linspace(0, 1, n + 1)`` (the parameters of :func:`interpolate_edge`), read-only."""
     t = np.linspace(0.0, 1.0, n + 1)
-    t.flags.writeable = False
-    return t
-
-
-@functools.lru_cache(maxsize=4096)
-def _probe_params(n: int) -> NDArray[np.float64]:
-    """Edge parameters of the probe samples of an edge of ``n`` steps (bisection order), read-only."""
-    idx = np.sort(np.fromiter(_bisection_iter(n + 1), dtype=np.int64, count=min(_PROBES, n + 1)))
-    t = _unit_grid(n)[idx]
     t.flags.writeable = False
     return t
 
@@ -1148,16 +1138,6 @@ class CollisionChecker:
         self.stats.covered += n_fine + 1
         return self._edge_free_compiled(q1, dq, n_fine, float(resolution), float(coarse_inflation_m))
 
-    def _probe_hits(self, q1: NDArray, dq: NDArray, n_fine: int) -> bool:
-        """Whether one of a few samples spread along the edge (its middle, quarters, eighths) is in
-        collision: the exact check of the pairs the spheres leave in doubt there. A blocked edge
-        usually collides over a stretch that one of them meets, which ends the check before the
-        search works its way there from the start.
-        """
-        Q = q1 + _probe_params(n_fine)[:, None] * dq
-        M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (probes, P)
-        return self._some_state_collides(Q, M, len(Q))
-
     def _some_state_collides(self, Q: NDArray, M: NDArray, most: int) -> bool:
         """Whether one of the ``most`` states of ``Q`` (N, nq) with the deepest sphere overlaps
         (bounds ``M`` (N, P)) collides: per state its pairs in doubt, deepest first, the convex hulls'
@@ -1177,8 +1157,6 @@ class CollisionChecker:
         self, q1: NDArray, dq: NDArray, n_fine: int, resolution: float, coarse_inflation_m: float
     ) -> bool:
         """The compiled sphere search, then the exact check of the samples it left in doubt."""
-        if _PROBES and n_fine >= 2 * _PROBES and self._probe_hits(q1, dq, n_fine):
-            return False
         doubt = np.empty(n_fine + 1, np.int64)
         n_doubt, n_states = edge_search(
             q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kargs, *self._kmotion

@@ -437,9 +437,55 @@ def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, c
 
 
 @njit(cache=True, nogil=True)
+def _hull_gap_pair(ja, jb, fa, na, fb, nb, R, p, hv_local, u0, u1, u2, v0, v1, v2):
+    """A lower bound on the distance between the hulls of two geometries' vertices
+    (``hv_local[fa:fa + na]`` in joint ``ja``'s frame, ``[fb:fb + nb]`` in ``jb``'s), from two
+    separating directions from a towards b (``u``, ``v``, world frame, any length): along a unit
+    ``n`` they are at least ``min_b n.x - max_a n.x`` apart.
+    """
+    nu = math.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
+    nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+    if nu < 1e-12:
+        u0, u1, u2, nu = v0, v1, v2, nv
+    if nv < 1e-12:
+        v0, v1, v2, nv = u0, u1, u2, nu
+    if nu < 1e-12:
+        return -np.inf
+    u0, u1, u2 = u0 / nu, u1 / nu, u2 / nu
+    v0, v1, v2 = v0 / nv, v1 / nv, v2 / nv
+    gap = -np.inf
+    for side in range(2):
+        j, f, n = (ja, fa, na) if side == 0 else (jb, fb, nb)
+        # the directions in the joint's frame: n.(R x + p) = (R^T n).x + n.p
+        cu0 = R[j, 0, 0] * u0 + R[j, 1, 0] * u1 + R[j, 2, 0] * u2
+        cu1 = R[j, 0, 1] * u0 + R[j, 1, 1] * u1 + R[j, 2, 1] * u2
+        cu2 = R[j, 0, 2] * u0 + R[j, 1, 2] * u1 + R[j, 2, 2] * u2
+        cv0 = R[j, 0, 0] * v0 + R[j, 1, 0] * v1 + R[j, 2, 0] * v2
+        cv1 = R[j, 0, 1] * v0 + R[j, 1, 1] * v1 + R[j, 2, 1] * v2
+        cv2 = R[j, 0, 2] * v0 + R[j, 1, 2] * v1 + R[j, 2, 2] * v2
+        ou = u0 * p[j, 0] + u1 * p[j, 1] + u2 * p[j, 2]
+        ov = v0 * p[j, 0] + v1 * p[j, 1] + v2 * p[j, 2]
+        if side == 0:  # a: the largest projections
+            mu = mv = -np.inf
+            for w in range(f, f + n):
+                x, y, z = hv_local[w, 0], hv_local[w, 1], hv_local[w, 2]
+                mu = max(mu, cu0 * x + cu1 * y + cu2 * z)
+                mv = max(mv, cv0 * x + cv1 * y + cv2 * z)
+            au, av = mu + ou, mv + ov
+        else:  # b: the smallest
+            mu = mv = np.inf
+            for w in range(f, f + n):
+                x, y, z = hv_local[w, 0], hv_local[w, 1], hv_local[w, 2]
+                mu = min(mu, cu0 * x + cu1 * y + cu2 * z)
+                mv = min(mv, cv0 * x + cv1 * y + cv2 * z)
+            gap = max(mu + ou - au, mv + ov - av)
+    return gap
+
+
+@njit(cache=True, nogil=True)
 def _test_pairs(
     q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, at_sample, sinf, ginf, hinf, ssa_inf,
-    ssb_inf, ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+    ssb_inf, ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch, cand, R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
@@ -547,6 +593,12 @@ def _test_pairs(
                                 break
                         if not ok:
                             break
+                    if not ok and hv_count[a] > 0 and hv_count[b] > 0:
+                        # the hulls along the centres' direction and the overlapping spheres'
+                        gap = _hull_gap_pair(pt_joint[S + a], pt_joint[S + b], hv_first[a], hv_count[a],
+                                             hv_first[b], hv_count[b], R, p, hv_local, xb0 - xa0,
+                                             xb1 - xa1, xb2 - xa2, -d0, -d1, -d2)  # fmt: skip
+                        ok = gap - delta * (hsa_inf[i] + hsb_inf[i]) > 0.0
         if not ok:
             if not collect:
                 return code, 0, 0, False
@@ -583,8 +635,8 @@ def state_search(q, sp_out, ss_out, *model):
     for i in range(tb_pair.shape[0]):
         tb_of[tb_pair[i]] = i
     _, n_sp, n_ss, hit = _test_pairs(q, 0.0, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_out, ss_out,
-                                     True, True, zs, zg, zg, zm, zm, zr, zr, zp, tb_of, np.empty(most),
-                                     np.empty(most, np.int64), R, p, X, *model)  # fmt: skip
+                                     True, True, zs, zg, zg, zm, zm, zr, zr, zm, zm, zp, tb_of,
+                                     np.empty(most), np.empty(most, np.int64), R, p, X, *model)  # fmt: skip
     return hit, n_sp, n_ss
 
 
@@ -641,6 +693,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     ssb_inf = np.empty(Pm)
     ssa_rate = np.zeros((Pm, most))  # per self row, each sphere's motion relative to the other side
     ssb_rate = np.zeros((Pm, most))
+    hsa_inf = np.empty(Pm)  # and the hull vertices'
+    hsb_inf = np.empty(Pm)
     for i in range(Pm):
         a, b = ss_a[i], ss_b[i]
         xa = 0.0
@@ -650,6 +704,13 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
             xb += ss_mb[i, j] * Lg[b, j] * absdq[j]
         ssa_inf[i] = xa
         ssb_inf[i] = xb
+        xa = 0.0
+        xb = 0.0
+        for j in range(nq):
+            xa += ss_ma[i, j] * Lh[a, j] * absdq[j]
+            xb += ss_mb[i, j] * Lh[b, j] * absdq[j]
+        hsa_inf[i] = xa
+        hsb_inf[i] = xb
         for s in range(g_count[a]):
             x = 0.0
             for j in range(nq):
@@ -681,8 +742,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     ss_rows = np.empty(Pm, np.int64)
     _, n_sp, n_ss, hit = _test_pairs(q, 0.5, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows,
                                      ss_rows, True, n_fine % 2 == 0, sinf, ginf, hinf, ssa_inf, ssb_inf,
-                                     ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
-                                     *model)  # fmt: skip
+                                     ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch, cand,
+                                     R, p, X, *model)  # fmt: skip
     if hit:
         return -1, 1
     sp_rows = sp_rows[:n_sp]
@@ -725,7 +786,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                     states += 1
                     code, _, _, hit = _test_pairs(q, 0.0, hint, sp_cur, ss_cur, sp_rows, ss_rows, False,
                                                   True, sinf, ginf, hinf, ssa_inf, ssb_inf, ssa_rate,
-                                                  ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
+                                                  ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch,
+                                                  cand, R, p, X,
                                                   *model)  # fmt: skip
                     if hit:
                         return -1, states
@@ -746,8 +808,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 states += 1
                 code, _, _, hit = _test_pairs(q, (w / n_fine) / 2.0, hint, sp_cur, ss_cur, sp_rows,
                                               ss_rows, False, True, sinf, ginf, hinf, ssa_inf, ssb_inf,
-                                              ssa_rate, ssb_rate, psweep, tb_of, scratch, cand, R, p, X,
-                                              *model)  # fmt: skip
+                                              ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of,
+                                              scratch, cand, R, p, X, *model)  # fmt: skip
                 if hit:
                     return -1, states
                 if code == -1:
@@ -766,8 +828,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
                 states += 1
                 _, n_t, m_t, hit = _test_pairs(q, (b - a) / (2.0 * n_fine), -1, sp_rows, ss_rows, sp_top,
                                                ss_top, True, (a + b) % 2 == 0, sinf, ginf, hinf, ssa_inf,
-                                               ssb_inf, ssa_rate, ssb_rate, psweep, tb_of, scratch, cand,
-                                               R, p, X, *model)  # fmt: skip
+                                               ssb_inf, ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep,
+                                               tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
                 if hit:
                     return -1, states
                 sp_cur, ss_cur = sp_top[:n_t], ss_top[:m_t]
