@@ -30,6 +30,9 @@ from numpy.typing import NDArray
 __all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "state_search", "warm_up"]
 
 _BOX, _CYL, _SPH = 0, 1, 2
+# m: the hull vertices are tried where their motion over the interval is at most this (about the
+# spheres' slack): beyond, halving the interval is cheaper than the vertex loop (default cell edges)
+_HULL_REACH = 0.02
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
 
 
@@ -544,7 +547,7 @@ def _test_pairs(
                         if d - s_radius[s] - delta * sinf[s] < 0.0:
                             ok = False
                             break
-                    if not ok and hv_count[g] > 0:
+                    if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
                         gap, inside = _hull_gap(o, pt_joint[S + g], hv_first[g], hv_count[g], R, p,
                                                 hv_local, sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
                                                 X[S + g, 1], X[S + g, 2])  # fmt: skip
@@ -593,7 +596,12 @@ def _test_pairs(
                                 break
                         if not ok:
                             break
-                    if not ok and hv_count[a] > 0 and hv_count[b] > 0:
+                    if (
+                        not ok
+                        and hv_count[a] > 0
+                        and hv_count[b] > 0
+                        and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
+                    ):
                         # the hulls along the centres' direction and the overlapping spheres'
                         gap = _hull_gap_pair(pt_joint[S + a], pt_joint[S + b], hv_first[a], hv_count[a],
                                              hv_first[b], hv_count[b], R, p, hv_local, xb0 - xa0,

@@ -20,6 +20,7 @@ from scipy.cluster.vq import kmeans2
 __all__ = ["cover_spheres", "convex_hull", "convex_pieces", "hull_vertices"]
 
 _HULL_MOST = 256  # hull vertices kept per geometry; above, the corners of a box around them
+_PRISM_SIDES = 16  # sides of the prism around a cylinder or capsule
 _SPHERE_SIZE = 0.03  # m: one cover sphere per this much of a geometry's largest extent
 _PIECES = 16  # convex pieces of a concave mesh (hulls of clusters of its triangles)
 
@@ -184,7 +185,8 @@ def hull_vertices(geom) -> tuple[NDArray[np.float64], bool]:
 
     A mesh: the vertices of its convex hull (mesh vertices that its triangles use, so on its
     surface), or, above ``_HULL_MOST`` of them, the 8 corners of a box around them along their
-    principal axes (not on the surface). A box: its corners. Other shapes: none (0, 3).
+    principal axes (not on the surface). A box: its corners. A cylinder or capsule: a 16-sided prism
+    around it (not on the surface). Other shapes: none (0, 3).
 
     The hull bounds the geometry's distance to any convex shape from below along any direction (a
     linear function's smallest value over the hull is at a vertex), and a surface vertex strictly
@@ -194,6 +196,15 @@ def hull_vertices(geom) -> tuple[NDArray[np.float64], bool]:
         h = np.asarray(geom.halfSide, float)
         s = np.array([[x, y, z] for x in (-1, 1) for y in (-1, 1) for z in (-1, 1)], float)
         return s * h, True
+    if isinstance(geom, (coal.Cylinder, coal.Capsule)):
+        # a prism around it: a regular polygon circumscribing the circle, the capsule's caps in
+        # its height (not on the surface)
+        r, hl = float(geom.radius), float(geom.halfLength)
+        if isinstance(geom, coal.Capsule):
+            hl += r
+        a = np.linspace(0.0, 2 * np.pi, _PRISM_SIDES, endpoint=False)
+        ring = np.column_stack([np.cos(a), np.sin(a)]) * (r / np.cos(np.pi / _PRISM_SIDES))
+        return np.vstack([np.column_stack([ring, np.full(len(a), z)]) for z in (-hl, hl)]), False
     if not (hasattr(geom, "tri_indices") and geom.num_tris > 0):
         return np.zeros((0, 3)), False
     V = _triangles(geom).reshape(-1, 3)
