@@ -299,7 +299,13 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
     collision, and the state test (then the exact check of what it leaves) answers as the plain
     exact check; both the gaps and the hits are exercised.
     """
-    from pickplace.planning.collision_kernel import _fk_points, _hull_gap, state_search
+    from pickplace.planning.collision_kernel import (
+        _fk_points,
+        _fw_gap,
+        _hull_gap,
+        _shape_center,
+        state_search,
+    )
 
     r = world.robot
     ch = CollisionChecker(r)
@@ -325,13 +331,33 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             g, o = sp_g[row], sp_o[row]
             if hv_count[g] == 0:
                 continue
-            c = X[S + g]
-            gap, _ = _hull_gap(o, A[5][S + g], hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
-            if gap > 0:  # the hulls' distance is at most the meshes' (the meshes' only where needed)
+            c, j = X[S + g], A[5][S + g]
+            gap, _ = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
+            start = c - np.array(_shape_center(o, A[12], A[13]))
+            fw = _fw_gap(
+                False, j, hv_first[g], hv_count[g], j, 0, 0, o, R, p, hv_local, *A[11:15], np.inf, *start
+            )
+            for lb in (gap, fw):
+                if lb <= 0:
+                    continue  # the hulls' distance is at most the meshes' (the meshes' only where needed)
                 k = int(sp_pair[row])
                 d = pin.computeDistance(ch.hmodel, hd, k).min_distance
-                if gap > d:
+                if lb > d:
                     d = pin.computeDistance(cm, gd, k).min_distance
-                assert gap <= d + 1e-9, (row, gap, d)
+                assert lb <= d + 1e-9, (row, lb, d)
+                gaps += 1
+        for row in range(len(A[18])):  # self pairs: the hulls' bound by Gilbert's iteration
+            a, b = A[19][row], A[20][row]
+            if hv_count[a] == 0 or hv_count[b] == 0:
+                continue
+            ja, jb = A[5][S + a], A[5][S + b]
+            fw = _fw_gap(True, ja, hv_first[a], hv_count[a], jb, hv_first[b], hv_count[b], 0, R, p, hv_local,
+                         *A[11:15], np.inf, *(X[S + a] - X[S + b]))  # fmt: skip
+            if fw > 0:
+                k = int(A[18][row])
+                d = pin.computeDistance(ch.hmodel, hd, k).min_distance
+                if fw > d:
+                    d = pin.computeDistance(cm, gd, k).min_distance
+                assert fw <= d + 1e-9, ("self", row, fw, d)
                 gaps += 1
     assert gaps > 0 and hits > 0

@@ -33,6 +33,7 @@ _BOX, _CYL, _SPH = 0, 1, 2
 # m: the hull vertices are tried where their motion over the interval is at most this (about the
 # spheres' slack): beyond, halving the interval is cheaper than the vertex loop (default cell edges)
 _HULL_REACH = 0.02
+_FW_STEPS = 16  # iterations of the hull distance bound (see _fw_gap)
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
 
 
@@ -485,6 +486,132 @@ def _hull_gap_pair(ja, jb, fa, na, fb, nb, R, p, hv_local, u0, u1, u2, v0, v1, v
     return gap
 
 
+@njit(cache=True, inline="always")
+def _shape_center(o, sh_R, sh_t):
+    """World position of static shape ``o``'s centre (x = sh_R^T (0 - t))."""
+    return (
+        -(sh_R[o, 0, 0] * sh_t[o, 0] + sh_R[o, 1, 0] * sh_t[o, 1] + sh_R[o, 2, 0] * sh_t[o, 2]),
+        -(sh_R[o, 0, 1] * sh_t[o, 0] + sh_R[o, 1, 1] * sh_t[o, 1] + sh_R[o, 2, 1] * sh_t[o, 2]),
+        -(sh_R[o, 0, 2] * sh_t[o, 0] + sh_R[o, 1, 2] * sh_t[o, 1] + sh_R[o, 2, 2] * sh_t[o, 2]),
+    )
+
+
+@njit(cache=True, nogil=True)
+def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, thr, d0, d1, d2):
+    """A lower bound on the distance between the hull A of a geometry's vertices
+    (``hv_local[fa:fa + na]``, joint ``ja``) and B: static shape ``o`` (``pair`` False) or the hull
+    of another geometry's vertices (``[fb:fb + nb]``, joint ``jb``), that stops once it exceeds
+    ``thr`` or can no longer do so.
+
+    Gilbert's iteration on the Minkowski difference D = A - B: for a point v of D, the point w of D
+    smallest along v gives the bound ``v.w / |v|`` (every point of D is at least that far along
+    v), and ``|v|`` bounds the distance from above; v moves to the point nearest the origin on the
+    segment [v, w]. ``(d0, d1, d2)``: the start direction, from B towards A.
+    """
+    best = -np.inf
+    v0, v1, v2 = -d0, -d1, -d2  # w below is then the point of D smallest along d
+    first = True
+    for _ in range(_FW_STEPS):
+        nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
+        if not first and nv <= thr:
+            return best  # the hulls are within thr of each other
+        if nv < 1e-12:
+            return best
+        # w = sA(-v) - sB(v): A's vertex smallest along v, B's point largest along v
+        c0 = R[ja, 0, 0] * v0 + R[ja, 1, 0] * v1 + R[ja, 2, 0] * v2
+        c1 = R[ja, 0, 1] * v0 + R[ja, 1, 1] * v1 + R[ja, 2, 1] * v2
+        c2 = R[ja, 0, 2] * v0 + R[ja, 1, 2] * v1 + R[ja, 2, 2] * v2
+        m = np.inf
+        im = fa
+        for w in range(fa, fa + na):
+            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
+            if x < m:
+                m = x
+                im = w
+        a0 = (
+            R[ja, 0, 0] * hv_local[im, 0]
+            + R[ja, 0, 1] * hv_local[im, 1]
+            + R[ja, 0, 2] * hv_local[im, 2]
+            + p[ja, 0]
+        )
+        a1 = (
+            R[ja, 1, 0] * hv_local[im, 0]
+            + R[ja, 1, 1] * hv_local[im, 1]
+            + R[ja, 1, 2] * hv_local[im, 2]
+            + p[ja, 1]
+        )
+        a2 = (
+            R[ja, 2, 0] * hv_local[im, 0]
+            + R[ja, 2, 1] * hv_local[im, 1]
+            + R[ja, 2, 2] * hv_local[im, 2]
+            + p[ja, 2]
+        )
+        if pair:
+            c0 = R[jb, 0, 0] * v0 + R[jb, 1, 0] * v1 + R[jb, 2, 0] * v2
+            c1 = R[jb, 0, 1] * v0 + R[jb, 1, 1] * v1 + R[jb, 2, 1] * v2
+            c2 = R[jb, 0, 2] * v0 + R[jb, 1, 2] * v1 + R[jb, 2, 2] * v2
+            m = -np.inf
+            im = fb
+            for w in range(fb, fb + nb):
+                x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
+                if x > m:
+                    m = x
+                    im = w
+            b0 = (
+                R[jb, 0, 0] * hv_local[im, 0]
+                + R[jb, 0, 1] * hv_local[im, 1]
+                + R[jb, 0, 2] * hv_local[im, 2]
+                + p[jb, 0]
+            )
+            b1 = (
+                R[jb, 1, 0] * hv_local[im, 0]
+                + R[jb, 1, 1] * hv_local[im, 1]
+                + R[jb, 1, 2] * hv_local[im, 2]
+                + p[jb, 1]
+            )
+            b2 = (
+                R[jb, 2, 0] * hv_local[im, 0]
+                + R[jb, 2, 1] * hv_local[im, 1]
+                + R[jb, 2, 2] * hv_local[im, 2]
+                + p[jb, 2]
+            )
+        else:  # the static shape's support, in its frame (y = sh_R x + t)
+            e0 = sh_R[o, 0, 0] * v0 + sh_R[o, 0, 1] * v1 + sh_R[o, 0, 2] * v2
+            e1 = sh_R[o, 1, 0] * v0 + sh_R[o, 1, 1] * v1 + sh_R[o, 1, 2] * v2
+            e2 = sh_R[o, 2, 0] * v0 + sh_R[o, 2, 1] * v1 + sh_R[o, 2, 2] * v2
+            k = sh_kind[o]
+            if k == 0:
+                y0 = sh_par[o, 0] if e0 >= 0 else -sh_par[o, 0]
+                y1 = sh_par[o, 1] if e1 >= 0 else -sh_par[o, 1]
+                y2 = sh_par[o, 2] if e2 >= 0 else -sh_par[o, 2]
+            elif k == 1:
+                rr = math.sqrt(e0 * e0 + e1 * e1)
+                y0 = sh_par[o, 0] * e0 / rr if rr > 1e-12 else 0.0
+                y1 = sh_par[o, 0] * e1 / rr if rr > 1e-12 else 0.0
+                y2 = sh_par[o, 1] if e2 >= 0 else -sh_par[o, 1]
+            else:
+                y0, y1, y2 = sh_par[o, 0] * e0 / nv, sh_par[o, 0] * e1 / nv, sh_par[o, 0] * e2 / nv
+            y0, y1, y2 = y0 - sh_t[o, 0], y1 - sh_t[o, 1], y2 - sh_t[o, 2]
+            b0 = sh_R[o, 0, 0] * y0 + sh_R[o, 1, 0] * y1 + sh_R[o, 2, 0] * y2
+            b1 = sh_R[o, 0, 1] * y0 + sh_R[o, 1, 1] * y1 + sh_R[o, 2, 1] * y2
+            b2 = sh_R[o, 0, 2] * y0 + sh_R[o, 1, 2] * y1 + sh_R[o, 2, 2] * y2
+        w0, w1, w2 = a0 - b0, a1 - b1, a2 - b2
+        if first:  # the start: the point of D smallest along the start direction
+            v0, v1, v2 = w0, w1, w2
+            first = False
+            continue
+        best = max(best, (v0 * w0 + v1 * w1 + v2 * w2) / nv)
+        if best > thr:
+            return best
+        e0, e1, e2 = w0 - v0, w1 - v1, w2 - v2
+        ee = e0 * e0 + e1 * e1 + e2 * e2
+        if ee < 1e-18:
+            return best
+        lam = min(max(-(v0 * e0 + v1 * e1 + v2 * e2) / ee, 0.0), 1.0)
+        v0, v1, v2 = v0 + lam * e0, v1 + lam * e1, v2 + lam * e2
+    return best
+
+
 @njit(cache=True, nogil=True)
 def _test_pairs(
     q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, at_sample, sinf, ginf, hinf, ssa_inf,
@@ -553,7 +680,14 @@ def _test_pairs(
                                                 X[S + g, 1], X[S + g, 2])  # fmt: skip
                         if inside and at_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
                             return code, n_sp, n_ss, True
-                        ok = gap - delta * hinf[g] > 0.0
+                        thr = delta * hinf[g]
+                        ok = gap > thr
+                        if not ok and not inside:  # a better direction than the axes
+                            j = pt_joint[S + g]
+                            c0, c1, c2 = _shape_center(o, sh_R, sh_t)
+                            ok = _fw_gap(False, j, hv_first[g], hv_count[g], j, 0, 0, o, R, p, hv_local,
+                                         sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
+                                         X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
         else:  # self row: geometry spheres, table, each geometry's spheres against the other's
             i = -code - 2
             k, a, b = ss_pair[i], ss_a[i], ss_b[i]
@@ -606,7 +740,12 @@ def _test_pairs(
                         gap = _hull_gap_pair(pt_joint[S + a], pt_joint[S + b], hv_first[a], hv_count[a],
                                              hv_first[b], hv_count[b], R, p, hv_local, xb0 - xa0,
                                              xb1 - xa1, xb2 - xa2, -d0, -d1, -d2)  # fmt: skip
-                        ok = gap - delta * (hsa_inf[i] + hsb_inf[i]) > 0.0
+                        thr = delta * (hsa_inf[i] + hsb_inf[i])
+                        ok = gap > thr
+                        if not ok:
+                            ok = _fw_gap(True, pt_joint[S + a], hv_first[a], hv_count[a], pt_joint[S + b],
+                                         hv_first[b], hv_count[b], 0, R, p, hv_local, sh_kind, sh_R, sh_t,
+                                         sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
         if not ok:
             if not collect:
                 return code, 0, 0, False
