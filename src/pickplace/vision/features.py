@@ -302,14 +302,24 @@ class DescriptorIndex:
     ) -> None:
         self.descriptors = _as_desc(descriptors)
         self.exact = bool(exact) and self.descriptors.shape[1] % 8 == 0
-        self._matcher = make_matcher(table_number, key_size, multi_probe_level)
+        self._index = None
         if self.exact:
             self._words = np.ascontiguousarray(self.descriptors).view(np.uint64)
         elif len(self.descriptors) >= 2:
             if seed is not None:
                 cv2.setRNGSeed(int(seed))
-            self._matcher.add([self.descriptors])
-            self._matcher.train()
+            # the FLANN index itself (what FlannBasedMatcher builds inside, the same hash tables from
+            # the same seed, so the same neighbours): its knnSearch answers in arrays, where knnMatch
+            # makes a DMatch object per neighbour (a third of the matching's time)
+            self._index = cv2.flann_Index(
+                self.descriptors,
+                {
+                    "algorithm": FLANN_INDEX_LSH,
+                    "table_number": table_number,
+                    "key_size": key_size,
+                    "multi_probe_level": multi_probe_level,
+                },
+            )
 
     def __len__(self) -> int:
         return len(self.descriptors)
@@ -331,10 +341,14 @@ class DescriptorIndex:
             out = np.column_stack([np.flatnonzero(ok), nn[ok, 0]]).astype(np.intp)
             return _one_to_one(out, nn[ok, 1], one_to_one)
         try:
-            knn = self._matcher.knnMatch(q, k=2)
+            idx, dist = self._index.knnSearch(q, 2, params={"checks": 50})
         except cv2.error:
             return np.zeros((0, 2), np.intp)
-        return _ratio_filter(knn, ratio, one_to_one)
+        # LSH may find fewer neighbours than asked for (index -1): such queries are dropped
+        d = dist.astype(np.float64)
+        ok = (idx[:, 1] >= 0) & (idx[:, 0] >= 0) & (d[:, 0] < ratio * d[:, 1])
+        out = np.column_stack([np.flatnonzero(ok), idx[ok, 0]]).astype(np.intp)
+        return _one_to_one(out, d[ok, 0], one_to_one)
 
 
 def find_homography(
