@@ -83,6 +83,33 @@ def test_silhouette_fit_recovers_the_pose_through_the_kernel(wc):
     assert np.linalg.norm(x[:3] - T[:3, 3]) < 2e-4 and abs(x[3] - 0.3) < np.radians(0.2)
 
 
+@pytest.mark.parametrize(("name", "k"), [("blue_can", 1), ("red_box", 1), ("blue_can", 2)])
+def test_silhouette_fit_kernel_takes_scipys_steps(wc, name, k):
+    from scipy.optimize import least_squares
+
+    from pickplace.vision.detect_silhouette import _DIFF_STEP
+
+    ctx, spec = _ctx(wc), wc.object(name)
+    h = spec.size[2] if spec.shape == "box" else spec.size[1]
+    R = frame_from_normal(ctx.table_normal_base, 0.4)
+    truth = [make_T(R, [0.45 + 0.09 * j, -0.1, wc.table.z_top + h / 2]) for j in range(k)]
+    # a contour with noise and a bite out of it (an occluder), a start a few mm off
+    rng = np.random.default_rng(3)
+    cs = [c + rng.normal(0, 0.4, c.shape) for c in _contours(ctx, spec, truth)]
+    cs[0] = cs[0][len(cs[0]) // 6 :]
+    fit = _Fit(ctx, spec, cs, SilhouetteOptions(), 0.35)
+    inits = [T[:3, 3] + rng.normal(0, 0.004, 3) for T in truth]
+    x = fit.solve(inits)
+    x0 = np.concatenate([np.r_[p, [] if fit.sym else [0.35]] for p in inits])
+    scale = np.tile(np.r_[[0.01] * 3, [] if fit.sym else [0.1]], k)
+    ref = least_squares(
+        fit.resid, x0, jac=fit._jac, loss="soft_l1", f_scale=1.5, x_scale=scale, diff_step=_DIFF_STEP,
+        xtol=2e-4, ftol=1e-3, max_nfev=fit.opt.max_nfev * k,
+    ).x  # fmt: skip
+    assert np.abs(x - ref).max() < 1e-7  # the same iterates, to rounding
+    assert np.abs(x - x0).max() > 1e-3  # (and the fit moved)
+
+
 def _numpy_pass(img, gx, gy, vmask, x0, y0, K, R, t, X, t_obj, tvals, ab, k, fit_gain, t_std, confirm):
     """The photometric pass written with numpy/scipy (bilinear = map_coordinates order 1, border
     replicated), as refine.photometric_refine computed it before the kernel."""

@@ -6,6 +6,7 @@
   the union of the hulls, bounded as that module describes) and their forward-difference Jacobian with
   the step rule of ``scipy.optimize.least_squares(diff_step=...)``, in one call each: the numpy version
   spent 1 ms of Python per residual evaluation, and the fit makes ~40.
+- :func:`silhouette_fit`: the fit itself, scipy's trust-region least squares step for step.
 - :func:`photo_image_pass`: one image's part of an iteration of ``refine.photometric_refine``.
 - :func:`hamming_knn2`: exact two nearest neighbours of binary descriptors (``features.DescriptorIndex``
   with ``exact=True``).
@@ -207,7 +208,12 @@ def silhouette_jacobian(
     ``sqrt(eps) * max(1, |x|)`` where that step vanishes.
     """
     args = (npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal)
-    f0 = silhouette_residuals(x, *args)
+    return _jacobian_at(x, silhouette_residuals(x, *args), args, rel_step)
+
+
+@njit(cache=True)
+def _jacobian_at(x, f0, args, rel_step):  # pragma: no cover - compiled
+    """:func:`silhouette_jacobian` at ``x`` whose residuals ``f0`` are known."""
     n = x.shape[0]
     J = np.empty((f0.shape[0], n))
     x1 = x.copy()
@@ -223,6 +229,158 @@ def silhouette_jacobian(
             J[i, j] = (f1[i] - f0[i]) / dx
         x1[j] = x[j]
     return J
+
+
+@njit(cache=True)
+def _soft_l1_cost(f, f_scale):  # pragma: no cover - compiled
+    c = 0.0
+    for v in f:
+        c += 2.0 * (math.sqrt(1.0 + (v / f_scale) ** 2) - 1.0)
+    return 0.5 * f_scale * f_scale * c
+
+
+@njit(cache=True)
+def _soft_l1_scale(f, J, f_scale):  # pragma: no cover - compiled
+    """The residuals and Jacobian scaled for the soft-L1 loss as scipy's
+    ``scale_for_robust_loss_function`` does (new arrays).
+    """
+    eps = 2.220446049250313e-16
+    fs2 = f_scale * f_scale
+    fr = np.empty_like(f)
+    Jr = np.empty_like(J)
+    for i in range(f.shape[0]):
+        t = 1.0 + (f[i] / f_scale) ** 2
+        r1 = t**-0.5
+        r2 = -0.5 * t**-1.5 / fs2
+        js = r1 + 2.0 * r2 * f[i] * f[i]
+        if js < eps:
+            js = eps
+        js = math.sqrt(js)
+        fr[i] = f[i] * (r1 / js)
+        for j in range(J.shape[1]):
+            Jr[i, j] = J[i, j] * js
+    return fr, Jr
+
+
+@njit(cache=True)
+def _tr_step(n, m, uf, s, V, Delta, alpha):  # pragma: no cover - compiled
+    """The step of scipy's ``solve_lsq_trust_region`` (More's method on one SVD, rtol 0.01, 10
+    iterations) and the Levenberg-Marquardt parameter.
+    """
+    eps = 2.220446049250313e-16
+    suf = s * uf
+    full_rank = m >= n and s[-1] > eps * m * s[0]
+    if full_rank:
+        p = -(V @ (uf / s))
+        if np.linalg.norm(p) <= Delta:
+            return p, 0.0
+    alpha_upper = np.linalg.norm(suf) / Delta
+    alpha_lower = 0.0
+    if full_rank:
+        denom = s**2
+        p_norm = np.linalg.norm(suf / denom)
+        alpha_lower = -(p_norm - Delta) / (-np.sum(suf**2 / denom**3) / p_norm)
+    if not full_rank and alpha == 0.0:
+        alpha = max(0.001 * alpha_upper, math.sqrt(alpha_lower * alpha_upper))
+    for _ in range(10):
+        if alpha < alpha_lower or alpha > alpha_upper:
+            alpha = max(0.001 * alpha_upper, math.sqrt(alpha_lower * alpha_upper))
+        denom = s**2 + alpha
+        p_norm = np.linalg.norm(suf / denom)
+        phi = p_norm - Delta
+        phi_prime = -np.sum(suf**2 / denom**3) / p_norm
+        if phi < 0:
+            alpha_upper = alpha
+        ratio = phi / phi_prime
+        alpha_lower = max(alpha_lower, alpha - ratio)
+        alpha -= (phi + Delta) * ratio / Delta
+        if abs(phi) < 0.01 * Delta:
+            break
+    p = -(V @ (suf / (s**2 + alpha)))
+    p *= Delta / np.linalg.norm(p)
+    return p, alpha
+
+
+@njit(cache=True)
+def silhouette_fit(
+    x0, x_scale, f_scale, xtol, ftol, max_nfev, rel_step,
+    npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal,
+):  # pragma: no cover - compiled  # fmt: skip
+    """The silhouette fit: ``scipy.optimize.least_squares(silhouette_residuals, x0, jac=
+    silhouette_jacobian, method="trf", loss="soft_l1", f_scale=f_scale, x_scale=x_scale, xtol=xtol,
+    ftol=ftol, max_nfev=max_nfev).x`` (no bounds): scipy's ``trf_no_bounds`` with its exact (SVD)
+    trust-region solver and gtol 1e-8, step for step, compiled (scipy's checks and wrappers took three
+    times the residuals' time on a few dozen residuals and 3-4 parameters). The arguments after
+    ``rel_step`` are :func:`silhouette_residuals`'.
+    """
+    args = (npar, yaw0, R0, outline, R_cb, t_cb, Kl, Dl, Kr, Dr, R_rl, t_rl, c_left, c_right, par, normal)
+    x = x0.copy()
+    f = silhouette_residuals(x, *args)
+    cost = _soft_l1_cost(f, f_scale)
+    fr, J = _soft_l1_scale(f, _jacobian_at(x, f, args, rel_step), f_scale)
+    g = J.T @ fr
+    m, n = J.shape
+    d = x_scale
+    Delta = np.linalg.norm(x / d)
+    if Delta == 0.0:
+        Delta = 1.0
+    nfev = 1
+    alpha = 0.0
+    done = False
+    while True:
+        if np.max(np.abs(g)) < 1e-8:
+            done = True
+        if done or nfev == max_nfev:
+            break
+        g_h = d * g
+        J_h = J * d
+        U, sv, Vt = np.linalg.svd(J_h, full_matrices=False)
+        V = np.ascontiguousarray(Vt.T)
+        uf = U.T @ fr
+        actual = -1.0
+        x_new = x
+        f_new = f
+        cost_new = cost
+        while actual <= 0.0 and nfev < max_nfev:
+            step_h, alpha = _tr_step(n, m, uf, sv, V, Delta, alpha)
+            Js = J_h @ step_h
+            predicted = -(0.5 * (Js @ Js) + g_h @ step_h)
+            step = d * step_h
+            x_new = x + step
+            f_new = silhouette_residuals(x_new, *args)
+            nfev += 1
+            step_h_norm = np.linalg.norm(step_h)
+            if not np.all(np.isfinite(f_new)):
+                Delta = 0.25 * step_h_norm
+                continue
+            cost_new = _soft_l1_cost(f_new, f_scale)
+            actual = cost - cost_new
+            if predicted > 0.0:
+                ratio = actual / predicted
+            elif predicted == 0.0 and actual == 0.0:
+                ratio = 1.0
+            else:
+                ratio = 0.0
+            Delta_new = Delta
+            if ratio < 0.25:
+                Delta_new = 0.25 * step_h_norm
+            elif ratio > 0.75 and step_h_norm > 0.95 * Delta:
+                Delta_new = 2.0 * Delta
+            ftol_ok = actual < ftol * cost and ratio > 0.25
+            xtol_ok = np.linalg.norm(step) < xtol * (xtol + np.linalg.norm(x))
+            if ftol_ok or xtol_ok:
+                done = True
+                break
+            alpha *= Delta / Delta_new
+            Delta = Delta_new
+        if actual > 0.0:
+            x = x_new
+            f = f_new
+            cost = cost_new
+            if not done:  # (scipy makes the last point's Jacobian too, unused)
+                fr, J = _soft_l1_scale(f, _jacobian_at(x, f, args, rel_step), f_scale)
+                g = J.T @ fr
+    return x
 
 
 @njit(cache=True)
@@ -485,6 +643,7 @@ def warm_up() -> None:
             x = np.r_[T[:3, 3], [] if fit.sym else [0.0]]
             fit.resid(x)
             fit._jac(x)
+            fit.solve([T[:3, 3]])
     img = np.zeros((8, 8), np.float32)
     m = np.full((8, 8), 255, np.uint8)
     X = np.array([[0.0, 0.0, 1.0], [0.001, 0.0, 1.0]])

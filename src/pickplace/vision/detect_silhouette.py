@@ -27,7 +27,7 @@ from scipy.optimize import least_squares
 from pickplace.calibration.triangulate import triangulate
 from pickplace.camera import StereoRig
 from pickplace.geometry import make_T, transform_points
-from pickplace.vision._kernels import silhouette_jacobian, silhouette_residuals
+from pickplace.vision._kernels import silhouette_fit, silhouette_jacobian, silhouette_residuals
 from pickplace.vision.checks import CheckOptions
 from pickplace.vision.detect_template import blob_box
 from pickplace.vision.detection import Detection, not_found
@@ -583,18 +583,21 @@ class _Fit:
     def solve(self, inits: list[NDArray]) -> NDArray:
         x0 = np.concatenate([np.r_[p[:3], [] if self.sym else [self.yaw0]] for p in inits])
         scale = np.tile(np.r_[[0.01] * 3, [] if self.sym else [0.1]], len(inits))
+        # 0.1 mm and 0.1 % of the cost are far below what the contours resolve
+        xtol, ftol, max_nfev = 2e-4, 1e-3, self.opt.max_nfev * len(inits)
+        if self._kargs is not None:  # the same method compiled
+            return silhouette_fit(x0, scale, 1.5, xtol, ftol, max_nfev, _DIFF_STEP, *self._kargs)
         res = least_squares(
             self.resid,
             x0,
-            jac=self._jac if self._kargs is not None else "2-point",
+            jac="2-point",
             loss="soft_l1",
             f_scale=1.5,
             x_scale=scale,
             diff_step=_DIFF_STEP,
-            # 0.1 mm and 0.1 % of the cost are far below what the contours resolve
-            xtol=2e-4,
-            ftol=1e-3,
-            max_nfev=self.opt.max_nfev * len(inits),
+            xtol=xtol,
+            ftol=ftol,
+            max_nfev=max_nfev,
         )
         return res.x
 
