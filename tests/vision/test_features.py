@@ -76,6 +76,33 @@ def test_descriptor_index_equals_match_semantics():
     assert hr.found and hr.n_inliers >= 15
 
 
+@pytest.mark.parametrize(("tables", "key", "level"), [(6, 12, 1), (3, 10, 2)])
+def test_descriptor_index_lsh_finds_flanns_neighbours(tables, key, level):
+    # the compiled LSH search against cv2.flann_Index built from the same RNG state: the same two
+    # neighbours and distances for every query, those with fewer than two found included (biased
+    # descriptor bits fill some buckets and leave others empty, as ORB's do)
+    from pickplace.vision._kernels import lsh_knn2
+
+    rng = np.random.default_rng(2)
+    train = rng.integers(0, 256, (900, 32), dtype=np.uint8) & rng.integers(0, 256, (900, 32), dtype=np.uint8)
+    flips = (rng.random((300, 32)) < 0.05).astype(np.uint8) << rng.integers(0, 8, (300, 32)).astype(np.uint8)
+    query = np.vstack([train[:300] ^ flips, rng.integers(0, 256, (300, 32), dtype=np.uint8)])
+    for seed in (0, 9):
+        di = DescriptorIndex(train, tables, key, level, seed=seed)
+        cv2.setRNGSeed(seed)
+        ref = cv2.flann_Index(
+            train, {"algorithm": 6, "table_number": tables, "key_size": key, "multi_probe_level": level}
+        )
+        i_ref, d_ref = ref.knnSearch(query, 2, params={"checks": 50})
+        i_got, d_got = lsh_knn2(query.view(np.uint64), di._words, *di._tables)
+        assert np.array_equal(i_got, i_ref) and np.array_equal(d_got, d_ref)
+        if level == 1:
+            assert (i_ref[:, 1] < 0).any()  # (the case of a missing second neighbour is exercised)
+        # and the ratio test on them
+        ok = (i_ref[:, 1] >= 0) & (d_ref[:, 0] < 0.8 * d_ref[:, 1])
+        assert di.match(query, 0.8).tolist() == np.column_stack([np.flatnonzero(ok), i_ref[ok, 0]]).tolist()
+
+
 def test_edge_cases_no_keypoints_and_short_train_sets():
     blank = np.full((120, 160), 128, np.uint8)
     f = orb_features(blank, n=500)

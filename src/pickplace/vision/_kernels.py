@@ -9,7 +9,7 @@
 - :func:`silhouette_fit`: the fit itself, scipy's trust-region least squares step for step.
 - :func:`photo_image_pass`: one image's part of an iteration of ``refine.photometric_refine``.
 - :func:`hamming_knn2`: exact two nearest neighbours of binary descriptors (``features.DescriptorIndex``
-  with ``exact=True``).
+  with ``exact=True``); :func:`lsh_knn2` FLANN's LSH search, result for result (the default).
 - :func:`hsv_lut_masks`: several objects' HSV range masks in one pass (``segment.hsv_masks``).
 
 Compiled once per machine (numba's on-disk cache next to this file, or in ``NUMBA_CACHE_DIR``).
@@ -597,6 +597,75 @@ def hamming_knn2(query, train):  # pragma: no cover - compiled
 
 
 @njit(cache=True)
+def lsh_knn2(query, train, bits, starts, members, xor_masks):  # pragma: no cover - compiled
+    """FLANN's LSH two-nearest-neighbour search (``cv2.flann_Index.knnSearch(q, 2)`` of an LSH index
+    of binary descriptors), result for result: the tables of ``features._lsh_tables``, the buckets
+    visited table by table, probe by probe, each candidate offered to FLANN's ``KNNUniqueResultSet``
+    (a candidate no nearer than the current second is dropped; the set is ordered by distance, then
+    index).
+
+    Parameters
+    ----------
+    query, train : ndarray, shape (Q, 4), (T, 4), uint64
+        Descriptors of 32 bytes as four little-endian words.
+    bits, starts, members, xor_masks
+        ``features._lsh_tables``.
+
+    Returns
+    -------
+    idx, dist : ndarray, shape (Q, 2), int32
+        Per query the two neighbours found and their Hamming distances (-1 and 2**31 - 1 where fewer
+        were found).
+    """
+    big = 2147483647
+    nq, nt = query.shape[0], bits.shape[0]
+    ks = bits.shape[1]
+    idx = np.full((nq, 2), -1, np.int32)
+    dist = np.full((nq, 2), big, np.int32)
+    one = np.uint64(1)
+    for i in range(nq):
+        q0, q1, q2, q3 = query[i, 0], query[i, 1], query[i, 2], query[i, 3]
+        n = 0
+        d0, i0, d1, i1 = big, -1, big, -1
+        worst = big
+        for t in range(nt):
+            key = 0
+            for k in range(ks):
+                b = bits[t, k]
+                w = q0 if b < 64 else (q1 if b < 128 else (q2 if b < 192 else q3))
+                key |= np.int64((w >> np.uint64(b & 63)) & one) << k
+            for x in xor_masks:
+                sk = key ^ x
+                for m in range(starts[t, sk], starts[t, sk + 1]):
+                    j = members[t, m]
+                    d = np.int32(
+                        _popcount(q0 ^ train[j, 0])
+                        + _popcount(q1 ^ train[j, 1])
+                        + _popcount(q2 ^ train[j, 2])
+                        + _popcount(q3 ^ train[j, 3])
+                    )
+                    if d >= worst:
+                        continue
+                    if (n >= 1 and d == d0 and j == i0) or (n >= 2 and d == d1 and j == i1):
+                        continue  # already in the set (found in another table)
+                    if n == 0:
+                        d0, i0, n = d, j, 1
+                        continue
+                    if d < d0 or (d == d0 and j < i0):
+                        d1, i1 = d0, i0
+                        d0, i0 = d, j
+                    elif n == 1 or d < d1 or (d == d1 and j < i1):
+                        d1, i1 = d, j
+                    n = 2
+                    worst = d1
+        if n >= 1:
+            idx[i, 0], dist[i, 0] = i0, d0
+        if n >= 2:
+            idx[i, 1], dist[i, 1] = i1, d1
+    return idx, dist
+
+
+@njit(cache=True)
 def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
     """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3):
     pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in ``lut[h, 0] & lut[s, 1] & lut[v, 2]``
@@ -658,6 +727,9 @@ def warm_up() -> None:
         )  # fmt: skip
     words = np.zeros((2, 4), np.uint64)
     hamming_knn2(words, words)
+    from pickplace.vision.features import DescriptorIndex
+
+    DescriptorIndex(np.arange(64, dtype=np.uint8).reshape(2, 32)).match(np.zeros((1, 32), np.uint8))
     hsv_lut_masks(np.zeros((2, 2, 3), np.uint8), np.zeros((256, 3), np.uint8), 1)
 
 

@@ -277,6 +277,12 @@ class DescriptorIndex:
     queried many times (``match`` rebuilds the index on every call); or, with ``exact``, the exact
     nearest neighbours by a compiled brute-force Hamming search.
 
+    For 32-byte descriptors (ORB) and keys of at most 16 bits the LSH search is FLANN's, compiled
+    (``_kernels.lsh_knn2`` on the tables of :func:`_lsh_tables`, drawn from OpenCV's RNG as FLANN draws
+    them): the same neighbours as ``cv2.flann_Index`` from the same seed, in a third of the time of its
+    ``knnSearch`` and a fifth of ``FlannBasedMatcher.knnMatch`` with its DMatch objects; other
+    descriptors use ``cv2.flann_Index``.
+
     Parameters
     ----------
     descriptors : array-like, shape (T, 32), uint8
@@ -303,23 +309,27 @@ class DescriptorIndex:
         self.descriptors = _as_desc(descriptors)
         self.exact = bool(exact) and self.descriptors.shape[1] % 8 == 0
         self._index = None
-        if self.exact:
+        self._tables: tuple | None = None
+        if self.descriptors.shape[1] % 8 == 0:
             self._words = np.ascontiguousarray(self.descriptors).view(np.uint64)
-        elif len(self.descriptors) >= 2:
-            if seed is not None:
-                cv2.setRNGSeed(int(seed))
-            # the FLANN index itself (what FlannBasedMatcher builds inside, the same hash tables from
-            # the same seed, so the same neighbours): its knnSearch answers in arrays, where knnMatch
-            # makes a DMatch object per neighbour (a third of the matching's time)
-            self._index = cv2.flann_Index(
-                self.descriptors,
-                {
-                    "algorithm": FLANN_INDEX_LSH,
-                    "table_number": table_number,
-                    "key_size": key_size,
-                    "multi_probe_level": multi_probe_level,
-                },
-            )
+        if self.exact or len(self.descriptors) < 2:
+            return
+        if seed is not None:
+            cv2.setRNGSeed(int(seed))
+        if self.descriptors.shape[1] == _DESC_BYTES and 1 <= key_size <= 16:
+            self._tables = _lsh_tables(self.descriptors, table_number, key_size, multi_probe_level)
+            return
+        # the FLANN index itself (what FlannBasedMatcher builds inside): its knnSearch answers in
+        # arrays, where knnMatch makes a DMatch object per neighbour
+        self._index = cv2.flann_Index(
+            self.descriptors,
+            {
+                "algorithm": FLANN_INDEX_LSH,
+                "table_number": table_number,
+                "key_size": key_size,
+                "multi_probe_level": multi_probe_level,
+            },
+        )
 
     def __len__(self) -> int:
         return len(self.descriptors)
@@ -340,15 +350,69 @@ class DescriptorIndex:
             ok = nn[:, 1] < ratio * nn[:, 3]
             out = np.column_stack([np.flatnonzero(ok), nn[ok, 0]]).astype(np.intp)
             return _one_to_one(out, nn[ok, 1], one_to_one)
-        try:
-            idx, dist = self._index.knnSearch(q, 2, params={"checks": 50})
-        except cv2.error:
-            return np.zeros((0, 2), np.intp)
+        if self._tables is not None:
+            if q.shape[1] != self.descriptors.shape[1]:
+                return np.zeros((0, 2), np.intp)
+            from pickplace.vision._kernels import lsh_knn2
+
+            idx, dist = lsh_knn2(np.ascontiguousarray(q).view(np.uint64), self._words, *self._tables)
+        else:
+            try:
+                idx, dist = self._index.knnSearch(q, 2, params={"checks": 50})
+            except cv2.error:
+                return np.zeros((0, 2), np.intp)
         # LSH may find fewer neighbours than asked for (index -1): such queries are dropped
         d = dist.astype(np.float64)
         ok = (idx[:, 1] >= 0) & (idx[:, 0] >= 0) & (d[:, 0] < ratio * d[:, 1])
         out = np.column_stack([np.flatnonzero(ok), idx[ok, 0]]).astype(np.intp)
         return _one_to_one(out, d[ok, 0], one_to_one)
+
+
+def _lsh_tables(
+    desc: NDArray[np.uint8], table_number: int, key_size: int, multi_probe_level: int
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """FLANN's LSH index of binary descriptors (T, 32), as ``cv2.flann_Index`` builds it, for
+    :func:`pickplace.vision._kernels.lsh_knn2`: per table ``key_size`` descriptor bits drawn by
+    ``cv2.randShuffle`` from OpenCV's RNG (``LshTable<unsigned char>``: the first ``key_size`` of a
+    shuffled 0..255, the key's bits in increasing bit order), the descriptors bucketed by key in index
+    order, and the multi-probe XOR masks in FLANN's order (``fill_xor_mask``). The same RNG state gives
+    the same tables, so the same neighbours as FLANN (tests/vision/test_features.py checks it) in a
+    third of its time, without its per-query allocations.
+
+    Returns
+    -------
+    bits : ndarray, shape (table_number, key_size), int64
+        The key's descriptor bits per table (bit ``b``: byte ``b // 8``, bit ``b % 8``).
+    starts : ndarray, shape (table_number, 2**key_size + 1), int64
+        Where each key's bucket starts in ``members``.
+    members : ndarray, shape (table_number, T), int64
+        Descriptor indices by key, in index order within a bucket.
+    xor_masks : ndarray, shape (P,), int64
+    """
+    nbits = desc.shape[1] * 8
+    bits = np.empty((table_number, key_size), np.int64)
+    for t in range(table_number):
+        order = cv2.randShuffle(np.arange(nbits, dtype=np.int32))
+        bits[t] = np.sort(order[:key_size])
+    B = np.unpackbits(desc, axis=1, bitorder="little").astype(np.int64)
+    nb = 1 << key_size
+    starts = np.zeros((table_number, nb + 1), np.int64)
+    members = np.empty((table_number, len(desc)), np.int64)
+    for t in range(table_number):
+        keys = (B[:, bits[t]] << np.arange(key_size)).sum(axis=1)
+        members[t] = np.argsort(keys, kind="stable")
+        starts[t, 1:] = np.cumsum(np.bincount(keys, minlength=nb))
+    masks: list[int] = []
+
+    def fill(key: int, lowest: int, level: int) -> None:
+        masks.append(key)
+        if level == 0:
+            return
+        for index in range(lowest - 1, -1, -1):
+            fill(key | (1 << index), index, level - 1)
+
+    fill(0, key_size, multi_probe_level)
+    return bits, starts, members, np.array(masks, np.int64)
 
 
 def find_homography(
