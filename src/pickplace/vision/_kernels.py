@@ -667,20 +667,27 @@ def lsh_knn2(query, train, bits, starts, members, xor_masks):  # pragma: no cove
 
 @njit(cache=True)
 def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
-    """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3):
-    pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in ``lut[h, 0] & lut[s, 1] & lut[v, 2]``
-    (``lut`` (256, 3) uint8, ``segment.hsv_masks``).
+    """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3)
+    (C-contiguous): pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in
+    ``lut[h, 0] & lut[s, 1] & lut[v, 2]`` (``lut`` (256, 3) uint8, ``segment.hsv_masks``). The image is
+    read as one flat array and the hue looked up only where saturation and value pass (half the time
+    of a loop over rows and columns).
     """
     H, W = hsv.shape[0], hsv.shape[1]
-    out = np.zeros((k, H, W), np.uint8)
-    for y in range(H):
-        for x in range(W):
-            c = lut[hsv[y, x, 0], 0] & lut[hsv[y, x, 1], 1] & lut[hsv[y, x, 2], 2]
+    f = hsv.reshape(-1)
+    lh = np.ascontiguousarray(lut[:, 0])
+    ls = np.ascontiguousarray(lut[:, 1])
+    lv = np.ascontiguousarray(lut[:, 2])
+    out = np.zeros((k, H * W), np.uint8)
+    for i in range(H * W):
+        c = ls[f[3 * i + 1]] & lv[f[3 * i + 2]]
+        if c:
+            c &= lh[f[3 * i]]
             if c:
                 for j in range(k):
                     if c & (1 << j):
-                        out[j, y, x] = 255
-    return out
+                        out[j, i] = 255
+    return out.reshape(k, H, W)
 
 
 def warm_up() -> None:
