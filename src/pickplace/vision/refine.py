@@ -314,7 +314,10 @@ def ecc_refine(
     b = max(1, round(opt.ecc_border_px * s / np.sqrt(max(quad_area, 1.0) / (w * h))))
     S = np.array([[sx, 0, 0.5 * sx - 0.5 - b], [0, sy, 0.5 * sy - 0.5 - b], [0, 0, 1.0]])
     tmpl = small[b : sh - b, b : sw - b].astype(np.float32)
-    W0 = H @ np.linalg.inv(S)
+    # (S and the shift below are inverted in closed form: np.linalg.inv of a 3x3 costs more than ECC's
+    # arithmetic around it)
+    S_inv = np.array([[1.0 / sx, 0, -S[0, 2] / sx], [0, 1.0 / sy, -S[1, 2] / sy], [0, 0, 1.0]])
+    W0 = H @ S_inv
     x0, y0 = np.floor(corners.min(axis=0)).astype(int) - 6
     x1, y1 = np.ceil(corners.max(axis=0)).astype(int) + 6
     W_img, H_img = view.cam.image_size
@@ -334,7 +337,8 @@ def ecc_refine(
             corr, W = cv2.findTransformECC(tmpl, crop, W, cv2.MOTION_HOMOGRAPHY, crit, mask, opt.ecc_blur)
     except cv2.error:
         return None, -1.0
-    Hr = np.linalg.inv(Tsh) @ W.astype(np.float64) @ S
+    Tsh_inv = np.array([[1.0, 0, x0], [0, 1.0, y0], [0, 0, 1.0]])
+    Hr = Tsh_inv @ W.astype(np.float64) @ S
     Hr /= Hr[2, 2]
     # how far the face moved, measured inside it (the corners extrapolate the RANSAC fit)
     inner = tm.grid_px(3, 0.2)

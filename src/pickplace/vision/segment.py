@@ -207,13 +207,21 @@ def find_blobs(mask: NDArray, options: SegmentOptions | None = None) -> list[Blo
     -------
     list of Blob
     """
-    opt = options or SegmentOptions()
+    return _find_blobs(mask, options or SegmentOptions())
+
+
+def _find_blobs(
+    mask: NDArray, opt: SegmentOptions, within: tuple[int, int, int, int] | None = None
+) -> list[Blob]:
+    """:func:`find_blobs`; ``within``: ``(x, y, w, h)`` holding every non-zero pixel, when known (the
+    bounding box is then looked for in it, not in the whole mask).
+    """
     m = np.asarray(mask)
     if m.dtype != np.uint8:
         m = (m > 0).astype(np.uint8)
     # contours of the part holding the foreground only (a pixel of background around it: the same
     # contours as of the whole image, found in a fraction of its pixels); only that part is made binary
-    x, y, w, h = _grown_box(m, 1)
+    x, y, w, h = _grown_box(m, 1, within)
     if w == 0:
         return []
     sub = (m[y : y + h, x : x + w] > 0).astype(np.uint8)
@@ -302,14 +310,21 @@ def segment(
     if w == 0:
         return m, []
     m[y : y + h, x : x + w] = clean_mask(raw[y : y + h, x : x + w], opt.open_px, opt.close_px)
-    return m, find_blobs(m, opt)
+    return m, _find_blobs(m, opt, (x, y, w, h))
 
 
-def _grown_box(mask: NDArray, margin: int) -> tuple[int, int, int, int]:
+def _grown_box(
+    mask: NDArray, margin: int, within: tuple[int, int, int, int] | None = None
+) -> tuple[int, int, int, int]:
     """``(x, y, w, h)`` of the non-zero pixels of a mask (H, W), grown by ``margin`` within the image
-    (empty when there are none).
+    (empty when there are none); ``within``: a box known to hold them all (searched instead of the mask).
     """
-    x, y, w, h = cv2.boundingRect(mask)
+    if within is None:
+        x, y, w, h = cv2.boundingRect(mask)
+    else:
+        a, b, c, d = within
+        x, y, w, h = cv2.boundingRect(mask[b : b + d, a : a + c])
+        x, y = x + a, y + b
     if w == 0 or h == 0:
         return 0, 0, 0, 0
     H, W = mask.shape[:2]
