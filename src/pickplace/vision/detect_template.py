@@ -81,6 +81,16 @@ class TemplateModel:
 
         return self._cached(("grid", int(n), float(inset)), make)
 
+    def grid_obj(self, n: int, inset: float = 0.06) -> NDArray[np.float64]:
+        """:meth:`to_object` of :meth:`grid_px` (n*n, 3) (read-only, made once)."""
+        return self._cached(
+            ("grid_obj", int(n), float(inset)), lambda: self.to_object(self.grid_px(n, inset))
+        )
+
+    def corners_obj(self) -> NDArray[np.float64]:
+        """:meth:`to_object` of :meth:`corners_px` (4, 3) (read-only, made once)."""
+        return self._cached(("corners_obj",), lambda: self.to_object(self.corners_px()))
+
     def size_at(self, scale: float, step: int = 4) -> tuple[int, int]:
         """``(width, height)`` of the texture resized by about ``scale``: the width rounded to a multiple
         of ``step`` pixels (so that the faces of a stream of images ask for a few sizes, each made

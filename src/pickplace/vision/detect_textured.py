@@ -49,6 +49,7 @@ if TYPE_CHECKING:
 __all__ = ["TexturedOptions", "TexturedContext", "FaceHit", "find_faces", "find_textured"]
 
 _RZ_PI = make_T(np.diag([-1.0, -1.0, 1.0]))
+_D0 = np.zeros(5)
 _ELL3 = cv2.getStructuringElement(cv2.MORPH_ELLIPSE, (3, 3))
 
 
@@ -175,12 +176,15 @@ class FaceHit:
         ECC correlation (-1 when not refined).
     blob : Blob or None
         The region it was found in.
+    mono_pose : tuple of ndarray or None
+        The face's pose in that image's camera from ``H`` (rvec (3, 1), tvec (3, 1); IPPE), when made.
     """
 
     H: NDArray[np.float64]
     inliers: int
     corr: float
     blob: Blob | None
+    mono_pose: tuple[NDArray, NDArray] | None = None
 
 
 def _inside_quad(p: NDArray, quad: NDArray, margin: float) -> NDArray:
@@ -254,8 +258,9 @@ def find_faces(
                 if stage <= stage_h:
                     why, stage = why_h, stage_h
                 break
-            faces.append(FaceHit(hit[0], hit[1], hit[2], b))
-            hull = _box_silhouette(cam.K, tm, spec, hit[0])
+            pose = _mono_pose(cam.K, tm, hit[0])
+            faces.append(FaceHit(hit[0], hit[1], hit[2], b, pose))
+            hull = _box_silhouette(cam.K, spec, pose)
             if hull is None:
                 break
             hs = (hull + 0.5) * scale - 0.5
@@ -309,14 +314,13 @@ def _mono_pose(K: NDArray, tm: TemplateModel, H: NDArray) -> tuple[NDArray, NDAr
     """The face's pose (rvec, tvec) in one camera from its homography (IPPE on face points)."""
     g = tm.grid_px(3, 0.0)
     ok, rv, tv = cv2.solvePnP(
-        tm.to_object(g), perspective_transform(H, g), K, np.zeros(5), flags=cv2.SOLVEPNP_IPPE
+        tm.grid_obj(3, 0.0), perspective_transform(H, g), K, _D0, flags=cv2.SOLVEPNP_IPPE
     )
     return (rv, tv) if ok else None
 
 
-def _box_silhouette(K: NDArray, tm: TemplateModel, spec: ObjectSpec, H: NDArray) -> NDArray | None:
-    """The whole box's outline (M, 2) in the image, from the top face's homography."""
-    pose = _mono_pose(K, tm, H)
+def _box_silhouette(K: NDArray, spec: ObjectSpec, pose: tuple[NDArray, NDArray] | None) -> NDArray | None:
+    """The whole box's outline (M, 2) in the image, from the top face's monocular pose."""
     if pose is None or spec.shape != "box":
         return None
     a, b, c = (v / 2 for v in spec.size)
@@ -325,13 +329,15 @@ def _box_silhouette(K: NDArray, tm: TemplateModel, spec: ObjectSpec, H: NDArray)
     return cv2.convexHull(uv.reshape(-1, 1, 2).astype(np.float32)).reshape(-1, 2).astype(np.float64)
 
 
-def _transfer(rig: StereoRig, tm: TemplateModel, H_left: NDArray) -> NDArray:
+def _transfer(
+    rig: StereoRig, tm: TemplateModel, H_left: NDArray, pose: tuple[NDArray, NDArray] | None = None
+) -> NDArray:
     """Right-image (ideal pixels) homography predicted from the left one: the face's monocular pose
-    (IPPE on face points), projected into the right camera.
+    (IPPE on face points; ``pose`` when already made), projected into the right camera.
     """
     g = tm.grid_px(3, 0.0)
-    p = tm.to_object(g)
-    pose = _mono_pose(rig.left.K, tm, H_left)
+    p = tm.grid_obj(3, 0.0)
+    pose = _mono_pose(rig.left.K, tm, H_left) if pose is None else pose
     if pose is None:
         return H_left
     X = p @ cv2.Rodrigues(pose[0])[0].T + pose[1].ravel()
@@ -349,7 +355,7 @@ def _crops(
     """
     rig = ctx.rig
     cams = [(rig.left.K, np.eye(3), np.zeros(3)), (rig.right.K, rig.R, rig.T.reshape(3))]
-    Xc = transform_points(T, tm.to_object(tm.corners_px()))
+    Xc = transform_points(T, tm.corners_obj())
     crops = []
     for (K, Rk, tk), view in zip(cams, views, strict=True):
         q = (Xc @ Rk.T + tk) @ K.T
@@ -362,10 +368,14 @@ def _crops(
 
 
 def _right_face(
-    ctx: TexturedContext, tm: TemplateModel, HL: NDArray, right_faces: list[FaceHit]
+    ctx: TexturedContext,
+    tm: TemplateModel,
+    HL: NDArray,
+    right_faces: list[FaceHit],
+    pose: tuple[NDArray, NDArray] | None = None,
 ) -> FaceHit | None:
     """The right face (found by ORB) that the left one predicts: nearest centre within 40 px."""
-    c = perspective_transform(_transfer(ctx.rig, tm, HL), tm.grid_px(1, 0.5))[0]
+    c = perspective_transform(_transfer(ctx.rig, tm, HL, pose), tm.grid_px(1, 0.5))[0]
     best, dmin = None, 40.0
     for f in right_faces:
         d = float(np.linalg.norm(perspective_transform(f.H, tm.grid_px(1, 0.5))[0] - c))
@@ -421,7 +431,12 @@ def find_textured(
         fr, how = None, "ORB left, predicted + ECC right"
         if opt.stereo_transfer and refine.ecc:
             HR, cr = ecc_refine(
-                views[1], tm, _transfer(ctx.rig, tm, fl.H), refine, opt.transfer_max_shift_px, spec
+                views[1],
+                tm,
+                _transfer(ctx.rig, tm, fl.H, fl.mono_pose),
+                refine,
+                opt.transfer_max_shift_px,
+                spec,
             )
             if HR is not None:
                 fr = FaceHit(HR, 0, cr, None)
@@ -430,7 +445,7 @@ def find_textured(
                 right_faces, why_r = find_faces(
                     ctx, tm, views[1], 1, spec, blobs[1], scale, margin_px, opt, refine
                 )
-            fr, how = _right_face(ctx, tm, fl.H, right_faces), "ORB in both images"
+            fr, how = _right_face(ctx, tm, fl.H, right_faces, fl.mono_pose), "ORB in both images"
         if fr is None:
             rejected.append(
                 not_found(
@@ -476,7 +491,7 @@ def _stereo_pose(
     ideal_l, ideal_r = perspective_transform(fl.H, gc), perspective_transform(fr.H, gc)
     uvc_l, uvc_r = distort(rig.left, ideal_l), distort(rig.right, ideal_r)
     uv_l, uv_r, c_l, c_r = uvc_l[:n], uvc_r[:n], uvc_l[n:], uvc_r[n:]
-    p_obj = tm.to_object(g)
+    p_obj = tm.grid_obj(opt.grid)
     Xc = triangulate_ideal(rig, ideal_l, ideal_r)
     X = Xc[:n]
     if not np.all(np.isfinite(X)) or np.any(X[:, 2] <= 0):

@@ -415,7 +415,7 @@ def photometric_refine(
     w, h = tm.size_px
     # template samples at about the image's resolution: texel pitch from the initial pose
     K0, R0, t0 = cams[0]
-    c = transform_points(T0, tm.to_object(tm.corners_px()))
+    c = transform_points(T0, tm.corners_obj())
     q = c @ K0.T
     uv = q[:, :2] / q[:, 2:3]
     side = np.linalg.norm(np.roll(uv, -1, axis=0) - uv, axis=1)

@@ -7,6 +7,7 @@ float64 arrays (OpenCV's ``(N, 1, 2)`` int32 is converted here).
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import cv2
@@ -161,23 +162,37 @@ def hsv_masks(hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]]) -> list[N
     from pickplace.vision._kernels import hsv_lut_masks
 
     hsv = np.ascontiguousarray(hsv, dtype=np.uint8)
-    v = np.arange(256)
+    # the bounds as hsv_mask casts them
+    bounds = [
+        tuple(int(x) for x in np.r_[np.asarray(lo, np.int64).reshape(3), np.asarray(hi, np.int64).reshape(3)])
+        for lo, hi in ranges
+    ]
     out: list[NDArray[np.uint8]] = []
-    for g in range(0, len(ranges), 8):
-        group = ranges[g : g + 8]
-        lut = np.zeros((256, 3), np.uint8)
-        for j, (lower, upper) in enumerate(group):
-            # the bounds as hsv_mask casts them
-            lo = np.asarray(lower, dtype=np.int64).reshape(3).astype(np.uint8).astype(np.int64)
-            hi = np.asarray(upper, dtype=np.int64).reshape(3).astype(np.uint8).astype(np.int64)
-            if lo[0] <= hi[0]:
-                h_ok = (v >= lo[0]) & (v <= hi[0])
-            else:  # through 0: lo..179 or 0..hi
-                h_ok = ((v >= lo[0]) & (v <= 179)) | (v <= hi[0])
-            for c, ok in enumerate((h_ok, (v >= lo[1]) & (v <= hi[1]), (v >= lo[2]) & (v <= hi[2]))):
-                lut[ok, c] |= np.uint8(1 << j)
-        out.extend(hsv_lut_masks(hsv, lut, len(group)))
+    for g in range(0, len(bounds), 8):
+        group = tuple(bounds[g : g + 8])
+        out.extend(hsv_lut_masks(hsv, _range_lut(group), len(group)))
     return out
+
+
+@functools.lru_cache(maxsize=64)
+def _range_lut(group: tuple[tuple[int, ...], ...]) -> NDArray[np.uint8]:
+    """The lookup table (256, 3) of up to 8 HSV ranges ``(h0, s0, v0, h1, s1, v1)``: bit ``j`` of
+    ``lut[x, c]`` is set where value ``x`` of channel ``c`` lies in range ``j`` (made once per set of
+    ranges, shared: not to be written; left writable so that the compiled kernel keeps the one
+    specialisation ``_kernels.warm_up`` makes).
+    """
+    v = np.arange(256)
+    lut = np.zeros((256, 3), np.uint8)
+    for j, b in enumerate(group):
+        lo = np.array(b[:3], np.int64).astype(np.uint8).astype(np.int64)
+        hi = np.array(b[3:], np.int64).astype(np.uint8).astype(np.int64)
+        if lo[0] <= hi[0]:
+            h_ok = (v >= lo[0]) & (v <= hi[0])
+        else:  # through 0: lo..179 or 0..hi
+            h_ok = ((v >= lo[0]) & (v <= 179)) | (v <= hi[0])
+        for c, ok in enumerate((h_ok, (v >= lo[1]) & (v <= hi[1]), (v >= lo[2]) & (v <= hi[2]))):
+            lut[ok, c] |= np.uint8(1 << j)
+    return lut
 
 
 def _kernel(n: int) -> NDArray[np.uint8]:
