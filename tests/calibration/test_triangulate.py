@@ -85,6 +85,22 @@ def test_niter2_equals_opencv_correct_matches(scene):
         correct_matches(F, il, ir, "nope")
 
 
+def test_compiled_correction_equals_the_numpy_one(scene):
+    # triangulate_ideal corrects point by point in compiled code: the numpy correct_matches and
+    # cv2.triangulatePoints give the same points
+    rig, _, ul, ur, rng = scene
+    il = undistort_pixels(rig.left, ul) + rng.normal(0, 0.7, ul.shape)
+    ir = undistort_pixels(rig.right, ur) + rng.normal(0, 0.7, ur.shape)
+    cl, cr = correct_matches(rig.fundamental(), il, ir)
+    assert np.isfinite(cl).all() and np.abs(cl - il).max() > 0.1  # (the correction moved them)
+    P1 = rig.left.K @ np.hstack([np.eye(3), np.zeros((3, 1))])
+    P2 = rig.right.K @ np.hstack([rig.R, rig.T.reshape(3, 1)])
+    Xh = cv2.triangulatePoints(P1, P2, cl.T.copy(), cr.T.copy())
+    ref = (Xh[:3] / Xh[3]).T
+    got = triangulate_ideal(rig, il, ir)
+    assert np.abs(got - ref).max() < 1e-12 * max(1.0, np.abs(ref).max())
+
+
 def test_undistort_criterion_converges_with_strong_distortion():
     cam = Camera.from_intrinsics(600, 600, 640, 360, [-0.42, 0.25, 0.001, -0.001, -0.08], (1280, 720))
     g = np.mgrid[-0.95:0.96:0.1, -0.5:0.51:0.1].reshape(2, -1).T

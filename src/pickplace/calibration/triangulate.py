@@ -189,7 +189,11 @@ def triangulate_ideal(
     il, ir = _matched(ideal_left, ideal_right, "ideal_left", "ideal_right")
     if len(il) == 0:
         return np.zeros((0, 3))
-    if correct:
+    if correct and method == "niter2":
+        # the same steps compiled, point by point (numpy's many small operations on a few dozen points
+        # took ten times the arithmetic)
+        il, ir = _niter2_compiled()(_fundamental_ideal(rig), il, ir)
+    elif correct:
         cl, cr = correct_matches(_fundamental_ideal(rig), il, ir, method)
         # guard against degenerate rows (e.g. a point at an epipole)
         bad = ~(np.isfinite(cl).all(axis=1) & np.isfinite(cr).all(axis=1))
@@ -200,6 +204,53 @@ def triangulate_ideal(
     P2 = rig.right.K @ np.hstack([rig.R, rig.T.reshape(3, 1)])
     Xh = cv2.triangulatePoints(P1, P2, il.T.copy(), ir.T.copy())
     return (Xh[:3] / Xh[3]).T.astype(np.float64)
+
+
+_NITER2 = None
+
+
+def _niter2_compiled():
+    """:func:`_niter2` compiled (numba imported on first use: the calibration modules load without it)."""
+    global _NITER2
+    if _NITER2 is None:
+        from numba import njit
+
+        _NITER2 = njit(cache=True)(_niter2)
+    return _NITER2
+
+
+def _niter2(F, il, ir):  # pragma: no cover - compiled
+    """:func:`correct_matches` (``niter2``) point by point, a pair it would leave non-finite kept as it
+    was; returns the corrected left and right points (N, 2) each.
+    """
+    n = il.shape[0]
+    cl = np.empty((n, 2))
+    cr = np.empty((n, 2))
+    for i in range(n):
+        x1, y1, x2, y2 = il[i, 0], il[i, 1], ir[i, 0], ir[i, 1]
+        # Lindstrom's notation: x = right point, x' = left point, E = F
+        f0 = F[0, 0] * x1 + F[0, 1] * y1 + F[0, 2]
+        f1 = F[1, 0] * x1 + F[1, 1] * y1 + F[1, 2]
+        f2 = F[2, 0] * x1 + F[2, 1] * y1 + F[2, 2]
+        m0 = F[0, 0] * x2 + F[1, 0] * y2 + F[2, 0]
+        m1 = F[0, 1] * x2 + F[1, 1] * y2 + F[2, 1]
+        a = f0 * (F[0, 0] * m0 + F[0, 1] * m1) + f1 * (F[1, 0] * m0 + F[1, 1] * m1)
+        b = 0.5 * (f0 * f0 + f1 * f1 + m0 * m0 + m1 * m1)
+        c = x2 * f0 + y2 * f1 + f2
+        d = np.sqrt(max(b * b - a * c, 0.0))
+        lam = c / (b + d)
+        dx0, dx1, du0, du1 = lam * f0, lam * f1, lam * m0, lam * m1
+        n0 = f0 - (F[0, 0] * du0 + F[0, 1] * du1)
+        n1 = f1 - (F[1, 0] * du0 + F[1, 1] * du1)
+        k0 = m0 - (F[0, 0] * dx0 + F[1, 0] * dx1)
+        k1 = m1 - (F[0, 1] * dx0 + F[1, 1] * dx1)
+        den = n0 * n0 + n1 * n1 + k0 * k0 + k1 * k1
+        lam = lam * 2.0 * d / den if den > 0 else 0.0
+        c1x, c1y, c2x, c2y = x1 - lam * k0, y1 - lam * k1, x2 - lam * n0, y2 - lam * n1
+        if np.isfinite(c1x) and np.isfinite(c1y) and np.isfinite(c2x) and np.isfinite(c2y):
+            x1, y1, x2, y2 = c1x, c1y, c2x, c2y
+        cl[i, 0], cl[i, 1], cr[i, 0], cr[i, 1] = x1, y1, x2, y2
+    return cl, cr
 
 
 def triangulate_rectified(
