@@ -708,6 +708,9 @@ def warm_up() -> None:
     from pickplace.workcell import load_workcell
 
     wc = load_workcell(check_home=False)
+    from pickplace.calibration.triangulate import triangulate_ideal
+
+    triangulate_ideal(wc.stereo, [[600.0, 300.0]], [[560.0, 300.0]])
     n, z = table_frame(wc)
     ctx = SilhouetteContext(wc.stereo, wc.T_base_cam, np.linalg.inv(wc.T_base_cam), n, z)
     for spec in wc.objects:

@@ -217,7 +217,8 @@ def roi_features(
     opt: TexturedOptions,
     object_px: float | None = None,
 ) -> Features:
-    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels.
+    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels
+    (points and descriptors: sizes and angles NaN).
 
     ``image`` is grey (H, W) or BGR (H, W, 3) (then only the ROI is converted). ``object_px``: the
     expected size of one object in the image (pixels), when known; a region holding several touching
@@ -258,6 +259,7 @@ def roi_features(
         edge_threshold=15,
         patch_size=31,
         n_levels=n_levels,
+        geometry=False,  # (the detection uses points and descriptors only)
     )
     pts = np.column_stack(
         [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]

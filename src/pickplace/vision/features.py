@@ -52,9 +52,9 @@ class Features:
     descriptors : ndarray, shape (N, 32), uint8
         ORB descriptors (empty ``(0, 32)`` when no keypoint was found).
     sizes : ndarray, shape (N,), float64
-        Keypoint diameters (pixels).
+        Keypoint diameters (pixels; NaN when :func:`orb_features` was asked for no ``geometry``).
     angles : ndarray, shape (N,), float64
-        Keypoint orientations (degrees).
+        Keypoint orientations (degrees; NaN likewise).
     """
 
     points: NDArray[np.float64]
@@ -142,6 +142,7 @@ def orb_features(
     edge_threshold: int = 31,
     fast_threshold: int = 20,
     patch_size: int = 31,
+    geometry: bool = True,
 ) -> Features:
     """ORB keypoints and descriptors.
 
@@ -155,6 +156,9 @@ def orb_features(
         Maximum number of features.
     scale_factor, n_levels, edge_threshold, fast_threshold, patch_size
         ``cv2.ORB_create`` parameters.
+    geometry : bool
+        Read the keypoints' sizes and angles (a Python loop over the keypoints, ~0.1 ms per 400);
+        False leaves them NaN.
 
     Returns
     -------
@@ -183,8 +187,11 @@ def orb_features(
         return Features.empty()
     # KeyPoint_convert in C++: a Python loop over k.pt costs ~1 ms per thousand keypoints
     pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
-    sizes = np.fromiter((k.size for k in kps), np.float64, len(kps))
-    angles = np.fromiter((k.angle for k in kps), np.float64, len(kps))
+    if geometry:
+        sizes = np.fromiter((k.size for k in kps), np.float64, len(kps))
+        angles = np.fromiter((k.angle for k in kps), np.float64, len(kps))
+    else:
+        sizes = angles = np.full(len(kps), np.nan)
     return Features(pts, np.ascontiguousarray(desc, dtype=np.uint8), sizes, angles)
 
 
