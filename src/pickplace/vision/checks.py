@@ -79,7 +79,8 @@ def face_size_error(corners_cam: NDArray, size_m: tuple[float, float]) -> tuple[
     edges, expected : ndarray, shape (4,)
         The measured and the expected edge lengths (m).
     """
-    edges = np.linalg.norm(np.roll(corners_cam, -1, axis=0) - corners_cam, axis=1)
+    c = np.asarray(corners_cam, dtype=float)
+    edges = np.linalg.norm(np.concatenate([c[1:], c[:1]]) - c, axis=1)
     expect = np.array([size_m[0], size_m[1], size_m[0], size_m[1]])
     return float(np.max(np.abs(edges / expect - 1.0))), edges, expect
 

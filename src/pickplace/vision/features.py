@@ -491,10 +491,11 @@ def is_convex_quad(quad: ArrayLike, min_area: float = 1.0) -> bool:
     q = np.asarray(quad, dtype=np.float64).reshape(-1, 2)
     if q.shape != (4, 2) or not np.all(np.isfinite(q)):
         return False
-    e = np.roll(q, -1, axis=0) - q
-    cross = e[:, 0] * np.roll(e, -1, axis=0)[:, 1] - e[:, 1] * np.roll(e, -1, axis=0)[:, 0]
+    nxt = [1, 2, 3, 0]  # (np.roll by -1, without its overhead)
+    e = q[nxt] - q
+    cross = e[:, 0] * e[nxt, 1] - e[:, 1] * e[nxt, 0]
     if not (np.all(cross > 0) or np.all(cross < 0)):
         return False
     x, y = q[:, 0], q[:, 1]
-    area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    area = 0.5 * abs(np.dot(x, y[nxt]) - np.dot(y, x[nxt]))
     return bool(area >= min_area)

@@ -418,7 +418,7 @@ def photometric_refine(
     c = transform_points(T0, tm.corners_obj())
     q = c @ K0.T
     uv = q[:, :2] / q[:, 2:3]
-    side = np.linalg.norm(np.roll(uv, -1, axis=0) - uv, axis=1)
+    side = np.linalg.norm(np.concatenate([uv[1:], uv[:1]]) - uv, axis=1)
     s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
     tvals, P = tm.samples(tm.size_at(s), b)
