@@ -241,6 +241,9 @@ def find_faces(
     for b in blobs:
         box = blob_box(b, scale, margin_px, view.image.shape[:2])
         mask = b.mask.copy()
+        bx, by, bw, bh = b.bbox
+        wx0, wy0 = max(0, bx - 1), max(0, by - 1)
+        wx1, wy1 = min(mask.shape[1], bx + bw + 1), min(mask.shape[0], by + bh + 1)
         obj_px = ctx.object_px(k, (b.centroid + 0.5) / scale - 0.5, spec)
         obj_px = None if obj_px is None else obj_px + 2 * margin_px  # as the region's box has
         for _ in range(opt.max_faces_per_region):
@@ -265,8 +268,11 @@ def find_faces(
                 break
             hs = (hull + 0.5) * scale - 0.5
             cv2.fillPoly(mask, [np.round(hs * 16).astype(np.int32).reshape(-1, 1, 2)], 0, shift=4)
-            mask = cv2.erode(mask, _ELL3)
-            left = float(np.count_nonzero(mask))
+            # eroded in the region's box and a pixel around it (the mask is empty outside): the same
+            # as the whole mask's erosion
+            win = mask[wy0:wy1, wx0:wx1]
+            win[:] = cv2.erode(win, _ELL3)
+            left = float(np.count_nonzero(win))
             if left < opt.min_unexplained * cv2.contourArea(hs.astype(np.float32).reshape(-1, 1, 2)):
                 break
     return faces, why
