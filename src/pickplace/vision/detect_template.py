@@ -81,6 +81,16 @@ class TemplateModel:
 
         return self._cached(("grid", int(n), float(inset)), make)
 
+    def grid_obj(self, n: int, inset: float = 0.06) -> NDArray[np.float64]:
+        """:meth:`to_object` of :meth:`grid_px` (n*n, 3) (read-only, made once)."""
+        return self._cached(
+            ("grid_obj", int(n), float(inset)), lambda: self.to_object(self.grid_px(n, inset))
+        )
+
+    def corners_obj(self) -> NDArray[np.float64]:
+        """:meth:`to_object` of :meth:`corners_px` (4, 3) (read-only, made once)."""
+        return self._cached(("corners_obj",), lambda: self.to_object(self.corners_px()))
+
     def size_at(self, scale: float, step: int = 4) -> tuple[int, int]:
         """``(width, height)`` of the texture resized by about ``scale``: the width rounded to a multiple
         of ``step`` pixels (so that the faces of a stream of images ask for a few sizes, each made
@@ -207,7 +217,8 @@ def roi_features(
     opt: TexturedOptions,
     object_px: float | None = None,
 ) -> Features:
-    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels.
+    """ORB features in a ROI (upsampled), keypoints inside the blob; returned in full-image pixels
+    (points and descriptors: sizes and angles NaN).
 
     ``image`` is grey (H, W) or BGR (H, W, 3) (then only the ROI is converted). ``object_px``: the
     expected size of one object in the image (pixels), when known; a region holding several touching
@@ -248,6 +259,7 @@ def roi_features(
         edge_threshold=15,
         patch_size=31,
         n_levels=n_levels,
+        geometry=False,  # (the detection uses points and descriptors only)
     )
     pts = np.column_stack(
         [(feats.points[:, 0] + 0.5) / fx - 0.5 + x0, (feats.points[:, 1] + 0.5) / fy - 0.5 + y0]

@@ -52,9 +52,9 @@ class Features:
     descriptors : ndarray, shape (N, 32), uint8
         ORB descriptors (empty ``(0, 32)`` when no keypoint was found).
     sizes : ndarray, shape (N,), float64
-        Keypoint diameters (pixels).
+        Keypoint diameters (pixels; NaN when :func:`orb_features` was asked for no ``geometry``).
     angles : ndarray, shape (N,), float64
-        Keypoint orientations (degrees).
+        Keypoint orientations (degrees; NaN likewise).
     """
 
     points: NDArray[np.float64]
@@ -142,6 +142,7 @@ def orb_features(
     edge_threshold: int = 31,
     fast_threshold: int = 20,
     patch_size: int = 31,
+    geometry: bool = True,
 ) -> Features:
     """ORB keypoints and descriptors.
 
@@ -155,6 +156,9 @@ def orb_features(
         Maximum number of features.
     scale_factor, n_levels, edge_threshold, fast_threshold, patch_size
         ``cv2.ORB_create`` parameters.
+    geometry : bool
+        Read the keypoints' sizes and angles (a Python loop over the keypoints, ~0.1 ms per 400);
+        False leaves them NaN.
 
     Returns
     -------
@@ -183,8 +187,11 @@ def orb_features(
         return Features.empty()
     # KeyPoint_convert in C++: a Python loop over k.pt costs ~1 ms per thousand keypoints
     pts = np.asarray(cv2.KeyPoint_convert(kps), dtype=np.float64).reshape(-1, 2)
-    sizes = np.fromiter((k.size for k in kps), np.float64, len(kps))
-    angles = np.fromiter((k.angle for k in kps), np.float64, len(kps))
+    if geometry:
+        sizes = np.fromiter((k.size for k in kps), np.float64, len(kps))
+        angles = np.fromiter((k.angle for k in kps), np.float64, len(kps))
+    else:
+        sizes = angles = np.full(len(kps), np.nan)
     return Features(pts, np.ascontiguousarray(desc, dtype=np.uint8), sizes, angles)
 
 
@@ -277,6 +284,12 @@ class DescriptorIndex:
     queried many times (``match`` rebuilds the index on every call); or, with ``exact``, the exact
     nearest neighbours by a compiled brute-force Hamming search.
 
+    For 32-byte descriptors (ORB) and keys of at most 16 bits the LSH search is FLANN's, compiled
+    (``_kernels.lsh_knn2`` on the tables of :func:`_lsh_tables`, drawn from OpenCV's RNG as FLANN draws
+    them): the same neighbours as ``cv2.flann_Index`` from the same seed, in a third of the time of its
+    ``knnSearch`` and a fifth of ``FlannBasedMatcher.knnMatch`` with its DMatch objects; other
+    descriptors use ``cv2.flann_Index``.
+
     Parameters
     ----------
     descriptors : array-like, shape (T, 32), uint8
@@ -302,14 +315,28 @@ class DescriptorIndex:
     ) -> None:
         self.descriptors = _as_desc(descriptors)
         self.exact = bool(exact) and self.descriptors.shape[1] % 8 == 0
-        self._matcher = make_matcher(table_number, key_size, multi_probe_level)
-        if self.exact:
+        self._index = None
+        self._tables: tuple | None = None
+        if self.descriptors.shape[1] % 8 == 0:
             self._words = np.ascontiguousarray(self.descriptors).view(np.uint64)
-        elif len(self.descriptors) >= 2:
-            if seed is not None:
-                cv2.setRNGSeed(int(seed))
-            self._matcher.add([self.descriptors])
-            self._matcher.train()
+        if self.exact or len(self.descriptors) < 2:
+            return
+        if seed is not None:
+            cv2.setRNGSeed(int(seed))
+        if self.descriptors.shape[1] == _DESC_BYTES and 1 <= key_size <= 16:
+            self._tables = _lsh_tables(self.descriptors, table_number, key_size, multi_probe_level)
+            return
+        # the FLANN index itself (what FlannBasedMatcher builds inside): its knnSearch answers in
+        # arrays, where knnMatch makes a DMatch object per neighbour
+        self._index = cv2.flann_Index(
+            self.descriptors,
+            {
+                "algorithm": FLANN_INDEX_LSH,
+                "table_number": table_number,
+                "key_size": key_size,
+                "multi_probe_level": multi_probe_level,
+            },
+        )
 
     def __len__(self) -> int:
         return len(self.descriptors)
@@ -330,11 +357,69 @@ class DescriptorIndex:
             ok = nn[:, 1] < ratio * nn[:, 3]
             out = np.column_stack([np.flatnonzero(ok), nn[ok, 0]]).astype(np.intp)
             return _one_to_one(out, nn[ok, 1], one_to_one)
-        try:
-            knn = self._matcher.knnMatch(q, k=2)
-        except cv2.error:
-            return np.zeros((0, 2), np.intp)
-        return _ratio_filter(knn, ratio, one_to_one)
+        if self._tables is not None:
+            if q.shape[1] != self.descriptors.shape[1]:
+                return np.zeros((0, 2), np.intp)
+            from pickplace.vision._kernels import lsh_knn2
+
+            idx, dist = lsh_knn2(np.ascontiguousarray(q).view(np.uint64), self._words, *self._tables)
+        else:
+            try:
+                idx, dist = self._index.knnSearch(q, 2, params={"checks": 50})
+            except cv2.error:
+                return np.zeros((0, 2), np.intp)
+        # LSH may find fewer neighbours than asked for (index -1): such queries are dropped
+        d = dist.astype(np.float64)
+        ok = (idx[:, 1] >= 0) & (idx[:, 0] >= 0) & (d[:, 0] < ratio * d[:, 1])
+        out = np.column_stack([np.flatnonzero(ok), idx[ok, 0]]).astype(np.intp)
+        return _one_to_one(out, d[ok, 0], one_to_one)
+
+
+def _lsh_tables(
+    desc: NDArray[np.uint8], table_number: int, key_size: int, multi_probe_level: int
+) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """FLANN's LSH index of binary descriptors (T, 32), as ``cv2.flann_Index`` builds it, for
+    :func:`pickplace.vision._kernels.lsh_knn2`: per table ``key_size`` descriptor bits drawn by
+    ``cv2.randShuffle`` from OpenCV's RNG (``LshTable<unsigned char>``: the first ``key_size`` of a
+    shuffled 0..255, the key's bits in increasing bit order), the descriptors bucketed by key in index
+    order, and the multi-probe XOR masks in FLANN's order (``fill_xor_mask``). The same RNG state gives
+    the same tables, so the same neighbours as FLANN (tests/vision/test_features.py checks it) in a
+    third of its time, without its per-query allocations.
+
+    Returns
+    -------
+    bits : ndarray, shape (table_number, key_size), int64
+        The key's descriptor bits per table (bit ``b``: byte ``b // 8``, bit ``b % 8``).
+    starts : ndarray, shape (table_number, 2**key_size + 1), int64
+        Where each key's bucket starts in ``members``.
+    members : ndarray, shape (table_number, T), int64
+        Descriptor indices by key, in index order within a bucket.
+    xor_masks : ndarray, shape (P,), int64
+    """
+    nbits = desc.shape[1] * 8
+    bits = np.empty((table_number, key_size), np.int64)
+    for t in range(table_number):
+        order = cv2.randShuffle(np.arange(nbits, dtype=np.int32))
+        bits[t] = np.sort(order[:key_size])
+    B = np.unpackbits(desc, axis=1, bitorder="little").astype(np.int64)
+    nb = 1 << key_size
+    starts = np.zeros((table_number, nb + 1), np.int64)
+    members = np.empty((table_number, len(desc)), np.int64)
+    for t in range(table_number):
+        keys = (B[:, bits[t]] << np.arange(key_size)).sum(axis=1)
+        members[t] = np.argsort(keys, kind="stable")
+        starts[t, 1:] = np.cumsum(np.bincount(keys, minlength=nb))
+    masks: list[int] = []
+
+    def fill(key: int, lowest: int, level: int) -> None:
+        masks.append(key)
+        if level == 0:
+            return
+        for index in range(lowest - 1, -1, -1):
+            fill(key | (1 << index), index, level - 1)
+
+    fill(0, key_size, multi_probe_level)
+    return bits, starts, members, np.array(masks, np.int64)
 
 
 def find_homography(
@@ -406,10 +491,11 @@ def is_convex_quad(quad: ArrayLike, min_area: float = 1.0) -> bool:
     q = np.asarray(quad, dtype=np.float64).reshape(-1, 2)
     if q.shape != (4, 2) or not np.all(np.isfinite(q)):
         return False
-    e = np.roll(q, -1, axis=0) - q
-    cross = e[:, 0] * np.roll(e, -1, axis=0)[:, 1] - e[:, 1] * np.roll(e, -1, axis=0)[:, 0]
+    nxt = [1, 2, 3, 0]  # (np.roll by -1, without its overhead)
+    e = q[nxt] - q
+    cross = e[:, 0] * e[nxt, 1] - e[:, 1] * e[nxt, 0]
     if not (np.all(cross > 0) or np.all(cross < 0)):
         return False
     x, y = q[:, 0], q[:, 1]
-    area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+    area = 0.5 * abs(np.dot(x, y[nxt]) - np.dot(y, x[nxt]))
     return bool(area >= min_area)
