@@ -497,6 +497,29 @@ def _shape_center(o, sh_R, sh_t):
 
 
 @njit(cache=True, nogil=True)
+def _support(j, f, n, R, p, hv_local, d0, d1, d2):
+    """The world position of the vertex of ``hv_local[f:f + n]`` (joint ``j``'s frame) farthest
+    along ``d`` (world frame).
+    """
+    c0 = R[j, 0, 0] * d0 + R[j, 1, 0] * d1 + R[j, 2, 0] * d2  # d in the joint's frame
+    c1 = R[j, 0, 1] * d0 + R[j, 1, 1] * d1 + R[j, 2, 1] * d2
+    c2 = R[j, 0, 2] * d0 + R[j, 1, 2] * d1 + R[j, 2, 2] * d2
+    m = -np.inf
+    im = f
+    for w in range(f, f + n):
+        x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
+        if x > m:
+            m = x
+            im = w
+    x, y, z = hv_local[im, 0], hv_local[im, 1], hv_local[im, 2]
+    return (
+        R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
+        R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
+        R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
+    )
+
+
+@njit(cache=True, nogil=True)
 def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, thr, d0, d1, d2):
     """A lower bound on the distance between the hull A of a geometry's vertices
     (``hv_local[fa:fa + na]``, joint ``ja``) and B: static shape ``o`` (``pair`` False) or the hull
@@ -518,63 +541,9 @@ def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t
         if nv < 1e-12:
             return best
         # w = sA(-v) - sB(v): A's vertex smallest along v, B's point largest along v
-        c0 = R[ja, 0, 0] * v0 + R[ja, 1, 0] * v1 + R[ja, 2, 0] * v2
-        c1 = R[ja, 0, 1] * v0 + R[ja, 1, 1] * v1 + R[ja, 2, 1] * v2
-        c2 = R[ja, 0, 2] * v0 + R[ja, 1, 2] * v1 + R[ja, 2, 2] * v2
-        m = np.inf
-        im = fa
-        for w in range(fa, fa + na):
-            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
-            if x < m:
-                m = x
-                im = w
-        a0 = (
-            R[ja, 0, 0] * hv_local[im, 0]
-            + R[ja, 0, 1] * hv_local[im, 1]
-            + R[ja, 0, 2] * hv_local[im, 2]
-            + p[ja, 0]
-        )
-        a1 = (
-            R[ja, 1, 0] * hv_local[im, 0]
-            + R[ja, 1, 1] * hv_local[im, 1]
-            + R[ja, 1, 2] * hv_local[im, 2]
-            + p[ja, 1]
-        )
-        a2 = (
-            R[ja, 2, 0] * hv_local[im, 0]
-            + R[ja, 2, 1] * hv_local[im, 1]
-            + R[ja, 2, 2] * hv_local[im, 2]
-            + p[ja, 2]
-        )
+        a0, a1, a2 = _support(ja, fa, na, R, p, hv_local, -v0, -v1, -v2)
         if pair:
-            c0 = R[jb, 0, 0] * v0 + R[jb, 1, 0] * v1 + R[jb, 2, 0] * v2
-            c1 = R[jb, 0, 1] * v0 + R[jb, 1, 1] * v1 + R[jb, 2, 1] * v2
-            c2 = R[jb, 0, 2] * v0 + R[jb, 1, 2] * v1 + R[jb, 2, 2] * v2
-            m = -np.inf
-            im = fb
-            for w in range(fb, fb + nb):
-                x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
-                if x > m:
-                    m = x
-                    im = w
-            b0 = (
-                R[jb, 0, 0] * hv_local[im, 0]
-                + R[jb, 0, 1] * hv_local[im, 1]
-                + R[jb, 0, 2] * hv_local[im, 2]
-                + p[jb, 0]
-            )
-            b1 = (
-                R[jb, 1, 0] * hv_local[im, 0]
-                + R[jb, 1, 1] * hv_local[im, 1]
-                + R[jb, 1, 2] * hv_local[im, 2]
-                + p[jb, 1]
-            )
-            b2 = (
-                R[jb, 2, 0] * hv_local[im, 0]
-                + R[jb, 2, 1] * hv_local[im, 1]
-                + R[jb, 2, 2] * hv_local[im, 2]
-                + p[jb, 2]
-            )
+            b0, b1, b2 = _support(jb, fb, nb, R, p, hv_local, v0, v1, v2)
         else:  # the static shape's support, in its frame (y = sh_R x + t)
             e0 = sh_R[o, 0, 0] * v0 + sh_R[o, 0, 1] * v1 + sh_R[o, 0, 2] * v2
             e1 = sh_R[o, 1, 0] * v0 + sh_R[o, 1, 1] * v1 + sh_R[o, 1, 2] * v2
@@ -844,20 +813,13 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     hsb_inf = np.empty(Pm)
     for i in range(Pm):
         a, b = ss_a[i], ss_b[i]
-        xa = 0.0
-        xb = 0.0
+        ssa_inf[i] = ssb_inf[i] = hsa_inf[i] = hsb_inf[i] = 0.0
         for j in range(nq):
-            xa += ss_ma[i, j] * Lg[a, j] * absdq[j]
-            xb += ss_mb[i, j] * Lg[b, j] * absdq[j]
-        ssa_inf[i] = xa
-        ssb_inf[i] = xb
-        xa = 0.0
-        xb = 0.0
-        for j in range(nq):
-            xa += ss_ma[i, j] * Lh[a, j] * absdq[j]
-            xb += ss_mb[i, j] * Lh[b, j] * absdq[j]
-        hsa_inf[i] = xa
-        hsb_inf[i] = xb
+            ma, mb = ss_ma[i, j] * absdq[j], ss_mb[i, j] * absdq[j]
+            ssa_inf[i] += ma * Lg[a, j]
+            ssb_inf[i] += mb * Lg[b, j]
+            hsa_inf[i] += ma * Lh[a, j]
+            hsb_inf[i] += mb * Lh[b, j]
         for s in range(g_count[a]):
             x = 0.0
             for j in range(nq):
