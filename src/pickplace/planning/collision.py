@@ -1005,19 +1005,16 @@ class CollisionChecker:
     def in_collision(self, q: ArrayLike) -> bool:
         """True when any checked pair collides at ``q`` (same answer as ``Robot.in_collision``).
 
-        The compiled sphere pass first; the pairs it leaves in doubt, deepest overlap first, by
-        their convex hulls' distance and, where the hulls touch, the exact check.
+        The compiled pass first (spheres, tables, hull vertices: :func:`state_search`); the pairs it
+        leaves, by their convex hulls' distance and, where the hulls touch, the exact check.
         """
         self._ensure_current()
         q = np.asarray(q, float).reshape(1, -1)
         if not self.use_spheres or self._kargs is None:
             return self._exact_state(q[0], self._pair_margins(q)[0] if self.use_spheres else None)
-        if len(self._always_exact):
-            if self._static_hit is None:
-                self._static_hit = self._exact_pairs_collide(q[0], self._always_exact)
-            if self._static_hit:
-                self.stats.states += 1
-                return True
+        if self._world_collides(q[0]):
+            self.stats.states += 1
+            return True
         sp_out = np.empty(len(self._kargs[15]), np.int64)
         ss_out = np.empty(len(self._kargs[18]), np.int64)
         hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kargs, *self._kmotion)
@@ -1128,11 +1125,7 @@ class CollisionChecker:
             Q = interpolate_edge(q1, q2, resolution)
             self.stats.edge_states += len(Q)
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
-        if self._static_hit is None:
-            self._static_hit = bool(len(self._always_exact)) and self._exact_pairs_collide(
-                q1, self._always_exact
-            )
-        if self._static_hit:
+        if self._world_collides(q1):
             return False
         n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
         self.stats.covered += n_fine + 1
@@ -1303,6 +1296,14 @@ class CollisionChecker:
             keep = kb > ka
             ka, kb = ka[keep], kb[keep]
             width = half
+
+    def _world_collides(self, q: NDArray) -> bool:
+        """Whether the fixed-vs-fixed pairs collide (then every state does): checked once per world."""
+        if self._static_hit is None:
+            self._static_hit = bool(len(self._always_exact)) and self._exact_pairs_collide(
+                q, self._always_exact
+            )
+        return self._static_hit
 
     def _exact_pairs_collide(self, q: NDArray, pairs: NDArray) -> bool:
         pin.updateGeometryPlacements(self.model, self.data, self.cmodel, self.gdata, q)

@@ -16,6 +16,7 @@ import coal
 import numpy as np
 from numpy.typing import NDArray
 from scipy.cluster.vq import kmeans2
+from scipy.spatial import ConvexHull
 
 __all__ = ["cover_spheres", "convex_hull", "convex_pieces", "hull_vertices"]
 
@@ -212,8 +213,6 @@ def hull_vertices(geom) -> tuple[NDArray[np.float64], bool]:
     if len(V) < 4:
         return np.zeros((0, 3)), False
     try:
-        from scipy.spatial import ConvexHull
-
         V = V[ConvexHull(V).vertices]
     except Exception:  # qhull refuses flat input: keep every vertex  # noqa: BLE001
         pass
