@@ -311,6 +311,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
     ch = CollisionChecker(r)
     A = ch._kargs
     hv_first, hv_count, hv_local = ch._kmotion[4:7]
+    graph = ch._kmotion[10:13]  # the hulls' edges and seeds
     S, sp_pair, sp_g, sp_o = len(A[7]), A[15], A[16], A[17]
     nj = len(A[0])
     R, p, X = np.empty((nj, 3, 3)), np.empty((nj, 3)), np.empty((len(A[5]), 3))
@@ -334,9 +335,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             c, j = X[S + g], A[5][S + g]
             gap, _ = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
             start = c - np.array(_shape_center(o, A[12], A[13]))
-            fw = _fw_gap(
-                False, j, hv_first[g], hv_count[g], j, 0, 0, o, R, p, hv_local, *A[11:15], np.inf, *start
-            )
+            fw = _fw_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start)
             for lb in (gap, fw):
                 if lb <= 0:
                     continue  # the hulls' distance is at most the meshes' (the meshes' only where needed)
@@ -351,8 +350,8 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             if hv_count[a] == 0 or hv_count[b] == 0:
                 continue
             ja, jb = A[5][S + a], A[5][S + b]
-            fw = _fw_gap(True, ja, hv_first[a], hv_count[a], jb, hv_first[b], hv_count[b], 0, R, p, hv_local,
-                         *A[11:15], np.inf, *(X[S + a] - X[S + b]))  # fmt: skip
+            d = X[S + a] - X[S + b]
+            fw = _fw_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d)
             if fw > 0:
                 k = int(A[18][row])
                 d = pin.computeDistance(ch.hmodel, hd, k).min_distance
@@ -361,3 +360,38 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
                 assert fw <= d + 1e-9, ("self", row, fw, d)
                 gaps += 1
     assert gaps > 0 and hits > 0
+
+
+def test_hull_climb_finds_the_farthest_vertex(world):
+    """The kernel's support point (a climb along the hull's edges, :func:`covers.hull_graph`) is a
+    vertex farthest along the direction, from the seeds and from any start vertex, for every
+    geometry of the world; a flat point set (qhull refuses it) falls back to a plain search.
+    """
+    from pickplace.planning.collision_kernel import _support
+    from pickplace.planning.covers import hull_graph
+
+    ch = CollisionChecker(world.robot)
+    hv_first, hv_count, hv_local = ch._kmotion[4:7]
+    graph = ch._kmotion[10:13]
+    R, p = np.tile(np.eye(3), (2, 1, 1)), np.zeros((2, 3))
+    rng = np.random.default_rng(3)
+    tried = 0
+    for g in range(len(hv_first)):
+        f, n = hv_first[g], hv_count[g]
+        if n == 0:
+            continue
+        V = hv_local[f : f + n]
+        for _ in range(50):
+            d = rng.normal(size=3)
+            start = -1 if rng.random() < 0.5 else int(f + rng.integers(n))
+            v, *x = _support(1, g, start, R, p, hv_local, *graph, *d)
+            assert f <= v < f + n
+            assert np.dot(d, x) >= np.max(V @ d) - 1e-12, (g, np.dot(d, x), np.max(V @ d))
+            tried += 1
+    assert tried > 0
+    flat = np.column_stack([rng.normal(size=(30, 2)), np.zeros(30)])
+    first, nbr, seeds = hull_graph(flat)
+    assert np.all(np.diff(first) == 29) and len(nbr) == 30 * 29
+    cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
+    first, nbr, seeds = hull_graph(np.vstack([cube, [[0.5, 0.5, 0.5]]]))  # a point inside: no edges
+    assert first[-1] - first[-2] == 0 and np.all(np.diff(first)[:8] >= 3) and 8 not in nbr

@@ -56,6 +56,7 @@ from pickplace.planning.covers import (
     convex_hull,
     convex_pieces,
     cover_spheres,
+    hull_graph,
     hull_vertices,
 )
 from pickplace.robot import Robot, disable_cached_gjk_guess
@@ -425,24 +426,33 @@ class CollisionChecker:
     def _vertex_sets(self, objs: list, moving: list[int]) -> None:
         """Per moving geometry, vertices whose hull contains it (in its joint's frame; see
         :func:`~pickplace.planning.covers.hull_vertices`): ``hv_first``/``hv_count`` (G,),
-        ``hv_local`` (H, 3), ``hv_surf`` (G,) 1 where they lie on the geometry's surface, and ``Lh``
-        (G, nq) the motion bound of any of them per unit of each joint.
+        ``hv_local`` (H, 3), ``hv_surf`` (G,) 1 where they lie on the geometry's surface, ``Lh``
+        (G, nq) the motion bound of any of them per unit of each joint, and their hull's edges
+        (``hv_adj_first`` (H + 1,), ``hv_adj``, start vertices ``hv_seed`` (G, 6); see
+        :func:`~pickplace.planning.covers.hull_graph`).
         """
         first, count, local, surf = [], [], [], []
+        adj_first, adj, seeds = [np.zeros(1, np.int64)], [], []
         Lh = np.zeros((len(moving), self.model.nq))
         for i, g in enumerate(moving):
             go = objs[g]
             key = self._geom_key(go)
             vkey = None if key is None else ("vertices", *key)
             if vkey is not None and vkey in _SPHERE_CACHE:
-                V, on_surface = _SPHERE_CACHE[vkey]
+                V = _SPHERE_CACHE[vkey]
             else:
                 V, on_surface = hull_vertices(go.geometry)
+                V = (V, on_surface, hull_graph(V))
                 if vkey is not None:
-                    _SPHERE_CACHE[vkey] = (V, on_surface)
+                    _SPHERE_CACHE[vkey] = V
+            V, on_surface, (gf, gn, gs) = V
             P = go.placement.homogeneous
             Vj = V @ P[:3, :3].T + P[:3, 3]
-            first.append(sum(count))
+            base = sum(count)
+            adj_first.append(sum(len(a) for a in adj) + gf[1:])
+            adj.append(gn + base)
+            seeds.append(gs + base)
+            first.append(base)
             count.append(len(Vj))
             local.append(Vj)
             surf.append(int(on_surface and len(Vj) > 0))
@@ -456,6 +466,9 @@ class CollisionChecker:
         self.hv_count = np.asarray(count, dtype=np.int64)
         self.hv_local = np.vstack(local) if sum(count) else np.zeros((0, 3))
         self.hv_surf = np.asarray(surf, dtype=np.int64)
+        self.hv_adj_first = np.concatenate(adj_first)  # (H + 1,) the hull edges (covers.hull_graph)
+        self.hv_adj = np.concatenate(adj) if adj else np.zeros(0, np.int64)
+        self.hv_seed = np.vstack(seeds) if seeds else np.zeros((0, 6), np.int64)  # (G, 6)
         self.Lh = Lh
 
     def _motion_bounds(self, centers: NDArray, radii: NDArray, joints: NDArray) -> NDArray:

@@ -85,6 +85,9 @@ class KernelModel:
     hv_surf: NDArray[np.int64]  # (G,) 1: the vertices lie on the geometry's surface
     sh_solid: NDArray[np.int64]  # (O,) 1: the static shape is the geometry itself (not a box around it)
     Lh: NDArray[np.float64]  # (G, nq) motion bound of the hull vertices per joint
+    hv_adj_first: NDArray[np.int64]  # (H + 1,) the hull's edges: neighbours of vertex v are
+    hv_adj: NDArray[np.int64]  # hv_adj[hv_adj_first[v]:hv_adj_first[v + 1]] (covers.hull_graph)
+    hv_seed: NDArray[np.int64]  # (G, 6) start vertices of the climbs (farthest along -x, +x, ...)
     n_pairs: int
 
     def args(self) -> tuple:
@@ -100,7 +103,8 @@ class KernelModel:
     def motion(self) -> tuple:
         """The motion bounds and hull vertices the edge search reads (after :meth:`args`)."""
         return (self.L, self.Lg, self.ss_ma, self.ss_mb, self.hv_first, self.hv_count, self.hv_local,
-                self.hv_surf, self.sh_solid, self.Lh)  # fmt: skip
+                self.hv_surf, self.sh_solid, self.Lh, self.hv_adj_first, self.hv_adj,
+                self.hv_seed)  # fmt: skip
 
 
 def build_kernel_model(ch) -> KernelModel:
@@ -192,6 +196,9 @@ def build_kernel_model(ch) -> KernelModel:
         hv_surf=i64(ch.hv_surf, G),
         sh_solid=i64(solid, -1),
         Lh=f64(ch.Lh, G, -1),
+        hv_adj_first=i64(ch.hv_adj_first, -1),
+        hv_adj=i64(ch.hv_adj, -1),
+        hv_seed=i64(ch.hv_seed, G, 6),
         n_pairs=int(ch.n_pairs),
     )
 
@@ -497,22 +504,41 @@ def _shape_center(o, sh_R, sh_t):
 
 
 @njit(cache=True, nogil=True)
-def _support(j, f, n, R, p, hv_local, d0, d1, d2):
-    """The world position of the vertex of ``hv_local[f:f + n]`` (joint ``j``'s frame) farthest
-    along ``d`` (world frame).
+def _support(j, g, start, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, d0, d1, d2):
+    """The vertex of geometry ``g``'s hull (``hv_local``, joint ``j``'s frame) farthest along ``d``
+    (world frame): its index and world position.
+
+    A climb along the hull's edges from ``start`` (a vertex index; -1: the best of the geometry's
+    six seeds) to a vertex with no neighbour farther along ``d``, which is a farthest one (see
+    :func:`~pickplace.planning.covers.hull_graph`): a few dozen vertices read, not all of them.
     """
     c0 = R[j, 0, 0] * d0 + R[j, 1, 0] * d1 + R[j, 2, 0] * d2  # d in the joint's frame
     c1 = R[j, 0, 1] * d0 + R[j, 1, 1] * d1 + R[j, 2, 1] * d2
     c2 = R[j, 0, 2] * d0 + R[j, 1, 2] * d1 + R[j, 2, 2] * d2
-    m = -np.inf
-    im = f
-    for w in range(f, f + n):
-        x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
-        if x > m:
-            m = x
-            im = w
-    x, y, z = hv_local[im, 0], hv_local[im, 1], hv_local[im, 2]
+    v = start
+    if v < 0:
+        m = -np.inf
+        for k in range(6):
+            w = hv_seed[g, k]
+            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
+            if x > m:
+                m = x
+                v = w
+    else:
+        m = c0 * hv_local[v, 0] + c1 * hv_local[v, 1] + c2 * hv_local[v, 2]
+    moved = True
+    while moved:
+        moved = False
+        for e in range(hv_adj_first[v], hv_adj_first[v + 1]):
+            w = hv_adj[e]
+            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
+            if x > m:  # strictly farther: the climb ends
+                m = x
+                v = w
+                moved = True
+    x, y, z = hv_local[v, 0], hv_local[v, 1], hv_local[v, 2]
     return (
+        v,
         R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
         R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
         R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
@@ -520,11 +546,12 @@ def _support(j, f, n, R, p, hv_local, d0, d1, d2):
 
 
 @njit(cache=True, nogil=True)
-def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, thr, d0, d1, d2):
-    """A lower bound on the distance between the hull A of a geometry's vertices
-    (``hv_local[fa:fa + na]``, joint ``ja``) and B: static shape ``o`` (``pair`` False) or the hull
-    of another geometry's vertices (``[fb:fb + nb]``, joint ``jb``), that stops once it exceeds
-    ``thr`` or can no longer do so.
+def _fw_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+            sh_par, thr, d0, d1, d2):  # fmt: skip
+    """A lower bound on the distance between the hull A of geometry ``ga``'s vertices (joint
+    ``ja``) and B: static shape ``o`` (``pair`` False) or the hull of geometry ``gb``'s vertices
+    (joint ``jb``), that stops once it exceeds ``thr`` or can no longer do so. The hulls' support
+    points come from climbs along their edges (:func:`_support`), each from the last one's vertex.
 
     Gilbert's iteration on the Minkowski difference D = A - B: for a point v of D, the point w of D
     smallest along v gives the bound ``v.w / |v|`` (every point of D is at least that far along
@@ -534,6 +561,7 @@ def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t
     best = -np.inf
     v0, v1, v2 = -d0, -d1, -d2  # w below is then the point of D smallest along d
     first = True
+    sa = sb = -1
     for _ in range(_FW_STEPS):
         nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
         if not first and nv <= thr:
@@ -541,9 +569,9 @@ def _fw_gap(pair, ja, fa, na, jb, fb, nb, o, R, p, hv_local, sh_kind, sh_R, sh_t
         if nv < 1e-12:
             return best
         # w = sA(-v) - sB(v): A's vertex smallest along v, B's point largest along v
-        a0, a1, a2 = _support(ja, fa, na, R, p, hv_local, -v0, -v1, -v2)
+        sa, a0, a1, a2 = _support(ja, ga, sa, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, -v0, -v1, -v2)
         if pair:
-            b0, b1, b2 = _support(jb, fb, nb, R, p, hv_local, v0, v1, v2)
+            sb, b0, b1, b2 = _support(jb, gb, sb, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, v0, v1, v2)
         else:  # the static shape's support, in its frame (y = sh_R x + t)
             e0 = sh_R[o, 0, 0] * v0 + sh_R[o, 0, 1] * v1 + sh_R[o, 0, 2] * v2
             e1 = sh_R[o, 1, 0] * v0 + sh_R[o, 1, 1] * v1 + sh_R[o, 1, 2] * v2
@@ -588,7 +616,7 @@ def _test_pairs(
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
-    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh,
+    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed,
 ):  # fmt: skip
     """Test the static rows ``sp_in`` and the self rows ``ss_in`` at ``q`` for ``delta`` of the edge.
 
@@ -654,8 +682,8 @@ def _test_pairs(
                         if not ok and not inside:  # a better direction than the axes
                             j = pt_joint[S + g]
                             c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                            ok = _fw_gap(False, j, hv_first[g], hv_count[g], j, 0, 0, o, R, p, hv_local,
-                                         sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
+                            ok = _fw_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
+                                         hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
                                          X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
         else:  # self row: geometry spheres, table, each geometry's spheres against the other's
             i = -code - 2
@@ -712,9 +740,9 @@ def _test_pairs(
                         thr = delta * (hsa_inf[i] + hsb_inf[i])
                         ok = gap > thr
                         if not ok:
-                            ok = _fw_gap(True, pt_joint[S + a], hv_first[a], hv_count[a], pt_joint[S + b],
-                                         hv_first[b], hv_count[b], 0, R, p, hv_local, sh_kind, sh_R, sh_t,
-                                         sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
+                            ok = _fw_gap(True, pt_joint[S + a], a, pt_joint[S + b], b, 0, R, p, hv_local,
+                                         hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
+                                         xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
         if not ok:
             if not collect:
                 return code, 0, 0, False
@@ -783,7 +811,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     (parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
      tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb, hv_first, hv_count, hv_local,
-     hv_surf, sh_solid, Lh) = model  # fmt: skip
+     hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed) = model  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
     G = gb_radius.shape[0]

@@ -3,7 +3,9 @@
 - :func:`cover_spheres`: a few spheres whose union contains a geometry's surface (the checker's
   coarse model);
 - :func:`convex_hull`, :func:`convex_pieces`: the hull of a mesh and hulls of clusters of its
-  triangles, whose distances bound the mesh's distance from below.
+  triangles, whose distances bound the mesh's distance from below;
+- :func:`hull_vertices`, :func:`hull_graph`: vertices whose hull contains a geometry, and the hull's
+  edges (the compiled kernel finds the farthest vertex along a direction by climbing them).
 
 Every sphere encloses the vertices of the triangles it stands for, and a sphere is convex, so it
 contains those triangles: a union of them contains the surface by construction (tested by sampling
@@ -18,7 +20,7 @@ from numpy.typing import NDArray
 from scipy.cluster.vq import kmeans2
 from scipy.spatial import ConvexHull
 
-__all__ = ["cover_spheres", "convex_hull", "convex_pieces", "hull_vertices"]
+__all__ = ["cover_spheres", "convex_hull", "convex_pieces", "hull_vertices", "hull_graph"]
 
 _HULL_MOST = 256  # hull vertices kept per geometry; above, the corners of a box around them
 _PRISM_SIDES = 16  # sides of the prism around a cylinder or capsule
@@ -225,3 +227,42 @@ def hull_vertices(geom) -> tuple[NDArray[np.float64], bool]:
     b = (lo, hi)
     corners = np.array([[b[i][0], b[j][1], b[k][2]] for i in (0, 1) for j in (0, 1) for k in (0, 1)])
     return corners @ axes + c, False
+
+
+def hull_graph(V: NDArray[np.float64]) -> tuple[NDArray[np.int64], NDArray[np.int64], NDArray[np.int64]]:
+    """The edges of the convex hull of points ``V`` (n, 3) as adjacency lists, and six start points.
+
+    Returns ``first`` (n + 1,) and ``nbr``: the neighbours of point i are ``nbr[first[i]:first[i + 1]]``;
+    and ``seeds`` (6,): the hull vertices farthest along -x, +x, -y, +y, -z, +z. A greedy climb
+    along the edges (move to any neighbour farther along d, until none is) ends at a point farthest
+    along d: a vertex of a convex polytope that is not farthest along d has an edge to one farther.
+    Points that are not hull vertices get no neighbours and are never reached. Where qhull refuses
+    the set (flat, or fewer than four points) every point is every other's neighbour, which makes
+    the climb a plain search.
+    """
+    V = np.asarray(V, float).reshape(-1, 3)
+    n = len(V)
+    try:
+        hull = ConvexHull(V)
+        tri = hull.simplices
+        e = np.vstack([tri[:, [0, 1]], tri[:, [1, 2]], tri[:, [2, 0]]])
+        e = np.unique(np.sort(e, axis=1), axis=0)
+        e = np.vstack([e, e[:, ::-1]])  # both directions
+        on_hull = np.zeros(n, bool)
+        on_hull[hull.vertices] = True
+    except Exception:  # qhull refuses flat or tiny input: every point is a neighbour  # noqa: BLE001
+        a, b = np.meshgrid(np.arange(n), np.arange(n), indexing="ij")
+        e = np.column_stack([a.ravel(), b.ravel()])
+        e = e[e[:, 0] != e[:, 1]]
+        on_hull = np.ones(n, bool)
+    e = e[np.lexsort((e[:, 1], e[:, 0]))]
+    first = np.zeros(n + 1, np.int64)
+    np.add.at(first, e[:, 0] + 1, 1)
+    first = np.cumsum(first)
+    seeds = np.zeros(6, np.int64)
+    if n:
+        cand = np.flatnonzero(on_hull)
+        for a in range(3):
+            seeds[2 * a] = cand[np.argmin(V[cand, a])]
+            seeds[2 * a + 1] = cand[np.argmax(V[cand, a])]
+    return first, e[:, 1].astype(np.int64), seeds
