@@ -30,9 +30,10 @@ from numpy.typing import NDArray
 __all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "state_search", "warm_up"]
 
 _BOX, _CYL, _SPH = 0, 1, 2
-# m: the hull vertices are tried where their motion over the interval is at most this (about the
-# spheres' slack): beyond, halving the interval is cheaper than the vertex loop (default cell edges)
-_HULL_REACH = 0.02
+# m: the hull vertices are tried where their motion over the interval is at most this. 0: at the
+# grid samples only; on intervals they cleared few pairs that halving would not (MBM UR5 edges:
+# 2-4 % more samples in doubt at 0, the kernel 20-25 % faster, plans 6-15 % faster; 0.02 before)
+_HULL_REACH = 0.0
 _FW_STEPS = 16  # iterations of the hull distance bound (see _fw_gap)
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
 
