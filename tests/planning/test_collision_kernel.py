@@ -395,3 +395,51 @@ def test_hull_climb_finds_the_farthest_vertex(world):
     cube = np.array([[x, y, z] for x in (0, 1) for y in (0, 1) for z in (0, 1)], float)
     first, nbr, seeds = hull_graph(np.vstack([cube, [[0.5, 0.5, 0.5]]]))  # a point inside: no edges
     assert first[-1] - first[-2] == 0 and np.all(np.diff(first)[:8] >= 3) and 8 not in nbr
+
+
+def test_kernel_clears_only_pairs_that_are_apart(world, request):
+    """Every pair the kernel's state test clears (spheres, tables, hulls, convex pieces, a static
+    mesh's own hull) is apart in the exact check; and the convex pieces clear pairs whose hulls
+    overlap, for self pairs and for static meshes (a fixed base link, a mesh obstacle) alike.
+    """
+    from pickplace.planning.collision_kernel import _fk_points, _pieces_clear, state_search
+
+    r = world.robot
+    ch = CollisionChecker(r)
+    A, Mo = ch._kargs, ch._kmotion
+    S, sp_pair, sp_g, sp_o, ss_pair = len(A[7]), A[15], A[16], A[17], A[18]
+    sh_vs, pc_count = Mo[17], Mo[16]
+    nj = len(A[0])
+    R, p, X = np.empty((nj, 3, 3)), np.empty((nj, 3)), np.empty((len(A[5]), 3))
+    cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+    hd = ch.hmodel.createData()
+    by_pieces = checked = 0
+    for q in _states(r, 7, 120):
+        so, ss = np.empty(len(sp_pair), np.int64), np.empty(len(ss_pair), np.int64)
+        hit, n_sp, n_ss = state_search(q, so, ss, *A, *Mo)
+        if hit:
+            continue
+        left = set(sp_pair[so[:n_sp]].tolist()) | set(ss_pair[ss[:n_ss]].tolist())
+        pin.updateGeometryPlacements(r.model, data, cm, gd, q)
+        pin.updateGeometryPlacements(r.model, data, ch.hmodel, hd, q)
+        for k in set(sp_pair.tolist()) | set(ss_pair.tolist()):
+            if k not in left:
+                d = pin.computeDistance(cm, gd, int(k)).min_distance
+                assert d > 0, ("cleared but not apart", ch.pairs[k], d)
+                checked += 1
+        _fk_points(q, *A[:7], R, p, X)
+        rows = [(A[5][S + g], g, 0, sh_vs[o], o) for g, o in zip(sp_g, sp_o, strict=True)]
+        rows += [(A[5][S + a], a, A[5][S + b], b, 0) for a, b in zip(A[19], A[20], strict=True)]
+        for k, (ja, va, jb, vb, o) in zip(list(sp_pair) + list(ss_pair), rows, strict=True):
+            if pc_count[va] == 0 and (vb < 0 or pc_count[vb] == 0):
+                continue
+            if pin.computeDistance(ch.hmodel, hd, int(k)).min_distance > 0:
+                continue  # the hulls are apart: the pieces are not needed
+            if _pieces_clear(ja, va, jb, vb, o, False, 0.0, R, p, *Mo[6:7], *Mo[10:17], *A[11:15]):
+                assert pin.computeDistance(cm, gd, int(k)).min_distance > 0
+                by_pieces += 1
+    assert checked > 0 and pc_count.any() == any(len(x) for x in ch._pieces)
+    # the Panda's links are nearly convex (one has pieces, rarely needed); the cell's and the UR5's
+    # concave links meet each other and the fixed base on random states
+    if request.node.callspec.params["world"] != "panda":
+        assert by_pieces > 0, (checked, by_pieces)

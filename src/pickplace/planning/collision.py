@@ -343,6 +343,7 @@ class CollisionChecker:
         # per kind, whether each static shape is the geometry itself (a primitive), not a box around
         # a mesh: only inside a solid that is the geometry does a vertex prove a collision
         self._st_solid: dict[str, list[bool]] = {"box": [], "cyl": [], "sph": []}
+        self._st_geom: dict[str, list[int]] = {"box": [], "cyl": [], "sph": []}  # their objects
         for k, (a, b) in enumerate(self.pairs):
             ga, gb = objs[a], objs[b]
             if ga.parentJoint == 0 and gb.parentJoint == 0:
@@ -353,6 +354,7 @@ class CollisionChecker:
                     kind, T_inv, par = self._static_shape(objs[st])
                     static_col[st] = (kind, len(statics[kind]))
                     statics[kind].append((T_inv, par))
+                    self._st_geom[kind].append(st)
                     self._st_solid[kind].append(
                         isinstance(objs[st].geometry, (coal.Box, coal.Cylinder, coal.Sphere))
                     )
@@ -424,51 +426,116 @@ class CollisionChecker:
         self._kmotion = km.motion()
 
     def _vertex_sets(self, objs: list, moving: list[int]) -> None:
-        """Per moving geometry, vertices whose hull contains it (in its joint's frame; see
-        :func:`~pickplace.planning.covers.hull_vertices`): ``hv_first``/``hv_count`` (G,),
-        ``hv_local`` (H, 3), ``hv_surf`` (G,) 1 where they lie on the geometry's surface, ``Lh``
-        (G, nq) the motion bound of any of them per unit of each joint, and their hull's edges
-        (``hv_adj_first`` (H + 1,), ``hv_adj``, start vertices ``hv_seed`` (G, 6); see
-        :func:`~pickplace.planning.covers.hull_graph`).
+        """Vertex sets for the kernel's hull bounds, each in the frame of the joint that moves it.
+
+        Sets 0..G-1: per moving geometry, vertices whose hull contains it (see
+        :func:`~pickplace.planning.covers.hull_vertices`); then the convex pieces of those that have
+        them (``pc_first``/``pc_count`` per set: the sets of its pieces); then, per static mesh (a
+        fixed robot link, a mesh obstacle: the kernel's shape for it is a box around it), its hull
+        and its pieces in the world frame (``sh_vs`` per kernel shape: its hull's set, or -1). Per
+        set: ``hv_first``/``hv_count`` into ``hv_local`` (H, 3), the hull's edges (``hv_adj_first``
+        (H + 1,), ``hv_adj``) and start vertices ``hv_seed`` (6,) (see
+        :func:`~pickplace.planning.covers.hull_graph`), a bounding sphere ``vs_c`` (3,), ``vs_r``.
+        Per moving geometry: ``hv_surf`` 1 where its hull's vertices lie on its surface, ``Lh``
+        (G, nq) the motion bound of any point of its hull per unit of each joint.
         """
-        first, count, local, surf = [], [], [], []
-        adj_first, adj, seeds = [np.zeros(1, np.int64)], [], []
+        sets: list[tuple[NDArray, tuple]] = []  # (vertices in the joint frame, hull graph)
+        pieces_of: dict[int, tuple[int, int]] = {}  # set -> (first set, count) of its pieces
+
+        def cached(tag: str, go, make):
+            key = self._geom_key(go)
+            ckey = None if key is None else (tag, *key)
+            if ckey is not None and ckey in _SPHERE_CACHE:
+                return _SPHERE_CACHE[ckey]
+            out = make()
+            if ckey is not None:
+                _SPHERE_CACHE[ckey] = out
+            return out
+
+        def placed(V: NDArray, go) -> NDArray:
+            P = go.placement.homogeneous
+            return V @ P[:3, :3].T + P[:3, 3]
+
+        def hull_set(go) -> tuple[NDArray, bool, tuple]:
+            def make():
+                V, on_surface = hull_vertices(go.geometry)
+                return V, on_surface, hull_graph(V)
+
+            return cached("vertices", go, make)
+
+        def piece_sets(gi: int) -> list:
+            go = objs[gi]
+
+            def make():
+                out = []
+                for x in self._pieces[gi]:
+                    V = np.asarray(x.points(), float).reshape(-1, 3)
+                    out.append((V, hull_graph(V)))
+                return out
+
+            return cached("piece vertices", go, make) if self._pieces[gi] else []
+
+        surf = []
         Lh = np.zeros((len(moving), self.model.nq))
         for i, g in enumerate(moving):
             go = objs[g]
-            key = self._geom_key(go)
-            vkey = None if key is None else ("vertices", *key)
-            if vkey is not None and vkey in _SPHERE_CACHE:
-                V = _SPHERE_CACHE[vkey]
-            else:
-                V, on_surface = hull_vertices(go.geometry)
-                V = (V, on_surface, hull_graph(V))
-                if vkey is not None:
-                    _SPHERE_CACHE[vkey] = V
-            V, on_surface, (gf, gn, gs) = V
-            P = go.placement.homogeneous
-            Vj = V @ P[:3, :3].T + P[:3, 3]
-            base = sum(count)
-            adj_first.append(sum(len(a) for a in adj) + gf[1:])
-            adj.append(gn + base)
-            seeds.append(gs + base)
-            first.append(base)
-            count.append(len(Vj))
-            local.append(Vj)
+            V, on_surface, graph = hull_set(go)
+            Vj = placed(V, go)
+            sets.append((Vj, graph))
             surf.append(int(on_surface and len(Vj) > 0))
             if len(Vj):
                 c = (Vj.min(axis=0) + Vj.max(axis=0)) / 2
                 r = float(np.max(np.linalg.norm(Vj - c, axis=1)))
                 b = self._motion_bounds(c[None], np.array([r]), np.array([go.parentJoint]))[0]
-                # surface vertices lie inside the geometry's spheres, whose bound holds for them too
+                # surface vertices lie inside the geometry's spheres, whose bound holds for them too;
+                # the pieces lie inside the hull, within the same sphere
                 Lh[i] = np.minimum(b, self.Lg[i]) if on_surface else b
-        self.hv_first = np.asarray(first, dtype=np.int64)
+        for i, g in enumerate(moving):
+            ps = piece_sets(g)
+            if ps and len(sets[i][0]):
+                pieces_of[i] = (len(sets), len(ps))
+                sets.extend((placed(V, objs[g]), graph) for V, graph in ps)
+        self._st_vs: dict[str, list[int]] = {}
+        for kind, cols in self._st_geom.items():
+            self._st_vs[kind] = []
+            for st in cols:
+                go = objs[st]
+                V, _, graph = hull_set(go)
+                if isinstance(go.geometry, (coal.Box, coal.Cylinder, coal.Sphere)) or len(V) == 0:
+                    self._st_vs[kind].append(-1)  # a primitive: the kernel has it exactly
+                    continue
+                h = len(sets)
+                self._st_vs[kind].append(h)
+                sets.append((placed(V, go), graph))
+                ps = piece_sets(st)
+                if ps:
+                    pieces_of[h] = (len(sets), len(ps))
+                    sets.extend((placed(V, go), graph) for V, graph in ps)
+        count = [len(V) for V, _ in sets]
+        first = np.cumsum([0, *count])[:-1].astype(np.int64)
+        adj_first, adj, seeds, centres, radii = [np.zeros(1, np.int64)], [], [], [], []
+        n_adj = 0
+        for (V, (gf, gn, gs)), base in zip(sets, first, strict=True):
+            adj_first.append(n_adj + gf[1:])
+            adj.append(gn + base)
+            n_adj += len(gn)
+            seeds.append(gs + base)
+            c = (V.min(axis=0) + V.max(axis=0)) / 2 if len(V) else np.zeros(3)
+            centres.append(c)
+            radii.append(float(np.max(np.linalg.norm(V - c, axis=1))) if len(V) else 0.0)
+        self.hv_first = first
         self.hv_count = np.asarray(count, dtype=np.int64)
-        self.hv_local = np.vstack(local) if sum(count) else np.zeros((0, 3))
+        self.hv_local = np.vstack([V for V, _ in sets]) if sum(count) else np.zeros((0, 3))
         self.hv_surf = np.asarray(surf, dtype=np.int64)
-        self.hv_adj_first = np.concatenate(adj_first)  # (H + 1,) the hull edges (covers.hull_graph)
+        self.hv_adj_first = np.concatenate(adj_first)
         self.hv_adj = np.concatenate(adj) if adj else np.zeros(0, np.int64)
-        self.hv_seed = np.vstack(seeds) if seeds else np.zeros((0, 6), np.int64)  # (G, 6)
+        self.hv_seed = np.vstack(seeds) if seeds else np.zeros((0, 6), np.int64)
+        self.vs_c = np.vstack(centres) if centres else np.zeros((0, 3))
+        self.vs_r = np.asarray(radii, float)
+        self.pc_first = np.zeros(len(sets), np.int64)
+        self.pc_count = np.zeros(len(sets), np.int64)
+        for v, (f, n) in pieces_of.items():
+            self.pc_first[v], self.pc_count[v] = f, n
         self.Lh = Lh
 
     def _motion_bounds(self, centers: NDArray, radii: NDArray, joints: NDArray) -> NDArray:

@@ -80,15 +80,20 @@ class KernelModel:
     Lg: NDArray[np.float64]  # (G, nq) the same for each geometry (max over its spheres)
     ss_ma: NDArray[np.float64]  # (Pm, nq) 1 for the joints that move a self pair's a relative to b
     ss_mb: NDArray[np.float64]  # (Pm, nq) and b relative to a
-    hv_first: NDArray[np.int64]  # (G,) first hull vertex of each geometry
-    hv_count: NDArray[np.int64]  # (G,) (0: none)
-    hv_local: NDArray[np.float64]  # (H, 3) hull vertices in their geometry's joint frame
+    hv_first: NDArray[np.int64]  # (V,) first vertex of each vertex set: G moving geometries' hulls,
+    hv_count: NDArray[np.int64]  # (V,) then pieces and static meshes (collision._vertex_sets)
+    hv_local: NDArray[np.float64]  # (H, 3) the vertices in their set's joint frame
     hv_surf: NDArray[np.int64]  # (G,) 1: the vertices lie on the geometry's surface
     sh_solid: NDArray[np.int64]  # (O,) 1: the static shape is the geometry itself (not a box around it)
     Lh: NDArray[np.float64]  # (G, nq) motion bound of the hull vertices per joint
     hv_adj_first: NDArray[np.int64]  # (H + 1,) the hull's edges: neighbours of vertex v are
     hv_adj: NDArray[np.int64]  # hv_adj[hv_adj_first[v]:hv_adj_first[v + 1]] (covers.hull_graph)
-    hv_seed: NDArray[np.int64]  # (G, 6) start vertices of the climbs (farthest along -x, +x, ...)
+    hv_seed: NDArray[np.int64]  # (V, 6) start vertices of the climbs (farthest along -x, +x, ...)
+    vs_c: NDArray[np.float64]  # (V, 3) each vertex set's bounding sphere, its joint's frame
+    vs_r: NDArray[np.float64]  # (V,)
+    pc_first: NDArray[np.int64]  # (V,) the vertex sets of a set's convex pieces: first, count
+    pc_count: NDArray[np.int64]  # (V,)
+    sh_vs: NDArray[np.int64]  # (O,) vertex set of a static mesh's hull (world frame), -1 primitives
     n_pairs: int
 
     def args(self) -> tuple:
@@ -105,7 +110,8 @@ class KernelModel:
         """The motion bounds and hull vertices the edge search reads (after :meth:`args`)."""
         return (self.L, self.Lg, self.ss_ma, self.ss_mb, self.hv_first, self.hv_count, self.hv_local,
                 self.hv_surf, self.sh_solid, self.Lh, self.hv_adj_first, self.hv_adj,
-                self.hv_seed)  # fmt: skip
+                self.hv_seed, self.vs_c, self.vs_r, self.pc_first, self.pc_count,
+                self.sh_vs)  # fmt: skip
 
 
 def build_kernel_model(ch) -> KernelModel:
@@ -117,12 +123,13 @@ def build_kernel_model(ch) -> KernelModel:
     pt_local = np.vstack([ch.s_center, ch.gb_center]).reshape(S + G, 3)
     g_first = np.array([r[0] for r in ch.g_rows], dtype=np.int64).reshape(G)
     g_count = np.asarray(ch.g_nspheres, dtype=np.int64).reshape(G)
-    kinds, Rs, ts, pars, pp, pg, po, solid = [], [], [], [], [], [], [], []
+    kinds, Rs, ts, pars, pp, pg, po, solid, vs = [], [], [], [], [], [], [], [], []
     for kind, (_Rt, _t, par, sp, Rk, tk) in ch._st.items():
         base = len(kinds)
         for o in range(len(par)):
             kinds.append(_KIND_CODE[kind])
             solid.append(int(ch._st_solid[kind][o]))
+            vs.append(int(ch._st_vs[kind][o]))
             Rs.append(Rk[o])
             ts.append(tk[o])
             p3 = np.zeros(3)
@@ -191,15 +198,20 @@ def build_kernel_model(ch) -> KernelModel:
         Lg=f64(ch.Lg, G, -1),
         ss_ma=f64([ch._rel_masks[int(k)][0] for k in ss[:, 0]], len(ss), -1),
         ss_mb=f64([ch._rel_masks[int(k)][1] for k in ss[:, 0]], len(ss), -1),
-        hv_first=i64(ch.hv_first, G),
-        hv_count=i64(ch.hv_count, G),
+        hv_first=i64(ch.hv_first, -1),
+        hv_count=i64(ch.hv_count, -1),
         hv_local=f64(ch.hv_local, -1, 3),
         hv_surf=i64(ch.hv_surf, G),
         sh_solid=i64(solid, -1),
         Lh=f64(ch.Lh, G, -1),
         hv_adj_first=i64(ch.hv_adj_first, -1),
         hv_adj=i64(ch.hv_adj, -1),
-        hv_seed=i64(ch.hv_seed, G, 6),
+        hv_seed=i64(ch.hv_seed, -1, 6),
+        vs_c=f64(ch.vs_c, -1, 3),
+        vs_r=f64(ch.vs_r, -1),
+        pc_first=i64(ch.pc_first, -1),
+        pc_count=i64(ch.pc_count, -1),
+        sh_vs=i64(vs, -1),
         n_pairs=int(ch.n_pairs),
     )
 
@@ -611,13 +623,75 @@ def _fw_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_se
 
 
 @njit(cache=True, nogil=True)
+def _pieces_clear(ja, va, jb, vb, o, hulls_done, thr, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
+                  vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t, sh_par):  # fmt: skip
+    """Whether vertex set ``va`` (joint ``ja``) and ``vb`` (joint ``jb``; -1: static primitive
+    ``o``) are apart by more than ``thr``: their hulls (unless ``hulls_done``), then ``va``'s convex
+    pieces against ``vb``'s hull and, where one of them is too near, against ``vb``'s pieces (the
+    side with pieces goes first). Every distance is a lower bound (:func:`_fw_gap`); the pieces
+    together contain the mesh's surface, so all of them apart means the meshes are.
+    """
+    if vb >= 0:
+        if not hulls_done:
+            ca0, ca1, ca2 = _set_centre(ja, va, R, p, vs_c)
+            cb0, cb1, cb2 = _set_centre(jb, vb, R, p, vs_c)
+            e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
+            if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
+                return True
+            if _fw_gap(True, ja, va, jb, vb, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
+                       sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
+                return True
+        if pc_count[va] == 0:
+            if pc_count[vb] == 0:
+                return False
+            ja, va, jb, vb = jb, vb, ja, va
+    elif pc_count[va] == 0:
+        return False
+    for pa in range(pc_first[va], pc_first[va] + pc_count[va]):
+        ca0, ca1, ca2 = _set_centre(ja, pa, R, p, vs_c)
+        if vb < 0:  # against the static primitive
+            if _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, ca0, ca1, ca2) - vs_r[pa] > thr:
+                continue
+            c0, c1, c2 = _shape_center(o, sh_R, sh_t)
+            if _fw_gap(False, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
+                       sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
+                continue
+            return False
+        for pb in range(-1, pc_count[vb]):  # the hull of b, then its pieces
+            w = vb if pb < 0 else pc_first[vb] + pb
+            cb0, cb1, cb2 = _set_centre(jb, w, R, p, vs_c)
+            e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
+            if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _fw_gap(
+                True, ja, pa, jb, w, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+                sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
+                if pb < 0:
+                    break  # apart from b's whole hull
+                continue
+            if pb >= 0 or pc_count[vb] == 0:
+                return False
+    return True
+
+
+@njit(cache=True, inline="always")
+def _set_centre(j, v, R, p, vs_c):
+    """World position of vertex set ``v``'s bounding-sphere centre (joint ``j``'s frame)."""
+    x, y, z = vs_c[v, 0], vs_c[v, 1], vs_c[v, 2]
+    return (
+        R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
+        R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
+        R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
+    )
+
+
+@njit(cache=True, nogil=True)
 def _test_pairs(
     q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, at_sample, sinf, ginf, hinf, ssa_inf,
     ssb_inf, ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch, cand, R, p, X,
     parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
     sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
     tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
-    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed,
+    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r,
+    pc_first, pc_count, sh_vs,
 ):  # fmt: skip
     """Test the static rows ``sp_in`` and the self rows ``ss_in`` at ``q`` for ``delta`` of the edge.
 
@@ -686,6 +760,10 @@ def _test_pairs(
                             ok = _fw_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
                                          hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
                                          X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
+                        if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
+                            ok = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False, thr, R, p, hv_local,
+                                               hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count,
+                                               sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
         else:  # self row: geometry spheres, table, each geometry's spheres against the other's
             i = -code - 2
             k, a, b = ss_pair[i], ss_a[i], ss_b[i]
@@ -744,6 +822,10 @@ def _test_pairs(
                             ok = _fw_gap(True, pt_joint[S + a], a, pt_joint[S + b], b, 0, R, p, hv_local,
                                          hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
                                          xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
+                        if not ok and (pc_count[a] > 0 or pc_count[b] > 0):
+                            ok = _pieces_clear(pt_joint[S + a], a, pt_joint[S + b], b, 0, True, thr, R, p,
+                                               hv_local, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first,
+                                               pc_count, sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
         if not ok:
             if not collect:
                 return code, 0, 0, False
@@ -812,7 +894,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     (parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
      tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb, hv_first, hv_count, hv_local,
-     hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed) = model  # fmt: skip
+     hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count,
+     sh_vs) = model  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
     G = gb_radius.shape[0]
