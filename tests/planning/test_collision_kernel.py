@@ -435,7 +435,7 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
                 continue
             if pin.computeDistance(ch.hmodel, hd, int(k)).min_distance > 0:
                 continue  # the hulls are apart: the pieces are not needed
-            if _pieces_clear(ja, va, jb, vb, o, False, 0.0, R, p, *Mo[6:7], *Mo[10:17], *A[11:15]):
+            if _pieces_clear(ja, va, jb, vb, o, False, False, 0.0, R, p, *Mo[4:7], *Mo[10:17], *A[11:15]) > 0:
                 assert pin.computeDistance(cm, gd, int(k)).min_distance > 0
                 by_pieces += 1
     assert checked > 0 and pc_count.any() == any(len(x) for x in ch._pieces)

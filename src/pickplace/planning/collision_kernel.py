@@ -623,13 +623,17 @@ def _fw_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_se
 
 
 @njit(cache=True, nogil=True)
-def _pieces_clear(ja, va, jb, vb, o, hulls_done, thr, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
-                  vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t, sh_par):  # fmt: skip
+def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, hv_count, hv_local,
+                  hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
+                  sh_par):  # fmt: skip
     """Whether vertex set ``va`` (joint ``ja``) and ``vb`` (joint ``jb``; -1: static primitive
     ``o``) are apart by more than ``thr``: their hulls (unless ``hulls_done``), then ``va``'s convex
     pieces against ``vb``'s hull and, where one of them is too near, against ``vb``'s pieces (the
     side with pieces goes first). Every distance is a lower bound (:func:`_fw_gap`); the pieces
     together contain the mesh's surface, so all of them apart means the meshes are.
+
+    Returns 1 (apart), 0 (not shown) or -1: ``find_hit`` and a vertex of a piece near the static
+    primitive (the pieces' vertices are the mesh's) lies strictly inside it, a collision.
     """
     if vb >= 0:
         if not hulls_done:
@@ -637,16 +641,16 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, thr, R, p, hv_local, hv_adj_fir
             cb0, cb1, cb2 = _set_centre(jb, vb, R, p, vs_c)
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
-                return True
+                return 1
             if _fw_gap(True, ja, va, jb, vb, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
                        sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
-                return True
+                return 1
         if pc_count[va] == 0:
             if pc_count[vb] == 0:
-                return False
+                return 0
             ja, va, jb, vb = jb, vb, ja, va
     elif pc_count[va] == 0:
-        return False
+        return 0
     for pa in range(pc_first[va], pc_first[va] + pc_count[va]):
         ca0, ca1, ca2 = _set_centre(ja, pa, R, p, vs_c)
         if vb < 0:  # against the static primitive
@@ -656,7 +660,10 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, thr, R, p, hv_local, hv_adj_fir
             if _fw_gap(False, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
                        sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
                 continue
-            return False
+            f, n = hv_first[pa], hv_count[pa]
+            if find_hit and _inside_any(o, ja, f, n, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
+                return -1
+            return 0
         for pb in range(-1, pc_count[vb]):  # the hull of b, then its pieces
             w = vb if pb < 0 else pc_first[vb] + pb
             cb0, cb1, cb2 = _set_centre(jb, w, R, p, vs_c)
@@ -668,13 +675,37 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, thr, R, p, hv_local, hv_adj_fir
                     break  # apart from b's whole hull
                 continue
             if pb >= 0 or pc_count[vb] == 0:
-                return False
-    return True
+                return 0
+    return 1
+
+
+@njit(cache=True, nogil=True)
+def _inside_any(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
+    """Whether a vertex of ``hv_local[first:first + count]`` (joint ``j``'s frame) lies strictly
+    inside static primitive ``o`` (by 1e-5 m, as in :func:`_hull_gap`).
+    """
+    k = sh_kind[o]
+    h0, h1 = sh_par[o, 0], sh_par[o, 1]
+    eps = 1e-5
+    for v in range(first, first + count):
+        x0, x1, x2 = _set_centre(j, v, R, p, hv_local)  # the vertex in the world
+        y0 = sh_R[o, 0, 0] * x0 + sh_R[o, 0, 1] * x1 + sh_R[o, 0, 2] * x2 + sh_t[o, 0]
+        y1 = sh_R[o, 1, 0] * x0 + sh_R[o, 1, 1] * x1 + sh_R[o, 1, 2] * x2 + sh_t[o, 1]
+        y2 = sh_R[o, 2, 0] * x0 + sh_R[o, 2, 1] * x1 + sh_R[o, 2, 2] * x2 + sh_t[o, 2]
+        if k == 0:
+            if abs(y0) < h0 - eps and abs(y1) < h1 - eps and abs(y2) < sh_par[o, 2] - eps:
+                return True
+        elif k == 1:
+            if y0 * y0 + y1 * y1 < (h0 - eps) * (h0 - eps) and abs(y2) < h1 - eps:
+                return True
+        elif y0 * y0 + y1 * y1 + y2 * y2 < (h0 - eps) * (h0 - eps):
+            return True
+    return False
 
 
 @njit(cache=True, inline="always")
 def _set_centre(j, v, R, p, vs_c):
-    """World position of vertex set ``v``'s bounding-sphere centre (joint ``j``'s frame)."""
+    """World position of point ``vs_c[v]`` (joint ``j``'s frame): a vertex set's centre, a vertex."""
     x, y, z = vs_c[v, 0], vs_c[v, 1], vs_c[v, 2]
     return (
         R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
@@ -761,9 +792,13 @@ def _test_pairs(
                                          hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
                                          X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
                         if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
-                            ok = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False, thr, R, p, hv_local,
-                                               hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count,
-                                               sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
+                            res = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False,
+                                                at_sample and sh_solid[o] == 1, thr, R, p, hv_first, hv_count,
+                                                hv_local, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first,
+                                                pc_count, sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
+                            if res < 0:
+                                return code, n_sp, n_ss, True
+                            ok = res > 0
         else:  # self row: geometry spheres, table, each geometry's spheres against the other's
             i = -code - 2
             k, a, b = ss_pair[i], ss_a[i], ss_b[i]
@@ -823,9 +858,10 @@ def _test_pairs(
                                          hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
                                          xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
                         if not ok and (pc_count[a] > 0 or pc_count[b] > 0):
-                            ok = _pieces_clear(pt_joint[S + a], a, pt_joint[S + b], b, 0, True, thr, R, p,
-                                               hv_local, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first,
-                                               pc_count, sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
+                            ok = _pieces_clear(pt_joint[S + a], a, pt_joint[S + b], b, 0, True, False, thr, R,
+                                               p, hv_first, hv_count, hv_local, hv_adj_first, hv_adj, hv_seed,
+                                               vs_c, vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
+                                               sh_par) > 0  # fmt: skip
         if not ok:
             if not collect:
                 return code, 0, 0, False
