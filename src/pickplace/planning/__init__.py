@@ -26,7 +26,7 @@ from pickplace.planning.collision_kernel import (
     state_search,
     warm_up,
 )
-from pickplace.planning.covers import convex_hull, convex_pieces, cover_spheres, hull_vertices
+from pickplace.planning.covers import convex_hull, convex_pieces, cover_spheres, hull_graph, hull_vertices
 from pickplace.planning.planners import (
     DEFAULT_RANGE_RAD,
     FINAL_STEP_RAD,
@@ -87,6 +87,7 @@ __all__ = [
     "convex_hull",
     "convex_pieces",
     "hull_vertices",
+    "hull_graph",
     # space
     "make_space_information",
     "JointValidityChecker",
