@@ -1113,6 +1113,13 @@ def warm_up() -> None:
     q = np.asarray(wc.home, float)
     ch.edge_free(q, np.clip(q + 0.2, wc.robot.lower, wc.robot.upper), math.radians(0.5))
     ch._pair_margins(q[None], need=0.0)
+    # every entry point with the types the checker passes (a path above may end before one of them:
+    # the planner's first state check compiled state_search for ~15 s inside its time limit)
+    model, motion = ch._kargs, ch._kmotion
+    edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *model, *motion)
+    state_search(q, np.empty(len(model[15]), np.int64), np.empty(len(model[18]), np.int64), *model, *motion)
+    kernel_margins(q[None], np.zeros(ch.n_pairs), *model)
+    ch.in_collision(q)
 
 
 if __name__ == "__main__":
