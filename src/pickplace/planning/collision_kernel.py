@@ -1105,6 +1105,8 @@ def warm_up() -> None:
     ``python -m pickplace.planning.collision_kernel`` runs it; the demo starts it on the spare core
     while it calibrates, so that a fresh machine does not wait for the compilation when it plans.
     """
+    # the package's module, also under ``python -m`` (which runs a second copy as __main__)
+    from pickplace.planning import collision_kernel as kernel
     from pickplace.planning.collision import CollisionChecker
     from pickplace.workcell import load_workcell
 
@@ -1116,9 +1118,10 @@ def warm_up() -> None:
     # every entry point with the types the checker passes (a path above may end before one of them:
     # the planner's first state check compiled state_search for ~15 s inside its time limit)
     model, motion = ch._kargs, ch._kmotion
-    edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *model, *motion)
-    state_search(q, np.empty(len(model[15]), np.int64), np.empty(len(model[18]), np.int64), *model, *motion)
-    kernel_margins(q[None], np.zeros(ch.n_pairs), *model)
+    kernel.edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *model, *motion)
+    rows = np.empty(len(model[15]), np.int64), np.empty(len(model[18]), np.int64)
+    kernel.state_search(q, *rows, *model, *motion)
+    kernel.kernel_margins(q[None], np.zeros(ch.n_pairs), *model)
     ch.in_collision(q)
 
 
