@@ -90,6 +90,29 @@ def test_simulated_scene_poses(wc, detector, renderers, seed):
         assert can.reason
 
 
+def test_segmentation_downscale_is_inter_area(wc, renderers):
+    # half size with even sides by INTER_LINEAR_EXACT: INTER_AREA's pixels, bit for bit; other scales
+    # and odd sides are INTER_AREA itself
+    left, _, _ = _render(wc, renderers, 4)
+    rng = np.random.default_rng(2)
+    imgs = [left, rng.integers(0, 256, (360, 642, 3), dtype=np.uint8), np.full((4, 6, 3), 255, np.uint8)]
+    v = np.array([0, 1, 2, 3, 127, 128, 253, 254, 255], np.uint8)  # every 2x2 block of these values
+    blocks = np.array(np.meshgrid(v, v, v, v)).reshape(4, -1).T
+    im = np.zeros((2, 2 * len(blocks), 3), np.uint8)
+    im[0, 0::2], im[0, 1::2] = blocks[:, [0]], blocks[:, [1]]
+    im[1, 0::2], im[1, 1::2] = blocks[:, [2]], blocks[:, [3]]
+    imgs.append(im)
+    for im in imgs:
+        ref = cv2.resize(im, None, fx=0.5, fy=0.5, interpolation=cv2.INTER_AREA)
+        assert np.array_equal(D._downscale(im, 0.5), ref)
+    odd = rng.integers(0, 256, (361, 641, 3), dtype=np.uint8)
+    for im, s in ((odd, 0.5), (left, 0.4), (left, 0.25)):
+        assert np.array_equal(
+            D._downscale(im, s), cv2.resize(im, None, fx=s, fy=s, interpolation=cv2.INTER_AREA)
+        )
+    assert D._downscale(left, 1.0) is left
+
+
 def test_absent_objects_are_not_found(wc, detector, renderers):
     left, right, truth = _render(wc, renderers, 5, objects=("green_box",), distractors=2)
     assert set(truth) == {"green_box"}
