@@ -147,6 +147,9 @@ def test_template_mapping_and_stereo_pose_math(wc):
         [[-sx / 2, sy / 2, 0.02], [sx / 2, sy / 2, 0.02], [sx / 2, -sy / 2, 0.02], [-sx / 2, -sy / 2, 0.02]],
     )
     assert np.allclose(tm.to_object([[(w - 1) / 2, (h - 1) / 2]]), [[0, 0, 0.02]])
+    # the samples of the photometric alignment and their spread, made once per size
+    vals, pts = tm.samples(tm.size_at(0.3), 1)
+    assert len(vals) == len(pts) > 100 and tm.samples_std(tm.size_at(0.3), 1) == float(np.std(vals)) > 10
     # pose from noisy projections of face points (0.2 px): stereo reprojection refinement
     rng = np.random.default_rng(0)
     rig = wc.stereo

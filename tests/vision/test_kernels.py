@@ -193,3 +193,37 @@ def test_warm_up_compiles_what_detection_calls():
     _kernels.warm_up()  # the demo runs it in a second process, where an error would go unseen
     assert _kernels.silhouette_residuals.signatures and _kernels.photo_image_pass.signatures
     assert len(_kernels.photo_image_pass.signatures) == 1  # one specialisation: the detection's types
+
+
+def test_full_resolution_region_is_find_blobs_joined():
+    # the silhouette's lean region (outer contours, area and aspect filters, largest six, filled) is
+    # what segment.find_blobs finds with the options it stood for, its parts joined
+    import cv2
+
+    from pickplace.vision.detect_silhouette import _outer_region
+    from pickplace.vision.segment import SegmentOptions, find_blobs
+
+    rng = np.random.default_rng(5)
+    m = np.zeros((120, 160), np.uint8)
+    cv2.ellipse(m, (50, 60), (30, 20), 20, 0, 360, 255, -1)
+    cv2.rectangle(m, (100, 10), (150, 50), 255, -1)
+    cv2.rectangle(m, (110, 20), (120, 30), 0, -1)  # a hole: filled in the region's mask
+    cv2.line(m, (0, 110), (159, 110), 255, 1)  # a line: 1:100 sides and more, left out
+    m[0:3, 150:160] = 255  # at the border
+    for x, y in rng.integers(0, 120, (30, 2)):
+        m[y, x + 20] = 255  # specks: below the area
+    for min_area in (5.0, 40.0, 2000.0):
+        fb = find_blobs(
+            m, SegmentOptions(min_area_px=min_area, min_solidity=0.0, max_aspect=100.0, max_blobs=6)
+        )
+        got = _outer_region(m, min_area)
+        if not fb:
+            assert got is None
+            continue
+        contour, mask = got
+        assert np.array_equal(contour, np.vstack([b.contour for b in fb]))
+        ref = np.zeros_like(m)
+        for b in fb:
+            ref |= b.mask
+        assert np.array_equal(mask, ref)
+    assert len(find_blobs(m, SegmentOptions(min_area_px=5.0, min_solidity=0.0, max_aspect=100.0))) == 3

@@ -16,8 +16,9 @@ rejected.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
-from typing import TYPE_CHECKING
+from collections.abc import Callable
+from dataclasses import dataclass, field
+from typing import TYPE_CHECKING, Any
 
 import cv2
 import numpy as np
@@ -31,7 +32,7 @@ from pickplace.vision._kernels import silhouette_fit, silhouette_jacobian, silho
 from pickplace.vision.checks import CheckOptions
 from pickplace.vision.detect_template import blob_box
 from pickplace.vision.detection import Detection, not_found
-from pickplace.vision.segment import Blob, SegmentOptions, find_blobs, hsv_mask
+from pickplace.vision.segment import Blob, hsv_mask
 
 if TYPE_CHECKING:
     from pickplace.workcell import ObjectSpec, Workcell
@@ -105,6 +106,19 @@ class SilhouetteContext:
     T_cam_base: NDArray[np.float64]
     table_normal_base: NDArray[np.float64]
     table_z: float | None = None
+    _memo: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def memo(self, key: tuple, make: Callable[[], Any]) -> Any:
+        """``make()``, made once per ``key`` (an object's outline points, the frame of the table
+        normal, the cameras' distortion as the compiled fit takes it: the same for every fit); not to be
+        written by the caller.
+        """
+        out = self._memo.get(key)
+        if out is None:
+            if len(self._memo) >= 256:  # (a box's yaw is a key too: start again rather than grow)
+                self._memo.clear()
+            out = self._memo[key] = make()
+        return out
 
 
 def table_frame(workcell: Workcell) -> tuple[NDArray, float | None]:
@@ -255,8 +269,9 @@ def _plane_point(ctx: SilhouetteContext, uv: NDArray, z_base: float) -> NDArray:
 
 def _full_res_region(
     im: NDArray, b: Blob, scale: float, spec: ObjectSpec, min_area: float
-) -> tuple[NDArray, tuple[int, int, int, int]] | None:
-    """The region at full resolution around a downscaled blob: its filled mask (ROI-sized) and ROI.
+) -> tuple[tuple[NDArray, NDArray], tuple[int, int, int, int]] | None:
+    """The region at full resolution around a downscaled blob: its outer contour (N, 2) (ROI pixels)
+    and filled mask (ROI-sized), and the ROI.
 
     Only pixels near the downscaled blob count (a neighbour of the same colour is another region).
     """
@@ -271,15 +286,36 @@ def _full_res_region(
     near = cv2.dilate(near, _ELL[9])
     m = cv2.morphologyEx(cv2.bitwise_and(raw, near), cv2.MORPH_OPEN, _ELL[3])
     m = cv2.morphologyEx(m, cv2.MORPH_CLOSE, _ELL[9])
-    fb = find_blobs(m, SegmentOptions(min_area_px=min_area, min_solidity=0.0, max_aspect=100.0, max_blobs=6))
-    if not fb:
+    region = _outer_region(m, min_area)
+    return None if region is None else (region, (x0, y0, x1, y1))
+
+
+def _outer_region(m: NDArray, min_area: float, max_parts: int = 6) -> tuple[NDArray, NDArray] | None:
+    """The outer contours of a binary mask (H, W) with at least ``min_area`` pixels and a min-area
+    rectangle's sides within 1:100, the ``max_parts`` largest: their points stacked (N, 2) float64 and
+    their filled mask (H, W) uint8 (None when there is none). Objects the downscaled region merged may
+    part at full resolution: all parts are kept as one region. What
+    ``segment.find_blobs(m, SegmentOptions(min_area_px=min_area, min_solidity=0, max_aspect=100,
+    max_blobs=max_parts))`` finds, joined, without the shape measures the fit does not use.
+    """
+    contours, _ = cv2.findContours(m, cv2.RETR_EXTERNAL, cv2.CHAIN_APPROX_NONE)
+    parts = []
+    for c in contours:
+        area = float(cv2.contourArea(c))
+        if area < min_area:
+            continue
+        _, (w, h), _ = cv2.minAreaRect(c)
+        if max(w, h) / max(min(w, h), 1e-9) > 100.0:
+            continue
+        parts.append((area, c))
+    if not parts:
         return None
-    if len(fb) > 1:  # objects the downscaled region merged may part at full resolution: keep them all
-        mask = fb[0].mask.copy()
-        for f in fb[1:]:
-            mask |= f.mask
-        fb = [replace(fb[0], contour=np.vstack([f.contour for f in fb]), mask=mask)]
-    return fb[0], (x0, y0, x1, y1)
+    parts.sort(key=lambda t: -t[0])  # (stable: as find_blobs orders them)
+    parts = parts[:max_parts]
+    mask = np.zeros(m.shape, np.uint8)
+    for _, c in parts:
+        cv2.drawContours(mask, [c], -1, 255, thickness=cv2.FILLED)
+    return np.vstack([c.reshape(-1, 2) for _, c in parts]).astype(np.float64), mask
 
 
 def _yaw_from_rect(ctx: SilhouetteContext, b: Blob, s: float, n: NDArray, p_base: NDArray) -> float:
@@ -421,14 +457,14 @@ def fit_silhouette(
         reg = _full_res_region(im, b, scale, spec, min_area_px)
         if reg is None:
             return [not_found(spec.name, "region lost at full resolution", "silhouette", blobs=bb)]
-        fb, roi = reg
-        c = fb.contour + np.array([roi[0], roi[1]], float)
+        (contour, mask), roi = reg
+        c = contour + np.array([roi[0], roi[1]], float)
         if i == 0 or not shared:  # a shared right region keeps the left's spacing: more points
             step = max(1, len(c) // opt.points)
         contours.append(c[::step])
         full.append(c)
         steps.append(step)
-        regions.append((fb.mask, roi))
+        regions.append((mask, roi))
     n = ctx.table_normal_base
     p_base0 = transform_points(ctx.T_base_cam, X0)
     yaw0 = _yaw_from_rect(ctx, bl, scale, n, p_base0) if spec.shape == "box" else 0.0
@@ -459,6 +495,17 @@ def fit_silhouette(
     return dets
 
 
+def _five_coefficients(rig: StereoRig) -> list[NDArray]:
+    """Both cameras' distortion as OpenCV's 5 coefficients (5,) each; empty when a camera has more."""
+    Ds = []
+    for cam in (rig.left, rig.right):
+        D = np.asarray(cam.D, dtype=np.float64).reshape(-1)
+        if D.size > 5 and np.any(D[5:]):
+            return []
+        Ds.append(np.r_[D[:5], np.zeros(5 - min(5, D.size))])
+    return Ds
+
+
 class _Fit:
     """The silhouette fit of ``k`` objects of one kind to one region pair's contours."""
 
@@ -474,9 +521,13 @@ class _Fit:
         self.ctx, self.spec, self.contours, self.opt, self.yaw0 = ctx, spec, contours, opt, yaw0
         self.shared = shared
         self.regions: list = []
-        self.outline = outline_points(spec, opt.outline_points)
+        # (made once per context: the same for every fit of the object)
+        self.outline = ctx.memo(
+            ("outline", spec.shape, tuple(spec.size), opt.outline_points),
+            lambda: outline_points(spec, opt.outline_points),
+        )
         self.sym = spec.shape == "cylinder"
-        self.R0 = frame_from_normal(ctx.table_normal_base, yaw0)
+        self.R0 = ctx.memo(("R0", float(yaw0)), lambda: frame_from_normal(ctx.table_normal_base, yaw0))
         self.npar = 3 if self.sym else 4
         self.height = float(spec.size[2] if spec.shape == "box" else spec.size[1])
         self._kargs = self._kernel_args()
@@ -486,12 +537,9 @@ class _Fit:
         5 coefficients, which only the numpy path projects).
         """
         rig, ctx, opt = self.ctx.rig, self.ctx, self.opt
-        Ds = []
-        for cam in (rig.left, rig.right):
-            D = np.asarray(cam.D, dtype=np.float64).reshape(-1)
-            if D.size > 5 and np.any(D[5:]):
-                return None
-            Ds.append(np.r_[D[:5], np.zeros(5 - min(5, D.size))])
+        Ds = ctx.memo(("D5",), lambda: _five_coefficients(rig))
+        if not Ds:
+            return None
         rest = ctx.table_z is not None and opt.rest_px_per_mm > 0
         par = np.array(
             [

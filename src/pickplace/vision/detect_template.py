@@ -126,6 +126,17 @@ class TemplateModel:
 
         return self._cached(("samples", int(size[0]), int(size[1]), int(border)), make)
 
+    def samples_std(self, size: tuple[int, int], border: int) -> float:
+        """The standard deviation of :meth:`samples`' values (made once per size and border)."""
+        key = ("samples_std", int(size[0]), int(size[1]), int(border))
+        out = self._memo.get(key)
+        if out is None:
+            vals = self.samples(size, border)[0]
+            if len(self._memo) >= _MEMO_MAX:
+                self._memo.clear()
+            out = self._memo[key] = float(np.std(vals))
+        return out
+
     def to_object(self, uv: ArrayLike) -> NDArray[np.float64]:
         """Texture pixels (N, 2) -> points on the top face in the object frame (N, 3)."""
         uv = np.asarray(uv, dtype=float).reshape(-1, 2)

@@ -565,4 +565,4 @@ def _stereo_pose(
 
 
 def _score(pr: PhotometricResult) -> float:
-    return float(np.clip(pr.score, 0.0, 1.0))
+    return float(min(max(pr.score, 0.0), 1.0))

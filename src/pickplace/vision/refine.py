@@ -128,7 +128,8 @@ class PhotometricResult:
     @property
     def score(self) -> float:
         """Mean confirmed fraction over the images, in [0, 1]."""
-        return float(np.mean(self.confirmed)) if self.confirmed else 0.0
+        # (plain arithmetic: numpy's mean of a pair, pairwise summed, is the same number)
+        return sum(self.confirmed) / len(self.confirmed) if self.confirmed else 0.0
 
 
 def distort(cam: Camera, uv_ideal: NDArray) -> NDArray:
@@ -422,6 +423,7 @@ def photometric_refine(
     s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
     tvals, P = tm.samples(tm.size_at(s), b)
+    t_std = tm.samples_std(tm.size_at(s), b) + 1e-6
     grads = []
     for img, _, _, _ in crops:
         gx = cv2.Sobel(img, cv2.CV_32F, 1, 0, ksize=3, scale=1 / 8)
@@ -432,7 +434,6 @@ def photometric_refine(
     ab = [np.array([1.0, 0.0]) for _ in crops]  # gain, bias per image (updated in place)
     corr = -1.0
     confirmed: list[float] = []
-    t_std = float(np.std(tvals)) + 1e-6
     for it in range(opt.photo_iters + 1):
         last = it == opt.photo_iters
         JtJ = np.zeros((10, 10))
