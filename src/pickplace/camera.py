@@ -10,6 +10,7 @@ distortion models (plumb_bob, rational, fisheye).
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -121,6 +122,25 @@ class StereoRig:
     R: NDArray[np.float64]
     T: NDArray[np.float64]
     extra: dict[str, Any] = field(default_factory=dict, compare=False)
+    _derived: dict = field(default_factory=dict, init=False, repr=False, compare=False)
+
+    def derived(self, name: str, make: Callable[[StereoRig], Any]) -> Any:
+        """``make(self)``, kept under ``name`` while the cameras' matrices, ``R`` and ``T`` hold the
+        values it was made from (the detection asks for the fundamental matrix and the projection
+        matrices several times per pair). The value is shared: not to be written.
+        """
+        key = (
+            self.left.K.tobytes(),
+            np.asarray(self.left.D).tobytes(),
+            self.right.K.tobytes(),
+            np.asarray(self.right.D).tobytes(),
+            np.asarray(self.R).tobytes(),
+            np.asarray(self.T).tobytes(),
+        )
+        hit = self._derived.get(name)
+        if hit is None or hit[0] != key:
+            hit = self._derived[name] = (key, make(self))
+        return hit[1]
 
     @property
     def T_right_left(self) -> NDArray[np.float64]:
@@ -163,6 +183,9 @@ class StereoRig:
 
         ``u_right^T F u_left = 0`` for homogeneous, undistorted pixel coordinates.
         """
+        return self.derived("F", StereoRig._fundamental).copy()
+
+    def _fundamental(self) -> NDArray[np.float64]:
         F = np.linalg.inv(self.right.K).T @ self.essential() @ np.linalg.inv(self.left.K)
         return F / F[2, 2] if abs(F[2, 2]) > 1e-15 else F
 

@@ -101,6 +101,30 @@ def test_compiled_correction_equals_the_numpy_one(scene):
     assert np.abs(got - ref).max() < 1e-12 * max(1.0, np.abs(ref).max())
 
 
+def test_rig_matrices_made_once_follow_the_rig():
+    # the fundamental and projection matrices are kept per rig while its values hold; a caller's copy
+    # may be written, and a rig changed in place is asked again
+    rig = ur5_like_rig()
+    F = rig.fundamental()
+    ref = np.linalg.inv(rig.right.K).T @ rig.essential() @ np.linalg.inv(rig.left.K)
+    assert np.allclose(F, ref / ref[2, 2], rtol=1e-12, atol=0)
+    F[:] = 0.0
+    assert np.array_equal(rig.fundamental(), ref / ref[2, 2])
+    X = np.array([[0.1, -0.05, 1.1], [-0.2, 0.1, 0.9]])
+
+    def ideal():
+        ul, ur = rig.project(X)
+        return undistort_pixels(rig.left, ul), undistort_pixels(rig.right, ur)
+
+    assert np.abs(triangulate_ideal(rig, *ideal()) - X).max() < 1e-9
+    rig.T[0] += 0.01  # a changed baseline: new matrices, the same points from the new projections
+    ref2 = np.linalg.inv(rig.right.K).T @ rig.essential() @ np.linalg.inv(rig.left.K)
+    assert np.array_equal(rig.fundamental(), ref2 / ref2[2, 2]) and not np.allclose(
+        ref2 / ref2[2, 2], ref / ref[2, 2]
+    )
+    assert np.abs(triangulate_ideal(rig, *ideal()) - X).max() < 1e-9
+
+
 def test_undistort_criterion_converges_with_strong_distortion():
     cam = Camera.from_intrinsics(600, 600, 640, 360, [-0.42, 0.25, 0.001, -0.001, -0.08], (1280, 720))
     g = np.mgrid[-0.95:0.96:0.1, -0.5:0.51:0.1].reshape(2, -1).T

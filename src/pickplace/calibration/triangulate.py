@@ -78,6 +78,14 @@ def _fundamental_ideal(rig: StereoRig) -> NDArray[np.float64]:
     return rig.fundamental()
 
 
+def _projections(rig: StereoRig) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+    """The projection matrices (3, 4) of both cameras' ideal images in the left camera frame."""
+    return (
+        rig.left.K @ np.hstack([np.eye(3), np.zeros((3, 1))]),
+        rig.right.K @ np.hstack([rig.R, rig.T.reshape(3, 1)]),
+    )
+
+
 def correct_matches(
     F: ArrayLike, x_left: ArrayLike, x_right: ArrayLike, method: str = "niter2"
 ) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
@@ -200,8 +208,7 @@ def triangulate_ideal(
         if bad.any():
             cl[bad], cr[bad] = il[bad], ir[bad]
         il, ir = cl, cr
-    P1 = rig.left.K @ np.hstack([np.eye(3), np.zeros((3, 1))])
-    P2 = rig.right.K @ np.hstack([rig.R, rig.T.reshape(3, 1)])
+    P1, P2 = rig.derived("P_ideal", _projections)
     Xh = cv2.triangulatePoints(P1, P2, il.T.copy(), ir.T.copy())
     return (Xh[:3] / Xh[3]).T.astype(np.float64)
 
