@@ -77,6 +77,33 @@ def test_hsv_masks_in_one_pass_equal_hsv_mask_each():
         assert np.array_equal(m, ref), (lo, hi)
     assert got[0][0, :3].tolist() == [255, 255, 0]
     assert got[2].all() and 0 < np.count_nonzero(got[0]) < got[0].size
+    # the bounding boxes found in the same pass: cv2.boundingRect's, zeros for an empty mask
+    masks, boxes = hsv_masks(hsv, ranges + [((180, 0, 0), (180, 255, 255))], boxes=True)
+    assert not masks[-1].any() and boxes[-1] == (0, 0, 0, 0)
+    for m, b in zip(masks, boxes, strict=True):
+        assert b == tuple(cv2.boundingRect(m))
+    one = np.zeros((9, 7, 3), np.uint8)
+    one[6, 2] = (60, 200, 200)
+    assert hsv_masks(one, [((50, 120, 50), (70, 255, 255))], boxes=True)[1] == [(2, 6, 1, 1)]
+
+
+def test_segment_with_the_masks_boxes_is_segment_of_the_image():
+    img, _ = _scene(np.random.default_rng(3))
+    hsv = cv2.cvtColor(img, cv2.COLOR_BGR2HSV)
+    ranges = [
+        ((170, 120, 50), (8, 255, 255)),
+        ((50, 120, 50), (70, 255, 255)),
+        ((100, 250, 250), (101, 255, 255)),
+    ]
+    masks, boxes = hsv_masks(hsv, ranges, boxes=True)
+    assert boxes[2] == (0, 0, 0, 0)
+    for (lo, hi), m, b in zip(ranges, masks, boxes, strict=True):
+        ref_mask, ref = segment(img, lo, hi)
+        got_mask, got = segment(img, lo, hi, raw=m, raw_box=b)
+        assert np.array_equal(got_mask, ref_mask)
+        assert [x.to_dict() for x in got] == [x.to_dict() for x in ref]
+        assert all(np.array_equal(x.mask, y.mask) for x, y in zip(got, ref, strict=True))
+    assert len(segment(img, *ranges[0], raw=masks[0], raw_box=boxes[0])[1]) == 1
 
 
 def test_segment_red_wraps_fills_holes_and_drops_specks():

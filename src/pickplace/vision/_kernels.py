@@ -668,10 +668,11 @@ def lsh_knn2(query, train, bits, starts, members, xor_masks):  # pragma: no cove
 @njit(cache=True)
 def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
     """Masks (k, H, W) uint8 (255 inside) of up to 8 HSV ranges in one pass over an HSV image (H, W, 3)
-    (C-contiguous): pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set in
-    ``lut[h, 0] & lut[s, 1] & lut[v, 2]`` (``lut`` (256, 3) uint8, ``segment.hsv_masks``). The image is
-    read as one flat array and the hue looked up only where saturation and value pass (half the time
-    of a loop over rows and columns).
+    (C-contiguous), and their bounding boxes (k, 4) int64 ``(x, y, w, h)`` as ``cv2.boundingRect``
+    gives them (zeros for an empty mask): pixel ``(h, s, v)`` is in range ``j`` where bit ``j`` is set
+    in ``lut[h, 0] & lut[s, 1] & lut[v, 2]`` (``lut`` (256, 3) uint8, ``segment.hsv_masks``). The image
+    is read as one flat array and the hue looked up only where saturation and value pass; the ranges
+    met in each row and column are kept as bits, for the boxes.
     """
     H, W = hsv.shape[0], hsv.shape[1]
     f = hsv.reshape(-1)
@@ -679,15 +680,38 @@ def hsv_lut_masks(hsv, lut, k):  # pragma: no cover - compiled
     ls = np.ascontiguousarray(lut[:, 1])
     lv = np.ascontiguousarray(lut[:, 2])
     out = np.zeros((k, H * W), np.uint8)
-    for i in range(H * W):
-        c = ls[f[3 * i + 1]] & lv[f[3 * i + 2]]
-        if c:
-            c &= lh[f[3 * i]]
+    cols = np.zeros(W, np.uint8)
+    rows = np.zeros(H, np.uint8)
+    for y in range(H):
+        base = y * W
+        seen = 0
+        for x in range(W):
+            i = base + x
+            c = ls[f[3 * i + 1]] & lv[f[3 * i + 2]]
             if c:
-                for j in range(k):
-                    if c & (1 << j):
-                        out[j, i] = 255
-    return out.reshape(k, H, W)
+                c &= lh[f[3 * i]]
+                if c:
+                    seen |= c
+                    cols[x] |= c
+                    for j in range(k):
+                        if c & (1 << j):
+                            out[j, i] = 255
+        rows[y] = seen
+    box = np.zeros((k, 4), np.int64)
+    for j in range(k):
+        bit = 1 << j
+        x0, x1, y0, y1 = W, -1, H, -1
+        for x in range(W):
+            if cols[x] & bit:
+                x0 = min(x0, x)
+                x1 = x
+        for y in range(H):
+            if rows[y] & bit:
+                y0 = min(y0, y)
+                y1 = y
+        if x1 >= 0:
+            box[j, 0], box[j, 1], box[j, 2], box[j, 3] = x0, y0, x1 - x0 + 1, y1 - y0 + 1
+    return out.reshape(k, H, W), box
 
 
 def warm_up() -> None:

@@ -267,7 +267,7 @@ class Detector:
         hsv = [cv2.cvtColor(im, cv2.COLOR_BGR2HSV) for im in small]
         # every object's colour mask of an image in one pass
         ranges = [(sp.hsv_lower, sp.hsv_upper) for sp in self.specs]
-        raw = [hsv_masks(h, ranges) for h in hsv]
+        raw = [hsv_masks(h, ranges, boxes=True) for h in hsv]  # (the masks, their bounding boxes)
         # the textured objects' ideal-image crops, made as they are asked for and shared
         views = (
             (IdealView(self._textured.imaps[0], left), IdealView(self._textured.imaps[1], right))
@@ -282,9 +282,14 @@ class Detector:
             textured = spec.name in self.templates
             method = "texture" if textured else "silhouette"
             blobs = [
-                segment(small[i], spec.hsv_lower, spec.hsv_upper, opt.segment, raw=raw[i][j])[1][
-                    : opt.max_instances
-                ]
+                segment(
+                    small[i],
+                    spec.hsv_lower,
+                    spec.hsv_upper,
+                    opt.segment,
+                    raw=raw[i][0][j],
+                    raw_box=raw[i][1][j],
+                )[1][: opt.max_instances]
                 for i in (0, 1)
             ]
             found: list[Detection] = []

@@ -142,7 +142,9 @@ def hsv_mask(
     return cv2.bitwise_or(a, b)
 
 
-def hsv_masks(hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]]) -> list[NDArray[np.uint8]]:
+def hsv_masks(
+    hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]], *, boxes: bool = False
+) -> list[NDArray[np.uint8]] | tuple[list[NDArray[np.uint8]], list[tuple[int, int, int, int]]]:
     """The masks of several HSV ranges, each as :func:`hsv_mask` gives it, from one pass over the image
     per eight ranges (a compiled loop over three lookup tables: one test per pixel for all objects,
     where ``cv2.inRange`` passes over the image once per range, twice for a hue wrapping through 0).
@@ -153,11 +155,16 @@ def hsv_masks(hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]]) -> list[N
         The image converted with ``cv2.COLOR_BGR2HSV``.
     ranges : list of (lower, upper)
         HSV bounds as for :func:`hsv_mask`.
+    boxes : bool
+        Also return each mask's bounding box, found in the same pass (then :func:`segment` need not
+        search the whole mask for it: ``raw_box``).
 
     Returns
     -------
-    list of ndarray, shape (H, W), uint8
+    masks : list of ndarray, shape (H, W), uint8
         One mask per range.
+    boxes : list of tuple of int
+        With ``boxes``: per mask ``(x, y, w, h)`` as ``cv2.boundingRect`` gives it (zeros when empty).
     """
     from pickplace.vision._kernels import hsv_lut_masks
 
@@ -168,10 +175,13 @@ def hsv_masks(hsv: NDArray, ranges: list[tuple[ArrayLike, ArrayLike]]) -> list[N
         for lo, hi in ranges
     ]
     out: list[NDArray[np.uint8]] = []
+    bbs: list[tuple[int, int, int, int]] = []
     for g in range(0, len(bounds), 8):
         group = tuple(bounds[g : g + 8])
-        out.extend(hsv_lut_masks(hsv, _range_lut(group), len(group)))
-    return out
+        masks, bb = hsv_lut_masks(hsv, _range_lut(group), len(group))
+        out.extend(masks)
+        bbs.extend((int(b[0]), int(b[1]), int(b[2]), int(b[3])) for b in bb)
+    return (out, bbs) if boxes else out
 
 
 @functools.lru_cache(maxsize=64)
@@ -294,6 +304,7 @@ def segment(
     *,
     hsv: NDArray | None = None,
     raw: NDArray | None = None,
+    raw_box: tuple[int, int, int, int] | None = None,
 ) -> tuple[NDArray[np.uint8], list[Blob]]:
     """HSV threshold + morphology + contour filtering for one colour range.
 
@@ -307,6 +318,8 @@ def segment(
         Precomputed HSV image.
     raw : ndarray, shape (H, W), uint8, optional
         The range's mask already made (:func:`hsv_masks`); then ``hsv`` is not needed.
+    raw_box : tuple of int, optional
+        ``raw``'s bounding box ``(x, y, w, h)`` (``hsv_masks(boxes=True)``), when known.
 
     Returns
     -------
@@ -317,10 +330,14 @@ def segment(
     """
     opt = options or SegmentOptions()
     if raw is None:
-        raw = hsv_mask(image_bgr, lower, upper, hsv=hsv)
+        raw, raw_box = hsv_mask(image_bgr, lower, upper, hsv=hsv), None
     # the morphology on the part that holds the colour only: with a margin of the opening's size plus
     # twice the closing's, the result is the whole image's (outside it both steps give background)
-    x, y, w, h = _grown_box(raw, max(opt.open_px, 0) + 2 * max(opt.close_px, 0) + 2)
+    margin = max(opt.open_px, 0) + 2 * max(opt.close_px, 0) + 2
+    if raw_box is None:
+        x, y, w, h = _grown_box(raw, margin)
+    else:
+        x, y, w, h = _grow(raw_box, margin, raw.shape)
     m = np.zeros_like(raw)
     if w == 0:
         return m, []
@@ -340,8 +357,14 @@ def _grown_box(
         a, b, c, d = within
         x, y, w, h = cv2.boundingRect(mask[b : b + d, a : a + c])
         x, y = x + a, y + b
+    return _grow((x, y, w, h), margin, mask.shape)
+
+
+def _grow(box: tuple[int, int, int, int], margin: int, shape: tuple[int, ...]) -> tuple[int, int, int, int]:
+    """A box ``(x, y, w, h)`` grown by ``margin`` within an image of ``shape`` (empty stays empty)."""
+    x, y, w, h = box
     if w == 0 or h == 0:
         return 0, 0, 0, 0
-    H, W = mask.shape[:2]
+    H, W = shape[:2]
     x0, y0 = max(0, x - margin), max(0, y - margin)
     return x0, y0, min(W, x + w + margin) - x0, min(H, y + h + margin) - y0
