@@ -23,7 +23,9 @@ Usage::
 
 Prints per object: recall, false positives, position / rotation error (median, p95, max; a cylinder's
 rotation as its axis' angle), and the detection time per stereo pair (median wall and CPU on one core:
-``cv2.setNumThreads(1)``; set ``OMP_NUM_THREADS=1`` too). ``--scale`` renders a scaled rig (0.5: 640x360).
+``cv2.setNumThreads(1)``; set ``OMP_NUM_THREADS=1`` too); with ``--repeat N`` each pair is detected N
+times and its fastest run counts (the detector's own time with warm caches, without the renderer's
+between pairs). ``--scale`` renders a scaled rig (0.5: 640x360).
 """
 
 from __future__ import annotations
@@ -76,6 +78,7 @@ def run(
     blur: float = 0.0,
     vignetting: float = 0.0,
     eye_scale: float = 1.0,
+    repeat: int = 1,
 ) -> dict:
     """Detect in ``seeds`` rendered scenes and compare with the ground truth (see the module doc)."""
     cv2.setNumThreads(1)
@@ -127,6 +130,11 @@ def run(
         dets = det.detect(left, right)
         times.append(time.perf_counter() - t0)
         cpu.append(time.process_time() - c0)
+        for _ in range(repeat - 1):  # the pair's fastest of `repeat` runs (warm caches)
+            t0, c0 = time.perf_counter(), time.process_time()
+            det.detect(left, right)
+            times[-1] = min(times[-1], time.perf_counter() - t0)
+            cpu[-1] = min(cpu[-1], time.process_time() - c0)
         found = [d for d in dets if d.found]
         used: set[int] = set()
         pairs = sorted(
@@ -192,6 +200,7 @@ def run(
         "vignetting": vignetting,
         "eye_scale": eye_scale,
         "min_visible": min_visible,
+        "repeat": repeat,
         "load_avg": os.getloadavg(),
         "time_ms": {
             "wall_median": 1000 * float(np.median(times)),
@@ -249,6 +258,12 @@ def main(argv: list[str] | None = None) -> int:
         help="scale the camera's distance to the table centre (0.75: objects ~0.8 m away)",
     )
     ap.add_argument("--min-visible", type=float, default=0.6, help="recall counts instances this visible")
+    ap.add_argument(
+        "--repeat",
+        type=int,
+        default=1,
+        help="detect each pair this many times and take its fastest (the detector's own time, warm)",
+    )
     ap.add_argument("--workcell", default="ur5_table")
     ap.add_argument("--out", help="write the numbers as JSON")
     ap.add_argument("-v", "--verbose", action="store_true")
@@ -268,6 +283,7 @@ def main(argv: list[str] | None = None) -> int:
         blur=a.blur,
         vignetting=a.vignetting,
         eye_scale=a.eye_scale,
+        repeat=max(1, a.repeat),
     )
     print(
         f"{a.preset}: {a.seeds} scenes from seed {a.first_seed}, {a.distractors} distractors, "
@@ -275,7 +291,8 @@ def main(argv: list[str] | None = None) -> int:
         f"scale {a.scale}; load average {res['load_avg'][0]:.1f}"
     )
     print(
-        f"time per stereo pair: median {res['time_ms']['wall_median']:.1f} ms wall "
+        f"time per stereo pair{f' (fastest of {a.repeat})' if a.repeat > 1 else ''}: median "
+        f"{res['time_ms']['wall_median']:.1f} ms wall "
         f"({res['time_ms']['cpu_median']:.1f} ms CPU), p95 {res['time_ms']['wall_p95']:.1f} ms"
     )
     p, r = res["pos_mm"], res["rot_deg"]
