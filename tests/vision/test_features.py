@@ -113,6 +113,14 @@ def test_edge_cases_no_keypoints_and_short_train_sets():
     assert len(orb_features(noise, np.zeros_like(noise), 200)) == 0
     fn = orb_features(noise, n=300)
     assert len(fn) > 50
+    # a mask is "non-zero inside", whatever its values and type: the same keypoints
+    disc = np.zeros_like(noise)
+    cv2.circle(disc, (100, 100), 40, 1, -1)
+    fm = orb_features(noise, disc, 300)
+    assert len(fm) > 20 and np.all(np.hypot(*(fm.points - 100).T) < 41)
+    for other in (disc * 255, disc.astype(bool), disc.astype(np.float32) * 0.5):
+        fo = orb_features(noise, other, 300)
+        assert np.array_equal(fo.points, fm.points) and np.array_equal(fo.descriptors, fm.descriptors)
     # None / empty / a single train descriptor: no matches, never an assertion inside OpenCV
     assert match(None, fn.descriptors).shape == (0, 2)
     assert match(fn.descriptors, None).shape == (0, 2)

@@ -4,6 +4,7 @@ pixels to the object frame; ORB features of an image region of interest.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -212,10 +213,10 @@ def gray_image(img: NDArray) -> NDArray[np.uint8]:
 def blob_box(b: Blob, s: float, margin: int, shape: tuple[int, int]) -> tuple[int, int, int, int]:
     """Full-size ROI (x0, y0, x1, y1) of a blob found at scale ``s``."""
     x, y, w, h = b.bbox
-    x0 = int(np.floor(x / s)) - margin
-    y0 = int(np.floor(y / s)) - margin
-    x1 = int(np.ceil((x + w) / s)) + margin
-    y1 = int(np.ceil((y + h) / s)) + margin
+    x0 = math.floor(x / s) - margin
+    y0 = math.floor(y / s) - margin
+    x1 = math.ceil((x + w) / s) + margin
+    y1 = math.ceil((y + h) / s) + margin
     H, W = shape
     return max(0, x0), max(0, y0), min(W, x1), min(H, y1)
 
@@ -244,14 +245,14 @@ def roi_features(
     ext = long = max(x1 - x0, y1 - y0)
     if object_px is not None and object_px > 0:
         ext = min(long, object_px)
-    f = float(np.clip(opt.roi_target_px / max(ext, 1), 1.0, opt.max_roi_upscale))
+    f = float(min(max(opt.roi_target_px / max(ext, 1), 1.0), opt.max_roi_upscale))
     # a face the largest upsampling does not bring to the working size is blurred by it: more
     # features, found on more (coarser) levels
     small = opt.roi_target_px / max(ext, 1) > opt.max_roi_upscale
     n_base, n_levels = (
         (opt.small_roi_features, opt.small_roi_levels) if small else (opt.n_roi_features, opt.n_levels)
     )
-    n_feat = int(n_base * np.clip(long / max(ext, 1), 1.0, 3.0) ** 2)
+    n_feat = int(n_base * min(max(long / max(ext, 1), 1.0), 3.0) ** 2)
     if f > 1.0:
         crop = cv2.resize(crop, (round((x1 - x0) * f), round((y1 - y0) * f)), interpolation=cv2.INTER_LINEAR)
     hh, ww = crop.shape[:2]

@@ -17,6 +17,7 @@ reported with ``symmetry_deg = 180``.
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
@@ -366,8 +367,9 @@ def _crops(
     for (K, Rk, tk), view in zip(cams, views, strict=True):
         q = (Xc @ Rk.T + tk) @ K.T
         uv = q[:, :2] / q[:, 2:3]
-        x0, y0 = (int(v) - 6 for v in np.floor(uv.min(axis=0)))
-        x1, y1 = (int(v) + 6 for v in np.ceil(uv.max(axis=0)))
+        lo, hi = uv.min(axis=0), uv.max(axis=0)
+        x0, y0 = math.floor(lo[0]) - 6, math.floor(lo[1]) - 6
+        x1, y1 = math.ceil(hi[0]) + 6, math.ceil(hi[1]) + 6
         c = np.ascontiguousarray
         crops.append((c(view.crop(x0, y0, x1, y1)), x0, y0, c(view.color_mask(spec, x0, y0, x1, y1))))
     return crops, cams

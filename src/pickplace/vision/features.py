@@ -171,7 +171,8 @@ def orb_features(
         m = np.asarray(mask)
         if m.shape[:2] != gray.shape[:2]:
             raise ValueError(f"mask shape {m.shape[:2]} differs from image shape {gray.shape[:2]}")
-        m = (m > 0).astype(np.uint8) * 255
+        if m.dtype != np.uint8:  # (ORB takes any non-zero byte as inside)
+            m = (m > 0).astype(np.uint8) * 255
         if not m.any():
             return Features.empty()
     orb = cv2.ORB_create(

@@ -15,6 +15,7 @@ Homographies are exact only without lens distortion, so every alignment here run
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass, replace
 from typing import TYPE_CHECKING
 
@@ -306,21 +307,23 @@ def ecc_refine(
     w, h = tm.size_px
     quad_area = cv2.contourArea(corners.astype(np.float32).reshape(-1, 1, 2))
     # the template at about the face's resolution in the image (oversampled, never above the texture's)
-    s = float(np.clip(opt.ecc_oversample * np.sqrt(max(quad_area, 1.0) / (w * h)), 0.05, 1.0))
+    # (Python's math on these scalars: numpy's scalar functions cost ~10 us each here, same numbers)
+    s = min(max(opt.ecc_oversample * math.sqrt(max(quad_area, 1.0) / (w * h)), 0.05), 1.0)
     small = tm.resized(tm.size_at(s))
     sh, sw = small.shape
     sx, sy = sw / w, sh / h
     # texture px -> small px: p_s = (p + 0.5) * s - 0.5 ; a border is dropped (the face edge mixes
     # with the box's sides in the image)
-    b = max(1, round(opt.ecc_border_px * s / np.sqrt(max(quad_area, 1.0) / (w * h))))
+    b = max(1, round(opt.ecc_border_px * s / math.sqrt(max(quad_area, 1.0) / (w * h))))
     S = np.array([[sx, 0, 0.5 * sx - 0.5 - b], [0, sy, 0.5 * sy - 0.5 - b], [0, 0, 1.0]])
     tmpl = small[b : sh - b, b : sw - b].astype(np.float32)
     # (S and the shift below are inverted in closed form: np.linalg.inv of a 3x3 costs more than ECC's
     # arithmetic around it)
     S_inv = np.array([[1.0 / sx, 0, -S[0, 2] / sx], [0, 1.0 / sy, -S[1, 2] / sy], [0, 0, 1.0]])
     W0 = H @ S_inv
-    x0, y0 = np.floor(corners.min(axis=0)).astype(int) - 6
-    x1, y1 = np.ceil(corners.max(axis=0)).astype(int) + 6
+    lo, hi = corners.min(axis=0), corners.max(axis=0)
+    x0, y0 = math.floor(lo[0]) - 6, math.floor(lo[1]) - 6
+    x1, y1 = math.ceil(hi[0]) + 6, math.ceil(hi[1]) + 6
     W_img, H_img = view.cam.image_size
     if x1 <= 0 or y1 <= 0 or x0 >= W_img or y0 >= H_img or x1 - x0 < 8 or y1 - y0 < 8:
         return None, -1.0
@@ -420,7 +423,7 @@ def photometric_refine(
     q = c @ K0.T
     uv = q[:, :2] / q[:, 2:3]
     side = np.linalg.norm(np.concatenate([uv[1:], uv[:1]]) - uv, axis=1)
-    s = float(np.clip(opt.photo_oversample * max(side[0], side[2]) / w, 0.02, 1.0))
+    s = float(min(max(opt.photo_oversample * max(side[0], side[2]) / w, 0.02), 1.0))
     b = max(1, round(opt.ecc_border_px * opt.photo_oversample))
     tvals, P = tm.samples(tm.size_at(s), b)
     t_std = tm.samples_std(tm.size_at(s), b) + 1e-6
