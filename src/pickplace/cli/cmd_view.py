@@ -53,14 +53,16 @@ def run_view(args: argparse.Namespace) -> int:
         print(
             f"  warning: listening on {args.host}: anyone on that network can see the cell", file=sys.stderr
         )
-    print(f"open {view.url} in a browser (Ctrl-C stops)", flush=True)
+    # the handler and the loop before the address is out: a Ctrl-C or SIGTERM sent as soon as the
+    # address is read must land inside the loop, which stops the server
     signal.signal(signal.SIGTERM, _interrupt)
     try:
+        print(f"open {view.url} in a browser (Ctrl-C stops)", flush=True)
         while True:
             time.sleep(0.5)
     except KeyboardInterrupt:
         pass
     finally:
         view.stop()
-    print("stopped")
+    print("stopped", flush=True)
     return 0
