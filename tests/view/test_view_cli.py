@@ -114,10 +114,20 @@ def test_port_in_use_and_bad_host(capsys):
     assert rc == 2 and len(err.strip().splitlines()) == 1 and "--host no-such-host.invalid" in err
 
 
-def test_serves_the_page_only_and_stops_on_ctrl_c(inputs):
+def _ignore_sigint() -> None:
+    signal.signal(signal.SIGINT, signal.SIG_IGN)
+
+
+@pytest.mark.parametrize("inherited", ["default", "ignored"])
+def test_serves_the_page_only_and_stops_on_ctrl_c(inputs, inherited):
+    """Also when started with SIGINT ignored (a shell's background job without job control): the
+    viewer installs its own handler, so Ctrl-C still stops it."""
     pytest.importorskip("viser", reason="the viewer's extra is not installed: pip install 'pickplace[view]'")
     cmd = [sys.executable, "-m", "pickplace", "view", "--plan", str(inputs["plan"]), "--port", "0"]
-    p = subprocess.Popen(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=dict(os.environ))
+    pre = _ignore_sigint if inherited == "ignored" else None
+    p = subprocess.Popen(
+        cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True, env=dict(os.environ), preexec_fn=pre
+    )
     try:
         url = None
         deadline = time.monotonic() + 120

@@ -53,8 +53,11 @@ def run_view(args: argparse.Namespace) -> int:
         print(
             f"  warning: listening on {args.host}: anyone on that network can see the cell", file=sys.stderr
         )
-    # the handler and the loop before the address is out: a Ctrl-C or SIGTERM sent as soon as the
-    # address is read must land inside the loop, which stops the server
+    # the handlers and the loop before the address is out: a Ctrl-C or SIGTERM sent as soon as the
+    # address is read must land inside the loop, which stops the server. SIGINT's own handler too: a
+    # process started in the background by a shell without job control inherits SIGINT ignored, and
+    # Python then leaves it ignored (the viewer could not be stopped by Ctrl-C or kill -INT)
+    signal.signal(signal.SIGINT, signal.default_int_handler)
     signal.signal(signal.SIGTERM, _interrupt)
     try:
         print(f"open {view.url} in a browser (Ctrl-C stops)", flush=True)
