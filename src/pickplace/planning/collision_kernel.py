@@ -391,6 +391,30 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     return tb_vals[cell, 0] - pen
 
 
+@njit(cache=True, inline="always")
+def _to_world(j, v, R, p, pts):
+    """World position of point ``pts[v]`` (joint ``j``'s frame): a vertex, a vertex set's centre."""
+    x, y, z = pts[v, 0], pts[v, 1], pts[v, 2]
+    return (
+        R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
+        R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
+        R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
+    )
+
+
+@njit(cache=True, inline="always")
+def _strictly_inside(k, y0, y1, y2, h0, h1, h2):
+    """Whether point ``y`` (a static primitive's frame) lies inside it by more than 1e-5 m: a box
+    (``k`` 0, half extents ``h``), a cylinder (1, radius ``h0``, half length ``h1``), a sphere (2).
+    """
+    eps = 1e-5
+    if k == 0:
+        return abs(y0) < h0 - eps and abs(y1) < h1 - eps and abs(y2) < h2 - eps
+    if k == 1:
+        return y0 * y0 + y1 * y1 < (h0 - eps) * (h0 - eps) and abs(y2) < h1 - eps
+    return y0 * y0 + y1 * y1 + y2 * y2 < (h0 - eps) * (h0 - eps)
+
+
 @njit(cache=True, nogil=True)
 def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, cx, cy, cz):
     """A lower bound on the distance between the hull of a geometry's vertices and static shape
@@ -435,7 +459,6 @@ def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, c
     lo0 = lo1 = lo2 = lon = np.inf
     hi0 = hi1 = hi2 = -np.inf
     inside = False
-    eps = 1e-5
     for v in range(first, first + count):
         x, y, z = hv_local[v, 0], hv_local[v, 1], hv_local[v, 2]
         y0 = a00 * x + a01 * y + a02 * z + b0
@@ -446,12 +469,7 @@ def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, c
         lo2, hi2 = min(lo2, y2), max(hi2, y2)
         lon = min(lon, n0 * y0 + n1 * y1 + n2 * y2)
         if not inside:
-            if k == 0:
-                inside = abs(y0) < h0 - eps and abs(y1) < h1 - eps and abs(y2) < h2 - eps
-            elif k == 1:
-                inside = y0 * y0 + y1 * y1 < (h0 - eps) * (h0 - eps) and abs(y2) < h1 - eps
-            else:
-                inside = y0 * y0 + y1 * y1 + y2 * y2 < (h0 - eps) * (h0 - eps)
+            inside = _strictly_inside(k, y0, y1, y2, h0, h1, h2)
     gap = lon - sup
     if k == 0:
         gap = max(gap, lo0 - h0, -h0 - hi0, lo1 - h1, -h1 - hi1, lo2 - h2, -h2 - hi2)
@@ -549,13 +567,8 @@ def _support(j, g, start, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, d0, d1,
                 m = x
                 v = w
                 moved = True
-    x, y, z = hv_local[v, 0], hv_local[v, 1], hv_local[v, 2]
-    return (
-        v,
-        R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
-        R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
-        R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
-    )
+    x, y, z = _to_world(j, v, R, p, hv_local)
+    return v, x, y, z
 
 
 @njit(cache=True, nogil=True)
@@ -637,8 +650,8 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
     """
     if vb >= 0:
         if not hulls_done:
-            ca0, ca1, ca2 = _set_centre(ja, va, R, p, vs_c)
-            cb0, cb1, cb2 = _set_centre(jb, vb, R, p, vs_c)
+            ca0, ca1, ca2 = _to_world(ja, va, R, p, vs_c)
+            cb0, cb1, cb2 = _to_world(jb, vb, R, p, vs_c)
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
                 return 1
@@ -652,7 +665,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
     elif pc_count[va] == 0:
         return 0
     for pa in range(pc_first[va], pc_first[va] + pc_count[va]):
-        ca0, ca1, ca2 = _set_centre(ja, pa, R, p, vs_c)
+        ca0, ca1, ca2 = _to_world(ja, pa, R, p, vs_c)
         if vb < 0:  # against the static primitive
             if _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, ca0, ca1, ca2) - vs_r[pa] > thr:
                 continue
@@ -666,7 +679,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             return 0
         for pb in range(-1, pc_count[vb]):  # the hull of b, then its pieces
             w = vb if pb < 0 else pc_first[vb] + pb
-            cb0, cb1, cb2 = _set_centre(jb, w, R, p, vs_c)
+            cb0, cb1, cb2 = _to_world(jb, w, R, p, vs_c)
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _fw_gap(
                 True, ja, pa, jb, w, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
@@ -682,36 +695,16 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
 @njit(cache=True, nogil=True)
 def _inside_any(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
     """Whether a vertex of ``hv_local[first:first + count]`` (joint ``j``'s frame) lies strictly
-    inside static primitive ``o`` (by 1e-5 m, as in :func:`_hull_gap`).
+    inside static primitive ``o`` (:func:`_strictly_inside`).
     """
-    k = sh_kind[o]
-    h0, h1 = sh_par[o, 0], sh_par[o, 1]
-    eps = 1e-5
     for v in range(first, first + count):
-        x0, x1, x2 = _set_centre(j, v, R, p, hv_local)  # the vertex in the world
+        x0, x1, x2 = _to_world(j, v, R, p, hv_local)
         y0 = sh_R[o, 0, 0] * x0 + sh_R[o, 0, 1] * x1 + sh_R[o, 0, 2] * x2 + sh_t[o, 0]
         y1 = sh_R[o, 1, 0] * x0 + sh_R[o, 1, 1] * x1 + sh_R[o, 1, 2] * x2 + sh_t[o, 1]
         y2 = sh_R[o, 2, 0] * x0 + sh_R[o, 2, 1] * x1 + sh_R[o, 2, 2] * x2 + sh_t[o, 2]
-        if k == 0:
-            if abs(y0) < h0 - eps and abs(y1) < h1 - eps and abs(y2) < sh_par[o, 2] - eps:
-                return True
-        elif k == 1:
-            if y0 * y0 + y1 * y1 < (h0 - eps) * (h0 - eps) and abs(y2) < h1 - eps:
-                return True
-        elif y0 * y0 + y1 * y1 + y2 * y2 < (h0 - eps) * (h0 - eps):
+        if _strictly_inside(sh_kind[o], y0, y1, y2, sh_par[o, 0], sh_par[o, 1], sh_par[o, 2]):
             return True
     return False
-
-
-@njit(cache=True, inline="always")
-def _set_centre(j, v, R, p, vs_c):
-    """World position of point ``vs_c[v]`` (joint ``j``'s frame): a vertex set's centre, a vertex."""
-    x, y, z = vs_c[v, 0], vs_c[v, 1], vs_c[v, 2]
-    return (
-        R[j, 0, 0] * x + R[j, 0, 1] * y + R[j, 0, 2] * z + p[j, 0],
-        R[j, 1, 0] * x + R[j, 1, 1] * y + R[j, 1, 2] * z + p[j, 1],
-        R[j, 2, 0] * x + R[j, 2, 1] * y + R[j, 2, 2] * z + p[j, 2],
-    )
 
 
 @njit(cache=True, nogil=True)
