@@ -217,7 +217,8 @@ def build_kernel_model(ch) -> KernelModel:
 
 
 # ---------------------------------------------------------------------- compiled parts
-@njit(cache=True, fastmath=False, nogil=True)
+# inlined (numba IR): per call one reference count change per array argument, not two (see _search)
+@njit(cache=True, inline="always")
 def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
     """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) and world points ``X`` (S + G, 3) at ``q``."""
     nj = parents.shape[0]
@@ -534,7 +535,8 @@ def _shape_center(o, sh_R, sh_t):
     )
 
 
-@njit(cache=True, nogil=True)
+# inlined (numba IR): per call one reference count change per array argument, not two (see _search)
+@njit(cache=True, inline="always")
 def _support(j, g, start, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, d0, d1, d2):
     """The vertex of geometry ``g``'s hull (``hv_local``, joint ``j``'s frame) farthest along ``d``
     (world frame): its index and world position.
@@ -708,217 +710,38 @@ def _inside_any(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par)
 
 
 @njit(cache=True, nogil=True)
-def _test_pairs(
-    q, delta, hint, sp_in, ss_in, sp_out, ss_out, collect, at_sample, sinf, ginf, hinf, ssa_inf,
-    ssb_inf, ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch, cand, R, p, X,
-    parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
-    sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b,
-    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb,
-    hv_first, hv_count, hv_local, hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r,
-    pc_first, pc_count, sh_vs,
-):  # fmt: skip
-    """Test the static rows ``sp_in`` and the self rows ``ss_in`` at ``q`` for ``delta`` of the edge.
+def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_out, ss_out, model):
+    """The edge search of :func:`edge_search` (``single`` False) and the test of
+    :func:`state_search` at ``q1`` (``single`` True; ``q2`` is ``q1``): one loop that runs one pair
+    test per pass.
 
-    A pair is cleared when it is apart at ``q`` by more than its motion over ``delta`` of the edge:
-    each sphere is inflated by ``delta`` times its own motion bound per unit of edge parameter
-    (``sinf`` (S,), geometry spheres ``ginf`` (G,); for a self pair only the joints that move the
-    two geometries apart count: ``ssa_inf``/``ssb_inf`` (Pm,) for the geometry spheres,
-    ``ssa_rate``/``ssb_rate`` (Pm, most) for their spheres), so a pass covers every state within
-    ``delta`` of ``q``. ``delta`` 0: the plain test at ``q``. A pair the spheres cannot clear may be
-    cleared by its distance table (``tb_of`` (P,): table index or -1), looked up before the
-    spheres, which are many; a static pair the spheres leave, by its hull's vertices (separating
-    directions, each vertex inflated by ``delta * hinf`` (G,); see :func:`_hull_gap`).
+    The pair test is written out once, here, rather than called: a numba function taking the
+    model's arrays increments and decrements every array's reference count per call, in the caller
+    and again in the callee (inlined ones too), about 320 atomic operations per state, measured as
+    half the kernel's time; written out, the arrays are the function's own for the whole search.
 
-    Returns ``(code, n_sp, n_ss, hit)``. ``collect`` False: ``code`` -1 when every pair is cleared,
-    else the first row not cleared (``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``), with
-    ``hint`` (such a code, or -1) tested first: the pair that stopped the last test usually stops
-    the next one. ``collect`` True: every row is tested and the rows not cleared are written to
-    ``sp_out[:n_sp]`` / ``ss_out[:n_ss]``. ``hit``: a surface vertex of a geometry lies strictly
-    inside a static solid that is the geometry itself (``sh_solid``; not the box around a static
-    mesh) at ``q`` (a collision the exact check reports too); only looked for when
-    ``at_sample`` (``q`` is one of the samples the answer is about), and it ends the test.
+    The test at ``q`` for ``delta`` of the edge (the loop's first half): a pair is cleared when it
+    is apart at ``q`` by more than its motion over ``delta`` of the edge: each sphere is inflated by
+    ``delta`` times its own motion bound per unit of edge parameter (``sinf`` (S,), geometry spheres
+    ``ginf`` (G,); for a self pair only the joints that move the two geometries apart count:
+    ``ssa_inf``/``ssb_inf`` (Pm,) for the geometry spheres, ``ssa_rate``/``ssb_rate`` (Pm, most)
+    for their spheres), so a pass covers every state within ``delta`` of ``q``. ``delta`` 0: the
+    plain test at ``q``. A pair the spheres cannot clear may be cleared by its distance table
+    (``tb_of`` (P,): table index or -1), looked up before the spheres, which are many; a static
+    pair the spheres leave, by its hull's vertices (separating directions, each vertex inflated by
+    ``delta * hinf`` (G,); see :func:`_hull_gap`), Gilbert's iteration and the convex pieces.
 
-    The pair tests are written out here rather than called: an inlined numba function taking the
-    model's arrays costs an increment and a decrement of each array's reference count per call
-    (about 0.3 us per static pair, measured: 8x the test itself).
-    """
-    _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
-    S = s_radius.shape[0]
-    n_s = sp_in.shape[0]
-    n_sp = 0
-    n_ss = 0
-    for c in range(-1 if (hint != -1 and not collect) else 0, n_s + ss_in.shape[0]):
-        if c < 0:
-            code = hint
-        else:
-            code = sp_in[c] if c < n_s else -(ss_in[c - n_s] + 2)
-            if code == hint and not collect:
-                continue
-        ok = True
-        if code >= 0:  # static row: the geometry's sphere, its table, its spheres
-            k, g, o = sp_pair[code], sp_g[code], sp_o[code]
-            m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
-            if m - gb_radius[g] - delta * ginf[g] < 0.0:
-                t = tb_of[k]
-                if t < 0 or (
-                    _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                    - delta * psweep[k]
-                    < 0.0
-                ):
-                    for s in range(g_first[g], g_first[g] + g_count[g]):
-                        d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
-                        if d - s_radius[s] - delta * sinf[s] < 0.0:
-                            ok = False
-                            break
-                    if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
-                        gap, inside = _hull_gap(o, pt_joint[S + g], hv_first[g], hv_count[g], R, p,
-                                                hv_local, sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
-                                                X[S + g, 1], X[S + g, 2])  # fmt: skip
-                        if inside and at_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
-                            return code, n_sp, n_ss, True
-                        thr = delta * hinf[g]
-                        ok = gap > thr
-                        if not ok and not inside:  # a better direction than the axes
-                            j = pt_joint[S + g]
-                            c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                            ok = _fw_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
-                                         hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
-                                         X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
-                        if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
-                            res = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False,
-                                                at_sample and sh_solid[o] == 1, thr, R, p, hv_first, hv_count,
-                                                hv_local, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first,
-                                                pc_count, sh_kind, sh_R, sh_t, sh_par)  # fmt: skip
-                            if res < 0:
-                                return code, n_sp, n_ss, True
-                            ok = res > 0
-        else:  # self row: geometry spheres, table, each geometry's spheres against the other's
-            i = -code - 2
-            k, a, b = ss_pair[i], ss_a[i], ss_b[i]
-            xa0, xa1, xa2 = X[S + a, 0], X[S + a, 1], X[S + a, 2]
-            xb0, xb1, xb2 = X[S + b, 0], X[S + b, 1], X[S + b, 2]
-            Ra = gb_radius[a] + delta * ssa_inf[i]
-            Rb = gb_radius[b] + delta * ssb_inf[i]
-            d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
-            if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + Rb) * (Ra + Rb):
-                t = tb_of[k]
-                if t < 0 or (
-                    _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                    - delta * psweep[k]
-                    < 0.0
-                ):
-                    # b's spheres near a's geometry sphere, then a's spheres near b's against those
-                    fb = g_first[b]
-                    n_c = 0
-                    for sb in range(g_count[b]):
-                        rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
-                        d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
-                        if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
-                            scratch[n_c] = rb
-                            cand[n_c] = fb + sb
-                            n_c += 1
-                    fa = g_first[a]
-                    for sa in range(g_count[a] if n_c > 0 else 0):
-                        ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
-                        d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
-                        if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
-                            continue
-                        for cc in range(n_c):
-                            sb = cand[cc]
-                            d0 = X[fa + sa, 0] - X[sb, 0]
-                            d1 = X[fa + sa, 1] - X[sb, 1]
-                            d2 = X[fa + sa, 2] - X[sb, 2]
-                            rr = ra + scratch[cc]
-                            if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
-                                ok = False
-                                break
-                        if not ok:
-                            break
-                    if (
-                        not ok
-                        and hv_count[a] > 0
-                        and hv_count[b] > 0
-                        and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
-                    ):
-                        # the hulls along the centres' direction and the overlapping spheres'
-                        gap = _hull_gap_pair(pt_joint[S + a], pt_joint[S + b], hv_first[a], hv_count[a],
-                                             hv_first[b], hv_count[b], R, p, hv_local, xb0 - xa0,
-                                             xb1 - xa1, xb2 - xa2, -d0, -d1, -d2)  # fmt: skip
-                        thr = delta * (hsa_inf[i] + hsb_inf[i])
-                        ok = gap > thr
-                        if not ok:
-                            ok = _fw_gap(True, pt_joint[S + a], a, pt_joint[S + b], b, 0, R, p, hv_local,
-                                         hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
-                                         xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
-                        if not ok and (pc_count[a] > 0 or pc_count[b] > 0):
-                            ok = _pieces_clear(pt_joint[S + a], a, pt_joint[S + b], b, 0, True, False, thr, R,
-                                               p, hv_first, hv_count, hv_local, hv_adj_first, hv_adj, hv_seed,
-                                               vs_c, vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
-                                               sh_par) > 0  # fmt: skip
-        if not ok:
-            if not collect:
-                return code, 0, 0, False
-            if code >= 0:
-                sp_out[n_sp] = code
-                n_sp += 1
-            else:
-                ss_out[n_ss] = -code - 2
-                n_ss += 1
-    return -1, n_sp, n_ss, False
+    The rows tested come from list ``t_in`` of ``sp_l``/``ss_l`` (0 every row, 1 the rows the
+    edge's middle left, 2 those a top interval's middle left). Not ``t_collect``: the test stops at
+    the first row not cleared (``code``: ``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``;
+    -1 every row cleared), the one that stopped the last test (``hint``) tried first. ``t_collect``:
+    every row is tested and those not cleared are written to list ``t_out``. ``hit``: a surface
+    vertex of a geometry lies strictly inside a static solid that is the geometry itself
+    (``sh_solid``; not the box around a static mesh) at ``q`` (a collision the exact check reports
+    too); only looked for when ``t_sample`` (``q`` is one of the samples the answer is about).
 
-
-@njit(cache=True, nogil=True)
-def state_search(q, sp_out, ss_out, *model):
-    """The edge search's test at one state ``q`` (nq,), every pair (see :func:`_test_pairs`).
-
-    Returns ``(hit, n_sp, n_ss)``: ``hit`` a collision proven (a surface vertex strictly inside a
-    static solid), else the static rows ``sp_out[:n_sp]`` and self rows ``ss_out[:n_ss]`` that the
-    spheres, tables and hulls could not clear (only the exact check can decide those).
-    """
-    parents, pt_joint, s_radius, gb_radius, g_count = model[0], model[5], model[7], model[8], model[10]
-    sp_pair, ss_pair, Wp = model[15], model[18], model[29]
-    nj = parents.shape[0]
-    S, G, Pm = s_radius.shape[0], gb_radius.shape[0], ss_pair.shape[0]
-    most = 1
-    for g in range(G):
-        most = max(most, g_count[g])
-    R = np.empty((nj, 3, 3))
-    p = np.empty((nj, 3))
-    X = np.empty((pt_joint.shape[0], 3))
-    zs, zg, zm, zr, zp = np.zeros(S), np.zeros(G), np.zeros(Pm), np.zeros((Pm, most)), np.zeros(Wp.shape[0])
-    tb_pair = model[21]
-    tb_of = np.full(Wp.shape[0], -1, np.int64)
-    for i in range(tb_pair.shape[0]):
-        tb_of[tb_pair[i]] = i
-    _, n_sp, n_ss, hit = _test_pairs(q, 0.0, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_out, ss_out,
-                                     True, True, zs, zg, zg, zm, zm, zr, zr, zm, zm, zp, tb_of,
-                                     np.empty(most), np.empty(most, np.int64), R, p, X, *model)  # fmt: skip
-    return hit, n_sp, n_ss
-
-
-@njit(cache=True, nogil=True)
-def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
-    """Clear the edge ``q1 -> q2`` with the spheres, coarse to fine.
-
-    The edge is cut into intervals whose ends are samples of the finest grid
-    (``ceil(max|dq| / resolution)`` steps, the samples of ``interpolate_edge``); an interval is
-    cleared when the spheres, inflated by their motion over half the interval, clear every pair at
-    both ends. Intervals not cleared are halved down to single steps; a sample the spheres cannot
-    clear at its own state is *in doubt*: only the exact check can decide it.
-
-    Parameters
-    ----------
-    doubt : (n_fine + 1,) int64 array, out
-        The samples in doubt, in the order found (bisection-like: coarse ends first).
-    max_doubt : int
-        Stop once more samples than this are in doubt (the count returned then exceeds it).
-
-    Returns
-    -------
-    (n_doubt, states) : (int, int)
-        ``n_doubt`` 0: the edge is free (every sample and, where cleared continuously, every state
-        in between); -1: a sample is in collision (a surface vertex inside a static solid there,
-        which the exact check reports too). ``states``: samples whose spheres were tested.
+    Returns ``(n_doubt, states, n_sp, n_ss)``: see :func:`edge_search`; single: ``n_doubt`` -1 for a
+    hit, and the rows not cleared in ``sp_out[:n_sp]``, ``ss_out[:n_ss]``.
     """
     (parents, M, idx_q, jkind, axes, pt_joint, pt_local, s_radius, gb_radius, g_first, g_count,
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
@@ -927,7 +750,10 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
      sh_vs) = model  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
+    S = s_radius.shape[0]
     G = gb_radius.shape[0]
+    Ps = sp_pair.shape[0]
+    Pm = ss_pair.shape[0]
     dq = np.empty(nq)
     absdq = np.empty(nq)
     maxdq = 0.0
@@ -945,7 +771,6 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     most = 1
     for g in range(G):
         most = max(most, g_count[g])
-    Pm = ss_pair.shape[0]
     ssa_inf = np.empty(Pm)
     ssb_inf = np.empty(Pm)
     ssa_rate = np.zeros((Pm, most))  # per self row, each sphere's motion relative to the other side
@@ -979,116 +804,301 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
     n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
     n = min(max(1, int(math.ceil(pmax / (2.0 * coarse_inflation)))), n_fine)
     width = 1 << max(0, int(math.ceil(math.log2(n_fine / n))))
+    n_top = (n_fine + width - 1) // width
     nj = parents.shape[0]
     R = np.empty((nj, 3, 3))
     p = np.empty((nj, 3))
     X = np.empty((pt_joint.shape[0], 3))
     q = np.empty(nq)
-    # the pairs that the spheres (or tables) clear for the whole edge from its middle drop out of
-    # every later test: on a free edge most pairs are far from each other
-    for i in range(nq):
-        q[i] = q1[i] + 0.5 * dq[i]
-    sp_rows = np.empty(sp_pair.shape[0], np.int64)
-    ss_rows = np.empty(Pm, np.int64)
-    _, n_sp, n_ss, hit = _test_pairs(q, 0.5, -1, np.arange(sp_pair.shape[0]), np.arange(Pm), sp_rows,
-                                     ss_rows, True, n_fine % 2 == 0, sinf, ginf, hinf, ssa_inf, ssb_inf,
-                                     ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch, cand,
-                                     R, p, X, *model)  # fmt: skip
-    if hit:
-        return -1, 1
-    sp_rows = sp_rows[:n_sp]
-    ss_rows = ss_rows[:n_ss]
-    states = 1
-    if n_sp + n_ss == 0:
-        return 0, states
+    # the row lists (see above) and their lengths
+    sp_l = np.empty((3, Ps), np.int64)
+    ss_l = np.empty((3, Pm), np.int64)
+    n_spl = np.zeros(3, np.int64)
+    n_ssl = np.zeros(3, np.int64)
+    for i in range(Ps):
+        sp_l[0, i] = i
+    for i in range(Pm):
+        ss_l[0, i] = i
+    n_spl[0], n_ssl[0] = Ps, Pm
     # state of each sample: the smallest half width (in steps) it was cleared for, or -1, and with
-    # which pair lists (the top interval whose lists were used; -1 the edge's)
+    # which row list (the top interval whose list was used; -1 the edge's)
     cleared = np.full(n_fine + 1, -1, np.int64)
     cleared_top = np.full(n_fine + 1, -1, np.int64)
     in_doubt = np.zeros(n_fine + 1, np.bool_)
-    ka = np.empty(2 * (n_fine + 2), np.int64)
+    ka = np.empty(2 * (n_fine + 2), np.int64)  # the stack of intervals: first sample, width
     kw = np.empty(2 * (n_fine + 2), np.int64)
-    sp_top = np.empty(n_sp, np.int64)
-    ss_top = np.empty(n_ss, np.int64)
     hint = -1
     n_doubt = 0
-    for ti in range((n_fine + width - 1) // width):  # the top intervals, first to last
-        # a top interval whose ends do not clear it is halved; before that, the pairs its middle
-        # clears for the whole of it drop out of its halves' tests (an edge far from everything in
-        # one stretch and near something in another tests only the near pairs there)
-        top = -1
-        sp_cur, ss_cur = sp_rows, ss_rows
-        ka[0], kw[0] = ti * width, width
-        m_iv = 1
-        while m_iv > 0:
-            m_iv -= 1
-            a, w = ka[m_iv], kw[m_iv]
-            if a >= n_fine:
-                continue
-            b = min(a + w, n_fine)
-            ok = True
-            for e in (a, b):
-                if w == 1:
-                    if cleared[e] >= 0 or in_doubt[e]:  # at a sample: valid for every pair list
-                        continue
-                    for i in range(nq):
-                        q[i] = q1[i] + (e / n_fine) * dq[i]
-                    states += 1
-                    code, _, _, hit = _test_pairs(q, 0.0, hint, sp_cur, ss_cur, sp_rows, ss_rows, False,
-                                                  True, sinf, ginf, hinf, ssa_inf, ssb_inf, ssa_rate,
-                                                  ssb_rate, hsa_inf, hsb_inf, psweep, tb_of, scratch,
-                                                  cand, R, p, X,
-                                                  *model)  # fmt: skip
-                    if hit:
-                        return -1, states
-                    if code == -1:
-                        cleared[e] = 0
-                    else:
-                        hint = code
-                        in_doubt[e] = True
-                        doubt[n_doubt] = e
-                        n_doubt += 1
-                        if n_doubt > max_doubt:  # the caller takes another route: stop here
-                            return n_doubt, states
+    states = 0
+    # the first test: the edge's middle, every row, for the whole edge (the rows it clears drop out
+    # of every later test: on a free edge most pairs are far from each other); single: at q1
+    stage = 0  # of the test: 0 the first, 1 an interval's end, 2 a top interval's middle
+    t_par, delta, t_in, t_out, t_collect = 0.5, 0.5, 0, 1, True
+    t_sample = n_fine % 2 == 0
+    if single:
+        t_par, delta, t_sample = 0.0, 0.0, True
+    ti = -1  # the top interval, the interval (a, b, half width w) and where its test is (ei below)
+    top = -1
+    cur = 1
+    a = b = w = e = 0
+    ei = 2
+    m_iv = 0
+    while True:
+        # ---- the pair test at q1 + t_par * dq ----
+        for i in range(nq):
+            q[i] = q1[i] + t_par * dq[i]
+        states += 1
+        _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+        n_s = n_spl[t_in]
+        n_sp = 0
+        n_ss = 0
+        result = -1
+        hit = False
+        use_hint = hint != -1 and not t_collect
+        for c in range(-1 if use_hint else 0, n_s + n_ssl[t_in]):
+            if c < 0:
+                code = hint
+            else:
+                code = sp_l[t_in, c] if c < n_s else -(ss_l[t_in, c - n_s] + 2)
+                if use_hint and code == hint:
                     continue
-                if cleared[e] >= w and (cleared_top[e] == -1 or cleared_top[e] == top):
-                    continue  # cleared for a half width >= this one already, for these pairs
-                for i in range(nq):
-                    q[i] = q1[i] + (e / n_fine) * dq[i]
-                states += 1
-                code, _, _, hit = _test_pairs(q, (w / n_fine) / 2.0, hint, sp_cur, ss_cur, sp_rows,
-                                              ss_rows, False, True, sinf, ginf, hinf, ssa_inf, ssb_inf,
-                                              ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep, tb_of,
-                                              scratch, cand, R, p, X, *model)  # fmt: skip
-                if hit:
-                    return -1, states
-                if code == -1:
-                    cleared[e] = w
-                    cleared_top[e] = top
-                else:
-                    hint = code
-                    ok = False
+            ok = True
+            if code >= 0:  # static row: the geometry's sphere, its table, its spheres
+                k, g, o = sp_pair[code], sp_g[code], sp_o[code]
+                m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
+                if m - gb_radius[g] - delta * ginf[g] < 0.0:
+                    t = tb_of[k]
+                    if t < 0 or (
+                        _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                        - delta * psweep[k]
+                        < 0.0
+                    ):
+                        for s in range(g_first[g], g_first[g] + g_count[g]):
+                            d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
+                            if d - s_radius[s] - delta * sinf[s] < 0.0:
+                                ok = False
+                                break
+                        if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
+                            gap, inside = _hull_gap(o, pt_joint[S + g], hv_first[g], hv_count[g], R, p,
+                                                    hv_local, sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
+                                                    X[S + g, 1], X[S + g, 2])  # fmt: skip
+                            if inside and t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
+                                hit = True
+                                break
+                            thr = delta * hinf[g]
+                            ok = gap > thr
+                            if not ok and not inside:  # a better direction than the axes
+                                j = pt_joint[S + g]
+                                c0, c1, c2 = _shape_center(o, sh_R, sh_t)
+                                ok = _fw_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
+                                             hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
+                                             X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
+                            if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
+                                res = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False,
+                                                    t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
+                                                    hv_count, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
+                                                    vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
+                                                    sh_par)  # fmt: skip
+                                if res < 0:
+                                    hit = True
+                                    break
+                                ok = res > 0
+            else:  # self row: geometry spheres, table, each geometry's spheres against the other's
+                i = -code - 2
+                k, ga, gb = ss_pair[i], ss_a[i], ss_b[i]
+                xa0, xa1, xa2 = X[S + ga, 0], X[S + ga, 1], X[S + ga, 2]
+                xb0, xb1, xb2 = X[S + gb, 0], X[S + gb, 1], X[S + gb, 2]
+                Ra = gb_radius[ga] + delta * ssa_inf[i]
+                Rb = gb_radius[gb] + delta * ssb_inf[i]
+                d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
+                if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + Rb) * (Ra + Rb):
+                    t = tb_of[k]
+                    if t < 0 or (
+                        _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                        - delta * psweep[k]
+                        < 0.0
+                    ):
+                        # b's spheres near a's geometry sphere, then a's spheres near b's against those
+                        fb = g_first[gb]
+                        n_c = 0
+                        for sb in range(g_count[gb]):
+                            rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
+                            d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
+                            if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
+                                scratch[n_c] = rb
+                                cand[n_c] = fb + sb
+                                n_c += 1
+                        fa = g_first[ga]
+                        for sa in range(g_count[ga] if n_c > 0 else 0):
+                            ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
+                            d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
+                            if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
+                                continue
+                            for cc in range(n_c):
+                                sb = cand[cc]
+                                d0 = X[fa + sa, 0] - X[sb, 0]
+                                d1 = X[fa + sa, 1] - X[sb, 1]
+                                d2 = X[fa + sa, 2] - X[sb, 2]
+                                rr = ra + scratch[cc]
+                                if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                                    ok = False
+                                    break
+                            if not ok:
+                                break
+                        if (
+                            not ok
+                            and hv_count[ga] > 0
+                            and hv_count[gb] > 0
+                            and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
+                        ):
+                            # the hulls along the centres' direction and the overlapping spheres'
+                            gap = _hull_gap_pair(pt_joint[S + ga], pt_joint[S + gb], hv_first[ga],
+                                                 hv_count[ga], hv_first[gb], hv_count[gb], R, p, hv_local,
+                                                 xb0 - xa0, xb1 - xa1, xb2 - xa2, -d0, -d1, -d2)  # fmt: skip
+                            thr = delta * (hsa_inf[i] + hsb_inf[i])
+                            ok = gap > thr
+                            if not ok:
+                                ok = _fw_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p,
+                                             hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+                                             sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
+                            if not ok and (pc_count[ga] > 0 or pc_count[gb] > 0):
+                                ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, True, False,
+                                                   thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
+                                                   hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
+                                                   sh_R, sh_t, sh_par) > 0  # fmt: skip
+            if not ok:
+                if not t_collect:
+                    result = code
                     break
-            if ok:
+                if code >= 0:
+                    sp_l[t_out, n_sp] = code
+                    n_sp += 1
+                else:
+                    ss_l[t_out, n_ss] = -code - 2
+                    n_ss += 1
+        # ---- what it means ----
+        if hit:
+            return -1, states, 0, 0
+        if stage == 0:
+            if single:
+                for i in range(n_sp):
+                    sp_out[i] = sp_l[1, i]
+                for i in range(n_ss):
+                    ss_out[i] = ss_l[1, i]
+                return 0, states, n_sp, n_ss
+            n_spl[1], n_ssl[1] = n_sp, n_ss
+            if n_sp + n_ss == 0:
+                return 0, states, 0, 0
+        elif stage == 1:
+            if w == 1:  # a sample: cleared or in doubt
+                if result == -1:
+                    cleared[e] = 0
+                else:
+                    hint = result
+                    in_doubt[e] = True
+                    doubt[n_doubt] = e
+                    n_doubt += 1
+                    if n_doubt > max_doubt:  # the caller takes another route: stop here
+                        return n_doubt, states, 0, 0
+                ei += 1
+            elif result == -1:
+                cleared[e] = w
+                cleared_top[e] = top
+                ei += 1
+            else:
+                hint = result
+                ei = 3  # the interval is not cleared
+        else:  # a top interval's middle: the rows it clears for the whole of it drop out of its halves
+            n_spl[2], n_ssl[2] = n_sp, n_ss
+            cur = 2
+            ei = 2 if n_sp + n_ss == 0 else 4
+        # ---- the next test: the intervals of the top intervals, first to last, coarse to fine ----
+        while True:
+            if ei == 3:  # not cleared: a top interval's middle first, then halved
+                if top == -1 and w >= 4:
+                    top = ti
+                    break
+                ei = 4
+            if ei == 4:
+                h = w // 2
+                ka[m_iv], kw[m_iv] = a + h, h
+                ka[m_iv + 1], kw[m_iv + 1] = a, h
+                m_iv += 2
+                ei = 2
+            if ei == 2:  # the next interval
+                if m_iv == 0:
+                    ti += 1
+                    if ti >= n_top:
+                        return n_doubt, states, 0, 0
+                    top, cur = -1, 1
+                    ka[0], kw[0] = ti * width, width
+                    m_iv = 1
+                m_iv -= 1
+                a, w = ka[m_iv], kw[m_iv]
+                if a >= n_fine:
+                    continue
+                b = min(a + w, n_fine)
+                ei = 0
+            e = a if ei == 0 else b
+            if w == 1:
+                if cleared[e] >= 0 or in_doubt[e]:  # at a sample: valid for every row list
+                    ei += 1
+                    continue
+            elif cleared[e] >= w and (cleared_top[e] == -1 or cleared_top[e] == top):
+                ei += 1  # cleared for a half width >= this one already, for these rows
                 continue
-            if top == -1 and w >= 4:
-                top = ti
-                for i in range(nq):
-                    q[i] = q1[i] + ((a + b) / (2.0 * n_fine)) * dq[i]
-                states += 1
-                _, n_t, m_t, hit = _test_pairs(q, (b - a) / (2.0 * n_fine), -1, sp_rows, ss_rows, sp_top,
-                                               ss_top, True, (a + b) % 2 == 0, sinf, ginf, hinf, ssa_inf,
-                                               ssb_inf, ssa_rate, ssb_rate, hsa_inf, hsb_inf, psweep,
-                                               tb_of, scratch, cand, R, p, X, *model)  # fmt: skip
-                if hit:
-                    return -1, states
-                sp_cur, ss_cur = sp_top[:n_t], ss_top[:m_t]
-                if len(sp_cur) + len(ss_cur) == 0:
-                    continue  # the middle clears the whole top interval
-            h = w // 2
-            ka[m_iv], kw[m_iv] = a + h, h
-            ka[m_iv + 1], kw[m_iv + 1] = a, h
-            m_iv += 2
+            break
+        if ei == 3:  # a top interval's middle, its rows, for the whole of it
+            stage = 2
+            t_par, delta = (a + b) / (2.0 * n_fine), (b - a) / (2.0 * n_fine)
+            t_in, t_out, t_collect, t_sample = 1, 2, True, (a + b) % 2 == 0
+        else:
+            stage = 1
+            t_par, delta = e / n_fine, (w / n_fine) / 2.0 if w > 1 else 0.0
+            t_in, t_collect, t_sample = cur, False, True
+
+
+@njit(cache=True, nogil=True)
+def state_search(q, sp_out, ss_out, *model):
+    """The edge search's test at one state ``q`` (nq,), every pair (see :func:`_search`).
+
+    Returns ``(hit, n_sp, n_ss)``: ``hit`` a collision proven (a surface vertex strictly inside a
+    static solid), else the static rows ``sp_out[:n_sp]`` and self rows ``ss_out[:n_ss]`` that the
+    spheres, tables and hulls could not clear (only the exact check can decide those).
+    """
+    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, True, sp_out, 0, sp_out, ss_out, model)
+    return n_doubt < 0, n_sp, n_ss
+
+
+@njit(cache=True, nogil=True)
+def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
+    """Clear the edge ``q1 -> q2`` with the spheres, coarse to fine.
+
+    The edge is cut into intervals whose ends are samples of the finest grid
+    (``ceil(max|dq| / resolution)`` steps, the samples of ``interpolate_edge``); an interval is
+    cleared when the spheres, inflated by their motion over half the interval, clear every pair at
+    both ends. Intervals not cleared are halved down to single steps; a sample the spheres cannot
+    clear at its own state is *in doubt*: only the exact check can decide it. A top interval whose
+    ends do not clear it is tested at its middle first: the pairs cleared there for the whole of it
+    drop out of its halves' tests (an edge far from everything in one stretch and near something in
+    another tests only the near pairs there).
+
+    Parameters
+    ----------
+    doubt : (n_fine + 1,) int64 array, out
+        The samples in doubt, in the order found (bisection-like: coarse ends first).
+    max_doubt : int
+        Stop once more samples than this are in doubt (the count returned then exceeds it).
+
+    Returns
+    -------
+    (n_doubt, states) : (int, int)
+        ``n_doubt`` 0: the edge is free (every sample and, where cleared continuously, every state
+        in between); -1: a sample is in collision (a surface vertex inside a static solid there,
+        which the exact check reports too). ``states``: samples whose spheres were tested.
+    """
+    n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, False, doubt, max_doubt, doubt,
+                                    doubt, model)  # fmt: skip
     return n_doubt, states
 
 
