@@ -301,7 +301,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
     """
     from pickplace.planning.collision_kernel import (
         _fk_points,
-        _fw_gap,
+        _gjk_gap,
         _hull_gap,
         _shape_center,
         state_search,
@@ -335,7 +335,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             c, j = X[S + g], A[5][S + g]
             gap, _ = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
             start = c - np.array(_shape_center(o, A[12], A[13]))
-            fw = _fw_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start)
+            fw = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start)
             for lb in (gap, fw):
                 if lb <= 0:
                     continue  # the hulls' distance is at most the meshes' (the meshes' only where needed)
@@ -345,13 +345,13 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
                     d = pin.computeDistance(cm, gd, k).min_distance
                 assert lb <= d + 1e-9, (row, lb, d)
                 gaps += 1
-        for row in range(len(A[18])):  # self pairs: the hulls' bound by Gilbert's iteration
+        for row in range(len(A[18])):  # self pairs: the hulls' bound by GJK
             a, b = A[19][row], A[20][row]
             if hv_count[a] == 0 or hv_count[b] == 0:
                 continue
             ja, jb = A[5][S + a], A[5][S + b]
             d = X[S + a] - X[S + b]
-            fw = _fw_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d)
+            fw = _gjk_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d)
             if fw > 0:
                 k = int(A[18][row])
                 d = pin.computeDistance(ch.hmodel, hd, k).min_distance
@@ -362,33 +362,68 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
     assert gaps > 0 and hits > 0
 
 
-def test_hull_climb_finds_the_farthest_vertex(world):
-    """The kernel's support point (a climb along the hull's edges, :func:`covers.hull_graph`) is a
-    vertex farthest along the direction, from the seeds and from any start vertex, for every
-    geometry of the world; a flat point set (qhull refuses it) falls back to a plain search.
+def _point_hull_distance(P: np.ndarray, V: np.ndarray) -> float:
+    """Distance of point P to conv(V): 0 inside, else the nearest of its facets (plain numpy)."""
+    from scipy.spatial import ConvexHull
+
+    hull = ConvexHull(V)
+    if np.max(hull.equations[:, :3] @ P + hull.equations[:, 3]) <= 0:
+        return 0.0
+    T = V[hull.simplices]  # (F, 3, 3) triangles
+    a, b, c = T[:, 0], T[:, 1], T[:, 2]
+    n = np.cross(b - a, c - a)
+    n /= np.linalg.norm(n, axis=1, keepdims=True)
+    h = np.einsum("ij,ij->i", P - a, n)
+    x = P - h[:, None] * n  # P projected on each facet's plane
+    inside = np.ones(len(T), bool)
+    for u, w in ((a, b), (b, c), (c, a)):  # on the inner side of all three edges
+        inside &= np.einsum("ij,ij->i", np.cross(w - u, x - u), n) >= 0
+    best = np.min(np.where(inside, np.abs(h), np.inf))
+    for u, w in ((a, b), (b, c), (c, a)):  # else the nearest point of an edge
+        e = w - u
+        t = np.clip(np.einsum("ij,ij->i", P - u, e) / np.einsum("ij,ij->i", e, e), 0, 1)
+        best = min(best, np.min(np.linalg.norm(u + t[:, None] * e - P, axis=1)))
+    return float(best)
+
+
+def test_gjk_bound_converges_to_the_point_hull_distance(world):
+    """GJK's bound (:func:`_gjk_gap`, supports by climbs along the hull's edges) between every
+    vertex set of the world (hulls and convex pieces) and a point outside it: never above the
+    exact distance (a climb that stopped short of the farthest vertex would make it so), and
+    asked to prove the distance less a micrometre, it does (the simplex converges); a flat point set (qhull refuses it) falls
+    back to a complete graph, and a point inside the hull gets no edges.
     """
-    from pickplace.planning.collision_kernel import _support
+    from pickplace.planning.collision_kernel import _gjk_gap
     from pickplace.planning.covers import hull_graph
 
     ch = CollisionChecker(world.robot)
     hv_first, hv_count, hv_local = ch._kmotion[4:7]
     graph = ch._kmotion[10:13]
     R, p = np.tile(np.eye(3), (2, 1, 1)), np.zeros((2, 3))
+    # the point: a static sphere of radius 0 (x_shape = x + t)
+    kind, sR, par = np.array([2]), np.eye(3)[None], np.zeros((1, 3))
     rng = np.random.default_rng(3)
-    tried = 0
+    tried = converged = 0
     for g in range(len(hv_first)):
         f, n = hv_first[g], hv_count[g]
-        if n == 0:
+        if n < 4:
             continue
         V = hv_local[f : f + n]
-        for _ in range(50):
-            d = rng.normal(size=3)
-            start = -1 if rng.random() < 0.5 else int(f + rng.integers(n))
-            v, *x = _support(1, g, start, R, p, hv_local, *graph, *d)
-            assert f <= v < f + n
-            assert np.dot(d, x) >= np.max(V @ d) - 1e-12, (g, np.dot(d, x), np.max(V @ d))
+        c, size = V.mean(axis=0), np.ptp(V, axis=0).max()
+        for _ in range(12):
+            P = c + rng.normal(size=3) * size * rng.uniform(0.3, 2.0)
+            exact = _point_hull_distance(P, V)
+            if exact < 1e-4 * size:
+                continue  # inside or on it
+            d = c - P  # from the point towards the hull
+            for thr in (exact - 1e-6, exact + 1e-3):  # asked to prove a little less, and more
+                lb = _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par, thr, *d)
+                assert lb <= exact + 1e-9, (g, lb, exact)
             tried += 1
-    assert tried > 0
+            converged += _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par,
+                                  exact - 1e-6, *d) > exact - 1e-6  # fmt: skip
+    assert tried > 20
+    assert converged == tried, (converged, tried)
     flat = np.column_stack([rng.normal(size=(30, 2)), np.zeros(30)])
     first, nbr, seeds = hull_graph(flat)
     assert np.all(np.diff(first) == 29) and len(nbr) == 30 * 29

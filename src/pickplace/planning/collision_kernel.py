@@ -34,7 +34,8 @@ _BOX, _CYL, _SPH = 0, 1, 2
 # grid samples only; on intervals they cleared few pairs that halving would not (MBM UR5 edges:
 # 2-4 % more samples in doubt at 0, the kernel 20-25 % faster, plans 6-15 % faster; 0.02 before)
 _HULL_REACH = 0.0
-_FW_STEPS = 16  # iterations of the hull distance bound (see _fw_gap)
+_GJK_STEPS = 16  # most iterations of the hulls' distance bound (see _gjk_gap)
+_FACES = ((0, 1, 2, 3), (0, 2, 3, 1), (0, 3, 1, 2), (1, 3, 2, 0))  # a tetrahedron's faces, opposite corner
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
 
 
@@ -535,72 +536,125 @@ def _shape_center(o, sh_R, sh_t):
     )
 
 
-# inlined (numba IR): per call one reference count change per array argument, not two (see _search)
 @njit(cache=True, inline="always")
-def _support(j, g, start, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, d0, d1, d2):
-    """The vertex of geometry ``g``'s hull (``hv_local``, joint ``j``'s frame) farthest along ``d``
-    (world frame): its index and world position.
+def _closest_seg(a0, a1, a2, b0, b1, b2):
+    """The point of segment [a, b] nearest the origin and which ends it needs (bit 0 a, bit 1 b)."""
+    e0, e1, e2 = b0 - a0, b1 - a1, b2 - a2
+    ee = e0 * e0 + e1 * e1 + e2 * e2
+    t = -(a0 * e0 + a1 * e1 + a2 * e2)
+    if t <= 0.0 or ee < 1e-30:
+        return a0, a1, a2, 1
+    if t >= ee:
+        return b0, b1, b2, 2
+    t /= ee
+    return a0 + t * e0, a1 + t * e1, a2 + t * e2, 3
 
-    A climb along the hull's edges from ``start`` (a vertex index; -1: the best of the geometry's
-    six seeds) to a vertex with no neighbour farther along ``d``, which is a farthest one (see
-    :func:`~pickplace.planning.covers.hull_graph`): a few dozen vertices read, not all of them.
+
+@njit(cache=True, inline="always")
+def _closest_tri(a0, a1, a2, b0, b1, b2, c0, c1, c2):
+    """The point of triangle abc nearest the origin and the corners it needs (bits 0-2: a, b, c),
+    by its Voronoi regions (Ericson, Real-Time Collision Detection, 5.1.5).
     """
-    c0 = R[j, 0, 0] * d0 + R[j, 1, 0] * d1 + R[j, 2, 0] * d2  # d in the joint's frame
-    c1 = R[j, 0, 1] * d0 + R[j, 1, 1] * d1 + R[j, 2, 1] * d2
-    c2 = R[j, 0, 2] * d0 + R[j, 1, 2] * d1 + R[j, 2, 2] * d2
-    v = start
-    if v < 0:
-        m = -np.inf
-        for k in range(6):
-            w = hv_seed[g, k]
-            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
-            if x > m:
-                m = x
-                v = w
-    else:
-        m = c0 * hv_local[v, 0] + c1 * hv_local[v, 1] + c2 * hv_local[v, 2]
-    moved = True
-    while moved:
-        moved = False
-        for e in range(hv_adj_first[v], hv_adj_first[v + 1]):
-            w = hv_adj[e]
-            x = c0 * hv_local[w, 0] + c1 * hv_local[w, 1] + c2 * hv_local[w, 2]
-            if x > m:  # strictly farther: the climb ends
-                m = x
-                v = w
-                moved = True
-    x, y, z = _to_world(j, v, R, p, hv_local)
-    return v, x, y, z
+    ab0, ab1, ab2 = b0 - a0, b1 - a1, b2 - a2
+    ac0, ac1, ac2 = c0 - a0, c1 - a1, c2 - a2
+    d1 = -(ab0 * a0 + ab1 * a1 + ab2 * a2)
+    d2 = -(ac0 * a0 + ac1 * a1 + ac2 * a2)
+    if d1 <= 0.0 and d2 <= 0.0:
+        return a0, a1, a2, 1
+    d3 = -(ab0 * b0 + ab1 * b1 + ab2 * b2)
+    d4 = -(ac0 * b0 + ac1 * b1 + ac2 * b2)
+    if d3 >= 0.0 and d4 <= d3:
+        return b0, b1, b2, 2
+    vc = d1 * d4 - d3 * d2
+    if vc <= 0.0 and d1 >= 0.0 and d3 <= 0.0:
+        t = d1 / (d1 - d3) if d1 > d3 else 0.0
+        return a0 + t * ab0, a1 + t * ab1, a2 + t * ab2, 3
+    d5 = -(ab0 * c0 + ab1 * c1 + ab2 * c2)
+    d6 = -(ac0 * c0 + ac1 * c1 + ac2 * c2)
+    if d6 >= 0.0 and d5 <= d6:
+        return c0, c1, c2, 4
+    vb = d5 * d2 - d1 * d6
+    if vb <= 0.0 and d2 >= 0.0 and d6 <= 0.0:
+        t = d2 / (d2 - d6) if d2 > d6 else 0.0
+        return a0 + t * ac0, a1 + t * ac1, a2 + t * ac2, 5
+    va = d3 * d6 - d5 * d4
+    if va <= 0.0 and d4 - d3 >= 0.0 and d5 - d6 >= 0.0:
+        den = (d4 - d3) + (d5 - d6)
+        t = (d4 - d3) / den if den > 0.0 else 0.0
+        return b0 + t * (c0 - b0), b1 + t * (c1 - b1), b2 + t * (c2 - b2), 6
+    s = va + vb + vc
+    if abs(s) < 1e-30:  # flat: a side's nearest point will do (any point of the triangle is valid)
+        return _closest_seg(a0, a1, a2, b0, b1, b2)
+    v, w = vb / s, vc / s
+    return a0 + ab0 * v + ac0 * w, a1 + ab1 * v + ac1 * w, a2 + ab2 * v + ac2 * w, 7
 
 
 @njit(cache=True, nogil=True)
-def _fw_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-            sh_par, thr, d0, d1, d2):  # fmt: skip
-    """A lower bound on the distance between the hull A of geometry ``ga``'s vertices (joint
-    ``ja``) and B: static shape ``o`` (``pair`` False) or the hull of geometry ``gb``'s vertices
-    (joint ``jb``), that stops once it exceeds ``thr`` or can no longer do so. The hulls' support
-    points come from climbs along their edges (:func:`_support`), each from the last one's vertex.
+def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+             sh_par, thr, d0, d1, d2):  # fmt: skip
+    """A lower bound on the distance between the hull A of vertex set ``ga`` (joint ``ja``) and B:
+    static shape ``o`` (``pair`` False) or the hull of vertex set ``gb`` (joint ``jb``), that stops
+    once it exceeds ``thr`` or can no longer do so.
 
-    Gilbert's iteration on the Minkowski difference D = A - B: for a point v of D, the point w of D
-    smallest along v gives the bound ``v.w / |v|`` (every point of D is at least that far along
-    v), and ``|v|`` bounds the distance from above; v moves to the point nearest the origin on the
-    segment [v, w]. ``(d0, d1, d2)``: the start direction, from B towards A.
+    GJK on the Minkowski difference D = A - B (Gilbert, Johnson and Keerthi 1988): for any
+    direction v, the point w of D smallest along v gives the bound ``v.w / |v|`` (every point of
+    D is at least that far along v). v is the point nearest the origin of a simplex of up to four
+    points of D (so ``|v|`` bounds the distance from above), each new w added and the simplex cut
+    to the corners the nearest point needs (:func:`_closest_seg`, :func:`_closest_tri`, the
+    tetrahedron's faces): on polytopes exact in a few steps, where Gilbert's first method (v on
+    the segment [v, w] only) crawled along faces. The bound is valid whatever v is: the simplex
+    only decides how fast it grows. ``(d0, d1, d2)``: the first direction, from B towards A.
+
+    The support points: a climb along the hull's edges (:func:`~pickplace.planning.covers.hull_graph`)
+    from the last one's vertex (or the best of the set's six seeds) to a vertex with no neighbour
+    farther along the direction, which is a farthest one on a convex polytope; a few dozen vertices
+    read, not all of them. Written out here, not called: see :func:`_search`.
     """
+    Y = np.empty((4, 3))
+    ny = 0
+    v0, v1, v2 = d0, d1, d2  # a direction first; after one step the simplex's nearest point
     best = -np.inf
-    v0, v1, v2 = -d0, -d1, -d2  # w below is then the point of D smallest along d
-    first = True
     sa = sb = -1
-    for _ in range(_FW_STEPS):
-        nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
-        if not first and nv <= thr:
-            return best  # the hulls are within thr of each other
-        if nv < 1e-12:
-            return best
-        # w = sA(-v) - sB(v): A's vertex smallest along v, B's point largest along v
-        sa, a0, a1, a2 = _support(ja, ga, sa, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, -v0, -v1, -v2)
-        if pair:
-            sb, b0, b1, b2 = _support(jb, gb, sb, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, v0, v1, v2)
-        else:  # the static shape's support, in its frame (y = sh_R x + t)
+    a0 = a1 = a2 = b0 = b1 = b2 = 0.0
+    for step in range(_GJK_STEPS):
+        vv = v0 * v0 + v1 * v1 + v2 * v2
+        nv = math.sqrt(vv)
+        if nv < 1e-12 or (step > 0 and nv <= thr):
+            return best  # touching, or within thr of each other
+        # w = s_A(-v) - s_B(v): A's vertex smallest along v, B's point largest along v
+        for side in range(2 if pair else 1):
+            j, g, v = (ja, ga, sa) if side == 0 else (jb, gb, sb)
+            f = -1.0 if side == 0 else 1.0
+            c0 = f * (R[j, 0, 0] * v0 + R[j, 1, 0] * v1 + R[j, 2, 0] * v2)  # in the joint's frame
+            c1 = f * (R[j, 0, 1] * v0 + R[j, 1, 1] * v1 + R[j, 2, 1] * v2)
+            c2 = f * (R[j, 0, 2] * v0 + R[j, 1, 2] * v1 + R[j, 2, 2] * v2)
+            if v < 0:
+                m = -np.inf
+                for k in range(6):
+                    u = hv_seed[g, k]
+                    x = c0 * hv_local[u, 0] + c1 * hv_local[u, 1] + c2 * hv_local[u, 2]
+                    if x > m:
+                        m = x
+                        v = u
+            else:
+                m = c0 * hv_local[v, 0] + c1 * hv_local[v, 1] + c2 * hv_local[v, 2]
+            moved = True
+            while moved:
+                moved = False
+                for e in range(hv_adj_first[v], hv_adj_first[v + 1]):
+                    u = hv_adj[e]
+                    x = c0 * hv_local[u, 0] + c1 * hv_local[u, 1] + c2 * hv_local[u, 2]
+                    if x > m:  # strictly farther: the climb ends
+                        m = x
+                        v = u
+                        moved = True
+            if side == 0:
+                sa = v
+                a0, a1, a2 = _to_world(j, v, R, p, hv_local)
+            else:
+                sb = v
+                b0, b1, b2 = _to_world(j, v, R, p, hv_local)
+        if not pair:  # the static shape's support, in its frame (y = sh_R x + t)
             e0 = sh_R[o, 0, 0] * v0 + sh_R[o, 0, 1] * v1 + sh_R[o, 0, 2] * v2
             e1 = sh_R[o, 1, 0] * v0 + sh_R[o, 1, 1] * v1 + sh_R[o, 1, 2] * v2
             e2 = sh_R[o, 2, 0] * v0 + sh_R[o, 2, 1] * v1 + sh_R[o, 2, 2] * v2
@@ -621,19 +675,48 @@ def _fw_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_se
             b1 = sh_R[o, 0, 1] * y0 + sh_R[o, 1, 1] * y1 + sh_R[o, 2, 1] * y2
             b2 = sh_R[o, 0, 2] * y0 + sh_R[o, 1, 2] * y1 + sh_R[o, 2, 2] * y2
         w0, w1, w2 = a0 - b0, a1 - b1, a2 - b2
-        if first:  # the start: the point of D smallest along the start direction
-            v0, v1, v2 = w0, w1, w2
-            first = False
-            continue
-        best = max(best, (v0 * w0 + v1 * w1 + v2 * w2) / nv)
+        vw = v0 * w0 + v1 * w1 + v2 * w2
+        best = max(best, vw / nv)
         if best > thr:
             return best
-        e0, e1, e2 = w0 - v0, w1 - v1, w2 - v2
-        ee = e0 * e0 + e1 * e1 + e2 * e2
-        if ee < 1e-18:
-            return best
-        lam = min(max(-(v0 * e0 + v1 * e1 + v2 * e2) / ee, 0.0), 1.0)
-        v0, v1, v2 = v0 + lam * e0, v1 + lam * e1, v2 + lam * e2
+        if step > 0 and vv - vw <= 1e-10 * vv:
+            return best  # w is no nearer than v along v: v is (numerically) the nearest point
+        Y[ny, 0], Y[ny, 1], Y[ny, 2] = w0, w1, w2
+        ny += 1
+        # the simplex's point nearest the origin, and the corners it needs (a bit each)
+        if ny == 1:
+            v0, v1, v2, mask = w0, w1, w2, 1
+        elif ny == 2:
+            v0, v1, v2, mask = _closest_seg(Y[0, 0], Y[0, 1], Y[0, 2], w0, w1, w2)
+        elif ny == 3:
+            v0, v1, v2, mask = _closest_tri(Y[0, 0], Y[0, 1], Y[0, 2], Y[1, 0], Y[1, 1], Y[1, 2], w0, w1, w2)
+        else:  # a tetrahedron: the nearest of its faces that the origin lies beyond
+            mask = 0
+            dmin = np.inf
+            for fi in range(4):
+                i, j, k, c = _FACES[fi]  # the face (i, j, k), c the corner opposite
+                e0, e1, e2 = Y[j, 0] - Y[i, 0], Y[j, 1] - Y[i, 1], Y[j, 2] - Y[i, 2]
+                f0, f1, f2 = Y[k, 0] - Y[i, 0], Y[k, 1] - Y[i, 1], Y[k, 2] - Y[i, 2]
+                n0, n1, n2 = e1 * f2 - e2 * f1, e2 * f0 - e0 * f2, e0 * f1 - e1 * f0
+                so = -(Y[i, 0] * n0 + Y[i, 1] * n1 + Y[i, 2] * n2)  # the origin's side
+                sl = (Y[c, 0] - Y[i, 0]) * n0 + (Y[c, 1] - Y[i, 1]) * n1 + (Y[c, 2] - Y[i, 2]) * n2
+                if so * sl > 0.0:
+                    continue  # the origin is on the inner side of this face
+                x0, x1, x2, fm = _closest_tri(Y[i, 0], Y[i, 1], Y[i, 2], Y[j, 0], Y[j, 1], Y[j, 2], Y[k, 0],
+                                             Y[k, 1], Y[k, 2])  # fmt: skip
+                dd = x0 * x0 + x1 * x1 + x2 * x2
+                if dd < dmin:
+                    dmin = dd
+                    v0, v1, v2 = x0, x1, x2
+                    mask = ((fm & 1) << i) | (((fm >> 1) & 1) << j) | (((fm >> 2) & 1) << k)
+            if mask == 0:
+                return best  # the origin is inside: the hulls overlap
+        m = 0
+        for i in range(ny):
+            if mask & (1 << i):
+                Y[m, 0], Y[m, 1], Y[m, 2] = Y[i, 0], Y[i, 1], Y[i, 2]
+                m += 1
+        ny = m
     return best
 
 
@@ -644,7 +727,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
     """Whether vertex set ``va`` (joint ``ja``) and ``vb`` (joint ``jb``; -1: static primitive
     ``o``) are apart by more than ``thr``: their hulls (unless ``hulls_done``), then ``va``'s convex
     pieces against ``vb``'s hull and, where one of them is too near, against ``vb``'s pieces (the
-    side with pieces goes first). Every distance is a lower bound (:func:`_fw_gap`); the pieces
+    side with pieces goes first). Every distance is a lower bound (:func:`_gjk_gap`); the pieces
     together contain the mesh's surface, so all of them apart means the meshes are.
 
     Returns 1 (apart), 0 (not shown) or -1: ``find_hit`` and a vertex of a piece near the static
@@ -657,7 +740,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
                 return 1
-            if _fw_gap(True, ja, va, jb, vb, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
+            if _gjk_gap(True, ja, va, jb, vb, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
                        sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
                 return 1
         if pc_count[va] == 0:
@@ -672,8 +755,8 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             if _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, ca0, ca1, ca2) - vs_r[pa] > thr:
                 continue
             c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-            if _fw_gap(False, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
-                       sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
+            if _gjk_gap(False, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
+                        sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
                 continue
             f, n = hv_first[pa], hv_count[pa]
             if find_hit and _inside_any(o, ja, f, n, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
@@ -683,7 +766,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             w = vb if pb < 0 else pc_first[vb] + pb
             cb0, cb1, cb2 = _to_world(jb, w, R, p, vs_c)
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
-            if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _fw_gap(
+            if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _gjk_gap(
                 True, ja, pa, jb, w, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
                 sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
                 if pb < 0:
@@ -729,7 +812,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     plain test at ``q``. A pair the spheres cannot clear may be cleared by its distance table
     (``tb_of`` (P,): table index or -1), looked up before the spheres, which are many; a static
     pair the spheres leave, by its hull's vertices (separating directions, each vertex inflated by
-    ``delta * hinf`` (G,); see :func:`_hull_gap`), Gilbert's iteration and the convex pieces.
+    ``delta * hinf`` (G,); see :func:`_hull_gap`), GJK on the hulls and the convex pieces.
 
     The rows tested come from list ``t_in`` of ``sp_l``/``ss_l`` (0 every row, 1 the rows the
     edge's middle left, 2 those a top interval's middle left). Not ``t_collect``: the test stops at
@@ -890,7 +973,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                             if not ok and not inside:  # a better direction than the axes
                                 j = pt_joint[S + g]
                                 c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                                ok = _fw_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
+                                ok = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
                                              hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
                                              X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
                             if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
@@ -958,7 +1041,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                             thr = delta * (hsa_inf[i] + hsb_inf[i])
                             ok = gap > thr
                             if not ok:
-                                ok = _fw_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p,
+                                ok = _gjk_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p,
                                              hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
                                              sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
                             if not ok and (pc_count[ga] > 0 or pc_count[gb] > 0):
