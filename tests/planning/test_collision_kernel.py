@@ -390,8 +390,9 @@ def test_gjk_bound_converges_to_the_point_hull_distance(world):
     """GJK's bound (:func:`_gjk_gap`, supports by climbs along the hull's edges) between every
     vertex set of the world (hulls and convex pieces) and a point outside it: never above the
     exact distance (a climb that stopped short of the farthest vertex would make it so), and
-    asked to prove the distance less a micrometre, it does (the simplex converges); a flat point set (qhull refuses it) falls
-    back to a complete graph, and a point inside the hull gets no edges.
+    asked to prove the distance less a micrometre, it does (the simplex converges); a flat point
+    set (qhull refuses it) falls back to a complete graph, and a point inside the hull gets no
+    edges.
     """
     from pickplace.planning.collision_kernel import _gjk_gap
     from pickplace.planning.covers import hull_graph
