@@ -90,7 +90,7 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
         b = np.clip(a + rng.uniform(-1.0, 1.0, r.nq), r.lower, r.upper)
         dense = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
         doubt = np.empty(len(interpolate_edge(a, b, STEP)), np.int64)
-        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, len(doubt), *ch._kargs, *ch._kmotion)
+        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, len(doubt), *ch._kpack)
         ok = n_doubt == 0
         assert n >= 1
         assert ch.edge_free(a, b, STEP) == dense, "the checker differs from the dense exact check"
@@ -322,7 +322,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
         exact = r.in_collision(q)
         assert ch.in_collision(q) == exact
         so, ss = np.empty(len(sp_pair), np.int64), np.empty(len(A[18]), np.int64)
-        hit, _, _ = state_search(q, so, ss, *A, *ch._kmotion)
+        hit, _, _ = state_search(q, so, ss, *ch._kpack)
         assert exact or not hit, "a vertex hit where the exact check finds no collision"
         hits += hit
         _fk_points(q, *A[:7], R, p, X)
@@ -452,7 +452,7 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
     by_pieces = checked = 0
     for q in _states(r, 7, 120):
         so, ss = np.empty(len(sp_pair), np.int64), np.empty(len(ss_pair), np.int64)
-        hit, n_sp, n_ss = state_search(q, so, ss, *A, *Mo)
+        hit, n_sp, n_ss = state_search(q, so, ss, *ch._kpack)
         if hit:
             continue
         left = set(sp_pair[so[:n_sp]].tolist()) | set(ss_pair[ss[:n_ss]].tolist())

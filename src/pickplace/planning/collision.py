@@ -424,6 +424,7 @@ class CollisionChecker:
         km = build_kernel_model(self)
         self._kargs = km.args()
         self._kmotion = km.motion()
+        self._kpack = km.packed()  # what the compiled entry points take
 
     def _vertex_sets(self, objs: list, moving: list[int]) -> None:
         """Vertex sets for the kernel's hull bounds, each in the frame of the joint that moves it.
@@ -979,7 +980,7 @@ class CollisionChecker:
         if np.ndim(need) == 0:
             need = np.full(self.n_pairs, float(need))
         if inflate is None and getattr(self, "_kargs", None) is not None:
-            return kernel_margins(np.ascontiguousarray(Q, dtype=float), np.asarray(need, float), *self._kargs)
+            return kernel_margins(np.ascontiguousarray(Q, dtype=float), np.asarray(need, float), *self._kpack)
         return self._pair_margins_np(Q, inflate, need)
 
     def _pair_margins_np(self, Q: NDArray, inflate: NDArray | None, need: NDArray) -> NDArray:
@@ -1097,7 +1098,7 @@ class CollisionChecker:
             return True
         sp_out = np.empty(len(self._kargs[15]), np.int64)
         ss_out = np.empty(len(self._kargs[18]), np.int64)
-        hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kargs, *self._kmotion)
+        hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kpack)
         self.stats.states += 1
         if hit:
             self.stats.vertex_hits += 1
@@ -1232,7 +1233,7 @@ class CollisionChecker:
         """The compiled sphere search, then the exact check of the samples it left in doubt."""
         doubt = np.empty(n_fine + 1, np.int64)
         n_doubt, n_states = edge_search(
-            q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kargs, *self._kmotion
+            q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kpack
         )
         self.stats.edge_states += n_states
         if n_doubt < 0:
@@ -1244,7 +1245,7 @@ class CollisionChecker:
         idx = np.sort(doubt[: min(n_doubt, _MOST_DOUBTS + 1)])
         tg = _unit_grid(n_fine)[idx]
         Q = q1 + tg[:, None] * dq
-        M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kargs)  # (D, P)
+        M = kernel_margins(Q, np.zeros(self.n_pairs), *self._kpack)  # (D, P)
         self.stats.states += len(idx)
         if n_doubt > _MOST_DOUBTS:
             # many samples in doubt: often a blocked edge, whose deepest sphere overlaps are in the

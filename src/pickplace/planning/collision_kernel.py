@@ -114,6 +114,30 @@ class KernelModel:
                 self.hv_seed, self.vs_c, self.vs_r, self.pc_first, self.pc_count,
                 self.sh_vs)  # fmt: skip
 
+    def packed(self) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
+        """:meth:`args` and :meth:`motion` in three arrays, as the kernels' entry points take them:
+        every float array's values in ``F``, every integer array's in ``I`` (C order), and per
+        array its offset and shape (padded with 1s) in ``H`` (48, 4).
+
+        A compiled call unpacks each array argument into a fresh reference-counted view (~150 ns
+        each, measured: 48 arrays were 7 of the 12 us an empty edge check took); three are cheap,
+        and the kernel makes the 48 views from them itself (:func:`_unpack`).
+        """
+        arrays = (*self.args(), *self.motion())
+        parts: dict[str, list[NDArray]] = {"f": [], "i": []}
+        size = {"f": 0, "i": 0}
+        H = np.zeros((len(arrays), 4), np.int64)
+        for k, a in enumerate(arrays):
+            kind = a.dtype.kind
+            if kind not in parts or a.ndim > 3 or a.dtype.itemsize != 8:
+                raise TypeError(f"kernel array {k}: {a.dtype} with {a.ndim} dimensions")
+            H[k] = [size[kind], *a.shape, *(1,) * (3 - a.ndim)]
+            parts[kind].append(np.ascontiguousarray(a).ravel())
+            size[kind] += a.size
+        F = np.concatenate(parts["f"]) if parts["f"] else np.zeros(0)
+        I = np.concatenate(parts["i"]) if parts["i"] else np.zeros(0, np.int64)  # noqa: E741
+        return F, I, H
+
 
 def build_kernel_model(ch) -> KernelModel:
     """Flatten a :class:`~pickplace.planning.collision.CollisionChecker`'s sphere model."""
@@ -218,6 +242,41 @@ def build_kernel_model(ch) -> KernelModel:
 
 
 # ---------------------------------------------------------------------- compiled parts
+@njit(cache=True, inline="always")
+def _v1(A, H, k):
+    """Array ``k`` of :meth:`KernelModel.packed`, one-dimensional: a view of ``A``."""
+    return A[H[k, 0] : H[k, 0] + H[k, 1]]
+
+
+@njit(cache=True, inline="always")
+def _v2(A, H, k):
+    """Array ``k``, two-dimensional (see :func:`_v1`)."""
+    return A[H[k, 0] : H[k, 0] + H[k, 1] * H[k, 2]].reshape((H[k, 1], H[k, 2]))
+
+
+@njit(cache=True, inline="always")
+def _v3(A, H, k):
+    """Array ``k``, three-dimensional (see :func:`_v1`)."""
+    return A[H[k, 0] : H[k, 0] + H[k, 1] * H[k, 2] * H[k, 3]].reshape((H[k, 1], H[k, 2], H[k, 3]))
+
+
+@njit(cache=True, inline="always")
+def _unpack(F, I, H):  # noqa: E741
+    """The 48 arrays of :meth:`KernelModel.args` and :meth:`KernelModel.motion` from their packed
+    form (views, no copies), in that order.
+    """
+    return (
+        _v1(I, H, 0), _v3(F, H, 1), _v1(I, H, 2), _v1(I, H, 3), _v2(F, H, 4), _v1(I, H, 5), _v2(F, H, 6),
+        _v1(F, H, 7), _v1(F, H, 8), _v1(I, H, 9), _v1(I, H, 10), _v1(I, H, 11), _v3(F, H, 12),
+        _v2(F, H, 13), _v2(F, H, 14), _v1(I, H, 15), _v1(I, H, 16), _v1(I, H, 17), _v1(I, H, 18),
+        _v1(I, H, 19), _v1(I, H, 20), _v1(I, H, 21), _v1(I, H, 22), _v2(I, H, 23), _v2(F, H, 24),
+        _v2(F, H, 25), _v2(I, H, 26), _v1(I, H, 27), _v2(F, H, 28), _v2(F, H, 29),
+        _v2(F, H, 30), _v2(F, H, 31), _v2(F, H, 32), _v2(F, H, 33), _v1(I, H, 34), _v1(I, H, 35),
+        _v2(F, H, 36), _v1(I, H, 37), _v1(I, H, 38), _v2(F, H, 39), _v1(I, H, 40), _v1(I, H, 41),
+        _v2(I, H, 42), _v2(F, H, 43), _v1(F, H, 44), _v1(I, H, 45), _v1(I, H, 46), _v1(I, H, 47),
+    )  # fmt: skip
+
+
 # inlined (numba IR): per call one reference count change per array argument, not two (see _search)
 @njit(cache=True, inline="always")
 def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
@@ -344,8 +403,11 @@ def _margins_at(
 
 
 @njit(cache=True, nogil=True)
-def kernel_margins(Q, need, *model):
-    """Lower bounds (N, P) on every pair's distance at states ``Q`` (N, nq); ``need`` (P,)."""
+def kernel_margins(Q, need, F, I, H):  # noqa: E741
+    """Lower bounds (N, P) on every pair's distance at states ``Q`` (N, nq); ``need`` (P,); the
+    model packed (:meth:`KernelModel.packed`).
+    """
+    model = _unpack(F, I, H)[:30]
     parents, pt_joint, Wp = model[0], model[5], model[29]
     nj = parents.shape[0]
     R = np.empty((nj, 3, 3))
@@ -854,15 +916,14 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     most = 1
     for g in range(G):
         most = max(most, g_count[g])
-    ssa_inf = np.empty(Pm)
-    ssb_inf = np.empty(Pm)
+    ssa_inf = np.zeros(Pm)
+    ssb_inf = np.zeros(Pm)
     ssa_rate = np.zeros((Pm, most))  # per self row, each sphere's motion relative to the other side
     ssb_rate = np.zeros((Pm, most))
-    hsa_inf = np.empty(Pm)  # and the hull vertices'
-    hsb_inf = np.empty(Pm)
-    for i in range(Pm):
+    hsa_inf = np.zeros(Pm)  # and the hull vertices'
+    hsb_inf = np.zeros(Pm)
+    for i in range(0 if single else Pm):  # single: no motion
         a, b = ss_a[i], ss_b[i]
-        ssa_inf[i] = ssb_inf[i] = hsa_inf[i] = hsb_inf[i] = 0.0
         for j in range(nq):
             ma, mb = ss_ma[i, j] * absdq[j], ss_mb[i, j] * absdq[j]
             ssa_inf[i] += ma * Lg[a, j]
@@ -1142,19 +1203,19 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
 
 
 @njit(cache=True, nogil=True)
-def state_search(q, sp_out, ss_out, *model):
+def state_search(q, sp_out, ss_out, F, I, H):  # noqa: E741
     """The edge search's test at one state ``q`` (nq,), every pair (see :func:`_search`).
 
     Returns ``(hit, n_sp, n_ss)``: ``hit`` a collision proven (a surface vertex strictly inside a
     static solid), else the static rows ``sp_out[:n_sp]`` and self rows ``ss_out[:n_ss]`` that the
     spheres, tables and hulls could not clear (only the exact check can decide those).
     """
-    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, True, sp_out, 0, sp_out, ss_out, model)
+    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, True, sp_out, 0, sp_out, ss_out, _unpack(F, I, H))
     return n_doubt < 0, n_sp, n_ss
 
 
 @njit(cache=True, nogil=True)
-def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
+def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, F, I, H):  # noqa: E741
     """Clear the edge ``q1 -> q2`` with the spheres, coarse to fine.
 
     The edge is cut into intervals whose ends are samples of the finest grid
@@ -1181,7 +1242,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, *model):
         which the exact check reports too). ``states``: samples whose spheres were tested.
     """
     n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, False, doubt, max_doubt, doubt,
-                                    doubt, model)  # fmt: skip
+                                    doubt, _unpack(F, I, H))  # fmt: skip
     return n_doubt, states
 
 
@@ -1203,11 +1264,10 @@ def warm_up() -> None:
     ch._pair_margins(q[None], need=0.0)
     # every entry point with the types the checker passes (a path above may end before one of them:
     # the planner's first state check compiled state_search for ~15 s inside its time limit)
-    model, motion = ch._kargs, ch._kmotion
-    kernel.edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *model, *motion)
-    rows = np.empty(len(model[15]), np.int64), np.empty(len(model[18]), np.int64)
-    kernel.state_search(q, *rows, *model, *motion)
-    kernel.kernel_margins(q[None], np.zeros(ch.n_pairs), *model)
+    kernel.edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *ch._kpack)
+    rows = np.empty(len(ch._kargs[15]), np.int64), np.empty(len(ch._kargs[18]), np.int64)
+    kernel.state_search(q, *rows, *ch._kpack)
+    kernel.kernel_margins(q[None], np.zeros(ch.n_pairs), *ch._kpack)
     ch.in_collision(q)
 
 
