@@ -542,52 +542,6 @@ def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, c
     return gap, inside
 
 
-@njit(cache=True, nogil=True)
-def _hull_gap_pair(ja, jb, fa, na, fb, nb, R, p, hv_local, u0, u1, u2, v0, v1, v2):
-    """A lower bound on the distance between the hulls of two geometries' vertices
-    (``hv_local[fa:fa + na]`` in joint ``ja``'s frame, ``[fb:fb + nb]`` in ``jb``'s), from two
-    separating directions from a towards b (``u``, ``v``, world frame, any length): along a unit
-    ``n`` they are at least ``min_b n.x - max_a n.x`` apart.
-    """
-    nu = math.sqrt(u0 * u0 + u1 * u1 + u2 * u2)
-    nv = math.sqrt(v0 * v0 + v1 * v1 + v2 * v2)
-    if nu < 1e-12:
-        u0, u1, u2, nu = v0, v1, v2, nv
-    if nv < 1e-12:
-        v0, v1, v2, nv = u0, u1, u2, nu
-    if nu < 1e-12:
-        return -np.inf
-    u0, u1, u2 = u0 / nu, u1 / nu, u2 / nu
-    v0, v1, v2 = v0 / nv, v1 / nv, v2 / nv
-    gap = -np.inf
-    for side in range(2):
-        j, f, n = (ja, fa, na) if side == 0 else (jb, fb, nb)
-        # the directions in the joint's frame: n.(R x + p) = (R^T n).x + n.p
-        cu0 = R[j, 0, 0] * u0 + R[j, 1, 0] * u1 + R[j, 2, 0] * u2
-        cu1 = R[j, 0, 1] * u0 + R[j, 1, 1] * u1 + R[j, 2, 1] * u2
-        cu2 = R[j, 0, 2] * u0 + R[j, 1, 2] * u1 + R[j, 2, 2] * u2
-        cv0 = R[j, 0, 0] * v0 + R[j, 1, 0] * v1 + R[j, 2, 0] * v2
-        cv1 = R[j, 0, 1] * v0 + R[j, 1, 1] * v1 + R[j, 2, 1] * v2
-        cv2 = R[j, 0, 2] * v0 + R[j, 1, 2] * v1 + R[j, 2, 2] * v2
-        ou = u0 * p[j, 0] + u1 * p[j, 1] + u2 * p[j, 2]
-        ov = v0 * p[j, 0] + v1 * p[j, 1] + v2 * p[j, 2]
-        if side == 0:  # a: the largest projections
-            mu = mv = -np.inf
-            for w in range(f, f + n):
-                x, y, z = hv_local[w, 0], hv_local[w, 1], hv_local[w, 2]
-                mu = max(mu, cu0 * x + cu1 * y + cu2 * z)
-                mv = max(mv, cv0 * x + cv1 * y + cv2 * z)
-            au, av = mu + ou, mv + ov
-        else:  # b: the smallest
-            mu = mv = np.inf
-            for w in range(f, f + n):
-                x, y, z = hv_local[w, 0], hv_local[w, 1], hv_local[w, 2]
-                mu = min(mu, cu0 * x + cu1 * y + cu2 * z)
-                mv = min(mv, cv0 * x + cv1 * y + cv2 * z)
-            gap = max(mu + ou - au, mv + ov - av)
-    return gap
-
-
 @njit(cache=True, inline="always")
 def _shape_center(o, sh_R, sh_t):
     """World position of static shape ``o``'s centre (x = sh_R^T (0 - t))."""
@@ -1095,16 +1049,11 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                             and hv_count[gb] > 0
                             and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
                         ):
-                            # the hulls along the centres' direction and the overlapping spheres'
-                            gap = _hull_gap_pair(pt_joint[S + ga], pt_joint[S + gb], hv_first[ga],
-                                                 hv_count[ga], hv_first[gb], hv_count[gb], R, p, hv_local,
-                                                 xb0 - xa0, xb1 - xa1, xb2 - xa2, -d0, -d1, -d2)  # fmt: skip
+                            # the hulls' distance
                             thr = delta * (hsa_inf[i] + hsb_inf[i])
-                            ok = gap > thr
-                            if not ok:
-                                ok = _gjk_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p,
-                                             hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-                                             sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
+                            ok = _gjk_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p, hv_local,
+                                          hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
+                                          xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
                             if not ok and (pc_count[ga] > 0 or pc_count[gb] > 0):
                                 ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, True, False,
                                                    thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
