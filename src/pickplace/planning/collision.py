@@ -425,6 +425,8 @@ class CollisionChecker:
         self._kargs = km.args()
         self._kmotion = km.motion()
         self._kpack = km.packed()  # what the compiled entry points take
+        # the rows a state check leaves (state_search's outputs, read before the next check)
+        self._rows_out = np.empty(len(self._kargs[15]), np.int64), np.empty(len(self._kargs[18]), np.int64)
 
     def _vertex_sets(self, objs: list, moving: list[int]) -> None:
         """Vertex sets for the kernel's hull bounds, each in the frame of the joint that moves it.
@@ -1096,8 +1098,7 @@ class CollisionChecker:
         if self._world_collides(q[0]):
             self.stats.states += 1
             return True
-        sp_out = np.empty(len(self._kargs[15]), np.int64)
-        ss_out = np.empty(len(self._kargs[18]), np.int64)
+        sp_out, ss_out = self._rows_out
         hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kpack)
         self.stats.states += 1
         if hit:
@@ -1198,8 +1199,7 @@ class CollisionChecker:
     def _edge_free(self, q1: NDArray, q2: NDArray, resolution: float, coarse_inflation_m: float) -> bool:
         self.stats.edges += 1
         dq = q2 - q1
-        adq = np.abs(dq)
-        maxdq = float(np.max(adq)) if len(adq) else 0.0
+        maxdq = float(np.abs(dq).max()) if len(dq) else 0.0  # the array methods: less call overhead
         if maxdq == 0.0:
             return not self.in_collision_exact(q1)
         if not self.use_spheres:
@@ -1208,7 +1208,7 @@ class CollisionChecker:
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
         if self._world_collides(q1):
             return False
-        n_fine = max(1, int(np.ceil(maxdq / resolution - 1e-12)))
+        n_fine = max(1, math.ceil(maxdq / resolution - 1e-12))
         self.stats.covered += n_fine + 1
         return self._edge_free_compiled(q1, dq, n_fine, float(resolution), float(coarse_inflation_m))
 

@@ -43,7 +43,7 @@ class JointValidityChecker(ob.StateValidityChecker):
     def isValid(self, s) -> bool:  # noqa: N802 (OMPL's name)
         """OMPL's callback: the state's joints lie within the bounds and the exact model is collision-free."""
         q = np.asarray(s[0 : self.n], dtype=float)
-        if np.any(q < self.lo) or np.any(q > self.hi):
+        if ((q < self.lo) | (q > self.hi)).any():  # one array method: np.any twice cost 4 us a state
             return False
         return not self.checker.in_collision(q)
 
