@@ -749,6 +749,8 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
     Returns 1 (apart), 0 (not shown) or -1: ``find_hit`` and a vertex of a piece near the static
     primitive (the pieces' vertices are the mesh's) lies strictly inside it, a collision.
     """
+    zero, yes = va - va, va >= 0  # runtime values, not literals (see _search)
+    no = not yes
     if vb >= 0:
         if not hulls_done:
             ca0, ca1, ca2 = _to_world(ja, va, R, p, vs_c)
@@ -756,8 +758,8 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
                 return 1
-            if _gjk_gap(True, ja, va, jb, vb, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
-                       sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
+            if _gjk_gap(yes, ja, va, jb, vb, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
+                        sh_R, sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
                 return 1
         if pc_count[va] == 0:
             if pc_count[vb] == 0:
@@ -771,7 +773,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             if _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, ca0, ca1, ca2) - vs_r[pa] > thr:
                 continue
             c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-            if _gjk_gap(False, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
+            if _gjk_gap(no, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
                         sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
                 continue
             f, n = hv_first[pa], hv_count[pa]
@@ -783,7 +785,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             cb0, cb1, cb2 = _to_world(jb, w, R, p, vs_c)
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _gjk_gap(
-                True, ja, pa, jb, w, 0, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+                yes, ja, pa, jb, w, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
                 sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
                 if pb < 0:
                     break  # apart from b's whole hull
@@ -941,6 +943,10 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     a = b = w = e = 0
     ei = 2
     m_iv = 0
+    # runtime values for arguments that would be constants: numba compiles a callee once per literal
+    # argument value (the callees were compiled two to four times each: ~15 s of a fresh compile)
+    zero, yes = nq - nq, nq >= 0
+    no = not yes
     while True:
         # ---- the pair test at q1 + t_par * dq ----
         for i in range(nq):
@@ -988,11 +994,11 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                             if not ok and not inside:  # a better direction than the axes
                                 j = pt_joint[S + g]
                                 c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                                ok = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
+                                ok = _gjk_gap(no, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
                                              hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
                                              X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
                             if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
-                                res = _pieces_clear(pt_joint[S + g], g, 0, sh_vs[o], o, False,
+                                res = _pieces_clear(pt_joint[S + g], g, zero, sh_vs[o], o, no,
                                                     t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
                                                     hv_count, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
                                                     vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
@@ -1051,11 +1057,11 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                         ):
                             # the hulls' distance
                             thr = delta * (hsa_inf[i] + hsb_inf[i])
-                            ok = _gjk_gap(True, pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, R, p, hv_local,
-                                          hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t, sh_par, thr,
-                                          xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
+                            ok = _gjk_gap(yes, pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, R, p,
+                                          hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
+                                          sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
                             if not ok and (pc_count[ga] > 0 or pc_count[gb] > 0):
-                                ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, 0, True, False,
+                                ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
                                                    thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
                                                    hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
                                                    sh_R, sh_t, sh_par) > 0  # fmt: skip
@@ -1159,7 +1165,10 @@ def state_search(q, sp_out, ss_out, F, I, H):  # noqa: E741
     static solid), else the static rows ``sp_out[:n_sp]`` and self rows ``ss_out[:n_ss]`` that the
     spheres, tables and hulls could not clear (only the exact check can decide those).
     """
-    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, True, sp_out, 0, sp_out, ss_out, _unpack(F, I, H))
+    # single (True) and max_doubt (unused) as runtime values: as constants, numba would compile the
+    # whole search a second time for them
+    single, most = q.shape[0] >= 0, q.shape[0]
+    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, single, sp_out, most, sp_out, ss_out, _unpack(F, I, H))
     return n_doubt < 0, n_sp, n_ss
 
 
@@ -1190,7 +1199,8 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, F, I, H)
         in between); -1: a sample is in collision (a surface vertex inside a static solid there,
         which the exact check reports too). ``states``: samples whose spheres were tested.
     """
-    n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, False, doubt, max_doubt, doubt,
+    single = q1.shape[0] < 0  # False, as a runtime value (see state_search)
+    n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, doubt,
                                     doubt, _unpack(F, I, H))  # fmt: skip
     return n_doubt, states
 
