@@ -937,11 +937,12 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     t_sample = n_fine % 2 == 0
     if single:
         t_par, delta, t_sample = 0.0, 0.0, True
-    ti = -1  # the top interval, the interval (a, b, half width w) and where its test is (ei below)
-    top = -1
-    cur = 1
+    ti = -1  # the top interval; the interval being tested: first sample a, last b, width w
+    top = -1  # ti once its middle has been tested (its row list 2 then in use), else -1
+    cur = 1  # the row list of the ends' tests
     a = b = w = e = 0
-    ei = 2
+    ei = 2  # next for the interval: 0 / 1 test its first / last end, 2 take the next interval,
+    # 3 not cleared (its top interval's middle, or halve it), 4 halve it
     m_iv = 0
     # runtime values for arguments that would be constants: numba compiles a callee once per literal
     # argument value (the callees were compiled two to four times each: ~15 s of a fresh compile)
