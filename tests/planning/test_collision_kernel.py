@@ -335,7 +335,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             c, j = X[S + g], A[5][S + g]
             gap, _ = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
             start = c - np.array(_shape_center(o, A[12], A[13]))
-            fw = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start)
+            fw = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start, -1, -1)[0]
             for lb in (gap, fw):
                 if lb <= 0:
                     continue  # the hulls' distance is at most the meshes' (the meshes' only where needed)
@@ -351,7 +351,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
                 continue
             ja, jb = A[5][S + a], A[5][S + b]
             d = X[S + a] - X[S + b]
-            fw = _gjk_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d)
+            fw = _gjk_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d, -1, -1)[0]
             if fw > 0:
                 k = int(A[18][row])
                 d = pin.computeDistance(ch.hmodel, hd, k).min_distance
@@ -417,12 +417,17 @@ def test_gjk_bound_converges_to_the_point_hull_distance(world):
             if exact < 1e-4 * size:
                 continue  # inside or on it
             d = c - P  # from the point towards the hull
-            for thr in (exact - 1e-6, exact + 1e-3):  # asked to prove a little less, and more
-                lb = _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par, thr, *d)
-                assert lb <= exact + 1e-9, (g, lb, exact)
-            tried += 1
-            converged += _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par,
-                                  exact - 1e-6, *d) > exact - 1e-6  # fmt: skip
+            # a warm start (the search's: another state's direction and vertex) is any direction and
+            # any vertex: the bound holds and converges from there too
+            warm = (*rng.normal(size=3), int(rng.integers(hv_first[g], hv_first[g] + hv_count[g])), -1)
+            for start in ((*d, -1, -1), warm):
+                for thr in (exact - 1e-6, exact + 1e-3):  # asked to prove a little less, and more
+                    lb = _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par, thr,
+                                  *start)[0]  # fmt: skip
+                    assert lb <= exact + 1e-9, (g, lb, exact)
+                tried += 1
+                converged += _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par,
+                                      exact - 1e-6, *start)[0] > exact - 1e-6  # fmt: skip
     assert tried > 20
     assert converged == tried, (converged, tried)
     flat = np.column_stack([rng.normal(size=(30, 2)), np.zeros(30)])

@@ -279,61 +279,72 @@ def _unpack(F, I, H):  # noqa: E741
 
 # inlined (numba IR): per call one reference count change per array argument, not two (see _search)
 @njit(cache=True, inline="always")
-def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
-    """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) and world points ``X`` (S + G, 3) at ``q``."""
-    nj = parents.shape[0]
+def _fk_frames(q, parents, M, idx_q, jkind, axes, R, p):
+    """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) at ``q``: each the parent's, times the joint's
+    fixed placement ``M`` (nj, 4, 4), times its motion (a rotation about ``axes[j]`` for
+    ``jkind`` 1, else a translation along it). Products written out in scalars: with 3x3 scratch
+    arrays (two allocations a state) and index loops it took twice as long.
+    """
     for a in range(3):
         for b in range(3):
             R[0, a, b] = 1.0 if a == b else 0.0
         p[0, a] = 0.0
-    Rp = np.empty((3, 3))
-    Rq = np.empty((3, 3))
-    for j in range(1, nj):
+    for j in range(1, parents.shape[0]):
         pa = parents[j]
+        r00 = R[pa, 0, 0] * M[j, 0, 0] + R[pa, 0, 1] * M[j, 1, 0] + R[pa, 0, 2] * M[j, 2, 0]
+        r01 = R[pa, 0, 0] * M[j, 0, 1] + R[pa, 0, 1] * M[j, 1, 1] + R[pa, 0, 2] * M[j, 2, 1]
+        r02 = R[pa, 0, 0] * M[j, 0, 2] + R[pa, 0, 1] * M[j, 1, 2] + R[pa, 0, 2] * M[j, 2, 2]
+        r10 = R[pa, 1, 0] * M[j, 0, 0] + R[pa, 1, 1] * M[j, 1, 0] + R[pa, 1, 2] * M[j, 2, 0]
+        r11 = R[pa, 1, 0] * M[j, 0, 1] + R[pa, 1, 1] * M[j, 1, 1] + R[pa, 1, 2] * M[j, 2, 1]
+        r12 = R[pa, 1, 0] * M[j, 0, 2] + R[pa, 1, 1] * M[j, 1, 2] + R[pa, 1, 2] * M[j, 2, 2]
+        r20 = R[pa, 2, 0] * M[j, 0, 0] + R[pa, 2, 1] * M[j, 1, 0] + R[pa, 2, 2] * M[j, 2, 0]
+        r21 = R[pa, 2, 0] * M[j, 0, 1] + R[pa, 2, 1] * M[j, 1, 1] + R[pa, 2, 2] * M[j, 2, 1]
+        r22 = R[pa, 2, 0] * M[j, 0, 2] + R[pa, 2, 1] * M[j, 1, 2] + R[pa, 2, 2] * M[j, 2, 2]
         for a in range(3):
-            for b in range(3):
-                s = 0.0
-                for c in range(3):
-                    s += R[pa, a, c] * M[j, c, b]
-                Rp[a, b] = s
-            s = p[pa, a]
-            for c in range(3):
-                s += R[pa, a, c] * M[j, c, 3]
-            p[j, a] = s
+            p[j, a] = p[pa, a] + (R[pa, a, 0] * M[j, 0, 3] + R[pa, a, 1] * M[j, 1, 3]
+                                  + R[pa, a, 2] * M[j, 2, 3])  # fmt: skip
         x = q[idx_q[j]]
         ux, uy, uz = axes[j, 0], axes[j, 1], axes[j, 2]
-        if jkind[j] == 1:
+        if jkind[j] == 1:  # R = Rp Rq, Rq the rotation by x about u (Rodrigues)
             c_, s_ = math.cos(x), math.sin(x)
             t_ = 1.0 - c_
-            Rq[0, 0] = c_ + t_ * ux * ux
-            Rq[0, 1] = t_ * ux * uy - s_ * uz
-            Rq[0, 2] = t_ * ux * uz + s_ * uy
-            Rq[1, 0] = t_ * ux * uy + s_ * uz
-            Rq[1, 1] = c_ + t_ * uy * uy
-            Rq[1, 2] = t_ * uy * uz - s_ * ux
-            Rq[2, 0] = t_ * ux * uz - s_ * uy
-            Rq[2, 1] = t_ * uy * uz + s_ * ux
-            Rq[2, 2] = c_ + t_ * uz * uz
-            for a in range(3):
-                for b in range(3):
-                    s = 0.0
-                    for c in range(3):
-                        s += Rp[a, c] * Rq[c, b]
-                    R[j, a, b] = s
+            q00, q01, q02 = c_ + t_ * ux * ux, t_ * ux * uy - s_ * uz, t_ * ux * uz + s_ * uy
+            q10, q11, q12 = t_ * ux * uy + s_ * uz, c_ + t_ * uy * uy, t_ * uy * uz - s_ * ux
+            q20, q21, q22 = t_ * ux * uz - s_ * uy, t_ * uy * uz + s_ * ux, c_ + t_ * uz * uz
+            R[j, 0, 0] = r00 * q00 + r01 * q10 + r02 * q20
+            R[j, 0, 1] = r00 * q01 + r01 * q11 + r02 * q21
+            R[j, 0, 2] = r00 * q02 + r01 * q12 + r02 * q22
+            R[j, 1, 0] = r10 * q00 + r11 * q10 + r12 * q20
+            R[j, 1, 1] = r10 * q01 + r11 * q11 + r12 * q21
+            R[j, 1, 2] = r10 * q02 + r11 * q12 + r12 * q22
+            R[j, 2, 0] = r20 * q00 + r21 * q10 + r22 * q20
+            R[j, 2, 1] = r20 * q01 + r21 * q11 + r22 * q21
+            R[j, 2, 2] = r20 * q02 + r21 * q12 + r22 * q22
         else:
-            for a in range(3):
-                for b in range(3):
-                    R[j, a, b] = Rp[a, b]
-                p[j, a] += (Rp[a, 0] * ux + Rp[a, 1] * uy + Rp[a, 2] * uz) * x
-    for i in range(pt_joint.shape[0]):
+            R[j, 0, 0], R[j, 0, 1], R[j, 0, 2] = r00, r01, r02
+            R[j, 1, 0], R[j, 1, 1], R[j, 1, 2] = r10, r11, r12
+            R[j, 2, 0], R[j, 2, 1], R[j, 2, 2] = r20, r21, r22
+            p[j, 0] += (r00 * ux + r01 * uy + r02 * uz) * x
+            p[j, 1] += (r10 * ux + r11 * uy + r12 * uz) * x
+            p[j, 2] += (r20 * ux + r21 * uy + r22 * uz) * x
+
+
+@njit(cache=True, inline="always")
+def _place(first, stop, pt_joint, pt_local, R, p, X):
+    """World points ``X[first:stop]`` of the model's points ``pt_local`` (joint ``pt_joint``'s frame)."""
+    for i in range(first, stop):
         j = pt_joint[i]
-        for a in range(3):
-            X[i, a] = (
-                p[j, a]
-                + R[j, a, 0] * pt_local[i, 0]
-                + R[j, a, 1] * pt_local[i, 1]
-                + R[j, a, 2] * pt_local[i, 2]
-            )
+        l0, l1, l2 = pt_local[i, 0], pt_local[i, 1], pt_local[i, 2]
+        X[i, 0] = p[j, 0] + R[j, 0, 0] * l0 + R[j, 0, 1] * l1 + R[j, 0, 2] * l2
+        X[i, 1] = p[j, 1] + R[j, 1, 0] * l0 + R[j, 1, 1] * l1 + R[j, 1, 2] * l2
+        X[i, 2] = p[j, 2] + R[j, 2, 0] * l0 + R[j, 2, 1] * l1 + R[j, 2, 2] * l2
+
+
+@njit(cache=True, inline="always")
+def _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X):
+    """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) and world points ``X`` (S + G, 3) at ``q``."""
+    _fk_frames(q, parents, M, idx_q, jkind, axes, R, p)
+    _place(0, pt_joint.shape[0], pt_joint, pt_local, R, p, X)
 
 
 @njit(cache=True, inline="always")
@@ -419,7 +430,7 @@ def kernel_margins(Q, need, F, I, H):  # noqa: E741
     return out
 
 
-@njit(cache=True)
+@njit(cache=True, inline="always")
 def _rowdot(A, x):
     """``A @ x`` for a small (n, m) matrix (a loop: no BLAS call to compile)."""
     out = np.zeros(A.shape[0])
@@ -453,6 +464,16 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
         near = min(off, 0.5 * tb_h[i, a])
         pen += near * tb_vals[cell, 1 + a] + (off - near) * Wp[k, j]
     return tb_vals[cell, 0] - pen
+
+
+@njit(cache=True, inline="always")
+def _reach(margin, rate):
+    """How far along the edge (its parameter) a pair ``margin`` apart stays apart when it nears at
+    most ``rate`` per unit of the parameter, slightly less (rounding): ``inf`` if it does not move.
+    """
+    if rate <= 0.0:
+        return np.inf
+    return margin / rate * (1.0 - 1e-9)
 
 
 @njit(cache=True, inline="always")
@@ -607,7 +628,7 @@ def _closest_tri(a0, a1, a2, b0, b1, b2, c0, c1, c2):
 
 @njit(cache=True, nogil=True)
 def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-             sh_par, thr, d0, d1, d2):  # fmt: skip
+             sh_par, thr, d0, d1, d2, sa, sb):  # fmt: skip
     """A lower bound on the distance between the hull A of vertex set ``ga`` (joint ``ja``) and B:
     static shape ``o`` (``pair`` False) or the hull of vertex set ``gb`` (joint ``jb``), that stops
     once it exceeds ``thr`` or can no longer do so.
@@ -619,7 +640,11 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
     to the corners the nearest point needs (:func:`_closest_seg`, :func:`_closest_tri`, the
     tetrahedron's faces): on polytopes exact in a few steps, where Gilbert's first method (v on
     the segment [v, w] only) crawled along faces. The bound is valid whatever v is: the simplex
-    only decides how fast it grows. ``(d0, d1, d2)``: the first direction, from B towards A.
+    only decides how fast it grows. ``(d0, d1, d2)``: the first direction, from B towards A;
+    ``sa``, ``sb``: the vertices the first climbs start from (-1: the set's seeds).
+
+    Returns ``(bound, v0, v1, v2, sa, sb)``: the bound, the last direction and support vertices
+    (a warm start for the next call on a nearby state: see :func:`_search`).
 
     The support points: a climb along the hull's edges (:func:`~pickplace.planning.covers.hull_graph`)
     from the last one's vertex (or the best of the set's six seeds) to a vertex with no neighbour
@@ -630,13 +655,12 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
     ny = 0
     v0, v1, v2 = d0, d1, d2  # a direction first; after one step the simplex's nearest point
     best = -np.inf
-    sa = sb = -1
     a0 = a1 = a2 = b0 = b1 = b2 = 0.0
     for step in range(_GJK_STEPS):
         vv = v0 * v0 + v1 * v1 + v2 * v2
         nv = math.sqrt(vv)
         if nv < 1e-12 or (step > 0 and nv <= thr):
-            return best  # touching, or within thr of each other
+            return best, v0, v1, v2, sa, sb  # touching, or within thr of each other
         # w = s_A(-v) - s_B(v): A's vertex smallest along v, B's point largest along v
         for side in range(2 if pair else 1):
             j, g, v = (ja, ga, sa) if side == 0 else (jb, gb, sb)
@@ -694,9 +718,10 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
         vw = v0 * w0 + v1 * w1 + v2 * w2
         best = max(best, vw / nv)
         if best > thr:
-            return best
+            return best, v0, v1, v2, sa, sb
         if step > 0 and vv - vw <= 1e-10 * vv:
-            return best  # w is no nearer than v along v: v is (numerically) the nearest point
+            # w is no nearer than v along v: v is (numerically) the nearest point
+            return best, v0, v1, v2, sa, sb
         Y[ny, 0], Y[ny, 1], Y[ny, 2] = w0, w1, w2
         ny += 1
         # the simplex's point nearest the origin, and the corners it needs (a bit each)
@@ -726,14 +751,14 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
                     v0, v1, v2 = x0, x1, x2
                     mask = ((fm & 1) << i) | (((fm >> 1) & 1) << j) | (((fm >> 2) & 1) << k)
             if mask == 0:
-                return best  # the origin is inside: the hulls overlap
+                return best, v0, v1, v2, sa, sb  # the origin is inside: the hulls overlap
         m = 0
         for i in range(ny):
             if mask & (1 << i):
                 Y[m, 0], Y[m, 1], Y[m, 2] = Y[i, 0], Y[i, 1], Y[i, 2]
                 m += 1
         ny = m
-    return best
+    return best, v0, v1, v2, sa, sb
 
 
 @njit(cache=True, nogil=True)
@@ -759,7 +784,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
                 return 1
             if _gjk_gap(yes, ja, va, jb, vb, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
-                        sh_R, sh_t, sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
+                        sh_R, sh_t, sh_par, thr, e0, e1, e2, -1, -1)[0] > thr:  # fmt: skip
                 return 1
         if pc_count[va] == 0:
             if pc_count[vb] == 0:
@@ -774,7 +799,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
                 continue
             c0, c1, c2 = _shape_center(o, sh_R, sh_t)
             if _gjk_gap(no, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
-                        sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2) > thr:  # fmt: skip
+                        sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2, -1, -1)[0] > thr:  # fmt: skip
                 continue
             f, n = hv_first[pa], hv_count[pa]
             if find_hit and _inside_any(o, ja, f, n, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
@@ -786,7 +811,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _gjk_gap(
                 yes, ja, pa, jb, w, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-                sh_par, thr, e0, e1, e2) > thr:  # fmt: skip
+                sh_par, thr, e0, e1, e2, -1, -1)[0] > thr:  # fmt: skip
                 if pb < 0:
                     break  # apart from b's whole hull
                 continue
@@ -811,7 +836,7 @@ def _inside_any(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par)
 
 
 @njit(cache=True, nogil=True)
-def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_out, ss_out, model):
+def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_out, ss_out, F, I, H):  # noqa: E741
     """The edge search of :func:`edge_search` (``single`` False) and the test of
     :func:`state_search` at ``q1`` (``single`` True; ``q2`` is ``q1``): one loop that runs one pair
     test per pass.
@@ -829,8 +854,8 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     for their spheres), so a pass covers every state within ``delta`` of ``q``. ``delta`` 0: the
     plain test at ``q``. A pair the spheres cannot clear may be cleared by its distance table
     (``tb_of`` (P,): table index or -1), looked up before the spheres, which are many; a static
-    pair the spheres leave, by its hull's vertices (separating directions, each vertex inflated by
-    ``delta * hinf`` (G,); see :func:`_hull_gap`), GJK on the hulls and the convex pieces.
+    pair the spheres leave, by GJK on its hull (each vertex inflated by ``delta * hinf`` (G,)) and
+    the convex pieces; where GJK fails at a sample, :func:`_hull_gap` looks for a vertex inside.
 
     The rows tested come from list ``t_in`` of ``sp_l``/``ss_l`` (0 every row, 1 the rows the
     edge's middle left, 2 those a top interval's middle left). Not ``t_collect``: the test stops at
@@ -841,6 +866,15 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     (``sh_solid``; not the box around a static mesh) at ``q`` (a collision the exact check reports
     too); only looked for when ``t_sample`` (``q`` is one of the samples the answer is about).
 
+    Each row keeps a *window*: the edge parameters a test proved it clear for, its margin at the
+    tested state over its own motion (geometry sphere, table, spheres or hull), joined with the
+    last one where they overlap. A later test inside a row's window skips the row, and a test
+    none of whose rows needs testing computes no state (``states`` counts those computed). A state
+    places the joint frames and the geometry spheres' centres; a geometry's sphere points only
+    when its spheres are tested. Static rows try the shape's bounding sphere before its frame;
+    GJK starts from the row's last direction and support vertices (any direction gives a valid
+    bound; a near one converges in a step or two).
+
     Returns ``(n_doubt, states, n_sp, n_ss)``: see :func:`edge_search`; single: ``n_doubt`` -1 for a
     hit, and the rows not cleared in ``sp_out[:n_sp]``, ``ss_out[:n_ss]``.
     """
@@ -848,7 +882,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
      tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb, hv_first, hv_count, hv_local,
      hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count,
-     sh_vs) = model  # fmt: skip
+     sh_vs) = _unpack(F, I, H)  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
     S = s_radius.shape[0]
@@ -874,8 +908,9 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
         most = max(most, g_count[g])
     ssa_inf = np.zeros(Pm)
     ssb_inf = np.zeros(Pm)
-    ssa_rate = np.zeros((Pm, most))  # per self row, each sphere's motion relative to the other side
-    ssb_rate = np.zeros((Pm, most))
+    ssa_rate = np.empty((Pm, most))  # per self row, each sphere's motion relative to the other side
+    ssb_rate = np.empty((Pm, most))  # (filled where a row's spheres are first tested: rate_at)
+    rate_at = np.zeros(Pm, np.bool_)
     hsa_inf = np.zeros(Pm)  # and the hull vertices'
     hsb_inf = np.zeros(Pm)
     for i in range(0 if single else Pm):  # single: no motion
@@ -886,19 +921,17 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             ssb_inf[i] += mb * Lg[b, j]
             hsa_inf[i] += ma * Lh[a, j]
             hsb_inf[i] += mb * Lh[b, j]
-        for s in range(g_count[a]):
-            x = 0.0
-            for j in range(nq):
-                x += ss_ma[i, j] * L[g_first[a] + s, j] * absdq[j]
-            ssa_rate[i, s] = x
-        for s in range(g_count[b]):
-            x = 0.0
-            for j in range(nq):
-                x += ss_mb[i, j] * L[g_first[b] + s, j] * absdq[j]
-            ssb_rate[i, s] = x
     tb_of = np.full(P, -1, np.int64)
     for i in range(tb_pair.shape[0]):
         tb_of[tb_pair[i]] = i
+    n_sh = sh_kind.shape[0]  # each static shape's bounding sphere: a test without its frame first
+    sh_c = np.empty((n_sh, 3))
+    sh_r = np.empty(n_sh)
+    for o in range(n_sh):
+        sh_c[o, 0], sh_c[o, 1], sh_c[o, 2] = _shape_center(o, sh_R, sh_t)
+        e0, e1, e2 = sh_par[o, 0], sh_par[o, 1], sh_par[o, 2]
+        sh_r[o] = math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) if sh_kind[o] == _BOX else math.sqrt(
+            e0 * e0 + e1 * e1) if sh_kind[o] == _CYL else e0  # fmt: skip
     scratch = np.empty(most)
     cand = np.empty(most, np.int64)
     n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))
@@ -927,6 +960,16 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     in_doubt = np.zeros(n_fine + 1, np.bool_)
     ka = np.empty(2 * (n_fine + 2), np.int64)  # the stack of intervals: first sample, width
     kw = np.empty(2 * (n_fine + 2), np.int64)
+    # each row's window: the edge parameters where a test proved it clear (its own margin over its
+    # own motion), so a later test inside the window skips the row, and a test every row of which
+    # is inside its window needs no state at all
+    win_lo = np.full(Ps + Pm, 2.0)
+    win_hi = np.full(Ps + Pm, -1.0)
+    g_at = np.full(G, -1, np.int64)  # the state whose sphere points each geometry's X rows hold
+    # GJK's warm start per row: the last direction and support vertices (-1: none yet)
+    wv = np.empty((Ps + Pm, 3))
+    wsa = np.full(Ps + Pm, -1, np.int64)
+    wsb = np.full(Ps + Pm, -1, np.int64)
     hint = -1
     n_doubt = 0
     states = 0
@@ -950,10 +993,8 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     no = not yes
     while True:
         # ---- the pair test at q1 + t_par * dq ----
-        for i in range(nq):
-            q[i] = q1[i] + t_par * dq[i]
-        states += 1
-        _fk_points(q, parents, M, idx_q, jkind, axes, pt_joint, pt_local, R, p, X)
+        t_lo, t_hi = t_par - delta, t_par + delta
+        fk = False
         n_s = n_spl[t_in]
         n_sp = 0
         n_ss = 0
@@ -967,37 +1008,78 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                 code = sp_l[t_in, c] if c < n_s else -(ss_l[t_in, c - n_s] + 2)
                 if use_hint and code == hint:
                     continue
+            ri = code if code >= 0 else Ps - code - 2
+            if win_lo[ri] <= t_lo and t_hi <= win_hi[ri]:
+                continue  # proven clear there already
+            if not fk:
+                for j in range(nq):
+                    q[j] = q1[j] + t_par * dq[j]
+                states += 1
+                _fk_frames(q, parents, M, idx_q, jkind, axes, R, p)
+                _place(S, S + G, pt_joint, pt_local, R, p, X)  # the geometry spheres' centres
+                fk = True
             ok = True
+            hw = delta  # the half width of the window the test proves, at least delta
             if code >= 0:  # static row: the geometry's sphere, its table, its spheres
                 k, g, o = sp_pair[code], sp_g[code], sp_o[code]
-                m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
-                if m - gb_radius[g] - delta * ginf[g] < 0.0:
+                e0, e1, e2 = X[S + g, 0] - sh_c[o, 0], X[S + g, 1] - sh_c[o, 1], X[S + g, 2] - sh_c[o, 2]
+                ee = e0 * e0 + e1 * e1 + e2 * e2
+                m = sh_r[o] + gb_radius[g]
+                near = ee < (m + delta * ginf[g]) * (m + delta * ginf[g])  # the shape's bounding sphere
+                if not near:
+                    if stage != 0:
+                        hw = _reach(math.sqrt(ee) - m, ginf[g])
+                else:
+                    m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
+                    m -= gb_radius[g]
+                    near = m - delta * ginf[g] < 0.0
+                    if not near:
+                        hw = _reach(m, ginf[g])
+                if near:
                     t = tb_of[k]
-                    if t < 0 or (
-                        _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                        - delta * psweep[k]
-                        < 0.0
-                    ):
+                    lb = -1.0
+                    if t >= 0:
+                        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                    if lb - delta * psweep[k] >= 0.0:
+                        hw = _reach(lb, psweep[k])
+                    else:
+                        hw = np.inf
+                        if g_at[g] != states:  # the geometry's spheres, once a state
+                            g_at[g] = states
+                            _place(g_first[g], g_first[g] + g_count[g], pt_joint, pt_local, R, p, X)
                         for s in range(g_first[g], g_first[g] + g_count[g]):
                             d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
-                            if d - s_radius[s] - delta * sinf[s] < 0.0:
+                            d -= s_radius[s]
+                            if d - delta * sinf[s] < 0.0:
                                 ok = False
                                 break
+                            hw = min(hw, _reach(d, sinf[s]))
                         if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
-                            gap, inside = _hull_gap(o, pt_joint[S + g], hv_first[g], hv_count[g], R, p,
-                                                    hv_local, sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
-                                                    X[S + g, 1], X[S + g, 2])  # fmt: skip
-                            if inside and t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
-                                hit = True
-                                break
+                            # the hull's distance (GJK, from the row's last direction and vertex)
                             thr = delta * hinf[g]
-                            ok = gap > thr
-                            if not ok and not inside:  # a better direction than the axes
-                                j = pt_joint[S + g]
+                            j = pt_joint[S + g]
+                            if wsa[ri] >= 0:
+                                c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
+                            else:
                                 c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                                ok = _gjk_gap(no, j, g, j, g, o, R, p, hv_local, hv_adj_first, hv_adj,
-                                             hv_seed, sh_kind, sh_R, sh_t, sh_par, thr, X[S + g, 0] - c0,
-                                             X[S + g, 1] - c1, X[S + g, 2] - c2) > thr  # fmt: skip
+                                c0, c1, c2 = X[S + g, 0] - c0, X[S + g, 1] - c1, X[S + g, 2] - c2
+                            gap, c0, c1, c2, sa_, _ = _gjk_gap(no, j, g, j, g, o, R, p, hv_local,
+                                                               hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
+                                                               sh_t, sh_par, thr, c0, c1, c2, wsa[ri],
+                                                               -1)  # fmt: skip
+                            if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
+                                wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri] = c0, c1, c2, sa_
+                            ok = gap > thr
+                            if ok:
+                                hw = _reach(gap, hinf[g])
+                            elif t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
+                                # a vertex inside the solid: a collision
+                                gap, inside = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local,
+                                                        sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
+                                                        X[S + g, 1], X[S + g, 2])  # fmt: skip
+                                if inside:
+                                    hit = True
+                                    break
                             if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
                                 res = _pieces_clear(pt_joint[S + g], g, zero, sh_vs[o], o, no,
                                                     t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
@@ -1008,6 +1090,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                                     hit = True
                                     break
                                 ok = res > 0
+                                hw = delta
             else:  # self row: geometry spheres, table, each geometry's spheres against the other's
                 i = -code - 2
                 k, ga, gb = ss_pair[i], ss_a[i], ss_b[i]
@@ -1016,13 +1099,33 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                 Ra = gb_radius[ga] + delta * ssa_inf[i]
                 Rb = gb_radius[gb] + delta * ssb_inf[i]
                 d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
-                if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + Rb) * (Ra + Rb):
+                dd = d0 * d0 + d1 * d1 + d2 * d2
+                if dd >= (Ra + Rb) * (Ra + Rb):
+                    hw = _reach(math.sqrt(dd) - gb_radius[ga] - gb_radius[gb], ssa_inf[i] + ssb_inf[i])
+                else:
                     t = tb_of[k]
-                    if t < 0 or (
-                        _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                        - delta * psweep[k]
-                        < 0.0
-                    ):
+                    lb = -1.0
+                    if t >= 0:
+                        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+                    if lb - delta * psweep[k] >= 0.0:
+                        hw = _reach(lb, psweep[k])
+                    else:
+                        for gg in (ga, gb):
+                            if g_at[gg] != states:
+                                g_at[gg] = states
+                                _place(g_first[gg], g_first[gg] + g_count[gg], pt_joint, pt_local, R, p, X)
+                        if not rate_at[i]:
+                            rate_at[i] = True
+                            for s in range(g_count[ga]):
+                                x = 0.0
+                                for j in range(nq):
+                                    x += ss_ma[i, j] * L[g_first[ga] + s, j] * absdq[j]
+                                ssa_rate[i, s] = x
+                            for s in range(g_count[gb]):
+                                x = 0.0
+                                for j in range(nq):
+                                    x += ss_mb[i, j] * L[g_first[gb] + s, j] * absdq[j]
+                                ssb_rate[i, s] = x
                         # b's spheres near a's geometry sphere, then a's spheres near b's against those
                         fb = g_first[gb]
                         n_c = 0
@@ -1058,15 +1161,33 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                         ):
                             # the hulls' distance
                             thr = delta * (hsa_inf[i] + hsb_inf[i])
-                            ok = _gjk_gap(yes, pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, R, p,
-                                          hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-                                          sh_par, thr, xa0 - xb0, xa1 - xb1, xa2 - xb2) > thr  # fmt: skip
-                            if not ok and (pc_count[ga] > 0 or pc_count[gb] > 0):
+                            if wsa[ri] >= 0:
+                                c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
+                            else:
+                                c0, c1, c2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
+                            gap, c0, c1, c2, sa_, sb_ = _gjk_gap(yes, pt_joint[S + ga], ga,
+                                                                 pt_joint[S + gb], gb, zero, R, p, hv_local,
+                                                                 hv_adj_first, hv_adj, hv_seed, sh_kind,
+                                                                 sh_R, sh_t, sh_par, thr, c0, c1, c2,
+                                                                 wsa[ri], wsb[ri])  # fmt: skip
+                            if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
+                                wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri], wsb[ri] = c0, c1, c2, sa_, sb_
+                            ok = gap > thr
+                            if ok:
+                                hw = _reach(gap, hsa_inf[i] + hsb_inf[i])
+                            elif pc_count[ga] > 0 or pc_count[gb] > 0:
                                 ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
                                                    thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
                                                    hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
                                                    sh_R, sh_t, sh_par) > 0  # fmt: skip
-            if not ok:
+            if ok:
+                if stage != 0:  # the window: joined with the row's last one where they overlap
+                    lo, hi = t_par - hw, t_par + hw  # (the first test's rows cleared are not tested again)
+                    if lo <= win_hi[ri] and win_lo[ri] <= hi:
+                        win_lo[ri], win_hi[ri] = min(lo, win_lo[ri]), max(hi, win_hi[ri])
+                    else:
+                        win_lo[ri], win_hi[ri] = lo, hi
+            else:
                 if not t_collect:
                     result = code
                     break
@@ -1169,7 +1290,7 @@ def state_search(q, sp_out, ss_out, F, I, H):  # noqa: E741
     # single (True) and max_doubt (unused) as runtime values: as constants, numba would compile the
     # whole search a second time for them
     single, most = q.shape[0] >= 0, q.shape[0]
-    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, single, sp_out, most, sp_out, ss_out, _unpack(F, I, H))
+    n_doubt, _, n_sp, n_ss = _search(q, q, 1.0, 1.0, single, sp_out, most, sp_out, ss_out, F, I, H)
     return n_doubt < 0, n_sp, n_ss
 
 
@@ -1202,7 +1323,7 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, F, I, H)
     """
     single = q1.shape[0] < 0  # False, as a runtime value (see state_search)
     n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, doubt,
-                                    doubt, _unpack(F, I, H))  # fmt: skip
+                                    doubt, F, I, H)  # fmt: skip
     return n_doubt, states
 
 
