@@ -315,6 +315,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
     S, sp_pair, sp_g, sp_o = len(A[7]), A[15], A[16], A[17]
     nj = len(A[0])
     R, p, X = np.empty((nj, 3, 3)), np.empty((nj, 3)), np.empty((len(A[5]), 3))
+    Y = np.empty((4, 3))  # GJK's simplex
     hd, data = ch.hmodel.createData(), r.model.createData()
     cm, gd = r.collision_model, r.collision_model.createData()
     hits = gaps = 0
@@ -335,7 +336,8 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
             c, j = X[S + g], A[5][S + g]
             gap, _ = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local, *A[11:15], *c)
             start = c - np.array(_shape_center(o, A[12], A[13]))
-            fw = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start, -1, -1)[0]
+            fw = _gjk_gap(False, j, g, j, g, o, R, p, hv_local, *graph, *A[11:15], np.inf, *start, -1, -1, Y)
+            fw = fw[0]
             for lb in (gap, fw):
                 if lb <= 0:
                     continue  # the hulls' distance is at most the meshes' (the meshes' only where needed)
@@ -351,7 +353,7 @@ def test_hull_vertices_bound_distances_and_prove_only_real_collisions(world):
                 continue
             ja, jb = A[5][S + a], A[5][S + b]
             d = X[S + a] - X[S + b]
-            fw = _gjk_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d, -1, -1)[0]
+            fw = _gjk_gap(True, ja, a, jb, b, 0, R, p, hv_local, *graph, *A[11:15], np.inf, *d, -1, -1, Y)[0]
             if fw > 0:
                 k = int(A[18][row])
                 d = pin.computeDistance(ch.hmodel, hd, k).min_distance
@@ -401,6 +403,7 @@ def test_gjk_bound_converges_to_the_point_hull_distance(world):
     hv_first, hv_count, hv_local = ch._kmotion[4:7]
     graph = ch._kmotion[10:13]
     R, p = np.tile(np.eye(3), (2, 1, 1)), np.zeros((2, 3))
+    Y = np.empty((4, 3))
     # the point: a static sphere of radius 0 (x_shape = x + t)
     kind, sR, par = np.array([2]), np.eye(3)[None], np.zeros((1, 3))
     rng = np.random.default_rng(3)
@@ -423,11 +426,11 @@ def test_gjk_bound_converges_to_the_point_hull_distance(world):
             for start in ((*d, -1, -1), warm):
                 for thr in (exact - 1e-6, exact + 1e-3):  # asked to prove a little less, and more
                     lb = _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par, thr,
-                                  *start)[0]  # fmt: skip
+                                  *start, Y)[0]  # fmt: skip
                     assert lb <= exact + 1e-9, (g, lb, exact)
                 tried += 1
                 converged += _gjk_gap(False, 1, g, 1, g, 0, R, p, hv_local, *graph, kind, sR, -P[None], par,
-                                      exact - 1e-6, *start)[0] > exact - 1e-6  # fmt: skip
+                                      exact - 1e-6, *start, Y)[0] > exact - 1e-6  # fmt: skip
     assert tried > 20
     assert converged == tried, (converged, tried)
     flat = np.column_stack([rng.normal(size=(30, 2)), np.zeros(30)])
@@ -453,6 +456,7 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
     nj = len(A[0])
     R, p, X = np.empty((nj, 3, 3)), np.empty((nj, 3)), np.empty((len(A[5]), 3))
     cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+    Y = np.empty((4, 3))
     hd = ch.hmodel.createData()
     by_pieces = checked = 0
     for q in _states(r, 7, 120):
@@ -476,7 +480,10 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
                 continue
             if pin.computeDistance(ch.hmodel, hd, int(k)).min_distance > 0:
                 continue  # the hulls are apart: the pieces are not needed
-            if _pieces_clear(ja, va, jb, vb, o, False, False, 0.0, R, p, *Mo[4:7], *Mo[10:17], *A[11:15]) > 0:
+            res = _pieces_clear(
+                ja, va, jb, vb, o, False, False, 0.0, R, p, *Mo[4:7], *Mo[10:17], *A[11:15], Y
+            )
+            if res > 0:
                 assert pin.computeDistance(cm, gd, int(k)).min_distance > 0
                 by_pieces += 1
     assert checked > 0 and pc_count.any() == any(len(x) for x in ch._pieces)

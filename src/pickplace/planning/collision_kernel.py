@@ -628,7 +628,7 @@ def _closest_tri(a0, a1, a2, b0, b1, b2, c0, c1, c2):
 
 @njit(cache=True, nogil=True)
 def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-             sh_par, thr, d0, d1, d2, sa, sb):  # fmt: skip
+             sh_par, thr, d0, d1, d2, sa, sb, Y):  # fmt: skip
     """A lower bound on the distance between the hull A of vertex set ``ga`` (joint ``ja``) and B:
     static shape ``o`` (``pair`` False) or the hull of vertex set ``gb`` (joint ``jb``), that stops
     once it exceeds ``thr`` or can no longer do so.
@@ -641,7 +641,8 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
     tetrahedron's faces): on polytopes exact in a few steps, where Gilbert's first method (v on
     the segment [v, w] only) crawled along faces. The bound is valid whatever v is: the simplex
     only decides how fast it grows. ``(d0, d1, d2)``: the first direction, from B towards A;
-    ``sa``, ``sb``: the vertices the first climbs start from (-1: the set's seeds).
+    ``sa``, ``sb``: the vertices the first climbs start from (-1: the set's seeds); ``Y`` (4, 3):
+    scratch for the simplex (the caller's: an allocation a call was a fifth of its time).
 
     Returns ``(bound, v0, v1, v2, sa, sb)``: the bound, the last direction and support vertices
     (a warm start for the next call on a nearby state: see :func:`_search`).
@@ -651,7 +652,6 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
     farther along the direction, which is a farthest one on a convex polytope; a few dozen vertices
     read, not all of them. Written out here, not called: see :func:`_search`.
     """
-    Y = np.empty((4, 3))
     ny = 0
     v0, v1, v2 = d0, d1, d2  # a direction first; after one step the simplex's nearest point
     best = -np.inf
@@ -764,7 +764,7 @@ def _gjk_gap(pair, ja, ga, jb, gb, o, R, p, hv_local, hv_adj_first, hv_adj, hv_s
 @njit(cache=True, nogil=True)
 def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, hv_count, hv_local,
                   hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
-                  sh_par):  # fmt: skip
+                  sh_par, Y):  # fmt: skip
     """Whether vertex set ``va`` (joint ``ja``) and ``vb`` (joint ``jb``; -1: static primitive
     ``o``) are apart by more than ``thr``: their hulls (unless ``hulls_done``), then ``va``'s convex
     pieces against ``vb``'s hull and, where one of them is too near, against ``vb``'s pieces (the
@@ -784,7 +784,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[va] - vs_r[vb] > thr:
                 return 1
             if _gjk_gap(yes, ja, va, jb, vb, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
-                        sh_R, sh_t, sh_par, thr, e0, e1, e2, -1, -1)[0] > thr:  # fmt: skip
+                        sh_R, sh_t, sh_par, thr, e0, e1, e2, -1, -1, Y)[0] > thr:  # fmt: skip
                 return 1
         if pc_count[va] == 0:
             if pc_count[vb] == 0:
@@ -799,7 +799,8 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
                 continue
             c0, c1, c2 = _shape_center(o, sh_R, sh_t)
             if _gjk_gap(no, ja, pa, ja, pa, o, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind,
-                        sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2, -1, -1)[0] > thr:  # fmt: skip
+                        sh_R, sh_t, sh_par, thr, ca0 - c0, ca1 - c1, ca2 - c2, -1, -1,
+                        Y)[0] > thr:  # fmt: skip
                 continue
             f, n = hv_first[pa], hv_count[pa]
             if find_hit and _inside_any(o, ja, f, n, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par):
@@ -811,7 +812,7 @@ def _pieces_clear(ja, va, jb, vb, o, hulls_done, find_hit, thr, R, p, hv_first, 
             e0, e1, e2 = ca0 - cb0, ca1 - cb1, ca2 - cb2
             if math.sqrt(e0 * e0 + e1 * e1 + e2 * e2) - vs_r[pa] - vs_r[w] > thr or _gjk_gap(
                 yes, ja, pa, jb, w, zero, R, p, hv_local, hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R, sh_t,
-                sh_par, thr, e0, e1, e2, -1, -1)[0] > thr:  # fmt: skip
+                sh_par, thr, e0, e1, e2, -1, -1, Y)[0] > thr:  # fmt: skip
                 if pb < 0:
                     break  # apart from b's whole hull
                 continue
@@ -970,6 +971,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     wv = np.empty((Ps + Pm, 3))
     wsa = np.full(Ps + Pm, -1, np.int64)
     wsb = np.full(Ps + Pm, -1, np.int64)
+    Y = np.empty((4, 3))  # GJK's simplex
     hint = -1
     n_doubt = 0
     states = 0
@@ -1066,7 +1068,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                             gap, c0, c1, c2, sa_, _ = _gjk_gap(no, j, g, j, g, o, R, p, hv_local,
                                                                hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
                                                                sh_t, sh_par, thr, c0, c1, c2, wsa[ri],
-                                                               -1)  # fmt: skip
+                                                               -1, Y)  # fmt: skip
                             if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
                                 wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri] = c0, c1, c2, sa_
                             ok = gap > thr
@@ -1085,7 +1087,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                                                     t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
                                                     hv_count, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
                                                     vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
-                                                    sh_par)  # fmt: skip
+                                                    sh_par, Y)  # fmt: skip
                                 if res < 0:
                                     hit = True
                                     break
@@ -1169,7 +1171,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                                                                  pt_joint[S + gb], gb, zero, R, p, hv_local,
                                                                  hv_adj_first, hv_adj, hv_seed, sh_kind,
                                                                  sh_R, sh_t, sh_par, thr, c0, c1, c2,
-                                                                 wsa[ri], wsb[ri])  # fmt: skip
+                                                                 wsa[ri], wsb[ri], Y)  # fmt: skip
                             if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
                                 wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri], wsb[ri] = c0, c1, c2, sa_, sb_
                             ok = gap > thr
@@ -1179,7 +1181,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                                 ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
                                                    thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
                                                    hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
-                                                   sh_R, sh_t, sh_par) > 0  # fmt: skip
+                                                   sh_R, sh_t, sh_par, Y) > 0  # fmt: skip
             if ok:
                 if stage != 0:  # the window: joined with the row's last one where they overlap
                     lo, hi = t_par - hw, t_par + hw  # (the first test's rows cleared are not tested again)
