@@ -874,7 +874,10 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     places the joint frames and the geometry spheres' centres; a geometry's sphere points only
     when its spheres are tested. Static rows try the shape's bounding sphere before its frame;
     GJK starts from the row's last direction and support vertices (any direction gives a valid
-    bound; a near one converges in a step or two).
+    bound; a near one converges in a step or two). An interval end stopped by a static row near a
+    solid is probed at once (stage 3): that row alone, at the end itself (a sample), for a vertex
+    inside the solid, so a collision is found where it is rather than after everything before it
+    was cleared (replayed bookshelf_small_ur5 edges: 26 % fewer states); the probe reuses the state.
 
     Returns ``(n_doubt, states, n_sp, n_ss)``: see :func:`edge_search`; single: ``n_doubt`` -1 for a
     hit, and the rows not cleared in ``sp_out[:n_sp]``, ``ss_out[:n_ss]``.
@@ -945,10 +948,10 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     X = np.empty((pt_joint.shape[0], 3))
     q = np.empty(nq)
     # the row lists (see above) and their lengths
-    sp_l = np.empty((3, Ps), np.int64)
-    ss_l = np.empty((3, Pm), np.int64)
-    n_spl = np.zeros(3, np.int64)
-    n_ssl = np.zeros(3, np.int64)
+    sp_l = np.empty((4, Ps), np.int64)  # (3: the one row of a probe)
+    ss_l = np.empty((4, Pm), np.int64)
+    n_spl = np.zeros(4, np.int64)
+    n_ssl = np.zeros(4, np.int64)
     for i in range(Ps):
         sp_l[0, i] = i
     for i in range(Pm):
@@ -975,9 +978,10 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     hint = -1
     n_doubt = 0
     states = 0
+    fk_t = -1.0  # the edge parameter of the state placed last
     # the first test: the edge's middle, every row, for the whole edge (the rows it clears drop out
     # of every later test: on a free edge most pairs are far from each other); single: at q1
-    stage = 0  # of the test: 0 the first, 1 an interval's end, 2 a top interval's middle
+    stage = 0  # of the test: 0 the first, 1 an interval's end, 2 a top interval's middle, 3 a probe
     t_par, delta, t_in, t_out, t_collect = 0.5, 0.5, 0, 1, True
     t_sample = n_fine % 2 == 0
     if single:
@@ -996,7 +1000,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     while True:
         # ---- the pair test at q1 + t_par * dq ----
         t_lo, t_hi = t_par - delta, t_par + delta
-        fk = False
+        fk = False  # the state placed for this test (or still, from the last one at t_par)
         n_s = n_spl[t_in]
         n_sp = 0
         n_ss = 0
@@ -1013,13 +1017,14 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             ri = code if code >= 0 else Ps - code - 2
             if win_lo[ri] <= t_lo and t_hi <= win_hi[ri]:
                 continue  # proven clear there already
-            if not fk:
+            if not fk and t_par != fk_t:
                 for j in range(nq):
                     q[j] = q1[j] + t_par * dq[j]
                 states += 1
                 _fk_frames(q, parents, M, idx_q, jkind, axes, R, p)
                 _place(S, S + G, pt_joint, pt_local, R, p, X)  # the geometry spheres' centres
-                fk = True
+                fk_t = t_par
+            fk = True
             ok = True
             hw = delta  # the half width of the window the test proves, at least delta
             if code >= 0:  # static row: the geometry's sphere, its table, its spheres
@@ -1231,10 +1236,18 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             else:
                 hint = result
                 ei = 3  # the interval is not cleared
-        else:  # a top interval's middle: the rows it clears for the whole of it drop out of its halves
+                g, o = sp_g[max(result, 0)], sp_o[max(result, 0)]
+                if result >= 0 and hv_count[g] > 0 and hv_surf[g] == 1 and sh_solid[o] == 1:
+                    # a probe: the row that stopped it, at the end itself (a sample), for a vertex
+                    # inside the solid (a collision found here, not after everything before it)
+                    stage, delta, t_in = 3, 0.0, 3
+                    sp_l[3, 0], n_spl[3], n_ssl[3] = result, 1, 0
+                    continue
+        elif stage == 2:  # a top interval's middle: the rows it clears for all of it leave its halves
             n_spl[2], n_ssl[2] = n_sp, n_ss
             cur = 2
             ei = 2 if n_sp + n_ss == 0 else 4
+        # (stage 3, a probe that found no collision: the interval stays not cleared, ei 3)
         # ---- the next test: the intervals of the top intervals, first to last, coarse to fine ----
         while True:
             if ei == 3:  # not cleared: a top interval's middle first, then halved
