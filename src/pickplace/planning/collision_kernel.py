@@ -279,6 +279,22 @@ def _unpack(F, I, H):  # noqa: E741
 
 # inlined (numba IR): per call one reference count change per array argument, not two (see _search)
 @njit(cache=True, inline="always")
+def _mul33(A, i, B, k):
+    """The nine entries, row by row, of ``A[i][:3, :3] @ B[k][:3, :3]`` (stacks of 3x3 or 4x4)."""
+    return (
+        A[i, 0, 0] * B[k, 0, 0] + A[i, 0, 1] * B[k, 1, 0] + A[i, 0, 2] * B[k, 2, 0],
+        A[i, 0, 0] * B[k, 0, 1] + A[i, 0, 1] * B[k, 1, 1] + A[i, 0, 2] * B[k, 2, 1],
+        A[i, 0, 0] * B[k, 0, 2] + A[i, 0, 1] * B[k, 1, 2] + A[i, 0, 2] * B[k, 2, 2],
+        A[i, 1, 0] * B[k, 0, 0] + A[i, 1, 1] * B[k, 1, 0] + A[i, 1, 2] * B[k, 2, 0],
+        A[i, 1, 0] * B[k, 0, 1] + A[i, 1, 1] * B[k, 1, 1] + A[i, 1, 2] * B[k, 2, 1],
+        A[i, 1, 0] * B[k, 0, 2] + A[i, 1, 1] * B[k, 1, 2] + A[i, 1, 2] * B[k, 2, 2],
+        A[i, 2, 0] * B[k, 0, 0] + A[i, 2, 1] * B[k, 1, 0] + A[i, 2, 2] * B[k, 2, 0],
+        A[i, 2, 0] * B[k, 0, 1] + A[i, 2, 1] * B[k, 1, 1] + A[i, 2, 2] * B[k, 2, 1],
+        A[i, 2, 0] * B[k, 0, 2] + A[i, 2, 1] * B[k, 1, 2] + A[i, 2, 2] * B[k, 2, 2],
+    )
+
+
+@njit(cache=True, inline="always")
 def _fk_frames(q, parents, M, idx_q, jkind, axes, R, p):
     """Joint frames ``R`` (nj, 3, 3), ``p`` (nj, 3) at ``q``: each the parent's, times the joint's
     fixed placement ``M`` (nj, 4, 4), times its motion (a rotation about ``axes[j]`` for
@@ -291,15 +307,7 @@ def _fk_frames(q, parents, M, idx_q, jkind, axes, R, p):
         p[0, a] = 0.0
     for j in range(1, parents.shape[0]):
         pa = parents[j]
-        r00 = R[pa, 0, 0] * M[j, 0, 0] + R[pa, 0, 1] * M[j, 1, 0] + R[pa, 0, 2] * M[j, 2, 0]
-        r01 = R[pa, 0, 0] * M[j, 0, 1] + R[pa, 0, 1] * M[j, 1, 1] + R[pa, 0, 2] * M[j, 2, 1]
-        r02 = R[pa, 0, 0] * M[j, 0, 2] + R[pa, 0, 1] * M[j, 1, 2] + R[pa, 0, 2] * M[j, 2, 2]
-        r10 = R[pa, 1, 0] * M[j, 0, 0] + R[pa, 1, 1] * M[j, 1, 0] + R[pa, 1, 2] * M[j, 2, 0]
-        r11 = R[pa, 1, 0] * M[j, 0, 1] + R[pa, 1, 1] * M[j, 1, 1] + R[pa, 1, 2] * M[j, 2, 1]
-        r12 = R[pa, 1, 0] * M[j, 0, 2] + R[pa, 1, 1] * M[j, 1, 2] + R[pa, 1, 2] * M[j, 2, 2]
-        r20 = R[pa, 2, 0] * M[j, 0, 0] + R[pa, 2, 1] * M[j, 1, 0] + R[pa, 2, 2] * M[j, 2, 0]
-        r21 = R[pa, 2, 0] * M[j, 0, 1] + R[pa, 2, 1] * M[j, 1, 1] + R[pa, 2, 2] * M[j, 2, 1]
-        r22 = R[pa, 2, 0] * M[j, 0, 2] + R[pa, 2, 1] * M[j, 1, 2] + R[pa, 2, 2] * M[j, 2, 2]
+        r00, r01, r02, r10, r11, r12, r20, r21, r22 = _mul33(R, pa, M, j)
         for a in range(3):
             p[j, a] = p[pa, a] + (R[pa, a, 0] * M[j, 0, 3] + R[pa, a, 1] * M[j, 1, 3]
                                   + R[pa, a, 2] * M[j, 2, 3])  # fmt: skip
@@ -512,15 +520,7 @@ def _hull_gap(o, j, first, count, R, p, hv_local, sh_kind, sh_R, sh_t, sh_par, c
     and the radial direction to the centre (a cylinder), the direction to the centre (a sphere).
     """
     # vertex y = A v + b in the shape's frame: A = sh_R[o] R[j], b = sh_R[o] p[j] + sh_t[o]
-    a00 = sh_R[o, 0, 0] * R[j, 0, 0] + sh_R[o, 0, 1] * R[j, 1, 0] + sh_R[o, 0, 2] * R[j, 2, 0]
-    a01 = sh_R[o, 0, 0] * R[j, 0, 1] + sh_R[o, 0, 1] * R[j, 1, 1] + sh_R[o, 0, 2] * R[j, 2, 1]
-    a02 = sh_R[o, 0, 0] * R[j, 0, 2] + sh_R[o, 0, 1] * R[j, 1, 2] + sh_R[o, 0, 2] * R[j, 2, 2]
-    a10 = sh_R[o, 1, 0] * R[j, 0, 0] + sh_R[o, 1, 1] * R[j, 1, 0] + sh_R[o, 1, 2] * R[j, 2, 0]
-    a11 = sh_R[o, 1, 0] * R[j, 0, 1] + sh_R[o, 1, 1] * R[j, 1, 1] + sh_R[o, 1, 2] * R[j, 2, 1]
-    a12 = sh_R[o, 1, 0] * R[j, 0, 2] + sh_R[o, 1, 1] * R[j, 1, 2] + sh_R[o, 1, 2] * R[j, 2, 2]
-    a20 = sh_R[o, 2, 0] * R[j, 0, 0] + sh_R[o, 2, 1] * R[j, 1, 0] + sh_R[o, 2, 2] * R[j, 2, 0]
-    a21 = sh_R[o, 2, 0] * R[j, 0, 1] + sh_R[o, 2, 1] * R[j, 1, 1] + sh_R[o, 2, 2] * R[j, 2, 1]
-    a22 = sh_R[o, 2, 0] * R[j, 0, 2] + sh_R[o, 2, 1] * R[j, 1, 2] + sh_R[o, 2, 2] * R[j, 2, 2]
+    a00, a01, a02, a10, a11, a12, a20, a21, a22 = _mul33(sh_R, o, R, j)
     b0 = sh_R[o, 0, 0] * p[j, 0] + sh_R[o, 0, 1] * p[j, 1] + sh_R[o, 0, 2] * p[j, 2] + sh_t[o, 0]
     b1 = sh_R[o, 1, 0] * p[j, 0] + sh_R[o, 1, 1] * p[j, 1] + sh_R[o, 1, 2] * p[j, 2] + sh_t[o, 1]
     b2 = sh_R[o, 2, 0] * p[j, 0] + sh_R[o, 2, 1] * p[j, 1] + sh_R[o, 2, 2] * p[j, 2] + sh_t[o, 2]
@@ -1027,7 +1027,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             fk = True
             ok = True
             hw = delta  # the half width of the window the test proves, at least delta
-            if code >= 0:  # static row: the geometry's sphere, its table, its spheres
+            if code >= 0:  # a static row: the geometry's sphere (the shape's bounding sphere first)
                 k, g, o = sp_pair[code], sp_g[code], sp_o[code]
                 e0, e1, e2 = X[S + g, 0] - sh_c[o, 0], X[S + g, 1] - sh_c[o, 1], X[S + g, 2] - sh_c[o, 2]
                 ee = e0 * e0 + e1 * e1 + e2 * e2
@@ -1042,63 +1042,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                     near = m - delta * ginf[g] < 0.0
                     if not near:
                         hw = _reach(m, ginf[g])
-                if near:
-                    t = tb_of[k]
-                    lb = -1.0
-                    if t >= 0:
-                        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                    if lb - delta * psweep[k] >= 0.0:
-                        hw = _reach(lb, psweep[k])
-                    else:
-                        hw = np.inf
-                        if g_at[g] != states:  # the geometry's spheres, once a state
-                            g_at[g] = states
-                            _place(g_first[g], g_first[g] + g_count[g], pt_joint, pt_local, R, p, X)
-                        for s in range(g_first[g], g_first[g] + g_count[g]):
-                            d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
-                            d -= s_radius[s]
-                            if d - delta * sinf[s] < 0.0:
-                                ok = False
-                                break
-                            hw = min(hw, _reach(d, sinf[s]))
-                        if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
-                            # the hull's distance (GJK, from the row's last direction and vertex)
-                            thr = delta * hinf[g]
-                            j = pt_joint[S + g]
-                            if wsa[ri] >= 0:
-                                c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
-                            else:
-                                c0, c1, c2 = _shape_center(o, sh_R, sh_t)
-                                c0, c1, c2 = X[S + g, 0] - c0, X[S + g, 1] - c1, X[S + g, 2] - c2
-                            gap, c0, c1, c2, sa_, _ = _gjk_gap(no, j, g, j, g, o, R, p, hv_local,
-                                                               hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
-                                                               sh_t, sh_par, thr, c0, c1, c2, wsa[ri],
-                                                               -1, Y)  # fmt: skip
-                            if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
-                                wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri] = c0, c1, c2, sa_
-                            ok = gap > thr
-                            if ok:
-                                hw = _reach(gap, hinf[g])
-                            elif t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
-                                # a vertex inside the solid: a collision
-                                gap, inside = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local,
-                                                        sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
-                                                        X[S + g, 1], X[S + g, 2])  # fmt: skip
-                                if inside:
-                                    hit = True
-                                    break
-                            if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
-                                res = _pieces_clear(pt_joint[S + g], g, zero, sh_vs[o], o, no,
-                                                    t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
-                                                    hv_count, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
-                                                    vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
-                                                    sh_par, Y)  # fmt: skip
-                                if res < 0:
-                                    hit = True
-                                    break
-                                ok = res > 0
-                                hw = delta
-            else:  # self row: geometry spheres, table, each geometry's spheres against the other's
+            else:  # a self row: the two geometry spheres
                 i = -code - 2
                 k, ga, gb = ss_pair[i], ss_a[i], ss_b[i]
                 xa0, xa1, xa2 = X[S + ga, 0], X[S + ga, 1], X[S + ga, 2]
@@ -1107,86 +1051,136 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                 Rb = gb_radius[gb] + delta * ssb_inf[i]
                 d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
                 dd = d0 * d0 + d1 * d1 + d2 * d2
-                if dd >= (Ra + Rb) * (Ra + Rb):
+                near = dd < (Ra + Rb) * (Ra + Rb)
+                if not near:
                     hw = _reach(math.sqrt(dd) - gb_radius[ga] - gb_radius[gb], ssa_inf[i] + ssb_inf[i])
-                else:
-                    t = tb_of[k]
-                    lb = -1.0
-                    if t >= 0:
-                        lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
+            if near:  # the pair's distance table
+                t = tb_of[k]
+                if t >= 0:
+                    lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
                     if lb - delta * psweep[k] >= 0.0:
+                        near = False
                         hw = _reach(lb, psweep[k])
+            if near and code >= 0:  # a static row's spheres, hull, pieces
+                hw = np.inf
+                if g_at[g] != states:  # the geometry's spheres, once a state
+                    g_at[g] = states
+                    _place(g_first[g], g_first[g] + g_count[g], pt_joint, pt_local, R, p, X)
+                for s in range(g_first[g], g_first[g] + g_count[g]):
+                    d = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[s, 0], X[s, 1], X[s, 2])
+                    d -= s_radius[s]
+                    if d - delta * sinf[s] < 0.0:
+                        ok = False
+                        break
+                    hw = min(hw, _reach(d, sinf[s]))
+                if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
+                    # the hull's distance (GJK, from the row's last direction and vertex)
+                    thr = delta * hinf[g]
+                    j = pt_joint[S + g]
+                    if wsa[ri] >= 0:
+                        c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
                     else:
-                        for gg in (ga, gb):
-                            if g_at[gg] != states:
-                                g_at[gg] = states
-                                _place(g_first[gg], g_first[gg] + g_count[gg], pt_joint, pt_local, R, p, X)
-                        if not rate_at[i]:
-                            rate_at[i] = True
-                            for s in range(g_count[ga]):
-                                x = 0.0
-                                for j in range(nq):
-                                    x += ss_ma[i, j] * L[g_first[ga] + s, j] * absdq[j]
-                                ssa_rate[i, s] = x
-                            for s in range(g_count[gb]):
-                                x = 0.0
-                                for j in range(nq):
-                                    x += ss_mb[i, j] * L[g_first[gb] + s, j] * absdq[j]
-                                ssb_rate[i, s] = x
-                        # b's spheres near a's geometry sphere, then a's spheres near b's against those
-                        fb = g_first[gb]
-                        n_c = 0
-                        for sb in range(g_count[gb]):
-                            rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
-                            d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
-                            if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
-                                scratch[n_c] = rb
-                                cand[n_c] = fb + sb
-                                n_c += 1
-                        fa = g_first[ga]
-                        for sa in range(g_count[ga] if n_c > 0 else 0):
-                            ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
-                            d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
-                            if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
-                                continue
-                            for cc in range(n_c):
-                                sb = cand[cc]
-                                d0 = X[fa + sa, 0] - X[sb, 0]
-                                d1 = X[fa + sa, 1] - X[sb, 1]
-                                d2 = X[fa + sa, 2] - X[sb, 2]
-                                rr = ra + scratch[cc]
-                                if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
-                                    ok = False
-                                    break
-                            if not ok:
-                                break
-                        if (
-                            not ok
-                            and hv_count[ga] > 0
-                            and hv_count[gb] > 0
-                            and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
-                        ):
-                            # the hulls' distance
-                            thr = delta * (hsa_inf[i] + hsb_inf[i])
-                            if wsa[ri] >= 0:
-                                c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
-                            else:
-                                c0, c1, c2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
-                            gap, c0, c1, c2, sa_, sb_ = _gjk_gap(yes, pt_joint[S + ga], ga,
-                                                                 pt_joint[S + gb], gb, zero, R, p, hv_local,
-                                                                 hv_adj_first, hv_adj, hv_seed, sh_kind,
-                                                                 sh_R, sh_t, sh_par, thr, c0, c1, c2,
-                                                                 wsa[ri], wsb[ri], Y)  # fmt: skip
-                            if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
-                                wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri], wsb[ri] = c0, c1, c2, sa_, sb_
-                            ok = gap > thr
-                            if ok:
-                                hw = _reach(gap, hsa_inf[i] + hsb_inf[i])
-                            elif pc_count[ga] > 0 or pc_count[gb] > 0:
-                                ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
-                                                   thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
-                                                   hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
-                                                   sh_R, sh_t, sh_par, Y) > 0  # fmt: skip
+                        c0, c1, c2 = _shape_center(o, sh_R, sh_t)
+                        c0, c1, c2 = X[S + g, 0] - c0, X[S + g, 1] - c1, X[S + g, 2] - c2
+                    gap, c0, c1, c2, sa_, _ = _gjk_gap(no, j, g, j, g, o, R, p, hv_local,
+                                                       hv_adj_first, hv_adj, hv_seed, sh_kind, sh_R,
+                                                       sh_t, sh_par, thr, c0, c1, c2, wsa[ri],
+                                                       -1, Y)  # fmt: skip
+                    if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
+                        wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri] = c0, c1, c2, sa_
+                    ok = gap > thr
+                    if ok:
+                        hw = _reach(gap, hinf[g])
+                    elif t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
+                        # a vertex inside the solid: a collision
+                        gap, inside = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local,
+                                                sh_kind, sh_R, sh_t, sh_par, X[S + g, 0],
+                                                X[S + g, 1], X[S + g, 2])  # fmt: skip
+                        if inside:
+                            hit = True
+                            break
+                    if not ok and (sh_vs[o] >= 0 or pc_count[g] > 0):  # a static mesh; pieces
+                        res = _pieces_clear(pt_joint[S + g], g, zero, sh_vs[o], o, no,
+                                            t_sample and sh_solid[o] == 1, thr, R, p, hv_first,
+                                            hv_count, hv_local, hv_adj_first, hv_adj, hv_seed, vs_c,
+                                            vs_r, pc_first, pc_count, sh_kind, sh_R, sh_t,
+                                            sh_par, Y)  # fmt: skip
+                        if res < 0:
+                            hit = True
+                            break
+                        ok = res > 0
+                        hw = delta
+            elif near:  # a self row's: each geometry's spheres against the other's, hulls, pieces
+                for gg in (ga, gb):
+                    if g_at[gg] != states:
+                        g_at[gg] = states
+                        _place(g_first[gg], g_first[gg] + g_count[gg], pt_joint, pt_local, R, p, X)
+                if not rate_at[i]:
+                    rate_at[i] = True
+                    for s in range(g_count[ga]):
+                        x = 0.0
+                        for j in range(nq):
+                            x += ss_ma[i, j] * L[g_first[ga] + s, j] * absdq[j]
+                        ssa_rate[i, s] = x
+                    for s in range(g_count[gb]):
+                        x = 0.0
+                        for j in range(nq):
+                            x += ss_mb[i, j] * L[g_first[gb] + s, j] * absdq[j]
+                        ssb_rate[i, s] = x
+                # b's spheres near a's geometry sphere, then a's spheres near b's against those
+                fb = g_first[gb]
+                n_c = 0
+                for sb in range(g_count[gb]):
+                    rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
+                    d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
+                    if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
+                        scratch[n_c] = rb
+                        cand[n_c] = fb + sb
+                        n_c += 1
+                fa = g_first[ga]
+                for sa in range(g_count[ga] if n_c > 0 else 0):
+                    ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
+                    d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
+                    if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
+                        continue
+                    for cc in range(n_c):
+                        sb = cand[cc]
+                        d0 = X[fa + sa, 0] - X[sb, 0]
+                        d1 = X[fa + sa, 1] - X[sb, 1]
+                        d2 = X[fa + sa, 2] - X[sb, 2]
+                        rr = ra + scratch[cc]
+                        if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                            ok = False
+                            break
+                    if not ok:
+                        break
+                if (
+                    not ok
+                    and hv_count[ga] > 0
+                    and hv_count[gb] > 0
+                    and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
+                ):
+                    # the hulls' distance
+                    thr = delta * (hsa_inf[i] + hsb_inf[i])
+                    if wsa[ri] >= 0:
+                        c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
+                    else:
+                        c0, c1, c2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
+                    gap, c0, c1, c2, sa_, sb_ = _gjk_gap(yes, pt_joint[S + ga], ga,
+                                                         pt_joint[S + gb], gb, zero, R, p, hv_local,
+                                                         hv_adj_first, hv_adj, hv_seed, sh_kind,
+                                                         sh_R, sh_t, sh_par, thr, c0, c1, c2,
+                                                         wsa[ri], wsb[ri], Y)  # fmt: skip
+                    if c0 * c0 + c1 * c1 + c2 * c2 > 1e-24:
+                        wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri], wsb[ri] = c0, c1, c2, sa_, sb_
+                    ok = gap > thr
+                    if ok:
+                        hw = _reach(gap, hsa_inf[i] + hsb_inf[i])
+                    elif pc_count[ga] > 0 or pc_count[gb] > 0:
+                        ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
+                                           thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
+                                           hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count, sh_kind,
+                                           sh_R, sh_t, sh_par, Y) > 0  # fmt: skip
             if ok:
                 if stage != 0:  # the window: joined with the row's last one where they overlap
                     lo, hi = t_par - hw, t_par + hw  # (the first test's rows cleared are not tested again)
