@@ -25,6 +25,7 @@ from dataclasses import dataclass
 
 import numpy as np
 from numba import njit
+from numpy.lib.stride_tricks import as_strided
 from numpy.typing import NDArray
 
 __all__ = ["KernelModel", "build_kernel_model", "kernel_margins", "edge_search", "state_search", "warm_up"]
@@ -250,14 +251,20 @@ def _v1(A, H, k):
 
 @njit(cache=True, inline="always")
 def _v2(A, H, k):
-    """Array ``k``, two-dimensional (see :func:`_v1`)."""
-    return A[H[k, 0] : H[k, 0] + H[k, 1] * H[k, 2]].reshape((H[k, 1], H[k, 2]))
+    """Array ``k``, two-dimensional (see :func:`_v1`): strides set, not a reshape (a call into
+    numba's runtime, ~27 ns a view, half of the 48 views' cost).
+    """
+    z = A.itemsize
+    return as_strided(A[H[k, 0] :], shape=(H[k, 1], H[k, 2]), strides=(H[k, 2] * z, z))
 
 
 @njit(cache=True, inline="always")
 def _v3(A, H, k):
-    """Array ``k``, three-dimensional (see :func:`_v1`)."""
-    return A[H[k, 0] : H[k, 0] + H[k, 1] * H[k, 2] * H[k, 3]].reshape((H[k, 1], H[k, 2], H[k, 3]))
+    """Array ``k``, three-dimensional (see :func:`_v2`)."""
+    z = A.itemsize
+    return as_strided(
+        A[H[k, 0] :], shape=(H[k, 1], H[k, 2], H[k, 3]), strides=(H[k, 2] * H[k, 3] * z, H[k, 3] * z, z)
+    )
 
 
 @njit(cache=True, inline="always")
