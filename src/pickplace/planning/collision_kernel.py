@@ -866,7 +866,8 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     the convex pieces; where GJK fails at a sample, :func:`_hull_gap` looks for a vertex inside.
 
     The rows tested come from list ``t_in`` of ``sp_l``/``ss_l`` (0 every row, 1 the rows the
-    edge's middle left, 2 those a top interval's middle left). Not ``t_collect``: the test stops at
+    edge's middle left, 2 those a top interval's middle left, 3 a probe's one row). Not
+    ``t_collect``: the test stops at
     the first row not cleared (``code``: ``r >= 0`` static row ``r``, ``-(r + 2)`` self row ``r``;
     -1 every row cleared), the one that stopped the last test (``hint``) tried first. ``t_collect``:
     every row is tested and those not cleared are written to list ``t_out``. ``hit``: a surface
