@@ -1008,7 +1008,6 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     while True:
         # ---- the pair test at q1 + t_par * dq ----
         t_lo, t_hi = t_par - delta, t_par + delta
-        fk = False  # the state placed for this test (or still, from the last one at t_par)
         n_s = n_spl[t_in]
         n_sp = 0
         n_ss = 0
@@ -1025,14 +1024,13 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             ri = code if code >= 0 else Ps - code - 2
             if win_lo[ri] <= t_lo and t_hi <= win_hi[ri]:
                 continue  # proven clear there already
-            if not fk and t_par != fk_t:
+            if t_par != fk_t:  # place the state (a probe's is still placed)
                 for j in range(nq):
                     q[j] = q1[j] + t_par * dq[j]
                 states += 1
                 _fk_frames(q, parents, M, idx_q, jkind, axes, R, p)
                 _place(S, S + G, pt_joint, pt_local, R, p, X)  # the geometry spheres' centres
                 fk_t = t_par
-            fk = True
             ok = True
             hw = delta  # the half width of the window the test proves, at least delta
             if code >= 0:  # a static row: the geometry's sphere (the shape's bounding sphere first)
@@ -1060,7 +1058,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                 d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
                 dd = d0 * d0 + d1 * d1 + d2 * d2
                 near = dd < (Ra + Rb) * (Ra + Rb)
-                if not near:
+                if not near and stage != 0:  # (the first test's rows cleared are not tested again)
                     hw = _reach(math.sqrt(dd) - gb_radius[ga] - gb_radius[gb], ssa_inf[i] + ssb_inf[i])
             if near:  # the pair's distance table
                 t = tb_of[k]
