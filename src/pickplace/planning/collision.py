@@ -105,6 +105,11 @@ _SPHERES_MOST = 40
 # demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
 _MOST_DOUBTS = 16
 _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps checked exactly first
+# m: an edge's first intervals are as long as keeps every pair's motion over half of one below this.
+# The rows' windows (collision_kernel._search) carry a test's proof past its interval, so long
+# intervals cost little where they fail: replayed default-cell PRM edges, kernel alone, 114-121 ->
+# 87-95 us an edge at 0.03 -> 0.24 (0.12: 88, 0.5: 101); MBM RRT-Connect edges unchanged
+_COARSE_M = 0.24
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -1165,7 +1170,7 @@ class CollisionChecker:
         return res
 
     def edge_free(
-        self, q1: ArrayLike, q2: ArrayLike, resolution: float, coarse_inflation_m: float = 0.03
+        self, q1: ArrayLike, q2: ArrayLike, resolution: float, coarse_inflation_m: float = _COARSE_M
     ) -> bool:
         """True when the straight joint-space edge ``q1 -> q2`` is collision-free.
 
