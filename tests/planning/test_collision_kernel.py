@@ -229,54 +229,6 @@ def test_motion_bounds_hold_along_edges(tmp_path):
         assert worst > 0.3, f"{label}: the bounds are never approached ({worst:.2f}), check the test"
 
 
-def test_motion_bounds_at_a_state_hold_along_edges(tmp_path):
-    """The kernel's motion bound at a state (``_search``): within ``h`` of edge parameter ``t``, a
-    point at distance ``rho`` from its geometry's centre moves at most ``h * (b + rho * w) + h**2 *
-    c / 2``, with ``b`` the centre's lever arms about the joint axes at a reference state ``t0``
-    (times ``|dq|``) grown by ``c * |t - t0|``, ``w`` the revolute joints' ``|dq|``, ``c`` from
-    ``g_C``. Checked on every sphere centre (``rho`` its distance from the centre) of the same robots
-    as above, on edges of up to 3 rad a joint (where the growth term matters), and it is far
-    tighter than the worst case over every configuration somewhere.
-    """
-    from pickplace.planning.collision_kernel import build_kernel_model
-
-    rng = np.random.default_rng(5)
-    for label, robot in [*_robots_for_containment(), _odd_robot(tmp_path)]:
-        ch = CollisionChecker(robot)
-        km = build_kernel_model(ch)
-        S = len(km.s_radius)
-        rev = np.array([km.jkind[j] == 1 for j in km.q_joint])
-        best = np.inf
-        for _ in range(30):
-            a = robot.random_q(rng)
-            b = np.clip(a + rng.uniform(-3.0, 3.0, robot.nq), robot.lower, robot.upper)
-            ad = np.abs(b - a)
-            t0, t = rng.uniform(0, 1, 2)
-            h = rng.uniform(0.0, 0.5)
-            s = np.clip(np.linspace(t - h, t + h, 61), 0.0, 1.0)
-            R0, p0 = ch.joint_frames((a + t0 * (b - a))[None])
-            C0 = ch._centers(R0, p0)[0, S:]  # (G, 3) the geometries' centres at t0
-            X = ch._centers(*ch.joint_frames(a + np.append(s, t)[:, None] * (b - a)))  # (62, S + G, 3)
-            for g in range(len(km.gb_radius)):
-                lever = np.zeros(robot.nq)
-                for j in np.flatnonzero(km.g_chain[g]):
-                    jj = km.q_joint[j]
-                    u = R0[0, jj] @ km.axes[jj]
-                    lever[j] = np.linalg.norm(np.cross(u, C0[g] - p0[0, jj])) if rev[j] else 1.0
-                c = float(ad @ km.g_C[g] @ ad)
-                bb = float(lever @ ad) + c * abs(t - t0)
-                w = float(ad[rev & (km.g_chain[g] > 0)].sum())
-                for sp in range(km.g_first[g], km.g_first[g] + km.g_count[g]):
-                    rho = np.linalg.norm(X[-1, sp] - X[-1, S + g])
-                    moved = np.linalg.norm(X[:-1, sp] - X[-1, sp], axis=1).max()
-                    bound = h * (bb + rho * w) + 0.5 * h * h * c
-                    assert moved <= bound + 1e-9, (label, g, moved, bound)
-                    worst = h * float(km.L[sp] @ ad)
-                    if moved > 1e-3:
-                        best = min(best, bound / worst)
-        assert best < 0.5, f"{label}: never tighter than the worst case ({best:.2f}), check the test"
-
-
 def test_pair_motion_bounds_hold_for_the_exact_distance():
     """``Wp`` (P, nq) bounds how fast each pair's exact (mesh) distance changes, self pairs through
     the joints that move one geometry relative to the other only: ``|d(b) - d(a)| <= Wp @ |b - a|``

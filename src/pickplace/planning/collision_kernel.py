@@ -96,11 +96,6 @@ class KernelModel:
     pc_first: NDArray[np.int64]  # (V,) the vertex sets of a set's convex pieces: first, count
     pc_count: NDArray[np.int64]  # (V,)
     sh_vs: NDArray[np.int64]  # (O,) vertex set of a static mesh's hull (world frame), -1 primitives
-    # the motion bound at a state (_search): a point of geometry g moves per unit of joint j at its
-    # distance from j's axis there, plus what the joints after j move it by meanwhile
-    q_joint: NDArray[np.int64]  # (nq,) the joint of each configuration entry
-    g_chain: NDArray[np.float64]  # (G, nq) 1 for the joints that move geometry g
-    g_C: NDArray[np.float64]  # (G, nq, nq) [j, i]: Lmax[g, i] where j is revolute, i after j on g's chain
     n_pairs: int
 
     def args(self) -> tuple:
@@ -118,16 +113,16 @@ class KernelModel:
         return (self.L, self.Lg, self.ss_ma, self.ss_mb, self.hv_first, self.hv_count, self.hv_local,
                 self.hv_surf, self.sh_solid, self.Lh, self.hv_adj_first, self.hv_adj,
                 self.hv_seed, self.vs_c, self.vs_r, self.pc_first, self.pc_count,
-                self.sh_vs, self.q_joint, self.g_chain, self.g_C)  # fmt: skip
+                self.sh_vs)  # fmt: skip
 
     def packed(self) -> tuple[NDArray[np.float64], NDArray[np.int64], NDArray[np.int64]]:
         """:meth:`args` and :meth:`motion` in three arrays, as the kernels' entry points take them:
         every float array's values in ``F``, every integer array's in ``I`` (C order), and per
-        array its offset and shape (padded with 1s) in ``H`` (51, 4).
+        array its offset and shape (padded with 1s) in ``H`` (48, 4).
 
         A compiled call unpacks each array argument into a fresh reference-counted view (~150 ns
         each, measured: 48 arrays were 7 of the 12 us an empty edge check took); three are cheap,
-        and the kernel makes the 51 views from them itself (:func:`_unpack`).
+        and the kernel makes the 48 views from them itself (:func:`_unpack`).
         """
         arrays = (*self.args(), *self.motion())
         parts: dict[str, list[NDArray]] = {"f": [], "i": []}
@@ -187,20 +182,6 @@ def build_kernel_model(ch) -> KernelModel:
         v[:, 1 : 1 + d] = slope.reshape(tab.size, d)
         tv.append(v)
         off += tab.size
-    # the motion bound at a state (see KernelModel and _search)
-    nq = ch.L.shape[1]
-    q_joint = np.zeros(nq, np.int64)
-    for j in range(1, nj):
-        q_joint[ch.idx_q[j]] = j
-    Lmax = np.maximum(ch.Lg, ch.Lh)
-    g_chain, g_C = np.zeros((G, nq)), np.zeros((G, nq, nq))
-    for g in range(G):
-        chain = ch.chain[int(ch.gb_joint[g])]
-        for a, j in enumerate(chain):
-            g_chain[g, ch.idx_q[j]] = 1.0
-            if ch.kinds[j] == "R":
-                for i in chain[a + 1 :]:
-                    g_C[g, ch.idx_q[j], ch.idx_q[i]] = Lmax[g, ch.idx_q[i]]
 
     def i64(x, *shape):
         return np.asarray(x, dtype=np.int64).reshape(*shape)
@@ -257,9 +238,6 @@ def build_kernel_model(ch) -> KernelModel:
         pc_first=i64(ch.pc_first, -1),
         pc_count=i64(ch.pc_count, -1),
         sh_vs=i64(vs, -1),
-        q_joint=q_joint,
-        g_chain=g_chain,
-        g_C=g_C,
         n_pairs=int(ch.n_pairs),
     )
 
@@ -291,7 +269,7 @@ def _v3(A, H, k):
 
 @njit(cache=True, inline="always")
 def _unpack(F, I, H):  # noqa: E741
-    """The 51 arrays of :meth:`KernelModel.args` and :meth:`KernelModel.motion` from their packed
+    """The 48 arrays of :meth:`KernelModel.args` and :meth:`KernelModel.motion` from their packed
     form (views, no copies), in that order.
     """
     return (
@@ -303,7 +281,6 @@ def _unpack(F, I, H):  # noqa: E741
         _v2(F, H, 30), _v2(F, H, 31), _v2(F, H, 32), _v2(F, H, 33), _v1(I, H, 34), _v1(I, H, 35),
         _v2(F, H, 36), _v1(I, H, 37), _v1(I, H, 38), _v2(F, H, 39), _v1(I, H, 40), _v1(I, H, 41),
         _v2(I, H, 42), _v2(F, H, 43), _v1(F, H, 44), _v1(I, H, 45), _v1(I, H, 46), _v1(I, H, 47),
-        _v1(I, H, 48), _v2(F, H, 49), _v3(F, H, 50),
     )  # fmt: skip
 
 
@@ -512,26 +489,6 @@ def _reach(margin, rate):
     if rate <= 0.0:
         return np.inf
     return margin / rate * (1.0 - 1e-9)
-
-
-@njit(cache=True, inline="always")
-def _moved(h, rate, b, c):
-    """The most a point moves within ``h`` of the edge parameter of the tested state: the lesser of
-    the bound over every configuration (``h * rate``) and the state's own, ``h * b + h**2 * c / 2``
-    (``b`` its motion per unit of the parameter at the state, ``c`` how fast that can grow: see
-    :func:`_search`).
-    """
-    return h * min(rate, b + 0.5 * h * c)
-
-
-@njit(cache=True, inline="always")
-def _reach2(margin, rate, b, c):
-    """The largest ``h`` with ``_moved(h, rate, b, c) <= margin`` (either bound), slightly less."""
-    h = _reach(margin, rate)
-    den = b + math.sqrt(b * b + 2.0 * c * margin)
-    if den <= 0.0:
-        return np.inf
-    return max(h, 2.0 * margin / den * (1.0 - 1e-9))
 
 
 @njit(cache=True, inline="always")
@@ -908,17 +865,6 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     pair the spheres leave, by GJK on its hull (each vertex inflated by ``delta * hinf`` (G,)) and
     the convex pieces; where GJK fails at a sample, :func:`_hull_gap` looks for a vertex inside.
 
-    The geometry spheres and the tables also take the motion bound *at the state*, where it is the
-    lesser (:func:`_moved`): a point of geometry ``g`` moves per unit of joint ``j`` at its distance
-    from ``j``'s axis, which at the tested state is the centre's (``rg``, computed there) plus the
-    point's distance from the centre, and within ``h`` of the edge grows by at most what the joints
-    after ``j`` move it (``g_C``: their worst-case lever arms): over ``h``, ``h * b + h**2 * c / 2``.
-    The centre's terms are reused from state to state, ``b`` grown by ``c`` times the distance
-    between them, until that growth is a quarter of ``b``. The worst case over every configuration
-    (``L``, the whole arm's reach for the first joints) is typically twice the state's (MBM UR5
-    edges); for the spheres, hulls and pieces the worst case is kept (their tests cost more than the
-    windows they would gain: measured no faster on replayed edges).
-
     The rows tested come from list ``t_in`` of ``sp_l``/``ss_l`` (0 every row, 1 the rows the
     edge's middle left, 2 those a top interval's middle left, 3 a probe's one row). Not
     ``t_collect``: the test stops at
@@ -948,7 +894,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
      sh_kind, sh_R, sh_t, sh_par, sp_pair, sp_g, sp_o, ss_pair, ss_a, ss_b, tb_pair, tb_nd, tb_js,
      tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp, L, Lg, ss_ma, ss_mb, hv_first, hv_count, hv_local,
      hv_surf, sh_solid, Lh, hv_adj_first, hv_adj, hv_seed, vs_c, vs_r, pc_first, pc_count,
-     sh_vs, q_joint, g_chain, g_C) = _unpack(F, I, H)  # fmt: skip
+     sh_vs) = _unpack(F, I, H)  # fmt: skip
     P = Wp.shape[0]
     nq = q1.shape[0]
     S = s_radius.shape[0]
@@ -979,25 +925,6 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     rate_at = np.zeros(Pm, np.bool_)
     hsa_inf = np.zeros(Pm)  # and the hull vertices'
     hsb_inf = np.zeros(Pm)
-    # the motion bound at a state (see above): per geometry, its revolute joints' motion (wg: times
-    # a point's distance from the centre) and the growth of its centre's lever arms (cg per joint,
-    # c2g their sum)
-    wg = np.zeros(G)
-    cg = np.zeros((G, nq))
-    c2g = np.zeros(G)
-    for g in range(0 if single else G):
-        for j in range(nq):
-            if g_chain[g, j] != 0.0 and jkind[q_joint[j]] == 1:
-                wg[g] += absdq[j]
-            x = 0.0
-            for i in range(nq):
-                x += g_C[g, j, i] * absdq[i]
-            cg[g, j] = absdq[j] * x
-            c2g[g] += cg[g, j]
-    wa = np.zeros(Pm)  # and per self row, of the joints that move its geometries apart
-    wb = np.zeros(Pm)
-    c2a = np.zeros(Pm)
-    c2b = np.zeros(Pm)
     for i in range(0 if single else Pm):  # single: no motion
         a, b = ss_a[i], ss_b[i]
         for j in range(nq):
@@ -1006,14 +933,6 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             ssb_inf[i] += mb * Lg[b, j]
             hsa_inf[i] += ma * Lh[a, j]
             hsb_inf[i] += mb * Lh[b, j]
-            if jkind[q_joint[j]] == 1:
-                wa[i] += ma
-                wb[i] += mb
-            c2a[i] += ss_ma[i, j] * cg[a, j]
-            c2b[i] += ss_mb[i, j] * cg[b, j]
-    rg = np.empty((G, nq))  # per geometry at the placed state: each joint's motion of its centre,
-    bg = np.empty(G)  # their sum,
-    r_t = np.full(G, -1.0)  # and the edge parameter of the state they are for (-1: none yet)
     tb_of = np.full(P, -1, np.int64)
     for i in range(tb_pair.shape[0]):
         tb_of[tb_pair[i]] = i
@@ -1112,82 +1031,42 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                 _fk_frames(q, parents, M, idx_q, jkind, axes, R, p)
                 _place(S, S + G, pt_joint, pt_local, R, p, X)  # the geometry spheres' centres
                 fk_t = t_par
-            if code >= 0:
-                g1, g2 = sp_g[code], -1
-            else:
-                g1, g2 = ss_a[-code - 2], ss_b[-code - 2]
-            for gg in (g1, g2):  # the geometries' motion at this state: each joint's at the centre
-                if gg >= 0 and (r_t[gg] < 0.0 or abs(t_par - r_t[gg]) * c2g[gg] > 0.25 * bg[gg]):
-                    r_t[gg] = t_par
-                    x0, x1, x2 = X[S + gg, 0], X[S + gg, 1], X[S + gg, 2]
-                    x = 0.0
-                    for j in range(nq):
-                        v = 0.0
-                        if g_chain[gg, j] != 0.0:
-                            jj = q_joint[j]
-                            if jkind[jj] == 1:  # the centre's distance from the axis
-                                d0, d1, d2 = x0 - p[jj, 0], x1 - p[jj, 1], x2 - p[jj, 2]
-                                n0, n1, n2 = axes[jj, 0], axes[jj, 1], axes[jj, 2]  # its axis (u: world)
-                                u0 = R[jj, 0, 0] * n0 + R[jj, 0, 1] * n1 + R[jj, 0, 2] * n2
-                                u1 = R[jj, 1, 0] * n0 + R[jj, 1, 1] * n1 + R[jj, 1, 2] * n2
-                                u2 = R[jj, 2, 0] * n0 + R[jj, 2, 1] * n1 + R[jj, 2, 2] * n2
-                                e0 = u1 * d2 - u2 * d1
-                                e1 = u2 * d0 - u0 * d2
-                                e2 = u0 * d1 - u1 * d0
-                                v = absdq[j] * math.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
-                            else:
-                                v = absdq[j]
-                        rg[gg, j] = v
-                        x += v
-                    bg[gg] = x
             ok = True
             hw = delta  # the half width of the window the test proves, at least delta
             if code >= 0:  # a static row: the geometry's sphere (the shape's bounding sphere first)
                 k, g, o = sp_pair[code], sp_g[code], sp_o[code]
-                b_, c_ = bg[g] + abs(t_par - r_t[g]) * c2g[g], c2g[g]  # (from its state to this one)
                 e0, e1, e2 = X[S + g, 0] - sh_c[o, 0], X[S + g, 1] - sh_c[o, 1], X[S + g, 2] - sh_c[o, 2]
                 ee = e0 * e0 + e1 * e1 + e2 * e2
                 m = sh_r[o] + gb_radius[g]
-                mg = _moved(delta, ginf[g], b_, c_)
-                near = ee < (m + mg) * (m + mg)  # the shape's bounding sphere
+                near = ee < (m + delta * ginf[g]) * (m + delta * ginf[g])  # the shape's bounding sphere
                 if not near:
                     if stage != 0:
-                        hw = _reach2(math.sqrt(ee) - m, ginf[g], b_, c_)
+                        hw = _reach(math.sqrt(ee) - m, ginf[g])
                 else:
                     m = _shape_dist(sh_kind, sh_R, sh_t, sh_par, o, X[S + g, 0], X[S + g, 1], X[S + g, 2])
                     m -= gb_radius[g]
-                    near = m - mg < 0.0
+                    near = m - delta * ginf[g] < 0.0
                     if not near:
-                        hw = _reach2(m, ginf[g], b_, c_)
-                bt, ct = b_ + gb_radius[g] * wg[g], c_  # (any point of the geometry: its table)
+                        hw = _reach(m, ginf[g])
             else:  # a self row: the two geometry spheres
                 i = -code - 2
                 k, ga, gb = ss_pair[i], ss_a[i], ss_b[i]
-                ba = bb = 0.0
-                for j in range(nq):
-                    ba += ss_ma[i, j] * rg[ga, j]
-                    bb += ss_mb[i, j] * rg[gb, j]
-                ba += abs(t_par - r_t[ga]) * c2a[i]
-                bb += abs(t_par - r_t[gb]) * c2b[i]
                 xa0, xa1, xa2 = X[S + ga, 0], X[S + ga, 1], X[S + ga, 2]
                 xb0, xb1, xb2 = X[S + gb, 0], X[S + gb, 1], X[S + gb, 2]
-                Ra = gb_radius[ga] + _moved(delta, ssa_inf[i], ba, c2a[i])
-                Rb = gb_radius[gb] + _moved(delta, ssb_inf[i], bb, c2b[i])
+                Ra = gb_radius[ga] + delta * ssa_inf[i]
+                Rb = gb_radius[gb] + delta * ssb_inf[i]
                 d0, d1, d2 = xa0 - xb0, xa1 - xb1, xa2 - xb2
                 dd = d0 * d0 + d1 * d1 + d2 * d2
                 near = dd < (Ra + Rb) * (Ra + Rb)
                 if not near and stage != 0:  # (the first test's rows cleared are not tested again)
-                    hw = _reach2(math.sqrt(dd) - gb_radius[ga] - gb_radius[gb], ssa_inf[i] + ssb_inf[i],
-                                 ba + bb, c2a[i] + c2b[i])  # fmt: skip
-                bt = ba + gb_radius[ga] * wa[i] + bb + gb_radius[gb] * wb[i]
-                ct = c2a[i] + c2b[i]
+                    hw = _reach(math.sqrt(dd) - gb_radius[ga] - gb_radius[gb], ssa_inf[i] + ssb_inf[i])
             if near:  # the pair's distance table
                 t = tb_of[k]
                 if t >= 0:
                     lb = _table_lb(t, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp)
-                    if lb - _moved(delta, psweep[k], bt, ct) >= 0.0:
+                    if lb - delta * psweep[k] >= 0.0:
                         near = False
-                        hw = _reach2(lb, psweep[k], bt, ct)
+                        hw = _reach(lb, psweep[k])
             if near and code >= 0:  # a static row's spheres, hull, pieces
                 hw = np.inf
                 if g_at[g] != states:  # the geometry's spheres, once a state
