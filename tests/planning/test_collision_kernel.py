@@ -491,3 +491,50 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
     # concave links meet each other and the fixed base on random states
     if request.node.callspec.params["world"] != "panda":
         assert by_pieces > 0, (checked, by_pieces)
+
+
+def test_table_stretches_are_apart_and_every_clear_cell_is_in_one(world):
+    """The stretches of an edge where a distance table proves its pair clear (walked cell by cell
+    through the grid: :func:`_table_runs`) hold only states that are apart in the exact check, and
+    every state whose cell is clear lies in one (the walk misses no cell); random long and short
+    edges, each table of the cell and the MBM robots.
+    """
+    from pickplace.planning.collision_kernel import _table_runs
+
+    r = world.robot
+    ch = CollisionChecker(r)
+    tb = ch._kargs[21:29]  # tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals
+    tb_pair, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals = tb
+    if len(tb_pair) == 0:
+        pytest.skip("no distance tables for this robot")
+    cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
+    rng = np.random.default_rng(11)
+    t = np.linspace(0.0, 1.0, 401)
+    inside = outside = 0
+    for _ in range(40):
+        q1 = r.random_q(rng)
+        near = np.clip(q1 + rng.normal(0, 0.2, r.nq), r.lower, r.upper)
+        q2 = r.random_q(rng) if rng.random() < 0.6 else near
+        dq = q2 - q1
+        for i in range(len(tb_pair)):
+            lo, hi = np.empty(400), np.empty(400)
+            m = _table_runs(i, q1, dq, *tb[1:], lo, hi, 0)
+            lo, hi = lo[:m], hi[:m]
+            assert np.all(lo < hi) and np.all(hi[:-1] <= lo[1:]), (lo, hi)
+            nd = tb_nd[i]
+            js, h, n = tb_js[i, :nd], tb_h[i, :nd], tb_n[i, :nd]
+            u = (q1[js] + t[:, None] * dq[js] - tb_lo[i, :nd]) / h  # (401, nd) grid coordinates
+            c = np.floor(u + 0.5).astype(int)
+            flat = c[:, 0] * (n[1] if nd == 2 else 1) + (c[:, 1] if nd == 2 else 0)
+            v = tb_vals[tb_off[i] + flat]
+            clear = v[:, 0] - (v[:, 1 : 1 + nd] * h / 2).sum(axis=1) > 1e-9
+            off_edge = np.min(np.abs(u - c - 0.5 * np.sign(u - c)), axis=1) > 1e-6  # not on a boundary
+            in_run = ((lo[None] <= t[:, None]) & (t[:, None] <= hi[None])).any(axis=1)
+            assert not np.any(clear & off_edge & ~in_run), "a clear cell outside every stretch"
+            assert not np.any(~clear & off_edge & in_run), "an unclear cell inside a stretch"
+            for s in rng.choice(np.flatnonzero(in_run), size=min(3, int(in_run.sum())), replace=False):
+                pin.updateGeometryPlacements(r.model, data, cm, gd, q1 + t[s] * dq)
+                assert pin.computeDistance(cm, gd, int(tb_pair[i])).min_distance > 0
+            inside += int(in_run.sum())
+            outside += int((~in_run).sum())
+    assert inside > 0

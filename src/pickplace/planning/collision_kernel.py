@@ -481,6 +481,65 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     return tb_vals[cell, 0] - pen
 
 
+@njit(cache=True, nogil=True)
+def _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, run_lo, run_hi, first):
+    """The stretches of the edge ``q1 + t dq`` (``t`` in [0, 1]) where table ``i`` proves its pair
+    clear, written to ``run_lo``/``run_hi`` from ``first``; returns how many.
+
+    A grid point's cell (the points within half a step of it, joint by joint) is clear where its
+    distance less its slope bounds times the half steps is positive: every state in the cell is
+    then apart (the bound :func:`_table_lb` takes at the cell's corners). The edge's projection on
+    the table's joints is walked cell by cell (a line through the grid); consecutive clear cells
+    make one stretch. A stretch reaching an end of the edge extends past it (-1, 2): the tests at
+    the ends cover parameters beyond them.
+    """
+    nd = tb_nd[i]
+    j0, j1 = tb_js[i, 0], tb_js[i, 1]
+    n0, n1 = tb_n[i, 0], tb_n[i, 1]
+    h0, h1 = tb_h[i, 0], tb_h[i, 1]
+    u0, du0 = (q1[j0] - tb_lo[i, 0]) / h0, dq[j0] / h0
+    u1, du1 = 0.0, 0.0
+    if nd == 2:
+        u1, du1 = (q1[j1] - tb_lo[i, 1]) / h1, dq[j1] / h1
+    c0, c1 = math.floor(u0 + 0.5), math.floor(u1 + 0.5)
+    s0, s1 = (1 if du0 > 0.0 else -1), (1 if du1 > 0.0 else -1)
+    m = 0
+    start = -1.0  # the open stretch's first parameter, -1: none open
+    s = 0.0
+    for _ in range(n0 + n1 + 4):  # the cells a line crosses in the grid (and one off it either side)
+        # the parameter where the line leaves the cell, per axis (its boundaries: the half steps)
+        e0 = (c0 + 0.5 * s0 - u0) / du0 if du0 != 0.0 else np.inf
+        e1 = (c1 + 0.5 * s1 - u1) / du1 if du1 != 0.0 else np.inf
+        clear = False
+        if 0 <= c0 < n0 and 0 <= c1 < n1:
+            cell = tb_off[i] + int(c0) * n1 + int(c1)
+            lb = tb_vals[cell, 0] - 0.5 * h0 * tb_vals[cell, 1]
+            if nd == 2:
+                lb -= 0.5 * h1 * tb_vals[cell, 2]
+            clear = lb > 1e-9
+        if clear and start < 0.0:
+            start = s
+        elif not clear and start >= 0.0:
+            run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), s
+            m += 1
+            start = -1.0
+        end = min(e0, e1)
+        if end >= 1.0:
+            if start >= 0.0:
+                run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), 2.0
+                m += 1
+            return m
+        s = max(s, end)
+        if e0 <= e1:
+            c0 += s0
+        if e1 <= e0:
+            c1 += s1
+    if start >= 0.0 and s > start:  # (not reached: the loop walks every cell) what was proven
+        run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), s
+        m += 1
+    return m
+
+
 @njit(cache=True, inline="always")
 def _reach(margin, rate):
     """How far along the edge (its parameter) a pair ``margin`` apart stays apart when it nears at
@@ -934,8 +993,19 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             hsa_inf[i] += ma * Lh[a, j]
             hsb_inf[i] += mb * Lh[b, j]
     tb_of = np.full(P, -1, np.int64)
-    for i in range(tb_pair.shape[0]):
+    n_tb = tb_pair.shape[0]
+    n_runs = 0
+    for i in range(n_tb):
         tb_of[tb_pair[i]] = i
+        n_runs += tb_n[i, 0] + tb_n[i, 1] + 4
+    # each table's stretches of the edge where it proves its pair clear (a row tested inside one
+    # is cleared for all of it, without a state)
+    run_lo = np.empty(n_runs)
+    run_hi = np.empty(n_runs)
+    run_first = np.zeros(n_tb + 1, np.int64)
+    for i in range(n_tb):
+        run_first[i + 1] = run_first[i] + _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
+                                                      tb_vals, run_lo, run_hi, run_first[i])  # fmt: skip
     n_sh = sh_kind.shape[0]  # each static shape's bounding sphere: a test without its frame first
     sh_c = np.empty((n_sh, 3))
     sh_r = np.empty(n_sh)
@@ -1024,6 +1094,14 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
             ri = code if code >= 0 else Ps - code - 2
             if win_lo[ri] <= t_lo and t_hi <= win_hi[ri]:
                 continue  # proven clear there already
+            t = tb_of[sp_pair[code] if code >= 0 else ss_pair[-code - 2]]
+            if t >= 0:  # a stretch of its table's
+                for r in range(run_first[t], run_first[t + 1]):
+                    if run_lo[r] <= t_lo and t_hi <= run_hi[r]:
+                        win_lo[ri], win_hi[ri] = run_lo[r], run_hi[r]
+                        break
+                if win_lo[ri] <= t_lo and t_hi <= win_hi[ri]:
+                    continue
             if t_par != fk_t:  # place the state (a probe's is still placed)
                 for j in range(nq):
                     q[j] = q1[j] + t_par * dq[j]
