@@ -493,11 +493,12 @@ def test_kernel_clears_only_pairs_that_are_apart(world, request):
         assert by_pieces > 0, (checked, by_pieces)
 
 
-def test_table_stretches_are_apart_and_every_clear_cell_is_in_one(world):
+def test_table_stretches_are_apart_and_hold_every_state_the_table_clears(world):
     """The stretches of an edge where a distance table proves its pair clear (walked cell by cell
-    through the grid: :func:`_table_runs`) hold only states that are apart in the exact check, and
-    every state whose cell is clear lies in one (the walk misses no cell); random long and short
-    edges, each table of the cell and the MBM robots.
+    through the grid: :func:`_table_runs`) hold only states that are apart in the exact check and
+    whose table bound (the nearest grid point's distance less its slopes times the offsets) is
+    positive, and every state where that bound is positive lies in one (the walk misses no cell);
+    random long and short edges, each table of the cell and the MBM robots.
     """
     from pickplace.planning.collision_kernel import _table_runs
 
@@ -510,7 +511,7 @@ def test_table_stretches_are_apart_and_every_clear_cell_is_in_one(world):
     cm, gd, data = r.collision_model, r.collision_model.createData(), r.model.createData()
     rng = np.random.default_rng(11)
     t = np.linspace(0.0, 1.0, 401)
-    inside = outside = 0
+    inside = 0
     for _ in range(40):
         q1 = r.random_q(rng)
         near = np.clip(q1 + rng.normal(0, 0.2, r.nq), r.lower, r.upper)
@@ -527,14 +528,13 @@ def test_table_stretches_are_apart_and_every_clear_cell_is_in_one(world):
             c = np.floor(u + 0.5).astype(int)
             flat = c[:, 0] * (n[1] if nd == 2 else 1) + (c[:, 1] if nd == 2 else 0)
             v = tb_vals[tb_off[i] + flat]
-            clear = v[:, 0] - (v[:, 1 : 1 + nd] * h / 2).sum(axis=1) > 1e-9
+            bound = v[:, 0] - (v[:, 1 : 1 + nd] * h * np.abs(u - c)).sum(axis=1)
             off_edge = np.min(np.abs(u - c - 0.5 * np.sign(u - c)), axis=1) > 1e-6  # not on a boundary
             in_run = ((lo[None] <= t[:, None]) & (t[:, None] <= hi[None])).any(axis=1)
-            assert not np.any(clear & off_edge & ~in_run), "a clear cell outside every stretch"
-            assert not np.any(~clear & off_edge & in_run), "an unclear cell inside a stretch"
+            assert not np.any((bound > 1e-7) & off_edge & ~in_run), "a state the table clears outside"
+            assert not np.any(in_run & off_edge & (bound <= 0.0)), "a state the table does not clear inside"
             for s in rng.choice(np.flatnonzero(in_run), size=min(3, int(in_run.sum())), replace=False):
                 pin.updateGeometryPlacements(r.model, data, cm, gd, q1 + t[s] * dq)
                 assert pin.computeDistance(cm, gd, int(tb_pair[i])).min_distance > 0
             inside += int(in_run.sum())
-            outside += int((~in_run).sum())
     assert inside > 0

@@ -1,7 +1,8 @@
 """Motion planning: OMPL setup, collision and motion validation, PRM roadmaps, pick-and-place tasks.
 
 ``collision`` (exact checks accelerated by conservative spheres, whole-edge validation),
-``covers`` (sphere covers, hulls and convex pieces built from the meshes),
+``covers`` (sphere covers, hulls and convex pieces built from the meshes), ``table_store`` (the
+2-D distance tables kept on disk by content),
 ``collision_kernel`` (its compiled sphere pass and edge search; ``warm_up`` compiles it),
 ``space`` (the OMPL joint space and validators), ``planners`` (``plan_joint_path`` with PRM, RRT,
 RRT-Connect, RRT* and the other bound OMPL planners; ``check_path``, the independent dense check),
@@ -57,6 +58,7 @@ from pickplace.planning.space import (
     make_space_information,
     to_state,
 )
+from pickplace.planning.table_store import load_table, store_table, table_cache_dir, table_name
 from pickplace.planning.task import (
     ObjectPose,
     PickPlacePlan,
@@ -73,6 +75,10 @@ from pickplace.planning.timing import (
 
 __all__ = [
     # collision
+    "table_cache_dir",
+    "table_name",
+    "load_table",
+    "store_table",
     "CollisionChecker",
     "KernelModel",
     "build_kernel_model",

@@ -49,10 +49,12 @@ import numpy as np
 import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
+from pickplace.planning import table_store
 from pickplace.planning.collision_kernel import build_kernel_model, edge_search, kernel_margins, state_search
 from pickplace.planning.covers import (
     _radius,
     _sphere_count,
+    _triangles,
     convex_hull,
     convex_pieces,
     cover_spheres,
@@ -67,6 +69,20 @@ __all__ = [
     "interpolate_edge",
     "bisection_order",
 ]
+
+
+def _refine_table(tab: NDArray, slope: NDArray, h: NDArray) -> bool:
+    """Whether a 2-D table is worth half the step: some of its positive grid points' cells it does
+    not clear (the point's distance less its slope bounds times the half steps not positive), and
+    either a good share of them (``_TABLE_REFINE_SHARE``) or the slack eats over half the median
+    distance. A table that clears every cell gains nothing from a finer grid.
+    """
+    ok = tab > 0
+    if not ok.any():
+        return False
+    pen = (slope * (h / 2)).sum(axis=-1)
+    share = float(np.mean(tab[ok] - pen[ok] <= 0))
+    return bool(share > 0 and (share > _TABLE_REFINE_SHARE or np.median(pen[ok]) > 0.5 * np.median(tab[ok])))
 
 
 class _BoundedCache(OrderedDict):
@@ -95,7 +111,10 @@ _SPHERE_CACHE: _BoundedCache = _BoundedCache(maxsize=2048)
 _WORLD_TABLES: _BoundedCache = _BoundedCache(maxsize=64)  # obstacle pairs' tables, last worlds
 _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
-_TABLE_MOST_POINTS = 20_000  # grid points of one table at most (a 2-D build ~1-3 s at that size)
+_TABLE_MOST_POINTS = 70_000  # grid points of a refined table at most (a 2-D build ~2-4 s at that
+# size, once per machine: kept on disk, planning.table_store)
+_TABLE_REFINE_SHARE = 0.25  # a 2-D table is refined while it leaves this share of its positive grid
+# points' cells unclear (see _refine_table)
 _TABLE_WEAK_SHARE = 0.5  # a 2-D table where the spheres leave at least this share of its grid weak
 # One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
 # most free edges on its own (default cell, 40 random free 1-rad edges: 1 cm-coarser covers of one
@@ -730,24 +749,56 @@ class CollisionChecker:
             key = ("table", *self._table_key(k)) if not world or cached else None
             if key is not None and key in self._tcache(k):
                 lo, h, tab, slope = self._tcache(k)[key]
+            elif len(js) == 1:
+                lo, h, tab, slope = self._build_table(k, js, q0, _TABLE_STEP)
             else:
-                step = _TABLE_STEP if len(js) == 1 else _TABLE_STEP_2D
-                lo, h, tab, slope = self._build_table(k, js, q0, step)
-                ok = tab > 0
-                pen = (slope * (h / 2)).sum(axis=-1)
-                if (
-                    len(js) == 2
-                    and ok.any()
-                    and np.median(pen[ok]) > 0.5 * np.median(tab[ok])
-                    and np.prod(2 * np.array(tab.shape) - 1) <= _TABLE_MOST_POINTS
-                ):
-                    # the cells' slack would eat most of the distance: half the step, once
-                    lo, h, tab, slope = self._build_table(k, js, q0, step / 2, coarse=tab)
-                if key is not None:
-                    self._tcache(k)[key] = (lo, h, tab, slope)
+                name = table_store.table_name(self._table_parts(k, js)) if key is not None else None
+                got = table_store.load_table(name, 2) if name is not None else None
+                if got is not None:
+                    lo, h, tab, slope = got
+                else:
+                    step = _TABLE_STEP_2D
+                    lo, h, tab, slope = self._build_table(k, js, q0, step)
+                    while _refine_table(tab, slope, h) and (
+                        np.prod(2 * np.array(tab.shape) - 1) <= _TABLE_MOST_POINTS
+                    ):
+                        # the cells' slack eats the distance: half the step
+                        step /= 2
+                        lo, h, tab, slope = self._build_table(k, js, q0, step, coarse=tab)
+                    if name is not None:
+                        table_store.store_table(name, lo, h, tab, slope)
+            if key is not None:
+                self._tcache(k)[key] = (lo, h, tab, slope)
             out.append((k, js, lo, h, tab, slope))
         self._q0 = q0
         return out
+
+    def _table_parts(self, k: int, js: NDArray) -> list[bytes]:
+        """Everything pair ``k``'s 2-D table over joints ``js`` depends on, as bytes (its name on
+        disk, with the code's: :mod:`pickplace.planning.table_store`): the grid's joints, limits and
+        first step, the kinematic chain, and both geometries' shapes (a mesh's vertices and
+        triangles, not its file name) and placements.
+        """
+        parts = [
+            np.asarray(js, np.int64).tobytes(),
+            np.float64(_TABLE_STEP_2D).tobytes(),
+            np.float64(_TABLE_MOST_POINTS).tobytes(),
+            np.float64(_TABLE_REFINE_SHARE).tobytes(),
+            np.asarray(self.robot.lower, float)[js].tobytes(),
+            np.asarray(self.robot.upper, float)[js].tobytes(),
+            np.asarray(self.parents, np.int64).tobytes(),
+            np.asarray(self.M, float).tobytes(),
+            np.asarray(self.axes, float).tobytes(),
+            "/".join(self.kinds).encode(),
+        ]
+        for i in self.pairs[k]:
+            g = self.cmodel.geometryObjects[i]
+            key = self._shape_key(g)
+            mesh = key[0] == "mesh"
+            parts.append(_triangles(g.geometry).tobytes() if mesh else repr(key).encode())
+            parts.append(np.asarray(g.placement.homogeneous, float).tobytes())
+            parts.append(int(g.parentJoint).to_bytes(8, "little"))
+        return parts
 
     def _tcache(self, k: int) -> _BoundedCache:
         """Where pair ``k``'s table is kept: with the shapes (the robot's own pairs), or among the

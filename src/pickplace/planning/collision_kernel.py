@@ -481,17 +481,27 @@ def _table_lb(i, k, q, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, Wp):
     return tb_vals[cell, 0] - pen
 
 
+@njit(cache=True, inline="always")
+def _cell_bound(t, d, k0, u0, du0, c0, k1, u1, du1, c1):
+    """A table cell's bound at edge parameter ``t``: the grid point's distance ``d`` less the slope
+    bounds per grid unit ``k`` times the offsets from the grid point (grid units).
+    """
+    return d - k0 * abs(u0 + du0 * t - c0) - k1 * abs(u1 + du1 * t - c1)
+
+
 @njit(cache=True, nogil=True)
 def _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, run_lo, run_hi, first):
     """The stretches of the edge ``q1 + t dq`` (``t`` in [0, 1]) where table ``i`` proves its pair
     clear, written to ``run_lo``/``run_hi`` from ``first``; returns how many.
 
-    A grid point's cell (the points within half a step of it, joint by joint) is clear where its
-    distance less its slope bounds times the half steps is positive: every state in the cell is
-    then apart (the bound :func:`_table_lb` takes at the cell's corners). The edge's projection on
-    the table's joints is walked cell by cell (a line through the grid); consecutive clear cells
-    make one stretch. A stretch reaching an end of the edge extends past it (-1, 2): the tests at
-    the ends cover parameters beyond them.
+    In a grid point's cell (the states within half a step of it, joint by joint) the table bounds
+    the pair's distance by the point's distance less its slope bounds times the offsets from it
+    (the bound :func:`_table_lb` takes). Along a straight edge that bound is concave and piecewise
+    linear in ``t`` (kinks where the edge passes the grid point's coordinates), so where it is
+    positive in a cell is one interval, found exactly from its values at the cell's entry, exit
+    and kinks. The edge's projection on the table's joints is walked cell by cell (a line through
+    the grid); intervals that meet make one stretch. A stretch reaching an end of the edge extends
+    past it (-1, 2): the tests at the ends cover parameters beyond them.
     """
     nd = tb_nd[i]
     j0, j1 = tb_js[i, 0], tb_js[i, 1]
@@ -503,27 +513,60 @@ def _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, run
         u1, du1 = (q1[j1] - tb_lo[i, 1]) / h1, dq[j1] / h1
     c0, c1 = math.floor(u0 + 0.5), math.floor(u1 + 0.5)
     s0, s1 = (1 if du0 > 0.0 else -1), (1 if du1 > 0.0 else -1)
+    tp = np.empty(4)  # a cell's entry, kinks and exit
+    fv = np.empty(4)  # the bound there
     m = 0
     start = -1.0  # the open stretch's first parameter, -1: none open
+    last = 0.0  # and its last so far
     s = 0.0
     for _ in range(n0 + n1 + 4):  # the cells a line crosses in the grid (and one off it either side)
         # the parameter where the line leaves the cell, per axis (its boundaries: the half steps)
         e0 = (c0 + 0.5 * s0 - u0) / du0 if du0 != 0.0 else np.inf
         e1 = (c1 + 0.5 * s1 - u1) / du1 if du1 != 0.0 else np.inf
-        clear = False
+        end = min(e0, e1, 1.0)
+        pos, lo, hi = False, 0.0, 0.0
         if 0 <= c0 < n0 and 0 <= c1 < n1:
             cell = tb_off[i] + int(c0) * n1 + int(c1)
-            lb = tb_vals[cell, 0] - 0.5 * h0 * tb_vals[cell, 1]
-            if nd == 2:
-                lb -= 0.5 * h1 * tb_vals[cell, 2]
-            clear = lb > 1e-9
-        if clear and start < 0.0:
-            start = s
-        elif not clear and start >= 0.0:
-            run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), s
+            d = tb_vals[cell, 0] - 1e-9  # (a margin for the rounding of the parameters below)
+            k0 = tb_vals[cell, 1] * h0
+            k1 = tb_vals[cell, 2] * h1 if nd == 2 else 0.0
+            npt = 1
+            tp[0] = s
+            for c, u, du in ((c0, u0, du0), (c1, u1, du1)):
+                if du != 0.0:
+                    tk = (c - u) / du
+                    if s < tk < end:
+                        tp[npt] = tk
+                        npt += 1
+            if npt == 3 and tp[2] < tp[1]:
+                tp[1], tp[2] = tp[2], tp[1]
+            tp[npt] = end
+            npt += 1
+            first_pos, last_pos = -1, -1
+            for k in range(npt):
+                fv[k] = _cell_bound(tp[k], d, k0, u0, du0, c0, k1, u1, du1, c1)
+                if fv[k] > 0.0:
+                    last_pos = k
+                    if first_pos < 0:
+                        first_pos = k
+            if first_pos >= 0:  # concave: positive between the roots next to these
+                pos = True
+                a = first_pos
+                lo = tp[a] if a == 0 else tp[a - 1] + (tp[a] - tp[a - 1]) * fv[a - 1] / (fv[a - 1] - fv[a])
+                b = last_pos
+                hi = tp[b] if b == npt - 1 else tp[b] + (tp[b + 1] - tp[b]) * fv[b] / (fv[b] - fv[b + 1])
+        if start >= 0.0 and not (pos and lo == s):  # the open stretch ends where this cell begins
+            run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), last
             m += 1
             start = -1.0
-        end = min(e0, e1)
+        if pos:
+            if start < 0.0:
+                start = lo
+            last = hi
+            if hi < end:
+                run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), hi
+                m += 1
+                start = -1.0
         if end >= 1.0:
             if start >= 0.0:
                 run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), 2.0
@@ -534,8 +577,8 @@ def _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off, tb_vals, run
             c0 += s0
         if e1 <= e0:
             c1 += s1
-    if start >= 0.0 and s > start:  # (not reached: the loop walks every cell) what was proven
-        run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), s
+    if start >= 0.0 and last > start:  # (not reached: the loop walks every cell) what was proven
+        run_lo[first + m], run_hi[first + m] = (-1.0 if start == 0.0 else start), last
         m += 1
     return m
 
