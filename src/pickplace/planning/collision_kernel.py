@@ -1254,33 +1254,57 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                         for j in range(nq):
                             x += ss_mb[i, j] * L[g_first[gb] + s, j] * absdq[j]
                         ssb_rate[i, s] = x
-                # b's spheres near a's geometry sphere, then a's spheres near b's against those
+                # b's spheres near a's geometry sphere, then a's spheres near b's against those;
+                # the window: the least reach of the sphere tests that cleared (each its margin at
+                # q over its two sides' motion; a square root only where it may be the least)
                 fb = g_first[gb]
                 n_c = 0
+                ga0, gb0 = gb_radius[ga], gb_radius[gb]
+                hw = np.inf
                 for sb in range(g_count[gb]):
-                    rb = s_radius[fb + sb] + delta * ssb_rate[i, sb]
+                    rb0 = s_radius[fb + sb]
+                    rb = rb0 + delta * ssb_rate[i, sb]
                     d0, d1, d2 = X[fb + sb, 0] - xa0, X[fb + sb, 1] - xa1, X[fb + sb, 2] - xa2
-                    if d0 * d0 + d1 * d1 + d2 * d2 < (Ra + rb) * (Ra + rb):
+                    dd = d0 * d0 + d1 * d1 + d2 * d2
+                    if dd < (Ra + rb) * (Ra + rb):
                         scratch[n_c] = rb
                         cand[n_c] = fb + sb
                         n_c += 1
+                    else:
+                        rate = ssa_inf[i] + ssb_rate[i, sb]
+                        lim = ga0 + rb0 + hw * rate
+                        if dd < lim * lim:
+                            hw = _reach(math.sqrt(dd) - ga0 - rb0, rate)
                 fa = g_first[ga]
                 for sa in range(g_count[ga] if n_c > 0 else 0):
-                    ra = s_radius[fa + sa] + delta * ssa_rate[i, sa]
+                    ra0 = s_radius[fa + sa]
+                    ra = ra0 + delta * ssa_rate[i, sa]
                     d0, d1, d2 = X[fa + sa, 0] - xb0, X[fa + sa, 1] - xb1, X[fa + sa, 2] - xb2
-                    if d0 * d0 + d1 * d1 + d2 * d2 >= (ra + Rb) * (ra + Rb):
+                    dd = d0 * d0 + d1 * d1 + d2 * d2
+                    if dd >= (ra + Rb) * (ra + Rb):
+                        rate = ssa_rate[i, sa] + ssb_inf[i]
+                        lim = ra0 + gb0 + hw * rate
+                        if dd < lim * lim:
+                            hw = _reach(math.sqrt(dd) - ra0 - gb0, rate)
                         continue
                     for cc in range(n_c):
                         sb = cand[cc]
                         d0 = X[fa + sa, 0] - X[sb, 0]
                         d1 = X[fa + sa, 1] - X[sb, 1]
                         d2 = X[fa + sa, 2] - X[sb, 2]
+                        dd = d0 * d0 + d1 * d1 + d2 * d2
                         rr = ra + scratch[cc]
-                        if d0 * d0 + d1 * d1 + d2 * d2 < rr * rr:
+                        if dd < rr * rr:
                             ok = False
                             break
+                        rb0 = s_radius[sb]
+                        rate = ssa_rate[i, sa] + ssb_rate[i, sb - fb]
+                        lim = ra0 + rb0 + hw * rate
+                        if dd < lim * lim:
+                            hw = _reach(math.sqrt(dd) - ra0 - rb0, rate)
                     if not ok:
                         break
+                hw = max(hw, delta) if ok else delta  # (spheres failed: a hull or the pieces decide)
                 if (
                     not ok
                     and hv_count[ga] > 0
