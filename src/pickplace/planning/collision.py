@@ -121,8 +121,12 @@ _TABLE_WEAK_SHARE = 0.5  # a 2-D table where the spheres leave at least this sha
 # sphere per 10 cm proved 1, these 23, one per 2 cm 26 at three times the cost per edge)
 _SPHERES_MOST = 40
 # an edge with more samples in doubt than this goes to the distance-anchored search (default cell,
-# demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md)
-_MOST_DOUBTS = 16
+# demo roadmap of 2733 edges: all edges by doubts 10.5 s, with this fallback see benchmarks.md).
+# Most edges in doubt are blocked (a self pair, a mesh: where the spheres cannot find a collision)
+# and collide at their first samples in doubt: the search stops at 5, not 17 (replayed edges, same
+# answers: narrow box_ur5 -13 %, bookshelf_small_ur5 -14 %, default-cell PRM -6 to -9 %; 2: the same, 1:
+# slower on the Panda and the PRM edges)
+_MOST_DOUBTS = 4
 _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps checked exactly first
 # m: an edge's first intervals are as long as keeps every pair's motion over half of one below this.
 # The rows' windows (collision_kernel._search) carry a test's proof past its interval, so long
