@@ -113,8 +113,10 @@ _TABLE_STEP = 0.06  # rad, grid step of the 1-D distance tables
 _TABLE_STEP_2D = 0.1  # rad, of the 2-D ones (built only for pairs the spheres cannot clear)
 _TABLE_MOST_POINTS = 70_000  # grid points of a refined table at most (a 2-D build ~2-4 s at that
 # size, once per machine: kept on disk, planning.table_store)
-_TABLE_REFINE_SHARE = 0.25  # a 2-D table is refined while it leaves this share of its positive grid
-# points' cells unclear (see _refine_table)
+_TABLE_REFINE_SHARE = 0.1  # a 2-D table is refined while it leaves this share of its positive grid
+# points' cells unclear (see _refine_table; MBM UR5, replayed captured edges, 0.25 -> 0.1, forearm /
+# wrist 2 127 -> 253 a side: bookshelf_small_ur5 10.3 -> 8.9 ms a problem, table_pick_ur5 2.05 ->
+# 1.89, narrow box_ur5 208 -> 202; its first build 5.4 -> 7.2 s, then read from disk)
 _TABLE_WEAK_SHARE = 0.5  # a 2-D table where the spheres leave at least this share of its grid weak
 # One sphere per 3 cm of a geometry's extent (at most 40): fine enough that the compiled pass proves
 # most free edges on its own (default cell, 40 random free 1-rad edges: 1 cm-coarser covers of one
