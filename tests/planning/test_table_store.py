@@ -96,3 +96,15 @@ def test_an_unwritable_directory_only_means_no_caching(tmp_path, monkeypatch):
     monkeypatch.setenv("PICKPLACE_CACHE_DIR", str(blocker))
     table_store.store_table("x", np.zeros(2), np.ones(2), np.ones((2, 2)), np.zeros((2, 2, 2)))
     assert table_store.load_table("x", 2) is None and blocker.read_text().startswith("a file")
+
+
+def test_no_home_directory_only_means_no_caching(monkeypatch):
+    for v in ("PICKPLACE_CACHE_DIR", "XDG_CACHE_HOME"):
+        monkeypatch.delenv(v, raising=False)
+
+    def no_home():
+        raise RuntimeError("Could not determine home directory.")
+
+    monkeypatch.setattr(table_store.Path, "home", staticmethod(no_home))
+    table_store.store_table("x", np.zeros(2), np.ones(2), np.ones((2, 2)), np.zeros((2, 2, 2)))
+    assert table_store.load_table("x", 2) is None

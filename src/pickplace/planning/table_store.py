@@ -62,11 +62,11 @@ def load_table(name: str, nd: int) -> tuple[NDArray, NDArray, NDArray, NDArray] 
     """Table ``name`` with ``nd`` joints as ``(lo, h, tab, slope)``, or None (none kept, or one
     that cannot be read or is not a table's shapes).
     """
-    path = table_cache_dir() / f"{name}.npz"
     try:
+        path = table_cache_dir() / f"{name}.npz"
         with np.load(path, allow_pickle=False) as z:
             lo, h, tab, slope = (np.array(z[k], dtype=float) for k in ("lo", "h", "tab", "slope"))
-    except (OSError, KeyError, ValueError, EOFError):
+    except (OSError, KeyError, ValueError, EOFError, RuntimeError):  # (RuntimeError: no home directory)
         return None
     if (
         lo.shape != (nd,)
@@ -84,7 +84,10 @@ def store_table(name: str, lo: NDArray, h: NDArray, tab: NDArray, slope: NDArray
     """Keep table ``name`` (atomically: a reader sees the whole file or none); a directory that
     cannot be written only means it is not kept.
     """
-    d = table_cache_dir()
+    try:
+        d = table_cache_dir()
+    except RuntimeError:  # no home directory to keep it under
+        return
     tmp = d / f".{name}.{os.getpid()}.tmp.npz"
     try:
         d.mkdir(parents=True, exist_ok=True)
