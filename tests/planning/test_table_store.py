@@ -108,3 +108,12 @@ def test_no_home_directory_only_means_no_caching(monkeypatch):
     monkeypatch.setattr(table_store.Path, "home", staticmethod(no_home))
     table_store.store_table("x", np.zeros(2), np.ones(2), np.ones((2, 2)), np.zeros((2, 2, 2)))
     assert table_store.load_table("x", 2) is None
+
+
+def test_a_shape_without_triangles_to_read_is_not_kept(panda, monkeypatch):
+    def unreadable(geom):
+        raise AttributeError("no triangles")
+
+    monkeypatch.setattr(C, "_triangles", unreadable)
+    ch = CollisionChecker(panda)
+    assert len(_two_d(ch)) >= 1 and not list(table_store.table_cache_dir().glob("*.npz"))

@@ -758,7 +758,8 @@ class CollisionChecker:
             elif len(js) == 1:
                 lo, h, tab, slope = self._build_table(k, js, q0, _TABLE_STEP)
             else:
-                name = table_store.table_name(self._table_parts(k, js)) if key is not None else None
+                parts = self._table_parts(k, js) if key is not None else None
+                name = table_store.table_name(parts) if parts is not None else None
                 got = table_store.load_table(name, 2) if name is not None else None
                 if got is not None:
                     lo, h, tab, slope = got
@@ -779,11 +780,12 @@ class CollisionChecker:
         self._q0 = q0
         return out
 
-    def _table_parts(self, k: int, js: NDArray) -> list[bytes]:
+    def _table_parts(self, k: int, js: NDArray) -> list[bytes] | None:
         """Everything pair ``k``'s 2-D table over joints ``js`` depends on, as bytes (its name on
         disk, with the code's: :mod:`pickplace.planning.table_store`): the grid's joints, limits and
         first step, the kinematic chain, and both geometries' shapes (a mesh's vertices and
-        triangles, not its file name) and placements.
+        triangles, not its file name) and placements; None for a shape whose triangles cannot be
+        read (its table is then not kept on disk).
         """
         parts = [
             np.asarray(js, np.int64).tobytes(),
@@ -801,7 +803,10 @@ class CollisionChecker:
             g = self.cmodel.geometryObjects[i]
             key = self._shape_key(g)
             mesh = key[0] == "mesh"
-            parts.append(_triangles(g.geometry).tobytes() if mesh else repr(key).encode())
+            try:
+                parts.append(_triangles(g.geometry).tobytes() if mesh else repr(key).encode())
+            except (AttributeError, TypeError):  # a shape with no triangles to read: not kept on disk
+                return None
             parts.append(np.asarray(g.placement.homogeneous, float).tobytes())
             parts.append(int(g.parentJoint).to_bytes(8, "little"))
         return parts
