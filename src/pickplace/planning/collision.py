@@ -783,7 +783,8 @@ class CollisionChecker:
     def _table_parts(self, k: int, js: NDArray) -> list[bytes] | None:
         """Everything pair ``k``'s 2-D table over joints ``js`` depends on, as bytes (its name on
         disk, with the code's: :mod:`pickplace.planning.table_store`): the grid's joints, limits and
-        first step, the kinematic chain, and both geometries' shapes (a mesh's vertices and
+        first step, the kinematic chain, coal's and Pinocchio's versions (they compute the
+        distances), and both geometries' shapes (a mesh's vertices and
         triangles, not its file name) and placements; None for a shape whose triangles cannot be
         read (its table is then not kept on disk).
         """
@@ -798,6 +799,7 @@ class CollisionChecker:
             np.asarray(self.M, float).tobytes(),
             np.asarray(self.axes, float).tobytes(),
             "/".join(self.kinds).encode(),
+            f"coal {coal.__version__} pinocchio {pin.__version__}".encode(),  # (the distances' code)
         ]
         for i in self.pairs[k]:
             g = self.cmodel.geometryObjects[i]
