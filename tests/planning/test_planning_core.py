@@ -76,6 +76,32 @@ def test_edge_check_never_misses_a_dense_collision(wc):
     assert n_ok == 3  # free at 0.5 deg samples; the continuous check may only refuse true grazes
 
 
+def test_prepare_follows_the_world_and_changes_no_answer(wc):
+    """``prepare`` (what a planner calls before its clock) re-reads a world changed since the checker
+    was built and leaves every answer as a fresh checker's."""
+    import coal
+
+    r = wc.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(11)
+    a, b = free_pairs(r, rng, 2)
+    q_mid = (a + b) / 2
+    T = r.fk(q_mid, r.tool_link)
+    r.add_geometry("prepare_blocker", coal.Sphere(0.05), T.copy())
+    try:
+        assert r.in_collision(q_mid)
+        ch.prepare()
+        ch.prepare()  # a second call only checks the world
+        assert ch._version is r.geom_data
+        fresh = CollisionChecker(r)
+        edges = [(a, b)] + [tuple(free_pairs(r, rng, 2)) for _ in range(6)]
+        mine = [ch.edge_free(p, q, STEP) for p, q in edges]
+        assert mine == [fresh.edge_free(p, q, STEP) for p, q in edges]
+        assert not mine[0]  # the edge through the new sphere
+    finally:
+        r.remove_geometry("prepare_blocker")
+
+
 def test_rrtconnect_path_passes_dense_check(wc):
     r = wc.robot
     # from home to a free configuration that the straight edge cannot reach

@@ -229,11 +229,7 @@ def _init_worker(workcell_path: str | None, workcell_name: str | None) -> dict[s
     ou.setLogLevel(ou.LogLevel.LOG_NONE)  # OMPL prints per solve; re-seeding logs a spurious error
     wc = load_workcell(workcell_path or workcell_name)
     checker = CollisionChecker(wc.robot)
-    # the compiled kernels load from numba's cache at their first call (~0.2 s): here, not inside the
-    # first run's timed construction or query
-    q = np.asarray(wc.home, float)
-    checker.in_collision(q)
-    checker.edge_free(q, np.clip(q + 0.01, wc.robot.lower, wc.robot.upper), math.radians(0.5))
+    checker.prepare()  # the kernels' one-time load: here, not inside the first run's timed construction
     return {"wc": wc, "checker": checker}
 
 

@@ -135,6 +135,7 @@ _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps check
 # intervals cost little where they fail: replayed default-cell PRM edges, kernel alone, 114-121 ->
 # 87-95 us an edge at 0.03 -> 0.24 (0.12: 88, 0.5: 101); MBM RRT-Connect edges unchanged
 _COARSE_M = 0.24
+_kernels_loaded = False  # this process has called each compiled entry point once (see prepare)
 _GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
 
 
@@ -967,6 +968,23 @@ class CollisionChecker:
     def _ensure_current(self) -> None:
         if self.robot.geom_data is not self._version or self.robot.collision_model is not self.cmodel:
             self.refresh()
+
+    def prepare(self) -> None:
+        """Bring the checker up to the robot's current world and load the compiled kernels.
+
+        The first call of each compiled entry point in a process loads its machine code from numba's
+        on-disk cache (~0.3 s, most of it numba's own start; on a machine without the cache, the
+        compilation). A planner calls this before its clock starts, so that the load is paid once,
+        up front, and not inside the first plan's time limit; later calls only check the world.
+        """
+        self._ensure_current()
+        global _kernels_loaded
+        if self.use_spheres and not _kernels_loaded:
+            q = np.zeros(self.robot.nq)  # any state: the calls only bring the code in
+            edge_search(q, q + 1e-3, 0.01, _COARSE_M, np.empty(2, np.int64), _MOST_DOUBTS, *self._kpack)
+            state_search(q, *self._rows_out, *self._kpack)
+            kernel_margins(q[None], np.zeros(self.n_pairs), *self._kpack)
+            _kernels_loaded = True
 
     def _geom_key(self, g) -> tuple | None:
         geo = g.geometry

@@ -249,13 +249,15 @@ def plan_joint_path(
         if msg:
             return PlanResult(False, False, empty, name, 0.0, 0.0, 0.0, 0, 0, msg)
     seed_ompl(opt.seed)
+    checker.prepare()  # the compiled kernels' one-time load is not the plan's time
     checks0 = checker.stats.states
-    # a direct edge needs no planner
+    # a direct edge needs no planner (its check counts in the plan's time either way)
     t0 = time.perf_counter()
     if checker.edge_free(q_start, q_goal, opt.resolution_rad):
         W = np.vstack([q_start, q_goal])
         plan_s = time.perf_counter() - t0
         return _finish(checker, W, name, plan_s, 0.0, 2, checks0, opt, "direct edge")
+    direct_s = time.perf_counter() - t0
     space, si = make_space_information(robot, checker, opt.resolution_rad)
     pdef = ob.ProblemDefinition(si)
     pdef.setStartAndGoalStates(to_state(si, q_start), to_state(si, q_goal))
@@ -266,7 +268,7 @@ def plan_joint_path(
     planner.setup()
     t0 = time.perf_counter()
     status = planner.solve(float(opt.time_s))
-    plan_s = time.perf_counter() - t0
+    plan_s = time.perf_counter() - t0 + direct_s
     exact = (
         pdef.hasExactSolution() if hasattr(pdef, "hasExactSolution") else (str(status) == "Exact solution")
     )
