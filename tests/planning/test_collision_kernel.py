@@ -90,9 +90,9 @@ def test_proved_edges_have_no_dense_collision_and_most_free_edges_are_proved(wor
         b = np.clip(a + rng.uniform(-1.0, 1.0, r.nq), r.lower, r.upper)
         dense = not any(r.in_collision(q) for q in interpolate_edge(a, b, STEP))
         doubt = np.empty(len(interpolate_edge(a, b, STEP)), np.int64)
-        n_doubt, n = edge_search(a, b, STEP, 0.03, doubt, len(doubt), *ch._kpack)
+        n_doubt, n, n_fine = edge_search(a, b, STEP, 0.03, doubt, len(doubt), *ch._kpack)
         ok = n_doubt == 0
-        assert n >= 1
+        assert n >= 1 and n_fine == len(doubt) - 1  # the steps of check_path's samples
         assert ch.edge_free(a, b, STEP) == dense, "the checker differs from the dense exact check"
         assert dense or not ok, "the sphere pass proved an edge that collides at 0.5 deg"
         assert n_doubt >= 0 or not dense, "a vertex hit on an edge that is free at 0.5 deg"

@@ -458,6 +458,7 @@ class CollisionChecker:
         self._kpack = km.packed()  # what the compiled entry points take
         # the rows a state check leaves (state_search's outputs, read before the next check)
         self._rows_out = np.empty(len(self._kargs[15]), np.int64), np.empty(len(self._kargs[18]), np.int64)
+        self._doubt = np.empty(_MOST_DOUBTS + 2, np.int64)  # and the samples an edge search leaves
 
     def _vertex_sets(self, objs: list, moving: list[int]) -> None:
         """Vertex sets for the kernel's hull bounds, each in the frame of the joint that moves it.
@@ -981,7 +982,7 @@ class CollisionChecker:
         global _kernels_loaded
         if self.use_spheres and not _kernels_loaded:
             q = np.zeros(self.robot.nq)  # any state: the calls only bring the code in
-            edge_search(q, q + 1e-3, 0.01, _COARSE_M, np.empty(2, np.int64), _MOST_DOUBTS, *self._kpack)
+            edge_search(q, q + 1e-3, 0.01, _COARSE_M, self._doubt, _MOST_DOUBTS, *self._kpack)
             state_search(q, *self._rows_out, *self._kpack)
             kernel_margins(q[None], np.zeros(self.n_pairs), *self._kpack)
             _kernels_loaded = True
@@ -1178,23 +1179,23 @@ class CollisionChecker:
         The compiled pass first (spheres, tables, hull vertices: :func:`state_search`); the pairs it
         leaves, by their convex hulls' distance and, where the hulls touch, the exact check.
         """
-        self._ensure_current()
-        q = np.asarray(q, float).reshape(1, -1)
+        if self.robot.geom_data is not self._version or self.robot.collision_model is not self.cmodel:
+            self.refresh()  # (_ensure_current written out: this is the planners' per-state call)
+        q = np.ascontiguousarray(q, dtype=float).reshape(-1)
         if not self.use_spheres or self._kargs is None:
-            return self._exact_state(q[0], self._pair_margins(q)[0] if self.use_spheres else None)
-        if self._world_collides(q[0]):
-            self.stats.states += 1
+            return self._exact_state(q, self._pair_margins(q[None])[0] if self.use_spheres else None)
+        self.stats.states += 1
+        if self._world_collides(q):
             return True
         sp_out, ss_out = self._rows_out
-        hit, n_sp, n_ss = state_search(q[0], sp_out, ss_out, *self._kpack)
-        self.stats.states += 1
+        hit, n_sp, n_ss = state_search(q, sp_out, ss_out, *self._kpack)
         if hit:
             self.stats.vertex_hits += 1
             return True
         if n_sp + n_ss == 0:
             return False
         cand = np.concatenate([self._kargs[15][sp_out[:n_sp]], self._kargs[18][ss_out[:n_ss]]])
-        self._place(q[0])
+        self._place(q)
         return self._pairs_collide(cand.tolist())
 
     def _pairs_collide(self, cand: list[int]) -> bool:
@@ -1264,7 +1265,8 @@ class CollisionChecker:
         check early.
         """
         self._ensure_current()
-        q1, q2 = np.asarray(q1, float), np.asarray(q2, float)
+        # (contiguous: the compiled search is specialised for it)
+        q1, q2 = np.ascontiguousarray(q1, dtype=float), np.ascontiguousarray(q2, dtype=float)
         key = q1.tobytes() + q2.tobytes()
         hit = self._edge_cache.get(key)
         if hit is not None and hit[1] <= resolution:
@@ -1285,19 +1287,30 @@ class CollisionChecker:
 
     def _edge_free(self, q1: NDArray, q2: NDArray, resolution: float, coarse_inflation_m: float) -> bool:
         self.stats.edges += 1
-        dq = q2 - q1
-        maxdq = float(np.abs(dq).max()) if len(dq) else 0.0  # the array methods: less call overhead
-        if maxdq == 0.0:
-            return not self.in_collision_exact(q1)
         if not self.use_spheres:
+            if not len(q1) or not np.abs(q2 - q1).max():
+                return not self.in_collision_exact(q1)
             Q = interpolate_edge(q1, q2, resolution)
             self.stats.edge_states += len(Q)
             return not self.states_in_collision(Q, True, bisection_order(len(Q))).any()
         if self._world_collides(q1):
             return False
-        n_fine = max(1, math.ceil(maxdq / resolution - 1e-12))
+        resolution, coarse_inflation_m = float(resolution), float(coarse_inflation_m)
+        doubt = self._doubt
+        n_doubt, n_states, n_fine = edge_search(
+            q1, q2, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kpack
+        )
+        if n_fine == 0:  # q1 == q2: a state
+            return not self.in_collision_exact(q1)
         self.stats.covered += n_fine + 1
-        return self._edge_free_compiled(q1, dq, n_fine, float(resolution), float(coarse_inflation_m))
+        self.stats.edge_states += n_states
+        if n_doubt < 0:
+            self.stats.vertex_hits += 1
+            return False
+        if n_doubt == 0:
+            self.stats.sphere_edges += 1
+            return True
+        return self._doubts_free(q1, q2, n_fine, doubt, n_doubt, resolution, coarse_inflation_m)
 
     def _some_state_collides(self, Q: NDArray, M: NDArray, most: int) -> bool:
         """Whether one of the ``most`` states of ``Q`` (N, nq) with the deepest sphere overlaps
@@ -1314,21 +1327,18 @@ class CollisionChecker:
                 return True
         return False
 
-    def _edge_free_compiled(
-        self, q1: NDArray, dq: NDArray, n_fine: int, resolution: float, coarse_inflation_m: float
+    def _doubts_free(
+        self,
+        q1: NDArray,
+        q2: NDArray,
+        n_fine: int,
+        doubt: NDArray,
+        n_doubt: int,
+        resolution: float,
+        coarse_inflation_m: float,
     ) -> bool:
-        """The compiled sphere search, then the exact check of the samples it left in doubt."""
-        doubt = np.empty(n_fine + 1, np.int64)
-        n_doubt, n_states = edge_search(
-            q1, q1 + dq, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kpack
-        )
-        self.stats.edge_states += n_states
-        if n_doubt < 0:
-            self.stats.vertex_hits += 1
-            return False
-        if n_doubt == 0:
-            self.stats.sphere_edges += 1
-            return True
+        """The exact check of the samples the compiled search left in doubt (``doubt[:n_doubt]``)."""
+        dq = q2 - q1
         idx = np.sort(doubt[: min(n_doubt, _MOST_DOUBTS + 1)])
         tg = _unit_grid(n_fine)[idx]
         Q = q1 + tg[:, None] * dq
@@ -1339,7 +1349,7 @@ class CollisionChecker:
             # collision. A few exact checks there end it early; else the distance-anchored search
             if self._some_state_collides(Q, M, _FIRST_EXACT):
                 return False
-            return self._edge_free_anchored(q1, q1 + dq, n_fine, resolution, coarse_inflation_m)
+            return self._edge_free_anchored(q1, q2, n_fine, resolution, coarse_inflation_m)
         psweep = self.Wp @ np.abs(dq)  # (P,) bound on each pair's distance change per unit of t
         cand = np.flatnonzero((M < 0.0).any(axis=0))
         placed = [-1]

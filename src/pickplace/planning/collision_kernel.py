@@ -1010,13 +1010,17 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
         dq[j] = q2[j] - q1[j]
         absdq[j] = abs(dq[j])
         maxdq = max(maxdq, absdq[j])
-    psweep = _rowdot(Wp, absdq)
+    if single:  # no motion: every rate is 0 (one array for all four)
+        psweep = np.zeros(max(P, S, G))
+        sinf = ginf = hinf = psweep
+    else:
+        psweep = _rowdot(Wp, absdq)
+        sinf = _rowdot(L, absdq)
+        ginf = _rowdot(Lg, absdq)
+        hinf = _rowdot(Lh, absdq)
     pmax = 0.0
     for k in range(P):
         pmax = max(pmax, psweep[k])
-    sinf = _rowdot(L, absdq)
-    ginf = _rowdot(Lg, absdq)
-    hinf = _rowdot(Lh, absdq)
     most = 1
     for g in range(G):
         most = max(most, g_count[g])
@@ -1040,13 +1044,13 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
     n_runs = 0
     for i in range(n_tb):
         tb_of[tb_pair[i]] = i
-        n_runs += tb_n[i, 0] + tb_n[i, 1] + 4
+        n_runs += 0 if single else tb_n[i, 0] + tb_n[i, 1] + 4
     # each table's stretches of the edge where it proves its pair clear (a row tested inside one
     # is cleared for all of it, without a state)
     run_lo = np.empty(n_runs)
     run_hi = np.empty(n_runs)
     run_first = np.zeros(n_tb + 1, np.int64)
-    for i in range(n_tb):
+    for i in range(0 if single else n_tb):  # single: the tables' bounds at the state itself
         run_first[i + 1] = run_first[i] + _table_runs(i, q1, dq, tb_nd, tb_js, tb_lo, tb_h, tb_n, tb_off,
                                                       tb_vals, run_lo, run_hi, run_first[i])  # fmt: skip
     n_sh = sh_kind.shape[0]  # each static shape's bounding sphere: a test without its frame first
@@ -1469,22 +1473,29 @@ def edge_search(q1, q2, resolution, coarse_inflation, doubt, max_doubt, F, I, H)
 
     Parameters
     ----------
-    doubt : (n_fine + 1,) int64 array, out
+    doubt : (max_doubt + 1,) int64 array, out
         The samples in doubt, in the order found (bisection-like: coarse ends first).
     max_doubt : int
         Stop once more samples than this are in doubt (the count returned then exceeds it).
 
     Returns
     -------
-    (n_doubt, states) : (int, int)
+    (n_doubt, states, n_fine) : (int, int, int)
         ``n_doubt`` 0: the edge is free (every sample and, where cleared continuously, every state
         in between); -1: a sample is in collision (a surface vertex inside a static solid there,
         which the exact check reports too). ``states``: samples whose spheres were tested.
+        ``n_fine``: the edge's steps (0: ``q1 == q2``, nothing searched: a state, not an edge).
     """
+    maxdq = 0.0
+    for j in range(q1.shape[0]):
+        maxdq = max(maxdq, abs(q2[j] - q1[j]))
+    if maxdq == 0.0:
+        return 0, 0, 0
+    n_fine = max(1, int(math.ceil(maxdq / resolution - 1e-12)))  # as in _search
     single = q1.shape[0] < 0  # False, as a runtime value (see state_search)
     n_doubt, states, _, _ = _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, doubt,
                                     doubt, F, I, H)  # fmt: skip
-    return n_doubt, states
+    return n_doubt, states, n_fine
 
 
 def warm_up() -> None:

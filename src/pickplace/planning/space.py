@@ -38,14 +38,17 @@ class JointValidityChecker(ob.StateValidityChecker):
         super().__init__(si)
         self.checker = checker
         self.n = checker.robot.nq
-        self.lo, self.hi = checker.robot.lower - 1e-9, checker.robot.upper + 1e-9
+        # as lists: a loop over six floats is 0.7 us, the array comparisons 2.9 (per state)
+        lo, hi = (checker.robot.lower - 1e-9).tolist(), (checker.robot.upper + 1e-9).tolist()
+        self.bounds = list(zip(lo, hi, strict=True))
 
     def isValid(self, s) -> bool:  # noqa: N802 (OMPL's name)
         """OMPL's callback: the state's joints lie within the bounds and the exact model is collision-free."""
-        q = np.asarray(s[0 : self.n], dtype=float)
-        if ((q < self.lo) | (q > self.hi)).any():  # one array method: np.any twice cost 4 us a state
-            return False
-        return not self.checker.in_collision(q)
+        v = s[0 : self.n]
+        for x, (lo, hi) in zip(v, self.bounds, strict=True):
+            if not lo <= x <= hi:  # (NaN too)
+                return False
+        return not self.checker.in_collision(np.array(v))
 
 
 class EdgeMotionValidator(ob.MotionValidator):
