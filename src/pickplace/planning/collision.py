@@ -1297,6 +1297,8 @@ class CollisionChecker:
             return False
         resolution, coarse_inflation_m = float(resolution), float(coarse_inflation_m)
         doubt = self._doubt
+        if len(doubt) < _MOST_DOUBTS + 2:  # (the kernel writes up to max_doubt + 1 entries)
+            doubt = self._doubt = np.empty(_MOST_DOUBTS + 2, np.int64)
         n_doubt, n_states, n_fine = edge_search(
             q1, q2, resolution, coarse_inflation_m, doubt, _MOST_DOUBTS, *self._kpack
         )
