@@ -1179,8 +1179,7 @@ class CollisionChecker:
         The compiled pass first (spheres, tables, hull vertices: :func:`state_search`); the pairs it
         leaves, by their convex hulls' distance and, where the hulls touch, the exact check.
         """
-        if self.robot.geom_data is not self._version or self.robot.collision_model is not self.cmodel:
-            self.refresh()  # (_ensure_current written out: this is the planners' per-state call)
+        self._ensure_current()
         q = np.ascontiguousarray(q, dtype=float).reshape(-1)
         if not self.use_spheres or self._kargs is None:
             return self._exact_state(q, self._pair_margins(q[None])[0] if self.use_spheres else None)

@@ -1504,8 +1504,8 @@ def warm_up() -> None:
     ``python -m pickplace.planning.collision_kernel`` runs it; the demo starts it on the spare core
     while it calibrates, so that a fresh machine does not wait for the compilation when it plans.
     """
-    # the package's module, also under ``python -m`` (which runs a second copy as __main__)
-    from pickplace.planning import collision_kernel as kernel
+    # (the checker calls the package's module, also under ``python -m``, which runs a second copy
+    # as __main__)
     from pickplace.planning.collision import CollisionChecker
     from pickplace.workcell import load_workcell
 
@@ -1516,10 +1516,7 @@ def warm_up() -> None:
     ch._pair_margins(q[None], need=0.0)
     # every entry point with the types the checker passes (a path above may end before one of them:
     # the planner's first state check compiled state_search for ~15 s inside its time limit)
-    kernel.edge_search(q, q + 0.01, math.radians(0.5), 0.03, np.empty(8, np.int64), 16, *ch._kpack)
-    rows = np.empty(len(ch._kargs[15]), np.int64), np.empty(len(ch._kargs[18]), np.int64)
-    kernel.state_search(q, *rows, *ch._kpack)
-    kernel.kernel_margins(q[None], np.zeros(ch.n_pairs), *ch._kpack)
+    ch.prepare()
     ch.in_collision(q)
 
 
