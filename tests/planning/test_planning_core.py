@@ -240,3 +240,89 @@ def test_convex_pieces_bound_where_the_hulls_touch(mbm_ur5):
         if cases >= 30:
             break
     assert cases >= 30 and positive >= cases // 2
+
+
+_AUTO_RUN = """
+import json, sys, warnings
+warnings.filterwarnings("ignore")
+from pathlib import Path
+from ompl import util as ou
+ou.setLogLevel(ou.LOG_ERROR)
+from pickplace.planning.planners import InterleavedPlanner, PlannerOptions, plan_joint_path
+from pickplace.robot import Robot, resolve_robot
+from pickplace.workcell import load_moveit_request, load_moveit_scene, make_workcell
+InterleavedPlanner.FIRST_TURN_STATES = 40  # many short turns: their ends decide what each tree holds
+urdf, scene, request = sys.argv[1:4]
+robot = Robot(resolve_robot(urdf))
+wc = make_workcell(robot, load_moveit_scene(Path(scene)))
+q0, q1 = load_moveit_request(Path(request), robot.joint_names)
+res = plan_joint_path(wc, q0, q1, PlannerOptions("auto", 20.0, seed=11, simplify=False))
+print(json.dumps({"solved": res.solved, "valid": res.valid, "message": res.message,
+                  "waypoints": res.waypoints.tolist()}))
+"""
+
+
+def test_auto_planner_solves_a_narrow_box_the_same_way_every_run():
+    """``auto`` (RRT-Connect and LBKPIECE1 taking turns) on a hand-in-a-box problem that RRT-Connect
+    alone needs about 2 s for: solved, valid by the independent dense check, and, its turns being
+    counted in the states checked, the same path from the same seed in two fresh processes.
+    """
+    import json
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    urdf = shared_data("mbm", "robots", "ur5") / "ur5.urdf"
+    sd = Path(__file__).resolve().parents[2] / "benchmarks" / "narrow" / "ur5" / "box_ur5"
+    args = [
+        sys.executable,
+        "-c",
+        _AUTO_RUN,
+        str(urdf),
+        str(sd / "scene0001.yaml"),
+        str(sd / "request0001.yaml"),
+    ]
+    procs = [subprocess.Popen(args, stdout=subprocess.PIPE, text=True) for _ in range(2)]
+    outs = [json.loads(p.communicate(timeout=300)[0].strip().splitlines()[-1]) for p in procs]
+    a, b = outs
+    assert a["solved"] and a["valid"] and a["message"] in ("solved by rrtconnect", "solved by lbkpiece1")
+    W = np.array(a["waypoints"])
+    robot = Robot(resolve_robot(str(urdf)))
+    wc = make_workcell(robot, load_moveit_scene(sd / "scene0001.yaml"))
+    try:
+        q0, q1 = load_moveit_request(sd / "request0001.yaml", robot.joint_names)
+        assert np.array_equal(W[0], q0) and np.array_equal(W[-1], q1)
+        assert check_path(robot, W, STEP)[0]
+    finally:
+        for o in list(wc.obstacles):
+            robot.remove_geometry(o.name)
+    assert b == a  # same turns, same trees, same path
+
+
+def test_auto_planner_without_a_checker_takes_timed_turns(wc):
+    """``make_planner("auto", si)`` with no checker to count in: turns are time, and it still plans
+    through OMPL's interface (setProblemDefinition, setup, solve) to an exact, dense-valid path."""
+    from ompl import base as ob
+
+    from pickplace.planning.planners import InterleavedPlanner, make_planner
+    from pickplace.planning.space import from_state, make_space_information, to_state
+
+    r = wc.robot
+    ch = CollisionChecker(r)
+    rng = np.random.default_rng(7)
+    while True:
+        q1 = free_pairs(r, rng, 1)[0]
+        if not ch.edge_free(wc.home, q1, STEP):
+            break
+    _, si = make_space_information(r, ch, STEP)
+    p = make_planner("auto", si, 0.5)
+    assert isinstance(p, InterleavedPlanner) and p.getName() == "auto"
+    pdef = ob.ProblemDefinition(si)
+    pdef.setStartAndGoalStates(to_state(si, wc.home), to_state(si, q1))
+    p.setProblemDefinition(pdef)
+    p.setup()
+    p.solve(10.0)
+    assert pdef.hasExactSolution() and p.solved_by in InterleavedPlanner.MEMBERS
+    W = np.array([from_state(s, r.nq) for s in pdef.getSolutionPath().getStates()])
+    assert np.allclose(W[0], wc.home) and np.allclose(W[-1], q1)
+    assert check_path(r, W, STEP)[0]

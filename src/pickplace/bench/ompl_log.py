@@ -45,9 +45,10 @@ _OMPL_NAMES = {
     "sorrtstar": "SORRTstar",
     "aorrtc": "AORRTC",
     "bitstar": "BITstar",
-    "kpiece": "KPIECE1",
-    "bkpiece": "BKPIECE1",
-    "lbkpiece": "LBKPIECE1",
+    "kpiece1": "KPIECE1",
+    "bkpiece1": "BKPIECE1",
+    "lbkpiece1": "LBKPIECE1",
+    "auto": "RRTConnect+LBKPIECE1",  # pickplace's InterleavedPlanner
     "est": "EST",
     "biest": "BiEST",
     "sbl": "SBL",

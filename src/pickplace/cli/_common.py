@@ -70,6 +70,7 @@ def emit(result: Any) -> int:
 DISTORTION_MODEL_NAMES: tuple[str, ...] = ("plumb_bob", "rational", "fisheye")
 PLANNER_NAMES: tuple[str, ...] = (
     "aorrtc",
+    "auto",
     "bfmt",
     "bitstar",
     "bkpiece1",

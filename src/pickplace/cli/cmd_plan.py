@@ -25,7 +25,8 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--planner",
         default=None,
         choices=sorted(PLANNER_NAMES),
-        help="free-space planner (default: prm with --roadmap, else rrtconnect)",
+        help="free-space planner (default: prm with --roadmap, else auto: RRT-Connect and LBKPIECE1 "
+        "taking turns)",
     )
     p.add_argument("--roadmap", help="stored roadmap (pickplace roadmap build) for the prm planner")
     p.add_argument("--time", type=float, default=2.0, help="time limit per free-space segment (s)")

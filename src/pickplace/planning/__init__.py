@@ -34,6 +34,7 @@ from pickplace.planning.planners import (
     OPTIMIZING,
     PLANNERS,
     SIMPLIFIERS,
+    InterleavedPlanner,
     PlannerOptions,
     PlanResult,
     check_path,
@@ -110,6 +111,7 @@ __all__ = [
     "plan_joint_path",
     "check_path",
     "make_planner",
+    "InterleavedPlanner",
     "seed_ompl",
     "FINAL_STEP_RAD",
     # postprocess

@@ -37,6 +37,7 @@ __all__ = [
     "plan_joint_path",
     "check_path",
     "make_planner",
+    "InterleavedPlanner",
     "seed_ompl",
     "FINAL_STEP_RAD",
 ]
@@ -86,7 +87,8 @@ def seed_ompl(seed: int | None) -> None:
 class PlannerOptions:
     """Settings of one planning query.
 
-    planner : one of :data:`PLANNERS` (lower case).
+    planner : one of :data:`PLANNERS` (lower case); the default ``auto`` is RRT-Connect and LBKPIECE1
+        taking turns (:class:`InterleavedPlanner`).
     time_s : planning time limit (optimizing planners use all of it).
     resolution_rad : largest joint step between the states an edge check samples where the
         conservative sphere sweep test cannot clear it.
@@ -102,7 +104,7 @@ class PlannerOptions:
         space extent). See :data:`DEFAULT_RANGE_RAD`.
     """
 
-    planner: str = "rrtconnect"
+    planner: str = "auto"
     time_s: float = 2.0
     resolution_rad: float = FINAL_STEP_RAD
     simplify: bool = True
@@ -187,15 +189,124 @@ def check_path(robot: Robot, waypoints: ArrayLike, max_step_rad: float = FINAL_S
     return True, -1
 
 
-def make_planner(name: str, si: ob.SpaceInformation, range_rad: float | None = None):
-    """An OMPL planner by our lower-case name."""
+def make_planner(
+    name: str,
+    si: ob.SpaceInformation,
+    range_rad: float | None = None,
+    checker: CollisionChecker | None = None,
+):
+    """An OMPL planner by our lower-case name (``auto``: an :class:`InterleavedPlanner`, its turns
+    counted in ``checker``'s collision checks when one is given).
+    """
     name = name.lower()
     if name not in PLANNERS:
         raise InputError(f"`planner`: unknown planner '{name}' (one of {', '.join(PLANNERS)})")
-    p = PLANNERS[name](si)
+    cls = PLANNERS[name]
+    p = cls(si, checker) if cls is InterleavedPlanner else cls(si)
     if range_rad is not None and hasattr(p, "setRange"):
         p.setRange(float(range_rad))
     return p
+
+
+class InterleavedPlanner:
+    """The ``auto`` planner: RRT-Connect and LBKPIECE1 taking turns on one core, first answer wins.
+
+    RRT-Connect is the fastest of OMPL's planners on open problems and LBKPIECE1 (lazy bidirectional
+    KPIECE) on narrow passages: on our narrow sets (``bench narrow``: a hand inside a box open on one
+    side, through a slot, under a shelf) RRT-Connect can need seconds where LBKPIECE1 needs tens of
+    milliseconds, and on open MotionBenchMaker problems RRT-Connect is 1.5-3x faster. Each member keeps
+    its own trees between turns (an OMPL planner continues where its last ``solve`` stopped), so the
+    pair costs at most about twice the better member's work plus the doubling below, and nothing when
+    RRT-Connect answers in its first turn. A turn is counted in the states the checker examined (single
+    states and the samples of edges, what the time of a check goes to) when the planner was given the
+    checker, so a seeded run takes the same turns on any machine; without one, a turn is time. The
+    first turn is :attr:`FIRST_TURN_STATES` states (a few milliseconds) and turns double every round.
+    ``solved_by`` names the member that answered.
+
+    It offers the part of OMPL's planner interface that :func:`plan_joint_path` and the benchmarks use:
+    ``setRange``, ``setProblemDefinition``, ``getProblemDefinition``, ``setup``, ``solve(seconds)``,
+    ``clear`` and ``getName``.
+    """
+
+    MEMBERS: tuple[str, ...] = ("rrtconnect", "lbkpiece1")
+    FIRST_TURN_STATES = 1000
+    _SECONDS_PER_STATE = 5e-6  # a turn's length in time when there is no checker to count in
+
+    def __init__(self, si: ob.SpaceInformation, checker: CollisionChecker | None = None) -> None:
+        self.si = si
+        self.checker = checker
+        self.members = [PLANNERS[m](si) for m in self.MEMBERS]
+        self.pdef: ob.ProblemDefinition | None = None
+        self._pdefs: list[ob.ProblemDefinition] = []
+        self.solved_by = ""
+
+    def getName(self) -> str:  # noqa: N802 (OMPL's name)
+        """``auto``."""
+        return "auto"
+
+    def setRange(self, range_rad: float) -> None:  # noqa: N802
+        """Every member's extension range, rad."""
+        for m in self.members:
+            m.setRange(float(range_rad))
+
+    def setProblemDefinition(self, pdef: ob.ProblemDefinition) -> None:  # noqa: N802
+        """The query; each member plans on its own copy, and an exact answer is copied into ``pdef``."""
+        self.pdef = pdef
+        self._pdefs = [pdef.clone() for _ in self.members]  # a member's approximate answers stay its own
+        for m, d in zip(self.members, self._pdefs, strict=True):
+            m.setProblemDefinition(d)
+
+    def getProblemDefinition(self) -> ob.ProblemDefinition | None:  # noqa: N802
+        """The query given to :meth:`setProblemDefinition`."""
+        return self.pdef
+
+    def setup(self) -> None:
+        """Every member's OMPL set-up."""
+        for m in self.members:
+            m.setup()
+
+    def clear(self) -> None:
+        """Every member's trees dropped: the next :meth:`solve` starts afresh."""
+        for m in self.members:
+            m.clear()
+        self.solved_by = ""
+
+    def _work(self) -> float:
+        if self.checker is not None:
+            return float(self.checker.stats.states + self.checker.stats.edge_states)
+        return time.perf_counter() / self._SECONDS_PER_STATE
+
+    def solve(self, time_s: float):
+        """Turns until a member finds an exact solution (copied into our problem definition), the
+        time is up, or a round in which no member did any work (each gave up). Returns the last
+        member's OMPL status.
+        """
+        if self.pdef is None:
+            raise RuntimeError("InterleavedPlanner.solve before setProblemDefinition")
+        deadline = time.perf_counter() + float(time_s)
+        turn, status = float(self.FIRST_TURN_STATES), None
+        while True:
+            worked = False
+            for name, m, d in zip(self.MEMBERS, self.members, self._pdefs, strict=True):
+                if time.perf_counter() >= deadline:
+                    return status
+                w0 = self._work()
+
+                def done(cap: float = w0 + turn) -> bool:
+                    return self._work() >= cap or time.perf_counter() >= deadline
+
+                status = m.solve(ob.PlannerTerminationCondition(done))
+                if d.hasExactSolution():
+                    self.pdef.addSolutionPath(d.getSolutionPath(), False, 0.0, name)
+                    self.solved_by = name
+                    return status
+                worked = worked or self._work() > w0
+            if not worked:
+                return status
+            turn *= 2
+
+
+PLANNERS["auto"] = InterleavedPlanner
 
 
 def _robot_of(obj: Robot | Workcell) -> Robot:
@@ -263,7 +374,7 @@ def plan_joint_path(
     pdef.setStartAndGoalStates(to_state(si, q_start), to_state(si, q_goal))
     if name in OPTIMIZING:
         pdef.setOptimizationObjective(ob.PathLengthOptimizationObjective(si))
-    planner = make_planner(name, si, opt.range_rad)
+    planner = make_planner(name, si, opt.range_rad, checker)
     planner.setProblemDefinition(pdef)
     planner.setup()
     t0 = time.perf_counter()
@@ -286,6 +397,7 @@ def plan_joint_path(
             f"no solution in {opt.time_s:g} s ({status})",
         )
     path = pdef.getSolutionPath()
+    solved_by = f"solved by {planner.solved_by}" if isinstance(planner, InterleavedPlanner) else ""
     n_before = path.getStateCount()
     W_raw = np.array([from_state(s, robot.nq) for s in path.getStates()])
     W_raw[0], W_raw[-1] = q_start, q_goal
@@ -296,14 +408,14 @@ def plan_joint_path(
         t1 = time.perf_counter()
         W = simplify_path(checker, W_raw, opt.resolution_rad, _shortcut_rng(opt.seed))
         simplify_s = time.perf_counter() - t1
-        return _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
+        return _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, solved_by)
     if opt.simplify and n_before > 2:
         t1 = time.perf_counter()
         og.PathSimplifier(si).simplify(path, float(opt.simplify_time_s), False)
         simplify_s = time.perf_counter() - t1
     W = np.array([from_state(s, robot.nq) for s in path.getStates()])
     W[0], W[-1] = q_start, q_goal
-    res = _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, "")
+    res = _finish(checker, W, name, plan_s, simplify_s, n_before, checks0, opt, solved_by)
     if res.valid or len(W) == len(W_raw) and np.array_equal(W, W_raw):
         return res
     # OMPL's simplifier produced an edge our validator never saw (seen on MBM: an OMPL-internal

@@ -290,7 +290,7 @@ def plan_pick_place(
     if roadmap is not None and roadmap.checker is None:
         roadmap.checker = checker  # one checker: its caches serve both
     popt = PlannerOptions(
-        planner if planner != "prm" or roadmap is None else "rrtconnect", opt.time_s, seed=opt.seed
+        planner if planner != "prm" or roadmap is None else "auto", opt.time_s, seed=opt.seed
     )
     problems = []
     for gp in grasps[: opt.max_grasps]:

@@ -59,7 +59,8 @@ def plan_stage(
     workcell : str or path, optional
         Workcell YAML or shipped name.
     planner : str, optional
-        Free-space planner (default ``prm`` with a roadmap, else ``rrtconnect``).
+        Free-space planner (default ``prm`` with a roadmap, else ``auto``: RRT-Connect and LBKPIECE1
+        taking turns).
     roadmap : path, optional
         A stored roadmap (``roadmap build``) for the prm planner.
     time_s : float
@@ -88,7 +89,7 @@ def plan_stage(
         csv = guard_output(csv, [*inputs, out])
     dets = load_detections(detections)
     rm = Roadmap.load(roadmap, wc) if roadmap else None
-    planner = planner or ("prm" if rm is not None else "rrtconnect")
+    planner = planner or ("prm" if rm is not None else "auto")
     plan = plan_pick_place(
         wc, dets, object_name, place, planner, rm, TaskOptions(planner=planner, time_s=time_s, seed=seed)
     )
