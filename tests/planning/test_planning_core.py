@@ -326,3 +326,28 @@ def test_auto_planner_without_a_checker_takes_timed_turns(wc):
     W = np.array([from_state(s, r.nq) for s in pdef.getSolutionPath().getStates()])
     assert np.allclose(W[0], wc.home) and np.allclose(W[-1], q1)
     assert check_path(r, W, STEP)[0]
+
+
+def test_a_grazing_self_contact_is_not_cleared():
+    """An MBM UR5 state where the forearm's face slides along the wrist_2 link's: coal.distance puts
+    the meshes 5.5e-7 m apart, coal.collide (``Robot.in_collision``) calls it a collision. The
+    compiled pass once cleared the pair (its pieces' GJK gap was just above 0), so an RRT-Connect
+    path on narrow shelf_ur5 0008 (seed 2) passed the planner's checks and failed the benchmark's
+    re-check; a pair is now cleared only by a bound above ``CLEAR_TOL_M``. The edge the path took
+    through that state must be found blocked too."""
+    import math
+
+    robot = Robot(resolve_robot(str(shared_data("mbm", "robots", "ur5") / "ur5.urdf")))
+    a = np.array([1.3627456210656181, -0.0259230454512564, 1.4723907917778178, 1.0353960544667695,
+                  0.735532686703212, 0.3480052983478416])  # fmt: skip
+    b = np.array([-0.6476966463938337, 1.3542728408767735, 1.2341192897477045, 1.1516986522450259,
+                  -0.5494719494136704, -0.20661279157601525])  # fmt: skip
+    n = math.ceil(np.abs(b - a).max() / STEP)
+    assert n == 231
+    q = a + (b - a) * (154 / n)  # the dense check's sample 154 of that edge
+    assert robot.in_collision(q) and ("forearm_link_0", "wrist_2_link_0") in robot.colliding_pairs(q)
+    assert not robot.in_collision(a) and not robot.in_collision(b)
+    ch = CollisionChecker(robot)
+    assert ch.in_collision(q)
+    assert not ch.edge_free(a, b, STEP)
+    assert not ch.path_free(np.vstack([a, b]), STEP)[0]

@@ -50,7 +50,13 @@ import pinocchio as pin
 from numpy.typing import ArrayLike, NDArray
 
 from pickplace.planning import table_store
-from pickplace.planning.collision_kernel import build_kernel_model, edge_search, kernel_margins, state_search
+from pickplace.planning.collision_kernel import (
+    CLEAR_TOL_M,
+    build_kernel_model,
+    edge_search,
+    kernel_margins,
+    state_search,
+)
 from pickplace.planning.covers import (
     _radius,
     _sphere_count,
@@ -136,7 +142,10 @@ _FIRST_EXACT = 4  # of those, the samples with the deepest sphere overlaps check
 # 87-95 us an edge at 0.03 -> 0.24 (0.12: 88, 0.5: 101); MBM RRT-Connect edges unchanged
 _COARSE_M = 0.24
 _kernels_loaded = False  # this process has called each compiled entry point once (see prepare)
-_GJK_TOL = 1e-4  # m, taken off hull distances (GJK overestimates by up to its tolerance, ~1e-6 m)
+# m, taken off hull, piece and mesh distances (and so off the tables made of them): GJK overestimates
+# by up to its tolerance (~1e-6 m) and coal calls meshes that its distance puts ~1e-6 m apart in
+# contact. The kernel's tolerance (CLEAR_TOL_M), which the spheres' radii also include
+_GJK_TOL = CLEAR_TOL_M
 
 
 @dataclass
@@ -340,7 +349,8 @@ class CollisionChecker:
             sjoint += [g.parentJoint] * len(rad)
             self.g_spheres[gi] = np.arange(start, start + len(rad))
         self.s_center = np.vstack(centers) if centers else np.zeros((0, 3))
-        self.s_radius = np.asarray(radii, float)
+        # the spheres grown by the clearing tolerance: a sphere gap > 0 is a mesh gap > CLEAR_TOL_M
+        self.s_radius = np.asarray(radii, float) + CLEAR_TOL_M
         self.s_joint = np.asarray(sjoint, dtype=np.int64)
         self.L = self._motion_bounds(self.s_center, self.s_radius, self.s_joint)
         # pair tests. Static-vs-moving: every moving sphere against every static shape of a kind at
@@ -557,7 +567,7 @@ class CollisionChecker:
             seeds.append(gs + base)
             c = (V.min(axis=0) + V.max(axis=0)) / 2 if len(V) else np.zeros(3)
             centres.append(c)
-            radii.append(float(np.max(np.linalg.norm(V - c, axis=1))) if len(V) else 0.0)
+            radii.append(float(np.max(np.linalg.norm(V - c, axis=1))) + CLEAR_TOL_M if len(V) else 0.0)
         self.hv_first = first
         self.hv_count = np.asarray(count, dtype=np.int64)
         self.hv_local = np.vstack([V for V, _ in sets]) if sum(count) else np.zeros((0, 3))
@@ -673,7 +683,7 @@ class CollisionChecker:
             if lb > 0.0:
                 return lb
         self.stats.exact_pairs += 1
-        return float(pin.computeDistance(self.cmodel, self.gdata, k).min_distance)
+        return float(pin.computeDistance(self.cmodel, self.gdata, k).min_distance) - _GJK_TOL
 
     def _pieces_lb(self, a: int, b: int) -> float:
         """Smallest distance of ``a``'s pieces to ``b`` (its hull, then its pieces where a piece

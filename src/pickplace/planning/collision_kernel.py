@@ -35,6 +35,12 @@ _BOX, _CYL, _SPH = 0, 1, 2
 # grid samples only; on intervals they cleared few pairs that halving would not (MBM UR5 edges:
 # 2-4 % more samples in doubt at 0, the kernel 20-25 % faster, plans 6-15 % faster; 0.02 before)
 _HULL_REACH = 0.0
+# m: a pair is cleared only where a lower bound on its distance exceeds this (the checker adds it to
+# the spheres' radii and takes it off the tables; the hulls' and pieces' gaps are tested against it
+# here). The exact check (coal) calls meshes in contact that its own distance puts ~1e-6 m apart
+# (seen: an MBM UR5 forearm face sliding along the wrist_2 link's, 5.5e-7 m by coal.distance, a
+# collision by coal.collide), so a bound of 1e-7 m must not clear them
+CLEAR_TOL_M = 1e-4
 _GJK_STEPS = 16  # most iterations of the hulls' distance bound (see _gjk_gap)
 _FACES = ((0, 1, 2, 3), (0, 2, 3, 1), (0, 3, 1, 2), (1, 3, 2, 0))  # a tetrahedron's faces, opposite corner
 _KIND_CODE = {"box": _BOX, "cyl": _CYL, "sph": _SPH}
@@ -1206,7 +1212,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                     hw = min(hw, _reach(d, sinf[s]))
                 if not ok and hv_count[g] > 0 and delta * hinf[g] <= _HULL_REACH:
                     # the hull's distance (GJK, from the row's last direction and vertex)
-                    thr = delta * hinf[g]
+                    thr = delta * hinf[g] + CLEAR_TOL_M
                     j = pt_joint[S + g]
                     if wsa[ri] >= 0:
                         c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
@@ -1316,7 +1322,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                     and delta * (hsa_inf[i] + hsb_inf[i]) <= _HULL_REACH
                 ):
                     # the hulls' distance
-                    thr = delta * (hsa_inf[i] + hsb_inf[i])
+                    thr = delta * (hsa_inf[i] + hsb_inf[i]) + CLEAR_TOL_M
                     if wsa[ri] >= 0:
                         c0, c1, c2 = wv[ri, 0], wv[ri, 1], wv[ri, 2]
                     else:

@@ -208,6 +208,9 @@ def make_planner(
     return p
 
 
+_CHATTY = (ou.LogLevel.LOG_DEV2, ou.LogLevel.LOG_DEV1, ou.LogLevel.LOG_DEBUG, ou.LogLevel.LOG_INFO)
+
+
 class InterleavedPlanner:
     """The ``auto`` planner: RRT-Connect and LBKPIECE1 taking turns on one core, first answer wins.
 
@@ -283,7 +286,16 @@ class InterleavedPlanner:
         """
         if self.pdef is None:
             raise RuntimeError("InterleavedPlanner.solve before setProblemDefinition")
-        deadline = time.perf_counter() + float(time_s)
+        level = ou.getLogLevel()
+        if level in _CHATTY:  # OMPL's info lines ("Starting planning with ...") would repeat every turn
+            ou.setLogLevel(ou.LogLevel.LOG_WARN)
+        try:
+            return self._turns(float(time_s))
+        finally:
+            ou.setLogLevel(level)
+
+    def _turns(self, time_s: float):
+        deadline = time.perf_counter() + time_s
         turn, status = float(self.FIRST_TURN_STATES), None
         while True:
             worked = False
