@@ -1227,7 +1227,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                         wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri] = c0, c1, c2, sa_
                     ok = gap > thr
                     if ok:
-                        hw = _reach(gap, hinf[g])
+                        hw = _reach(gap - CLEAR_TOL_M, hinf[g])
                     elif t_sample and hv_surf[g] == 1 and sh_solid[o] == 1:
                         # a vertex inside the solid: a collision
                         gap, inside = _hull_gap(o, j, hv_first[g], hv_count[g], R, p, hv_local,
@@ -1336,7 +1336,7 @@ def _search(q1, q2, resolution, coarse_inflation, single, doubt, max_doubt, sp_o
                         wv[ri, 0], wv[ri, 1], wv[ri, 2], wsa[ri], wsb[ri] = c0, c1, c2, sa_, sb_
                     ok = gap > thr
                     if ok:
-                        hw = _reach(gap, hsa_inf[i] + hsb_inf[i])
+                        hw = _reach(gap - CLEAR_TOL_M, hsa_inf[i] + hsb_inf[i])
                     elif pc_count[ga] > 0 or pc_count[gb] > 0:
                         ok = _pieces_clear(pt_joint[S + ga], ga, pt_joint[S + gb], gb, zero, yes, no,
                                            thr, R, p, hv_first, hv_count, hv_local, hv_adj_first,
