@@ -196,7 +196,7 @@ def make_planner(
     checker: CollisionChecker | None = None,
 ):
     """An OMPL planner by our lower-case name (``auto``: an :class:`InterleavedPlanner`, its turns
-    counted in ``checker``'s collision checks when one is given).
+    counted in the states ``checker`` examines when one is given, else in time).
     """
     name = name.lower()
     if name not in PLANNERS:
