@@ -236,7 +236,6 @@ class InterleavedPlanner:
     _SECONDS_PER_STATE = 5e-6  # a turn's length in time when there is no checker to count in
 
     def __init__(self, si: ob.SpaceInformation, checker: CollisionChecker | None = None) -> None:
-        self.si = si
         self.checker = checker
         self.members = [PLANNERS[m](si) for m in self.MEMBERS]
         self.pdef: ob.ProblemDefinition | None = None
